@@ -1,0 +1,59 @@
+//! The crate's typed errors. Each one carries what a user needs to fix the input:
+//! the FMI name of the parameter, the path of the scenario field, or the simulated time.
+
+/// Everything that can go wrong in building or stepping a simulation.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum Error {
+    /// A parameter is outside its physical range.
+    #[error("parameter `{name}` = {value}: {reason}")]
+    InvalidParameter {
+        /// FMI name of the parameter.
+        name: String,
+        /// The rejected value.
+        value: f64,
+        /// What the range is.
+        reason: String,
+    },
+    /// An input (hookload, top-drive speed) is not usable.
+    #[error("input `{name}` = {value}: {reason}")]
+    InvalidInput {
+        /// FMI name of the input.
+        name: String,
+        /// The rejected value.
+        value: f64,
+        /// Why.
+        reason: String,
+    },
+    /// A scenario or formation document is malformed; `field` is the JSON path.
+    #[error("scenario field `{field}`: {message}")]
+    Scenario {
+        /// JSON path of the offending field, e.g. `inputs.hookload[2]`.
+        field: String,
+        /// What is wrong with it.
+        message: String,
+    },
+    /// The integration produced a non-finite value.
+    #[error("non-finite {what} at t = {time} s")]
+    NonFinite {
+        /// Simulated time of the failure, s.
+        time: f64,
+        /// Which quantity went non-finite.
+        what: &'static str,
+    },
+    /// A requested time lies before the current one.
+    #[error("cannot step backward from t = {now} s to t = {target} s")]
+    BackwardTime {
+        /// Current time, s.
+        now: f64,
+        /// Requested time, s.
+        target: f64,
+    },
+    /// Reading or writing a file failed.
+    #[error("{path}: {message}")]
+    Io {
+        /// The file.
+        path: String,
+        /// The operating system's message.
+        message: String,
+    },
+}

@@ -1,0 +1,5 @@
+//! The `drillsim` command line; see [`drillsim::cli`].
+
+fn main() {
+    std::process::exit(drillsim::cli::main());
+}

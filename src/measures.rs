@@ -1,0 +1,203 @@
+//! The performance measures of `MODEL.md` 8 (paper 001 eqs. 19-24), accumulated step by
+//! step over a time window: averages are integrals divided by the window's length.
+
+use serde::{Deserialize, Serialize};
+
+/// What one time step contributes to the measures.
+#[derive(Debug, Clone, Copy, Default)]
+pub struct StepRecord {
+    /// Step length, s.
+    pub dt: f64,
+    /// Bit displacement over the step, m.
+    pub drilled: f64,
+    /// Cutting and friction parts of the weight and torque on bit during the step.
+    pub wob_cutting: f64,
+    /// Wear-flat contact force, N.
+    pub wob_contact: f64,
+    /// Cutting torque, N m.
+    pub tob_cutting: f64,
+    /// Friction torque, N m.
+    pub tob_friction: f64,
+    /// Work done on the rock at the bit during the step, J.
+    pub bit_work: f64,
+    /// Bit angular velocity at the end of the step, rad/s.
+    pub bit_speed: f64,
+    /// Top-drive speed at the step's midpoint, rad/s.
+    pub topdrive_speed: f64,
+    /// Applied weight `W_s - H_0` at the step's midpoint, N.
+    pub applied_weight: f64,
+    /// Torsionally stuck at the end of the step.
+    pub stuck: bool,
+    /// Off bottom during the step.
+    pub off_bottom: bool,
+}
+
+/// Integrals over a window.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct Measures {
+    time: f64,
+    drilled: f64,
+    wob_cutting: f64,
+    wob_contact: f64,
+    tob_cutting: f64,
+    tob_friction: f64,
+    bit_work: f64,
+    topdrive_speed: f64,
+    applied_weight: f64,
+    stuck_time: f64,
+    off_bottom_time: f64,
+    min_speed: f64,
+    max_speed: f64,
+}
+
+impl Default for Measures {
+    fn default() -> Self {
+        Measures {
+            time: 0.0,
+            drilled: 0.0,
+            wob_cutting: 0.0,
+            wob_contact: 0.0,
+            tob_cutting: 0.0,
+            tob_friction: 0.0,
+            bit_work: 0.0,
+            topdrive_speed: 0.0,
+            applied_weight: 0.0,
+            stuck_time: 0.0,
+            off_bottom_time: 0.0,
+            min_speed: f64::INFINITY,
+            max_speed: f64::NEG_INFINITY,
+        }
+    }
+}
+
+/// The measures of one window, in SI units.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct Summary {
+    /// Window length, s.
+    pub duration: f64,
+    /// Depth drilled in the window, m.
+    pub drilled_depth: f64,
+    /// Average rate of penetration `<U_b'>`, m/s.
+    pub avg_rop: f64,
+    /// Drilling efficiency `<T_c> / (<T_c> + <T_f>)`, -.
+    pub efficiency: f64,
+    /// Cutting force ratio `<W_c> / (<W_c> + <W_f>)`, -.
+    pub cutting_force_ratio: f64,
+    /// Contact force ratio `<W_f> / (<W_c> + <W_f>)`, -.
+    pub contact_force_ratio: f64,
+    /// Mechanical specific energy, Pa (`None` when nothing was drilled).
+    pub mse: Option<f64>,
+    /// Fraction of the time the bit is torsionally stuck, -.
+    pub stick_fraction: f64,
+    /// Fraction of the time the bit is off bottom, -.
+    pub off_bottom_fraction: f64,
+    /// Stick-slip severity `(max Phi_b' - min Phi_b') / (2 <Omega_0>)`, -.
+    pub severity: f64,
+    /// Mean applied weight `W_0 = W_s - H_0`, N.
+    pub applied_weight: f64,
+    /// Mean weight on bit `<W_c + W_f>`, N.
+    pub mean_wob: f64,
+    /// Mean torque on bit `<T_c + T_f>`, N m.
+    pub mean_tob: f64,
+    /// Mean top-drive speed, rad/s.
+    pub mean_topdrive_speed: f64,
+    /// Minimum and maximum bit speed, rad/s.
+    pub min_bit_speed: f64,
+    /// Maximum bit speed, rad/s.
+    pub max_bit_speed: f64,
+}
+
+fn ratio(a: f64, b: f64) -> f64 {
+    if a + b != 0.0 {
+        a / (a + b)
+    } else {
+        0.0
+    }
+}
+
+impl Measures {
+    /// Adds one step.
+    #[inline]
+    pub fn add(&mut self, r: &StepRecord) {
+        self.time += r.dt;
+        self.drilled += r.drilled;
+        self.wob_cutting += r.wob_cutting * r.dt;
+        self.wob_contact += r.wob_contact * r.dt;
+        self.tob_cutting += r.tob_cutting * r.dt;
+        self.tob_friction += r.tob_friction * r.dt;
+        self.bit_work += r.bit_work;
+        self.topdrive_speed += r.topdrive_speed * r.dt;
+        self.applied_weight += r.applied_weight * r.dt;
+        if r.stuck {
+            self.stuck_time += r.dt;
+        }
+        if r.off_bottom {
+            self.off_bottom_time += r.dt;
+        }
+        self.min_speed = self.min_speed.min(r.bit_speed);
+        self.max_speed = self.max_speed.max(r.bit_speed);
+    }
+
+    /// Length of the window so far, s.
+    pub fn duration(&self) -> f64 {
+        self.time
+    }
+
+    /// Average rate of penetration so far, m/s (0 for an empty window).
+    pub fn avg_rop(&self) -> f64 {
+        if self.time > 0.0 {
+            self.drilled / self.time
+        } else {
+            0.0
+        }
+    }
+
+    /// Drilling efficiency so far (0 before any torque).
+    pub fn efficiency(&self) -> f64 {
+        ratio(self.tob_cutting, self.tob_friction)
+    }
+
+    /// Mechanical specific energy so far, Pa, given the bit radius; `None` before the bit
+    /// has drilled forward.
+    pub fn mse(&self, bit_radius: f64) -> Option<f64> {
+        if self.drilled > 0.0 {
+            Some(self.bit_work / (std::f64::consts::PI * bit_radius * bit_radius * self.drilled))
+        } else {
+            None
+        }
+    }
+
+    /// All measures of the window.
+    pub fn summary(&self, bit_radius: f64) -> Summary {
+        let t = self.time;
+        let avg = |x: f64| if t > 0.0 { x / t } else { 0.0 };
+        let mean_speed = avg(self.topdrive_speed);
+        let (min_s, max_s) = if self.min_speed <= self.max_speed {
+            (self.min_speed, self.max_speed)
+        } else {
+            (0.0, 0.0)
+        };
+        Summary {
+            duration: t,
+            drilled_depth: self.drilled,
+            avg_rop: self.avg_rop(),
+            efficiency: self.efficiency(),
+            cutting_force_ratio: ratio(self.wob_cutting, self.wob_contact),
+            contact_force_ratio: ratio(self.wob_contact, self.wob_cutting),
+            mse: self.mse(bit_radius),
+            stick_fraction: avg(self.stuck_time),
+            off_bottom_fraction: avg(self.off_bottom_time),
+            severity: if mean_speed != 0.0 {
+                (max_s - min_s) / (2.0 * mean_speed.abs())
+            } else {
+                0.0
+            },
+            applied_weight: avg(self.applied_weight),
+            mean_wob: avg(self.wob_cutting + self.wob_contact),
+            mean_tob: avg(self.tob_cutting + self.tob_friction),
+            mean_topdrive_speed: mean_speed,
+            min_bit_speed: min_s,
+            max_bit_speed: max_s,
+        }
+    }
+}

@@ -1,0 +1,53 @@
+//! Detournay's bit-rock interface laws (`MODEL.md` 3, paper 001 eqs. 6-10): the cutting
+//! forces from the depth of cut, and the bounds of the set-valued wear-flat contact force
+//! and bit torque. The set-valued laws themselves are solved in the prox step.
+
+use super::formation::RockUnderBit;
+use super::params::BitParams;
+
+/// The bit-rock law at one instant: explicit cutting force and the bounds of the sets.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct BitRockLaw {
+    /// Depth of cut per blade `d`, m (negative when the blade is above the rock).
+    pub depth_of_cut: f64,
+    /// Axial cutting force `W_c = n a zeta d sum(eps)`, N (zero unless `d > 0`).
+    pub wob_cutting: f64,
+    /// Cutting torque while turning forward `Tbar_c = n a^2 d sum(eps rho^2) / 2`, N m.
+    pub tob_cutting_bound: f64,
+    /// Wear-flat contact bound `Wbar_f = n a l sum(sigma)`, N (zero off bottom).
+    pub wob_contact_bound: f64,
+    /// Friction torque per unit contact force `beta = Tbar_f / Wbar_f`, m.
+    pub beta: f64,
+    /// True when the blade is above the rock (`d < 0`): no cutting and no contact.
+    pub off_bottom: bool,
+}
+
+/// Evaluates the laws for depth of cut `d` in the rock `rock`.
+///
+/// `d == 0` counts as touching (on bottom, no cutting): a bit resting on the rock below
+/// the cutting threshold is then a state of rest, as in `MODEL.md` 6's `V = 0` case.
+#[inline]
+pub fn bit_rock_law(bit: &BitParams, rock: &RockUnderBit, d: f64) -> BitRockLaw {
+    let n = bit.blades as f64;
+    let a = bit.radius;
+    let off_bottom = d < 0.0;
+    let cut = d.max(0.0);
+    let wob_contact_bound = if off_bottom {
+        0.0
+    } else {
+        n * a * bit.wearflat * rock.sigma_axial
+    };
+    let beta = if rock.sigma_axial > 0.0 {
+        0.5 * a * bit.xi * rock.mu_sigma_torque / rock.sigma_axial
+    } else {
+        0.0
+    };
+    BitRockLaw {
+        depth_of_cut: d,
+        wob_cutting: n * a * bit.zeta * rock.epsilon_axial * cut,
+        tob_cutting_bound: 0.5 * n * a * a * rock.epsilon_torque * cut,
+        wob_contact_bound,
+        beta,
+        off_bottom,
+    }
+}

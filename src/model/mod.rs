@@ -1,0 +1,18 @@
+//! The physics: parameters, the drill string's mechanics, the bit-rock laws, the rock
+//! surface, the formation and the well. Pure functions and plain data, no I/O, nothing of
+//! the solver or of the faces.
+
+pub mod bit_rock;
+pub mod formation;
+pub mod params;
+pub mod stationary;
+pub mod string;
+pub mod surface;
+pub mod well;
+
+pub use bit_rock::{bit_rock_law, BitRockLaw};
+pub use formation::{Formation, Rock, RockUnderBit};
+pub use params::Params;
+pub use stationary::{stationary, Stationary};
+pub use string::StringModel;
+pub use surface::Surface;

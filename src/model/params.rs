@@ -1,0 +1,317 @@
+//! Every physical and numerical parameter of the model, with its unit and default
+//! (`MODEL.md` section 9), and the checks that reject values outside the physical range.
+//!
+//! Field names follow the FMI variable names of `INTERFACE.md` (`string.M_a` is
+//! `params.string.m_a`); the one table in [`crate::variables`] maps each name to its field.
+
+use crate::error::Error;
+use serde::{Deserialize, Serialize};
+
+/// Standard gravity used for all weights, m/s2. `MODEL.md` 9 quotes `W_s = 553.4 kN`,
+/// which is `B_f (M_a + M_b) g` with this value.
+pub const GRAVITY: f64 = 9.81;
+
+/// The drill string as two lumped bodies, above and below the regulator.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct StringParams {
+    /// `string.M_a`: mass above the regulator (pipe and upper collars), kg. Default 62 090.
+    pub m_a: f64,
+    /// `string.M_b`: mass below the regulator (lower collars and bit), kg. Default 4 497.
+    pub m_b: f64,
+    /// `string.I_a`: inertia above the regulator, kg m2. Default 124.2.
+    pub i_a: f64,
+    /// `string.I_b`: inertia below the regulator, kg m2. Default 19.4.
+    pub i_b: f64,
+    /// `string.C_p`: torsional stiffness of the drill pipe, N m/rad. Default 628.3.
+    pub c_p: f64,
+    /// `string.D_a`: lumped axial damping on the upper body, N s/m. Default 1.2e6.
+    pub d_a: f64,
+    /// `string.D_ta`: torsional damping above the regulator, N m s/rad. Default 50.
+    pub d_ta: f64,
+    /// `string.D_tb`: torsional damping below the regulator, N m s/rad. Default 10.
+    pub d_tb: f64,
+    /// `string.steel_density`: steel density for buoyancy, kg/m3. Default 7850.
+    pub steel_density: f64,
+}
+
+/// The downhole regulator (anti-stall tool): preloaded spring, damper, helical spline, stops.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct RegulatorParams {
+    /// `regulator.enabled`: true for the DR model, false for the benchmark model (tool locked).
+    pub enabled: bool,
+    /// `regulator.lead`: helical spline lead `h_b`, m per turn. Default 1.0.
+    pub lead: f64,
+    /// `regulator.K`: spring stiffness `K_b`, N/m. Default 1.0e6.
+    pub k: f64,
+    /// `regulator.F_pre`: spring preload, N. Default 150e3.
+    pub f_pre: f64,
+    /// `regulator.D`: damper `D_b`, N s/m. Default 5e4.
+    pub d: f64,
+    /// `regulator.stroke`: maximum contraction `c_max`, m. Default 0.15.
+    pub stroke: f64,
+}
+
+/// The PDC bit (Detournay's parameters).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct BitParams {
+    /// `bit.radius`: bit radius `a`, m. Default 0.1111 (8.75 in).
+    pub radius: f64,
+    /// `bit.blades`: number of identical, evenly spaced blades `n`. Default 4.
+    pub blades: i32,
+    /// `bit.zeta`: inclination of the cutting force `zeta`, -. Default 0.7.
+    pub zeta: f64,
+    /// `bit.xi`: orientation of the contact force `xi`, -. Default 1.0.
+    pub xi: f64,
+    /// `bit.wearflat`: wear-flat length `l` (summed over a blade), m. Default 0.6e-3.
+    pub wearflat: f64,
+    /// `bit.height`: bit profile height `b`, m. Default 0.222.
+    pub height: f64,
+    /// `bit.profile`: 0 flat, 1 cone, 2 parabola. Default 1 (cone).
+    pub profile: i32,
+}
+
+/// Homogeneous rock (used when no `formation` is given).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct RockParams {
+    /// `rock.epsilon`: intrinsic specific energy, Pa. Default 150e6 (soft rock).
+    pub epsilon: f64,
+    /// `rock.sigma`: wear-flat contact pressure, Pa. Default 150e6.
+    pub sigma: f64,
+    /// `rock.mu`: wear-flat friction coefficient, -. Default 0.75.
+    pub mu: f64,
+}
+
+/// The well trajectory and the stabilizers (`MODEL.md` 4).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct WellParams {
+    /// `well.inclination`: inclination `Theta`, rad. Default 0 (vertical).
+    pub inclination: f64,
+    /// `well.delta`: share `Delta` of the normal force on the upper stabilizer, -. Default 0.5.
+    pub delta: f64,
+    /// `well.mu_w`: stabilizer-wall friction coefficient, -. Default 0.25.
+    pub mu_w: f64,
+    /// `well.stabilizer_radius`: stabilizer radius `r_s`, m. Default 0.108.
+    pub stabilizer_radius: f64,
+    /// `well.M_ds`: mass of the inclined string section, kg. Default 20 000.
+    pub m_ds: f64,
+}
+
+/// The time stepping (`MODEL.md` 7).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct SolverParams {
+    /// `solver.step`: fixed internal time step, s. Default 1e-4.
+    pub step: f64,
+    /// `solver.surface_cells`: cells of the bottom-hole surface on one blade sector. Default 4096.
+    pub surface_cells: i32,
+    /// `solver.tolerance`: relative tolerance of the Gauss-Seidel prox iteration. Default 1e-13.
+    pub tolerance: f64,
+    /// `solver.max_iterations`: cap on Gauss-Seidel sweeps per step. Default 200.
+    pub max_iterations: i32,
+}
+
+/// All parameters of one simulation.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Params {
+    /// The drill string.
+    pub string: StringParams,
+    /// `mud.density`: drilling-mud density for buoyancy, kg/m3. Default 1200.
+    pub mud_density: f64,
+    /// The downhole regulator.
+    pub regulator: RegulatorParams,
+    /// The bit.
+    pub bit: BitParams,
+    /// Homogeneous rock.
+    pub rock: RockParams,
+    /// `formation`: layered formation as JSON (`INTERFACE.md`); empty for homogeneous rock.
+    pub formation: String,
+    /// The well.
+    pub well: WellParams,
+    /// The numerics.
+    pub solver: SolverParams,
+}
+
+impl Default for Params {
+    fn default() -> Self {
+        Params {
+            string: StringParams {
+                m_a: 62_090.0,
+                m_b: 4_497.0,
+                i_a: 124.2,
+                i_b: 19.4,
+                c_p: 628.3,
+                d_a: 1.2e6,
+                d_ta: 50.0,
+                d_tb: 10.0,
+                steel_density: 7850.0,
+            },
+            mud_density: 1200.0,
+            regulator: RegulatorParams {
+                enabled: true,
+                lead: 1.0,
+                k: 1.0e6,
+                f_pre: 150e3,
+                d: 5e4,
+                stroke: 0.15,
+            },
+            bit: BitParams {
+                radius: 0.1111,
+                blades: 4,
+                zeta: 0.7,
+                xi: 1.0,
+                wearflat: 0.6e-3,
+                height: 0.222,
+                profile: 1,
+            },
+            rock: RockParams {
+                epsilon: 150e6,
+                sigma: 150e6,
+                mu: 0.75,
+            },
+            formation: String::new(),
+            well: WellParams {
+                inclination: 0.0,
+                delta: 0.5,
+                mu_w: 0.25,
+                stabilizer_radius: 0.108,
+                m_ds: 20_000.0,
+            },
+            solver: SolverParams {
+                step: 1e-4,
+                surface_cells: 4096,
+                tolerance: 1e-13,
+                max_iterations: 200,
+            },
+        }
+    }
+}
+
+impl Params {
+    /// Buoyancy factor `B_f = 1 - rho_mud / rho_steel`.
+    pub fn buoyancy(&self) -> f64 {
+        1.0 - self.mud_density / self.string.steel_density
+    }
+
+    /// Spline coupling `kappa = 2 pi / h_b`, rad/m.
+    pub fn kappa(&self) -> f64 {
+        2.0 * std::f64::consts::PI / self.regulator.lead
+    }
+
+    /// Checks every parameter against its physical range; the error names the first
+    /// parameter that is out of range, with its FMI name.
+    pub fn validate(&self) -> Result<(), Error> {
+        let s = &self.string;
+        let r = &self.regulator;
+        let b = &self.bit;
+        let w = &self.well;
+        let n = &self.solver;
+        positive("string.M_a", s.m_a)?;
+        positive("string.M_b", s.m_b)?;
+        positive("string.I_a", s.i_a)?;
+        positive("string.I_b", s.i_b)?;
+        positive("string.C_p", s.c_p)?;
+        non_negative("string.D_a", s.d_a)?;
+        non_negative("string.D_ta", s.d_ta)?;
+        non_negative("string.D_tb", s.d_tb)?;
+        positive("string.steel_density", s.steel_density)?;
+        non_negative("mud.density", self.mud_density)?;
+        if self.mud_density >= s.steel_density {
+            return Err(invalid(
+                "mud.density",
+                self.mud_density,
+                "must be below string.steel_density (the string would float)",
+            ));
+        }
+        positive("regulator.lead", r.lead)?;
+        non_negative("regulator.K", r.k)?;
+        non_negative("regulator.F_pre", r.f_pre)?;
+        non_negative("regulator.D", r.d)?;
+        positive("regulator.stroke", r.stroke)?;
+        positive("bit.radius", b.radius)?;
+        if b.blades < 1 {
+            return Err(invalid("bit.blades", b.blades as f64, "must be at least 1"));
+        }
+        positive("bit.zeta", b.zeta)?;
+        positive("bit.xi", b.xi)?;
+        non_negative("bit.wearflat", b.wearflat)?;
+        positive("bit.height", b.height)?;
+        if !(0..=2).contains(&b.profile) {
+            return Err(invalid(
+                "bit.profile",
+                b.profile as f64,
+                "must be 0 (flat), 1 (cone) or 2 (parabola)",
+            ));
+        }
+        positive("rock.epsilon", self.rock.epsilon)?;
+        non_negative("rock.sigma", self.rock.sigma)?;
+        non_negative("rock.mu", self.rock.mu)?;
+        finite("well.inclination", w.inclination)?;
+        if !(0.0..=std::f64::consts::FRAC_PI_2).contains(&w.inclination) {
+            return Err(invalid(
+                "well.inclination",
+                w.inclination,
+                "must lie in [0, pi/2] rad",
+            ));
+        }
+        finite("well.delta", w.delta)?;
+        if !(0.0..=1.0).contains(&w.delta) {
+            return Err(invalid("well.delta", w.delta, "must lie in [0, 1]"));
+        }
+        non_negative("well.mu_w", w.mu_w)?;
+        positive("well.stabilizer_radius", w.stabilizer_radius)?;
+        non_negative("well.M_ds", w.m_ds)?;
+        positive("solver.step", n.step)?;
+        if n.step > 0.01 {
+            return Err(invalid("solver.step", n.step, "must be at most 0.01 s (the bit-rock law needs the step well below the blade-passing time)"));
+        }
+        if !(16..=1 << 20).contains(&n.surface_cells) {
+            return Err(invalid(
+                "solver.surface_cells",
+                n.surface_cells as f64,
+                "must lie in [16, 1048576]",
+            ));
+        }
+        positive("solver.tolerance", n.tolerance)?;
+        if n.max_iterations < 1 {
+            return Err(invalid(
+                "solver.max_iterations",
+                n.max_iterations as f64,
+                "must be at least 1",
+            ));
+        }
+        Ok(())
+    }
+}
+
+fn invalid(name: &str, value: f64, reason: &str) -> Error {
+    Error::InvalidParameter {
+        name: name.to_string(),
+        value,
+        reason: reason.to_string(),
+    }
+}
+
+fn finite(name: &str, v: f64) -> Result<(), Error> {
+    if v.is_finite() {
+        Ok(())
+    } else {
+        Err(invalid(name, v, "must be a finite number"))
+    }
+}
+
+fn positive(name: &str, v: f64) -> Result<(), Error> {
+    finite(name, v)?;
+    if v > 0.0 {
+        Ok(())
+    } else {
+        Err(invalid(name, v, "must be positive"))
+    }
+}
+
+fn non_negative(name: &str, v: f64) -> Result<(), Error> {
+    finite(name, v)?;
+    if v >= 0.0 {
+        Ok(())
+    } else {
+        Err(invalid(name, v, "must not be negative"))
+    }
+}

@@ -1,0 +1,252 @@
+//! The drill string as a mechanical system: generalized coordinates, the constant mass
+//! matrix, the smooth generalized forces and the constant directions of the set-valued
+//! forces (`MODEL.md` 1-2).
+//!
+//! Coordinates are `z = [U_b, Phi_b, c]`: the bit's axial position and angle and the
+//! regulator contraction. They span the same configuration space as paper 001's
+//! `q = [U, U_b, Phi_b]` through the constant map `U = U_b + c - s_max`; we use them
+//! because the benchmark model is then literally the DR model with its last coordinate
+//! locked (`c == 0`), one code path for both. Locking replaces the `c` row and column of
+//! the mass matrix by the identity and zeroes every force on `c`, so `c' == 0` exactly.
+
+use super::params::{Params, GRAVITY};
+use nalgebra::{Matrix3, SMatrix, Vector3};
+
+/// Index of `U_b` in `z`.
+pub const BIT_AXIAL: usize = 0;
+/// Index of `Phi_b` in `z`.
+pub const BIT_ANGLE: usize = 1;
+/// Index of the regulator contraction `c` in `z`.
+pub const CONTRACTION: usize = 2;
+
+/// Number of set-valued force components (rows of `W^T`).
+pub const N_CONTACTS: usize = 8;
+/// Wear-flat contact force `W_f`, acting on `-dU_b`.
+pub const ROW_WEARFLAT: usize = 0;
+/// Bit torque `T = T_c + T_f`, acting on `-dPhi_b`.
+pub const ROW_BIT_TORQUE: usize = 1;
+/// Regulator stop at `c = 0`, pushing `c` up.
+pub const ROW_STOP_OPEN: usize = 2;
+/// Regulator stop at `c = c_max`, pushing `c` down.
+pub const ROW_STOP_CLOSED: usize = 3;
+/// Upper stabilizer friction, axial then tangential component.
+pub const ROW_STAB_UPPER: usize = 4;
+/// Lower stabilizer friction, axial then tangential component.
+pub const ROW_STAB_LOWER: usize = 6;
+
+/// The generalized directions of all set-valued forces, one column each (3 x 8).
+pub type ContactDirections = SMatrix<f64, 3, N_CONTACTS>;
+
+/// The smooth generalized forces at one instant, with the parts the energy ledger needs.
+#[derive(Debug, Clone, Copy)]
+pub struct SmoothForces {
+    /// Generalized force on `z`.
+    pub generalized: Vector3<f64>,
+    /// Axial load on the upper body `W_a - H_0`, N.
+    pub upper_axial_load: f64,
+    /// Pipe torque `C_p (Phi_td - Phi_a)`, N m.
+    pub pipe_torque: f64,
+}
+
+/// Velocities of the physical bodies from the generalized velocities.
+#[derive(Debug, Clone, Copy)]
+pub struct BodyVelocities {
+    /// Upper body axial velocity `U'`, m/s.
+    pub upper_axial: f64,
+    /// Upper body angular velocity `Phi_a'`, rad/s.
+    pub upper_angular: f64,
+    /// Bit axial velocity `U_b'`, m/s.
+    pub bit_axial: f64,
+    /// Bit angular velocity `Phi_b'`, rad/s.
+    pub bit_angular: f64,
+    /// Contraction rate `c'`, m/s.
+    pub contraction_rate: f64,
+}
+
+/// The mechanical model built once from the parameters.
+#[derive(Debug, Clone)]
+pub struct StringModel {
+    /// True for the benchmark model: the regulator is locked at `c = 0`.
+    pub locked: bool,
+    /// Spline coupling `kappa`, rad/m.
+    pub kappa: f64,
+    /// Mass matrix in `z` (with the lock applied).
+    pub mass: Matrix3<f64>,
+    /// Its inverse.
+    pub mass_inv: Matrix3<f64>,
+    /// Directions of the set-valued forces.
+    pub directions: ContactDirections,
+    /// Buoyed weight acting on the upper body `W_a`, N.
+    pub weight_upper: f64,
+    /// Buoyed weight acting on the bit body `W_b`, N.
+    pub weight_lower: f64,
+    c_p: f64,
+    d_a: f64,
+    d_ta: f64,
+    d_tb: f64,
+    spring_k: f64,
+    spring_preload: f64,
+    damper: f64,
+}
+
+impl StringModel {
+    /// Builds the model; `params` must be validated.
+    pub fn new(params: &Params) -> Self {
+        let s = &params.string;
+        let reg = &params.regulator;
+        let locked = !reg.enabled;
+        let k = params.kappa();
+        // T = 1/2 M_a U'^2 + 1/2 M_b U_b'^2 + 1/2 I_a Phi_a'^2 + 1/2 I_b Phi_b'^2 with
+        // U' = U_b' + c' and Phi_a' = Phi_b' + k c'.
+        let mut mass = Matrix3::new(
+            s.m_a + s.m_b,
+            0.0,
+            s.m_a,
+            0.0,
+            s.i_a + s.i_b,
+            s.i_a * k,
+            s.m_a,
+            s.i_a * k,
+            s.m_a + s.i_a * k * k,
+        );
+        let r_s = params.well.stabilizer_radius;
+        let mut directions = ContactDirections::zeros();
+        directions[(BIT_AXIAL, ROW_WEARFLAT)] = -1.0;
+        directions[(BIT_ANGLE, ROW_BIT_TORQUE)] = -1.0;
+        directions[(CONTRACTION, ROW_STOP_OPEN)] = 1.0;
+        directions[(CONTRACTION, ROW_STOP_CLOSED)] = -1.0;
+        // Upper stabilizer slips with (U', r_s Phi_a').
+        directions[(BIT_AXIAL, ROW_STAB_UPPER)] = 1.0;
+        directions[(CONTRACTION, ROW_STAB_UPPER)] = 1.0;
+        directions[(BIT_ANGLE, ROW_STAB_UPPER + 1)] = r_s;
+        directions[(CONTRACTION, ROW_STAB_UPPER + 1)] = r_s * k;
+        // Lower stabilizer slips with (U_b', r_s Phi_b').
+        directions[(BIT_AXIAL, ROW_STAB_LOWER)] = 1.0;
+        directions[(BIT_ANGLE, ROW_STAB_LOWER + 1)] = r_s;
+        if locked {
+            for j in 0..3 {
+                mass[(CONTRACTION, j)] = 0.0;
+                mass[(j, CONTRACTION)] = 0.0;
+            }
+            mass[(CONTRACTION, CONTRACTION)] = 1.0;
+            directions.row_mut(CONTRACTION).fill(0.0);
+        }
+        let mass_inv = mass
+            .cholesky()
+            .expect("the mass matrix of validated parameters is positive definite")
+            .inverse();
+        let (weight_upper, weight_lower) = super::well::axial_weights(params);
+        StringModel {
+            locked,
+            kappa: k,
+            mass,
+            mass_inv,
+            directions,
+            weight_upper,
+            weight_lower,
+            c_p: s.c_p,
+            d_a: s.d_a,
+            d_ta: s.d_ta,
+            d_tb: s.d_tb,
+            spring_k: reg.k,
+            spring_preload: reg.f_pre,
+            damper: reg.d,
+        }
+    }
+
+    /// Upper-body angle `Phi_a = Phi_b + kappa c`.
+    #[inline]
+    pub fn upper_angle(&self, z: &Vector3<f64>) -> f64 {
+        z[BIT_ANGLE] + self.kappa * z[CONTRACTION]
+    }
+
+    /// Body velocities from generalized velocities.
+    #[inline]
+    pub fn body_velocities(&self, v: &Vector3<f64>) -> BodyVelocities {
+        BodyVelocities {
+            upper_axial: v[BIT_AXIAL] + v[CONTRACTION],
+            upper_angular: v[BIT_ANGLE] + self.kappa * v[CONTRACTION],
+            bit_axial: v[BIT_AXIAL],
+            bit_angular: v[BIT_ANGLE],
+            contraction_rate: v[CONTRACTION],
+        }
+    }
+
+    /// Smooth generalized forces at position `z`, velocity `v`, top-drive angle `phi_td`,
+    /// hookload `hookload` and axial cutting force `wob_cutting` (`MODEL.md` 2's table).
+    #[inline]
+    pub fn smooth_forces(
+        &self,
+        z: &Vector3<f64>,
+        v: &Vector3<f64>,
+        phi_td: f64,
+        hookload: f64,
+        wob_cutting: f64,
+    ) -> SmoothForces {
+        let b = self.body_velocities(v);
+        let upper_axial_load = self.weight_upper - hookload;
+        let pipe_torque = self.c_p * (phi_td - self.upper_angle(z));
+        // Forces on U and on Phi_a, mapped with dU = dU_b + dc, dPhi_a = dPhi_b + k dc.
+        let on_upper = upper_axial_load - self.d_a * b.upper_axial;
+        let on_upper_angle = pipe_torque - self.d_ta * b.upper_angular;
+        let on_bit = self.weight_lower - wob_cutting;
+        let on_bit_angle = -self.d_tb * b.bit_angular;
+        let on_contraction = -(self.spring_preload + self.spring_k * z[CONTRACTION])
+            - self.damper * b.contraction_rate;
+        let mut generalized = Vector3::new(
+            on_upper + on_bit,
+            on_upper_angle + on_bit_angle,
+            on_upper + self.kappa * on_upper_angle + on_contraction,
+        );
+        if self.locked {
+            generalized[CONTRACTION] = 0.0;
+        }
+        SmoothForces {
+            generalized,
+            upper_axial_load,
+            pipe_torque,
+        }
+    }
+
+    /// Power dissipated by all dampers at velocity `v`, to be multiplied by a displacement:
+    /// returns the damping force vector so that `F . dz` is the dissipated work.
+    #[inline]
+    pub fn damping_work(&self, v_force: &Vector3<f64>, dz: &Vector3<f64>) -> f64 {
+        let f = self.body_velocities(v_force);
+        let d = self.body_velocities(dz);
+        let mut work = self.d_a * f.upper_axial * d.upper_axial
+            + self.d_ta * f.upper_angular * d.upper_angular
+            + self.d_tb * f.bit_angular * d.bit_angular;
+        if !self.locked {
+            work += self.damper * f.contraction_rate * d.contraction_rate;
+        }
+        work
+    }
+
+    /// Kinetic energy `1/2 v^T M v`, J.
+    #[inline]
+    pub fn kinetic_energy(&self, v: &Vector3<f64>) -> f64 {
+        0.5 * v.dot(&(self.mass * v))
+    }
+
+    /// Elastic energy of the pipe and the preloaded regulator spring, J.
+    #[inline]
+    pub fn elastic_energy(&self, z: &Vector3<f64>, phi_td: f64) -> f64 {
+        let twist = phi_td - self.upper_angle(z);
+        let c = z[CONTRACTION];
+        0.5 * self.c_p * twist * twist + self.spring_preload * c + 0.5 * self.spring_k * c * c
+    }
+
+    /// Gravity-less-hookload work for a displacement `dz` under hookload `hookload`, J.
+    #[inline]
+    pub fn gravity_work(&self, dz: &Vector3<f64>, hookload: f64) -> f64 {
+        let d = self.body_velocities(dz);
+        (self.weight_upper - hookload) * d.upper_axial + self.weight_lower * d.bit_axial
+    }
+}
+
+/// `B_f g` times a mass: the buoyed weight, N.
+#[inline]
+pub fn buoyed_weight(params: &Params, mass: f64) -> f64 {
+    params.buoyancy() * mass * GRAVITY
+}

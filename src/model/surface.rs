@@ -1,0 +1,105 @@
+//! The bottom-hole surface on one blade sector (`MODEL.md` 3): the regenerative delay
+//! without a stored history. The rock depth `S(psi)` is kept at the nodes of a periodic
+//! grid over `psi in [0, 2 pi / n)`; between nodes it is linear, so a helical (stationary)
+//! surface is represented exactly.
+//!
+//! The blade cuts where it sweeps forward below the rock (`S := max(S, U_b)`), and the depth
+//! of cut is read from the rock just *ahead* of the blade. The node the blade crossed last
+//! has already been overwritten with the fresh cut, so its value before that cut is kept
+//! beside it: reading in the cell the blade is in then interpolates the uncut rock exactly.
+//! Memory is the node array, whatever the simulated duration.
+
+use serde::{Deserialize, Serialize};
+
+/// The rock surface under one blade sector.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Surface {
+    /// Angular width of one cell, rad.
+    cell: f64,
+    /// Rock depth at each node, m (node `j` at `psi = j * cell`).
+    depth: Vec<f64>,
+    /// Absolute index (`floor(Phi_b / cell)`) of the node the blade overwrote last.
+    front_node: i64,
+    /// That node's depth before it was overwritten, m.
+    front_uncut: f64,
+}
+
+impl Surface {
+    /// A surface of `cells` nodes over a sector of `sector` rad, initialised to the
+    /// stationary helix of a bit at angle `phi_b` and depth `u_b` that cuts `depth_of_cut`
+    /// per blade pass: the node a forward angle `delta` ahead of the blade was cut a sector
+    /// turn earlier, at depth `u_b - depth_of_cut * (1 - delta / sector)`.
+    pub fn stationary(cells: usize, sector: f64, phi_b: f64, u_b: f64, depth_of_cut: f64) -> Self {
+        let cell = sector / cells as f64;
+        let front_node = (phi_b / cell).floor() as i64;
+        let mut depth = vec![0.0; cells];
+        for k in 0..cells as i64 {
+            // Node front_node - k lies k cells behind the blade (k = 0: the one just crossed).
+            let behind = phi_b - (front_node - k) as f64 * cell;
+            let ahead_fraction = 1.0 - behind / sector;
+            let node = (front_node - k).rem_euclid(cells as i64) as usize;
+            depth[node] = u_b - depth_of_cut * (1.0 - ahead_fraction);
+        }
+        let behind = phi_b - front_node as f64 * cell;
+        Surface {
+            cell,
+            depth,
+            front_node,
+            front_uncut: u_b - depth_of_cut - depth_of_cut * behind / sector,
+        }
+    }
+
+    /// Number of nodes.
+    pub fn cells(&self) -> usize {
+        self.depth.len()
+    }
+
+    #[inline]
+    fn node(&self, absolute: i64) -> usize {
+        absolute.rem_euclid(self.depth.len() as i64) as usize
+    }
+
+    /// Depth of the uncut rock just ahead of a blade at absolute angle `phi`, m.
+    #[inline]
+    pub fn rock_ahead(&self, phi: f64) -> f64 {
+        let x = phi / self.cell;
+        let m = x.floor();
+        let frac = x - m;
+        let m = m as i64;
+        let left = if m == self.front_node {
+            self.front_uncut
+        } else {
+            self.depth[self.node(m)]
+        };
+        let right = self.depth[self.node(m + 1)];
+        left + frac * (right - left)
+    }
+
+    /// Moves the blade from `(phi0, u0)` to `(phi1, u1)`, both linear in between, cutting
+    /// the rock it sweeps forward below. Backward motion cuts nothing.
+    pub fn sweep(&mut self, phi0: f64, u0: f64, phi1: f64, u1: f64) {
+        if phi1 <= phi0 {
+            return;
+        }
+        let first = (phi0 / self.cell).floor() as i64 + 1;
+        let last = (phi1 / self.cell).floor() as i64;
+        if last < first {
+            return;
+        }
+        // More than one sector in one step: only the last pass over each node counts.
+        let first = first.max(last - self.depth.len() as i64 + 1);
+        let slope = (u1 - u0) / (phi1 - phi0);
+        for m in first..=last {
+            let u = u0 + (m as f64 * self.cell - phi0) * slope;
+            let j = self.node(m);
+            let before = self.depth[j];
+            if m == last {
+                self.front_node = m;
+                self.front_uncut = before;
+            }
+            if u > before {
+                self.depth[j] = u;
+            }
+        }
+    }
+}

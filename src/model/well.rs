@@ -1,0 +1,33 @@
+//! The well trajectory (`MODEL.md` 4, paper 001 eqs. 4-5): how inclination takes weight off
+//! the string's axis and presses the stabilizers on the wall.
+
+use super::params::{Params, GRAVITY};
+
+/// Axial buoyed weights `(W_a, W_b)` on the upper body and the bit body, N.
+///
+/// The inclined section `M_ds` loses `1 - cos(Theta)` of its axial weight; that share is
+/// taken off the upper body, and off the bit body only for what exceeds `W_a`.
+pub fn axial_weights(params: &Params) -> (f64, f64) {
+    let bg = params.buoyancy() * GRAVITY;
+    let mut upper = bg * params.string.m_a;
+    let mut lower = bg * params.string.m_b;
+    let loss = bg * params.well.m_ds * (1.0 - params.well.inclination.cos());
+    if loss <= upper {
+        upper -= loss;
+    } else {
+        lower -= loss - upper;
+        upper = 0.0;
+    }
+    (upper, lower)
+}
+
+/// Normal force on the stabilizers `F_N = B_f M_ds g sin(Theta)`, N.
+pub fn normal_force(params: &Params) -> f64 {
+    params.buoyancy() * GRAVITY * params.well.m_ds * params.well.inclination.sin()
+}
+
+/// Friction bounds `(upper, lower) = (Delta mu_w F_N, (1 - Delta) mu_w F_N)`, N.
+pub fn stabilizer_friction_bounds(params: &Params) -> (f64, f64) {
+    let f = params.well.mu_w * normal_force(params);
+    (params.well.delta * f, (1.0 - params.well.delta) * f)
+}

@@ -1,0 +1,148 @@
+//! What a simulation reports after each step (the FMI outputs of `INTERFACE.md`), and the
+//! events (stick, slip, lift-off, touch-down, layer entry) that happened since last asked.
+
+use serde::{Deserialize, Serialize};
+
+/// The outputs after the last step, SI units.
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
+pub struct Outputs {
+    /// `bit.depth`: `U_b`, m.
+    pub bit_depth: f64,
+    /// `bit.rop`: `U_b'`, m/s.
+    pub bit_rop: f64,
+    /// `bit.speed`: `Phi_b'`, rad/s.
+    pub bit_speed: f64,
+    /// `bit.wob`: `W = W_c + W_f`, N.
+    pub wob: f64,
+    /// `bit.wob_cutting`: `W_c`, N.
+    pub wob_cutting: f64,
+    /// `bit.wob_contact`: `W_f`, N.
+    pub wob_contact: f64,
+    /// `bit.tob`: `T = T_c + T_f`, N m.
+    pub tob: f64,
+    /// `bit.tob_cutting`: `T_c`, N m.
+    pub tob_cutting: f64,
+    /// `bit.tob_friction`: `T_f`, N m.
+    pub tob_friction: f64,
+    /// `bit.depth_of_cut`: `d` per blade, m (negative above the rock).
+    pub depth_of_cut: f64,
+    /// `bit.stuck`: torsional stick.
+    pub stuck: bool,
+    /// `bit.off_bottom`: the bit is above the rock (no contact).
+    pub off_bottom: bool,
+    /// `surface.torque`: `C_p (Phi_td - Phi_a)`, N m.
+    pub surface_torque: f64,
+    /// `regulator.contraction`: `c`, m.
+    pub contraction: f64,
+    /// `formation.layer`: layer index at the bit tip.
+    pub layer: i32,
+    /// `avg.rop`: average ROP since initialization, m/s.
+    pub avg_rop: f64,
+    /// `avg.efficiency`: drilling efficiency since initialization, -.
+    pub avg_efficiency: f64,
+    /// `avg.mse`: mechanical specific energy since initialization, Pa (0 until the bit
+    /// has drilled).
+    pub avg_mse: f64,
+    /// `energy.input`: work of the top drive and of gravity less hookload, J.
+    pub energy_input: f64,
+    /// `energy.dissipated`: total dissipated, J.
+    pub energy_dissipated: f64,
+    /// `energy.stored`: kinetic plus elastic energy, J.
+    pub energy_stored: f64,
+}
+
+/// What kind of event.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum EventKind {
+    /// The bit stopped turning.
+    Stick,
+    /// The bit started turning again.
+    Slip,
+    /// The bit left the rock.
+    LiftOff,
+    /// The bit came back onto the rock.
+    TouchDown,
+    /// The bit tip entered another layer.
+    LayerEntry,
+    /// The prox solver stopped at its sweep cap before its tolerance.
+    SolverCap,
+}
+
+impl EventKind {
+    /// A word for logs.
+    pub fn name(self) -> &'static str {
+        match self {
+            EventKind::Stick => "stick",
+            EventKind::Slip => "slip",
+            EventKind::LiftOff => "lift-off",
+            EventKind::TouchDown => "touch-down",
+            EventKind::LayerEntry => "layer entry",
+            EventKind::SolverCap => "solver sweep cap reached",
+        }
+    }
+}
+
+/// One event.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Event {
+    /// What happened.
+    pub kind: EventKind,
+    /// At the end of the step in which it happened, s.
+    pub time: f64,
+    /// Layer index at the bit tip then.
+    pub layer: i32,
+}
+
+/// Events since the log was last drained, in a fixed buffer: nothing allocated per step.
+#[derive(Debug, Clone)]
+pub struct EventLog {
+    events: [Event; EventLog::CAPACITY],
+    len: usize,
+    dropped: usize,
+}
+
+impl Default for EventLog {
+    fn default() -> Self {
+        EventLog {
+            events: [Event {
+                kind: EventKind::Stick,
+                time: 0.0,
+                layer: 0,
+            }; EventLog::CAPACITY],
+            len: 0,
+            dropped: 0,
+        }
+    }
+}
+
+impl EventLog {
+    /// Events kept between drains; more are counted as dropped.
+    pub const CAPACITY: usize = 64;
+
+    /// Records one event.
+    #[inline]
+    pub fn push(&mut self, e: Event) {
+        if self.len < Self::CAPACITY {
+            self.events[self.len] = e;
+            self.len += 1;
+        } else {
+            self.dropped += 1;
+        }
+    }
+
+    /// The recorded events.
+    pub fn events(&self) -> &[Event] {
+        &self.events[..self.len]
+    }
+
+    /// How many did not fit.
+    pub fn dropped(&self) -> usize {
+        self.dropped
+    }
+
+    /// Forgets everything.
+    pub fn clear(&mut self) {
+        self.len = 0;
+        self.dropped = 0;
+    }
+}

@@ -1,0 +1,246 @@
+//! Scenario files: a run's duration, output interval, averaging window, parameters and
+//! inputs, named with the FMI variable names of [`crate::variables`]. Every field is
+//! optional; an unknown name or a bad value is an error that names the field's JSON path.
+//!
+//! ```json
+//! {"duration": 60, "output_interval": 0.01, "window": [10, 60],
+//!  "parameters": {"regulator.enabled": false},
+//!  "inputs": {"hookload": 420e3, "topdrive.speed": [[0, 8.3776], [30, 6.0]]}}
+//! ```
+
+use crate::error::Error;
+use crate::inputs::InputSignal;
+use crate::model::Params;
+use crate::sim::Simulation;
+use crate::variables::{
+    self, Access, Causality, InputId, DEFAULT_HOOKLOAD, DEFAULT_TOPDRIVE_SPEED,
+};
+use serde_json::{Map, Value};
+
+/// A parsed scenario.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Scenario {
+    /// Simulated duration, s. Default 60.
+    pub duration: f64,
+    /// Interval between output rows, s. Default 0.01.
+    pub output_interval: f64,
+    /// Averaging window `(start, end)`, s. Default: the whole run.
+    pub window: Option<(f64, f64)>,
+    /// Parameters (validated).
+    pub params: Params,
+    /// Hookload signal. Default 420 kN.
+    pub hookload: InputSignal,
+    /// Top-drive speed signal. Default 80 rpm.
+    pub topdrive_speed: InputSignal,
+}
+
+impl Default for Scenario {
+    /// The built-in default scenario: DR, `MODEL.md` 9's defaults, 60 s.
+    fn default() -> Self {
+        Scenario {
+            duration: 60.0,
+            output_interval: 0.01,
+            window: None,
+            params: Params::default(),
+            hookload: InputSignal::constant(DEFAULT_HOOKLOAD),
+            topdrive_speed: InputSignal::constant(DEFAULT_TOPDRIVE_SPEED),
+        }
+    }
+}
+
+fn err(field: impl Into<String>, message: impl Into<String>) -> Error {
+    Error::Scenario {
+        field: field.into(),
+        message: message.into(),
+    }
+}
+
+fn number(field: &str, v: &Value) -> Result<f64, Error> {
+    match v.as_f64() {
+        Some(x) if x.is_finite() => Ok(x),
+        Some(_) => Err(err(field, "must be a finite number")),
+        None => Err(err(field, format!("must be a number, not {}", kind(v)))),
+    }
+}
+
+fn kind(v: &Value) -> &'static str {
+    match v {
+        Value::Null => "null",
+        Value::Bool(_) => "a Boolean",
+        Value::Number(_) => "a number",
+        Value::String(_) => "a string",
+        Value::Array(_) => "an array",
+        Value::Object(_) => "an object",
+    }
+}
+
+fn object<'a>(field: &str, v: &'a Value) -> Result<&'a Map<String, Value>, Error> {
+    v.as_object()
+        .ok_or_else(|| err(field, format!("must be an object, not {}", kind(v))))
+}
+
+/// Sets one parameter by its FMI name from a JSON value; `field` is the path for errors.
+pub fn set_parameter(
+    params: &mut Params,
+    name: &str,
+    value: &Value,
+    field: &str,
+) -> Result<(), Error> {
+    let var = variables::by_name(name)
+        .ok_or_else(|| err(field, format!("unknown parameter `{name}`")))?;
+    match var.access {
+        Access::RealParam(_, set) => set(params, number(field, value)?),
+        Access::IntParam(_, set) => {
+            let x = number(field, value)?;
+            if x.fract() != 0.0 || x.abs() > i32::MAX as f64 {
+                return Err(err(field, "must be an integer"));
+            }
+            set(params, x as i32)
+        }
+        Access::BoolParam(_, set) => set(
+            params,
+            value
+                .as_bool()
+                .ok_or_else(|| err(field, format!("must be true or false, not {}", kind(value))))?,
+        ),
+        Access::StringParam(_, set) => match value {
+            Value::String(s) => set(params, s.clone()),
+            // A formation may be written inline as JSON.
+            Value::Object(_) => set(params, value.to_string()),
+            _ => return Err(err(field, format!("must be a string, not {}", kind(value)))),
+        },
+        _ => {
+            let what = if var.causality() == Causality::Input {
+                "an input: give it under `inputs`"
+            } else {
+                "an output"
+            };
+            return Err(err(field, format!("`{name}` is {what}, not a parameter")));
+        }
+    }
+    Ok(())
+}
+
+/// An input signal from a number (constant) or a table `[[t, value], ...]`.
+pub fn parse_signal(field: &str, v: &Value) -> Result<InputSignal, Error> {
+    match v {
+        Value::Array(rows) => {
+            if rows.is_empty() {
+                return Err(err(field, "a table needs at least one [time, value] row"));
+            }
+            let mut points = Vec::with_capacity(rows.len());
+            for (i, row) in rows.iter().enumerate() {
+                let f = format!("{field}[{i}]");
+                let pair = row
+                    .as_array()
+                    .filter(|r| r.len() == 2)
+                    .ok_or_else(|| err(&f, "must be a [time, value] pair"))?;
+                let t = number(&format!("{f}[0]"), &pair[0])?;
+                let x = number(&format!("{f}[1]"), &pair[1])?;
+                if let Some(&(t_prev, _)) = points.last() {
+                    if t < t_prev {
+                        return Err(err(&f, format!("time {t} comes before the previous row's {t_prev}: times must not decrease")));
+                    }
+                }
+                points.push((t, x));
+            }
+            Ok(InputSignal::Table(points))
+        }
+        _ => Ok(InputSignal::constant(number(field, v)?)),
+    }
+}
+
+impl Scenario {
+    /// Parses a scenario document.
+    pub fn parse(text: &str) -> Result<Scenario, Error> {
+        let doc: Value = serde_json::from_str(text).map_err(|e| {
+            err(
+                "(document)",
+                format!(
+                    "not valid JSON at line {} column {}: {e}",
+                    e.line(),
+                    e.column()
+                ),
+            )
+        })?;
+        let top = object("(document)", &doc)?;
+        let mut sc = Scenario::default();
+        for (key, value) in top {
+            match key.as_str() {
+                "duration" => sc.duration = number("duration", value)?,
+                "output_interval" => sc.output_interval = number("output_interval", value)?,
+                "window" => {
+                    let pair = value.as_array().filter(|a| a.len() == 2).ok_or_else(|| err("window", "must be [start, end] in seconds"))?;
+                    sc.window = Some((number("window[0]", &pair[0])?, number("window[1]", &pair[1])?));
+                }
+                "parameters" => {
+                    for (name, v) in object("parameters", value)? {
+                        set_parameter(&mut sc.params, name, v, &format!("parameters.{name}"))?;
+                    }
+                }
+                "inputs" => {
+                    for (name, v) in object("inputs", value)? {
+                        let field = format!("inputs.{name}");
+                        let signal = parse_signal(&field, v)?;
+                        match variables::by_name(name).map(|v| v.access) {
+                            Some(Access::Input(InputId::Hookload, _)) => sc.hookload = signal,
+                            Some(Access::Input(InputId::TopdriveSpeed, _)) => sc.topdrive_speed = signal,
+                            _ => return Err(err(field, format!("unknown input `{name}` (the inputs are `hookload` and `topdrive.speed`)"))),
+                        }
+                    }
+                }
+                other => {
+                    return Err(err(other, "unknown field (expected duration, output_interval, window, parameters or inputs)"))
+                }
+            }
+        }
+        sc.check()?;
+        Ok(sc)
+    }
+
+    /// Reads and parses a scenario file.
+    pub fn from_file(path: &std::path::Path) -> Result<Scenario, Error> {
+        let text = std::fs::read_to_string(path).map_err(|e| Error::Io {
+            path: path.display().to_string(),
+            message: e.to_string(),
+        })?;
+        Scenario::parse(&text)
+    }
+
+    fn check(&self) -> Result<(), Error> {
+        if self.duration <= 0.0 {
+            return Err(err("duration", "must be positive"));
+        }
+        if self.output_interval <= 0.0 {
+            return Err(err("output_interval", "must be positive"));
+        }
+        if self.output_interval > self.duration {
+            return Err(err("output_interval", "must not exceed duration"));
+        }
+        if let Some((a, b)) = self.window {
+            if a < 0.0 || b <= a {
+                return Err(err("window", "must satisfy 0 <= start < end"));
+            }
+        }
+        self.params.validate().map_err(|e| match e {
+            Error::InvalidParameter {
+                name,
+                value,
+                reason,
+            } => err(format!("parameters.{name}"), format!("{value}: {reason}")),
+            other => other,
+        })
+    }
+
+    /// A simulation at the scenario's initial state, with its averaging window set.
+    pub fn build(&self) -> Result<Simulation, Error> {
+        let mut sim = Simulation::new(
+            self.params.clone(),
+            self.hookload.clone(),
+            self.topdrive_speed.clone(),
+        )?;
+        let (a, b) = self.window.unwrap_or((0.0, self.duration));
+        sim.set_window(a, b);
+        Ok(sim)
+    }
+}

@@ -1,0 +1,579 @@
+//! The simulation: state, the Moreau-Jean midpoint time step (`MODEL.md` 7), stepping to a
+//! time with the last step shortened, energy bookkeeping and the performance measures.
+//!
+//! One step of length `h` from `(z, v)`:
+//! 1. positions to the midpoint, `z_M = z + h/2 v`; the rock surface gives the depth of cut;
+//! 2. smooth forces at `(t_M, z_M, v)`, free velocity `v_free = v + h M^-1 Q`;
+//! 3. all set-valued impulses together by projected Gauss-Seidel on velocity level;
+//! 4. `v' = v_free + M^-1 W Lambda`, positions to the end `z' = z_M + h/2 v'`;
+//! 5. the blade's sweep from the old to the new position cuts the rock surface.
+//!
+//! `M`, `W` and `G = W^T M^-1 W` are constant and factored once; a step allocates nothing.
+
+use crate::energy::EnergyLedger;
+use crate::error::Error;
+use crate::inputs::InputSignal;
+use crate::measures::{Measures, StepRecord, Summary};
+use crate::model::bit_rock::bit_rock_law;
+use crate::model::formation::{Formation, Rock};
+use crate::model::stationary::{stationary, Stationary};
+use crate::model::string::*;
+use crate::model::surface::Surface;
+use crate::model::well::stabilizer_friction_bounds;
+use crate::model::Params;
+use crate::outputs::{Event, EventKind, EventLog, Outputs};
+use crate::solver::{ProxSolver, RowSet};
+use nalgebra::{SMatrix, Vector3};
+use serde::{Deserialize, Serialize};
+
+/// The part of a simulation that changes as it runs: everything an FMU state must hold.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct SimState {
+    /// Simulated time, s.
+    pub time: f64,
+    /// Generalized positions `[U_b, Phi_b, c]`.
+    pub position: [f64; 3],
+    /// Generalized velocities.
+    pub velocity: [f64; 3],
+    /// Top-drive angle `Phi_td`, rad.
+    pub topdrive_angle: f64,
+    /// The rock surface under one blade sector.
+    pub surface: Surface,
+    /// Last step's impulses (the solver's warm start), N s.
+    pub impulses: [f64; N_CONTACTS],
+    /// Length of the last step, s.
+    pub last_step: f64,
+    /// Hookload signal.
+    pub hookload: InputSignal,
+    /// Top-drive speed signal.
+    pub topdrive_speed: InputSignal,
+    /// Energy ledger.
+    pub energy: EnergyLedger,
+    /// Measures since initialization.
+    pub running: Measures,
+    /// Measures over the chosen window `(start, end, measures)`.
+    pub window: Option<(f64, f64, Measures)>,
+    /// Outputs after the last step.
+    pub outputs: Outputs,
+}
+
+/// Constants derived from the parameters once.
+#[derive(Debug, Clone)]
+struct Derived {
+    model: StringModel,
+    formation: Formation,
+    solver: ProxSolver<N_CONTACTS>,
+    mass_inv_w: SMatrix<f64, 3, N_CONTACTS>,
+    friction_upper: f64,
+    friction_lower: f64,
+    weight: f64,
+}
+
+/// A running drill-string simulation.
+#[derive(Debug, Clone)]
+pub struct Simulation {
+    params: Params,
+    derived: Derived,
+    state: SimState,
+    events: EventLog,
+}
+
+fn check_signal(name: &str, s: &InputSignal) -> Result<(), Error> {
+    if s.is_finite() {
+        Ok(())
+    } else {
+        Err(Error::InvalidInput {
+            name: name.to_string(),
+            value: f64::NAN,
+            reason: "must be finite".to_string(),
+        })
+    }
+}
+
+impl Derived {
+    fn new(params: &Params) -> Result<Self, Error> {
+        params.validate()?;
+        let model = StringModel::new(params);
+        let formation = Formation::Homogeneous(Rock::from(&params.rock));
+        let w = model.directions;
+        let mass_inv_w = model.mass_inv * w;
+        let solver = ProxSolver::new(w.transpose() * mass_inv_w);
+        let (friction_upper, friction_lower) = stabilizer_friction_bounds(params);
+        let weight = model.weight_upper + model.weight_lower;
+        Ok(Derived {
+            model,
+            formation,
+            solver,
+            mass_inv_w,
+            friction_upper,
+            friction_lower,
+            weight,
+        })
+    }
+}
+
+impl Simulation {
+    /// A simulation at `t = 0` in the stationary state of the initial inputs.
+    pub fn new(
+        params: Params,
+        hookload: InputSignal,
+        topdrive_speed: InputSignal,
+    ) -> Result<Self, Error> {
+        check_signal("hookload", &hookload)?;
+        check_signal("topdrive.speed", &topdrive_speed)?;
+        let derived = Derived::new(&params)?;
+        let h0 = hookload.at(0.0);
+        let omega0 = topdrive_speed.at(0.0);
+        let rock = derived.formation.under_bit(0.0);
+        let st = stationary(&params, &derived.model, &rock, h0, omega0);
+        let m = &derived.model;
+        let position = Vector3::new(0.0, 0.0, st.contraction);
+        let velocity = Vector3::new(st.rop, st.speed, 0.0);
+        let topdrive_angle = m.upper_angle(&position) + st.pipe_torque / params.string.c_p;
+        let sector = 2.0 * std::f64::consts::PI / params.bit.blades as f64;
+        let surface = Surface::stationary(
+            params.solver.surface_cells as usize,
+            sector,
+            0.0,
+            0.0,
+            st.depth_of_cut,
+        );
+        let stored = m.kinetic_energy(&velocity) + m.elastic_energy(&position, topdrive_angle);
+        let mut impulses = [0.0; N_CONTACTS];
+        impulses[ROW_WEARFLAT] = st.wob_contact * params.solver.step;
+        impulses[ROW_BIT_TORQUE] = st.tob() * params.solver.step;
+        let state = SimState {
+            time: 0.0,
+            position: position.into(),
+            velocity: velocity.into(),
+            topdrive_angle,
+            surface,
+            impulses,
+            last_step: params.solver.step,
+            hookload,
+            topdrive_speed,
+            energy: EnergyLedger {
+                stored_initial: stored,
+                stored,
+                ..Default::default()
+            },
+            running: Measures::default(),
+            window: None,
+            outputs: Outputs::default(),
+        };
+        let mut sim = Simulation {
+            params,
+            derived,
+            state,
+            events: EventLog::default(),
+        };
+        sim.state.outputs = sim.stationary_outputs(&st);
+        Ok(sim)
+    }
+
+    /// Rebuilds a simulation from parameters and a saved state (FMU state, deserialization).
+    pub fn from_parts(params: Params, state: SimState) -> Result<Self, Error> {
+        let derived = Derived::new(&params)?;
+        if state.surface.cells() != params.solver.surface_cells as usize {
+            return Err(Error::InvalidParameter {
+                name: "solver.surface_cells".into(),
+                value: params.solver.surface_cells as f64,
+                reason: format!(
+                    "does not match the saved surface of {} cells",
+                    state.surface.cells()
+                ),
+            });
+        }
+        Ok(Simulation {
+            params,
+            derived,
+            state,
+            events: EventLog::default(),
+        })
+    }
+
+    fn stationary_outputs(&self, st: &Stationary) -> Outputs {
+        let m = &self.derived.model;
+        let z = Vector3::from(self.state.position);
+        Outputs {
+            bit_depth: z[BIT_AXIAL],
+            bit_rop: st.rop,
+            bit_speed: st.speed,
+            wob: st.wob(),
+            wob_cutting: st.wob_cutting,
+            wob_contact: st.wob_contact,
+            tob: st.tob(),
+            tob_cutting: st.tob_cutting,
+            tob_friction: st.tob_friction,
+            depth_of_cut: st.depth_of_cut,
+            stuck: false,
+            off_bottom: false,
+            surface_torque: self.params.string.c_p
+                * (self.state.topdrive_angle - m.upper_angle(&z)),
+            contraction: z[CONTRACTION],
+            layer: self.derived.formation.under_bit(0.0).layer,
+            avg_rop: 0.0,
+            avg_efficiency: 0.0,
+            avg_mse: 0.0,
+            energy_input: 0.0,
+            energy_dissipated: 0.0,
+            energy_stored: self.state.energy.stored,
+        }
+    }
+
+    /// The parameters.
+    pub fn params(&self) -> &Params {
+        &self.params
+    }
+    /// The changing state.
+    pub fn state(&self) -> &SimState {
+        &self.state
+    }
+    /// Replaces the changing state (an FMU state restore); the parameters stay.
+    pub fn set_state(&mut self, state: &SimState) {
+        self.state.clone_from(state);
+    }
+    /// The mechanical model.
+    pub fn model(&self) -> &StringModel {
+        &self.derived.model
+    }
+    /// Simulated time, s.
+    pub fn time(&self) -> f64 {
+        self.state.time
+    }
+    /// The outputs after the last step.
+    pub fn outputs(&self) -> &Outputs {
+        &self.state.outputs
+    }
+    /// The energy ledger.
+    pub fn energy(&self) -> &EnergyLedger {
+        &self.state.energy
+    }
+    /// Events since the last [`Simulation::clear_events`].
+    pub fn events(&self) -> &EventLog {
+        &self.events
+    }
+    /// Forgets the recorded events.
+    pub fn clear_events(&mut self) {
+        self.events.clear();
+    }
+    /// The stationary state for the current inputs at the current time (homogeneous rock
+    /// under the bit now).
+    pub fn stationary_now(&self) -> Stationary {
+        let t = self.state.time;
+        let rock = self
+            .derived
+            .formation
+            .under_bit(self.state.position[BIT_AXIAL]);
+        stationary(
+            &self.params,
+            &self.derived.model,
+            &rock,
+            self.state.hookload.at(t),
+            self.state.topdrive_speed.at(t),
+        )
+    }
+
+    /// Replaces the hookload signal.
+    pub fn set_hookload(&mut self, s: InputSignal) -> Result<(), Error> {
+        check_signal("hookload", &s)?;
+        self.state.hookload = s;
+        Ok(())
+    }
+    /// Replaces the top-drive speed signal.
+    pub fn set_topdrive_speed(&mut self, s: InputSignal) -> Result<(), Error> {
+        check_signal("topdrive.speed", &s)?;
+        self.state.topdrive_speed = s;
+        Ok(())
+    }
+    /// The current hookload signal.
+    pub fn hookload(&self) -> &InputSignal {
+        &self.state.hookload
+    }
+    /// The current top-drive speed signal.
+    pub fn topdrive_speed(&self) -> &InputSignal {
+        &self.state.topdrive_speed
+    }
+
+    /// Averages the measures over `[start, end]` from now on (steps whose midpoint lies in it).
+    pub fn set_window(&mut self, start: f64, end: f64) {
+        self.state.window = Some((start, end, Measures::default()));
+    }
+    /// Measures over the window, or since initialization if none was set.
+    pub fn summary(&self) -> Summary {
+        let a = self.params.bit.radius;
+        match &self.state.window {
+            Some((_, _, m)) => m.summary(a),
+            None => self.state.running.summary(a),
+        }
+    }
+    /// Measures since initialization.
+    pub fn running_summary(&self) -> Summary {
+        self.state.running.summary(self.params.bit.radius)
+    }
+
+    /// Bytes held by the state, for checking that memory does not grow with time.
+    pub fn state_bytes(&self) -> usize {
+        std::mem::size_of::<SimState>() + self.state.surface.cells() * std::mem::size_of::<f64>()
+    }
+
+    /// Advances to time `target` with the internal step, the last one shortened (or
+    /// stretched by at most a part in 1e9) to land exactly on `target`.
+    pub fn advance_to(&mut self, target: f64) -> Result<(), Error> {
+        if !target.is_finite() || target < self.state.time {
+            return Err(Error::BackwardTime {
+                now: self.state.time,
+                target,
+            });
+        }
+        let h = self.params.solver.step;
+        while self.state.time < target {
+            let remaining = target - self.state.time;
+            if remaining <= h * (1.0 + 1e-9) {
+                self.step_by(remaining)?;
+                self.state.time = target;
+            } else {
+                self.step_by(h)?;
+            }
+        }
+        Ok(())
+    }
+
+    /// One internal step of the nominal length.
+    pub fn step(&mut self) -> Result<(), Error> {
+        self.step_by(self.params.solver.step)
+    }
+
+    /// One Moreau-Jean midpoint step of length `h`. On a non-finite result the state is
+    /// left as it was before the step.
+    pub fn step_by(&mut self, h: f64) -> Result<(), Error> {
+        let d = &self.derived;
+        let m = &d.model;
+        let p = &self.params;
+        let s = &mut self.state;
+        let t = s.time;
+        let t_mid = t + 0.5 * h;
+        let hookload = s.hookload.at(t_mid);
+        let omega_mid = s.topdrive_speed.at(t_mid);
+        let z = Vector3::from(s.position);
+        let v = Vector3::from(s.velocity);
+        let z_mid = z + v * (0.5 * h);
+        // Exact for inputs linear over the step: the midpoint rule on each half.
+        let phi_td_mid = s.topdrive_angle + 0.5 * h * s.topdrive_speed.at(t + 0.25 * h);
+        let phi_td_end = s.topdrive_angle + h * omega_mid;
+
+        let rock = d.formation.under_bit(z_mid[BIT_AXIAL]);
+        let depth_of_cut = z_mid[BIT_AXIAL] - s.surface.rock_ahead(z_mid[BIT_ANGLE]);
+        let law = bit_rock_law(&p.bit, &rock, depth_of_cut);
+        let forces = m.smooth_forces(&z_mid, &v, phi_td_mid, hookload, law.wob_cutting);
+        let v_free = v + m.mass_inv * (forces.generalized * h);
+
+        let mut sets = [RowSet::Inactive; N_CONTACTS];
+        sets[ROW_WEARFLAT] = RowSet::Interval {
+            lo: 0.0,
+            hi: h * law.wob_contact_bound,
+        };
+        sets[ROW_BIT_TORQUE] = RowSet::Coupled {
+            normal: ROW_WEARFLAT,
+            beta: law.beta,
+            lo_offset: 0.0,
+            hi_offset: h * law.tob_cutting_bound,
+        };
+        if !m.locked {
+            let c = z_mid[CONTRACTION];
+            if c <= 0.0 {
+                sets[ROW_STOP_OPEN] = RowSet::Interval {
+                    lo: 0.0,
+                    hi: f64::INFINITY,
+                };
+            }
+            if c >= p.regulator.stroke {
+                sets[ROW_STOP_CLOSED] = RowSet::Interval {
+                    lo: 0.0,
+                    hi: f64::INFINITY,
+                };
+            }
+        }
+        if d.friction_upper > 0.0 {
+            sets[ROW_STAB_UPPER] = RowSet::Disc {
+                radius: h * d.friction_upper,
+            };
+            sets[ROW_STAB_UPPER + 1] = RowSet::DiscSecond;
+        }
+        if d.friction_lower > 0.0 {
+            sets[ROW_STAB_LOWER] = RowSet::Disc {
+                radius: h * d.friction_lower,
+            };
+            sets[ROW_STAB_LOWER + 1] = RowSet::DiscSecond;
+        }
+        let b_vec = m.directions.transpose() * v_free;
+        let b: [f64; N_CONTACTS] = b_vec.into();
+        let mut lambda = s.impulses;
+        if s.last_step > 0.0 && s.last_step != h {
+            let scale = h / s.last_step;
+            lambda.iter_mut().for_each(|l| *l *= scale);
+        }
+        let report = d.solver.solve(
+            &b,
+            &sets,
+            &mut lambda,
+            p.solver.tolerance,
+            p.solver.max_iterations as u32,
+        );
+        let lambda_vec = SMatrix::<f64, N_CONTACTS, 1>::from(lambda);
+        let mut v_end = v_free + d.mass_inv_w * lambda_vec;
+
+        // Sticking rows hold their relative velocity at exactly zero (the law's equality
+        // branch); the solve leaves round-off there, which would turn a stuck bit's angle.
+        let wearflat = lambda[ROW_WEARFLAT];
+        let axial_stick = wearflat > 0.0 && wearflat < h * law.wob_contact_bound;
+        let torque = lambda[ROW_BIT_TORQUE];
+        let torque_lo = -law.beta * wearflat;
+        let torque_hi = h * law.tob_cutting_bound + law.beta * wearflat;
+        let stuck = torque > torque_lo && torque < torque_hi;
+        if axial_stick {
+            v_end[BIT_AXIAL] = 0.0;
+        }
+        if stuck {
+            v_end[BIT_ANGLE] = 0.0;
+        }
+        if lambda[ROW_STOP_OPEN] > 0.0 || lambda[ROW_STOP_CLOSED] > 0.0 {
+            v_end[CONTRACTION] = 0.0;
+        }
+        let z_end = z_mid + v_end * (0.5 * h);
+        if !(v_end.iter().all(|x| x.is_finite())
+            && z_end.iter().all(|x| x.is_finite())
+            && phi_td_end.is_finite())
+        {
+            return Err(Error::NonFinite {
+                time: t,
+                what: "state after a step",
+            });
+        }
+
+        // Energy: each force's work over the step's displacement dz = h (v + v') / 2.
+        let dz = (v + v_end) * (0.5 * h);
+        let wob_contact = wearflat / h;
+        let tob = torque / h;
+        let friction_bound = law.beta * wob_contact;
+        let tob_friction = tob.clamp(-friction_bound, friction_bound);
+        let tob_cutting = tob - tob_friction;
+        let e = &mut s.energy;
+        e.topdrive += forces.pipe_torque * (phi_td_end - s.topdrive_angle);
+        e.gravity += m.gravity_work(&dz, hookload);
+        e.damping += m.damping_work(&v, &dz);
+        e.cutting += law.wob_cutting * dz[BIT_AXIAL] + tob_cutting * dz[BIT_ANGLE];
+        e.wearflat += wob_contact * dz[BIT_AXIAL] + tob_friction * dz[BIT_ANGLE];
+        let rel = m.directions.transpose() * dz;
+        e.stops -= (lambda[ROW_STOP_OPEN] * rel[ROW_STOP_OPEN]
+            + lambda[ROW_STOP_CLOSED] * rel[ROW_STOP_CLOSED])
+            / h;
+        e.stabilizers -= (ROW_STAB_UPPER..N_CONTACTS)
+            .map(|i| lambda[i] * rel[i])
+            .sum::<f64>()
+            / h;
+        e.stored = m.kinetic_energy(&v_end) + m.elastic_energy(&z_end, phi_td_end);
+
+        // The blade's sweep cuts the rock.
+        s.surface.sweep(
+            z[BIT_ANGLE],
+            z[BIT_AXIAL],
+            z_end[BIT_ANGLE],
+            z_end[BIT_AXIAL],
+        );
+
+        let record = StepRecord {
+            dt: h,
+            drilled: dz[BIT_AXIAL],
+            wob_cutting: law.wob_cutting,
+            wob_contact,
+            tob_cutting,
+            tob_friction,
+            bit_work: (law.wob_cutting + wob_contact) * dz[BIT_AXIAL] + tob * dz[BIT_ANGLE],
+            bit_speed: v_end[BIT_ANGLE],
+            topdrive_speed: omega_mid,
+            applied_weight: d.weight - hookload,
+            stuck,
+            off_bottom: law.off_bottom,
+        };
+        s.running.add(&record);
+        if let Some((start, end, w)) = &mut s.window {
+            if t_mid >= *start && t_mid <= *end {
+                w.add(&record);
+            }
+        }
+
+        let t_end = t + h;
+        let prev = s.outputs;
+        if stuck != prev.stuck {
+            let kind = if stuck {
+                EventKind::Stick
+            } else {
+                EventKind::Slip
+            };
+            self.events.push(Event {
+                kind,
+                time: t_end,
+                layer: rock.layer,
+            });
+        }
+        if law.off_bottom != prev.off_bottom {
+            let kind = if law.off_bottom {
+                EventKind::LiftOff
+            } else {
+                EventKind::TouchDown
+            };
+            self.events.push(Event {
+                kind,
+                time: t_end,
+                layer: rock.layer,
+            });
+        }
+        if rock.layer != prev.layer {
+            self.events.push(Event {
+                kind: EventKind::LayerEntry,
+                time: t_end,
+                layer: rock.layer,
+            });
+        }
+        if !report.converged {
+            self.events.push(Event {
+                kind: EventKind::SolverCap,
+                time: t_end,
+                layer: rock.layer,
+            });
+        }
+
+        let running = &s.running;
+        s.outputs = Outputs {
+            bit_depth: z_end[BIT_AXIAL],
+            bit_rop: v_end[BIT_AXIAL],
+            bit_speed: v_end[BIT_ANGLE],
+            wob: law.wob_cutting + wob_contact,
+            wob_cutting: law.wob_cutting,
+            wob_contact,
+            tob,
+            tob_cutting,
+            tob_friction,
+            depth_of_cut,
+            stuck,
+            off_bottom: law.off_bottom,
+            surface_torque: p.string.c_p * (phi_td_end - m.upper_angle(&z_end)),
+            contraction: z_end[CONTRACTION],
+            layer: rock.layer,
+            avg_rop: running.avg_rop(),
+            avg_efficiency: running.efficiency(),
+            avg_mse: running.mse(p.bit.radius).unwrap_or(0.0),
+            energy_input: e.input(),
+            energy_dissipated: e.dissipated(),
+            energy_stored: e.stored,
+        };
+        s.time = t_end;
+        s.position = z_end.into();
+        s.velocity = v_end.into();
+        s.topdrive_angle = phi_td_end;
+        s.impulses = lambda;
+        s.last_step = h;
+        Ok(())
+    }
+}
