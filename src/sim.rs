@@ -69,6 +69,17 @@ struct Derived {
     weight: f64,
 }
 
+/// Counters of the prox solver's work, for diagnostics and benchmarks.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
+pub struct SolverStats {
+    /// Steps taken.
+    pub steps: u64,
+    /// Gauss-Seidel sweeps over all steps.
+    pub sweeps: u64,
+    /// Steps whose solve stopped at the sweep cap.
+    pub capped: u64,
+}
+
 /// A running drill-string simulation.
 #[derive(Debug, Clone)]
 pub struct Simulation {
@@ -76,6 +87,7 @@ pub struct Simulation {
     derived: Derived,
     state: SimState,
     events: EventLog,
+    stats: SolverStats,
 }
 
 fn check_signal(name: &str, s: &InputSignal) -> Result<(), Error> {
@@ -166,6 +178,7 @@ impl Simulation {
             derived,
             state,
             events: EventLog::default(),
+            stats: SolverStats::default(),
         };
         sim.state.outputs = sim.stationary_outputs(&st);
         Ok(sim)
@@ -189,6 +202,7 @@ impl Simulation {
             derived,
             state,
             events: EventLog::default(),
+            stats: SolverStats::default(),
         })
     }
 
@@ -253,6 +267,10 @@ impl Simulation {
     pub fn events(&self) -> &EventLog {
         &self.events
     }
+    /// The prox solver's counters since construction.
+    pub fn solver_stats(&self) -> SolverStats {
+        self.stats
+    }
     /// Forgets the recorded events.
     pub fn clear_events(&mut self) {
         self.events.clear();
@@ -312,9 +330,17 @@ impl Simulation {
         self.state.running.summary(self.params.bit.radius)
     }
 
-    /// Bytes held by the state, for checking that memory does not grow with time.
+    /// Bytes held by the state, heap included, for checking that memory does not grow
+    /// with simulated time.
     pub fn state_bytes(&self) -> usize {
-        std::mem::size_of::<SimState>() + self.state.surface.cells() * std::mem::size_of::<f64>()
+        let table = |s: &InputSignal| match s {
+            InputSignal::Table(points) => points.capacity() * std::mem::size_of::<(f64, f64)>(),
+            InputSignal::Linear { .. } => 0,
+        };
+        std::mem::size_of::<SimState>()
+            + self.state.surface.heap_bytes()
+            + table(&self.state.hookload)
+            + table(&self.state.topdrive_speed)
     }
 
     /// Advances to time `target` with the internal step, the last one shortened (or
@@ -430,14 +456,16 @@ impl Simulation {
         let torque = lambda[ROW_BIT_TORQUE];
         let torque_lo = -law.beta * wearflat;
         let torque_hi = h * law.tob_cutting_bound + law.beta * wearflat;
+        // Only a converged solve has identified the sticking rows.
+        let axial_stick = axial_stick && report.converged;
         let stuck = torque > torque_lo && torque < torque_hi;
         if axial_stick {
             v_end[BIT_AXIAL] = 0.0;
         }
-        if stuck {
+        if stuck && report.converged {
             v_end[BIT_ANGLE] = 0.0;
         }
-        if lambda[ROW_STOP_OPEN] > 0.0 || lambda[ROW_STOP_CLOSED] > 0.0 {
+        if report.converged && (lambda[ROW_STOP_OPEN] > 0.0 || lambda[ROW_STOP_CLOSED] > 0.0) {
             v_end[CONTRACTION] = 0.0;
         }
         let z_end = z_mid + v_end * (0.5 * h);
@@ -536,7 +564,10 @@ impl Simulation {
                 layer: rock.layer,
             });
         }
+        self.stats.steps += 1;
+        self.stats.sweeps += report.sweeps as u64;
         if !report.converged {
+            self.stats.capped += 1;
             self.events.push(Event {
                 kind: EventKind::SolverCap,
                 time: t_end,

@@ -54,6 +54,11 @@ impl Surface {
         self.depth.len()
     }
 
+    /// Heap memory held, bytes.
+    pub fn heap_bytes(&self) -> usize {
+        self.depth.capacity() * std::mem::size_of::<f64>()
+    }
+
     #[inline]
     fn node(&self, absolute: i64) -> usize {
         absolute.rem_euclid(self.depth.len() as i64) as usize

@@ -59,6 +59,10 @@ pub fn project_disc(x: f64, y: f64, radius: f64) -> (f64, f64) {
     }
 }
 
+/// Prox residual, relative to the largest impulse, below which a polished solution is
+/// accepted: far below what the change-based Gauss-Seidel stop guarantees on coupled rows.
+const POLISH_TOLERANCE: f64 = 1e-11;
+
 /// Outcome of one solve.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub struct SolveReport {
@@ -104,6 +108,134 @@ impl<const N: usize> ProxSolver<N> {
         &self.g
     }
 
+    /// `gamma_i = b_i + (G lambda)_i`.
+    #[inline]
+    fn gamma(&self, b: &[f64; N], lambda: &[f64; N], i: usize) -> f64 {
+        let mut y = b[i];
+        for (j, l) in lambda.iter().enumerate() {
+            y += self.g[(i, j)] * l;
+        }
+        y
+    }
+
+    /// Largest prox residual `|lambda - prox_C(lambda - r gamma)|` over all rows: zero
+    /// exactly when `lambda` satisfies every law.
+    fn residual(&self, b: &[f64; N], sets: &[RowSet; N], lambda: &[f64; N]) -> f64 {
+        let mut worst: f64 = 0.0;
+        for i in 0..N {
+            let res = match sets[i] {
+                RowSet::Inactive => lambda[i].abs(),
+                RowSet::DiscSecond => continue,
+                RowSet::Interval { lo, hi } => {
+                    let x = lambda[i] - self.r[i] * self.gamma(b, lambda, i);
+                    (lambda[i] - project_interval(x, lo, hi)).abs()
+                }
+                RowSet::Coupled {
+                    normal,
+                    beta,
+                    lo_offset,
+                    hi_offset,
+                } => {
+                    let bound = beta * lambda[normal];
+                    let x = lambda[i] - self.r[i] * self.gamma(b, lambda, i);
+                    (lambda[i] - project_interval(x, lo_offset - bound, hi_offset + bound)).abs()
+                }
+                RowSet::Disc { radius } => {
+                    let r = self.r_disc[i];
+                    let x = lambda[i] - r * self.gamma(b, lambda, i);
+                    let y = lambda[i + 1] - r * self.gamma(b, lambda, i + 1);
+                    let (x, y) = project_disc(x, y, radius);
+                    (lambda[i] - x).abs().max((lambda[i + 1] - y).abs())
+                }
+            };
+            worst = worst.max(res);
+        }
+        worst
+    }
+
+    /// Takes the rows strictly inside their sets as equalities `gamma_i = 0` and the rows on
+    /// a bound as that bound (a coupled row's bound moves with its normal impulse, so it is
+    /// the linear equation `Lambda_i = offset +- beta Lambda_n`), solves that linear system
+    /// exactly, and keeps the result if it satisfies every law to `tol` of the largest impulse.
+    fn polish(&self, b: &[f64; N], sets: &[RowSet; N], lambda: &mut [f64; N], tol: f64) -> bool {
+        // Row equations a x = rhs, built on the stack.
+        let mut a = [[0.0; N]; N];
+        let mut rhs = [0.0; N];
+        let mut any_interior = false;
+        let equality = |a: &mut [[f64; N]; N], rhs: &mut [f64; N], i: usize| {
+            rhs[i] = -b[i];
+            for j in 0..N {
+                a[i][j] = self.g[(i, j)];
+            }
+        };
+        let mut i = 0;
+        while i < N {
+            match sets[i] {
+                RowSet::Inactive | RowSet::DiscSecond => {
+                    a[i][i] = 1.0;
+                    rhs[i] = 0.0;
+                }
+                RowSet::Interval { lo, hi } => {
+                    if lambda[i] > lo && lambda[i] < hi {
+                        equality(&mut a, &mut rhs, i);
+                        any_interior = true;
+                    } else {
+                        a[i][i] = 1.0;
+                        rhs[i] = lambda[i];
+                    }
+                }
+                RowSet::Coupled {
+                    normal,
+                    beta,
+                    lo_offset,
+                    hi_offset,
+                } => {
+                    let bound = beta * lambda[normal];
+                    if lambda[i] >= hi_offset + bound {
+                        a[i][i] = 1.0;
+                        a[i][normal] -= beta;
+                        rhs[i] = hi_offset;
+                    } else if lambda[i] <= lo_offset - bound {
+                        a[i][i] = 1.0;
+                        a[i][normal] += beta;
+                        rhs[i] = lo_offset;
+                    } else {
+                        equality(&mut a, &mut rhs, i);
+                        any_interior = true;
+                    }
+                }
+                RowSet::Disc { radius } => {
+                    if lambda[i].hypot(lambda[i + 1]) < radius {
+                        equality(&mut a, &mut rhs, i);
+                        equality(&mut a, &mut rhs, i + 1);
+                        any_interior = true;
+                    } else {
+                        // Sliding: held at the current impulse; the residual check decides.
+                        a[i][i] = 1.0;
+                        rhs[i] = lambda[i];
+                        a[i + 1][i + 1] = 1.0;
+                        rhs[i + 1] = lambda[i + 1];
+                    }
+                    i += 1;
+                }
+            }
+            i += 1;
+        }
+        if !any_interior || !solve_dense(&mut a, &mut rhs) {
+            return false;
+        }
+        let candidate = rhs;
+        let size = candidate.iter().fold(0.0f64, |m, l| m.max(l.abs()));
+        if candidate.iter().all(|x| x.is_finite())
+            && self.residual(b, sets, &candidate) <= tol * size
+        {
+            *lambda = candidate;
+            true
+        } else {
+            false
+        }
+    }
+
     /// Solves for `lambda` (warm-started from its content) with `gamma = b + G lambda`.
     /// Stops when no impulse changes by more than `tol` times the largest one.
     pub fn solve(
@@ -119,13 +251,6 @@ impl<const N: usize> ProxSolver<N> {
                 *l = 0.0;
             }
         }
-        let gamma = |lambda: &[f64; N], i: usize| -> f64 {
-            let mut y = b[i];
-            for (j, l) in lambda.iter().enumerate() {
-                y += self.g[(i, j)] * l;
-            }
-            y
-        };
         let mut sweeps = 0;
         while sweeps < max_sweeps {
             sweeps += 1;
@@ -136,8 +261,11 @@ impl<const N: usize> ProxSolver<N> {
                 match sets[i] {
                     RowSet::Inactive | RowSet::DiscSecond => {}
                     RowSet::Interval { lo, hi } => {
-                        let new =
-                            project_interval(lambda[i] - self.r[i] * gamma(lambda, i), lo, hi);
+                        let new = project_interval(
+                            lambda[i] - self.r[i] * self.gamma(b, lambda, i),
+                            lo,
+                            hi,
+                        );
                         change = change.max((new - lambda[i]).abs());
                         lambda[i] = new;
                     }
@@ -149,7 +277,7 @@ impl<const N: usize> ProxSolver<N> {
                     } => {
                         let bound = beta * lambda[normal];
                         let new = project_interval(
-                            lambda[i] - self.r[i] * gamma(lambda, i),
+                            lambda[i] - self.r[i] * self.gamma(b, lambda, i),
                             lo_offset - bound,
                             hi_offset + bound,
                         );
@@ -158,8 +286,8 @@ impl<const N: usize> ProxSolver<N> {
                     }
                     RowSet::Disc { radius } => {
                         let r = self.r_disc[i];
-                        let x = lambda[i] - r * gamma(lambda, i);
-                        let y = lambda[i + 1] - r * gamma(lambda, i + 1);
+                        let x = lambda[i] - r * self.gamma(b, lambda, i);
+                        let y = lambda[i + 1] - r * self.gamma(b, lambda, i + 1);
                         let (x, y) = project_disc(x, y, radius);
                         change = change
                             .max((x - lambda[i]).abs())
@@ -181,10 +309,53 @@ impl<const N: usize> ProxSolver<N> {
                     converged: true,
                 };
             }
+            // Strongly coupled rows (a stuck bit on a tool resting on its stop) make
+            // Gauss-Seidel crawl; once it has found which rows stick, solve those exactly.
+            if sweeps.is_power_of_two()
+                && sweeps >= 2
+                && self.polish(b, sets, lambda, tol.max(POLISH_TOLERANCE))
+            {
+                return SolveReport {
+                    sweeps,
+                    converged: true,
+                };
+            }
         }
         SolveReport {
             sweeps,
             converged: false,
         }
     }
+}
+
+/// Solves `a x = rhs` in place (`rhs` becomes `x`) by Gaussian elimination with partial
+/// pivoting; false if `a` is singular. On the stack: nothing allocated.
+fn solve_dense<const N: usize>(a: &mut [[f64; N]; N], rhs: &mut [f64; N]) -> bool {
+    for col in 0..N {
+        let pivot = (col..N)
+            .max_by(|&i, &j| a[i][col].abs().total_cmp(&a[j][col].abs()))
+            .expect("a column has rows");
+        if a[pivot][col] == 0.0 || !a[pivot][col].is_finite() {
+            return false;
+        }
+        a.swap(col, pivot);
+        rhs.swap(col, pivot);
+        for row in col + 1..N {
+            let f = a[row][col] / a[col][col];
+            if f != 0.0 {
+                for k in col..N {
+                    a[row][k] -= f * a[col][k];
+                }
+                rhs[row] -= f * rhs[col];
+            }
+        }
+    }
+    for col in (0..N).rev() {
+        let mut x = rhs[col];
+        for k in col + 1..N {
+            x -= a[col][k] * rhs[k];
+        }
+        rhs[col] = x / a[col][col];
+    }
+    true
 }

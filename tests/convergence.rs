@@ -1,0 +1,45 @@
+//! Convergence in the time step: the average ROP over a fixed window converges as the
+//! step halves, at the observed order reported here (Moreau-Jean is first order through
+//! stick and lift-off events, second order on smooth stretches).
+
+mod common;
+use common::*;
+use drillsim::{InputSignal, Simulation};
+
+fn average_rop(step: f64, regulator: bool, window: f64) -> f64 {
+    let mut p = params(regulator);
+    p.solver.step = step;
+    let speed = InputSignal::Table(vec![(0.0, rpm(80.0)), (0.5, rpm(80.0)), (1.0, rpm(50.0))]);
+    let mut sim = Simulation::new(p, InputSignal::constant(420e3), speed).unwrap();
+    sim.advance_to(window).unwrap();
+    let s = sim.running_summary();
+    assert!(s.stick_fraction > 0.0, "the window must contain stick-slip");
+    s.avg_rop
+}
+
+fn observed_orders(regulator: bool) -> Vec<f64> {
+    let steps = [8e-4, 4e-4, 2e-4, 1e-4, 5e-5, 2.5e-5];
+    let rops: Vec<f64> = steps
+        .iter()
+        .map(|&h| average_rop(h, regulator, 8.0))
+        .collect();
+    let diffs: Vec<f64> = rops.windows(2).map(|w| (w[1] - w[0]).abs()).collect();
+    let orders: Vec<f64> = diffs.windows(2).map(|d| (d[0] / d[1]).log2()).collect();
+    eprintln!(
+        "DR={regulator}: ROP {rops:?}\n  differences {diffs:?}\n  observed orders {orders:?}"
+    );
+    orders
+}
+
+#[test]
+fn average_rop_converges_as_the_step_halves() {
+    for regulator in [false, true] {
+        let orders = observed_orders(regulator);
+        let mean = orders.iter().sum::<f64>() / orders.len() as f64;
+        assert!(mean > 0.8, "DR={regulator}: mean observed order {mean}");
+        assert!(
+            orders.iter().all(|&p| p > 0.5),
+            "DR={regulator}: orders {orders:?}"
+        );
+    }
+}
