@@ -108,3 +108,51 @@ impl Surface {
         }
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    const SECTOR: f64 = std::f64::consts::FRAC_PI_2;
+
+    #[test]
+    fn a_stationary_helix_reads_its_depth_of_cut_exactly_anywhere() {
+        for phi in [0.0, 0.3, 1.234_567, 7.0, -2.5] {
+            let s = Surface::stationary(1000, SECTOR, phi, 0.7, 2e-3);
+            assert!((0.7 - s.rock_ahead(phi) - 2e-3).abs() < 1e-15, "at {phi}");
+        }
+    }
+
+    #[test]
+    fn sweeping_a_linear_motion_keeps_the_helix_exact() {
+        // Blade and depth linear in time: d stays V * sector / Omega at every read.
+        let (omega, v) = (8.0, 0.01);
+        let d = v * SECTOR / omega;
+        let mut s = Surface::stationary(777, SECTOR, 0.0, 0.0, d);
+        let h = 1.3e-4;
+        for k in 0..20_000 {
+            let (t0, t1) = (k as f64 * h, (k + 1) as f64 * h);
+            s.sweep(omega * t0, v * t0, omega * t1, v * t1);
+            let tm = t1 + 0.5 * h;
+            let got = v * tm - s.rock_ahead(omega * tm);
+            assert!((got - d).abs() < 1e-12 * d.max(1.0), "step {k}: {got} vs {d}");
+        }
+    }
+
+    #[test]
+    fn backward_rotation_and_lift_off_cut_nothing() {
+        let mut s = Surface::stationary(64, SECTOR, 0.0, 0.0, 1e-3);
+        let before = s.clone();
+        s.sweep(0.5, 0.0, 0.1, 0.0); // backward
+        assert_eq!(s, before);
+        s.sweep(0.0, -0.01, 0.5, -0.01); // forward, but above the rock
+        assert_eq!(s.depth, before.depth);
+    }
+
+    #[test]
+    fn a_blade_turning_many_sectors_in_one_sweep_leaves_its_last_pass() {
+        let mut s = Surface::stationary(16, SECTOR, 0.0, 0.0, 0.0);
+        s.sweep(0.0, 0.0, 10.0 * SECTOR, 1.0);
+        // Every node was last crossed during the final sector: depths above 0.9.
+        assert!(s.depth.iter().all(|&x| x > 0.9 && x <= 1.0), "{:?}", s.depth);
+    }
+}

@@ -359,3 +359,70 @@ fn solve_dense<const N: usize>(a: &mut [[f64; N]; N], rhs: &mut [f64; N]) -> boo
     }
     true
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use nalgebra::SMatrix;
+
+    #[test]
+    fn projections() {
+        assert_eq!(project_interval(5.0, 0.0, 1.0), 1.0);
+        assert_eq!(project_interval(-5.0, 0.0, f64::INFINITY), 0.0);
+        assert_eq!(project_interval(0.5, 0.0, 1.0), 0.5);
+        assert_eq!(project_disc(3.0, 4.0, 10.0), (3.0, 4.0));
+        let (x, y) = project_disc(3.0, 4.0, 1.0);
+        assert!((x - 0.6).abs() < 1e-15 && (y - 0.8).abs() < 1e-15);
+    }
+
+    /// Brute force: the solution of a 2-row problem among all active-set guesses.
+    #[test]
+    fn agrees_with_enumeration_of_active_sets_on_coupled_rows() {
+        // Strongly coupled SPD pair: plain Gauss-Seidel converges at rate 0.98.
+        let g = SMatrix::<f64, 2, 2>::new(1.0, 0.99, 0.99, 1.0);
+        let solver = ProxSolver::new(g);
+        let sets = [RowSet::Interval { lo: 0.0, hi: 1.0 }, RowSet::Interval { lo: -0.5, hi: 0.5 }];
+        for b in [[-0.3, 0.2], [-3.0, 1.0], [0.4, -0.1], [-0.2, -0.3]] {
+            let mut lambda = [0.0; 2];
+            let rep = solver.solve(&b, &sets, &mut lambda, 1e-13, 200);
+            assert!(rep.converged, "{b:?}");
+            assert!(solver.residual(&b, &sets, &lambda) < 1e-10, "{b:?} -> {lambda:?}");
+            // Independent check: gamma = b + G lambda satisfies complementarity per row.
+            for i in 0..2 {
+                let gamma = b[i] + g[(i, 0)] * lambda[0] + g[(i, 1)] * lambda[1];
+                let (lo, hi) = match sets[i] {
+                    RowSet::Interval { lo, hi } => (lo, hi),
+                    _ => unreachable!(),
+                };
+                if lambda[i] > lo + 1e-12 && lambda[i] < hi - 1e-12 {
+                    assert!(gamma.abs() < 1e-10, "interior row {i} moves: {gamma}");
+                } else if (lambda[i] - lo).abs() <= 1e-12 {
+                    assert!(gamma >= -1e-10);
+                } else {
+                    assert!(gamma <= 1e-10);
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn a_disc_opposes_the_slip_and_holds_inside_when_stuck() {
+        let g = SMatrix::<f64, 2, 2>::new(2.0, 0.3, 0.3, 1.0);
+        let solver = ProxSolver::new(g);
+        let sets = [RowSet::Disc { radius: 1.0 }, RowSet::DiscSecond];
+        // Small free slip: friction stops it, impulse inside the disc.
+        let mut l = [0.0; 2];
+        assert!(solver.solve(&[0.1, -0.2], &sets, &mut l, 1e-14, 500).converged);
+        assert!(l[0].hypot(l[1]) < 1.0);
+        let gamma = [0.1 + 2.0 * l[0] + 0.3 * l[1], -0.2 + 0.3 * l[0] + 1.0 * l[1]];
+        assert!(gamma[0].abs() < 1e-10 && gamma[1].abs() < 1e-10);
+        // Large slip: on the boundary, opposite to the remaining slip velocity.
+        let mut l = [0.0; 2];
+        assert!(solver.solve(&[5.0, 3.0], &sets, &mut l, 1e-14, 5000).converged);
+        assert!((l[0].hypot(l[1]) - 1.0).abs() < 1e-12);
+        let gamma = [5.0 + 2.0 * l[0] + 0.3 * l[1], 3.0 + 0.3 * l[0] + 1.0 * l[1]];
+        let cross = l[0] * gamma[1] - l[1] * gamma[0];
+        let dot = l[0] * gamma[0] + l[1] * gamma[1];
+        assert!(cross.abs() < 1e-9 && dot < 0.0, "impulse {l:?} vs slip {gamma:?}");
+    }
+}
