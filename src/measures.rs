@@ -46,6 +46,8 @@ pub struct Measures {
     applied_weight: f64,
     stuck_time: f64,
     off_bottom_time: f64,
+    /// Extremes of the bit speed; meaningful once `time > 0` (finite, so that the state
+    /// serializes to any format).
     min_speed: f64,
     max_speed: f64,
 }
@@ -64,8 +66,8 @@ impl Default for Measures {
             applied_weight: 0.0,
             stuck_time: 0.0,
             off_bottom_time: 0.0,
-            min_speed: f64::INFINITY,
-            max_speed: f64::NEG_INFINITY,
+            min_speed: 0.0,
+            max_speed: 0.0,
         }
     }
 }
@@ -134,8 +136,35 @@ impl Measures {
         if r.off_bottom {
             self.off_bottom_time += r.dt;
         }
-        self.min_speed = self.min_speed.min(r.bit_speed);
-        self.max_speed = self.max_speed.max(r.bit_speed);
+        if self.time == r.dt {
+            (self.min_speed, self.max_speed) = (r.bit_speed, r.bit_speed);
+        } else {
+            self.min_speed = self.min_speed.min(r.bit_speed);
+            self.max_speed = self.max_speed.max(r.bit_speed);
+        }
+    }
+
+    /// Adds another window's integrals (a later stretch of time).
+    pub fn merge(&mut self, o: &Measures) {
+        self.time += o.time;
+        self.drilled += o.drilled;
+        self.wob_cutting += o.wob_cutting;
+        self.wob_contact += o.wob_contact;
+        self.tob_cutting += o.tob_cutting;
+        self.tob_friction += o.tob_friction;
+        self.bit_work += o.bit_work;
+        self.topdrive_speed += o.topdrive_speed;
+        self.applied_weight += o.applied_weight;
+        self.stuck_time += o.stuck_time;
+        self.off_bottom_time += o.off_bottom_time;
+        if o.time > 0.0 {
+            if self.time == o.time {
+                (self.min_speed, self.max_speed) = (o.min_speed, o.max_speed);
+            } else {
+                self.min_speed = self.min_speed.min(o.min_speed);
+                self.max_speed = self.max_speed.max(o.max_speed);
+            }
+        }
     }
 
     /// Length of the window so far, s.
@@ -172,11 +201,7 @@ impl Measures {
         let t = self.time;
         let avg = |x: f64| if t > 0.0 { x / t } else { 0.0 };
         let mean_speed = avg(self.topdrive_speed);
-        let (min_s, max_s) = if self.min_speed <= self.max_speed {
-            (self.min_speed, self.max_speed)
-        } else {
-            (0.0, 0.0)
-        };
+        let (min_s, max_s) = (self.min_speed, self.max_speed);
         Summary {
             duration: t,
             drilled_depth: self.drilled,
@@ -198,6 +223,73 @@ impl Measures {
             mean_topdrive_speed: mean_speed,
             min_bit_speed: min_s,
             max_bit_speed: max_s,
+        }
+    }
+}
+
+/// The measures over a time window: in total, per layer of the formation's description
+/// (slot 0 above the top, slot `k + 1` for layer `k`), and over whole repetitions of a
+/// repeating layer sequence only (`MODEL.md` 8: whole layer pairs), the first partial
+/// repetition and the last unfinished one left out. Fixed size whatever the duration.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct WindowMeasures {
+    /// Window start, s.
+    pub start: f64,
+    /// Window end, s.
+    pub end: f64,
+    /// Over the whole window.
+    pub total: Measures,
+    /// Per layer slot.
+    pub per_layer: Vec<Measures>,
+    /// Over the whole repetitions completed so far.
+    pub whole_periods: Measures,
+    /// Number of whole repetitions in `whole_periods`.
+    pub periods: u32,
+    current_period: Measures,
+    seen_period: Option<i64>,
+    tracking: bool,
+}
+
+impl WindowMeasures {
+    /// An empty window over `[start, end]` for a formation of `layers` layers.
+    pub fn new(start: f64, end: f64, layers: usize) -> Self {
+        WindowMeasures {
+            start,
+            end,
+            total: Measures::default(),
+            per_layer: vec![Measures::default(); layers + 1],
+            whole_periods: Measures::default(),
+            periods: 0,
+            current_period: Measures::default(),
+            seen_period: None,
+            tracking: false,
+        }
+    }
+
+    /// Adds a step whose midpoint is at `t`, drilled in layer `layer` of repetition `period`.
+    #[inline]
+    pub fn add(&mut self, t: f64, r: &StepRecord, layer: i32, period: i64) {
+        if t < self.start || t > self.end {
+            return;
+        }
+        self.total.add(r);
+        let slot = (layer + 1).clamp(0, self.per_layer.len() as i32 - 1) as usize;
+        self.per_layer[slot].add(r);
+        match self.seen_period {
+            None => self.seen_period = Some(period),
+            Some(p) if period > p => {
+                if self.tracking {
+                    self.whole_periods.merge(&self.current_period);
+                    self.periods += 1;
+                }
+                self.tracking = true;
+                self.current_period = Measures::default();
+                self.seen_period = Some(period);
+            }
+            Some(_) => {}
+        }
+        if self.tracking {
+            self.current_period.add(r);
         }
     }
 }

@@ -34,8 +34,19 @@ pub struct Outputs {
     pub surface_torque: f64,
     /// `regulator.contraction`: `c`, m.
     pub contraction: f64,
-    /// `formation.layer`: layer index at the bit tip.
+    /// `formation.layer`: layer index at the bit tip (-1 above the formation's top).
     pub layer: i32,
+    /// `formation.boundary_radius`: radius (over `a`) inside which the blade is in the tip's
+    /// layer; 1 when the whole bit is in it.
+    pub boundary_radius: f64,
+    /// `stabilizer.upper_axial`: axial friction force on the upper stabilizer (on `U`), N.
+    pub stabilizer_upper_axial: f64,
+    /// `stabilizer.upper_tangential`: tangential friction force on the upper stabilizer, N.
+    pub stabilizer_upper_tangential: f64,
+    /// `stabilizer.lower_axial`: axial friction force on the lower stabilizer (on `U_b`), N.
+    pub stabilizer_lower_axial: f64,
+    /// `stabilizer.lower_tangential`: tangential friction force on the lower stabilizer, N.
+    pub stabilizer_lower_tangential: f64,
     /// `avg.rop`: average ROP since initialization, m/s.
     pub avg_rop: f64,
     /// `avg.efficiency`: drilling efficiency since initialization, -.

@@ -228,6 +228,8 @@ impl Scenario {
                 value,
                 reason,
             } => err(format!("parameters.{name}"), format!("{value}: {reason}")),
+            // Formation and profile documents name their own inner field.
+            Error::Scenario { field, message } => err(format!("parameters.{field}"), message),
             other => other,
         })
     }

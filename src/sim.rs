@@ -13,9 +13,9 @@
 use crate::energy::EnergyLedger;
 use crate::error::Error;
 use crate::inputs::InputSignal;
-use crate::measures::{Measures, StepRecord, Summary};
+use crate::measures::{Measures, StepRecord, Summary, WindowMeasures};
 use crate::model::bit_rock::bit_rock_law;
-use crate::model::formation::{Formation, Rock};
+use crate::model::formation::Formation;
 use crate::model::stationary::{stationary, Stationary};
 use crate::model::string::*;
 use crate::model::surface::Surface;
@@ -51,8 +51,8 @@ pub struct SimState {
     pub energy: EnergyLedger,
     /// Measures since initialization.
     pub running: Measures,
-    /// Measures over the chosen window `(start, end, measures)`.
-    pub window: Option<(f64, f64, Measures)>,
+    /// Measures over the chosen window.
+    pub window: Option<WindowMeasures>,
     /// Outputs after the last step.
     pub outputs: Outputs,
 }
@@ -106,7 +106,7 @@ impl Derived {
     fn new(params: &Params) -> Result<Self, Error> {
         params.validate()?;
         let model = StringModel::new(params);
-        let formation = Formation::Homogeneous(Rock::from(&params.rock));
+        let formation = Formation::from_params(params)?;
         let w = model.directions;
         let mass_inv_w = model.mass_inv * w;
         let solver = ProxSolver::new(w.transpose() * mass_inv_w);
@@ -226,6 +226,11 @@ impl Simulation {
                 * (self.state.topdrive_angle - m.upper_angle(&z)),
             contraction: z[CONTRACTION],
             layer: self.derived.formation.under_bit(0.0).layer,
+            boundary_radius: self.derived.formation.under_bit(0.0).boundary_radius,
+            stabilizer_upper_axial: st.stabilizer_upper.0,
+            stabilizer_upper_tangential: st.stabilizer_upper.1,
+            stabilizer_lower_axial: st.stabilizer_lower.0,
+            stabilizer_lower_tangential: st.stabilizer_lower.1,
             avg_rop: 0.0,
             avg_efficiency: 0.0,
             avg_mse: 0.0,
@@ -315,13 +320,21 @@ impl Simulation {
 
     /// Averages the measures over `[start, end]` from now on (steps whose midpoint lies in it).
     pub fn set_window(&mut self, start: f64, end: f64) {
-        self.state.window = Some((start, end, Measures::default()));
+        self.state.window = Some(WindowMeasures::new(
+            start,
+            end,
+            self.derived.formation.layer_count(),
+        ));
+    }
+    /// The window's measures, per layer and over whole repetitions included.
+    pub fn window(&self) -> Option<&WindowMeasures> {
+        self.state.window.as_ref()
     }
     /// Measures over the window, or since initialization if none was set.
     pub fn summary(&self) -> Summary {
         let a = self.params.bit.radius;
         match &self.state.window {
-            Some((_, _, m)) => m.summary(a),
+            Some(w) => w.total.summary(a),
             None => self.state.running.summary(a),
         }
     }
@@ -525,10 +538,8 @@ impl Simulation {
             off_bottom: law.off_bottom,
         };
         s.running.add(&record);
-        if let Some((start, end, w)) = &mut s.window {
-            if t_mid >= *start && t_mid <= *end {
-                w.add(&record);
-            }
+        if let Some(w) = &mut s.window {
+            w.add(t_mid, &record, rock.layer, rock.period);
         }
 
         let t_end = t + h;
@@ -592,6 +603,11 @@ impl Simulation {
             surface_torque: p.string.c_p * (phi_td_end - m.upper_angle(&z_end)),
             contraction: z_end[CONTRACTION],
             layer: rock.layer,
+            boundary_radius: rock.boundary_radius,
+            stabilizer_upper_axial: lambda[ROW_STAB_UPPER] / h,
+            stabilizer_upper_tangential: lambda[ROW_STAB_UPPER + 1] / h,
+            stabilizer_lower_axial: lambda[ROW_STAB_LOWER] / h,
+            stabilizer_lower_tangential: lambda[ROW_STAB_LOWER + 1] / h,
             avg_rop: running.avg_rop(),
             avg_efficiency: running.efficiency(),
             avg_mse: running.mse(p.bit.radius).unwrap_or(0.0),

@@ -19,7 +19,11 @@ fn state_size_does_not_grow_with_simulated_time() {
     );
     assert_eq!(sim.state_bytes(), early);
     // The serialized state (the FMU state) only differs in how many digits numbers take.
-    let late_json = serde_json::to_vec(sim.state()).unwrap().len();
+    let late = serde_json::to_vec(sim.state()).unwrap();
+    let late_json = late.len();
+    // And it round-trips exactly: every number in it is finite.
+    let back: drillsim::sim::SimState = serde_json::from_slice(&late).unwrap();
+    assert_eq!(&back, sim.state());
     assert!(
         (late_json as f64) < 1.2 * early_json as f64,
         "{early_json} -> {late_json} bytes"

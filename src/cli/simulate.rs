@@ -20,6 +20,11 @@ pub struct RunReport {
     pub energy: EnergyLedger,
     /// The averaging window, s.
     pub window: (f64, f64),
+    /// Measures per layer of the formation's description that the bit drilled in the
+    /// window: `(layer index, measures)`, -1 above the formation's top.
+    pub layers: Vec<(i32, Summary)>,
+    /// Measures over the whole repetitions of a repeating formation: `(count, measures)`.
+    pub whole_periods: Option<(u32, Summary)>,
     /// Wall time of the simulation, s.
     pub wall_seconds: f64,
 }
@@ -55,10 +60,22 @@ pub fn run_with(
         sim.advance_to(t)?;
         row(t, &sim)?;
     }
+    let a = scenario.params.bit.radius;
+    let w = sim.window().expect("the scenario sets a window");
+    let layers = w
+        .per_layer
+        .iter()
+        .enumerate()
+        .filter(|(_, m)| m.duration() > 0.0)
+        .map(|(slot, m)| (slot as i32 - 1, m.summary(a)))
+        .collect();
+    let whole_periods = (w.periods > 0).then(|| (w.periods, w.whole_periods.summary(a)));
     Ok(RunReport {
         summary: sim.summary(),
         energy: *sim.energy(),
         window: scenario.window.unwrap_or((0.0, scenario.duration)),
+        layers,
+        whole_periods,
         wall_seconds: start.elapsed().as_secs_f64(),
     })
 }
@@ -111,12 +128,55 @@ pub fn summary_json(r: &RunReport) -> serde_json::Value {
             "stored_initial": e.stored_initial, "stored_final": e.stored,
         }),
     );
+    let layers: Vec<serde_json::Value> = r
+        .layers
+        .iter()
+        .map(|(k, s)| {
+            let mut v = serde_json::to_value(s).expect("plain data");
+            v.as_object_mut()
+                .expect("an object")
+                .insert("layer".into(), json!(k));
+            v
+        })
+        .collect();
+    m.insert("layers".into(), json!(layers));
+    if let Some((n, s)) = &r.whole_periods {
+        let mut v = serde_json::to_value(s).expect("plain data");
+        v.as_object_mut()
+            .expect("an object")
+            .insert("periods".into(), json!(n));
+        m.insert("whole_periods".into(), v);
+    }
     m.insert("wall_seconds".into(), json!(r.wall_seconds));
     v
 }
 
 /// The summary in display units (m/h, kN, kN m, rpm), one line a measure.
 pub fn display(r: &RunReport) -> String {
+    let mut text = display_one(r);
+    if r.layers.len() > 1 || r.whole_periods.is_some() {
+        for (k, s) in &r.layers {
+            text.push_str(&format!(
+                "\nlayer {k:>3}            ROP {:.3} m/h, efficiency {:.4}, cutting force ratio {:.4}, {:.1} s",
+                s.avg_rop * 3600.0,
+                s.efficiency,
+                s.cutting_force_ratio,
+                s.duration
+            ));
+        }
+        if let Some((n, s)) = &r.whole_periods {
+            text.push_str(&format!(
+                "\n{n} whole repetitions   ROP {:.3} m/h, efficiency {:.4}, cutting force ratio {:.4}",
+                s.avg_rop * 3600.0,
+                s.efficiency,
+                s.cutting_force_ratio
+            ));
+        }
+    }
+    text
+}
+
+fn display_one(r: &RunReport) -> String {
     let s = &r.summary;
     let e = &r.energy;
     let mse = s.mse.map_or("n/a (nothing drilled)".to_string(), |m| {

@@ -5,14 +5,16 @@
 pub mod bit_rock;
 pub mod formation;
 pub mod params;
+pub mod profile;
 pub mod stationary;
 pub mod string;
 pub mod surface;
 pub mod well;
 
 pub use bit_rock::{bit_rock_law, BitRockLaw};
-pub use formation::{Formation, Rock, RockUnderBit};
+pub use formation::{Formation, LayerSpan, Rock, RockUnderBit};
 pub use params::Params;
+pub use profile::Profile;
 pub use stationary::{stationary, Stationary};
 pub use string::StringModel;
 pub use surface::Surface;

@@ -66,8 +66,11 @@ pub struct BitParams {
     pub wearflat: f64,
     /// `bit.height`: bit profile height `b`, m. Default 0.222.
     pub height: f64,
-    /// `bit.profile`: 0 flat, 1 cone, 2 parabola. Default 1 (cone).
+    /// `bit.profile`: 0 flat, 1 cone, 2 parabola, 3 the table `profile_table`. Default 1 (cone).
     pub profile: i32,
+    /// `bit.profile_table`: JSON `[[rho, f], ...]` from `[0, 0]` to `[1, 1]`, monotone; used
+    /// when `profile` is 3. Default empty.
+    pub profile_table: String,
 }
 
 /// Homogeneous rock (used when no `formation` is given).
@@ -161,6 +164,7 @@ impl Default for Params {
                 wearflat: 0.6e-3,
                 height: 0.222,
                 profile: 1,
+                profile_table: String::new(),
             },
             rock: RockParams {
                 epsilon: 150e6,
@@ -234,16 +238,11 @@ impl Params {
         positive("bit.xi", b.xi)?;
         non_negative("bit.wearflat", b.wearflat)?;
         positive("bit.height", b.height)?;
-        if !(0..=2).contains(&b.profile) {
-            return Err(invalid(
-                "bit.profile",
-                b.profile as f64,
-                "must be 0 (flat), 1 (cone) or 2 (parabola)",
-            ));
-        }
+        super::profile::Profile::from_params(b.profile, &b.profile_table)?;
         positive("rock.epsilon", self.rock.epsilon)?;
         non_negative("rock.sigma", self.rock.sigma)?;
         non_negative("rock.mu", self.rock.mu)?;
+        super::formation::Formation::from_params(self)?;
         finite("well.inclination", w.inclination)?;
         if !(0.0..=std::f64::consts::FRAC_PI_2).contains(&w.inclination) {
             return Err(invalid(

@@ -134,7 +134,10 @@ mod tests {
             s.sweep(omega * t0, v * t0, omega * t1, v * t1);
             let tm = t1 + 0.5 * h;
             let got = v * tm - s.rock_ahead(omega * tm);
-            assert!((got - d).abs() < 1e-12 * d.max(1.0), "step {k}: {got} vs {d}");
+            assert!(
+                (got - d).abs() < 1e-12 * d.max(1.0),
+                "step {k}: {got} vs {d}"
+            );
         }
     }
 
@@ -153,6 +156,10 @@ mod tests {
         let mut s = Surface::stationary(16, SECTOR, 0.0, 0.0, 0.0);
         s.sweep(0.0, 0.0, 10.0 * SECTOR, 1.0);
         // Every node was last crossed during the final sector: depths above 0.9.
-        assert!(s.depth.iter().all(|&x| x > 0.9 && x <= 1.0), "{:?}", s.depth);
+        assert!(
+            s.depth.iter().all(|&x| x > 0.9 && x <= 1.0),
+            "{:?}",
+            s.depth
+        );
     }
 }

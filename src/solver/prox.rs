@@ -63,6 +63,10 @@ pub fn project_disc(x: f64, y: f64, radius: f64) -> (f64, f64) {
 /// accepted: far below what the change-based Gauss-Seidel stop guarantees on coupled rows.
 const POLISH_TOLERANCE: f64 = 1e-11;
 
+/// Proximal term of the polishing solve, relative to the largest diagonal of `G`: enough
+/// to make redundant sticking rows solvable, far below the residual it must meet.
+const PROXIMAL_WEIGHT: f64 = 1e-12;
+
 /// Outcome of one solve.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub struct SolveReport {
@@ -106,6 +110,43 @@ impl<const N: usize> ProxSolver<N> {
     /// The Delassus matrix.
     pub fn delassus(&self) -> &SMatrix<f64, N, N> {
         &self.g
+    }
+
+    /// Puts every impulse that lies within `tol` (of the largest) of a bound exactly on it,
+    /// the bounds of coupled rows taken at the final normal impulse. A caller that reads
+    /// "strictly inside" as "sticking" then never mistakes a slipping row, left a rounding
+    /// error inside its moving bound, for a stuck one.
+    fn snap_to_bounds(&self, sets: &[RowSet; N], lambda: &mut [f64; N], tol: f64) {
+        let size = lambda.iter().fold(0.0f64, |m, l| m.max(l.abs()));
+        let near = tol * size;
+        for i in 0..N {
+            let (lo, hi) = match sets[i] {
+                RowSet::Interval { lo, hi } => (lo, hi),
+                RowSet::Coupled {
+                    normal,
+                    beta,
+                    lo_offset,
+                    hi_offset,
+                } => (
+                    lo_offset - beta * lambda[normal],
+                    hi_offset + beta * lambda[normal],
+                ),
+                RowSet::Disc { radius } => {
+                    let norm = lambda[i].hypot(lambda[i + 1]);
+                    if norm > 0.0 && (norm - radius).abs() <= near {
+                        lambda[i] *= radius / norm;
+                        lambda[i + 1] *= radius / norm;
+                    }
+                    continue;
+                }
+                RowSet::Inactive | RowSet::DiscSecond => continue,
+            };
+            if (lambda[i] - hi).abs() <= near {
+                lambda[i] = hi;
+            } else if (lambda[i] - lo).abs() <= near {
+                lambda[i] = lo;
+            }
+        }
     }
 
     /// `gamma_i = b_i + (G lambda)_i`.
@@ -156,32 +197,90 @@ impl<const N: usize> ProxSolver<N> {
     /// Takes the rows strictly inside their sets as equalities `gamma_i = 0` and the rows on
     /// a bound as that bound (a coupled row's bound moves with its normal impulse, so it is
     /// the linear equation `Lambda_i = offset +- beta Lambda_n`), solves that linear system
-    /// exactly, and keeps the result if it satisfies every law to `tol` of the largest impulse.
+    /// exactly, and keeps the result if it satisfies every law to `tol` of the largest
+    /// impulse. A sliding disc is held on its rim, re-aimed against the slip the solve gives,
+    /// a few times over.
     fn polish(&self, b: &[f64; N], sets: &[RowSet; N], lambda: &mut [f64; N], tol: f64) -> bool {
-        // Row equations a x = rhs, built on the stack.
+        // At a stick-slip transition a disc may sit on its rim with next to no slip while
+        // the law wants it stuck: try that reading too.
+        if let Some((candidate, _)) = self.solve_active_set(b, sets, lambda, true) {
+            let size = candidate.iter().fold(0.0f64, |m, l| m.max(l.abs()));
+            if self.residual(b, sets, &candidate) <= tol * size {
+                *lambda = candidate;
+                return true;
+            }
+        }
+        let mut guess = *lambda;
+        for _ in 0..8 {
+            let (candidate, sliding) = match self.solve_active_set(b, sets, &guess, false) {
+                Some(x) => x,
+                None => return false,
+            };
+            let size = candidate.iter().fold(0.0f64, |m, l| m.max(l.abs()));
+            if self.residual(b, sets, &candidate) <= tol * size {
+                *lambda = candidate;
+                return true;
+            }
+            if !sliding {
+                return false;
+            }
+            guess = candidate;
+            for i in 0..N {
+                if let RowSet::Disc { radius } = sets[i] {
+                    let (gx, gy) = (
+                        self.gamma(b, &candidate, i),
+                        self.gamma(b, &candidate, i + 1),
+                    );
+                    let speed = gx.hypot(gy);
+                    if candidate[i].hypot(candidate[i + 1]) >= radius && speed > 0.0 {
+                        guess[i] = -radius * gx / speed;
+                        guess[i + 1] = -radius * gy / speed;
+                    }
+                }
+            }
+        }
+        false
+    }
+
+    /// The linear solve of [`Self::polish`] for the active set of `guess` (discs on their
+    /// rim taken as stuck if `rim_sticks`); also says whether some disc slides (is held on
+    /// its rim). Solved for the correction from `guess`, with a tiny proximal term on the
+    /// equality rows: sticking rows can outnumber the degrees of freedom (a stuck bit and
+    /// two stuck stabilizers), and then the correction nearest the Gauss-Seidel iterate is
+    /// the one wanted.
+    fn solve_active_set(
+        &self,
+        b: &[f64; N],
+        sets: &[RowSet; N],
+        guess: &[f64; N],
+        rim_sticks: bool,
+    ) -> Option<([f64; N], bool)> {
+        let lambda = guess;
+        let scale = (0..N).fold(0.0f64, |m, i| m.max(self.g[(i, i)]));
+        let proximal = PROXIMAL_WEIGHT * scale;
+        // Row equations a dx = rhs for the correction dx, built on the stack.
         let mut a = [[0.0; N]; N];
         let mut rhs = [0.0; N];
-        let mut any_interior = false;
+        let mut sliding = false;
         let equality = |a: &mut [[f64; N]; N], rhs: &mut [f64; N], i: usize| {
-            rhs[i] = -b[i];
+            rhs[i] = -self.gamma(b, lambda, i);
             for j in 0..N {
                 a[i][j] = self.g[(i, j)];
             }
+            a[i][i] += proximal;
         };
         let mut i = 0;
         while i < N {
             match sets[i] {
                 RowSet::Inactive | RowSet::DiscSecond => {
                     a[i][i] = 1.0;
-                    rhs[i] = 0.0;
+                    rhs[i] = -lambda[i];
                 }
                 RowSet::Interval { lo, hi } => {
                     if lambda[i] > lo && lambda[i] < hi {
                         equality(&mut a, &mut rhs, i);
-                        any_interior = true;
                     } else {
                         a[i][i] = 1.0;
-                        rhs[i] = lambda[i];
                     }
                 }
                 RowSet::Coupled {
@@ -194,46 +293,37 @@ impl<const N: usize> ProxSolver<N> {
                     if lambda[i] >= hi_offset + bound {
                         a[i][i] = 1.0;
                         a[i][normal] -= beta;
-                        rhs[i] = hi_offset;
+                        rhs[i] = hi_offset + bound - lambda[i];
                     } else if lambda[i] <= lo_offset - bound {
                         a[i][i] = 1.0;
                         a[i][normal] += beta;
-                        rhs[i] = lo_offset;
+                        rhs[i] = lo_offset - bound - lambda[i];
                     } else {
                         equality(&mut a, &mut rhs, i);
-                        any_interior = true;
                     }
                 }
                 RowSet::Disc { radius } => {
-                    if lambda[i].hypot(lambda[i + 1]) < radius {
+                    if rim_sticks || lambda[i].hypot(lambda[i + 1]) < radius {
                         equality(&mut a, &mut rhs, i);
                         equality(&mut a, &mut rhs, i + 1);
-                        any_interior = true;
                     } else {
-                        // Sliding: held at the current impulse; the residual check decides.
+                        sliding = true;
                         a[i][i] = 1.0;
-                        rhs[i] = lambda[i];
                         a[i + 1][i + 1] = 1.0;
-                        rhs[i + 1] = lambda[i + 1];
                     }
                     i += 1;
                 }
             }
             i += 1;
         }
-        if !any_interior || !solve_dense(&mut a, &mut rhs) {
-            return false;
+        if !solve_dense(&mut a, &mut rhs) {
+            return None;
         }
-        let candidate = rhs;
-        let size = candidate.iter().fold(0.0f64, |m, l| m.max(l.abs()));
-        if candidate.iter().all(|x| x.is_finite())
-            && self.residual(b, sets, &candidate) <= tol * size
-        {
-            *lambda = candidate;
-            true
-        } else {
-            false
+        let mut x = *lambda;
+        for (xi, d) in x.iter_mut().zip(rhs) {
+            *xi += d;
         }
+        x.iter().all(|v| v.is_finite()).then_some((x, sliding))
     }
 
     /// Solves for `lambda` (warm-started from its content) with `gamma = b + G lambda`.
@@ -303,18 +393,15 @@ impl<const N: usize> ProxSolver<N> {
             for l in lambda.iter() {
                 size = size.max(l.abs());
             }
-            if change <= tol * size || size == 0.0 {
-                return SolveReport {
-                    sweeps,
-                    converged: true,
-                };
-            }
             // Strongly coupled rows (a stuck bit on a tool resting on its stop) make
             // Gauss-Seidel crawl; once it has found which rows stick, solve those exactly.
-            if sweeps.is_power_of_two()
-                && sweeps >= 2
-                && self.polish(b, sets, lambda, tol.max(POLISH_TOLERANCE))
-            {
+            let done = change <= tol * size
+                || size == 0.0
+                || (sweeps.is_power_of_two()
+                    && sweeps >= 2
+                    && self.polish(b, sets, lambda, tol.max(POLISH_TOLERANCE)));
+            if done {
+                self.snap_to_bounds(sets, lambda, tol.max(POLISH_TOLERANCE));
                 return SolveReport {
                     sweeps,
                     converged: true,
@@ -381,12 +468,18 @@ mod tests {
         // Strongly coupled SPD pair: plain Gauss-Seidel converges at rate 0.98.
         let g = SMatrix::<f64, 2, 2>::new(1.0, 0.99, 0.99, 1.0);
         let solver = ProxSolver::new(g);
-        let sets = [RowSet::Interval { lo: 0.0, hi: 1.0 }, RowSet::Interval { lo: -0.5, hi: 0.5 }];
+        let sets = [
+            RowSet::Interval { lo: 0.0, hi: 1.0 },
+            RowSet::Interval { lo: -0.5, hi: 0.5 },
+        ];
         for b in [[-0.3, 0.2], [-3.0, 1.0], [0.4, -0.1], [-0.2, -0.3]] {
             let mut lambda = [0.0; 2];
             let rep = solver.solve(&b, &sets, &mut lambda, 1e-13, 200);
             assert!(rep.converged, "{b:?}");
-            assert!(solver.residual(&b, &sets, &lambda) < 1e-10, "{b:?} -> {lambda:?}");
+            assert!(
+                solver.residual(&b, &sets, &lambda) < 1e-10,
+                "{b:?} -> {lambda:?}"
+            );
             // Independent check: gamma = b + G lambda satisfies complementarity per row.
             for i in 0..2 {
                 let gamma = b[i] + g[(i, 0)] * lambda[0] + g[(i, 1)] * lambda[1];
@@ -412,17 +505,31 @@ mod tests {
         let sets = [RowSet::Disc { radius: 1.0 }, RowSet::DiscSecond];
         // Small free slip: friction stops it, impulse inside the disc.
         let mut l = [0.0; 2];
-        assert!(solver.solve(&[0.1, -0.2], &sets, &mut l, 1e-14, 500).converged);
+        assert!(
+            solver
+                .solve(&[0.1, -0.2], &sets, &mut l, 1e-14, 500)
+                .converged
+        );
         assert!(l[0].hypot(l[1]) < 1.0);
-        let gamma = [0.1 + 2.0 * l[0] + 0.3 * l[1], -0.2 + 0.3 * l[0] + 1.0 * l[1]];
+        let gamma = [
+            0.1 + 2.0 * l[0] + 0.3 * l[1],
+            -0.2 + 0.3 * l[0] + 1.0 * l[1],
+        ];
         assert!(gamma[0].abs() < 1e-10 && gamma[1].abs() < 1e-10);
         // Large slip: on the boundary, opposite to the remaining slip velocity.
         let mut l = [0.0; 2];
-        assert!(solver.solve(&[5.0, 3.0], &sets, &mut l, 1e-14, 5000).converged);
+        assert!(
+            solver
+                .solve(&[5.0, 3.0], &sets, &mut l, 1e-14, 5000)
+                .converged
+        );
         assert!((l[0].hypot(l[1]) - 1.0).abs() < 1e-12);
         let gamma = [5.0 + 2.0 * l[0] + 0.3 * l[1], 3.0 + 0.3 * l[0] + 1.0 * l[1]];
         let cross = l[0] * gamma[1] - l[1] * gamma[0];
         let dot = l[0] * gamma[0] + l[1] * gamma[1];
-        assert!(cross.abs() < 1e-9 && dot < 0.0, "impulse {l:?} vs slip {gamma:?}");
+        assert!(
+            cross.abs() < 1e-9 && dot < 0.0,
+            "impulse {l:?} vs slip {gamma:?}"
+        );
     }
 }
