@@ -1,1 +1,35 @@
-fn main() {}
+//! Build script: runs cbindgen on `src/fmi` and writes the C header to `OUT_DIR/drillsim.h`
+//! (exposed as `drillsim::fmi::GENERATED_HEADER`). It never touches `include/`: the
+//! committed `include/drillsim.h` is compared with this output by `tests/header.rs`, and
+//! refreshed with `cargo run --release -- fmu --write-generated`.
+
+use std::path::PathBuf;
+
+fn main() {
+    for p in ["build.rs", "cbindgen.toml", "src/fmi"] {
+        println!("cargo:rerun-if-changed={p}");
+    }
+    let root = PathBuf::from(std::env::var("CARGO_MANIFEST_DIR").expect("set by cargo"));
+    let out = PathBuf::from(std::env::var("OUT_DIR").expect("set by cargo")).join("drillsim.h");
+    let generated = cbindgen::Config::from_file(root.join("cbindgen.toml"))
+        .map_err(|e| e.to_string())
+        .and_then(|config| {
+            cbindgen::Builder::new()
+                .with_config(config)
+                .with_src(root.join("src/fmi/mod.rs"))
+                .with_src(root.join("src/fmi/types.rs"))
+                .generate()
+                .map_err(|e| e.to_string())
+        });
+    match generated {
+        Ok(bindings) => {
+            bindings.write_to_file(&out);
+        }
+        Err(e) => {
+            // Keep the crate building; the header test then fails with this message.
+            println!("cargo:warning=cbindgen failed: {e}");
+            std::fs::write(&out, format!("#error \"cbindgen failed: {e}\"\n"))
+                .expect("OUT_DIR is writable");
+        }
+    }
+}

@@ -16,7 +16,26 @@ if [ ! -x .venv/bin/python ]; then
 fi
 .venv/bin/python -m pip install --quiet --disable-pip-version-check -r python_tests/requirements.txt
 
-if [ -d python_tests ] && ls python_tests/test_*.py >/dev/null 2>&1; then
-  echo "== Python: pytest against the packaged FMU"
-  .venv/bin/python -m pytest -q python_tests
+echo "== FMU: package target/DrillString.fmu"
+cargo run --release --locked --quiet -- fmu --out target/DrillString.fmu
+GUID=$(.venv/bin/python -c "from fmpy import read_model_description as r; print(r('target/DrillString.fmu').guid)")
+FMI_HEADERS=$(.venv/bin/python -c "import fmpy, os; print(os.path.join(os.path.dirname(fmpy.__file__), 'c-code'))")
+
+echo "== C: drillsim.h with the standard's fmi2Functions.h in one unit; the C API under valgrind"
+gcc -std=c11 -Wall -Wextra -Werror -Iinclude -I"$FMI_HEADERS" tests/c/fmu_c_api.c \
+  -Ltarget/release -ldrillsim -Wl,-rpath,"$PWD/target/release" -lm -o target/fmu_c_api
+if ! command -v valgrind >/dev/null 2>&1 && [ "$(id -u)" = 0 ] && command -v apt-get >/dev/null 2>&1; then
+  apt-get install -y -qq valgrind >/dev/null || true
 fi
+if command -v valgrind >/dev/null 2>&1; then
+  valgrind -q --error-exitcode=1 --leak-check=full --errors-for-leak-kinds=definite,indirect \
+    target/fmu_c_api "$GUID" >target/fmu_c_api.log
+else
+  echo "warning: valgrind not available; running the C test without it"
+  target/fmu_c_api "$GUID" >target/fmu_c_api.log
+fi
+tail -n 1 target/fmu_c_api.log
+
+echo "== Python: pytest against the packaged FMU"
+DRILLSIM_FMU="$PWD/target/DrillString.fmu" DRILLSIM_BIN="$PWD/target/release/drillsim" \
+  .venv/bin/python -m pytest -q python_tests

@@ -1,6 +1,7 @@
 //! The command line: `simulate` runs a scenario; more subcommands (sweeps, studies, FMU
 //! packaging) live beside it, one file each.
 
+pub mod fmu;
 pub mod simulate;
 
 use crate::scenario::Scenario;
@@ -29,12 +30,15 @@ pub enum Command {
         #[arg(long, default_value = "out")]
         out: PathBuf,
     },
+    /// Package DrillString.fmu, or refresh the committed generated files.
+    Fmu(fmu::FmuArgs),
 }
 
 /// Runs the command line; returns the process exit code.
 pub fn main() -> i32 {
     let cli = Cli::parse();
     match cli.command {
+        Command::Fmu(args) => fmu::run(args),
         Command::Simulate { scenario, out } => {
             let sc = match &scenario {
                 Some(path) => Scenario::from_file(path),

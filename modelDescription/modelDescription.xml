@@ -1,0 +1,404 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription
+  fmiVersion="2.0"
+  modelName="DrillString"
+  guid="{a6c77ab9-390d-b912-c13f-ba1418f19f8d}"
+  description="Lumped axial-torsional drill-string dynamics: benchmark (BM) and downhole-regulator (DR) models"
+  version="0.1.0"
+  generationTool="drillsim 0.1.0">
+  <CoSimulation
+    modelIdentifier="DrillString"
+    canHandleVariableCommunicationStepSize="true"
+    canInterpolateInputs="true"
+    maxOutputDerivativeOrder="0"
+    canRunAsynchronuously="false"
+    canBeInstantiatedOnlyOncePerProcess="false"
+    canNotUseMemoryManagementFunctions="true"
+    canGetAndSetFMUstate="true"
+    canSerializeFMUstate="true"
+    providesDirectionalDerivative="false"/>
+  <UnitDefinitions>
+    <Unit name="N">
+      <BaseUnit kg="1" m="1" s="-2"/>
+      <DisplayUnit name="kN" factor="0.001"/>
+    </Unit>
+    <Unit name="N.m">
+      <BaseUnit kg="1" m="2" s="-2"/>
+      <DisplayUnit name="kN.m" factor="0.001"/>
+    </Unit>
+    <Unit name="m">
+      <BaseUnit m="1"/>
+      <DisplayUnit name="mm" factor="1000.0"/>
+    </Unit>
+    <Unit name="m/s">
+      <BaseUnit m="1" s="-1"/>
+      <DisplayUnit name="m/h" factor="3600.0"/>
+    </Unit>
+    <Unit name="rad/s">
+      <BaseUnit s="-1" rad="1"/>
+      <DisplayUnit name="rpm" factor="9.549296585513721"/>
+    </Unit>
+    <Unit name="rad">
+      <BaseUnit rad="1"/>
+      <DisplayUnit name="deg" factor="57.29577951308232"/>
+    </Unit>
+    <Unit name="kg">
+      <BaseUnit kg="1"/>
+    </Unit>
+    <Unit name="kg.m2">
+      <BaseUnit kg="1" m="2"/>
+    </Unit>
+    <Unit name="N.m/rad">
+      <BaseUnit kg="1" m="2" s="-2" rad="-1"/>
+    </Unit>
+    <Unit name="N.s/m">
+      <BaseUnit kg="1" s="-1"/>
+    </Unit>
+    <Unit name="N.m.s/rad">
+      <BaseUnit kg="1" m="2" s="-1" rad="-1"/>
+    </Unit>
+    <Unit name="kg/m3">
+      <BaseUnit kg="1" m="-3"/>
+    </Unit>
+    <Unit name="N/m">
+      <BaseUnit kg="1" s="-2"/>
+    </Unit>
+    <Unit name="Pa">
+      <BaseUnit kg="1" m="-1" s="-2"/>
+      <DisplayUnit name="MPa" factor="1e-6"/>
+    </Unit>
+    <Unit name="J">
+      <BaseUnit kg="1" m="2" s="-2"/>
+      <DisplayUnit name="MJ" factor="1e-6"/>
+    </Unit>
+    <Unit name="s">
+      <BaseUnit s="1"/>
+    </Unit>
+  </UnitDefinitions>
+  <LogCategories>
+    <Category name="logEvents" description="Stick, slip, lift-off, touch-down and layer entry of the bit"/>
+    <Category name="logStatusError" description="Rejected calls and failed steps (on unless switched off)"/>
+    <Category name="logAll" description="Every FMI call"/>
+  </LogCategories>
+  <DefaultExperiment startTime="0.0" stopTime="60.0" stepSize="0.01"/>
+  <ModelVariables>
+    <!-- 1 -->
+    <ScalarVariable name="hookload" valueReference="0" description="Hook load H_0" causality="input" variability="continuous">
+      <Real unit="N" displayUnit="kN" start="420000.0"/>
+    </ScalarVariable>
+    <!-- 2 -->
+    <ScalarVariable name="topdrive.speed" valueReference="1" description="Top-drive angular velocity Omega_0" causality="input" variability="continuous">
+      <Real unit="rad/s" displayUnit="rpm" start="8.377580409572781"/>
+    </ScalarVariable>
+    <!-- 3 -->
+    <ScalarVariable name="regulator.enabled" valueReference="100" description="true: downhole-regulator (DR) model; false: benchmark model (BM), regulator locked" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="true"/>
+    </ScalarVariable>
+    <!-- 4 -->
+    <ScalarVariable name="string.M_a" valueReference="101" description="Mass above the regulator" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" start="62090.0"/>
+    </ScalarVariable>
+    <!-- 5 -->
+    <ScalarVariable name="string.M_b" valueReference="102" description="Mass below the regulator" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" start="4497.0"/>
+    </ScalarVariable>
+    <!-- 6 -->
+    <ScalarVariable name="string.I_a" valueReference="103" description="Inertia above the regulator" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" start="124.2"/>
+    </ScalarVariable>
+    <!-- 7 -->
+    <ScalarVariable name="string.I_b" valueReference="104" description="Inertia below the regulator" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" start="19.4"/>
+    </ScalarVariable>
+    <!-- 8 -->
+    <ScalarVariable name="string.C_p" valueReference="105" description="Pipe torsional stiffness" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m/rad" start="628.3"/>
+    </ScalarVariable>
+    <!-- 9 -->
+    <ScalarVariable name="string.D_a" valueReference="106" description="Axial damping" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.s/m" start="1200000.0"/>
+    </ScalarVariable>
+    <!-- 10 -->
+    <ScalarVariable name="string.D_ta" valueReference="107" description="Torsional damping above the regulator" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m.s/rad" start="50.0"/>
+    </ScalarVariable>
+    <!-- 11 -->
+    <ScalarVariable name="string.D_tb" valueReference="108" description="Torsional damping below the regulator" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m.s/rad" start="10.0"/>
+    </ScalarVariable>
+    <!-- 12 -->
+    <ScalarVariable name="mud.density" valueReference="109" description="Drilling mud density" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg/m3" start="1200.0"/>
+    </ScalarVariable>
+    <!-- 13 -->
+    <ScalarVariable name="string.steel_density" valueReference="110" description="Steel density" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg/m3" start="7850.0"/>
+    </ScalarVariable>
+    <!-- 14 -->
+    <ScalarVariable name="regulator.lead" valueReference="111" description="Helical spline lead h_b (per turn)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="1.0"/>
+    </ScalarVariable>
+    <!-- 15 -->
+    <ScalarVariable name="regulator.K" valueReference="112" description="Regulator spring stiffness K_b" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" start="1000000.0"/>
+    </ScalarVariable>
+    <!-- 16 -->
+    <ScalarVariable name="regulator.F_pre" valueReference="113" description="Regulator spring preload" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N" displayUnit="kN" start="150000.0"/>
+    </ScalarVariable>
+    <!-- 17 -->
+    <ScalarVariable name="regulator.D" valueReference="114" description="Regulator damper D_b" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.s/m" start="50000.0"/>
+    </ScalarVariable>
+    <!-- 18 -->
+    <ScalarVariable name="regulator.stroke" valueReference="115" description="Regulator stroke c_max" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.15"/>
+    </ScalarVariable>
+    <!-- 19 -->
+    <ScalarVariable name="bit.radius" valueReference="116" description="Bit radius a" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.1111"/>
+    </ScalarVariable>
+    <!-- 20 -->
+    <ScalarVariable name="bit.blades" valueReference="117" description="Number of blades n" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="4"/>
+    </ScalarVariable>
+    <!-- 21 -->
+    <ScalarVariable name="bit.zeta" valueReference="118" description="Inclination of the cutting force zeta" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0.7"/>
+    </ScalarVariable>
+    <!-- 22 -->
+    <ScalarVariable name="bit.xi" valueReference="119" description="Orientation of the wear-flat contact force xi" causality="parameter" variability="fixed" initial="exact">
+      <Real start="1.0"/>
+    </ScalarVariable>
+    <!-- 23 -->
+    <ScalarVariable name="bit.wearflat" valueReference="120" description="Wear-flat length l" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.0006"/>
+    </ScalarVariable>
+    <!-- 24 -->
+    <ScalarVariable name="bit.height" valueReference="121" description="Bit profile height b" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.222"/>
+    </ScalarVariable>
+    <!-- 25 -->
+    <ScalarVariable name="bit.profile" valueReference="122" description="Bit profile: 0 flat, 1 cone, 2 parabola, 3 table (bit.profile_table)" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="1"/>
+    </ScalarVariable>
+    <!-- 26 -->
+    <ScalarVariable name="rock.epsilon" valueReference="123" description="Intrinsic specific energy of homogeneous rock" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Pa" displayUnit="MPa" start="150000000.0"/>
+    </ScalarVariable>
+    <!-- 27 -->
+    <ScalarVariable name="rock.sigma" valueReference="124" description="Wear-flat contact pressure of homogeneous rock" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Pa" displayUnit="MPa" start="150000000.0"/>
+    </ScalarVariable>
+    <!-- 28 -->
+    <ScalarVariable name="rock.mu" valueReference="125" description="Wear-flat friction coefficient of homogeneous rock" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0.75"/>
+    </ScalarVariable>
+    <!-- 29 -->
+    <ScalarVariable name="formation" valueReference="126" description="Layered formation as JSON (empty: homogeneous rock.*)" causality="parameter" variability="fixed" initial="exact">
+      <String start=""/>
+    </ScalarVariable>
+    <!-- 30 -->
+    <ScalarVariable name="well.inclination" valueReference="127" description="Well inclination Theta" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="0.0"/>
+    </ScalarVariable>
+    <!-- 31 -->
+    <ScalarVariable name="well.delta" valueReference="128" description="Share Delta of the normal force on the upper stabilizer" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0.5"/>
+    </ScalarVariable>
+    <!-- 32 -->
+    <ScalarVariable name="well.mu_w" valueReference="129" description="Stabilizer-wall friction coefficient" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0.25"/>
+    </ScalarVariable>
+    <!-- 33 -->
+    <ScalarVariable name="well.stabilizer_radius" valueReference="130" description="Stabilizer radius r_s" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.108"/>
+    </ScalarVariable>
+    <!-- 34 -->
+    <ScalarVariable name="well.M_ds" valueReference="131" description="Mass of the inclined string section" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" start="20000.0"/>
+    </ScalarVariable>
+    <!-- 35 -->
+    <ScalarVariable name="solver.step" valueReference="132" description="Internal time step" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" start="0.0001"/>
+    </ScalarVariable>
+    <!-- 36 -->
+    <ScalarVariable name="solver.surface_cells" valueReference="133" description="Cells of the bottom-hole surface on one blade sector" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="4096"/>
+    </ScalarVariable>
+    <!-- 37 -->
+    <ScalarVariable name="solver.tolerance" valueReference="134" description="Relative tolerance of the prox Gauss-Seidel iteration" causality="parameter" variability="fixed" initial="exact">
+      <Real start="1e-13"/>
+    </ScalarVariable>
+    <!-- 38 -->
+    <ScalarVariable name="solver.max_iterations" valueReference="135" description="Cap on Gauss-Seidel sweeps per step" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="200"/>
+    </ScalarVariable>
+    <!-- 39 -->
+    <ScalarVariable name="bit.profile_table" valueReference="136" description="Bit profile as JSON [[rho, f], ...] from [0, 0] to [1, 1], used when bit.profile = 3" causality="parameter" variability="fixed" initial="exact">
+      <String start=""/>
+    </ScalarVariable>
+    <!-- 40 -->
+    <ScalarVariable name="bit.depth" valueReference="200" description="Bit axial position U_b" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 41 -->
+    <ScalarVariable name="bit.rop" valueReference="201" description="Bit axial velocity (rate of penetration)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s" displayUnit="m/h"/>
+    </ScalarVariable>
+    <!-- 42 -->
+    <ScalarVariable name="bit.speed" valueReference="202" description="Bit angular velocity" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="rpm"/>
+    </ScalarVariable>
+    <!-- 43 -->
+    <ScalarVariable name="bit.wob" valueReference="203" description="Weight on bit W" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <!-- 44 -->
+    <ScalarVariable name="bit.wob_cutting" valueReference="204" description="Cutting weight on bit W_c" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <!-- 45 -->
+    <ScalarVariable name="bit.wob_contact" valueReference="205" description="Wear-flat contact force W_f" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <!-- 46 -->
+    <ScalarVariable name="bit.tob" valueReference="206" description="Torque on bit T" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m" displayUnit="kN.m"/>
+    </ScalarVariable>
+    <!-- 47 -->
+    <ScalarVariable name="bit.tob_cutting" valueReference="207" description="Cutting torque T_c" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m" displayUnit="kN.m"/>
+    </ScalarVariable>
+    <!-- 48 -->
+    <ScalarVariable name="bit.tob_friction" valueReference="208" description="Wear-flat friction torque T_f" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m" displayUnit="kN.m"/>
+    </ScalarVariable>
+    <!-- 49 -->
+    <ScalarVariable name="bit.depth_of_cut" valueReference="209" description="Depth of cut per blade d" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <!-- 50 -->
+    <ScalarVariable name="bit.stuck" valueReference="210" description="Bit torsionally stuck" causality="output" variability="discrete" initial="calculated">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- 51 -->
+    <ScalarVariable name="bit.off_bottom" valueReference="211" description="Bit off bottom (no contact)" causality="output" variability="discrete" initial="calculated">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- 52 -->
+    <ScalarVariable name="surface.torque" valueReference="212" description="Pipe torque at the top drive" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m" displayUnit="kN.m"/>
+    </ScalarVariable>
+    <!-- 53 -->
+    <ScalarVariable name="regulator.contraction" valueReference="213" description="Regulator contraction c" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <!-- 54 -->
+    <ScalarVariable name="formation.layer" valueReference="214" description="Index of the layer at the bit tip (-1 above the formation&apos;s top)" causality="output" variability="discrete" initial="calculated">
+      <Integer/>
+    </ScalarVariable>
+    <!-- 55 -->
+    <ScalarVariable name="avg.rop" valueReference="215" description="Average ROP since initialization" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s" displayUnit="m/h"/>
+    </ScalarVariable>
+    <!-- 56 -->
+    <ScalarVariable name="avg.efficiency" valueReference="216" description="Drilling efficiency since initialization" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <!-- 57 -->
+    <ScalarVariable name="avg.mse" valueReference="217" description="Mechanical specific energy since initialization" causality="output" variability="continuous" initial="calculated">
+      <Real unit="Pa" displayUnit="MPa"/>
+    </ScalarVariable>
+    <!-- 58 -->
+    <ScalarVariable name="energy.input" valueReference="218" description="Work of the top drive and of gravity less hookload" causality="output" variability="continuous" initial="calculated">
+      <Real unit="J" displayUnit="MJ"/>
+    </ScalarVariable>
+    <!-- 59 -->
+    <ScalarVariable name="energy.dissipated" valueReference="219" description="Energy dissipated" causality="output" variability="continuous" initial="calculated">
+      <Real unit="J" displayUnit="MJ"/>
+    </ScalarVariable>
+    <!-- 60 -->
+    <ScalarVariable name="energy.stored" valueReference="220" description="Kinetic and elastic energy" causality="output" variability="continuous" initial="calculated">
+      <Real unit="J" displayUnit="MJ"/>
+    </ScalarVariable>
+    <!-- 61 -->
+    <ScalarVariable name="formation.boundary_radius" valueReference="221" description="Radius (over the bit radius) inside which the blade is in the tip&apos;s layer" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <!-- 62 -->
+    <ScalarVariable name="stabilizer.upper_axial" valueReference="222" description="Axial friction force on the upper stabilizer" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <!-- 63 -->
+    <ScalarVariable name="stabilizer.upper_tangential" valueReference="223" description="Tangential friction force on the upper stabilizer" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <!-- 64 -->
+    <ScalarVariable name="stabilizer.lower_axial" valueReference="224" description="Axial friction force on the lower stabilizer" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <!-- 65 -->
+    <ScalarVariable name="stabilizer.lower_tangential" valueReference="225" description="Tangential friction force on the lower stabilizer" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+  </ModelVariables>
+  <ModelStructure>
+    <Outputs>
+      <Unknown index="40"/>
+      <Unknown index="41"/>
+      <Unknown index="42"/>
+      <Unknown index="43"/>
+      <Unknown index="44"/>
+      <Unknown index="45"/>
+      <Unknown index="46"/>
+      <Unknown index="47"/>
+      <Unknown index="48"/>
+      <Unknown index="49"/>
+      <Unknown index="50"/>
+      <Unknown index="51"/>
+      <Unknown index="52"/>
+      <Unknown index="53"/>
+      <Unknown index="54"/>
+      <Unknown index="55"/>
+      <Unknown index="56"/>
+      <Unknown index="57"/>
+      <Unknown index="58"/>
+      <Unknown index="59"/>
+      <Unknown index="60"/>
+      <Unknown index="61"/>
+      <Unknown index="62"/>
+      <Unknown index="63"/>
+      <Unknown index="64"/>
+      <Unknown index="65"/>
+    </Outputs>
+    <InitialUnknowns>
+      <Unknown index="40"/>
+      <Unknown index="41"/>
+      <Unknown index="42"/>
+      <Unknown index="43"/>
+      <Unknown index="44"/>
+      <Unknown index="45"/>
+      <Unknown index="46"/>
+      <Unknown index="47"/>
+      <Unknown index="48"/>
+      <Unknown index="49"/>
+      <Unknown index="50"/>
+      <Unknown index="51"/>
+      <Unknown index="52"/>
+      <Unknown index="53"/>
+      <Unknown index="54"/>
+      <Unknown index="55"/>
+      <Unknown index="56"/>
+      <Unknown index="57"/>
+      <Unknown index="58"/>
+      <Unknown index="59"/>
+      <Unknown index="60"/>
+      <Unknown index="61"/>
+      <Unknown index="62"/>
+      <Unknown index="63"/>
+      <Unknown index="64"/>
+      <Unknown index="65"/>
+    </InitialUnknowns>
+  </ModelStructure>
+</fmiModelDescription>

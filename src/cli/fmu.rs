@@ -1,0 +1,81 @@
+//! `drillsim fmu`: packages `DrillString.fmu` (the in-process `modelDescription.xml` and
+//! the `libdrillsim.so` next to this executable), and `--write-generated` refreshes the
+//! committed generated files `include/drillsim.h` and `modelDescription/modelDescription.xml`
+//! that `tests/header.rs` and `tests/model_description.rs` compare against.
+
+use crate::fmi::{package, xml, GENERATED_HEADER};
+use clap::Args;
+use std::path::{Path, PathBuf};
+
+/// Flags of `drillsim fmu`.
+#[derive(Args, Debug)]
+pub struct FmuArgs {
+    /// Where to write the FMU (default DrillString.fmu unless only --write-generated).
+    #[arg(long)]
+    pub out: Option<PathBuf>,
+    /// The shared library to package (default: libdrillsim.so beside this executable).
+    #[arg(long)]
+    pub library: Option<PathBuf>,
+    /// Rewrite include/drillsim.h and modelDescription/modelDescription.xml in the source
+    /// tree this binary was built from.
+    #[arg(long)]
+    pub write_generated: bool,
+}
+
+fn write(path: &Path, bytes: &[u8]) -> Result<(), String> {
+    if let Some(dir) = path.parent() {
+        std::fs::create_dir_all(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
+    }
+    std::fs::write(path, bytes).map_err(|e| format!("{}: {e}", path.display()))
+}
+
+fn library_beside_exe() -> Result<PathBuf, String> {
+    let exe = std::env::current_exe().map_err(|e| format!("cannot locate this executable: {e}"))?;
+    let dir = exe.parent().ok_or("the executable has no folder")?;
+    Ok(dir.join("libdrillsim.so"))
+}
+
+/// Runs the subcommand; returns the exit code.
+pub fn run(args: FmuArgs) -> i32 {
+    match run_inner(args) {
+        Ok(()) => 0,
+        Err(e) => {
+            eprintln!("error: {e}");
+            2
+        }
+    }
+}
+
+fn run_inner(args: FmuArgs) -> Result<(), String> {
+    if args.write_generated {
+        let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+        let header = root.join("include/drillsim.h");
+        let md = root.join("modelDescription/modelDescription.xml");
+        write(&header, GENERATED_HEADER.as_bytes())?;
+        write(&md, xml::model_description().as_bytes())?;
+        println!("wrote {} and {}", header.display(), md.display());
+        if args.out.is_none() {
+            return Ok(());
+        }
+    }
+    let out = args.out.unwrap_or_else(|| PathBuf::from("DrillString.fmu"));
+    let lib = match args.library {
+        Some(p) => p,
+        None => library_beside_exe()?,
+    };
+    let so = std::fs::read(&lib).map_err(|e| {
+        format!(
+            "{}: {e} (build it with `cargo build --release`, or pass --library)",
+            lib.display()
+        )
+    })?;
+    let bytes = package::fmu(&so).map_err(|e| e.to_string())?;
+    write(&out, &bytes)?;
+    println!(
+        "wrote {} ({} bytes, GUID {})",
+        out.display(),
+        bytes.len(),
+        xml::guid()
+    );
+    Ok(())
+}

@@ -1,0 +1,129 @@
+//! The `.fmu` archive: a zip with `modelDescription.xml`,
+//! `binaries/linux64/DrillString.so` and an empty `resources/`, written uncompressed ("stored") by hand, which needs
+//! no compression crate and which every FMI importer reads.
+
+use std::io::Write;
+
+/// CRC-32 (IEEE 802.3, reflected polynomial 0xEDB88320), as zip requires.
+pub fn crc32(data: &[u8]) -> u32 {
+    let mut table = [0u32; 256];
+    for (i, t) in table.iter_mut().enumerate() {
+        let mut c = i as u32;
+        for _ in 0..8 {
+            c = if c & 1 != 0 {
+                0xEDB8_8320 ^ (c >> 1)
+            } else {
+                c >> 1
+            };
+        }
+        *t = c;
+    }
+    let mut crc = !0u32;
+    for b in data {
+        crc = table[((crc ^ *b as u32) & 0xff) as usize] ^ (crc >> 8);
+    }
+    !crc
+}
+
+/// One file of the archive: its path inside the zip, its bytes and whether it is executable.
+pub struct Entry<'a> {
+    /// Path with `/` separators; a name ending in `/` is a folder (no data).
+    pub name: &'a str,
+    /// Content.
+    pub data: &'a [u8],
+    /// Unix mode 0755 instead of 0644.
+    pub executable: bool,
+}
+
+/// The zip bytes of `entries`, stored uncompressed, dated 1980-01-01 (reproducible).
+pub fn zip(entries: &[Entry]) -> std::io::Result<Vec<u8>> {
+    const DOS_DATE: u16 = (1 << 5) | 1; // 1980-01-01
+    let mut out = Vec::new();
+    let mut central = Vec::new();
+    for e in entries {
+        let size = u32::try_from(e.data.len())
+            .map_err(|_| std::io::Error::other(format!("{} is over 4 GiB", e.name)))?;
+        let offset =
+            u32::try_from(out.len()).map_err(|_| std::io::Error::other("archive is over 4 GiB"))?;
+        let crc = crc32(e.data);
+        let name = e.name.as_bytes();
+        let common = |w: &mut Vec<u8>| -> std::io::Result<()> {
+            w.write_all(&20u16.to_le_bytes())?; // version needed: 2.0
+            w.write_all(&0u16.to_le_bytes())?; // flags
+            w.write_all(&0u16.to_le_bytes())?; // method: stored
+            w.write_all(&0u16.to_le_bytes())?; // time
+            w.write_all(&DOS_DATE.to_le_bytes())?;
+            w.write_all(&crc.to_le_bytes())?;
+            w.write_all(&size.to_le_bytes())?; // compressed
+            w.write_all(&size.to_le_bytes())?; // uncompressed
+            w.write_all(&(name.len() as u16).to_le_bytes())?;
+            w.write_all(&0u16.to_le_bytes()) // extra length
+        };
+        out.write_all(&0x0403_4b50u32.to_le_bytes())?;
+        common(&mut out)?;
+        out.write_all(name)?;
+        out.write_all(e.data)?;
+
+        let mode: u32 = if e.name.ends_with('/') {
+            (0o40755 << 16) | 0x10 // Unix folder, and the MS-DOS folder bit
+        } else if e.executable {
+            0o100755 << 16
+        } else {
+            0o100644 << 16
+        };
+        central.write_all(&0x0201_4b50u32.to_le_bytes())?;
+        central.write_all(&((3u16 << 8) | 20).to_le_bytes())?; // made by: Unix, 2.0
+        common(&mut central)?;
+        central.write_all(&0u16.to_le_bytes())?; // comment length
+        central.write_all(&0u16.to_le_bytes())?; // disk
+        central.write_all(&0u16.to_le_bytes())?; // internal attributes
+        central.write_all(&mode.to_le_bytes())?;
+        central.write_all(&offset.to_le_bytes())?;
+        central.write_all(name)?;
+    }
+    let cd_offset = out.len() as u32;
+    out.write_all(&central)?;
+    let n = entries.len() as u16;
+    out.write_all(&0x0605_4b50u32.to_le_bytes())?;
+    out.write_all(&0u16.to_le_bytes())?; // this disk
+    out.write_all(&0u16.to_le_bytes())?; // disk with the central directory
+    out.write_all(&n.to_le_bytes())?;
+    out.write_all(&n.to_le_bytes())?;
+    out.write_all(&(central.len() as u32).to_le_bytes())?;
+    out.write_all(&cd_offset.to_le_bytes())?;
+    out.write_all(&0u16.to_le_bytes())?; // comment length
+    Ok(out)
+}
+
+/// The `.fmu` bytes for the shared library `so` (the cdylib of this build).
+pub fn fmu(so: &[u8]) -> std::io::Result<Vec<u8>> {
+    let xml = super::xml::model_description();
+    let binary = format!("binaries/linux64/{}.so", super::xml::MODEL_IDENTIFIER);
+    zip(&[
+        Entry {
+            name: "modelDescription.xml",
+            data: xml.as_bytes(),
+            executable: false,
+        },
+        Entry {
+            name: &binary,
+            data: so,
+            executable: true,
+        },
+        Entry {
+            name: "resources/",
+            data: &[],
+            executable: false,
+        },
+    ])
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn crc32_check_value() {
+        assert_eq!(crc32(b"123456789"), 0xCBF4_3926);
+    }
+}

@@ -1,0 +1,247 @@
+//! `modelDescription.xml`, generated from the one variable table
+//! ([`crate::variables::VARIABLES`]) and its [`crate::variables::UNITS`], and the GUID: a
+//! hash of the same document generated without its `guid` attribute, so any change to a
+//! variable, unit, default or flag gives a new GUID, and a binary only accepts the model
+//! description it was built with (checked in `fmi2Instantiate`).
+//!
+//! The committed copy is `modelDescription/modelDescription.xml`; `tests/model_description.rs`
+//! fails when it is stale (refresh: `cargo run --release -- fmu --write-generated`).
+
+use super::instance::Category;
+use crate::model::Params;
+use crate::variables::{Access, Causality, VarType, Variable, UNITS, VARIABLES};
+use std::fmt::Write;
+use std::sync::OnceLock;
+
+/// `modelIdentifier`: the binary's name inside the FMU, `binaries/linux64/DrillString.so`.
+pub const MODEL_IDENTIFIER: &str = "DrillString";
+/// `modelName`.
+pub const MODEL_NAME: &str = "DrillString";
+
+/// The GUID of this build's model description, e.g. `{1234abcd-...}`.
+pub fn guid() -> &'static str {
+    static GUID: OnceLock<String> = OnceLock::new();
+    GUID.get_or_init(|| hash_guid(generate(None).as_bytes()))
+}
+
+/// The complete `modelDescription.xml`.
+pub fn model_description() -> String {
+    generate(Some(guid()))
+}
+
+/// 128 bits from two FNV-1a 64 hashes with different offset bases, as a GUID string.
+fn hash_guid(bytes: &[u8]) -> String {
+    let fnv = |mut h: u64| {
+        for b in bytes {
+            h ^= *b as u64;
+            h = h.wrapping_mul(0x0000_0100_0000_01b3);
+        }
+        h
+    };
+    let a = fnv(0xcbf2_9ce4_8422_2325);
+    let b = fnv(0x6c62_272e_07bb_0142);
+    format!(
+        "{{{:08x}-{:04x}-{:04x}-{:04x}-{:012x}}}",
+        a >> 32,
+        (a >> 16) & 0xffff,
+        a & 0xffff,
+        b >> 48,
+        b & 0xffff_ffff_ffff
+    )
+}
+
+/// XML attribute text.
+fn esc(s: &str) -> String {
+    let mut out = String::with_capacity(s.len());
+    for c in s.chars() {
+        match c {
+            '&' => out.push_str("&amp;"),
+            '<' => out.push_str("&lt;"),
+            '>' => out.push_str("&gt;"),
+            '"' => out.push_str("&quot;"),
+            '\'' => out.push_str("&apos;"),
+            c => out.push(c),
+        }
+    }
+    out
+}
+
+/// A real as the shortest text that reads back to the same `f64` (Rust's `{:?}`, which
+/// writes a valid `xs:double` for every finite value: `0.1`, `62090.0`, `1e-13`).
+fn real(x: f64) -> String {
+    assert!(x.is_finite(), "model description values are finite");
+    format!("{x:?}")
+}
+
+fn attrs_of(v: &Variable) -> (&'static str, &'static str, Option<&'static str>) {
+    // (causality, variability, initial)
+    match (v.causality(), v.var_type()) {
+        (Causality::Parameter, _) => ("parameter", "fixed", Some("exact")),
+        (Causality::Input, _) => ("input", "continuous", None),
+        (Causality::Output, VarType::Real) => ("output", "continuous", Some("calculated")),
+        (Causality::Output, _) => ("output", "discrete", Some("calculated")),
+    }
+}
+
+fn type_element(v: &Variable, defaults: &Params) -> String {
+    let mut a = String::new();
+    if v.var_type() == VarType::Real && !v.unit.is_empty() {
+        let _ = write!(a, " unit=\"{}\"", esc(v.unit));
+        if !v.display_unit.is_empty() {
+            let _ = write!(a, " displayUnit=\"{}\"", esc(v.display_unit));
+        }
+    }
+    let start = match v.access {
+        Access::RealParam(get, _) => Some(real(get(defaults))),
+        Access::IntParam(get, _) => Some(get(defaults).to_string()),
+        Access::BoolParam(get, _) => Some(get(defaults).to_string()),
+        Access::StringParam(get, _) => Some(esc(get(defaults))),
+        Access::Input(_, start) => Some(real(start)),
+        _ => None,
+    };
+    if let Some(s) = start {
+        let _ = write!(a, " start=\"{s}\"");
+    }
+    let name = match v.var_type() {
+        VarType::Real => "Real",
+        VarType::Integer => "Integer",
+        VarType::Boolean => "Boolean",
+        VarType::String => "String",
+    };
+    format!("<{name}{a}/>")
+}
+
+fn generate(guid: Option<&str>) -> String {
+    let mut x = String::with_capacity(32 * 1024);
+    let defaults = Params::default();
+    let version = env!("CARGO_PKG_VERSION");
+    x.push_str("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n");
+    x.push_str("<fmiModelDescription\n  fmiVersion=\"2.0\"\n");
+    let _ = writeln!(x, "  modelName=\"{MODEL_NAME}\"");
+    if let Some(g) = guid {
+        let _ = writeln!(x, "  guid=\"{g}\"");
+    }
+    let _ = writeln!(
+        x,
+        "  description=\"{}\"",
+        esc("Lumped axial-torsional drill-string dynamics: benchmark (BM) and downhole-regulator (DR) models")
+    );
+    let _ = writeln!(x, "  version=\"{version}\"");
+    let _ = writeln!(x, "  generationTool=\"drillsim {version}\">");
+    let _ = writeln!(
+        x,
+        "  <CoSimulation\n    modelIdentifier=\"{MODEL_IDENTIFIER}\"\n    \
+         canHandleVariableCommunicationStepSize=\"true\"\n    \
+         canInterpolateInputs=\"true\"\n    \
+         maxOutputDerivativeOrder=\"0\"\n    \
+         canRunAsynchronuously=\"false\"\n    \
+         canBeInstantiatedOnlyOncePerProcess=\"false\"\n    \
+         canNotUseMemoryManagementFunctions=\"true\"\n    \
+         canGetAndSetFMUstate=\"true\"\n    \
+         canSerializeFMUstate=\"true\"\n    \
+         providesDirectionalDerivative=\"false\"/>"
+    );
+
+    x.push_str("  <UnitDefinitions>\n");
+    for u in UNITS {
+        let _ = writeln!(x, "    <Unit name=\"{}\">", esc(u.name));
+        let mut base = String::new();
+        for (name, e) in ["kg", "m", "s", "rad"].iter().zip(u.base) {
+            if e != 0 {
+                let _ = write!(base, " {name}=\"{e}\"");
+            }
+        }
+        let _ = writeln!(x, "      <BaseUnit{base}/>");
+        for (name, factor) in u.display {
+            let _ = writeln!(
+                x,
+                "      <DisplayUnit name=\"{}\" factor=\"{}\"/>",
+                esc(name),
+                real(*factor)
+            );
+        }
+        x.push_str("    </Unit>\n");
+    }
+    x.push_str("  </UnitDefinitions>\n");
+
+    x.push_str("  <LogCategories>\n");
+    for c in Category::ALL {
+        let _ = writeln!(
+            x,
+            "    <Category name=\"{}\" description=\"{}\"/>",
+            c.name(),
+            esc(c.description())
+        );
+    }
+    x.push_str("  </LogCategories>\n");
+    x.push_str("  <DefaultExperiment startTime=\"0.0\" stopTime=\"60.0\" stepSize=\"0.01\"/>\n");
+
+    x.push_str("  <ModelVariables>\n");
+    for (i, v) in VARIABLES.iter().enumerate() {
+        let (causality, variability, initial) = attrs_of(v);
+        let _ = write!(
+            x,
+            "    <!-- {} -->\n    <ScalarVariable name=\"{}\" valueReference=\"{}\"",
+            i + 1,
+            esc(v.name),
+            v.vr
+        );
+        if !v.description.is_empty() {
+            let _ = write!(x, " description=\"{}\"", esc(v.description));
+        }
+        let _ = write!(
+            x,
+            " causality=\"{causality}\" variability=\"{variability}\""
+        );
+        if let Some(init) = initial {
+            let _ = write!(x, " initial=\"{init}\"");
+        }
+        let _ = writeln!(
+            x,
+            ">\n      {}\n    </ScalarVariable>",
+            type_element(v, &defaults)
+        );
+    }
+    x.push_str("  </ModelVariables>\n");
+
+    // Outputs, and the initial unknowns (every output is calculated at initialization);
+    // no `dependencies` attribute: each may depend on every input and parameter.
+    let outputs: Vec<usize> = VARIABLES
+        .iter()
+        .enumerate()
+        .filter(|(_, v)| v.causality() == Causality::Output)
+        .map(|(i, _)| i + 1)
+        .collect();
+    x.push_str("  <ModelStructure>\n    <Outputs>\n");
+    for i in &outputs {
+        let _ = writeln!(x, "      <Unknown index=\"{i}\"/>");
+    }
+    x.push_str("    </Outputs>\n    <InitialUnknowns>\n");
+    for i in &outputs {
+        let _ = writeln!(x, "      <Unknown index=\"{i}\"/>");
+    }
+    x.push_str("    </InitialUnknowns>\n  </ModelStructure>\n");
+    x.push_str("</fmiModelDescription>\n");
+    x
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn reals_round_trip_and_are_valid_doubles() {
+        for x in [1e-13, 62090.0, 0.1111, 9.549296585513721, 1e300, -2.5e-7] {
+            let s = real(x);
+            assert_eq!(s.parse::<f64>().unwrap(), x);
+            assert!(!s.contains("inf") && !s.contains("NaN"));
+        }
+    }
+
+    #[test]
+    fn guid_is_stable_and_in_the_document() {
+        assert_eq!(guid(), hash_guid(generate(None).as_bytes()));
+        assert!(model_description().contains(&format!("guid=\"{}\"", guid())));
+        assert_eq!(guid().len(), 38);
+    }
+}

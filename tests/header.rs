@@ -1,0 +1,84 @@
+//! The committed C header `include/drillsim.h` must be exactly what cbindgen generates
+//! from `src/fmi` in this build (`build.rs` writes it to `OUT_DIR`), and must declare every
+//! FMI 2.0 Co-Simulation function. Refresh: `cargo run --release -- fmu --write-generated`.
+
+use drillsim::fmi::GENERATED_HEADER;
+
+const FMI2_CS_FUNCTIONS: &[&str] = &[
+    "fmi2GetTypesPlatform",
+    "fmi2GetVersion",
+    "fmi2SetDebugLogging",
+    "fmi2Instantiate",
+    "fmi2FreeInstance",
+    "fmi2SetupExperiment",
+    "fmi2EnterInitializationMode",
+    "fmi2ExitInitializationMode",
+    "fmi2Terminate",
+    "fmi2Reset",
+    "fmi2GetReal",
+    "fmi2GetInteger",
+    "fmi2GetBoolean",
+    "fmi2GetString",
+    "fmi2SetReal",
+    "fmi2SetInteger",
+    "fmi2SetBoolean",
+    "fmi2SetString",
+    "fmi2GetFMUstate",
+    "fmi2SetFMUstate",
+    "fmi2FreeFMUstate",
+    "fmi2SerializedFMUstateSize",
+    "fmi2SerializeFMUstate",
+    "fmi2DeSerializeFMUstate",
+    "fmi2GetDirectionalDerivative",
+    "fmi2SetRealInputDerivatives",
+    "fmi2GetRealOutputDerivatives",
+    "fmi2DoStep",
+    "fmi2CancelStep",
+    "fmi2GetStatus",
+    "fmi2GetRealStatus",
+    "fmi2GetIntegerStatus",
+    "fmi2GetBooleanStatus",
+    "fmi2GetStringStatus",
+];
+
+fn first_difference(a: &str, b: &str) -> String {
+    for (i, (x, y)) in a.lines().zip(b.lines()).enumerate() {
+        if x != y {
+            return format!("line {}:\n  committed: {x}\n  generated: {y}", i + 1);
+        }
+    }
+    format!(
+        "committed has {} lines, generated {}",
+        a.lines().count(),
+        b.lines().count()
+    )
+}
+
+#[test]
+fn committed_header_is_up_to_date() {
+    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/include/drillsim.h");
+    let committed = std::fs::read_to_string(path).unwrap_or_default();
+    assert!(
+        committed == GENERATED_HEADER,
+        "include/drillsim.h is stale; refresh it with `cargo run --release -- fmu --write-generated`\nfirst difference at {}",
+        first_difference(&committed, GENERATED_HEADER)
+    );
+}
+
+#[test]
+fn header_declares_every_fmi2_function_with_fmi_types() {
+    assert!(GENERATED_HEADER.contains("#include \"fmi2FunctionTypes.h\""));
+    for f in FMI2_CS_FUNCTIONS {
+        assert!(
+            GENERATED_HEADER.contains(&format!(" {f}("))
+                || GENERATED_HEADER.contains(&format!("*{f}(")),
+            "{f} is not declared in the generated header"
+        );
+    }
+    // The FMI types come from the standard's headers, never redefined here.
+    assert!(
+        !GENERATED_HEADER.contains("typedef"),
+        "the header must not define types"
+    );
+    assert!(!GENERATED_HEADER.contains("#define fmi2"));
+}

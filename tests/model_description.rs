@@ -1,0 +1,59 @@
+//! The committed `modelDescription/modelDescription.xml` must be exactly what
+//! `drillsim::fmi::xml` generates from the variable table, and the generated document
+//! must agree with the table (every variable once, outputs listed in ModelStructure).
+//! Refresh: `cargo run --release -- fmu --write-generated`.
+
+use drillsim::fmi::xml;
+use drillsim::variables::{Causality, VARIABLES};
+
+#[test]
+fn committed_model_description_is_up_to_date() {
+    let path = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/modelDescription/modelDescription.xml"
+    );
+    let committed = std::fs::read_to_string(path).unwrap_or_default();
+    let generated = xml::model_description();
+    if committed != generated {
+        let line = committed
+            .lines()
+            .zip(generated.lines())
+            .position(|(a, b)| a != b)
+            .map_or_else(|| "(lengths differ)".to_string(), |i| format!("{}", i + 1));
+        panic!(
+            "modelDescription/modelDescription.xml is stale (first difference at line {line}); \
+             refresh it with `cargo run --release -- fmu --write-generated`"
+        );
+    }
+}
+
+#[test]
+fn document_matches_the_variable_table() {
+    let doc = xml::model_description();
+    assert!(doc.contains(&format!("guid=\"{}\"", xml::guid())));
+    assert!(doc.contains("modelIdentifier=\"DrillString\""));
+    for flag in [
+        "canHandleVariableCommunicationStepSize=\"true\"",
+        "canGetAndSetFMUstate=\"true\"",
+        "canSerializeFMUstate=\"true\"",
+        "canInterpolateInputs=\"true\"",
+        "canBeInstantiatedOnlyOncePerProcess=\"false\"",
+        "maxOutputDerivativeOrder=\"0\"",
+        "canNotUseMemoryManagementFunctions=\"true\"",
+    ] {
+        assert!(doc.contains(flag), "missing {flag}");
+    }
+    for v in VARIABLES {
+        let tag = format!("name=\"{}\" valueReference=\"{}\"", v.name, v.vr);
+        assert_eq!(doc.matches(&tag).count(), 1, "{}", v.name);
+    }
+    let outputs = VARIABLES
+        .iter()
+        .filter(|v| v.causality() == Causality::Output)
+        .count();
+    // Each output once in <Outputs> and once in <InitialUnknowns>.
+    assert_eq!(doc.matches("<Unknown index=").count(), 2 * outputs);
+    for cat in ["logEvents", "logStatusError", "logAll"] {
+        assert!(doc.contains(&format!("<Category name=\"{cat}\"")));
+    }
+}
