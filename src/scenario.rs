@@ -207,6 +207,27 @@ impl Scenario {
         Scenario::parse(&text)
     }
 
+    /// Sets one parameter, or one input to a constant, by its FMI name; `value` is JSON
+    /// (`false`, `420e3`, ...). Call [`Scenario::validate`] after the last change.
+    pub fn set(&mut self, name: &str, value: &Value) -> Result<(), Error> {
+        match variables::by_name(name).map(|v| v.access) {
+            Some(Access::Input(id, _)) => {
+                let signal = InputSignal::constant(number(name, value)?);
+                match id {
+                    InputId::Hookload => self.hookload = signal,
+                    InputId::TopdriveSpeed => self.topdrive_speed = signal,
+                }
+                Ok(())
+            }
+            _ => set_parameter(&mut self.params, name, value, name),
+        }
+    }
+
+    /// Checks the run settings and every parameter; errors name the field.
+    pub fn validate(&self) -> Result<(), Error> {
+        self.check()
+    }
+
     fn check(&self) -> Result<(), Error> {
         if self.duration <= 0.0 {
             return Err(err("duration", "must be positive"));

@@ -3,6 +3,7 @@
 
 pub mod fmu;
 pub mod simulate;
+pub mod sweep;
 
 use crate::scenario::Scenario;
 use clap::{Parser, Subcommand};
@@ -32,6 +33,23 @@ pub enum Command {
     },
     /// Package DrillString.fmu, or refresh the committed generated files.
     Fmu(fmu::FmuArgs),
+    /// Run a grid of scenarios in parallel; one summary row per run in a CSV.
+    Sweep(sweep::SweepArgs),
+    /// Rerun one of paper 001's studies: table, figures and report.
+    Study(sweep::StudyArgs),
+}
+
+fn report(result: Result<String, crate::Error>) -> i32 {
+    match result {
+        Ok(text) => {
+            println!("{text}");
+            0
+        }
+        Err(e) => {
+            eprintln!("error: {e}");
+            2
+        }
+    }
 }
 
 /// Runs the command line; returns the process exit code.
@@ -39,6 +57,8 @@ pub fn main() -> i32 {
     let cli = Cli::parse();
     match cli.command {
         Command::Fmu(args) => fmu::run(args),
+        Command::Sweep(args) => report(sweep::run_sweep(args)),
+        Command::Study(args) => report(sweep::run_study(args)),
         Command::Simulate { scenario, out } => {
             let sc = match &scenario {
                 Some(path) => Scenario::from_file(path),

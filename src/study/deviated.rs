@@ -1,0 +1,177 @@
+//! `drillsim study deviated`: paper 001 Figs. 9-10. BM against DR at inclinations 45 and
+//! 0 degrees, hookload 370 to 440 kN, 80 rpm: settled average ROP and drilling efficiency
+//! against the applied weight `W_0 = W_s - H_0`.
+
+use super::plot::{line_chart, Series};
+use super::settle::{settle, Settled};
+use super::{count_above, count_rising, csv, io, markdown_table, run_cases};
+use crate::error::Error;
+use crate::scenario::Scenario;
+use std::path::Path;
+
+/// Hookloads of the study, N.
+pub const HOOKLOADS: [f64; 8] = [370e3, 380e3, 390e3, 400e3, 410e3, 420e3, 430e3, 440e3];
+/// Inclinations of the study, degrees.
+pub const INCLINATIONS: [f64; 2] = [45.0, 0.0];
+
+/// One run of the study.
+#[derive(Debug, Clone)]
+pub struct Case {
+    /// DR (true) or BM.
+    pub regulator: bool,
+    /// Inclination, degrees.
+    pub inclination: f64,
+    /// Hookload, N.
+    pub hookload: f64,
+}
+
+impl Case {
+    /// The case's scenario, on top of `base`.
+    pub fn scenario(&self, base: &Scenario) -> Scenario {
+        let mut sc = base.clone();
+        sc.params.regulator.enabled = self.regulator;
+        sc.params.well.inclination = self.inclination.to_radians();
+        sc.hookload = crate::InputSignal::constant(self.hookload);
+        sc
+    }
+}
+
+/// Runs the study on `base` (the defaults unless a scenario file is given) into `out`.
+pub fn run(base: &Scenario, out: &Path, serial: bool) -> Result<String, Error> {
+    std::fs::create_dir_all(out).map_err(|e| io(out, e))?;
+    let start = std::time::Instant::now();
+    let mut cases = Vec::new();
+    for regulator in [false, true] {
+        for inclination in INCLINATIONS {
+            for hookload in HOOKLOADS {
+                cases.push(Case {
+                    regulator,
+                    inclination,
+                    hookload,
+                });
+            }
+        }
+    }
+    let results: Vec<Settled> = run_cases(&cases, serial, "deviated", |c| {
+        settle(&c.scenario(base), 30.0, 60.0, 480.0, f64::INFINITY)
+    })
+    .into_iter()
+    .collect::<Result<_, _>>()?;
+    let wall = start.elapsed().as_secs_f64();
+    let applied = |c: &Case| {
+        let sim = c.scenario(base).build().expect("validated");
+        sim.model().weight_upper + sim.model().weight_lower - c.hookload
+    };
+    let header = [
+        "model",
+        "inclination_deg",
+        "hookload_kN",
+        "applied_weight_kN",
+        "avg_rop_m_per_h",
+        "efficiency",
+        "cutting_force_ratio",
+        "stick_fraction",
+        "off_bottom_fraction",
+        "severity",
+        "window_s",
+        "window_change",
+        "converged",
+    ];
+    let rows: Vec<Vec<String>> = cases
+        .iter()
+        .zip(&results)
+        .map(|(c, r)| {
+            let s = &r.summary;
+            vec![
+                if c.regulator { "DR" } else { "BM" }.to_string(),
+                format!("{}", c.inclination),
+                format!("{:.0}", c.hookload * 1e-3),
+                format!("{:.1}", applied(c) * 1e-3),
+                format!("{:.3}", s.avg_rop * 3600.0),
+                format!("{:.4}", s.efficiency),
+                format!("{:.4}", s.cutting_force_ratio),
+                format!("{:.3}", s.stick_fraction),
+                format!("{:.3}", s.off_bottom_fraction),
+                format!("{:.3}", s.severity),
+                format!("{:.0}", r.window),
+                format!("{:.2e}", r.change),
+                format!("{}", r.converged),
+            ]
+        })
+        .collect();
+    std::fs::write(out.join("deviated.csv"), csv(&header, &rows)).map_err(|e| io(out, e))?;
+
+    let pick = |reg: bool, inc: f64, f: &dyn Fn(&Settled) -> f64| -> Vec<(f64, f64)> {
+        cases
+            .iter()
+            .zip(&results)
+            .filter(|(c, _)| c.regulator == reg && c.inclination == inc)
+            .map(|(c, r)| (applied(c) * 1e-3, f(r)))
+            .collect()
+    };
+    let rop = |r: &Settled| r.summary.avg_rop * 3600.0;
+    let eff = |r: &Settled| r.summary.efficiency;
+    for (name, f, label) in [
+        (
+            "deviated_rop",
+            &rop as &dyn Fn(&Settled) -> f64,
+            "average ROP (m/h)",
+        ),
+        ("deviated_efficiency", &eff, "drilling efficiency (-)"),
+    ] {
+        let mut series = Vec::new();
+        for (k, inc) in INCLINATIONS.iter().enumerate() {
+            for reg in [false, true] {
+                series.push(Series {
+                    label: format!("{} {inc} deg", if reg { "DR" } else { "BM" }),
+                    points: pick(reg, *inc, f),
+                    colour: k,
+                    dashed: reg,
+                });
+            }
+        }
+        line_chart(
+            &out.join(name),
+            &format!("Deviated well, 80 rpm: {label}"),
+            "applied weight W_0 (kN)",
+            label,
+            &series,
+        )
+        .map_err(|e| io(out, e))?;
+    }
+
+    let mut trends = String::new();
+    for inc in INCLINATIONS {
+        let col = |reg: bool, f: &dyn Fn(&Settled) -> f64| {
+            pick(reg, inc, f).iter().map(|p| p.1).collect::<Vec<_>>()
+        };
+        let stick: Vec<f64> = col(false, &|r: &Settled| r.summary.stick_fraction);
+        trends.push_str(&format!(
+            "- {inc} deg: DR above BM in average ROP at {} hookloads, in efficiency at {}; ROP rising with W_0: BM {}, DR {}; BM sticks (stick fraction > 0) at {} hookloads.\n",
+            count_above(&col(true, &rop), &col(false, &rop)),
+            count_above(&col(true, &eff), &col(false, &eff)),
+            count_rising(&col(false, &rop).iter().rev().copied().collect::<Vec<_>>()),
+            count_rising(&col(true, &rop).iter().rev().copied().collect::<Vec<_>>()),
+            stick.iter().filter(|&&s| s > 0.0).count(),
+        ));
+    }
+    let unconverged = results.iter().filter(|r| !r.converged).count();
+    let report = format!(
+        "# Deviated-well study (paper 001, Figs. 9-10)\n\n\
+         Written by `drillsim study deviated` on this machine; every number below comes from that run.\n\n\
+         - {} runs ({} cores), wall time {wall:.1} s.\n\
+         - Each run starts on the stationary state, drops a {:.0} s transient, then averages over a window that doubles from 60 s (up to 480 s) until doubling it changes average ROP, efficiency and cutting force ratio by less than 1 %: {} of {} runs converged{}.\n\n\
+         ## Trends\n\n{trends}\n\
+         ## Figures\n\n![average ROP](deviated_rop.png)\n\n![efficiency](deviated_efficiency.png)\n\n\
+         ## Table (`deviated.csv`)\n\n{}",
+        cases.len(),
+        rayon::current_num_threads(),
+        30.0,
+        results.len() - unconverged,
+        results.len(),
+        if unconverged > 0 { " (the others are reported with their last window change)" } else { "" },
+        markdown_table(&header, &rows),
+    );
+    std::fs::write(out.join("report.md"), &report).map_err(|e| io(out, e))?;
+    Ok(report)
+}

@@ -1,0 +1,94 @@
+//! Reruns of the papers' studies (`MODEL.md` 10) and the sweep machinery they share:
+//! many independent runs on all cores, averages from a settled state only, tables,
+//! figures and a report written by the code at the time of the run.
+
+pub mod deviated;
+pub mod interbedded;
+pub mod plot;
+pub mod settle;
+pub mod sweep;
+
+use crate::error::Error;
+use rayon::prelude::*;
+
+/// Runs `f` on every case, in parallel on all cores unless `serial`, with a progress bar on
+/// a terminal; results keep the cases' order.
+pub fn run_cases<C: Sync, R: Send>(
+    cases: &[C],
+    serial: bool,
+    label: &str,
+    f: impl Fn(&C) -> Result<R, Error> + Sync,
+) -> Vec<Result<R, Error>> {
+    let bar = indicatif::ProgressBar::new(cases.len() as u64);
+    bar.set_style(
+        indicatif::ProgressStyle::with_template(
+            "{msg} [{bar:40}] {pos}/{len} runs, {elapsed} elapsed, about {eta} left",
+        )
+        .expect("a valid template")
+        .progress_chars("=> "),
+    );
+    bar.set_message(label.to_string());
+    let one = |c: &C| {
+        let r = f(c);
+        bar.inc(1);
+        r
+    };
+    let out = if serial {
+        cases.iter().map(one).collect()
+    } else {
+        cases.par_iter().map(one).collect()
+    };
+    bar.finish_and_clear();
+    out
+}
+
+/// Relative change `|a - b| / max(|a|, |b|)`, 0 when both are 0.
+pub fn relative_change(a: f64, b: f64) -> f64 {
+    let m = a.abs().max(b.abs());
+    if m == 0.0 {
+        0.0
+    } else {
+        (a - b).abs() / m
+    }
+}
+
+/// A Markdown table.
+pub fn markdown_table(header: &[&str], rows: &[Vec<String>]) -> String {
+    let mut t = format!(
+        "| {} |\n|{}\n",
+        header.join(" | "),
+        " --- |".repeat(header.len())
+    );
+    for r in rows {
+        t.push_str(&format!("| {} |\n", r.join(" | ")));
+    }
+    t
+}
+
+/// A CSV document from a header and rows.
+pub fn csv(header: &[&str], rows: &[Vec<String>]) -> String {
+    let mut t = header.join(",") + "\n";
+    for r in rows {
+        t.push_str(&(r.join(",") + "\n"));
+    }
+    t
+}
+
+/// How often `a[i] > b[i]`, as "k of n".
+pub fn count_above(a: &[f64], b: &[f64]) -> String {
+    let k = a.iter().zip(b).filter(|(x, y)| x > y).count();
+    format!("{k} of {}", a.len())
+}
+
+/// Whether `v` rises with its index, as "k of n steps up".
+pub fn count_rising(v: &[f64]) -> String {
+    let k = v.windows(2).filter(|w| w[1] > w[0]).count();
+    format!("{k} of {} steps up", v.len().saturating_sub(1))
+}
+
+pub(crate) fn io(path: &std::path::Path, e: impl std::fmt::Display) -> Error {
+    Error::Io {
+        path: path.display().to_string(),
+        message: e.to_string(),
+    }
+}
