@@ -94,7 +94,10 @@ fn stabilizer_friction_opposes_the_slip_on_the_disc_and_lies_inside_when_stuck()
                 }
             }
         }
-        assert!(capped < 3000, "DR={regulator}: {capped} capped solves in 300000 steps");
+        assert!(
+            capped < 3000,
+            "DR={regulator}: {capped} capped solves in 300000 steps"
+        );
         assert!(
             slipping > 1000 && stuck > 1000,
             "DR={regulator}: {slipping} slipping, {stuck} stuck"
@@ -173,5 +176,10 @@ fn the_energy_balance_counts_the_stabilizers() {
         e.dissipated()
     );
     let stats = sim.solver_stats();
-    assert!(stats.capped * 100 < stats.steps, "{} of {} solves capped", stats.capped, stats.steps);
+    assert!(
+        stats.capped * 100 < stats.steps,
+        "{} of {} solves capped",
+        stats.capped,
+        stats.steps
+    );
 }
