@@ -266,6 +266,17 @@ impl WindowMeasures {
         }
     }
 
+    /// The measures of every layer slot the bit drilled in, as `(layer index, measures)`
+    /// with -1 above the formation's top; `bit_radius` for the MSE.
+    pub fn layer_summaries(&self, bit_radius: f64) -> Vec<(i32, Summary)> {
+        self.per_layer
+            .iter()
+            .enumerate()
+            .filter(|(_, m)| m.duration() > 0.0)
+            .map(|(slot, m)| (slot as i32 - 1, m.summary(bit_radius)))
+            .collect()
+    }
+
     /// Adds a step whose midpoint is at `t`, drilled in layer `layer` of repetition `period`.
     #[inline]
     pub fn add(&mut self, t: f64, r: &StepRecord, layer: i32, period: i64) {

@@ -62,13 +62,7 @@ pub fn run_with(
     }
     let a = scenario.params.bit.radius;
     let w = sim.window().expect("the scenario sets a window");
-    let layers = w
-        .per_layer
-        .iter()
-        .enumerate()
-        .filter(|(_, m)| m.duration() > 0.0)
-        .map(|(slot, m)| (slot as i32 - 1, m.summary(a)))
-        .collect();
+    let layers = w.layer_summaries(a);
     let whole_periods = (w.periods > 0).then(|| (w.periods, w.whole_periods.summary(a)));
     Ok(RunReport {
         summary: sim.summary(),

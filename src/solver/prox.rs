@@ -39,6 +39,27 @@ pub enum RowSet {
     DiscSecond,
 }
 
+impl RowSet {
+    /// The current bounds of a scalar row (a coupled row's move with its normal impulse);
+    /// `None` for discs and inactive rows.
+    #[inline]
+    pub fn bounds(&self, lambda: &[f64]) -> Option<(f64, f64)> {
+        match *self {
+            RowSet::Interval { lo, hi } => Some((lo, hi)),
+            RowSet::Coupled {
+                normal,
+                beta,
+                lo_offset,
+                hi_offset,
+            } => {
+                let bound = beta * lambda[normal];
+                Some((lo_offset - bound, hi_offset + bound))
+            }
+            _ => None,
+        }
+    }
+}
+
 /// Projection onto `[lo, hi]`.
 #[inline]
 pub fn project_interval(x: f64, lo: f64, hi: f64) -> f64 {
@@ -120,31 +141,18 @@ impl<const N: usize> ProxSolver<N> {
         let size = lambda.iter().fold(0.0f64, |m, l| m.max(l.abs()));
         let near = tol * size;
         for i in 0..N {
-            let (lo, hi) = match sets[i] {
-                RowSet::Interval { lo, hi } => (lo, hi),
-                RowSet::Coupled {
-                    normal,
-                    beta,
-                    lo_offset,
-                    hi_offset,
-                } => (
-                    lo_offset - beta * lambda[normal],
-                    hi_offset + beta * lambda[normal],
-                ),
-                RowSet::Disc { radius } => {
-                    let norm = lambda[i].hypot(lambda[i + 1]);
-                    if norm > 0.0 && (norm - radius).abs() <= near {
-                        lambda[i] *= radius / norm;
-                        lambda[i + 1] *= radius / norm;
-                    }
-                    continue;
+            if let RowSet::Disc { radius } = sets[i] {
+                let norm = lambda[i].hypot(lambda[i + 1]);
+                if norm > 0.0 && (norm - radius).abs() <= near {
+                    lambda[i] *= radius / norm;
+                    lambda[i + 1] *= radius / norm;
                 }
-                RowSet::Inactive | RowSet::DiscSecond => continue,
-            };
-            if (lambda[i] - hi).abs() <= near {
-                lambda[i] = hi;
-            } else if (lambda[i] - lo).abs() <= near {
-                lambda[i] = lo;
+            } else if let Some((lo, hi)) = sets[i].bounds(lambda) {
+                if (lambda[i] - hi).abs() <= near {
+                    lambda[i] = hi;
+                } else if (lambda[i] - lo).abs() <= near {
+                    lambda[i] = lo;
+                }
             }
         }
     }
@@ -159,35 +167,36 @@ impl<const N: usize> ProxSolver<N> {
         y
     }
 
+    /// The prox image of row `i` (rows `i` and `i + 1` for a disc, else the second value
+    /// is unused); `None` for rows without a law of their own.
+    #[inline]
+    fn prox_row(&self, b: &[f64; N], sets: &[RowSet; N], lambda: &[f64; N], i: usize) -> Option<(f64, f64)> {
+        match sets[i] {
+            RowSet::Inactive | RowSet::DiscSecond => None,
+            RowSet::Disc { radius } => {
+                let r = self.r_disc[i];
+                let x = lambda[i] - r * self.gamma(b, lambda, i);
+                let y = lambda[i + 1] - r * self.gamma(b, lambda, i + 1);
+                Some(project_disc(x, y, radius))
+            }
+            set => {
+                let (lo, hi) = set.bounds(lambda).expect("a scalar row");
+                let x = lambda[i] - self.r[i] * self.gamma(b, lambda, i);
+                Some((project_interval(x, lo, hi), 0.0))
+            }
+        }
+    }
+
     /// Largest prox residual `|lambda - prox_C(lambda - r gamma)|` over all rows: zero
     /// exactly when `lambda` satisfies every law.
     fn residual(&self, b: &[f64; N], sets: &[RowSet; N], lambda: &[f64; N]) -> f64 {
         let mut worst: f64 = 0.0;
         for i in 0..N {
-            let res = match sets[i] {
-                RowSet::Inactive => lambda[i].abs(),
-                RowSet::DiscSecond => continue,
-                RowSet::Interval { lo, hi } => {
-                    let x = lambda[i] - self.r[i] * self.gamma(b, lambda, i);
-                    (lambda[i] - project_interval(x, lo, hi)).abs()
-                }
-                RowSet::Coupled {
-                    normal,
-                    beta,
-                    lo_offset,
-                    hi_offset,
-                } => {
-                    let bound = beta * lambda[normal];
-                    let x = lambda[i] - self.r[i] * self.gamma(b, lambda, i);
-                    (lambda[i] - project_interval(x, lo_offset - bound, hi_offset + bound)).abs()
-                }
-                RowSet::Disc { radius } => {
-                    let r = self.r_disc[i];
-                    let x = lambda[i] - r * self.gamma(b, lambda, i);
-                    let y = lambda[i + 1] - r * self.gamma(b, lambda, i + 1);
-                    let (x, y) = project_disc(x, y, radius);
-                    (lambda[i] - x).abs().max((lambda[i + 1] - y).abs())
-                }
+            let res = match (sets[i], self.prox_row(b, sets, lambda, i)) {
+                (RowSet::Inactive, _) => lambda[i].abs(),
+                (RowSet::Disc { .. }, Some((x, y))) => (lambda[i] - x).abs().max((lambda[i + 1] - y).abs()),
+                (_, Some((x, _))) => (lambda[i] - x).abs(),
+                (_, None) => 0.0,
             };
             worst = worst.max(res);
         }
@@ -276,30 +285,19 @@ impl<const N: usize> ProxSolver<N> {
                     a[i][i] = 1.0;
                     rhs[i] = -lambda[i];
                 }
-                RowSet::Interval { lo, hi } => {
+                set @ (RowSet::Interval { .. } | RowSet::Coupled { .. }) => {
+                    let (lo, hi) = set.bounds(lambda).expect("a scalar row");
                     if lambda[i] > lo && lambda[i] < hi {
                         equality(&mut a, &mut rhs, i);
                     } else {
+                        // Held on the bound it is on; a coupled row's bound moves with its
+                        // normal impulse: Lambda_i -+ beta Lambda_n = offset.
+                        let at_hi = lambda[i] >= hi;
                         a[i][i] = 1.0;
-                    }
-                }
-                RowSet::Coupled {
-                    normal,
-                    beta,
-                    lo_offset,
-                    hi_offset,
-                } => {
-                    let bound = beta * lambda[normal];
-                    if lambda[i] >= hi_offset + bound {
-                        a[i][i] = 1.0;
-                        a[i][normal] -= beta;
-                        rhs[i] = hi_offset + bound - lambda[i];
-                    } else if lambda[i] <= lo_offset - bound {
-                        a[i][i] = 1.0;
-                        a[i][normal] += beta;
-                        rhs[i] = lo_offset - bound - lambda[i];
-                    } else {
-                        equality(&mut a, &mut rhs, i);
+                        rhs[i] = if at_hi { hi } else { lo } - lambda[i];
+                        if let RowSet::Coupled { normal, beta, .. } = set {
+                            a[i][normal] += if at_hi { -beta } else { beta };
+                        }
                     }
                 }
                 RowSet::Disc { radius } => {
@@ -348,41 +346,11 @@ impl<const N: usize> ProxSolver<N> {
             let mut size: f64 = 0.0;
             let mut i = 0;
             while i < N {
-                match sets[i] {
-                    RowSet::Inactive | RowSet::DiscSecond => {}
-                    RowSet::Interval { lo, hi } => {
-                        let new = project_interval(
-                            lambda[i] - self.r[i] * self.gamma(b, lambda, i),
-                            lo,
-                            hi,
-                        );
-                        change = change.max((new - lambda[i]).abs());
-                        lambda[i] = new;
-                    }
-                    RowSet::Coupled {
-                        normal,
-                        beta,
-                        lo_offset,
-                        hi_offset,
-                    } => {
-                        let bound = beta * lambda[normal];
-                        let new = project_interval(
-                            lambda[i] - self.r[i] * self.gamma(b, lambda, i),
-                            lo_offset - bound,
-                            hi_offset + bound,
-                        );
-                        change = change.max((new - lambda[i]).abs());
-                        lambda[i] = new;
-                    }
-                    RowSet::Disc { radius } => {
-                        let r = self.r_disc[i];
-                        let x = lambda[i] - r * self.gamma(b, lambda, i);
-                        let y = lambda[i + 1] - r * self.gamma(b, lambda, i + 1);
-                        let (x, y) = project_disc(x, y, radius);
-                        change = change
-                            .max((x - lambda[i]).abs())
-                            .max((y - lambda[i + 1]).abs());
-                        lambda[i] = x;
+                if let Some((x, y)) = self.prox_row(b, sets, lambda, i) {
+                    change = change.max((x - lambda[i]).abs());
+                    lambda[i] = x;
+                    if matches!(sets[i], RowSet::Disc { .. }) {
+                        change = change.max((y - lambda[i + 1]).abs());
                         lambda[i + 1] = y;
                         i += 1;
                     }

@@ -219,6 +219,7 @@ pub fn run(base: &Scenario, out: &Path, serial: bool) -> Result<String, Error> {
     let report = format!(
         "# Interbedded-formation study (paper 001, Figs. 11-15)\n\n\
          Written by `drillsim study interbedded` on this machine; every number below comes from that run.\n\n\
+         - Base scenario: {}; the study sets the model, the inclination, the formation and the hookload itself.\n\
          - {} runs ({} cores), wall time {wall:.1} s.\n\
          - Soft layers {:?} and hard layers {:?} (epsilon Pa, sigma Pa, mu), of equal thickness H = 1..10 b (b = {} m), from the initial bit tip down; the bit starts on the stationary state in soft rock.\n\
          - Averages over whole soft-hard layer pairs only (the first partial pair dropped, after a 5 s transient): 2 pairs, then 4, then 8 until doubling changes average ROP, efficiency and cutting force ratio by less than 1 %: {} of {} runs converged{}.\n\
@@ -227,6 +228,7 @@ pub fn run(base: &Scenario, out: &Path, serial: bool) -> Result<String, Error> {
          ## Figures\n\n![bit velocity](interbedded_bit_velocity.png)\n\n![average ROP](interbedded_rop.png)\n\n![efficiency](interbedded_efficiency.png)\n\n\
          ![cutting force ratio](interbedded_cutting_ratio.png)\n\n![contact force ratio](interbedded_contact_ratio.png)\n\n\
          ## Table (`interbedded.csv`)\n\n{}",
+        super::base_description(base),
         cases.len(),
         rayon::current_num_threads(),
         SOFT,

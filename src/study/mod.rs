@@ -92,3 +92,29 @@ pub(crate) fn io(path: &std::path::Path, e: impl std::fmt::Display) -> Error {
         message: e.to_string(),
     }
 }
+
+/// The parameters of `base` that differ from the defaults, as "`name` = value" items (the
+/// studies' reports say what they ran on).
+pub fn base_description(base: &crate::scenario::Scenario) -> String {
+    use crate::variables::{Access, VARIABLES};
+    let default = crate::model::Params::default();
+    let p = &base.params;
+    let changed: Vec<String> = VARIABLES
+        .iter()
+        .filter_map(|v| {
+            let (a, b) = match v.access {
+                Access::RealParam(get, _) => (get(p).to_string(), get(&default).to_string()),
+                Access::IntParam(get, _) => (get(p).to_string(), get(&default).to_string()),
+                Access::BoolParam(get, _) => (get(p).to_string(), get(&default).to_string()),
+                Access::StringParam(get, _) => (get(p).to_string(), get(&default).to_string()),
+                _ => return None,
+            };
+            (a != b).then(|| format!("`{}` = {a}", v.name))
+        })
+        .collect();
+    if changed.is_empty() {
+        "the defaults of MODEL.md 9".to_string()
+    } else {
+        format!("the defaults of MODEL.md 9 except {}", changed.join(", "))
+    }
+}

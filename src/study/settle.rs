@@ -56,13 +56,7 @@ pub fn settle(
     let periodic = crate::model::Formation::from_params(&scenario.params)?.repeats();
     let snapshot = |sim: &crate::sim::Simulation| {
         let w = sim.window().expect("window set");
-        let layers = w
-            .per_layer
-            .iter()
-            .enumerate()
-            .filter(|(_, m)| m.duration() > 0.0)
-            .map(|(slot, m)| (slot as i32 - 1, m.summary(a)))
-            .collect::<Vec<_>>();
+        let layers = w.layer_summaries(a);
         let s = if periodic {
             w.whole_periods.summary(a)
         } else {
