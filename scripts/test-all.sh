@@ -36,6 +36,26 @@ else
 fi
 tail -n 1 target/fmu_c_api.log
 
+# --- Sanitizers (issue 7): the same C test under AddressSanitizer and UBSan ---------------
+# Only the C program is instrumented; libdrillsim (Rust) is not, but ASan intercepts its
+# malloc/free, so LeakSanitizer sees (and symbolizes) leaks inside it. docs/hardening.md.
+echo "== C: the C API test under AddressSanitizer + UndefinedBehaviorSanitizer"
+gcc -std=c11 -Wall -Wextra -Werror -g -fsanitize=address,undefined -fno-omit-frame-pointer \
+  -fno-sanitize-recover=undefined -Iinclude -I"$FMI_HEADERS" tests/c/fmu_c_api.c \
+  -Ltarget/release -ldrillsim -Wl,-rpath,"$PWD/target/release" -lm -o target/fmu_c_api_asan
+ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+  target/fmu_c_api_asan "$GUID" >target/fmu_c_api_asan.log
+tail -n 1 target/fmu_c_api_asan.log
+# --- end of the sanitizer block ----------------------------------------------------------
+
+# --- Co-simulation examples (issue 6): the C++ autodriller on the C API ------------------
+# (the Python top-drive controller FMU is built by python_tests/test_cosim.py with pythonfmu)
+echo "== C++: examples/autodriller.cpp against drillsim.h and libdrillsim"
+g++ -std=c++17 -Wall -Wextra -Werror -Iinclude -I"$FMI_HEADERS" examples/autodriller.cpp \
+  -Ltarget/release -ldrillsim -Wl,-rpath,"$PWD/target/release" -o target/autodriller
+export DRILLSIM_AUTODRILLER="$PWD/target/autodriller"
+# --- end of the co-simulation block ------------------------------------------------------
+
 echo "== Python: pytest against the packaged FMU"
 DRILLSIM_FMU="$PWD/target/DrillString.fmu" DRILLSIM_BIN="$PWD/target/release/drillsim" \
   .venv/bin/python -m pytest -q python_tests
