@@ -170,8 +170,14 @@ impl Scenario {
                 "duration" => sc.duration = number("duration", value)?,
                 "output_interval" => sc.output_interval = number("output_interval", value)?,
                 "window" => {
-                    let pair = value.as_array().filter(|a| a.len() == 2).ok_or_else(|| err("window", "must be [start, end] in seconds"))?;
-                    sc.window = Some((number("window[0]", &pair[0])?, number("window[1]", &pair[1])?));
+                    let pair = value
+                        .as_array()
+                        .filter(|a| a.len() == 2)
+                        .ok_or_else(|| err("window", "must be [start, end] in seconds"))?;
+                    sc.window = Some((
+                        number("window[0]", &pair[0])?,
+                        number("window[1]", &pair[1])?,
+                    ));
                 }
                 "parameters" => {
                     for (name, v) in object("parameters", value)? {
@@ -190,7 +196,12 @@ impl Scenario {
                     }
                 }
                 other => {
-                    return Err(err(other, "unknown field (expected duration, output_interval, window, parameters or inputs)"))
+                    let field = if other.is_empty() {
+                        "\"\" (an empty key)"
+                    } else {
+                        other
+                    };
+                    return Err(err(field, "unknown field (expected duration, output_interval, window, parameters or inputs)"));
                 }
             }
         }

@@ -57,6 +57,25 @@ pub struct SimState {
     pub outputs: Outputs,
 }
 
+impl SimState {
+    /// True when every number of the state is finite (the measures' integrals included).
+    pub fn is_finite(&self) -> bool {
+        // The serialized form lists every number (CBOR keeps NaN apart from None).
+        ciborium::value::Value::serialized(self).is_ok_and(|v| all_finite(&v))
+    }
+}
+
+fn all_finite(v: &ciborium::value::Value) -> bool {
+    use ciborium::value::Value;
+    match v {
+        Value::Float(x) => x.is_finite(),
+        Value::Array(a) => a.iter().all(all_finite),
+        Value::Map(m) => m.iter().all(|(k, v)| all_finite(k) && all_finite(v)),
+        Value::Tag(_, v) => all_finite(v),
+        _ => true,
+    }
+}
+
 /// Constants derived from the parameters once.
 #[derive(Debug, Clone)]
 struct Derived {
@@ -105,7 +124,7 @@ fn check_signal(name: &str, s: &InputSignal) -> Result<(), Error> {
 impl Derived {
     fn new(params: &Params) -> Result<Self, Error> {
         params.validate()?;
-        let model = StringModel::new(params);
+        let model = StringModel::new(params)?;
         let formation = Formation::from_params(params)?;
         let w = model.directions;
         let mass_inv_w = model.mass_inv * w;
@@ -138,6 +157,21 @@ impl Simulation {
         let omega0 = topdrive_speed.at(0.0);
         let rock = derived.formation.under_bit(0.0);
         let st = stationary(&params, &derived.model, &rock, h0, omega0);
+        let finite = [
+            st.rop,
+            st.speed,
+            st.depth_of_cut,
+            st.wob(),
+            st.tob(),
+            st.pipe_torque,
+            st.contraction,
+        ];
+        if !finite.iter().all(|x| x.is_finite()) {
+            return Err(Error::NonFinite {
+                time: 0.0,
+                what: "stationary initial state (parameters or inputs too extreme)",
+            });
+        }
         let m = &derived.model;
         let position = Vector3::new(0.0, 0.0, st.contraction);
         let velocity = Vector3::new(st.rop, st.speed, 0.0);
@@ -185,8 +219,24 @@ impl Simulation {
     }
 
     /// Rebuilds a simulation from parameters and a saved state (FMU state, deserialization).
+    /// A state with a non-finite number, or a time so large that a step no longer
+    /// advances it, is refused.
     pub fn from_parts(params: Params, state: SimState) -> Result<Self, Error> {
         let derived = Derived::new(&params)?;
+        if !state.is_finite() {
+            return Err(Error::NonFinite {
+                time: state.time,
+                what: "number in the saved state",
+            });
+        }
+        if state.time < 0.0 || state.time + params.solver.step == state.time {
+            return Err(Error::InvalidInput {
+                name: "state time".into(),
+                value: state.time,
+                reason: "must be non-negative and small enough for solver.step to advance it"
+                    .into(),
+            });
+        }
         if state.surface.cells() != params.solver.surface_cells as usize {
             return Err(Error::InvalidParameter {
                 name: "solver.surface_cells".into(),
@@ -366,6 +416,13 @@ impl Simulation {
             });
         }
         let h = self.params.solver.step;
+        if self.state.time < target && self.state.time + h == self.state.time {
+            return Err(Error::InvalidInput {
+                name: "time".into(),
+                value: self.state.time,
+                reason: "too large for solver.step to advance it".into(),
+            });
+        }
         while self.state.time < target {
             let remaining = target - self.state.time;
             if remaining <= h * (1.0 + 1e-9) {

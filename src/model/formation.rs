@@ -97,6 +97,10 @@ pub enum Formation {
 /// Fewest-thickness guard: at most this many layers under the bit at once.
 const MAX_LAYERS_UNDER_BIT: f64 = 10_000.0;
 
+/// Largest depth (top, thickness) a formation may name, m: far beyond any well, and far
+/// inside the range where depths keep millimetre precision.
+const MAX_DEPTH: f64 = 1e6;
+
 fn ferr(field: impl Into<String>, message: impl Into<String>) -> Error {
     Error::Scenario {
         field: field.into(),
@@ -156,6 +160,12 @@ impl Formation {
             }
         }
         let top = field_number(obj, "formation", "top")?.unwrap_or(0.0);
+        if top.abs() > MAX_DEPTH {
+            return Err(ferr(
+                "formation.top",
+                format!("must lie within +-{MAX_DEPTH} m of the initial bit tip"),
+            ));
+        }
         let repeat = match obj.get("repeat") {
             None => false,
             Some(Value::Bool(b)) => *b,
@@ -192,6 +202,12 @@ impl Formation {
                 sigma: get("sigma")?,
                 mu: get("mu")?,
             };
+            if thickness > MAX_DEPTH {
+                return Err(ferr(
+                    format!("{path}.thickness"),
+                    format!("must be at most {MAX_DEPTH} m"),
+                ));
+            }
             if thickness * MAX_LAYERS_UNDER_BIT <= params.bit.height {
                 return Err(ferr(
                     format!("{path}.thickness"),
@@ -357,10 +373,15 @@ impl Layered {
             }
         }
         let (mut p, mut k) = self.locate(shallowest.max(self.top));
+        // At most MAX_LAYERS_UNDER_BIT layers fit under the bit (validated thicknesses);
+        // the cap only bites where depths have lost their precision (a tip or top so far
+        // out that a layer is below one ulp), and then the current layer counts as the tip's.
+        let mut budget = MAX_LAYERS_UNDER_BIT as usize + 2 * self.layers.len() + 2;
         loop {
             let (top, bottom) = self.segment(p, k);
             let (lo, hi) = (g(bottom), g(top));
-            let at_tip = bottom > tip;
+            budget -= 1;
+            let at_tip = bottom > tip || budget == 0;
             if hi > lo || at_tip {
                 visit(LayerSpan {
                     layer: k as i32,

@@ -90,8 +90,10 @@ pub struct StringModel {
 }
 
 impl StringModel {
-    /// Builds the model; `params` must be validated.
-    pub fn new(params: &Params) -> Self {
+    /// Builds the model; `params` must be validated. Fails only where validated but
+    /// extreme parameters (a lead of 1e-300 m, say) leave the mass matrix numerically
+    /// indefinite.
+    pub fn new(params: &Params) -> Result<Self, crate::error::Error> {
         let s = &params.string;
         let reg = &params.regulator;
         let locked = !reg.enabled;
@@ -133,10 +135,17 @@ impl StringModel {
         }
         let mass_inv = mass
             .cholesky()
-            .expect("the mass matrix of validated parameters is positive definite")
+            .filter(|_| mass.iter().all(|x| x.is_finite()))
+            .ok_or_else(|| crate::error::Error::InvalidParameter {
+                name: "regulator.lead".into(),
+                value: reg.lead,
+                reason: "with these masses and inertias the mass matrix is not numerically positive definite \
+                         (check regulator.lead, string.M_a, string.I_a: their products must stay within floating range)"
+                    .into(),
+            })?
             .inverse();
         let (weight_upper, weight_lower) = super::well::axial_weights(params);
-        StringModel {
+        Ok(StringModel {
             locked,
             kappa: k,
             mass,
@@ -151,7 +160,7 @@ impl StringModel {
             spring_k: reg.k,
             spring_preload: reg.f_pre,
             damper: reg.d,
-        }
+        })
     }
 
     /// Upper-body angle `Phi_a = Phi_b + kappa c`.

@@ -53,7 +53,7 @@ pub fn run(base: &Scenario, out: &Path, serial: bool) -> Result<String, Error> {
         }
     }
     let results: Vec<Settled> = run_cases(&cases, serial, "deviated", |c| {
-        settle(&c.scenario(base), 30.0, 60.0, 480.0, f64::INFINITY)
+        settle(&c.scenario(base), 30.0, 60.0, 960.0, f64::INFINITY)
     })
     .into_iter()
     .collect::<Result<_, _>>()?;
@@ -161,7 +161,7 @@ pub fn run(base: &Scenario, out: &Path, serial: bool) -> Result<String, Error> {
          Written by `drillsim study deviated` on this machine; every number below comes from that run.\n\n\
          - Base scenario: {}; the study sets the model, the inclination, the formation and the hookload itself.\n\
          - {} runs ({} cores), wall time {wall:.1} s.\n\
-         - Each run starts on the stationary state, drops a {:.0} s transient, then averages over a window that doubles from 60 s (up to 480 s) until doubling it changes average ROP, efficiency and cutting force ratio by less than 1 %: {} of {} runs converged{}.\n\n\
+         - Each run starts on the stationary state, drops a {:.0} s transient, then averages over a window that doubles from 60 s (up to 960 s) until doubling it changes average ROP, efficiency and cutting force ratio by less than 1 %: {} of {} runs converged{}.\n\n\
          ## Trends\n\n{trends}\n\
          ## Figures\n\n![average ROP](deviated_rop.png)\n\n![efficiency](deviated_efficiency.png)\n\n\
          ## Table (`deviated.csv`)\n\n{}",
