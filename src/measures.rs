@@ -32,6 +32,27 @@ pub struct StepRecord {
     pub off_bottom: bool,
 }
 
+impl StepRecord {
+    /// True when every number is finite.
+    #[inline]
+    pub fn is_finite(&self) -> bool {
+        [
+            self.dt,
+            self.drilled,
+            self.wob_cutting,
+            self.wob_contact,
+            self.tob_cutting,
+            self.tob_friction,
+            self.bit_work,
+            self.bit_speed,
+            self.topdrive_speed,
+            self.applied_weight,
+        ]
+        .iter()
+        .all(|x| x.is_finite())
+    }
+}
+
 /// Integrals over a window.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct Measures {

@@ -62,6 +62,40 @@ pub struct Outputs {
     pub energy_stored: f64,
 }
 
+impl Outputs {
+    /// True when every number is finite.
+    #[inline]
+    pub fn is_finite(&self) -> bool {
+        [
+            self.bit_depth,
+            self.bit_rop,
+            self.bit_speed,
+            self.wob,
+            self.wob_cutting,
+            self.wob_contact,
+            self.tob,
+            self.tob_cutting,
+            self.tob_friction,
+            self.depth_of_cut,
+            self.surface_torque,
+            self.contraction,
+            self.boundary_radius,
+            self.stabilizer_upper_axial,
+            self.stabilizer_upper_tangential,
+            self.stabilizer_lower_axial,
+            self.stabilizer_lower_tangential,
+            self.avg_rop,
+            self.avg_efficiency,
+            self.avg_mse,
+            self.energy_input,
+            self.energy_dissipated,
+            self.energy_stored,
+        ]
+        .iter()
+        .all(|x| x.is_finite())
+    }
+}
+
 /// What kind of event.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum EventKind {

@@ -215,6 +215,12 @@ impl Simulation {
             stats: SolverStats::default(),
         };
         sim.state.outputs = sim.stationary_outputs(&st);
+        if !sim.state.is_finite() {
+            return Err(Error::NonFinite {
+                time: 0.0,
+                what: "initial state or outputs (parameters or inputs too extreme)",
+            });
+        }
         Ok(sim)
     }
 
@@ -556,7 +562,7 @@ impl Simulation {
         let friction_bound = law.beta * wob_contact;
         let tob_friction = tob.clamp(-friction_bound, friction_bound);
         let tob_cutting = tob - tob_friction;
-        let e = &mut s.energy;
+        let mut e = s.energy;
         e.topdrive += forces.pipe_torque * (phi_td_end - s.topdrive_angle);
         e.gravity += m.gravity_work(&dz, hookload);
         e.damping += m.damping_work(&v, &dz);
@@ -572,14 +578,6 @@ impl Simulation {
             / h;
         e.stored = m.kinetic_energy(&v_end) + m.elastic_energy(&z_end, phi_td_end);
 
-        // The blade's sweep cuts the rock.
-        s.surface.sweep(
-            z[BIT_ANGLE],
-            z[BIT_AXIAL],
-            z_end[BIT_ANGLE],
-            z_end[BIT_AXIAL],
-        );
-
         let record = StepRecord {
             dt: h,
             drilled: dz[BIT_AXIAL],
@@ -594,7 +592,53 @@ impl Simulation {
             stuck,
             off_bottom: law.off_bottom,
         };
-        s.running.add(&record);
+        let mut running = s.running;
+        running.add(&record);
+        let outputs = Outputs {
+            bit_depth: z_end[BIT_AXIAL],
+            bit_rop: v_end[BIT_AXIAL],
+            bit_speed: v_end[BIT_ANGLE],
+            wob: law.wob_cutting + wob_contact,
+            wob_cutting: law.wob_cutting,
+            wob_contact,
+            tob,
+            tob_cutting,
+            tob_friction,
+            depth_of_cut,
+            stuck,
+            off_bottom: law.off_bottom,
+            surface_torque: p.string.c_p * (phi_td_end - m.upper_angle(&z_end)),
+            contraction: z_end[CONTRACTION],
+            layer: rock.layer,
+            boundary_radius: rock.boundary_radius,
+            stabilizer_upper_axial: lambda[ROW_STAB_UPPER] / h,
+            stabilizer_upper_tangential: lambda[ROW_STAB_UPPER + 1] / h,
+            stabilizer_lower_axial: lambda[ROW_STAB_LOWER] / h,
+            stabilizer_lower_tangential: lambda[ROW_STAB_LOWER + 1] / h,
+            avg_rop: running.avg_rop(),
+            avg_efficiency: running.efficiency(),
+            avg_mse: running.mse(p.bit.radius).unwrap_or(0.0),
+            energy_input: e.input(),
+            energy_dissipated: e.dissipated(),
+            energy_stored: e.stored,
+        };
+        // Nothing is committed unless every output is finite: a failing step loses nothing.
+        if !outputs.is_finite() || !record.is_finite() {
+            return Err(Error::NonFinite {
+                time: t,
+                what: "output of a step (forces or energies overflowed)",
+            });
+        }
+
+        // Commit. The blade's sweep cuts the rock.
+        s.surface.sweep(
+            z[BIT_ANGLE],
+            z[BIT_AXIAL],
+            z_end[BIT_ANGLE],
+            z_end[BIT_AXIAL],
+        );
+        s.energy = e;
+        s.running = running;
         if let Some(w) = &mut s.window {
             w.add(t_mid, &record, rock.layer, rock.period);
         }
@@ -643,35 +687,7 @@ impl Simulation {
             });
         }
 
-        let running = &s.running;
-        s.outputs = Outputs {
-            bit_depth: z_end[BIT_AXIAL],
-            bit_rop: v_end[BIT_AXIAL],
-            bit_speed: v_end[BIT_ANGLE],
-            wob: law.wob_cutting + wob_contact,
-            wob_cutting: law.wob_cutting,
-            wob_contact,
-            tob,
-            tob_cutting,
-            tob_friction,
-            depth_of_cut,
-            stuck,
-            off_bottom: law.off_bottom,
-            surface_torque: p.string.c_p * (phi_td_end - m.upper_angle(&z_end)),
-            contraction: z_end[CONTRACTION],
-            layer: rock.layer,
-            boundary_radius: rock.boundary_radius,
-            stabilizer_upper_axial: lambda[ROW_STAB_UPPER] / h,
-            stabilizer_upper_tangential: lambda[ROW_STAB_UPPER + 1] / h,
-            stabilizer_lower_axial: lambda[ROW_STAB_LOWER] / h,
-            stabilizer_lower_tangential: lambda[ROW_STAB_LOWER + 1] / h,
-            avg_rop: running.avg_rop(),
-            avg_efficiency: running.efficiency(),
-            avg_mse: running.mse(p.bit.radius).unwrap_or(0.0),
-            energy_input: e.input(),
-            energy_dissipated: e.dissipated(),
-            energy_stored: e.stored,
-        };
+        s.outputs = outputs;
         s.time = t_end;
         s.position = z_end.into();
         s.velocity = v_end.into();

@@ -170,7 +170,13 @@ impl<const N: usize> ProxSolver<N> {
     /// The prox image of row `i` (rows `i` and `i + 1` for a disc, else the second value
     /// is unused); `None` for rows without a law of their own.
     #[inline]
-    fn prox_row(&self, b: &[f64; N], sets: &[RowSet; N], lambda: &[f64; N], i: usize) -> Option<(f64, f64)> {
+    fn prox_row(
+        &self,
+        b: &[f64; N],
+        sets: &[RowSet; N],
+        lambda: &[f64; N],
+        i: usize,
+    ) -> Option<(f64, f64)> {
         match sets[i] {
             RowSet::Inactive | RowSet::DiscSecond => None,
             RowSet::Disc { radius } => {
@@ -194,7 +200,9 @@ impl<const N: usize> ProxSolver<N> {
         for i in 0..N {
             let res = match (sets[i], self.prox_row(b, sets, lambda, i)) {
                 (RowSet::Inactive, _) => lambda[i].abs(),
-                (RowSet::Disc { .. }, Some((x, y))) => (lambda[i] - x).abs().max((lambda[i + 1] - y).abs()),
+                (RowSet::Disc { .. }, Some((x, y))) => {
+                    (lambda[i] - x).abs().max((lambda[i + 1] - y).abs())
+                }
                 (_, Some((x, _))) => (lambda[i] - x).abs(),
                 (_, None) => 0.0,
             };
