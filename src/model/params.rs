@@ -262,6 +262,13 @@ impl Params {
         if n.step > 0.01 {
             return Err(invalid("solver.step", n.step, "must be at most 0.01 s (the bit-rock law needs the step well below the blade-passing time)"));
         }
+        if n.step < 1e-9 {
+            return Err(invalid(
+                "solver.step",
+                n.step,
+                "must be at least 1e-9 s (a smaller step stalls the time: t + step rounds to t)",
+            ));
+        }
         if !(16..=1 << 20).contains(&n.surface_cells) {
             return Err(invalid(
                 "solver.surface_cells",

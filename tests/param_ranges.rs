@@ -1,0 +1,233 @@
+//! Every parameter out of its physical range is rejected at initialization with a message
+//! naming it (issue 7): for each parameter of the VARIABLES table, clearly invalid values
+//! (negative, zero where positive is required, outside an interval, NaN, infinities) set
+//! through the FMI API (`fmi2Set*` then `fmi2ExitInitializationMode`: fmi2Error and a log
+//! message with the parameter's name) and through a scenario file (`Scenario::parse`: an
+//! error whose field is `parameters.<name>`).
+
+mod fmi_driver;
+use drillsim::fmi::types::*;
+use drillsim::fmi::*;
+use drillsim::scenario::Scenario;
+use drillsim::variables::{Access, Causality, VARIABLES};
+use drillsim::Error;
+use fmi_driver::{logger, Env};
+use std::ffi::{c_void, CString};
+
+/// A clearly invalid value of one parameter, and the settings it needs (e.g. a profile
+/// table only counts with `bit.profile` = 3).
+#[derive(Clone, Copy)]
+enum Bad {
+    Real(f64),
+    Int(i32),
+    Text(&'static str),
+}
+
+/// Invalid finite values of each parameter (NaN and the infinities are added for every
+/// Real one). A parameter missing here fails the test: add its range.
+fn invalid_values(name: &str) -> Option<Vec<Bad>> {
+    use Bad::*;
+    let r = |v: &[f64]| Some(v.iter().map(|&x| Real(x)).collect());
+    let i = |v: &[i32]| Some(v.iter().map(|&x| Int(x)).collect());
+    match name {
+        // Positive.
+        "string.M_a"
+        | "string.M_b"
+        | "string.I_a"
+        | "string.I_b"
+        | "string.C_p"
+        | "string.steel_density"
+        | "regulator.lead"
+        | "bit.radius"
+        | "bit.zeta"
+        | "bit.xi"
+        | "bit.height"
+        | "rock.epsilon"
+        | "well.stabilizer_radius"
+        | "solver.tolerance" => r(&[0.0, -0.0, -1.0, -1e300]),
+        "regulator.stroke" => r(&[0.0, -0.1]),
+        // Not negative.
+        "string.D_a" | "string.D_ta" | "string.D_tb" | "regulator.K" | "regulator.F_pre"
+        | "regulator.D" | "bit.wearflat" | "rock.sigma" | "rock.mu" | "well.mu_w" | "well.M_ds" => {
+            r(&[-1.0, -1e-300, -1e300])
+        }
+        // Not negative, and below the steel density.
+        "mud.density" => r(&[-1.0, 7850.0, 1e5]),
+        // Intervals.
+        "well.inclination" => r(&[-0.1, 1.6, 7.0]),
+        "well.delta" => r(&[-0.01, 1.01, 2.0]),
+        "solver.step" => r(&[0.0, -1e-4, 0.02, 1.0, 1e-12, 5e-324]),
+        // Integers.
+        "bit.blades" => i(&[0, -1, i32::MIN]),
+        "bit.profile" => i(&[-1, 4, i32::MAX]),
+        "solver.surface_cells" => i(&[0, 15, -4096, (1 << 20) + 1, i32::MAX]),
+        "solver.max_iterations" => i(&[0, -1, i32::MIN]),
+        // Documents.
+        "formation" => Some(vec![
+            Text(r#"{"layers": []}"#),
+            Text(r#"{"layers": [{"thickness": -1, "epsilon": 1e8, "sigma": 1e8, "mu": 0.5}]}"#),
+            Text(
+                r#"{"top": 0, "layers": [{"thickness": 1, "epsilon": 0, "sigma": 1e8, "mu": 0.5}]}"#,
+            ),
+        ]),
+        "bit.profile_table" => Some(vec![
+            Text("[[0,0],[0.5]]"),
+            Text("[[0,0],[0.6,0.5],[0.4,0.7],[1,1]]"),
+            Text("[[0,0],[1,0.5]]"),
+        ]),
+        // A Boolean has no invalid value.
+        "regulator.enabled" => Some(vec![]),
+        _ => None,
+    }
+}
+
+fn with_non_finite(name: &str, mut v: Vec<Bad>) -> Vec<Bad> {
+    let real = VARIABLES
+        .iter()
+        .any(|x| x.name == name && matches!(x.access, Access::RealParam(..)));
+    if real {
+        v.extend([f64::NAN, f64::INFINITY, f64::NEG_INFINITY].map(Bad::Real));
+    }
+    v
+}
+
+fn parameters() -> impl Iterator<Item = &'static drillsim::variables::Variable> {
+    VARIABLES
+        .iter()
+        .filter(|v| v.causality() == Causality::Parameter)
+}
+
+#[test]
+fn every_parameter_has_invalid_values_to_try() {
+    let missing: Vec<_> = parameters()
+        .filter(|v| invalid_values(v.name).is_none())
+        .map(|v| v.name)
+        .collect();
+    assert!(
+        missing.is_empty(),
+        "no invalid values listed for {missing:?}"
+    );
+}
+
+/// Sets `bad` on a fresh instance in initialization mode (with `bit.profile` = 3 for a
+/// profile table) and returns (status of the set, status of the exit, last error message).
+fn through_fmi(vr: u32, name: &str, bad: Bad) -> (fmi2Status, fmi2Status, String, u64) {
+    let env = Box::<Env>::default();
+    let cb = fmi2CallbackFunctions {
+        logger: logger(),
+        allocateMemory: None,
+        freeMemory: None,
+        stepFinished: None,
+        componentEnvironment: &*env as *const Env as *mut c_void,
+    };
+    let guid = CString::new(xml::guid()).unwrap();
+    unsafe {
+        let c = fmi2Instantiate(
+            c"ranges".as_ptr(),
+            fmi2CoSimulation,
+            guid.as_ptr(),
+            std::ptr::null(),
+            &cb,
+            fmi2False,
+            fmi2False,
+        );
+        assert!(!c.is_null());
+        assert_eq!(fmi2EnterInitializationMode(c), fmi2OK);
+        if name == "bit.profile_table" {
+            let (p, three) = (122u32, 3);
+            assert_eq!(fmi2SetInteger(c, &p, 1, &three), fmi2OK);
+        }
+        let set = match bad {
+            Bad::Real(x) => fmi2SetReal(c, &vr, 1, &x),
+            Bad::Int(x) => fmi2SetInteger(c, &vr, 1, &x),
+            Bad::Text(s) => {
+                let s = CString::new(s).unwrap();
+                let p = s.as_ptr();
+                fmi2SetString(c, &vr, 1, &p)
+            }
+        };
+        let exit = if set == fmi2OK {
+            fmi2ExitInitializationMode(c)
+        } else {
+            fmi2Error
+        };
+        let msg = env.last_error.borrow().clone();
+        let errors = env.errors.get();
+        fmi2FreeInstance(c);
+        (set, exit, msg, errors)
+    }
+}
+
+fn show(b: Bad) -> String {
+    match b {
+        Bad::Real(x) => format!("{x:e}"),
+        Bad::Int(x) => x.to_string(),
+        Bad::Text(s) => s.to_string(),
+    }
+}
+
+#[test]
+fn invalid_parameters_are_rejected_through_the_fmi_api_with_their_name() {
+    let mut tried = 0;
+    for v in parameters() {
+        for bad in with_non_finite(v.name, invalid_values(v.name).unwrap_or_default()) {
+            let (set, exit, msg, errors) = through_fmi(v.vr, v.name, bad);
+            tried += 1;
+            let what = format!("{} = {}", v.name, show(bad));
+            assert!(
+                set == fmi2Error || exit == fmi2Error,
+                "{what}: accepted (set {set}, exit {exit})"
+            );
+            if let Bad::Real(x) = bad {
+                if !x.is_finite() {
+                    assert_eq!(
+                        set, fmi2Error,
+                        "{what}: a non-finite value is refused when set"
+                    );
+                }
+            }
+            assert_eq!(errors, 1, "{what}: one error message ({msg})");
+            assert!(
+                msg.contains(v.name),
+                "{what}: the message does not name it: {msg}"
+            );
+        }
+    }
+    assert!(tried > 100, "{tried}");
+}
+
+#[test]
+fn invalid_parameters_are_rejected_in_a_scenario_file_with_their_field() {
+    let mut tried = 0;
+    for v in parameters() {
+        for bad in invalid_values(v.name).unwrap_or_default() {
+            let value = match bad {
+                Bad::Real(x) => serde_json::json!(x),
+                Bad::Int(x) => serde_json::json!(x),
+                Bad::Text(s) => serde_json::json!(s),
+            };
+            let mut params = serde_json::Map::new();
+            if v.name == "bit.profile_table" {
+                params.insert("bit.profile".into(), serde_json::json!(3));
+            }
+            params.insert(v.name.into(), value);
+            let doc = serde_json::json!({ "parameters": params }).to_string();
+            tried += 1;
+            let field = match Scenario::parse(&doc) {
+                Err(Error::Scenario { field, message }) => {
+                    assert!(!message.is_empty());
+                    field
+                }
+                other => panic!("{doc}: expected a scenario error, got {other:?}"),
+            };
+            let expected = format!("parameters.{}", v.name);
+            assert!(
+                field == expected
+                    || field.starts_with(&format!("{expected}."))
+                    || field.starts_with(&format!("{expected}[")),
+                "{doc}: field `{field}`, expected `{expected}`"
+            );
+        }
+    }
+    assert!(tried > 80, "{tried}");
+}
