@@ -147,9 +147,9 @@ pub fn run(base: &Scenario, out: &Path, serial: bool) -> Result<String, Error> {
         };
         let stick: Vec<f64> = col(false, &|r: &Settled| r.summary.stick_fraction);
         trends.push_str(&format!(
-            "- {inc} deg: DR above BM in average ROP at {} hookloads, in efficiency at {}; ROP rising with W_0: BM {}, DR {}; BM sticks (stick fraction > 0) at {} hookloads.\n",
-            count_above(&col(true, &rop), &col(false, &rop)),
-            count_above(&col(true, &eff), &col(false, &eff)),
+            "- {inc} deg: DR above BM in average ROP at {}, in efficiency at {}; ROP rising with W_0: BM {}, DR {}; BM sticks (stick fraction > 0) at {} hookloads.\n",
+            count_above(&col(true, &rop), &col(false, &rop), "hookloads"),
+            count_above(&col(true, &eff), &col(false, &eff), "hookloads"),
             count_rising(&col(false, &rop).iter().rev().copied().collect::<Vec<_>>()),
             count_rising(&col(true, &rop).iter().rev().copied().collect::<Vec<_>>()),
             stick.iter().filter(|&&s| s > 0.0).count(),

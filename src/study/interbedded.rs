@@ -167,9 +167,9 @@ pub fn run(base: &Scenario, out: &Path, serial: bool) -> Result<String, Error> {
             }
             let col = |reg: bool| pick(reg, *h, f).iter().map(|p| p.1).collect::<Vec<_>>();
             trends.push_str(&format!(
-                "- {label}, {:.0} kN: DR above BM at {} layer thicknesses.\n",
+                "- {label}, {:.0} kN: DR above BM at {}.\n",
                 h * 1e-3,
-                count_above(&col(true), &col(false))
+                count_above(&col(true), &col(false), "layer thicknesses")
             ));
         }
         line_chart(

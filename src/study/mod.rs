@@ -74,10 +74,22 @@ pub fn csv(header: &[&str], rows: &[Vec<String>]) -> String {
     t
 }
 
-/// How often `a[i] > b[i]`, as "k of n".
-pub fn count_above(a: &[f64], b: &[f64]) -> String {
+/// How often `a[i] > b[i]`, as "k of n units (mean difference x %)": the mean relative
+/// difference keeps a tie won by a hair from reading as a trend.
+pub fn count_above(a: &[f64], b: &[f64], unit: &str) -> String {
     let k = a.iter().zip(b).filter(|(x, y)| x > y).count();
-    format!("{k} of {}", a.len())
+    let diffs: Vec<f64> = a
+        .iter()
+        .zip(b)
+        .filter(|(_, y)| **y != 0.0)
+        .map(|(x, y)| x / y - 1.0)
+        .collect();
+    let mean = diffs.iter().sum::<f64>() / diffs.len().max(1) as f64;
+    format!(
+        "{k} of {} {unit} (mean difference {:+.1} %)",
+        a.len(),
+        100.0 * mean
+    )
 }
 
 /// Whether `v` rises with its index, as "k of n steps up".
