@@ -1,4 +1,5 @@
-//! Build script: runs cbindgen on `src/fmi` and writes the C header to `OUT_DIR/drillsim.h`
+//! Build script: runs cbindgen on `src/fmi` (the types and the four `api_*` files of
+//! exported functions) and writes the C header to `OUT_DIR/drillsim.h`
 //! (exposed as `drillsim::fmi::GENERATED_HEADER`). It never touches `include/`: the
 //! committed `include/drillsim.h` is compared with this output by `tests/header.rs`, and
 //! refreshed with `cargo run --release -- fmu --write-generated`.
@@ -16,8 +17,11 @@ fn main() {
         .and_then(|config| {
             cbindgen::Builder::new()
                 .with_config(config)
-                .with_src(root.join("src/fmi/mod.rs"))
                 .with_src(root.join("src/fmi/types.rs"))
+                .with_src(root.join("src/fmi/api_lifecycle.rs"))
+                .with_src(root.join("src/fmi/api_values.rs"))
+                .with_src(root.join("src/fmi/api_state.rs"))
+                .with_src(root.join("src/fmi/api_step.rs"))
                 .generate()
                 .map_err(|e| e.to_string())
         });

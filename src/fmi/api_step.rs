@@ -1,0 +1,218 @@
+//! The exported stepping functions: input derivatives, doStep, and the status queries
+//! (with the functions this FMU does not provide, which log and return fmi2Error).
+
+#![allow(non_snake_case)]
+
+use super::*;
+
+/// Not provided (`providesDirectionalDerivative="false"`): fmi2Error.
+///
+/// # Safety
+/// FMI calling rules.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
+    c: fmi2Component,
+    vUnknown_ref: *const fmi2ValueReference,
+    nUnknown: usize,
+    vKnown_ref: *const fmi2ValueReference,
+    nKnown: usize,
+    dvKnown: *const fmi2Real,
+    dvUnknown: *mut fmi2Real,
+) -> fmi2Status {
+    let _ = (
+        vUnknown_ref,
+        nUnknown,
+        vKnown_ref,
+        nKnown,
+        dvKnown,
+        dvUnknown,
+    );
+    unsupported(
+        c,
+        "fmi2GetDirectionalDerivative",
+        mask::GET,
+        "providesDirectionalDerivative is false",
+    )
+}
+
+/// Sets first derivatives of inputs (order 1 only); see [`instance`] for their lifetime.
+///
+/// # Safety
+/// FMI calling rules: `vr`, `order` and `value` hold `nvr` elements.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SetRealInputDerivatives(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    order: *const fmi2Integer,
+    value: *const fmi2Real,
+) -> fmi2Status {
+    const F: &str = "fmi2SetRealInputDerivatives";
+    guard(c, F, mask::SET, |inst| {
+        let vrs = slice(inst, "fmi2SetRealInputDerivatives", "vr", vr, nvr)?;
+        let orders = slice(inst, "fmi2SetRealInputDerivatives", "order", order, nvr)?;
+        let values = slice(inst, "fmi2SetRealInputDerivatives", "value", value, nvr)?;
+        inst.set_input_derivatives(vrs, orders, values)
+    })
+}
+
+/// Not provided (`maxOutputDerivativeOrder="0"`): fmi2Error.
+///
+/// # Safety
+/// FMI calling rules.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    order: *const fmi2Integer,
+    value: *mut fmi2Real,
+) -> fmi2Status {
+    let _ = (vr, nvr, order, value);
+    unsupported(
+        c,
+        "fmi2GetRealOutputDerivatives",
+        mask::OUTPUT_DERIVATIVES,
+        "maxOutputDerivativeOrder is 0",
+    )
+}
+
+/// Advances from `currentCommunicationPoint` (the FMU's time) by `communicationStepSize`.
+///
+/// # Safety
+/// FMI calling rules.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2DoStep(
+    c: fmi2Component,
+    currentCommunicationPoint: fmi2Real,
+    communicationStepSize: fmi2Real,
+    noSetFMUStatePriorToCurrentPoint: fmi2Boolean,
+) -> fmi2Status {
+    let _ = noSetFMUStatePriorToCurrentPoint;
+    guard(c, "fmi2DoStep", mask::STEP, |inst| {
+        inst.log.log(
+            fmi2OK,
+            Category::All,
+            format_args!(
+                "fmi2DoStep(t = {currentCommunicationPoint}, h = {communicationStepSize})"
+            ),
+        );
+        inst.do_step(currentCommunicationPoint, communicationStepSize)
+    })
+}
+
+/// Not provided (steps are synchronous): fmi2Error.
+///
+/// # Safety
+/// FMI calling rules.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2CancelStep(c: fmi2Component) -> fmi2Status {
+    unsupported(
+        c,
+        "fmi2CancelStep",
+        mask::ANY_BUT_FATAL,
+        "fmi2DoStep never returns fmi2Pending",
+    )
+}
+
+/// Not provided (fmi2DoStep never returns fmi2Pending): fmi2Error.
+///
+/// # Safety
+/// FMI calling rules.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetStatus(
+    c: fmi2Component,
+    s: fmi2StatusKind,
+    value: *mut fmi2Status,
+) -> fmi2Status {
+    let _ = (s, value);
+    unsupported(
+        c,
+        "fmi2GetStatus",
+        mask::STATUS,
+        "fmi2DoStep never returns fmi2Pending",
+    )
+}
+
+/// `fmi2LastSuccessfulTime`: the FMU's time; other kinds: fmi2Error.
+///
+/// # Safety
+/// FMI calling rules.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetRealStatus(
+    c: fmi2Component,
+    s: fmi2StatusKind,
+    value: *mut fmi2Real,
+) -> fmi2Status {
+    const F: &str = "fmi2GetRealStatus";
+    guard(c, F, mask::STATUS, |inst| {
+        if s != fmi2LastSuccessfulTime {
+            return inst.fail(format_args!(
+                "{F}: status kind {s} not supported (only fmi2LastSuccessfulTime)"
+            ));
+        }
+        if value.is_null() {
+            return inst.fail(format_args!("{F}: value is NULL"));
+        }
+        *value = inst.start_time + inst.sim_time();
+        Ok(())
+    })
+}
+
+/// Not provided: fmi2Error.
+///
+/// # Safety
+/// FMI calling rules.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetIntegerStatus(
+    c: fmi2Component,
+    s: fmi2StatusKind,
+    value: *mut fmi2Integer,
+) -> fmi2Status {
+    let _ = (s, value);
+    unsupported(c, "fmi2GetIntegerStatus", mask::STATUS, "no Integer status")
+}
+
+/// `fmi2Terminated`: always false (the FMU never asks to stop); other kinds: fmi2Error.
+///
+/// # Safety
+/// FMI calling rules.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetBooleanStatus(
+    c: fmi2Component,
+    s: fmi2StatusKind,
+    value: *mut fmi2Boolean,
+) -> fmi2Status {
+    const F: &str = "fmi2GetBooleanStatus";
+    guard(c, F, mask::STATUS, |inst| {
+        if s != fmi2Terminated {
+            return inst.fail(format_args!(
+                "{F}: status kind {s} not supported (only fmi2Terminated)"
+            ));
+        }
+        if value.is_null() {
+            return inst.fail(format_args!("{F}: value is NULL"));
+        }
+        *value = fmi2False;
+        Ok(())
+    })
+}
+
+/// Not provided (fmi2DoStep never returns fmi2Pending): fmi2Error.
+///
+/// # Safety
+/// FMI calling rules.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetStringStatus(
+    c: fmi2Component,
+    s: fmi2StatusKind,
+    value: *mut fmi2String,
+) -> fmi2Status {
+    let _ = (s, value);
+    unsupported(
+        c,
+        "fmi2GetStringStatus",
+        mask::STATUS,
+        "fmi2DoStep never returns fmi2Pending",
+    )
+}
