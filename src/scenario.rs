@@ -205,7 +205,7 @@ impl Scenario {
                 }
             }
         }
-        sc.check()?;
+        sc.validate()?;
         Ok(sc)
     }
 
@@ -236,10 +236,6 @@ impl Scenario {
 
     /// Checks the run settings and every parameter; errors name the field.
     pub fn validate(&self) -> Result<(), Error> {
-        self.check()
-    }
-
-    fn check(&self) -> Result<(), Error> {
         if self.duration <= 0.0 {
             return Err(err("duration", "must be positive"));
         }

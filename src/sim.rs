@@ -527,33 +527,25 @@ impl Simulation {
 
         // Sticking rows hold their relative velocity at exactly zero (the law's equality
         // branch); the solve leaves round-off there, which would turn a stuck bit's angle.
-        let wearflat = lambda[ROW_WEARFLAT];
-        let axial_stick = wearflat > 0.0 && wearflat < h * law.wob_contact_bound;
-        let torque = lambda[ROW_BIT_TORQUE];
-        let torque_lo = -law.beta * wearflat;
-        let torque_hi = h * law.tob_cutting_bound + law.beta * wearflat;
         // Only a converged solve has identified the sticking rows.
-        let axial_stick = axial_stick && report.converged;
-        let stuck = torque > torque_lo && torque < torque_hi;
-        if axial_stick {
-            v_end[BIT_AXIAL] = 0.0;
-        }
-        if stuck && report.converged {
-            v_end[BIT_ANGLE] = 0.0;
-        }
-        if report.converged && (lambda[ROW_STOP_OPEN] > 0.0 || lambda[ROW_STOP_CLOSED] > 0.0) {
-            v_end[CONTRACTION] = 0.0;
+        let inside = |row: usize| {
+            let (lo, hi) = sets[row].bounds(&lambda).expect("a scalar row");
+            lambda[row] > lo && lambda[row] < hi
+        };
+        let stuck = inside(ROW_BIT_TORQUE);
+        if report.converged {
+            if inside(ROW_WEARFLAT) {
+                v_end[BIT_AXIAL] = 0.0;
+            }
+            if stuck {
+                v_end[BIT_ANGLE] = 0.0;
+            }
+            if lambda[ROW_STOP_OPEN] > 0.0 || lambda[ROW_STOP_CLOSED] > 0.0 {
+                v_end[CONTRACTION] = 0.0;
+            }
         }
         let z_end = z_mid + v_end * (0.5 * h);
-        if !(v_end.iter().all(|x| x.is_finite())
-            && z_end.iter().all(|x| x.is_finite())
-            && phi_td_end.is_finite())
-        {
-            return Err(Error::NonFinite {
-                time: t,
-                what: "state after a step",
-            });
-        }
+        let (wearflat, torque) = (lambda[ROW_WEARFLAT], lambda[ROW_BIT_TORQUE]);
 
         // Energy: each force's work over the step's displacement dz = h (v + v') / 2.
         let dz = (v + v_end) * (0.5 * h);
@@ -626,7 +618,7 @@ impl Simulation {
         if !outputs.is_finite() || !record.is_finite() {
             return Err(Error::NonFinite {
                 time: t,
-                what: "output of a step (forces or energies overflowed)",
+                what: "state or output of a step (overflowed)",
             });
         }
 
