@@ -203,3 +203,90 @@ fn an_empty_key_is_named() {
         other => panic!("{other:?}"),
     }
 }
+
+fn inclined(inclination: f64, regulator: bool, speed: f64) -> Result<Simulation, drillsim::Error> {
+    let mut p = Params::default();
+    p.well.inclination = inclination;
+    p.regulator.enabled = regulator;
+    Simulation::new(
+        p,
+        InputSignal::constant(420e3),
+        InputSignal::constant(speed),
+    )
+}
+
+/// Issue 12, item 1: with `topdrive.speed` in (0, ~5e-301] and an inclination > 0,
+/// `2 pi cut / (n speed)` overflowed in the stationary solve, its bracket became 0 and
+/// `while residual(hi) < 0 { hi *= 2 }` never ended: `Simulation::new` (and so
+/// `fmi2ExitInitializationMode`, simulate and sweep) hung. Now it returns, and the depth
+/// of cut is the limit of a crawling bit: as `Omega -> 0` the axial balance no longer
+/// depends on `Omega` (`V = n Omega d / 2 pi`), so `d` at 5e-301 rad/s equals `d` at
+/// 1e-100 rad/s (where the old solve worked) to round-off.
+#[test]
+fn a_crawling_top_drive_in_an_inclined_well_does_not_hang() {
+    let r = within(20, || {
+        let mut rows = Vec::new();
+        for regulator in [false, true] {
+            for inclination in [1e-6, 0.3, 1.0] {
+                let reference = inclined(inclination, regulator, 1e-100)
+                    .expect("a slow but ordinary speed")
+                    .stationary_now();
+                for speed in [5e-301, 1e-305, 1e-310, 5e-324] {
+                    let result = inclined(inclination, regulator, speed).map(|mut s| {
+                        let st = s.stationary_now();
+                        s.advance_to(0.02).map(|_| (st, *s.outputs()))
+                    });
+                    rows.push((regulator, inclination, speed, reference, result));
+                }
+            }
+        }
+        rows
+    });
+    for (regulator, inclination, speed, reference, result) in r {
+        let case = format!("DR={regulator} inclination={inclination} speed={speed:e}");
+        let (st, outputs) = result
+            .unwrap_or_else(|e| panic!("{case}: refused: {e}"))
+            .unwrap_or_else(|e| panic!("{case}: step failed: {e}"));
+        let rel = (st.depth_of_cut - reference.depth_of_cut).abs() / reference.depth_of_cut;
+        assert!(
+            reference.depth_of_cut > 0.0 && rel < 1e-12,
+            "{case}: d = {} vs {} at 1e-100 rad/s",
+            st.depth_of_cut,
+            reference.depth_of_cut
+        );
+        assert!(st.rop >= 0.0 && st.rop < 1e-290, "{case}: V = {}", st.rop);
+        assert_eq!(st.wob_contact, reference.wob_contact, "{case}");
+        for v in drillsim::variables::outputs() {
+            let x = drillsim::variables::output_value(v, &outputs);
+            assert!(x.is_finite(), "{case}: {} = {x}", v.name);
+        }
+    }
+}
+
+/// Issue 12, item 1, the same solve at ordinary speeds: the depth-of-cut form agrees with
+/// the axial balance written out independently in `V` (deviated well, stabilizer friction
+/// `f V / |(V, r_s Omega)|`) to round-off.
+#[test]
+fn the_stationary_solve_balances_the_axial_forces_in_a_deviated_well() {
+    for speed in [1e-3, 1.0, 8.3776, 30.0] {
+        let s = inclined(0.6, false, speed).unwrap();
+        let st = s.stationary_now();
+        let p = Params::default();
+        // W_c + W_f + D_a V - (stabilizer axial friction, which opposes V) is what the
+        // string applies: the same for every speed while drilling.
+        let applied =
+            st.wob() + p.string.d_a * st.rop - st.stabilizer_upper.0 - st.stabilizer_lower.0;
+        let at_reference = {
+            let r = inclined(0.6, false, 8.3776).unwrap().stationary_now();
+            r.wob() + p.string.d_a * r.rop - r.stabilizer_upper.0 - r.stabilizer_lower.0
+        };
+        assert!(st.rop > 0.0, "drilling at {speed}");
+        assert!(
+            (applied - at_reference).abs() < 1e-9 * at_reference,
+            "speed {speed}: {applied} vs {at_reference}"
+        );
+        // V = n Omega d / 2 pi.
+        let v = p.bit.blades as f64 * speed * st.depth_of_cut / (2.0 * std::f64::consts::PI);
+        assert!((st.rop - v).abs() <= 1e-14 * v, "speed {speed}");
+    }
+}

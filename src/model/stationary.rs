@@ -67,53 +67,29 @@ pub fn stationary(
     let unit = bit_rock_law(bit, rock, 1.0);
     let (cut_axial, cut_torque) = (unit.wob_cutting, unit.tob_cutting_bound);
     let contact = unit.wob_contact_bound;
-    // Axial balance: cut_axial * 2 pi V / (n Omega) + contact + D_a V + f_total V / |(V, r_s Omega)| = applied.
-    let friction_share = |v: f64| {
-        let norm = v.hypot(r_s * speed);
-        if norm > 0.0 {
-            v / norm
+    // Axial balance, written in the depth of cut d (V = k d, k = n Omega / 2 pi):
+    //   cut_axial d + contact + D_a k d + f_total d / |(d, 2 pi r_s / n)| = applied.
+    // In d every term stays finite for any speed: written in V, `2 pi / (n Omega)` overflows
+    // for Omega below about 1e-300 rad/s, which once made the bracket collapse to 0 and its
+    // doubling loop spin forever (issue 12, item 1).
+    let (depth_of_cut, rop) = if speed > 0.0 && contact < applied {
+        let k = n * speed / (2.0 * std::f64::consts::PI);
+        let damping = s.d_a * k;
+        let d = if f_total == 0.0 {
+            (applied - contact) / (cut_axial + damping)
         } else {
-            0.0
-        }
-    };
-    let residual = |v: f64| {
-        cut_axial * 2.0 * std::f64::consts::PI * v / (n * speed)
-            + contact
-            + s.d_a * v
-            + f_total * friction_share(v)
-            - applied
-    };
-    let rop = if speed > 0.0 && residual(0.0) < 0.0 {
-        if f_total == 0.0 {
-            (applied - contact) / (2.0 * std::f64::consts::PI * cut_axial / (n * speed) + s.d_a)
-        } else {
-            // The residual increases with V: bisect to the last bit.
-            let mut lo = 0.0;
-            let mut hi = (applied - contact)
-                / (2.0 * std::f64::consts::PI * cut_axial / (n * speed) + s.d_a);
-            while residual(hi) < 0.0 {
-                hi *= 2.0;
-            }
-            for _ in 0..200 {
-                let mid = 0.5 * (lo + hi);
-                if mid <= lo || mid >= hi {
-                    break;
-                }
-                if residual(mid) < 0.0 {
-                    lo = mid;
-                } else {
-                    hi = mid;
-                }
-            }
-            0.5 * (lo + hi)
-        }
+            solve_depth_of_cut(
+                cut_axial + damping,
+                f_total,
+                2.0 * std::f64::consts::PI * r_s / n,
+                applied - contact,
+            )
+        };
+        // V underflows to 0 (or a subnormal) for such a crawl: that is the answer in f64.
+        // A speed so large that `k` overflows makes V non-finite, which the caller refuses.
+        (d, k * d)
     } else {
-        0.0
-    };
-    let depth_of_cut = if speed > 0.0 {
-        2.0 * std::f64::consts::PI * rop / (n * speed)
-    } else {
-        0.0
+        (0.0, 0.0)
     };
     let wob_cutting = cut_axial * depth_of_cut;
     let tob_cutting = if speed > 0.0 {
@@ -121,7 +97,7 @@ pub fn stationary(
     } else {
         0.0
     };
-    let wob_contact = if rop > 0.0 {
+    let wob_contact = if depth_of_cut > 0.0 {
         contact
     } else {
         applied.clamp(0.0, contact)
@@ -134,10 +110,17 @@ pub fn stationary(
         0.0
     };
     let tob = tob_cutting + tob_friction;
-    // Stabilizer friction opposes the slip (V, r_s Omega).
-    let slip = rop.hypot(r_s * speed);
+    // Stabilizer friction opposes the slip (V, r_s Omega), which points along
+    // (d, 2 pi r_s / n) while turning forward: that form keeps its direction for a crawl
+    // whose V and r_s Omega underflow.
+    let (slip_axial, slip_tangential) = if speed > 0.0 {
+        (depth_of_cut, 2.0 * std::f64::consts::PI * r_s / n)
+    } else {
+        (rop, r_s * speed)
+    };
+    let slip = slip_axial.hypot(slip_tangential);
     let dir = if slip > 0.0 {
-        (rop / slip, r_s * speed / slip)
+        (slip_axial / slip, slip_tangential / slip)
     } else {
         (0.0, 0.0)
     };
@@ -172,4 +155,36 @@ pub fn stationary(
         stabilizer_upper,
         stabilizer_lower,
     }
+}
+
+/// The root `d >= 0` of `linear d + friction d / |(d, scale)| = excess` (`linear > 0`,
+/// `friction > 0`, `excess > 0`): the residual rises with `d`, is negative at 0 and
+/// non-negative at `excess / linear`, so bisection on that bracket ends after at most a few
+/// hundred halvings, whatever the inputs (no open-ended bracket search).
+fn solve_depth_of_cut(linear: f64, friction: f64, scale: f64, excess: f64) -> f64 {
+    let share = |d: f64| {
+        let norm = d.hypot(scale);
+        if norm > 0.0 {
+            d / norm
+        } else {
+            0.0
+        }
+    };
+    let residual = |d: f64| linear * d + friction * share(d) - excess;
+    let (mut lo, mut hi) = (0.0_f64, (excess / linear).min(f64::MAX));
+    if !(hi > 0.0) {
+        return 0.0;
+    }
+    for _ in 0..2200 {
+        let mid = 0.5 * (lo + hi);
+        if mid <= lo || mid >= hi {
+            break;
+        }
+        if residual(mid) < 0.0 {
+            lo = mid;
+        } else {
+            hi = mid;
+        }
+    }
+    0.5 * (lo + hi)
 }
