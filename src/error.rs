@@ -57,3 +57,12 @@ pub enum Error {
         message: String,
     },
 }
+
+/// An [`Error::Io`] for `path`: the one conversion the command line, the sweeps and the
+/// studies use.
+pub fn io_err(path: &std::path::Path, e: impl std::fmt::Display) -> Error {
+    Error::Io {
+        path: path.display().to_string(),
+        message: e.to_string(),
+    }
+}

@@ -15,6 +15,7 @@
 #![warn(missing_docs)]
 
 pub mod cli;
+pub mod driver;
 pub mod energy;
 pub mod error;
 pub mod fmi;

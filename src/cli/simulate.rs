@@ -1,78 +1,13 @@
 //! `drillsim simulate`: runs one scenario, writes `timeseries.csv` (time and every output)
 //! and `summary.json`, and returns the summary for printing.
 
-use crate::energy::EnergyLedger;
-use crate::error::Error;
-use crate::measures::Summary;
+use crate::driver::{run_with, RunReport};
+use crate::error::{io_err, Error};
 use crate::scenario::Scenario;
-use crate::sim::Simulation;
 use crate::variables;
 use serde_json::json;
 use std::io::Write;
 use std::path::Path;
-
-/// The result of one run.
-#[derive(Debug, Clone)]
-pub struct RunReport {
-    /// Measures over the scenario's window.
-    pub summary: Summary,
-    /// The energy ledger at the end.
-    pub energy: EnergyLedger,
-    /// The averaging window, s.
-    pub window: (f64, f64),
-    /// Measures per layer of the formation's description that the bit drilled in the
-    /// window: `(layer index, measures)`, -1 above the formation's top.
-    pub layers: Vec<(i32, Summary)>,
-    /// Measures over the whole repetitions of a repeating formation: `(count, measures)`.
-    pub whole_periods: Option<(u32, Summary)>,
-    /// Wall time of the simulation, s.
-    pub wall_seconds: f64,
-}
-
-fn io_err(path: &Path, e: std::io::Error) -> Error {
-    Error::Io {
-        path: path.display().to_string(),
-        message: e.to_string(),
-    }
-}
-
-/// The communication points an FMI importer such as fmpy uses: `next = k * interval`,
-/// reached as `t + (next - t)`, so that the command line and the FMU take identical steps.
-pub fn communication_points(duration: f64, interval: f64) -> impl Iterator<Item = f64> {
-    let n = (duration / interval - 1e-9).ceil() as u64;
-    let mut t = 0.0;
-    (1..=n).map(move |k| {
-        let next = ((k as f64) * interval).min(duration);
-        t += next - t;
-        t
-    })
-}
-
-/// Runs `scenario`, calling `row(time, sim)` at t = 0 and at every output point.
-pub fn run_with(
-    scenario: &Scenario,
-    mut row: impl FnMut(f64, &Simulation) -> Result<(), Error>,
-) -> Result<RunReport, Error> {
-    let start = std::time::Instant::now();
-    let mut sim = scenario.build()?;
-    row(0.0, &sim)?;
-    for t in communication_points(scenario.duration, scenario.output_interval) {
-        sim.advance_to(t)?;
-        row(t, &sim)?;
-    }
-    let a = scenario.params.bit.radius;
-    let w = sim.window().expect("the scenario sets a window");
-    let layers = w.layer_summaries(a);
-    let whole_periods = (w.periods > 0).then(|| (w.periods, w.whole_periods.summary(a)));
-    Ok(RunReport {
-        summary: sim.summary(),
-        energy: *sim.energy(),
-        window: scenario.window.unwrap_or((0.0, scenario.duration)),
-        layers,
-        whole_periods,
-        wall_seconds: start.elapsed().as_secs_f64(),
-    })
-}
 
 /// Runs `scenario` and writes `out/timeseries.csv` and `out/summary.json`.
 pub fn run_to_dir(scenario: &Scenario, out: &Path) -> Result<RunReport, Error> {

@@ -62,10 +62,12 @@ pub fn run_sweep(args: SweepArgs) -> Result<String, crate::Error> {
     let cases = sweep::expand(&base(&args.scenario)?, &varies)?;
     let results = sweep::run(&cases, args.serial);
     if let Some(dir) = args.out.parent().filter(|d| !d.as_os_str().is_empty()) {
-        std::fs::create_dir_all(dir).map_err(|e| crate::study::io(dir, e))?;
+        std::fs::create_dir_all(dir).map_err(|e| crate::error::io_err(dir, e))?;
     }
-    let mut file = std::fs::File::create(&args.out).map_err(|e| crate::study::io(&args.out, e))?;
-    sweep::write_csv(&mut file, &cases, &results).map_err(|e| crate::study::io(&args.out, e))?;
+    let mut file =
+        std::fs::File::create(&args.out).map_err(|e| crate::error::io_err(&args.out, e))?;
+    sweep::write_csv(&mut file, &cases, &results)
+        .map_err(|e| crate::error::io_err(&args.out, e))?;
     let failed = results.iter().filter(|r| r.is_err()).count();
     Ok(format!(
         "{} runs ({failed} failed) written to {}",

@@ -8,6 +8,7 @@ pub mod plot;
 pub mod settle;
 pub mod sweep;
 
+pub(crate) use crate::error::io_err as io;
 use crate::error::Error;
 use rayon::prelude::*;
 
@@ -96,13 +97,6 @@ pub fn count_above(a: &[f64], b: &[f64], unit: &str) -> String {
 pub fn count_rising(v: &[f64]) -> String {
     let k = v.windows(2).filter(|w| w[1] > w[0]).count();
     format!("{k} of {} steps up", v.len().saturating_sub(1))
-}
-
-pub(crate) fn io(path: &std::path::Path, e: impl std::fmt::Display) -> Error {
-    Error::Io {
-        path: path.display().to_string(),
-        message: e.to_string(),
-    }
 }
 
 /// The parameters of `base` that differ from the defaults, as "`name` = value" items (the

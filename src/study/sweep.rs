@@ -3,7 +3,7 @@
 //! --vary regulator.enabled=false,true`: the grid of all combinations, one summary row
 //! per run in a CSV.
 
-use crate::cli::simulate::{run_with, RunReport};
+use crate::driver::{run_with, RunReport};
 use crate::error::Error;
 use crate::scenario::Scenario;
 use serde_json::Value;

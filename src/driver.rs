@@ -1,0 +1,75 @@
+//! The run driver that the command line, sweeps and studies share: a scenario stepped
+//! through the communication points an FMI importer would use, a callback at each point,
+//! and the run's report (summary, energy ledger, per-layer measures).
+
+use crate::energy::EnergyLedger;
+use crate::error::Error;
+use crate::measures::Summary;
+use crate::scenario::Scenario;
+use crate::sim::Simulation;
+
+/// The result of one run.
+#[derive(Debug, Clone)]
+pub struct RunReport {
+    /// Measures over the scenario's window.
+    pub summary: Summary,
+    /// The energy ledger at the end.
+    pub energy: EnergyLedger,
+    /// The averaging window, s.
+    pub window: (f64, f64),
+    /// Measures per layer of the formation's description that the bit drilled in the
+    /// window: `(layer index, measures)`, -1 above the formation's top.
+    pub layers: Vec<(i32, Summary)>,
+    /// Measures over the whole repetitions of a repeating formation: `(count, measures)`.
+    pub whole_periods: Option<(u32, Summary)>,
+    /// Wall time of the simulation, s.
+    pub wall_seconds: f64,
+}
+
+/// How many communication points [`communication_points`] yields for `duration` and
+/// `interval` (the output rows after the one at t = 0), or `None` when that count is not
+/// a finite number representable as `u64`: the limits of the command line count rows
+/// with this before anything runs.
+pub fn communication_point_count(duration: f64, interval: f64) -> Option<u64> {
+    let n = (duration / interval - 1e-9).ceil();
+    // 2^64 as f64; `as u64` would saturate silently.
+    (n.is_finite() && n >= 0.0 && n < 18_446_744_073_709_551_616.0).then_some(n as u64)
+}
+
+/// The communication points an FMI importer such as fmpy uses: `next = k * interval`,
+/// reached as `t + (next - t)`, so that the command line and the FMU take identical steps.
+pub fn communication_points(duration: f64, interval: f64) -> impl Iterator<Item = f64> {
+    let n = communication_point_count(duration, interval).unwrap_or(u64::MAX);
+    let mut t = 0.0;
+    (1..=n).map(move |k| {
+        let next = ((k as f64) * interval).min(duration);
+        t += next - t;
+        t
+    })
+}
+
+/// Runs `scenario`, calling `row(time, sim)` at t = 0 and at every output point.
+pub fn run_with(
+    scenario: &Scenario,
+    mut row: impl FnMut(f64, &Simulation) -> Result<(), Error>,
+) -> Result<RunReport, Error> {
+    let start = std::time::Instant::now();
+    let mut sim = scenario.build()?;
+    row(0.0, &sim)?;
+    for t in communication_points(scenario.duration, scenario.output_interval) {
+        sim.advance_to(t)?;
+        row(t, &sim)?;
+    }
+    let a = scenario.params.bit.radius;
+    let w = sim.window().expect("the scenario sets a window");
+    let layers = w.layer_summaries(a);
+    let whole_periods = (w.periods > 0).then(|| (w.periods, w.whole_periods.summary(a)));
+    Ok(RunReport {
+        summary: sim.summary(),
+        energy: *sim.energy(),
+        window: scenario.window.unwrap_or((0.0, scenario.duration)),
+        layers,
+        whole_periods,
+        wall_seconds: start.elapsed().as_secs_f64(),
+    })
+}
