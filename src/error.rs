@@ -32,6 +32,26 @@ pub enum Error {
         /// What is wrong with it.
         message: String,
     },
+    /// A command-line flag is malformed or names something unknown.
+    #[error("flag `{flag}`: {message}")]
+    Flag {
+        /// The flag as given, e.g. `--vary hookload=1:2:x`.
+        flag: String,
+        /// What is wrong with it.
+        message: String,
+    },
+    /// A run or sweep is past the command line's sane limits on its size.
+    #[error("{what} is {count}, over the limit of {limit}: {advice}")]
+    TooLarge {
+        /// What was counted, e.g. "the number of output rows".
+        what: String,
+        /// The count, as text (it may not fit an integer).
+        count: String,
+        /// The limit.
+        limit: String,
+        /// How to proceed.
+        advice: String,
+    },
     /// The integration produced a non-finite value.
     #[error("non-finite {what} at t = {time} s")]
     NonFinite {

@@ -1,6 +1,8 @@
 //! Time-varying inputs (hookload, top-drive speed): a constant with an optional slope
 //! (what an FMI importer sets, with `fmi2SetRealInputDerivatives`) or a piecewise-linear
-//! table (what a scenario file gives).
+//! table (what a scenario file gives). A zero-order hold is the same table with each
+//! value repeated at the next row's time ([`InputSignal::held`]), so one representation
+//! serves both and FMU states need no second kind.
 
 use serde::{Deserialize, Serialize};
 
@@ -30,7 +32,24 @@ impl InputSignal {
         }
     }
 
-    /// The value at time `t`.
+    /// A zero-order hold through `(t, value)` points sorted by time: each value holds
+    /// from its time until the next point's, where the next value takes over (at that
+    /// instant already); the first value holds before the first point, the last after it.
+    pub fn held(points: &[(f64, f64)]) -> Self {
+        let mut table = Vec::with_capacity(2 * points.len());
+        for (k, &(t, v)) in points.iter().enumerate() {
+            if k > 0 {
+                // The previous value up to this instant: a jump of zero duration, which
+                // [`InputSignal::at`] never interpolates across (it takes the later row).
+                table.push((t, points[k - 1].1));
+            }
+            table.push((t, v));
+        }
+        InputSignal::Table(table)
+    }
+
+    /// The value at time `t` (NaN for an empty table, which [`InputSignal::is_finite`]
+    /// refuses before any use; a decoded state cannot make this panic).
     #[inline]
     pub fn at(&self, t: f64) -> f64 {
         match self {
@@ -43,7 +62,9 @@ impl InputSignal {
             }
             InputSignal::Table(points) => {
                 let k = points.partition_point(|p| p.0 <= t);
-                if k == 0 {
+                if points.is_empty() {
+                    f64::NAN
+                } else if k == 0 {
                     points[0].1
                 } else if k == points.len() {
                     points[k - 1].1
@@ -66,5 +87,37 @@ impl InputSignal {
                 !points.is_empty() && points.iter().all(|p| p.0.is_finite() && p.1.is_finite())
             }
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_held_signal_steps_at_each_point_and_a_table_interpolates() {
+        let points = [(0.0, 1.0), (1.0, 3.0), (2.0, -1.0)];
+        let held = InputSignal::held(&points);
+        let linear = InputSignal::Table(points.to_vec());
+        for (t, hold, lin) in [
+            (-1.0, 1.0, 1.0),
+            (0.0, 1.0, 1.0),
+            (0.5, 1.0, 2.0),
+            (0.999, 1.0, 2.998),
+            (1.0, 3.0, 3.0),
+            (1.5, 3.0, 1.0),
+            (2.0, -1.0, -1.0),
+            (9.0, -1.0, -1.0),
+        ] {
+            assert_eq!(held.at(t), hold, "held at {t}");
+            assert!((linear.at(t) - lin).abs() < 1e-12, "linear at {t}");
+        }
+    }
+
+    #[test]
+    fn an_empty_table_is_not_finite_and_reads_nan() {
+        let empty = InputSignal::Table(Vec::new());
+        assert!(!empty.is_finite());
+        assert!(empty.at(1.0).is_nan());
     }
 }

@@ -27,6 +27,7 @@ pub mod scenario;
 pub mod sim;
 pub mod solver;
 pub mod study;
+pub mod suggest;
 pub mod variables;
 
 pub use error::Error;

@@ -17,6 +17,37 @@ use crate::variables::{
 };
 use serde_json::{Map, Value};
 
+/// The top-level fields of a scenario document.
+const FIELDS: [&str; 5] = [
+    "duration",
+    "output_interval",
+    "window",
+    "parameters",
+    "inputs",
+];
+/// The inputs' names.
+const INPUT_NAMES: [&str; 2] = ["hookload", "topdrive.speed"];
+/// The largest scenario file read, bytes (16 MiB: a formation of many thousand layers fits).
+pub const MAX_SCENARIO_BYTES: u64 = 16 << 20;
+
+/// Reads the UTF-8 text file `path`, refusing one longer than `max_bytes` without reading
+/// more than that (a device such as `/dev/zero` never ends).
+pub fn read_capped(path: &std::path::Path, max_bytes: u64) -> Result<String, Error> {
+    use std::io::Read;
+    let io = |e: &dyn std::fmt::Display| crate::error::io_err(path, e);
+    let file = std::fs::File::open(path).map_err(|e| io(&e))?;
+    let mut bytes = Vec::new();
+    file.take(max_bytes + 1)
+        .read_to_end(&mut bytes)
+        .map_err(|e| io(&e))?;
+    if bytes.len() as u64 > max_bytes {
+        return Err(io(&format!(
+            "larger than the limit of {max_bytes} bytes (is it the right file?)"
+        )));
+    }
+    String::from_utf8(bytes).map_err(|e| io(&format!("not UTF-8 text: {e}")))
+}
+
 /// A parsed scenario.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Scenario {
@@ -86,8 +117,10 @@ pub fn set_parameter(
     value: &Value,
     field: &str,
 ) -> Result<(), Error> {
-    let var = variables::by_name(name)
-        .ok_or_else(|| err(field, format!("unknown parameter `{name}`")))?;
+    let var = variables::by_name(name).ok_or_else(|| {
+        let hint = crate::suggest::did_you_mean(name, variables::VARIABLES.iter().map(|v| v.name));
+        err(field, format!("unknown parameter `{name}`{hint}"))
+    })?;
     match var.access {
         Access::RealParam(_, set) => set(params, number(field, value)?),
         Access::IntParam(_, set) => {
@@ -190,8 +223,13 @@ impl Scenario {
                         let signal = parse_signal(&field, v)?;
                         match variables::by_name(name).map(|v| v.access) {
                             Some(Access::Input(InputId::Hookload, _)) => sc.hookload = signal,
-                            Some(Access::Input(InputId::TopdriveSpeed, _)) => sc.topdrive_speed = signal,
-                            _ => return Err(err(field, format!("unknown input `{name}` (the inputs are `hookload` and `topdrive.speed`)"))),
+                            Some(Access::Input(InputId::TopdriveSpeed, _)) => {
+                                sc.topdrive_speed = signal
+                            }
+                            _ => {
+                                let hint = crate::suggest::did_you_mean(name, INPUT_NAMES);
+                                return Err(err(field, format!("unknown input `{name}`{hint} (the inputs are `hookload` and `topdrive.speed`)")));
+                            }
                         }
                     }
                 }
@@ -201,7 +239,8 @@ impl Scenario {
                     } else {
                         other
                     };
-                    return Err(err(field, "unknown field (expected duration, output_interval, window, parameters or inputs)"));
+                    let hint = crate::suggest::did_you_mean(other, FIELDS);
+                    return Err(err(field, format!("unknown field{hint} (expected duration, output_interval, window, parameters or inputs)")));
                 }
             }
         }
@@ -209,12 +248,11 @@ impl Scenario {
         Ok(sc)
     }
 
-    /// Reads and parses a scenario file.
+    /// Reads and parses a scenario file of at most [`MAX_SCENARIO_BYTES`] (so that
+    /// `/dev/zero` or a mistaken multi-gigabyte file is refused, not read until memory
+    /// runs out).
     pub fn from_file(path: &std::path::Path) -> Result<Scenario, Error> {
-        let text = std::fs::read_to_string(path).map_err(|e| Error::Io {
-            path: path.display().to_string(),
-            message: e.to_string(),
-        })?;
+        let text = read_capped(path, MAX_SCENARIO_BYTES)?;
         Scenario::parse(&text)
     }
 
@@ -236,11 +274,18 @@ impl Scenario {
 
     /// Checks the run settings and every parameter; errors name the field.
     pub fn validate(&self) -> Result<(), Error> {
-        if self.duration <= 0.0 {
-            return Err(err("duration", "must be positive"));
+        // Written so that NaN fails too (a flag can carry one; a file cannot).
+        if !(self.duration > 0.0 && self.duration.is_finite()) {
+            return Err(err(
+                "duration",
+                "must be a positive finite number of seconds",
+            ));
         }
-        if self.output_interval <= 0.0 {
-            return Err(err("output_interval", "must be positive"));
+        if !(self.output_interval > 0.0 && self.output_interval.is_finite()) {
+            return Err(err(
+                "output_interval",
+                "must be a positive finite number of seconds",
+            ));
         }
         if self.output_interval > self.duration {
             return Err(err("output_interval", "must not exceed duration"));
@@ -248,6 +293,16 @@ impl Scenario {
         if let Some((a, b)) = self.window {
             if a < 0.0 || b <= a {
                 return Err(err("window", "must satisfy 0 <= start < end"));
+            }
+            // A window past the end would average nothing and report zeros.
+            if b > self.duration {
+                return Err(err(
+                    "window",
+                    format!(
+                        "[{a}, {b}] ends after the duration {} s: it must lie within [0, duration]",
+                        self.duration
+                    ),
+                ));
             }
         }
         self.params.validate().map_err(|e| match e {

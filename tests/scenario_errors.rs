@@ -29,6 +29,9 @@ fn each_mistake_names_its_field() {
         ),
         (r#"{"window": [5]}"#, "window"),
         (r#"{"window": [5, 2]}"#, "window"),
+        // Issue 12, item 15: a window past the end averaged nothing and reported zeros.
+        (r#"{"window": [10, 100]}"#, "window"),
+        (r#"{"duration": 5, "window": [6, 7]}"#, "window"),
         (r#"{"parameters": []}"#, "parameters"),
         (
             r#"{"parameters": {"string.M_x": 1}}"#,
@@ -112,4 +115,34 @@ fn a_good_scenario_sets_what_it_names_and_nothing_else() {
     );
     assert_eq!(sc.topdrive_speed.at(15.0), 0.5 * (8.3776 + 6.0));
     assert_eq!(Scenario::parse("{}").unwrap(), Scenario::default());
+}
+
+/// Issue 12, item 15: an unknown name gets the closest known one.
+#[test]
+fn an_unknown_name_gets_the_closest_known_one() {
+    for (text, hint) in [
+        (r#"{"duraton": 5}"#, "did you mean `duration`?"),
+        (
+            r#"{"parameters": {"string.M_x": 1}}"#,
+            "did you mean `string.M_a`?",
+        ),
+        (
+            r#"{"inputs": {"hookloads": 1}}"#,
+            "did you mean `hookload`?",
+        ),
+    ] {
+        match Scenario::parse(text) {
+            Err(Error::Scenario { message, .. }) => {
+                assert!(message.contains(hint), "{text}: {message}")
+            }
+            other => panic!("{text}: {other:?}"),
+        }
+    }
+    // Far from every name: no guess.
+    match Scenario::parse(r#"{"parameters": {"velocity": 1}}"#) {
+        Err(Error::Scenario { message, .. }) => {
+            assert!(!message.contains("did you mean"), "{message}")
+        }
+        other => panic!("{other:?}"),
+    }
 }

@@ -1,155 +1,261 @@
-//! `drillsim simulate`: runs one scenario, writes `timeseries.csv` (time and every output)
-//! and `summary.json`, and returns the summary for printing.
+//! `drillsim simulate`: one scenario (a file, the built-in default, or either with flags
+//! on top), run through the library's driver, written as `timeseries.csv`,
+//! `timeseries.units.json` and `summary.json`, all three replaced only when the run
+//! succeeded.
 
+use super::input_file::{self, InputInterpolation};
+use super::limits;
+use super::output::{self, write_f64, Staged};
+use super::summary::summary_json;
 use crate::driver::{run_with, RunReport};
 use crate::error::{io_err, Error};
 use crate::scenario::Scenario;
-use crate::variables;
-use serde_json::json;
+use crate::sim::Simulation;
+use crate::variables::{self, Access, InputId, Variable};
+use clap::Args;
+use serde_json::Value;
 use std::io::Write;
-use std::path::Path;
+use std::path::{Path, PathBuf};
 
-/// Runs `scenario` and writes `out/timeseries.csv` and `out/summary.json`.
-pub fn run_to_dir(scenario: &Scenario, out: &Path) -> Result<RunReport, Error> {
-    std::fs::create_dir_all(out).map_err(|e| io_err(out, e))?;
-    let csv_path = out.join("timeseries.csv");
-    let file = std::fs::File::create(&csv_path).map_err(|e| io_err(&csv_path, e))?;
-    let mut csv = std::io::BufWriter::new(file);
-    let header: Vec<&str> = std::iter::once("time")
-        .chain(variables::outputs().map(|v| v.name))
-        .collect();
-    writeln!(csv, "{}", header.join(",")).map_err(|e| io_err(&csv_path, e))?;
-    let report = run_with(scenario, |t, sim| {
-        let o = sim.outputs();
-        let mut line = format!("{t}");
-        for v in variables::outputs() {
-            line.push(',');
-            line.push_str(&format!("{}", variables::output_value(v, o)));
+/// Flags of `drillsim simulate`.
+#[derive(Args, Debug, Default)]
+pub struct SimulateArgs {
+    /// Scenario JSON file (at most 16 MiB); every field optional (default: the built-in
+    /// scenario, 60 s of the DR model at 420 kN and 80 rpm).
+    #[arg(long)]
+    pub scenario: Option<PathBuf>,
+    /// Output folder.
+    #[arg(long, default_value = "out")]
+    pub out: PathBuf,
+    /// Sets a parameter, or an input to a constant, by its FMI name: `name=value`, the
+    /// value as in a scenario file (`420e3`, `false`, a formation's JSON). Repeatable;
+    /// applied in order after the scenario file.
+    #[arg(long = "set", value_name = "NAME=VALUE")]
+    pub set: Vec<String>,
+    /// Simulated duration, s (replaces the scenario's).
+    #[arg(long, value_name = "SECONDS", allow_negative_numbers = true)]
+    pub duration: Option<f64>,
+    /// Interval between output rows, s (replaces the scenario's).
+    #[arg(long, value_name = "SECONDS", allow_negative_numbers = true)]
+    pub output_interval: Option<f64>,
+    /// Inputs from a CSV file: a `time` column (s) and columns `hookload` (N) and/or
+    /// `topdrive.speed` (rad/s), as fmpy and fmusim take; they replace the scenario's.
+    #[arg(long, value_name = "CSV")]
+    pub input_file: Option<PathBuf>,
+    /// How --input-file's rows are read between their times: `sampled` (fmpy's: linear
+    /// between rows, sampled at each output point and held over the step), `linear` (as
+    /// a scenario's tables) or `hold` (each row's value until the next row).
+    #[arg(long, value_enum, default_value_t = InputInterpolation::Sampled)]
+    pub input_interpolation: InputInterpolation,
+    /// The columns of timeseries.csv after `time`, comma-separated FMI names (default:
+    /// the two inputs, then every output).
+    #[arg(long, value_delimiter = ',', value_name = "NAMES")]
+    pub outputs: Vec<String>,
+    /// Lifts the limits on output rows (2e6) and internal steps (2e9).
+    #[arg(long)]
+    pub allow_large: bool,
+}
+
+fn flag_err(flag: &str, e: Error) -> Error {
+    match e {
+        Error::Scenario { message, .. } => Error::Flag {
+            flag: flag.to_string(),
+            message,
+        },
+        other => other,
+    }
+}
+
+/// Parses the value of `--set name=value`: JSON (number, Boolean, object), else text.
+fn set_value(text: &str) -> Value {
+    serde_json::from_str(text.trim()).unwrap_or_else(|_| Value::String(text.to_string()))
+}
+
+/// The scenario of the flags: the file or the default, then `--set`, `--duration`,
+/// `--output-interval`, the limits, then `--input-file`. An error names the flag (a
+/// scenario file's own mistakes name its field).
+pub fn scenario_of(args: &SimulateArgs) -> Result<Scenario, Error> {
+    let mut sc = match &args.scenario {
+        Some(path) => Scenario::from_file(path)?,
+        None => Scenario::default(),
+    };
+    for spec in &args.set {
+        let flag = format!("--set {spec}");
+        let (name, value) = spec.split_once('=').ok_or_else(|| Error::Flag {
+            flag: flag.clone(),
+            message: "must be name=value".into(),
+        })?;
+        sc.set(name.trim(), &set_value(value))
+            .and_then(|_| sc.validate())
+            .map_err(|e| flag_err(&flag, e))?;
+    }
+    if let Some(d) = args.duration {
+        sc.duration = d;
+        sc.validate()
+            .map_err(|e| flag_err(&format!("--duration {d}"), e))?;
+    }
+    if let Some(h) = args.output_interval {
+        sc.output_interval = h;
+        sc.validate()
+            .map_err(|e| flag_err(&format!("--output-interval {h}"), e))?;
+    }
+    limits::check_run(&sc, args.allow_large)?;
+    if let Some(path) = &args.input_file {
+        input_file::apply(path, args.input_interpolation, &mut sc)?;
+        sc.validate()
+            .map_err(|e| flag_err(&format!("--input-file {}", path.display()), e))?;
+    }
+    Ok(sc)
+}
+
+/// One column of timeseries.csv after `time`.
+#[derive(Clone, Copy)]
+pub enum Column {
+    /// An input, as the model saw it at the row's time.
+    Input(InputId, &'static Variable),
+    /// An output.
+    Output(&'static Variable),
+}
+
+impl Column {
+    /// The FMI variable.
+    pub fn variable(&self) -> &'static Variable {
+        match self {
+            Column::Input(_, v) | Column::Output(v) => v,
         }
-        writeln!(csv, "{line}").map_err(|e| io_err(&csv_path, e))
+    }
+    fn value(&self, sim: &Simulation, t: f64) -> f64 {
+        match *self {
+            Column::Input(InputId::Hookload, _) => sim.hookload().at(t),
+            Column::Input(InputId::TopdriveSpeed, _) => sim.topdrive_speed().at(t),
+            Column::Output(v) => variables::output_value(v, sim.outputs()),
+        }
+    }
+}
+
+fn column(v: &'static Variable) -> Option<Column> {
+    match v.access {
+        Access::Input(id, _) => Some(Column::Input(id, v)),
+        Access::RealOut(_) | Access::IntOut(_) | Access::BoolOut(_) => Some(Column::Output(v)),
+        _ => None,
+    }
+}
+
+/// The columns `names` (every input and output when empty); unknown names and names that
+/// are parameters are refused with the closest input or output name.
+pub fn columns(names: &[String]) -> Result<Vec<Column>, Error> {
+    if names.is_empty() {
+        return Ok(variables::VARIABLES.iter().filter_map(column).collect());
+    }
+    let mut out: Vec<Column> = Vec::new();
+    for name in names.iter().map(|n| n.trim()) {
+        let flag = || format!("--outputs {}", names.join(","));
+        let v = variables::by_name(name).and_then(column).ok_or_else(|| {
+            let candidates = variables::VARIABLES
+                .iter()
+                .filter(|v| column(v).is_some())
+                .map(|v| v.name);
+            let what = if variables::by_name(name).is_some() {
+                "is a parameter, not an input or output"
+            } else {
+                "is not an input or output"
+            };
+            Error::Flag {
+                flag: flag(),
+                message: format!(
+                    "`{name}` {what}{}",
+                    crate::suggest::did_you_mean(name, candidates)
+                ),
+            }
+        })?;
+        if out.iter().any(|c| c.variable().name == name) {
+            return Err(Error::Flag {
+                flag: flag(),
+                message: format!("`{name}` is named twice"),
+            });
+        }
+        out.push(v);
+    }
+    Ok(out)
+}
+
+/// The SI unit of a variable as written in the units sidecar (`1` for none).
+pub fn unit_of(v: &Variable) -> &'static str {
+    if v.unit.is_empty() {
+        "1"
+    } else {
+        v.unit
+    }
+}
+
+/// The file names written into the output folder.
+pub const TIMESERIES: &str = "timeseries.csv";
+/// The units sidecar of [`TIMESERIES`]: `{column: SI unit}`.
+pub const TIMESERIES_UNITS: &str = "timeseries.units.json";
+/// The summary.
+pub const SUMMARY: &str = "summary.json";
+
+/// Runs `scenario` and writes `timeseries.csv` (the chosen columns), its units sidecar and
+/// `summary.json` into `out`; the previous files are replaced only on success.
+pub fn run_to_dir(scenario: &Scenario, out: &Path, columns: &[Column]) -> Result<RunReport, Error> {
+    std::fs::create_dir_all(out).map_err(|e| io_err(out, e))?;
+    // All three are opened (and their targets checked) before the run starts.
+    let mut csv = Staged::create(&out.join(TIMESERIES))?;
+    let mut units = Staged::create(&out.join(TIMESERIES_UNITS))?;
+    let mut summary = Staged::create(&out.join(SUMMARY))?;
+    {
+        let w = csv.writer();
+        let header = std::iter::once("time")
+            .chain(columns.iter().map(|c| c.variable().name))
+            .collect::<Vec<_>>()
+            .join(",");
+        writeln!(w, "{header}").map_err(|e| io_err(out, e))?;
+    }
+    let csv_path = csv.target().to_path_buf();
+    let report = run_with(scenario, |t, sim| {
+        let w = csv.writer();
+        let row = (|| {
+            write_f64(w, t)?;
+            for c in columns {
+                w.write_all(b",")?;
+                write_f64(w, c.value(sim, t))?;
+            }
+            w.write_all(b"\n")
+        })();
+        row.map_err(|e| io_err(&csv_path, e))
     })?;
-    csv.flush().map_err(|e| io_err(&csv_path, e))?;
-    let summary_path = out.join("summary.json");
-    let text =
-        serde_json::to_string_pretty(&summary_json(&report)).expect("a summary is plain data");
-    std::fs::write(&summary_path, text + "\n").map_err(|e| io_err(&summary_path, e))?;
+    let unit_map: serde_json::Map<String, Value> =
+        std::iter::once(("time".to_string(), "s".into()))
+            .chain(
+                columns
+                    .iter()
+                    .map(|c| (c.variable().name.to_string(), unit_of(c.variable()).into())),
+            )
+            .collect();
+    let text = serde_json::to_string_pretty(&unit_map).expect("plain data") + "\n";
+    units
+        .writer()
+        .write_all(text.as_bytes())
+        .map_err(|e| units.err(e))?;
+    let text = serde_json::to_string_pretty(&summary_json(&report)).expect("plain data") + "\n";
+    summary
+        .writer()
+        .write_all(text.as_bytes())
+        .map_err(|e| summary.err(e))?;
+    output::commit(vec![csv, units, summary])?;
     Ok(report)
 }
 
-/// The `summary.json` document.
-pub fn summary_json(r: &RunReport) -> serde_json::Value {
-    let mut v = serde_json::to_value(r.summary).expect("a summary is plain data");
-    let e = &r.energy;
-    let m = v.as_object_mut().expect("a summary is an object");
-    m.insert("window".into(), json!([r.window.0, r.window.1]));
-    m.insert("energy_input".into(), json!(e.input()));
-    m.insert("energy_dissipated".into(), json!(e.dissipated()));
-    m.insert(
-        "energy_stored_change".into(),
-        json!(e.stored - e.stored_initial),
-    );
-    m.insert("energy_residual".into(), json!(e.residual()));
-    m.insert(
-        "energy".into(),
-        json!({
-            "topdrive": e.topdrive, "gravity": e.gravity, "damping": e.damping, "cutting": e.cutting,
-            "wearflat": e.wearflat, "stops": e.stops, "stabilizers": e.stabilizers,
-            "stored_initial": e.stored_initial, "stored_final": e.stored,
-        }),
-    );
-    let layers: Vec<serde_json::Value> = r
-        .layers
-        .iter()
-        .map(|(k, s)| {
-            let mut v = serde_json::to_value(s).expect("plain data");
-            v.as_object_mut()
-                .expect("an object")
-                .insert("layer".into(), json!(k));
-            v
-        })
-        .collect();
-    m.insert("layers".into(), json!(layers));
-    if let Some((n, s)) = &r.whole_periods {
-        let mut v = serde_json::to_value(s).expect("plain data");
-        v.as_object_mut()
-            .expect("an object")
-            .insert("periods".into(), json!(n));
-        m.insert("whole_periods".into(), v);
-    }
-    m.insert("wall_seconds".into(), json!(r.wall_seconds));
-    v
-}
-
-/// The summary in display units (m/h, kN, kN m, rpm), one line a measure.
-pub fn display(r: &RunReport) -> String {
-    let mut text = display_one(r);
-    if r.layers.len() > 1 || r.whole_periods.is_some() {
-        for (k, s) in &r.layers {
-            text.push_str(&format!(
-                "\nlayer {k:>3}            ROP {:.3} m/h, efficiency {:.4}, cutting force ratio {:.4}, {:.1} s",
-                s.avg_rop * 3600.0,
-                s.efficiency,
-                s.cutting_force_ratio,
-                s.duration
-            ));
-        }
-        if let Some((n, s)) = &r.whole_periods {
-            text.push_str(&format!(
-                "\n{n} whole repetitions   ROP {:.3} m/h, efficiency {:.4}, cutting force ratio {:.4}",
-                s.avg_rop * 3600.0,
-                s.efficiency,
-                s.cutting_force_ratio
-            ));
-        }
-    }
-    text
-}
-
-fn display_one(r: &RunReport) -> String {
-    let s = &r.summary;
-    let e = &r.energy;
-    let mse = s.mse.map_or("n/a (nothing drilled)".to_string(), |m| {
-        format!("{:.1} MPa", m * 1e-6)
-    });
-    let rel = if e.input() != 0.0 {
-        e.residual() / e.input().abs()
-    } else {
-        0.0
-    };
-    format!(
-        "window               {:.2} .. {:.2} s\n\
-         average ROP          {:.3} m/h\n\
-         drilled depth        {:.4} m\n\
-         efficiency           {:.4}\n\
-         cutting force ratio  {:.4}\n\
-         MSE                  {mse}\n\
-         applied weight W_0   {:.1} kN\n\
-         mean WOB             {:.1} kN\n\
-         mean TOB             {:.3} kN m\n\
-         bit speed            {:.1} .. {:.1} rpm (top drive {:.1} rpm)\n\
-         stick fraction       {:.4}\n\
-         off-bottom fraction  {:.4}\n\
-         stick-slip severity  {:.3}\n\
-         energy input         {:.4} MJ (residual {:.3e} J, {:.1e} of input)\n\
-         wall time            {:.3} s",
-        r.window.0,
-        r.window.1,
-        s.avg_rop * 3600.0,
-        s.drilled_depth,
-        s.efficiency,
-        s.cutting_force_ratio,
-        s.applied_weight * 1e-3,
-        s.mean_wob * 1e-3,
-        s.mean_tob * 1e-3,
-        s.min_bit_speed * 60.0 / (2.0 * std::f64::consts::PI),
-        s.max_bit_speed * 60.0 / (2.0 * std::f64::consts::PI),
-        s.mean_topdrive_speed * 60.0 / (2.0 * std::f64::consts::PI),
-        s.stick_fraction,
-        s.off_bottom_fraction,
-        s.severity,
-        e.input() * 1e-6,
-        e.residual(),
-        rel,
-        r.wall_seconds,
-    )
+/// Runs `drillsim simulate`: the report's text for the terminal.
+pub fn run(args: &SimulateArgs) -> Result<String, Error> {
+    let sc = scenario_of(args)?;
+    let cols = columns(&args.outputs)?;
+    let report = run_to_dir(&sc, &args.out, &cols)?;
+    Ok(format!(
+        "{}\nwrote {}, {} and {}",
+        super::summary::display(&report),
+        args.out.join(TIMESERIES).display(),
+        args.out.join(TIMESERIES_UNITS).display(),
+        args.out.join(SUMMARY).display()
+    ))
 }

@@ -11,7 +11,8 @@ pub struct SweepArgs {
     /// Base scenario JSON file (default: the built-in default scenario).
     #[arg(long)]
     pub scenario: Option<PathBuf>,
-    /// A varied name: `name=start:stop:count` or `name=v1,v2,...`; repeat for a grid.
+    /// A varied name: `name=start:stop:count` or `name=v1,v2,...`; repeat for a grid
+    /// (each name once).
     #[arg(long, required = true)]
     pub vary: Vec<String>,
     /// The CSV to write, one summary row per run.
@@ -20,6 +21,10 @@ pub struct SweepArgs {
     /// One run at a time (default: all cores).
     #[arg(long)]
     pub serial: bool,
+    /// Lifts the limits on grid points (1e4, 1e6 with this flag: every case is held in
+    /// memory), output points and steps per run, and steps per sweep (1e11).
+    #[arg(long)]
+    pub allow_large: bool,
 }
 
 /// The studies.
@@ -52,22 +57,102 @@ fn base(path: &Option<PathBuf>) -> Result<Scenario, crate::Error> {
         .map_or(Ok(Scenario::default()), |p| Scenario::from_file(p))
 }
 
+/// How many values `spec` (`name=start:stop:count` or `name=v1,v2,...`) lists, counted
+/// from the text before anything is built (`None`: a malformed count, which
+/// [`sweep::Vary::parse`] then words).
+fn value_count(spec: &str) -> Option<u64> {
+    let (_, rest) = spec.split_once('=')?;
+    let parts: Vec<&str> = rest.split(':').collect();
+    match parts.len() {
+        3 => parts[2].trim().parse().ok(),
+        1 => Some(rest.split(',').count() as u64),
+        _ => None,
+    }
+}
+
+fn flag_err(flag: &str, e: crate::Error) -> crate::Error {
+    match e {
+        crate::Error::Scenario { message, .. } => crate::Error::Flag {
+            flag: flag.to_string(),
+            message,
+        },
+        other => other,
+    }
+}
+
+/// The varied names of `specs`, checked before anything runs: known names (with the
+/// closest one suggested), each named once, and a grid within the limits.
+pub fn parse_varies(specs: &[String], allow_large: bool) -> Result<Vec<sweep::Vary>, crate::Error> {
+    let mut names: Vec<&str> = Vec::new();
+    let mut counts = Vec::new();
+    for spec in specs {
+        let flag = || format!("--vary {spec}");
+        let name = spec
+            .split_once('=')
+            .map_or(spec.as_str(), |(n, _)| n)
+            .trim();
+        if crate::variables::by_name(name).is_none() {
+            let hint = crate::suggest::did_you_mean(
+                name,
+                crate::variables::VARIABLES.iter().map(|v| v.name),
+            );
+            return Err(crate::Error::Flag {
+                flag: flag(),
+                message: format!("unknown name `{name}`{hint}"),
+            });
+        }
+        if names.contains(&name) {
+            return Err(crate::Error::Flag {
+                flag: flag(),
+                message: format!("`{name}` is varied twice: give all its values in one --vary"),
+            });
+        }
+        names.push(name);
+        counts.push(value_count(spec).unwrap_or(1));
+    }
+    super::limits::check_grid(&counts, allow_large)?;
+    specs
+        .iter()
+        .map(|s| sweep::Vary::parse(s).map_err(|e| flag_err(&format!("--vary {s}"), e)))
+        .collect()
+}
+
+/// The units sidecar of a sweep CSV: `sweep.csv` -> `sweep.units.json`.
+pub fn units_path(csv: &std::path::Path) -> PathBuf {
+    csv.with_extension("units.json")
+}
+
 /// Runs `drillsim sweep`.
 pub fn run_sweep(args: SweepArgs) -> Result<String, crate::Error> {
-    let varies = args
-        .vary
-        .iter()
-        .map(|s| sweep::Vary::parse(s))
-        .collect::<Result<Vec<_>, _>>()?;
+    use super::output::{commit, Staged};
+    use crate::error::io_err;
+    let varies = parse_varies(&args.vary, args.allow_large)?;
     let cases = sweep::expand(&base(&args.scenario)?, &varies)?;
-    let results = sweep::run(&cases, args.serial);
-    if let Some(dir) = args.out.parent().filter(|d| !d.as_os_str().is_empty()) {
-        std::fs::create_dir_all(dir).map_err(|e| crate::error::io_err(dir, e))?;
+    for c in &cases {
+        super::limits::check_run(&c.scenario, args.allow_large)?;
     }
-    let mut file =
-        std::fs::File::create(&args.out).map_err(|e| crate::error::io_err(&args.out, e))?;
-    sweep::write_csv(&mut file, &cases, &results)
-        .map_err(|e| crate::error::io_err(&args.out, e))?;
+    super::limits::check_sweep_work(cases.iter().map(|c| &c.scenario), args.allow_large)?;
+    // The output is checked, and its temporary file opened, before the first run.
+    if let Some(dir) = args.out.parent().filter(|d| !d.as_os_str().is_empty()) {
+        std::fs::create_dir_all(dir).map_err(|e| io_err(dir, e))?;
+    }
+    let mut csv = Staged::create(&args.out)?;
+    let mut units = Staged::create(&units_path(&args.out))?;
+    let results = sweep::run(&cases, args.serial);
+    sweep::write_csv(csv.writer(), &cases, &results).map_err(|e| csv.err(e))?;
+    let unit_map: serde_json::Map<String, serde_json::Value> = varies
+        .iter()
+        .filter_map(|v| crate::variables::by_name(&v.name))
+        .map(|v| (v.name.to_string(), super::simulate::unit_of(v).into()))
+        .chain(
+            sweep::COLUMNS
+                .iter()
+                .filter_map(|c| super::summary::summary_unit(c).map(|u| (c.to_string(), u.into()))),
+        )
+        .collect();
+    let text = serde_json::to_string_pretty(&unit_map).expect("plain data") + "\n";
+    std::io::Write::write_all(units.writer(), text.as_bytes()).map_err(|e| units.err(e))?;
+    commit(vec![csv, units])?;
     let failed = results.iter().filter(|r| r.is_err()).count();
     Ok(format!(
         "{} runs ({failed} failed) written to {}",

@@ -1,0 +1,150 @@
+//! Output files written safely. Each file is written to a new temporary file beside its
+//! target (same folder, so the rename cannot cross file systems) and renamed over the
+//! target only once the whole run has succeeded: a failed or interrupted run leaves the
+//! previous outputs as they were, never a truncated time series beside an old summary.
+//! A target that is a symbolic link or a folder is refused (nothing is written through a
+//! link), and numbers are written through one buffer without allocating per value.
+
+use crate::error::{io_err, Error};
+use std::fs::{File, OpenOptions};
+use std::io::{BufWriter, Write};
+use std::path::{Path, PathBuf};
+use std::sync::atomic::{AtomicU64, Ordering};
+
+/// Distinguishes temporary files of one process.
+static SERIAL: AtomicU64 = AtomicU64::new(0);
+
+/// Refuses `target` if it is a symbolic link or a folder; a missing target is fine.
+pub fn check_target(target: &Path) -> Result<(), Error> {
+    match std::fs::symlink_metadata(target) {
+        Ok(m) if m.file_type().is_symlink() => Err(io_err(
+            target,
+            "is a symbolic link: refusing to write through it (remove it or choose another --out)",
+        )),
+        Ok(m) if m.is_dir() => Err(io_err(target, "is a folder, not a file")),
+        _ => Ok(()),
+    }
+}
+
+/// One output file being written: a temporary file until [`commit`] renames it.
+pub struct Staged {
+    target: PathBuf,
+    temp: PathBuf,
+    writer: Option<BufWriter<File>>,
+}
+
+impl Staged {
+    /// Creates the temporary file for `target` (the folder must exist). `create_new`
+    /// refuses an existing path, a planted symbolic link included.
+    pub fn create(target: &Path) -> Result<Staged, Error> {
+        check_target(target)?;
+        let dir = target.parent().filter(|d| !d.as_os_str().is_empty());
+        let name = target
+            .file_name()
+            .ok_or_else(|| io_err(target, "has no file name"))?
+            .to_string_lossy();
+        let temp_name = format!(
+            ".{name}.{}.{}.tmp",
+            std::process::id(),
+            SERIAL.fetch_add(1, Ordering::Relaxed)
+        );
+        let temp = dir.map_or_else(|| PathBuf::from(&temp_name), |d| d.join(&temp_name));
+        let file = OpenOptions::new()
+            .write(true)
+            .create_new(true)
+            .open(&temp)
+            .map_err(|e| io_err(&temp, e))?;
+        Ok(Staged {
+            target: target.to_path_buf(),
+            temp,
+            writer: Some(BufWriter::with_capacity(1 << 16, file)),
+        })
+    }
+
+    /// The buffered writer of the temporary file.
+    pub fn writer(&mut self) -> &mut BufWriter<File> {
+        self.writer.as_mut().expect("open until committed")
+    }
+
+    /// The final path.
+    pub fn target(&self) -> &Path {
+        &self.target
+    }
+
+    /// An [`Error::Io`] naming the final path.
+    pub fn err(&self, e: impl std::fmt::Display) -> Error {
+        io_err(&self.target, e)
+    }
+
+    fn finish(&mut self) -> Result<(), Error> {
+        let w = self.writer.take().expect("finished once");
+        let file = w
+            .into_inner()
+            .map_err(|e| io_err(&self.target, e.error()))?;
+        file.sync_all().map_err(|e| io_err(&self.target, e))
+    }
+}
+
+impl Drop for Staged {
+    /// A file that was not committed is removed: nothing half-written stays behind.
+    fn drop(&mut self) {
+        let _ = std::fs::remove_file(&self.temp);
+    }
+}
+
+/// Flushes every file to disk, then renames each over its target: the previous outputs
+/// are replaced only when all the new ones are complete.
+pub fn commit(mut files: Vec<Staged>) -> Result<(), Error> {
+    for f in &mut files {
+        f.finish()?;
+    }
+    for f in &files {
+        check_target(&f.target)?;
+        std::fs::rename(&f.temp, &f.target).map_err(|e| io_err(&f.target, e))?;
+    }
+    Ok(())
+}
+
+/// Writes `x` in the shortest form that reads back as the same `f64`: plain decimals for
+/// ordinary magnitudes, exponent notation outside `[1e-5, 1e16)` (where the plain form
+/// would spell out hundreds of zeros). No allocation.
+#[inline]
+pub fn write_f64(w: &mut impl Write, x: f64) -> std::io::Result<()> {
+    let a = x.abs();
+    if a == 0.0 || (1e-5..1e16).contains(&a) || !a.is_finite() {
+        write!(w, "{x}")
+    } else {
+        write!(w, "{x:e}")
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn floats_read_back_exactly_and_stay_short() {
+        let values = [
+            0.0,
+            -0.0,
+            1.0,
+            0.1,
+            -2.5e-7,
+            1e-300,
+            5e-324,
+            f64::MAX,
+            123456.789,
+            1e16,
+            9.999999999999998e15,
+            std::f64::consts::PI,
+        ];
+        for x in values {
+            let mut buf = Vec::new();
+            write_f64(&mut buf, x).unwrap();
+            let text = String::from_utf8(buf).unwrap();
+            let back: f64 = text.parse().unwrap();
+            assert_eq!(back.to_bits(), x.to_bits(), "{x} written as {text}");
+            assert!(text.len() <= 24, "{x} written as {text}");
+        }
+    }
+}

@@ -1,0 +1,373 @@
+//! `drillsim plot`: figures of results already written, in the studies' style (PNG and
+//! SVG, `name (unit)` on the axes, the units read from the sidecars the runs write):
+//! - `--run DIR`: the time series of chosen columns of `DIR/timeseries.csv`, one figure
+//!   per column (`DIR/plot-<column>.png|svg`, dots in the name written as `_`);
+//! - `--sweep FILE.csv`: chosen measures against a varied name, one line per combination
+//!   of the other varied names (`sweep-<measure>.png|svg` beside the CSV).
+
+use super::simulate::{TIMESERIES, TIMESERIES_UNITS};
+use crate::error::{io_err, Error};
+use crate::scenario::read_capped;
+use crate::study::plot::{line_chart, Series, PALETTE};
+use clap::Args;
+use plotters::prelude::*;
+use std::path::{Path, PathBuf};
+
+/// The largest CSV read for a plot, bytes.
+const MAX_CSV_BYTES: u64 = 2 << 30;
+/// Points drawn per line at most: longer series keep each bucket's minimum and maximum,
+/// so a stick-slip spike survives the thinning.
+const MAX_POINTS: usize = 20_000;
+
+/// Flags of `drillsim plot`.
+#[derive(Args, Debug)]
+pub struct PlotArgs {
+    /// A run's output folder (with timeseries.csv and timeseries.units.json).
+    #[arg(long, required_unless_present = "sweep", conflicts_with = "sweep")]
+    pub run: Option<PathBuf>,
+    /// A sweep's CSV (with its .units.json beside it).
+    #[arg(long)]
+    pub sweep: Option<PathBuf>,
+    /// What to plot, comma-separated: timeseries columns for --run (default `bit.speed`),
+    /// measures for --sweep (default `avg_rop`).
+    #[arg(long, value_delimiter = ',', value_name = "NAMES")]
+    pub columns: Vec<String>,
+    /// The sweep's varied name on the horizontal axis (default: the first varied name).
+    #[arg(long, value_name = "NAME")]
+    pub x: Option<String>,
+    /// Folder for the figures (default: the run's folder, or the sweep CSV's folder).
+    #[arg(long)]
+    pub out: Option<PathBuf>,
+}
+
+/// A CSV read as a header and columns of cells; [`Table::column`] reads them as numbers.
+struct Table {
+    header: Vec<String>,
+    cells: Vec<Vec<String>>,
+}
+
+/// A cell as a number: `true` / `false` (a Boolean varied name) as 1 / 0, an empty or
+/// other cell as NaN (a failed run's measures).
+fn number(cell: &str) -> f64 {
+    match cell {
+        "true" => 1.0,
+        "false" => 0.0,
+        c => c.parse().unwrap_or(f64::NAN),
+    }
+}
+
+impl Table {
+    fn read(path: &Path) -> Result<Table, Error> {
+        let text = read_capped(path, MAX_CSV_BYTES)?;
+        let mut lines = text.lines().filter(|l| !l.trim().is_empty());
+        let header: Vec<String> = lines
+            .next()
+            .ok_or_else(|| io_err(path, "is empty"))?
+            .split(',')
+            .map(|c| c.trim().to_string())
+            .collect();
+        let mut cells = vec![Vec::new(); header.len()];
+        for line in lines {
+            // A sweep's quoted error message comes last and may hold commas: the cells
+            // before it are what counts.
+            let mut row = line.split(',');
+            for col in cells.iter_mut() {
+                col.push(row.next().unwrap_or("").trim().to_string());
+            }
+        }
+        Ok(Table { header, cells })
+    }
+
+    fn raw(&self, name: &str, path: &Path, flag: &str) -> Result<&[String], Error> {
+        let k = self.header.iter().position(|h| h == name).ok_or_else(|| {
+            let hint = crate::suggest::did_you_mean(name, self.header.iter().map(String::as_str));
+            Error::Flag {
+                flag: flag.to_string(),
+                message: format!("{} has no column `{name}`{hint}", path.display()),
+            }
+        })?;
+        Ok(&self.cells[k])
+    }
+
+    fn column(&self, name: &str, path: &Path, flag: &str) -> Result<Vec<f64>, Error> {
+        Ok(self
+            .raw(name, path, flag)?
+            .iter()
+            .map(|c| number(c))
+            .collect())
+    }
+}
+
+/// `{name: unit}` from a units sidecar (empty when there is none: the labels then say so).
+fn units(path: &Path) -> Result<serde_json::Map<String, serde_json::Value>, Error> {
+    if !path.exists() {
+        return Ok(Default::default());
+    }
+    let text = read_capped(path, 1 << 20)?;
+    match serde_json::from_str(&text) {
+        Ok(serde_json::Value::Object(m)) => Ok(m),
+        _ => Err(io_err(path, "is not a JSON object of units")),
+    }
+}
+
+/// `name (unit)`, the studies' axis style; `-` for a dimensionless quantity.
+fn label(name: &str, units: &serde_json::Map<String, serde_json::Value>) -> String {
+    match units.get(name).and_then(|u| u.as_str()) {
+        Some("1") => format!("{name} (-)"),
+        Some(u) => format!("{name} ({u})"),
+        None => format!("{name} (unit unknown)"),
+    }
+}
+
+/// At most [`MAX_POINTS`] points of `(t, y)`: each bucket's minimum and maximum in time
+/// order, NaN rows dropped.
+fn thin(t: &[f64], y: &[f64]) -> Vec<(f64, f64)> {
+    let points: Vec<(f64, f64)> = t
+        .iter()
+        .zip(y)
+        .filter(|(a, b)| a.is_finite() && b.is_finite())
+        .map(|(a, b)| (*a, *b))
+        .collect();
+    if points.len() <= MAX_POINTS {
+        return points;
+    }
+    let bucket = points.len().div_ceil(MAX_POINTS / 2);
+    let mut out = Vec::with_capacity(MAX_POINTS + 2);
+    for chunk in points.chunks(bucket) {
+        let lo = chunk
+            .iter()
+            .min_by(|a, b| a.1.total_cmp(&b.1))
+            .expect("non-empty");
+        let hi = chunk
+            .iter()
+            .max_by(|a, b| a.1.total_cmp(&b.1))
+            .expect("non-empty");
+        let (first, second) = if lo.0 <= hi.0 { (lo, hi) } else { (hi, lo) };
+        out.push(*first);
+        out.push(*second);
+    }
+    out
+}
+
+fn span(values: impl Iterator<Item = f64>) -> (f64, f64) {
+    let (lo, hi) = values.fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| {
+        (a.min(v), b.max(v))
+    });
+    if !lo.is_finite() {
+        (0.0, 1.0)
+    } else if hi > lo {
+        let pad = 0.05 * (hi - lo);
+        (lo - pad, hi + pad)
+    } else {
+        (lo - 0.5 * lo.abs().max(1.0), hi + 0.5 * hi.abs().max(1.0))
+    }
+}
+
+fn draw_series<DB: DrawingBackend>(
+    root: DrawingArea<DB, plotters::coord::Shift>,
+    title: &str,
+    y_label: &str,
+    points: &[(f64, f64)],
+) -> Result<(), String>
+where
+    DB::ErrorType: 'static,
+{
+    let e = |e: DrawingAreaErrorKind<DB::ErrorType>| e.to_string();
+    root.fill(&WHITE).map_err(e)?;
+    let (x0, x1) = span(points.iter().map(|p| p.0));
+    let (y0, y1) = span(points.iter().map(|p| p.1));
+    let mut chart = ChartBuilder::on(&root)
+        .caption(title, ("sans-serif", 22))
+        .margin(12)
+        .x_label_area_size(45)
+        .y_label_area_size(80)
+        .build_cartesian_2d(x0..x1, y0..y1)
+        .map_err(e)?;
+    chart
+        .configure_mesh()
+        .x_desc("time (s)")
+        .y_desc(y_label)
+        .label_style(("sans-serif", 15))
+        .draw()
+        .map_err(e)?;
+    chart
+        .draw_series(LineSeries::new(
+            points.iter().copied(),
+            PALETTE[1].stroke_width(1),
+        ))
+        .map_err(e)?;
+    root.present().map_err(e)
+}
+
+/// Writes `stem.png` and `stem.svg` with `y(t)`.
+fn time_series_chart(
+    stem: &Path,
+    title: &str,
+    y_label: &str,
+    points: &[(f64, f64)],
+) -> Result<(), Error> {
+    let png = stem.with_extension("png");
+    let svg = stem.with_extension("svg");
+    draw_series(
+        BitMapBackend::new(&png, (1200, 500)).into_drawing_area(),
+        title,
+        y_label,
+        points,
+    )
+    .map_err(|e| io_err(&png, e))?;
+    draw_series(
+        SVGBackend::new(&svg, (1200, 500)).into_drawing_area(),
+        title,
+        y_label,
+        points,
+    )
+    .map_err(|e| io_err(&svg, e))
+}
+
+fn out_dir(args: &PlotArgs, default: &Path) -> Result<PathBuf, Error> {
+    let dir = args.out.clone().unwrap_or_else(|| default.to_path_buf());
+    std::fs::create_dir_all(&dir).map_err(|e| io_err(&dir, e))?;
+    Ok(dir)
+}
+
+/// Plots a run's columns; returns the files written.
+pub fn plot_run(run: &Path, args: &PlotArgs) -> Result<Vec<PathBuf>, Error> {
+    let csv = run.join(TIMESERIES);
+    let table = Table::read(&csv)?;
+    let units = units(&run.join(TIMESERIES_UNITS))?;
+    let dir = out_dir(args, run)?;
+    let names = if args.columns.is_empty() {
+        vec!["bit.speed".to_string()]
+    } else {
+        args.columns.clone()
+    };
+    let flag = format!("--columns {}", names.join(","));
+    let time = table.column("time", &csv, "--run")?;
+    let mut written = Vec::new();
+    for name in &names {
+        let y = table.column(name.trim(), &csv, &flag)?;
+        let stem = dir.join(format!("plot-{}", name.trim().replace('.', "_")));
+        time_series_chart(
+            &stem,
+            name.trim(),
+            &label(name.trim(), &units),
+            &thin(&time, &y),
+        )?;
+        written.push(stem.with_extension("svg"));
+    }
+    Ok(written)
+}
+
+/// Plots a sweep's measures against a varied name; returns the files written.
+pub fn plot_sweep(csv: &Path, args: &PlotArgs) -> Result<Vec<PathBuf>, Error> {
+    let table = Table::read(csv)?;
+    let units = units(&super::sweep::units_path(csv))?;
+    let first_measure = crate::study::sweep::COLUMNS[0];
+    let varied: Vec<&str> = table
+        .header
+        .iter()
+        .map(String::as_str)
+        .take_while(|h| *h != first_measure)
+        .collect();
+    let x_name = match &args.x {
+        Some(x) => x.trim().to_string(),
+        None => varied
+            .first()
+            .ok_or_else(|| io_err(csv, "has no varied-name columns"))?
+            .to_string(),
+    };
+    if !varied.contains(&x_name.as_str()) {
+        return Err(Error::Flag {
+            flag: format!("--x {x_name}"),
+            message: format!(
+                "not a varied name of {}{} (varied: {})",
+                csv.display(),
+                crate::suggest::did_you_mean(&x_name, varied.iter().copied()),
+                varied.join(", ")
+            ),
+        });
+    }
+    let x = table.column(&x_name, csv, "--x")?;
+    let others: Vec<&str> = varied.iter().copied().filter(|v| *v != x_name).collect();
+    let dir = out_dir(
+        args,
+        csv.parent()
+            .filter(|p| !p.as_os_str().is_empty())
+            .unwrap_or(Path::new(".")),
+    )?;
+    let names = if args.columns.is_empty() {
+        vec![first_measure.to_string()]
+    } else {
+        args.columns.clone()
+    };
+    let flag = format!("--columns {}", names.join(","));
+    let mut written = Vec::new();
+    for name in &names {
+        let name = name.trim();
+        let y = table.column(name, csv, &flag)?;
+        // One line per combination of the other varied names, in order of appearance.
+        let other_cells: Vec<&[String]> = others
+            .iter()
+            .map(|o| table.raw(o, csv, "--sweep"))
+            .collect::<Result<_, _>>()?;
+        let mut groups: Vec<(Vec<&str>, Vec<(f64, f64)>)> = Vec::new();
+        for row in 0..x.len() {
+            let key: Vec<&str> = other_cells.iter().map(|c| c[row].as_str()).collect();
+            if !(x[row].is_finite() && y[row].is_finite()) {
+                continue;
+            }
+            match groups.iter_mut().find(|(k, _)| *k == key) {
+                Some((_, pts)) => pts.push((x[row], y[row])),
+                None => groups.push((key, vec![(x[row], y[row])])),
+            }
+        }
+        let series: Vec<Series> = groups
+            .into_iter()
+            .enumerate()
+            .map(|(k, (key, mut points))| {
+                points.sort_by(|a, b| a.0.total_cmp(&b.0));
+                let label = if others.is_empty() {
+                    name.to_string()
+                } else {
+                    others
+                        .iter()
+                        .zip(&key)
+                        .map(|(o, v)| format!("{o} = {v}"))
+                        .collect::<Vec<_>>()
+                        .join(", ")
+                };
+                Series {
+                    label,
+                    points,
+                    colour: k,
+                    dashed: false,
+                }
+            })
+            .collect();
+        let stem = dir.join(format!("sweep-{}", name.replace('.', "_")));
+        line_chart(
+            &stem,
+            &format!("{name} against {x_name}"),
+            &label(&x_name, &units),
+            &label(name, &units),
+            &series,
+        )
+        .map_err(|e| io_err(&stem, e))?;
+        written.push(stem.with_extension("svg"));
+    }
+    Ok(written)
+}
+
+/// Runs `drillsim plot`.
+pub fn run(args: &PlotArgs) -> Result<String, Error> {
+    let written = match (&args.run, &args.sweep) {
+        (Some(run), _) => plot_run(run, args)?,
+        (None, Some(csv)) => plot_sweep(csv, args)?,
+        (None, None) => unreachable!("clap requires --run or --sweep"),
+    };
+    Ok(written
+        .iter()
+        .map(|p| format!("wrote {} and .png", p.display()))
+        .collect::<Vec<_>>()
+        .join("\n"))
+}

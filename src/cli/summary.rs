@@ -1,0 +1,165 @@
+//! What a run reports: `summary.json` (the measures over the window, the energy ledger,
+//! per-layer measures and the SI unit of every key) and the summary printed in display
+//! units.
+
+use crate::driver::RunReport;
+use serde_json::json;
+
+/// The SI unit of every measure key of `summary.json` and of the sweep CSV (`1`:
+/// dimensionless). The `energy` object's members and the per-layer measures use the same.
+pub const SUMMARY_UNITS: &[(&str, &str)] = &[
+    ("duration", "s"),
+    ("drilled_depth", "m"),
+    ("avg_rop", "m/s"),
+    ("efficiency", "1"),
+    ("cutting_force_ratio", "1"),
+    ("contact_force_ratio", "1"),
+    ("mse", "Pa"),
+    ("stick_fraction", "1"),
+    ("off_bottom_fraction", "1"),
+    ("severity", "1"),
+    ("applied_weight", "N"),
+    ("mean_wob", "N"),
+    ("mean_tob", "N.m"),
+    ("mean_topdrive_speed", "rad/s"),
+    ("min_bit_speed", "rad/s"),
+    ("max_bit_speed", "rad/s"),
+    ("window", "s"),
+    ("energy_input", "J"),
+    ("energy_dissipated", "J"),
+    ("energy_stored_change", "J"),
+    ("energy_residual", "J"),
+    ("energy", "J"),
+    ("wall_seconds", "s"),
+];
+
+/// The unit of a summary key, if it has one.
+pub fn summary_unit(key: &str) -> Option<&'static str> {
+    SUMMARY_UNITS
+        .iter()
+        .find(|(k, _)| *k == key)
+        .map(|(_, u)| *u)
+}
+
+/// The `summary.json` document.
+pub fn summary_json(r: &RunReport) -> serde_json::Value {
+    let mut v = serde_json::to_value(r.summary).expect("a summary is plain data");
+    let e = &r.energy;
+    let m = v.as_object_mut().expect("a summary is an object");
+    m.insert("window".into(), json!([r.window.0, r.window.1]));
+    m.insert("energy_input".into(), json!(e.input()));
+    m.insert("energy_dissipated".into(), json!(e.dissipated()));
+    m.insert(
+        "energy_stored_change".into(),
+        json!(e.stored - e.stored_initial),
+    );
+    m.insert("energy_residual".into(), json!(e.residual()));
+    m.insert(
+        "energy".into(),
+        json!({
+            "topdrive": e.topdrive, "gravity": e.gravity, "damping": e.damping, "cutting": e.cutting,
+            "wearflat": e.wearflat, "stops": e.stops, "stabilizers": e.stabilizers,
+            "stored_initial": e.stored_initial, "stored_final": e.stored,
+        }),
+    );
+    let layers: Vec<serde_json::Value> = r
+        .layers
+        .iter()
+        .map(|(k, s)| {
+            let mut v = serde_json::to_value(s).expect("plain data");
+            v.as_object_mut()
+                .expect("an object")
+                .insert("layer".into(), json!(k));
+            v
+        })
+        .collect();
+    m.insert("layers".into(), json!(layers));
+    if let Some((n, s)) = &r.whole_periods {
+        let mut v = serde_json::to_value(s).expect("plain data");
+        v.as_object_mut()
+            .expect("an object")
+            .insert("periods".into(), json!(n));
+        m.insert("whole_periods".into(), v);
+    }
+    m.insert("wall_seconds".into(), json!(r.wall_seconds));
+    let units: serde_json::Map<String, serde_json::Value> = SUMMARY_UNITS
+        .iter()
+        .map(|(k, u)| (k.to_string(), json!(u)))
+        .collect();
+    m.insert("units".into(), serde_json::Value::Object(units));
+    v
+}
+
+/// The summary in display units (m/h, kN, kN m, rpm), one line a measure.
+pub fn display(r: &RunReport) -> String {
+    let mut text = display_one(r);
+    if r.layers.len() > 1 || r.whole_periods.is_some() {
+        for (k, s) in &r.layers {
+            text.push_str(&format!(
+                "\nlayer {k:>3}            ROP {:.3} m/h, efficiency {:.4}, cutting force ratio {:.4}, {:.1} s",
+                s.avg_rop * 3600.0,
+                s.efficiency,
+                s.cutting_force_ratio,
+                s.duration
+            ));
+        }
+        if let Some((n, s)) = &r.whole_periods {
+            text.push_str(&format!(
+                "\n{n} whole repetitions   ROP {:.3} m/h, efficiency {:.4}, cutting force ratio {:.4}",
+                s.avg_rop * 3600.0,
+                s.efficiency,
+                s.cutting_force_ratio
+            ));
+        }
+    }
+    text
+}
+
+fn display_one(r: &RunReport) -> String {
+    let s = &r.summary;
+    let e = &r.energy;
+    let mse = s.mse.map_or("n/a (nothing drilled)".to_string(), |m| {
+        format!("{:.1} MPa", m * 1e-6)
+    });
+    let rel = if e.input() != 0.0 {
+        e.residual() / e.input().abs()
+    } else {
+        0.0
+    };
+    format!(
+        "window               {:.2} .. {:.2} s\n\
+         average ROP          {:.3} m/h\n\
+         drilled depth        {:.4} m\n\
+         efficiency           {:.4}\n\
+         cutting force ratio  {:.4}\n\
+         MSE                  {mse}\n\
+         applied weight W_0   {:.1} kN\n\
+         mean WOB             {:.1} kN\n\
+         mean TOB             {:.3} kN m\n\
+         bit speed            {:.1} .. {:.1} rpm (top drive {:.1} rpm)\n\
+         stick fraction       {:.4}\n\
+         off-bottom fraction  {:.4}\n\
+         stick-slip severity  {:.3}\n\
+         energy input         {:.4} MJ (residual {:.3e} J, {:.1e} of input)\n\
+         wall time            {:.3} s",
+        r.window.0,
+        r.window.1,
+        s.avg_rop * 3600.0,
+        s.drilled_depth,
+        s.efficiency,
+        s.cutting_force_ratio,
+        s.applied_weight * 1e-3,
+        s.mean_wob * 1e-3,
+        s.mean_tob * 1e-3,
+        s.min_bit_speed * 60.0 / (2.0 * std::f64::consts::PI),
+        s.max_bit_speed * 60.0 / (2.0 * std::f64::consts::PI),
+        s.mean_topdrive_speed * 60.0 / (2.0 * std::f64::consts::PI),
+        s.stick_fraction,
+        s.off_bottom_fraction,
+        s.severity,
+        e.input() * 1e-6,
+        e.residual(),
+        rel,
+        r.wall_seconds,
+    )
+}
