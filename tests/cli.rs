@@ -97,7 +97,8 @@ fn column(csv: &str, name: &str) -> Vec<f64> {
 #[test]
 fn a_failed_run_leaves_the_previous_outputs_intact() {
     let dir = scratch("atomic");
-    assert!(drillsim(&dir, &["simulate", "--out", "r", "--duration", "1.5"]).ok);
+    write(dir.join("good.json"), r#"{"duration": 1.5}"#);
+    assert!(drillsim(&dir, &["simulate", "--scenario", "good.json", "--out", "r"]).ok);
     let before: Vec<(String, Vec<u8>)> =
         ["timeseries.csv", "timeseries.units.json", "summary.json"]
             .iter()
@@ -136,9 +137,10 @@ fn outputs_are_not_written_through_a_symbolic_link() {
     let dir = scratch("symlink");
     std::fs::create_dir_all(dir.join("r")).unwrap();
     std::os::unix::fs::symlink(dir.join("victim"), dir.join("r/timeseries.csv")).unwrap();
+    write(dir.join("short.json"), r#"{"duration": 0.1}"#);
     refused(
         &dir,
-        &["simulate", "--out", "r", "--duration", "0.1"],
+        &["simulate", "--scenario", "short.json", "--out", "r"],
         &["symbolic link"],
     );
     assert!(!dir.join("victim").exists(), "written through the link");
