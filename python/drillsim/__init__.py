@@ -1,0 +1,37 @@
+"""drillsim: drill-string dynamics from Python.
+
+The lumped axial-torsional benchmark model (BM) and downhole-regulator model (DR) with
+exact set-valued bit-rock contact and friction, run by the drillsim library itself
+through native bindings (the same code as the ``drillsim`` command line and the FMU).
+
+- :func:`simulate`: one run, its time series as a pandas DataFrame (units in
+  ``df.attrs["units"]``);
+- :func:`summary`: one run's measures (average ROP, efficiency, MSE, ...);
+- :func:`sweep`: a grid of runs, on all cores or on a Dask cluster;
+- :func:`plot_timeseries`, :func:`plot_sweep`: matplotlib figures;
+- :func:`variables`: every parameter, input and output with unit and description;
+- :func:`stability`: planned (raises ``NotImplementedError``).
+
+Everything is in SI units; the model and its choices are in docs/model.md of the
+repository, the variables in docs/variables.md.
+"""
+
+from ._core import SUMMARY_UNITS, display_unit, simulate, stability, summary, unit, variables
+from ._sweep import read_sweep_csv, sweep
+from .plot import plot_sweep, plot_timeseries
+
+__version__ = "0.1.0"
+
+__all__ = [
+    "simulate",
+    "summary",
+    "sweep",
+    "read_sweep_csv",
+    "plot_timeseries",
+    "plot_sweep",
+    "variables",
+    "unit",
+    "display_unit",
+    "stability",
+    "SUMMARY_UNITS",
+]

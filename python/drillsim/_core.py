@@ -1,0 +1,122 @@
+"""One run: the time series as a pandas DataFrame with units, and the summary."""
+
+from __future__ import annotations
+
+import json
+
+import numpy as np
+import pandas as pd
+
+from . import _native, _scenario
+
+# Units of the summary's measures (the fields of the library's Summary and of the
+# command line's summary.json and sweep CSV); "" for a ratio.
+SUMMARY_UNITS = {
+    "duration": "s",
+    "drilled_depth": "m",
+    "avg_rop": "m/s",
+    "efficiency": "",
+    "cutting_force_ratio": "",
+    "contact_force_ratio": "",
+    "mse": "Pa",
+    "stick_fraction": "",
+    "off_bottom_fraction": "",
+    "severity": "",
+    "applied_weight": "N",
+    "mean_wob": "N",
+    "mean_tob": "N.m",
+    "mean_topdrive_speed": "rad/s",
+    "min_bit_speed": "rad/s",
+    "max_bit_speed": "rad/s",
+    "window": "s",
+    "energy_input": "J",
+    "energy_dissipated": "J",
+    "energy_stored_change": "J",
+    "energy_residual": "J",
+    "wall_seconds": "s",
+}
+
+
+def variables() -> pd.DataFrame:
+    """The variable table: one row per FMI variable, indexed by name, with its causality,
+    type, SI unit, display unit and factor (display = factor * SI) and description."""
+    rows = _native.variables()
+    df = pd.DataFrame(
+        rows,
+        columns=["name", "causality", "type", "unit", "display_unit", "display_factor", "description"],
+    ).set_index("name")
+    return df
+
+
+_TABLE = {row[0]: row for row in _native.variables()}
+
+
+def unit(name: str) -> str:
+    """SI unit of a variable, a time-series column or a summary measure ("" for none)."""
+    if name == "time":
+        return "s"
+    if name in _TABLE:
+        return _TABLE[name][3]
+    return SUMMARY_UNITS.get(name, "")
+
+
+def display_unit(name: str) -> tuple[str, float]:
+    """``(display unit, factor)`` of a variable (rpm, m/h, kN, ...), ``(SI unit, 1)`` if none."""
+    row = _TABLE.get(name)
+    if row is not None and row[4]:
+        return row[4], row[5]
+    return unit(name), 1.0
+
+
+def _frame(columns, values) -> pd.DataFrame:
+    data = np.frombuffer(values, dtype="<f8").reshape(-1, len(columns))
+    df = pd.DataFrame(data, columns=columns)
+    for name in columns:
+        kind = _TABLE[name][2] if name in _TABLE else "Real"
+        if kind == "Boolean":
+            df[name] = df[name] != 0.0
+        elif kind == "Integer":
+            df[name] = df[name].astype("int64")
+    return df
+
+
+def simulate(scenario=None, **keywords) -> pd.DataFrame:
+    """Runs one scenario and returns its time series: ``time``, the inputs (``hookload``,
+    ``topdrive.speed``) and every output, one row per output interval from t = 0, in SI
+    units. ``df.attrs["units"]`` maps each column to its SI unit and
+    ``df.attrs["summary"]`` holds the run's summary (as :func:`summary` returns it).
+
+    ``scenario`` is ``None`` (the defaults), a dict or a path to a scenario JSON file;
+    keywords set scenario fields and variables by name (see ``drillsim._scenario``).
+    A bad name or value raises ``ValueError`` naming the field.
+    """
+    doc = _scenario.document(scenario, **keywords)
+    columns, values, summary_text = _native.simulate(_scenario.to_json(doc), True)
+    df = _frame(columns, values)
+    df.attrs["units"] = {c: unit(c) for c in columns}
+    df.attrs["summary"] = json.loads(summary_text)
+    df.attrs["scenario"] = doc
+    return df
+
+
+def summary(scenario=None, **keywords) -> dict:
+    """Runs one scenario without keeping the time series; returns the command line's
+    ``summary.json`` document as a dict: the measures over the scenario's window (SI units,
+    see ``SUMMARY_UNITS``), the energy ledger, per-layer measures (``layers``) and, for a
+    repeating formation, the measures over whole repetitions (``whole_periods``)."""
+    doc = _scenario.document(scenario, **keywords)
+    _, _, summary_text = _native.simulate(_scenario.to_json(doc), False)
+    return json.loads(summary_text)
+
+
+def stability(*args, **kwargs):
+    """Linear stability of the stationary state (spectral abscissa, frequency of the
+    rightmost roots, stable or not, over a grid of hookload and top-drive speed).
+
+    Planned, not implemented in this build: the library has no stability analysis yet,
+    and this function will wrap it once it exists rather than compute anything of its own.
+    """
+    raise NotImplementedError(
+        "drillsim.stability: the linear stability analysis is not part of this build yet "
+        "(planned; see docs/model.md)"
+    )

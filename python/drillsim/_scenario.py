@@ -1,0 +1,80 @@
+"""Scenario documents from Python arguments.
+
+A scenario is the JSON document the command line reads (``duration``, ``output_interval``,
+``window``, ``parameters``, ``inputs``), given as a dict, a path to a JSON file, or nothing
+(the built-in default: DR, the documented defaults, 60 s). Keywords add to it or override
+it: ``duration``, ``output_interval``, ``window``, ``parameters`` and ``inputs`` as in the
+document, and any FMI variable name, e.g. ``hookload=440e3`` or
+``**{"regulator.enabled": False}``. A double underscore stands for the dot
+(``regulator__enabled=False``). An input given as a number is constant; one given as
+``[[t0, v0], [t1, v1], ...]`` is piecewise linear in time (linear between points, held
+after the last one), exactly as in scenario files.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import pathlib
+from typing import Any, Mapping
+
+from . import _native
+
+_TOP_LEVEL = ("duration", "output_interval", "window")
+
+
+def _table():
+    return {row[0]: row for row in _native.variables()}
+
+
+_VARIABLES = _table()
+
+
+def _plain(value: Any) -> Any:
+    """Numpy scalars and arrays as plain JSON values (floats keep every bit: json uses repr)."""
+    if hasattr(value, "tolist"):
+        return value.tolist()
+    if isinstance(value, (list, tuple)):
+        return [_plain(v) for v in value]
+    if isinstance(value, Mapping):
+        return {str(k): _plain(v) for k, v in value.items()}
+    return value
+
+
+def load(scenario) -> dict:
+    """The scenario as a dict: ``None`` (the defaults), a dict, or a path to a JSON file."""
+    if scenario is None:
+        return {}
+    if isinstance(scenario, Mapping):
+        return json.loads(json.dumps(_plain(dict(scenario))))
+    if isinstance(scenario, (str, os.PathLike)):
+        return json.loads(pathlib.Path(scenario).read_text())
+    raise TypeError(f"scenario must be None, a dict or a path, not {type(scenario).__name__}")
+
+
+def document(scenario=None, **keywords) -> dict:
+    """The scenario document of ``scenario`` with ``keywords`` applied (see the module doc)."""
+    doc = load(scenario)
+    for key, value in keywords.items():
+        value = _plain(value)
+        if key in _TOP_LEVEL:
+            doc[key] = value
+        elif key in ("parameters", "inputs"):
+            doc.setdefault(key, {}).update(value)
+        else:
+            name = key.replace("__", ".")
+            row = _VARIABLES.get(name)
+            if row is None:
+                raise ValueError(
+                    f"`{key}`: not a scenario field (duration, output_interval, window, "
+                    "parameters, inputs) nor a variable name (drillsim.variables())"
+                )
+            causality = row[1]
+            if causality == "output":
+                raise ValueError(f"`{name}` is an output; only parameters and inputs can be set")
+            doc.setdefault("inputs" if causality == "input" else "parameters", {})[name] = value
+    return doc
+
+
+def to_json(doc: dict) -> str:
+    return json.dumps(doc, allow_nan=False)

@@ -1,0 +1,145 @@
+//! The one place where the bindings reach into the drillsim crate: the run driver, the
+//! summary document, the sweep grid and its CSV rows, and the variable table. When the
+//! driver or the table moves, retarget it here and nowhere else.
+
+use drillsim::cli::simulate::{run_with, summary_json};
+use drillsim::scenario::Scenario;
+use drillsim::study::sweep;
+use drillsim::variables::{self, Causality, VarType};
+use drillsim::Error;
+use serde_json::Value;
+
+/// One variable of the table: name, causality, type, SI unit, description.
+pub struct VariableInfo {
+    /// Dotted FMI name.
+    pub name: &'static str,
+    /// "parameter", "input" or "output".
+    pub causality: &'static str,
+    /// "Real", "Integer", "Boolean" or "String".
+    pub var_type: &'static str,
+    /// SI unit ("" for none).
+    pub unit: &'static str,
+    /// Display unit ("" when it is the SI unit) and its factor, `display = factor * SI`.
+    pub display: (&'static str, f64),
+    /// One line.
+    pub description: &'static str,
+}
+
+/// Every variable of the table, in table order.
+pub fn variable_table() -> Vec<VariableInfo> {
+    variables::VARIABLES
+        .iter()
+        .map(|v| VariableInfo {
+            name: v.name,
+            causality: match v.causality() {
+                Causality::Parameter => "parameter",
+                Causality::Input => "input",
+                Causality::Output => "output",
+            },
+            var_type: match v.var_type() {
+                VarType::Real => "Real",
+                VarType::Integer => "Integer",
+                VarType::Boolean => "Boolean",
+                VarType::String => "String",
+            },
+            unit: v.unit,
+            display: display_of(v),
+            description: v.description,
+        })
+        .collect()
+}
+
+fn display_of(v: &variables::Variable) -> (&'static str, f64) {
+    variables::UNITS
+        .iter()
+        .filter(|u| u.name == v.unit)
+        .flat_map(|u| u.display.iter())
+        .find(|(name, _)| *name == v.display_unit)
+        .map_or(("", 1.0), |&(name, factor)| (name, factor))
+}
+
+/// A time series: column names and the rows, row-major.
+pub struct Series {
+    /// `time`, the two inputs, then every output in table order.
+    pub columns: Vec<String>,
+    /// `rows * columns.len()` values.
+    pub values: Vec<f64>,
+}
+
+/// Runs a scenario document; returns the time series (when asked for) and the
+/// `summary.json` document of the command line.
+pub fn simulate(scenario_json: &str, keep_series: bool) -> Result<(Option<Series>, String), Error> {
+    let scenario = Scenario::parse(scenario_json)?;
+    let outputs: Vec<_> = variables::outputs().collect();
+    let mut columns = vec![
+        "time".to_string(),
+        "hookload".into(),
+        "topdrive.speed".into(),
+    ];
+    columns.extend(outputs.iter().map(|v| v.name.to_string()));
+    let rows = (scenario.duration / scenario.output_interval).ceil() as usize + 1;
+    let mut values = Vec::with_capacity(if keep_series { rows * columns.len() } else { 0 });
+    let report = run_with(&scenario, |t, sim| {
+        if keep_series {
+            values.push(t);
+            values.push(sim.hookload().at(t));
+            values.push(sim.topdrive_speed().at(t));
+            let o = sim.outputs();
+            values.extend(outputs.iter().map(|v| variables::output_value(v, o)));
+        }
+        Ok(())
+    })?;
+    let summary = serde_json::to_string(&summary_json(&report)).expect("a summary is plain data");
+    Ok((keep_series.then_some(Series { columns, values }), summary))
+}
+
+/// The grid of a sweep, as the command line expands it: one point per run, each a list
+/// of `(name, value)` as JSON text, the last name varying fastest.
+pub fn sweep_points(base_json: &str, specs: &[String]) -> Result<Vec<String>, Error> {
+    let base = Scenario::parse(base_json)?;
+    let varies = specs
+        .iter()
+        .map(|s| sweep::Vary::parse(s))
+        .collect::<Result<Vec<_>, _>>()?;
+    Ok(sweep::expand(&base, &varies)?
+        .iter()
+        .map(|c| serde_json::to_string(&c.point).expect("plain data"))
+        .collect())
+}
+
+fn case(base_json: &str, point_json: &str) -> Result<sweep::Case, Error> {
+    let mut scenario = Scenario::parse(base_json)?;
+    let point: Vec<(String, Value)> =
+        serde_json::from_str(point_json).map_err(|e| Error::Scenario {
+            field: "(sweep point)".into(),
+            message: e.to_string(),
+        })?;
+    for (name, value) in &point {
+        scenario.set(name, value)?;
+    }
+    scenario.validate()?;
+    Ok(sweep::Case { point, scenario })
+}
+
+/// The command line's sweep CSV (header and one row per run) for the whole grid, run on
+/// all cores unless `serial`.
+pub fn sweep_csv(base_json: &str, specs: &[String], serial: bool) -> Result<String, Error> {
+    let cases = sweep_points(base_json, specs)?
+        .iter()
+        .map(|p| case(base_json, p))
+        .collect::<Result<Vec<_>, _>>()?;
+    let results = sweep::run(&cases, serial);
+    let mut out = Vec::new();
+    sweep::write_csv(&mut out, &cases, &results).expect("writing to memory");
+    Ok(String::from_utf8(out).expect("the CSV is UTF-8"))
+}
+
+/// The command line's sweep CSV for one point of the grid (header and its row): the unit
+/// of work a Dask task runs. A failed run is a row with its error, as in the CLI.
+pub fn sweep_case_csv(base_json: &str, point_json: &str) -> Result<String, Error> {
+    let c = case(base_json, point_json)?;
+    let results = sweep::run(std::slice::from_ref(&c), true);
+    let mut out = Vec::new();
+    sweep::write_csv(&mut out, std::slice::from_ref(&c), &results).expect("writing to memory");
+    Ok(String::from_utf8(out).expect("the CSV is UTF-8"))
+}

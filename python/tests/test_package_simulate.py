@@ -1,0 +1,105 @@
+"""simulate and summary against the command line, which writes the same run through its
+own code path (CSV text, summary.json); units against the generated modelDescription.xml."""
+
+import json
+import math
+import xml.etree.ElementTree as ET
+
+import numpy as np
+import pytest
+
+import drillsim
+from conftest import ROOT, read_csv, run
+
+
+@pytest.fixture(scope="module")
+def default_run(drillsim_bin, tmp_path_factory):
+    out = tmp_path_factory.mktemp("cli")
+    run([drillsim_bin, "simulate", "--out", str(out)])
+    return read_csv(out / "timeseries.csv"), json.loads((out / "summary.json").read_text())
+
+
+@pytest.fixture(scope="module")
+def default_df():
+    return drillsim.simulate()
+
+
+def test_default_dataframe_equals_the_cli_timeseries(default_run, default_df):
+    cli, _ = default_run
+    df = default_df
+    assert len(df) == len(cli) == 6001
+    outputs = [n for n, row in drillsim.variables().iterrows() if row.causality == "output"]
+    # Every output is in the DataFrame; every column both have is equal, bit for bit.
+    assert set(outputs) <= set(df.columns)
+    common = [c for c in cli.columns if c in df.columns]
+    assert set(outputs) | {"time"} <= set(common)
+    for c in common:
+        np.testing.assert_array_equal(df[c].to_numpy(float), cli[c].to_numpy(float), err_msg=c)
+
+
+def test_summary_equals_the_cli_summary(default_run, default_df):
+    _, cli = default_run
+    for s in (drillsim.summary(), default_df.attrs["summary"]):
+        assert s.keys() == cli.keys()
+        for k in cli:
+            if k != "wall_seconds":
+                assert s[k] == cli[k], k
+
+
+def test_units_are_the_model_descriptions():
+    root = ET.parse(ROOT / "modelDescription/modelDescription.xml").getroot()
+    declared = {}
+    for sv in root.iter("ScalarVariable"):
+        typed = next(iter(sv))
+        declared[sv.get("name")] = typed.get("unit", "")
+    units = drillsim.simulate(duration=0.1).attrs["units"]
+    assert units["time"] == "s"
+    for name, u in units.items():
+        if name != "time":
+            assert u == declared[name], name
+    assert units["bit.speed"] == "rad/s" and units["bit.tob"] == "N.m"
+
+
+def test_inputs_are_in_the_series_as_piecewise_linear_signals():
+    ramp = [[0.0, 8.0], [1.0, 6.0], [1.5, 6.0]]
+    df = drillsim.simulate(duration=2.0, output_interval=0.05, hookload=430e3,
+                           inputs={"topdrive.speed": ramp})
+    t = df["time"].to_numpy()
+    np.testing.assert_allclose(df["topdrive.speed"], np.interp(t, *np.array(ramp).T), rtol=0, atol=1e-12)
+    assert (df["hookload"] == 430e3).all()
+
+
+def test_keywords_and_the_document_are_the_same_scenario():
+    a = drillsim.summary(duration=5, **{"regulator.enabled": False}, hookload=440e3)
+    b = drillsim.summary({"duration": 5, "parameters": {"regulator.enabled": False},
+                          "inputs": {"hookload": 440e3}})
+    c = drillsim.summary(duration=5, regulator__enabled=False, hookload=440e3)
+    assert {k: v for k, v in a.items() if k != "wall_seconds"} == \
+        {k: v for k, v in b.items() if k != "wall_seconds"} == \
+        {k: v for k, v in c.items() if k != "wall_seconds"}
+    # BM vs DR differ (the keyword reached the model).
+    d = drillsim.summary(duration=5, hookload=440e3)
+    assert d["avg_rop"] != a["avg_rop"]
+
+
+def test_scenario_file_path(tmp_path):
+    p = tmp_path / "s.json"
+    p.write_text(json.dumps({"duration": 3, "window": [1, 3]}))
+    s = drillsim.summary(p)
+    assert s["window"] == [1, 3] and math.isclose(s["duration"], 2.0)
+
+
+def test_bad_input_names_the_field():
+    with pytest.raises(ValueError, match=r"parameters\.bit\.radius"):
+        drillsim.simulate(**{"bit.radius": -1.0})
+    with pytest.raises(ValueError, match="bit.nonsense"):
+        drillsim.simulate(**{"bit.nonsense": 1.0})
+    with pytest.raises(ValueError, match="output"):
+        drillsim.simulate(**{"bit.rop": 1.0})
+    with pytest.raises(ValueError, match="duration"):
+        drillsim.summary(duration=-1)
+
+
+def test_stability_is_a_placeholder():
+    with pytest.raises(NotImplementedError, match="not part of this build"):
+        drillsim.stability()
