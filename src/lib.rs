@@ -1,13 +1,20 @@
 //! # drillsim
 //!
 //! Lumped axial-torsional drill-string dynamics: the benchmark model (BM) and the
-//! downhole-regulator model (DR) of the papers in `shared/papers/`, with Detournay's
-//! bit-rock laws as exact set-valued contact and friction, the regenerative cutting delay
-//! through the bottom-hole surface, and the papers' performance measures.
+//! downhole-regulator model (DR) of *Performance Analysis of a Downhole Regulator on
+//! Rate-Of-Penetration and Drilling Efficiency: An Autonomous Load Management at Bit*, in
+//! the layered rock of *Non-smooth dynamics modeling of drill-string systems in
+//! heterogeneous formations*, with Detournay's bit-rock laws as exact set-valued contact
+//! and friction, the regenerative cutting delay through the bottom-hole surface, and the
+//! papers' performance measures.
+//!
+//! The model, its equations and every modelling choice are in `docs/model.md`; every
+//! variable (name, unit, default, range, description) is in `docs/variables.md`.
 //!
 //! The faces, each using [`sim::Simulation`]:
 //! - the FMI 2.0 Co-Simulation C API in [`fmi`] (the cdylib, packaged as `DrillString.fmu`);
-//! - the command line (`src/main.rs`, [`cli`]).
+//! - the command line (`src/main.rs`, [`cli`]);
+//! - the Python package in `python/` (native bindings over the same run driver).
 //!
 //! Arrows point one way: faces use [`sim`], which uses [`model`] and [`solver`]; the model
 //! uses nothing of ours.
