@@ -59,3 +59,17 @@ export DRILLSIM_AUTODRILLER="$PWD/target/autodriller"
 echo "== Python: pytest against the packaged FMU"
 DRILLSIM_FMU="$PWD/target/DrillString.fmu" DRILLSIM_BIN="$PWD/target/release/drillsim" \
   .venv/bin/python -m pytest -q python_tests
+
+# --- Python package (issue 16): python/ built into its own venv, and its pytest suite ----
+# The venv lives in target/ (pinned packages of python/requirements-test.txt, all wheels);
+# the extension is rebuilt from this tree each time, reusing target/'s compiled crates.
+echo "== Python package: pip install ./python into target/venv-python; pytest python/tests"
+if [ ! -x target/venv-python/bin/python ]; then
+  python3 -m venv target/venv-python
+fi
+target/venv-python/bin/python -m pip install --quiet --disable-pip-version-check -r python/requirements-test.txt
+PATH="$PWD/target/venv-python/bin:$PATH" CARGO_TARGET_DIR="$PWD/target" \
+  target/venv-python/bin/python -m pip install --quiet \
+  --disable-pip-version-check --no-build-isolation --no-deps --force-reinstall ./python
+DRILLSIM_BIN="$PWD/target/release/drillsim" target/venv-python/bin/python -m pytest -q python/tests
+# --- end of the Python package block -----------------------------------------------------

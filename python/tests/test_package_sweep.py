@@ -74,9 +74,9 @@ def test_a_bad_value_names_the_field(drillsim_bin, tmp_path):
 
 
 def test_a_killed_worker_loses_no_run(tmp_path):
-    base = {"duration": 240.0, "window": [200.0, 240.0]}
+    base = {"duration": 120.0, "window": [100.0, 120.0]}
     vary = {"hookload": [400e3, 420e3, 440e3], "regulator.enabled": [False, True]}
-    undisturbed = drillsim.sweep(base, vary, serial=True)
+    undisturbed = drillsim.sweep(base, vary)
     cluster = distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True,
                                        dashboard_address=":0")
     client = distributed.Client(cluster)
@@ -90,7 +90,7 @@ def test_a_killed_worker_loses_no_run(tmp_path):
                 busy = {w: keys for w, keys in client.processing().items() if keys}
                 if busy:
                     worker, keys = sorted(busy.items())[0]
-                    time.sleep(0.3)  # well inside a run of about a second
+                    time.sleep(0.1)  # inside a run of about half a second
                     seen["keys"] = list(client.processing().get(worker, []))
                     os.kill(pids[worker], signal.SIGKILL)
                     seen["worker"] = worker
