@@ -56,3 +56,19 @@ def test_sweep_plot(tmp_path):
     svg = tmp_path / "sweep.svg"
     drillsim.plot_sweep(sw, "hookload", "mse", svg)
     assert svg.read_text().lstrip().startswith("<?xml") and "mse" in svg.read_text()
+
+
+def test_the_fig11_example_writes_its_figure(tmp_path):
+    import subprocess
+    import sys
+
+    from conftest import ROOT
+
+    out = tmp_path / "fig11.png"
+    subprocess.run([sys.executable, str(ROOT / "examples/fig11_bit_velocity.py"), "--duration", "8",
+                    "--out", str(out)], check=True, capture_output=True, cwd=tmp_path)
+    assert_image(out)
+    # 8 s at about 26 m/h stays in the first (soft) layer, drawn green: the picture is
+    # mostly the pale green of the shading, so green outweighs red over the whole image.
+    img = imread(out)[..., :3]
+    assert img[..., 1].mean() > img[..., 0].mean()
