@@ -1,12 +1,13 @@
-"""Wall time of the default 60 s run (DR, output every 0.01 s, every output recorded)
-through the FMU with fmpy and through the native bindings; the numbers in
-python/README.md come from this script.
+"""Time of the default 60 s run (DR, output every 0.01 s, every output recorded) through
+the FMU with fmpy and through the native bindings; the numbers in python/README.md come
+from this script.
 
     python python/bench/fmpy_vs_native.py target/DrillString.fmu
 
-Needs fmpy (not a dependency of the package). Prints the minimum and the median of REPEATS runs of each,
-and the largest difference between the two time series (they take the same
-communication steps, so they agree to rounding)."""
+Needs fmpy (not a dependency of the package). Prints, for REPEATS runs of each, the
+minimum and median wall time and the minimum CPU time of this process (both paths run
+in it; CPU time is the steadier figure on a shared machine), and the largest difference
+between the two time series (they take the same communication steps)."""
 
 import statistics
 import sys
@@ -21,12 +22,17 @@ REPEATS = 15
 
 
 def timed(f):
-    times, result = [], None
+    wall, cpu, result = [], [], None
     for _ in range(REPEATS):
-        t0 = time.perf_counter()
+        w0, c0 = time.perf_counter(), time.process_time()
         result = f()
-        times.append(time.perf_counter() - t0)
-    return (min(times), statistics.median(times)), result
+        wall.append(time.perf_counter() - w0)
+        cpu.append(time.process_time() - c0)
+    return (min(wall), statistics.median(wall), min(cpu)), result
+
+
+def line(label, t):
+    return f"{label:<20} wall min {t[0] * 1e3:4.0f} ms, median {t[1] * 1e3:4.0f} ms; CPU min {t[2] * 1e3:4.0f} ms"
 
 
 def main(fmu):
@@ -37,9 +43,9 @@ def main(fmu):
     t_native, df = timed(drillsim.simulate)
     t_summary, _ = timed(drillsim.summary)
     diff = max(float(np.max(np.abs(r[n].astype(float) - df[n].to_numpy(float)))) for n in outputs)
-    print(f"fmpy simulate_fmu: min {t_fmpy[0] * 1e3:.0f} ms, median {t_fmpy[1] * 1e3:.0f} ms")
-    print(f"native simulate:   min {t_native[0] * 1e3:.0f} ms, median {t_native[1] * 1e3:.0f} ms")
-    print(f"native summary:    min {t_summary[0] * 1e3:.0f} ms, median {t_summary[1] * 1e3:.0f} ms (no time series kept)")
+    print(line("fmpy simulate_fmu", t_fmpy))
+    print(line("native simulate", t_native))
+    print(line("native summary", t_summary) + " (no time series kept)")
     print(f"rows: fmpy {len(r)}, native {len(df)}; max |difference| over outputs {diff:.3g}")
 
 
