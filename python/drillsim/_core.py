@@ -28,6 +28,7 @@ SUMMARY_UNITS = {
     "mean_topdrive_speed": "rad/s",
     "min_bit_speed": "rad/s",
     "max_bit_speed": "rad/s",
+    "doc_limited_fraction": "",
     "window": "s",
     "energy_input": "J",
     "energy_dissipated": "J",

@@ -50,9 +50,25 @@ def specs(vary) -> list[str]:
 _EXACT = {} if int(pd.__version__.split(".")[0]) >= 3 else {"float_precision": "round_trip"}
 
 
+def _is_units_row(line: str) -> bool:
+    """A row of unit names under the header (``s,N,rad/s,...``), as a tool may write one."""
+    known = set(_core.SUMMARY_UNITS.values()) | {row[3] for row in _native.variables()} | {"s", "-"}
+    fields = [f.strip().strip('"') for f in line.rstrip("\n").split(",")]
+    return any(fields) and all(f in known for f in fields)
+
+
 def read_csv_exact(source) -> pd.DataFrame:
-    """A CSV of the command line (a path or a file object), floats read back bit-exactly."""
-    return pd.read_csv(source, **_EXACT)
+    """A CSV of the command line (a path, a file object or CSV text in a StringIO), floats
+    read back bit-exactly; a units row under the header, if there is one, is skipped."""
+    if hasattr(source, "read"):
+        text = source.read()
+    else:
+        with open(source) as f:
+            text = f.read()
+    lines = text.splitlines(keepends=True)
+    if len(lines) > 1 and _is_units_row(lines[1]):
+        text = lines[0] + "".join(lines[2:])
+    return pd.read_csv(io.StringIO(text), **_EXACT)
 
 
 def _read(csv_text: str) -> pd.DataFrame:
@@ -79,11 +95,11 @@ def _client(client):
 
     if isinstance(client, Client):
         return client, False
-    if client == "local":
+    if client is True or client == "local":
         return Client(LocalCluster(processes=True, threads_per_worker=1)), True
     if isinstance(client, str):
         return Client(client), True
-    raise TypeError("client must be a dask.distributed.Client, 'local' or a scheduler address")
+    raise TypeError("client must be a dask.distributed.Client, 'local' (or True) or a scheduler address")
 
 
 def sweep(base=None, vary=None, client=None, *, progress: bool = True, serial: bool = False, **keywords) -> pd.DataFrame:
@@ -96,7 +112,8 @@ def sweep(base=None, vary=None, client=None, *, progress: bool = True, serial: b
     :func:`simulate`. ``vary``: see :func:`specs`.
 
     ``client``: ``None`` runs on all local cores (``serial=True``: one at a time);
-    a ``dask.distributed.Client`` runs one task per run on its cluster; ``"local"`` starts
+    a ``dask.distributed.Client`` runs one task per run on its cluster; ``"local"`` (or
+    ``True``) starts
     a ``LocalCluster`` for this sweep, any other string is a scheduler address
     (``"tcp://host:8786"``). Workers need this package installed. A worker lost
     mid-sweep loses no run: the scheduler runs its tasks again elsewhere. ``progress``
@@ -123,6 +140,7 @@ def sweep(base=None, vary=None, client=None, *, progress: bool = True, serial: b
             client.close()
             if cluster is not None:
                 cluster.close()
-    header = texts[0].splitlines()[0] if texts else ""
-    rows = [t.splitlines()[1] for t in texts]
-    return _with_units(_read("\n".join([header, *rows]) + "\n"))
+    # Each text is the CSV of one point: its header line(s), then its one row, last.
+    head = texts[0].splitlines()[:-1] if texts else []
+    rows = [t.splitlines()[-1] for t in texts]
+    return _with_units(_read("\n".join([*head, *rows]) + "\n"))

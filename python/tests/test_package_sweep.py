@@ -111,3 +111,16 @@ def test_a_killed_worker_loses_no_run(tmp_path):
     finally:
         client.close()
         cluster.close()
+
+
+def test_a_units_row_under_the_header_is_skipped(tmp_path):
+    from drillsim._sweep import read_csv_exact
+
+    p = tmp_path / "with_units.csv"
+    p.write_text("regulator.enabled,hookload,avg_rop\n,N,m/s\ntrue,4.2e5,0.1\nfalse,4.4e5,0.2\n")
+    df = read_csv_exact(p)
+    assert list(df["hookload"]) == [4.2e5, 4.4e5] and list(df["regulator.enabled"]) == [True, False]
+    # A first row of data that merely starts with a Boolean is not taken for units.
+    q = tmp_path / "plain.csv"
+    q.write_text("regulator.enabled,hookload\ntrue,4.2e5\n")
+    assert len(read_csv_exact(q)) == 1
