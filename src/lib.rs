@@ -25,6 +25,7 @@ pub mod outputs;
 pub mod scenario;
 pub mod sim;
 pub mod solver;
+pub mod stability;
 pub mod study;
 pub mod variables;
 

@@ -1,0 +1,186 @@
+//! The linearization of the lumped BM and DR about the stationary drilling state
+//! (`MODEL.md` 13), in the coordinates of [`crate::model::string`]: `x = [U_b, Phi_b, c]`
+//! perturbed (DR off its stops), or `x = [U_b, Phi_b]` (BM, or a DR whose tool sits on a
+//! stop).
+//!
+//! About the state `U_b' = V, Phi_b' = Omega_0` in full contact (`W_f = Wbar_f`,
+//! `T_f = beta Wbar_f`, both constant), only the cutting forces vary: `W_c = n a zeta
+//! epsilon d` and `T_c = 1/2 n a^2 epsilon d` with the state-dependent regenerative delay
+//! linearized to one constant delay `t_n = 2 pi / (n Omega_0)`:
+//! `delta d = dU_b(t) - dU_b(t - t_n) - (V / Omega_0) (dPhi_b(t) - dPhi_b(t - t_n))`.
+//! The pipe spring, the regulator spring and every damper are linear already.
+//!
+//! The regulator: when the stationary contraction lies strictly between its stops, the
+//! spring and damper act and the system has three coordinates. When it sits on a stop
+//! (the spring force below the preload, or the stroke used up) the stop's reaction is
+//! positive, a small perturbation does not lift the tool off it, and the DR linearizes
+//! exactly like the BM: one body of mass `M_a + M_b` and inertia `I_a + I_b`.
+//!
+//! An inclined well adds the stabilizers' Coulomb friction. While the bit turns, each
+//! stabilizer slips at `s_0 = (V, r_s Omega_0)` and its friction `-F s / |s|` has a
+//! constant magnitude: its perturbation is `-(F / |s_0|) (I - s^ s^T) delta s`, a damper
+//! acting only across the slip direction (mostly on the axial motion, since
+//! `V << r_s Omega_0`). That is the exact linearization of the disc law about steady
+//! slip, and it is included.
+//!
+//! A layered formation is linearized in the rock under the bit at the start depth, as if
+//! that rock went on forever.
+
+use super::system::{Body, LinearSystem, Motion};
+use crate::error::Error;
+use crate::model::bit_rock::bit_rock_law;
+use crate::model::stationary::{stationary, Stationary};
+use crate::model::well::stabilizer_friction_bounds;
+use crate::model::{Formation, Params, StringModel};
+use nalgebra::{DMatrix, DVector, Vector3};
+
+/// Which mechanical system the stationary state linearizes to.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Configuration {
+    /// The benchmark model (no regulator): two coordinates.
+    Benchmark,
+    /// The DR with its tool between the stops: spring and damper act, three coordinates.
+    RegulatorFree,
+    /// The DR with its tool on the open stop (`c = 0`): locked, linearized as the BM.
+    RegulatorOnOpenStop,
+    /// The DR with its tool on the closed stop (`c = c_max`): locked, as the BM.
+    RegulatorOnClosedStop,
+}
+
+impl Configuration {
+    /// A short name for tables: "BM", "DR free", "DR on open stop", "DR on closed stop".
+    pub fn label(&self) -> &'static str {
+        match self {
+            Configuration::Benchmark => "BM",
+            Configuration::RegulatorFree => "DR free",
+            Configuration::RegulatorOnOpenStop => "DR on open stop",
+            Configuration::RegulatorOnClosedStop => "DR on closed stop",
+        }
+    }
+}
+
+/// The linear system about one stationary state, with that state.
+#[derive(Debug, Clone)]
+pub struct Linearization {
+    /// The delay system.
+    pub system: LinearSystem,
+    /// Which configuration it is.
+    pub configuration: Configuration,
+    /// The stationary state it linearizes about.
+    pub stationary: Stationary,
+}
+
+/// Linearizes the model of `params` (BM or DR by `regulator.enabled`) about its stationary
+/// state for hookload `hookload` (N) and top-drive speed `speed` (rad/s). `Ok(None)` when
+/// that state does not drill (`V = 0`: the bit rests on the rock or the string does not
+/// turn), where the full-contact linearization does not apply.
+pub fn linearize(
+    params: &Params,
+    hookload: f64,
+    speed: f64,
+) -> Result<Option<Linearization>, Error> {
+    params.validate()?;
+    let model = StringModel::new(params)?;
+    let rock = Formation::from_params(params)?.under_bit(0.0);
+    let st = stationary(params, &model, &rock, hookload, speed);
+    if !(st.rop > 0.0 && speed > 0.0) {
+        return Ok(None);
+    }
+    let configuration = if model.locked {
+        Configuration::Benchmark
+    } else if st.contraction <= 0.0 {
+        Configuration::RegulatorOnOpenStop
+    } else if st.contraction >= params.regulator.stroke {
+        Configuration::RegulatorOnClosedStop
+    } else {
+        Configuration::RegulatorFree
+    };
+    let free = configuration == Configuration::RegulatorFree;
+    let m = if free { 3 } else { 2 };
+    let s = &params.string;
+    let k = model.kappa;
+    // Body coordinates as maps of [U_b, Phi_b, c] (U = U_b + c + const, Phi_a = Phi_b + k c),
+    // cut to the first m coordinates when the tool is locked.
+    let map = |v: [f64; 3]| DVector::from_iterator(m, v.into_iter().take(m));
+    let upper_axial = map([1.0, 0.0, 1.0]);
+    let bit_axial = map([1.0, 0.0, 0.0]);
+    let upper_angle = map([0.0, 1.0, k]);
+    let bit_angle = map([0.0, 1.0, 0.0]);
+    let contraction = map([0.0, 0.0, 1.0]);
+    let bodies = vec![
+        Body {
+            name: "upper body, axial",
+            motion: Motion::Axial,
+            inertia: s.m_a,
+            map: upper_axial.clone(),
+        },
+        Body {
+            name: "bit body, axial",
+            motion: Motion::Axial,
+            inertia: s.m_b,
+            map: bit_axial.clone(),
+        },
+        Body {
+            name: "upper body, torsion",
+            motion: Motion::Torsional,
+            inertia: s.i_a,
+            map: upper_angle.clone(),
+        },
+        Body {
+            name: "bit body, torsion",
+            motion: Motion::Torsional,
+            inertia: s.i_b,
+            map: bit_angle.clone(),
+        },
+    ];
+    let outer = |a: &DVector<f64>, c: f64| a * a.transpose() * c;
+    let mut mass = DMatrix::zeros(m, m);
+    for b in &bodies {
+        mass += outer(&b.map, b.inertia);
+    }
+    let mut stiffness = outer(&upper_angle, s.c_p);
+    let mut damping =
+        outer(&upper_axial, s.d_a) + outer(&upper_angle, s.d_ta) + outer(&bit_angle, s.d_tb);
+    if free {
+        stiffness += outer(&contraction, params.regulator.k);
+        damping += outer(&contraction, params.regulator.d);
+    }
+    // Stabilizers slipping at (V, r_s Omega): a damper across the slip direction.
+    let (f_upper, f_lower) = stabilizer_friction_bounds(params);
+    let r_s = params.well.stabilizer_radius;
+    let slip = Vector3::new(st.rop, r_s * speed, 0.0);
+    let speed_of_slip = slip.norm();
+    for (bound, axial, angle) in [
+        (f_upper, &upper_axial, &upper_angle),
+        (f_lower, &bit_axial, &bit_angle),
+    ] {
+        if bound > 0.0 && speed_of_slip > 0.0 {
+            let (sa, st_) = (slip[0] / speed_of_slip, slip[1] / speed_of_slip);
+            // J = [axial; r_s angle], P = I - s^ s^T in slip coordinates.
+            let j = DMatrix::from_rows(&[axial.transpose(), angle.transpose() * r_s]);
+            let p = nalgebra::Matrix2::new(1.0 - sa * sa, -sa * st_, -sa * st_, 1.0 - st_ * st_);
+            let p = DMatrix::from_iterator(2, 2, p.iter().copied());
+            damping += j.transpose() * p * j * (bound / speed_of_slip);
+        }
+    }
+    let unit = bit_rock_law(&params.bit, &rock, 1.0);
+    let cut_force = &bit_axial * unit.wob_cutting + &bit_angle * unit.tob_cutting_bound;
+    let cut_gauge = &bit_axial - &bit_angle * (st.rop / speed);
+    let delay = 2.0 * std::f64::consts::PI / (params.bit.blades as f64 * speed);
+    let names = ["U_b", "Phi_b", "c"];
+    Ok(Some(Linearization {
+        system: LinearSystem {
+            coordinates: names[..m].to_vec(),
+            motions: [Motion::Axial, Motion::Torsional, Motion::Axial][..m].to_vec(),
+            mass,
+            damping,
+            stiffness,
+            cut_force,
+            cut_gauge,
+            delay,
+            bodies,
+        },
+        configuration,
+        stationary: st,
+    }))
+}

@@ -1,0 +1,131 @@
+//! A linear system with one constant regenerative delay: the form every linearized drill
+//! string takes (`MODEL.md` 13).
+//!
+//! ```text
+//! M x''(t) + C x'(t) + K x(t) + e g^T (x(t) - x(t - tau)) = 0
+//! ```
+//!
+//! `x` are perturbations of the generalized coordinates; `g^T (x(t) - x(t - tau))` is the
+//! perturbation of the depth of cut `delta d`, and `e delta d` the generalized force of
+//! the cutting laws' perturbation (`W_c` and `T_c` grow with `d`). The characteristic
+//! matrix is `Delta(lambda) = lambda^2 M + lambda C + K + e g^T (1 - exp(-lambda tau))`.
+//!
+//! The bodies list the physical inertias as linear maps of `x`, with whether each moves
+//! axially or in torsion: the kinetic energy of a mode splits over them, which names the
+//! mode. An N-element string fills the same struct with its larger matrices.
+
+use nalgebra::{Complex, DMatrix, DVector};
+
+/// Whether a body moves along the hole axis or turns about it.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Motion {
+    /// Axial translation (m).
+    Axial,
+    /// Rotation about the axis (rad).
+    Torsional,
+}
+
+/// One physical inertia: its coordinate is `map . x`, its kinetic energy
+/// `1/2 inertia (map . x')^2`.
+#[derive(Debug, Clone)]
+pub struct Body {
+    /// What the body is, for reports (e.g. "upper body, axial").
+    pub name: &'static str,
+    /// Axial or torsional.
+    pub motion: Motion,
+    /// Mass (kg) or polar inertia (kg m2).
+    pub inertia: f64,
+    /// The body coordinate as a linear map of the generalized coordinates.
+    pub map: DVector<f64>,
+}
+
+/// The linear delay system about one stationary state.
+#[derive(Debug, Clone)]
+pub struct LinearSystem {
+    /// Names of the generalized coordinates, for reports.
+    pub coordinates: Vec<&'static str>,
+    /// Whether each generalized coordinate is axial or torsional (names the modes).
+    pub motions: Vec<Motion>,
+    /// Mass matrix `M` (symmetric positive definite).
+    pub mass: DMatrix<f64>,
+    /// Damping matrix `C` (viscous dampers and the linearized stabilizer friction).
+    pub damping: DMatrix<f64>,
+    /// Stiffness matrix `K` (pipe torsion, regulator spring).
+    pub stiffness: DMatrix<f64>,
+    /// Generalized force per unit depth of cut `e` (N/m on axial, N m/m on angular rows).
+    pub cut_force: DVector<f64>,
+    /// Depth-of-cut gauge `g`: `delta d = g . (x(t) - x(t - tau))`.
+    pub cut_gauge: DVector<f64>,
+    /// The regenerative delay `tau = 2 pi / (n Omega_0)`, s.
+    pub delay: f64,
+    /// The physical inertias, whose energy names a mode.
+    pub bodies: Vec<Body>,
+}
+
+impl LinearSystem {
+    /// Number of generalized coordinates.
+    pub fn dof(&self) -> usize {
+        self.mass.nrows()
+    }
+
+    /// The characteristic matrix `Delta(lambda)`.
+    pub fn characteristic(&self, lambda: Complex<f64>) -> DMatrix<Complex<f64>> {
+        let c = |m: &DMatrix<f64>| m.map(|x| Complex::new(x, 0.0));
+        let regenerative = Complex::new(1.0, 0.0) - (-lambda * self.delay).exp();
+        let cut = (&self.cut_force * self.cut_gauge.transpose()).map(|x| Complex::new(x, 0.0));
+        c(&self.mass) * (lambda * lambda)
+            + c(&self.damping) * lambda
+            + c(&self.stiffness)
+            + cut * regenerative
+    }
+
+    /// `d Delta / d lambda = 2 lambda M + C + tau e g^T exp(-lambda tau)`.
+    pub fn characteristic_derivative(&self, lambda: Complex<f64>) -> DMatrix<Complex<f64>> {
+        let c = |m: &DMatrix<f64>| m.map(|x| Complex::new(x, 0.0));
+        let cut = (&self.cut_force * self.cut_gauge.transpose()).map(|x| Complex::new(x, 0.0));
+        c(&self.mass) * (lambda * 2.0)
+            + c(&self.damping)
+            + cut * ((-lambda * self.delay).exp() * self.delay)
+    }
+
+    /// The same system with its axial-torsional couplings scaled by `s` in `[0, 1]`:
+    /// the cross blocks of `M`, `C`, `K` and the angular entries of the depth-of-cut gauge
+    /// (the `-(V / Omega_0) delta Phi` term). At `s = 0` the characteristic matrix is
+    /// block lower-triangular (torsion is still driven by the cutting torque, but nothing
+    /// drives the axial motion back), so every root belongs to the axial or to the
+    /// torsional block alone: that is what names a mode (see [`super::mode`]).
+    pub fn with_coupling(&self, s: f64) -> LinearSystem {
+        let mut out = self.clone();
+        let n = self.dof();
+        for i in 0..n {
+            for j in 0..n {
+                if self.motions[i] != self.motions[j] {
+                    out.mass[(i, j)] *= s;
+                    out.damping[(i, j)] *= s;
+                    out.stiffness[(i, j)] *= s;
+                }
+            }
+            if self.motions[i] == Motion::Torsional {
+                out.cut_gauge[i] *= s;
+            }
+        }
+        out
+    }
+
+    /// The first-order form `X' = A0 X(t) + A1 X(t - tau)`, `X = [x, x']`: returns
+    /// `(A0, A1)`, or `None` when `M` is singular.
+    pub fn first_order(&self) -> Option<(DMatrix<f64>, DMatrix<f64>)> {
+        let m = self.dof();
+        let inv = self.mass.clone().cholesky()?.inverse();
+        let cut = &self.cut_force * self.cut_gauge.transpose();
+        let mut a0 = DMatrix::zeros(2 * m, 2 * m);
+        let mut a1 = DMatrix::zeros(2 * m, 2 * m);
+        a0.view_mut((0, m), (m, m)).fill_with_identity();
+        a0.view_mut((m, 0), (m, m))
+            .copy_from(&(-(&inv * (&self.stiffness + &cut))));
+        a0.view_mut((m, m), (m, m))
+            .copy_from(&(-(&inv * &self.damping)));
+        a1.view_mut((m, 0), (m, m)).copy_from(&(&inv * &cut));
+        Some((a0, a1))
+    }
+}
