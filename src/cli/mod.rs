@@ -3,6 +3,7 @@
 
 pub mod fmu;
 pub mod simulate;
+pub mod stability;
 pub mod sweep;
 
 use crate::scenario::Scenario;
@@ -37,6 +38,8 @@ pub enum Command {
     Sweep(sweep::SweepArgs),
     /// Rerun one of paper 001's studies: table, figures and report.
     Study(sweep::StudyArgs),
+    /// Linear stability map of BM and DR over hookload x speed: CSV, figures, report.
+    Stability(stability::StabilityArgs),
 }
 
 fn report(result: Result<String, crate::Error>) -> i32 {
@@ -59,6 +62,7 @@ pub fn main() -> i32 {
         Command::Fmu(args) => fmu::run(args),
         Command::Sweep(args) => report(sweep::run_sweep(args)),
         Command::Study(args) => report(sweep::run_study(args)),
+        Command::Stability(args) => report(stability::run(args)),
         Command::Simulate { scenario, out } => {
             let sc = match &scenario {
                 Some(path) => Scenario::from_file(path),

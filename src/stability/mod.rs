@@ -15,6 +15,7 @@
 //! - [`mode`]: whether a root's mode is torsional or axial, from its kinetic energy;
 //! - [`map`]: the verdict over a grid of hookload x top-drive speed.
 
+pub mod heatmap;
 pub mod linearize;
 pub mod map;
 pub mod mode;

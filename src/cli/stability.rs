@@ -1,0 +1,301 @@
+//! `drillsim stability`: the linear stability map (`MODEL.md` 13) of the BM and the DR
+//! over hookload x top-drive speed: spectral abscissa, frequency of the rightmost pair,
+//! verdict and leading mode per point, as a CSV (SI values, units in `<stem>.units.json`),
+//! one colour map per model with the stability boundary, and a short generated report.
+
+use crate::error::Error;
+use crate::scenario::Scenario;
+use crate::stability::heatmap::{heatmap, Grid, Heatmap, Mark, Scale};
+use crate::stability::map::{crossing_speed, stability_map, MapPoint, MapSpec};
+use crate::stability::{Discretization, Mode};
+use crate::study::{csv, io};
+use clap::Args;
+use std::path::{Path, PathBuf};
+
+/// Flags of `drillsim stability`.
+#[derive(Args, Debug)]
+pub struct StabilityArgs {
+    /// Base scenario JSON file (default: the built-in defaults); the map sets the model,
+    /// the hookload and the speed itself.
+    #[arg(long)]
+    pub scenario: Option<PathBuf>,
+    /// Output folder.
+    #[arg(long, default_value = "out/stability")]
+    pub out: PathBuf,
+    /// Hookloads `start:stop:count`, N.
+    #[arg(long, default_value = "300e3:470e3:35")]
+    pub hookload: String,
+    /// Top-drive speeds `start:stop:count`, rpm.
+    #[arg(long, default_value = "20:200:37")]
+    pub speed_rpm: String,
+    /// Least number of Chebyshev intervals of the generator's discretization.
+    #[arg(long, default_value_t = 24)]
+    pub intervals: usize,
+    /// One point at a time (default: all cores).
+    #[arg(long)]
+    pub serial: bool,
+}
+
+/// Parses `start:stop:count` (both ends included, count >= 2) for the flag `flag`.
+pub fn parse_range(flag: &str, spec: &str) -> Result<Vec<f64>, Error> {
+    let err = |m: &str| Error::Scenario {
+        field: format!("--{flag} {spec}"),
+        message: m.to_string(),
+    };
+    let parts: Vec<&str> = spec.split(':').collect();
+    if parts.len() != 3 {
+        return Err(err("must be start:stop:count"));
+    }
+    let num = |s: &str| {
+        s.trim()
+            .parse::<f64>()
+            .ok()
+            .filter(|x| x.is_finite())
+            .ok_or_else(|| err("start and stop must be finite numbers"))
+    };
+    let (a, b) = (num(parts[0])?, num(parts[1])?);
+    let n: usize = parts[2]
+        .trim()
+        .parse()
+        .map_err(|_| err("the count must be a whole number"))?;
+    if !(2..=10_000).contains(&n) || b <= a {
+        return Err(err("needs start < stop and a count from 2 to 10000"));
+    }
+    Ok((0..n)
+        .map(|k| a + (b - a) * k as f64 / (n - 1) as f64)
+        .collect())
+}
+
+const RPM: f64 = std::f64::consts::PI / 30.0;
+
+/// The CSV columns and their SI units (the sidecar).
+pub const COLUMNS: &[(&str, &str)] = &[
+    ("model", "BM or DR"),
+    ("hookload", "N"),
+    ("applied_weight", "N"),
+    ("topdrive_speed", "rad/s"),
+    ("rop", "m/s (stationary)"),
+    ("contraction", "m (stationary)"),
+    (
+        "configuration",
+        "BM, DR free, DR on open stop, DR on closed stop, not drilling",
+    ),
+    ("abscissa", "1/s (real part of the rightmost root)"),
+    ("frequency", "Hz (of the rightmost root)"),
+    ("verdict", "stable, unstable, not drilling"),
+    ("mode", "torsional or axial (of the rightmost root)"),
+    ("torsional_rate", "1/s"),
+    ("torsional_frequency", "Hz"),
+    ("axial_rate", "1/s"),
+    ("axial_frequency", "Hz"),
+];
+
+/// Writes `stem.csv` and `stem.units.json` for the points of both models.
+pub fn write_csv(stem: &Path, maps: &[(&str, &[MapPoint])]) -> Result<(), Error> {
+    let header: Vec<&str> = COLUMNS.iter().map(|c| c.0).collect();
+    let f = |x: f64| {
+        if x.is_finite() {
+            format!("{x}")
+        } else {
+            String::new()
+        }
+    };
+    let mut rows = Vec::new();
+    for (model, points) in maps {
+        for p in *points {
+            let (tr, tf) = p
+                .torsional
+                .map_or((f64::NAN, f64::NAN), |r| (r.growth_rate(), r.frequency()));
+            let (ar, af) = p
+                .axial
+                .map_or((f64::NAN, f64::NAN), |r| (r.growth_rate(), r.frequency()));
+            rows.push(vec![
+                model.to_string(),
+                f(p.hookload),
+                f(p.applied_weight),
+                f(p.speed),
+                f(p.rop),
+                f(p.contraction),
+                p.configuration
+                    .map_or("not drilling", |c| c.label())
+                    .to_string(),
+                f(p.abscissa()),
+                f(p.frequency()),
+                p.verdict().to_string(),
+                p.mode().map_or("", |m| m.label()).to_string(),
+                f(tr),
+                f(tf),
+                f(ar),
+                f(af),
+            ]);
+        }
+    }
+    let path = stem.with_extension("csv");
+    std::fs::write(&path, csv(&header, &rows)).map_err(|e| io(&path, e))?;
+    let units: serde_json::Map<String, serde_json::Value> = COLUMNS
+        .iter()
+        .map(|(c, u)| (c.to_string(), serde_json::Value::from(*u)))
+        .collect();
+    let path = stem.with_extension("units.json");
+    let text = serde_json::to_string_pretty(&units).expect("plain strings");
+    std::fs::write(&path, text + "\n").map_err(|e| io(&path, e))
+}
+
+/// The verdict grid (1 unstable, 0 stable, NaN not drilling) in display units (kN, rpm).
+pub fn verdict_grid(hookloads: &[f64], speeds: &[f64], points: &[MapPoint]) -> Grid {
+    Grid {
+        x: hookloads.iter().map(|h| h * 1e-3).collect(),
+        y: speeds.iter().map(|w| w / RPM).collect(),
+        values: points
+            .iter()
+            .map(|p| p.stable().map_or(f64::NAN, |s| if s { 0.0 } else { 1.0 }))
+            .collect(),
+    }
+}
+
+fn figure(out: &Path, model: &str, spec: &MapSpec, points: &[MapPoint]) -> Result<(), Error> {
+    let verdict = verdict_grid(&spec.hookloads, &spec.speeds, points);
+    let values: Vec<f64> = points.iter().map(|p| p.abscissa()).collect();
+    let mut sorted: Vec<f64> = values
+        .iter()
+        .filter(|v| v.is_finite())
+        .map(|v| v.abs())
+        .collect();
+    sorted.sort_by(f64::total_cmp);
+    let limit = sorted
+        .get(sorted.len() * 95 / 100)
+        .copied()
+        .unwrap_or(1.0)
+        .max(1e-3);
+    let grid = Grid {
+        values,
+        ..verdict.clone()
+    };
+    let marks: Vec<Mark> = points
+        .iter()
+        .filter_map(|p| {
+            p.mode().map(|m| Mark {
+                at: (p.hookload * 1e-3, p.speed / RPM),
+                kind: usize::from(m == Mode::Axial),
+            })
+        })
+        .collect();
+    let title =
+        format!("{model}: spectral abscissa of the stationary state (red unstable, blue stable)");
+    let stem = out.join(format!("stability_{}", model.to_lowercase()));
+    heatmap(
+        &stem,
+        &Heatmap {
+            title: &title,
+            x_label: "hookload H_0 (kN)",
+            y_label: "top-drive speed (rpm)",
+            colour_label: "Re lambda, rightmost root (1/s)",
+            grid: &grid,
+            scale: Scale::Diverging { limit },
+            boundary: Some(&verdict),
+            marks: &marks,
+            mark_labels: &["torsional mode leads", "axial mode leads"],
+        },
+    )
+    .map_err(|e| io(&stem, e))
+}
+
+fn summary(model: &str, points: &[MapPoint]) -> String {
+    let count = |f: &dyn Fn(&MapPoint) -> bool| points.iter().filter(|p| f(p)).count();
+    let unstable = count(&|p| p.stable() == Some(false));
+    let torsional = count(&|p| p.torsional.is_some_and(|r| r.growth_rate() > 0.0));
+    let axial = count(&|p| p.axial.is_some_and(|r| r.growth_rate() > 0.0));
+    let free = count(&|p| p.configuration == Some(crate::stability::Configuration::RegulatorFree));
+    let none = count(&|p| p.stable().is_none());
+    format!(
+        "- {model}: {unstable} of {} points unstable (torsional mode unstable at {torsional}, an axial mode at {axial}); {none} not drilling{}.",
+        points.len(),
+        if model == "DR" { format!("; the tool is off its stops at {free}") } else { String::new() }
+    )
+}
+
+/// Runs `drillsim stability`.
+pub fn run(args: StabilityArgs) -> Result<String, Error> {
+    let base = args
+        .scenario
+        .as_ref()
+        .map_or(Ok(Scenario::default()), |p| Scenario::from_file(p))?;
+    let spec = MapSpec {
+        hookloads: parse_range("hookload", &args.hookload)?,
+        speeds: parse_range("speed-rpm", &args.speed_rpm)?
+            .into_iter()
+            .map(|w| w * RPM)
+            .collect(),
+        discretization: Discretization {
+            intervals: args.intervals.max(2),
+            ..Discretization::default()
+        },
+    };
+    let out = &args.out;
+    std::fs::create_dir_all(out).map_err(|e| io(out, e))?;
+    let start = std::time::Instant::now();
+    let mut maps = Vec::new();
+    for (model, enabled) in [("BM", false), ("DR", true)] {
+        let mut p = base.params.clone();
+        p.regulator.enabled = enabled;
+        maps.push((
+            model,
+            p.clone(),
+            stability_map(&p, &spec, args.serial, &format!("stability {model}"))?,
+        ));
+    }
+    let wall = start.elapsed().as_secs_f64();
+    let refs: Vec<(&str, &[MapPoint])> = maps.iter().map(|(m, _, p)| (*m, p.as_slice())).collect();
+    write_csv(&out.join("stability"), &refs)?;
+    for (model, _, points) in &maps {
+        figure(out, model, &spec, points)?;
+    }
+    // Where the verdict changes along speed at the nominal hookload (nearest grid row).
+    let nominal = crate::variables::DEFAULT_HOOKLOAD;
+    let mut crossings = String::new();
+    for (model, p, _) in &maps {
+        let (lo, hi) = (spec.speeds[0], *spec.speeds.last().expect("two speeds"));
+        let c = crossing_speed(p, nominal, lo, hi, spec.discretization)?;
+        crossings.push_str(&format!(
+            "- {model} at {:.0} kN: {}\n",
+            nominal * 1e-3,
+            c.map_or(
+                "no change of verdict over the speed range".to_string(),
+                |w| format!("the verdict changes at {:.1} rpm", w / RPM)
+            )
+        ));
+    }
+    let report = format!(
+        "# Linear stability map\n\n\
+         Written by `drillsim stability`; every number comes from that run.\n\n\
+         - Base scenario: {}; the map sets the model, the hookload and the speed.\n\
+         - Grid: {} hookloads from {:.0} to {:.0} kN x {} speeds from {:.0} to {:.0} rpm, BM and DR; {} points in {wall:.1} s on {} cores.\n\
+         - Method: the stationary state linearized with the regenerative delay, rightmost roots by a Chebyshev discretization of the generator (at least {} intervals, more where the highest natural frequency needs them), polished by Newton's method; the mode named by continuation to the uncoupled axial and torsional systems.\n\
+         {}\n{}\n{crossings}\n\
+         ## Figures\n\n![BM](stability_bm.png)\n\n![DR](stability_dr.png)\n\n\
+         Columns of `stability.csv` and their units: `stability.units.json`.\n",
+        crate::study::base_description(&base),
+        spec.hookloads.len(),
+        spec.hookloads[0] * 1e-3,
+        spec.hookloads.last().expect("two") * 1e-3,
+        spec.speeds.len(),
+        spec.speeds[0] / RPM,
+        spec.speeds.last().expect("two") / RPM,
+        2 * spec.hookloads.len() * spec.speeds.len(),
+        rayon::current_num_threads(),
+        spec.discretization.intervals,
+        summary("BM", &maps[0].2),
+        summary("DR", &maps[1].2),
+    );
+    let path = out.join("report.md");
+    std::fs::write(&path, &report).map_err(|e| io(&path, e))?;
+    Ok(format!(
+        "stability map written to {}\n{}",
+        out.display(),
+        report
+            .lines()
+            .filter(|l| l.starts_with("- "))
+            .collect::<Vec<_>>()
+            .join("\n")
+    ))
+}
