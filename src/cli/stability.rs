@@ -7,8 +7,9 @@ use crate::error::Error;
 use crate::scenario::Scenario;
 use crate::stability::heatmap::{heatmap, Grid, Heatmap, Mark, Scale};
 use crate::stability::map::{crossing_speed, stability_map, MapPoint, MapSpec};
+use crate::stability::table::{cell, write_table};
 use crate::stability::{Discretization, Mode};
-use crate::study::{csv, io};
+use crate::study::io;
 use clap::Args;
 use std::path::{Path, PathBuf};
 
@@ -92,14 +93,7 @@ pub const COLUMNS: &[(&str, &str)] = &[
 
 /// Writes `stem.csv` and `stem.units.json` for the points of both models.
 pub fn write_csv(stem: &Path, maps: &[(&str, &[MapPoint])]) -> Result<(), Error> {
-    let header: Vec<&str> = COLUMNS.iter().map(|c| c.0).collect();
-    let f = |x: f64| {
-        if x.is_finite() {
-            format!("{x}")
-        } else {
-            String::new()
-        }
-    };
+    let f = cell;
     let mut rows = Vec::new();
     for (model, points) in maps {
         for p in *points {
@@ -130,15 +124,7 @@ pub fn write_csv(stem: &Path, maps: &[(&str, &[MapPoint])]) -> Result<(), Error>
             ]);
         }
     }
-    let path = stem.with_extension("csv");
-    std::fs::write(&path, csv(&header, &rows)).map_err(|e| io(&path, e))?;
-    let units: serde_json::Map<String, serde_json::Value> = COLUMNS
-        .iter()
-        .map(|(c, u)| (c.to_string(), serde_json::Value::from(*u)))
-        .collect();
-    let path = stem.with_extension("units.json");
-    let text = serde_json::to_string_pretty(&units).expect("plain strings");
-    std::fs::write(&path, text + "\n").map_err(|e| io(&path, e))
+    write_table(stem, COLUMNS, &rows)
 }
 
 /// The verdict grid (1 unstable, 0 stable, NaN not drilling) in display units (kN, rpm).
@@ -193,6 +179,7 @@ fn figure(out: &Path, model: &str, spec: &MapSpec, points: &[MapPoint]) -> Resul
             grid: &grid,
             scale: Scale::Diverging { limit },
             boundary: Some(&verdict),
+            boundary_label: "linear stability boundary",
             marks: &marks,
             mark_labels: &["torsional mode leads", "axial mode leads"],
         },

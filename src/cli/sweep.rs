@@ -1,7 +1,7 @@
 //! `drillsim sweep` and `drillsim study`: the command-line glue of [`crate::study`].
 
 use crate::scenario::Scenario;
-use crate::study::{deviated, interbedded, sweep};
+use crate::study::{deviated, interbedded, regimes, sweep};
 use clap::{Args, ValueEnum};
 use std::path::PathBuf;
 
@@ -29,6 +29,8 @@ pub enum StudyName {
     Deviated,
     /// Paper 001 Figs. 11-15.
     Interbedded,
+    /// Regime maps over hookload x speed, BM and DR, beside the linear boundary.
+    Regimes,
 }
 
 /// Flags of `drillsim study`.
@@ -80,11 +82,13 @@ pub fn run_study(args: StudyArgs) -> Result<String, crate::Error> {
     let (dir, name) = match args.name {
         StudyName::Deviated => ("out/study-deviated", "deviated"),
         StudyName::Interbedded => ("out/study-interbedded", "interbedded"),
+        StudyName::Regimes => ("out/study-regimes", "regimes"),
     };
     let out = args.out.unwrap_or_else(|| PathBuf::from(dir));
     let report = match args.name {
         StudyName::Deviated => deviated::run(&sc, &out, args.serial)?,
         StudyName::Interbedded => interbedded::run(&sc, &out, args.serial)?,
+        StudyName::Regimes => regimes::run(&sc, &out, args.serial, &Default::default())?,
     };
     let first = report
         .lines()

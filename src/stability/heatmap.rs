@@ -125,6 +125,8 @@ pub struct Heatmap<'a> {
     /// Linear verdict (1 unstable, 0 stable, NaN none) on its own grid: the boundary is
     /// drawn along the cell edges where it changes.
     pub boundary: Option<&'a Grid>,
+    /// Legend text of the boundary.
+    pub boundary_label: &'a str,
     /// Markers, and the legend text of each kind.
     pub marks: &'a [Mark],
     /// Legend text per marker kind.
@@ -208,7 +210,7 @@ where
                     .map(|s| PathElement::new(s.to_vec(), BLACK.stroke_width(3))),
             )
             .map_err(e)?
-            .label("linear stability boundary")
+            .label(h.boundary_label)
             .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], BLACK.stroke_width(3)));
     }
     for (kind, label) in h.mark_labels.iter().enumerate() {

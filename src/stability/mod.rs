@@ -21,6 +21,7 @@ pub mod map;
 pub mod mode;
 pub mod spectrum;
 pub mod system;
+pub mod table;
 
 pub use linearize::{linearize, Configuration, Linearization};
 pub use map::{stability_map, MapPoint, MapSpec};

@@ -5,6 +5,7 @@
 pub mod deviated;
 pub mod interbedded;
 pub mod plot;
+pub mod regimes;
 pub mod settle;
 pub mod sweep;
 

@@ -1,0 +1,45 @@
+//! The regime classifier and the regime maps against `MODEL.md` 9's statements about the
+//! defaults, and the maps' files.
+
+mod common;
+
+use common::rpm;
+use drillsim::scenario::Scenario;
+use drillsim::study::regimes::{classify, Case, Regime, Start};
+
+fn regime(d_ta: f64, regulator: bool, speed_rpm: f64, start: Start) -> Regime {
+    let mut base = Scenario::default();
+    base.params.string.d_ta = d_ta;
+    let c = Case {
+        regulator,
+        hookload: 420e3,
+        speed: rpm(speed_rpm),
+        start,
+        settings: Vec::new(),
+    };
+    let sc = c.scenario(&base).unwrap();
+    let s = drillsim::study::settle::settle(&sc, 20.0, 40.0, 80.0, f64::INFINITY).unwrap();
+    println!("D_ta {d_ta} {} {speed_rpm} rpm {start:?}: {:?} stick {:.3} off {:.3} severity {:.3} ROP {:.1} m/h",
+        if regulator { "DR" } else { "BM" }, classify(&s.summary), s.summary.stick_fraction,
+        s.summary.off_bottom_fraction, s.summary.severity, s.summary.avg_rop * 3600.0);
+    classify(&s.summary)
+}
+
+/// `MODEL.md` 9: the BM at 60-80 rpm sticks and slips without bit bounce; with
+/// `D_ta = 350` it rides an axial limit cycle below 113 rpm without stick or lift-off,
+/// and is steady above.
+#[test]
+fn the_classifier_reproduces_the_default_regimes() {
+    assert_eq!(
+        regime(50.0, false, 70.0, Start::Stationary),
+        Regime::StickSlip
+    );
+    assert_eq!(
+        regime(350.0, false, 80.0, Start::Stationary),
+        Regime::Oscillating
+    );
+    assert_eq!(
+        regime(350.0, false, 150.0, Start::Stationary),
+        Regime::Steady
+    );
+}
