@@ -33,6 +33,7 @@ pub mod outputs;
 pub mod scenario;
 pub mod sim;
 pub mod solver;
+pub mod stability;
 pub mod study;
 pub mod suggest;
 pub mod variables;

@@ -8,6 +8,7 @@ pub mod limits;
 pub mod output;
 pub mod plot;
 pub mod simulate;
+pub mod stability;
 pub mod summary;
 pub mod sweep;
 
@@ -47,6 +48,8 @@ pub enum Command {
     /// Plot a run's time series (chosen columns, units on the axes) or a sweep's measure
     /// against a varied name, as PNG and SVG.
     Plot(plot::PlotArgs),
+    /// Linear stability map of BM and DR over hookload x speed: CSV, figures, report.
+    Stability(stability::StabilityArgs),
 }
 
 fn report(result: Result<String, crate::Error>) -> i32 {
@@ -71,5 +74,6 @@ pub fn main() -> i32 {
         Command::Study(args) => report(sweep::run_study(args)),
         Command::Simulate(args) => report(simulate::run(&args)),
         Command::Plot(args) => report(plot::run(&args)),
+        Command::Stability(args) => report(stability::run(args)),
     }
 }
