@@ -1,0 +1,348 @@
+//! What the command line writes (issue 12 items 13-16, issue 16's outputs and plots), run
+//! as the built binary under a deadline: atomic outputs, no writing through a symbolic
+//! link, run-size limits counted before running, the inputs and units in the outputs, and
+//! `drillsim plot`.
+
+mod cli_support;
+use cli_support::*;
+use std::path::Path;
+
+#[test]
+fn a_failed_run_leaves_the_previous_outputs_intact() {
+    let dir = scratch("atomic");
+    write(dir.join("good.json"), r#"{"duration": 1.5}"#);
+    assert!(drillsim(&dir, &["simulate", "--scenario", "good.json", "--out", "r"]).ok);
+    let before: Vec<(String, Vec<u8>)> =
+        ["timeseries.csv", "timeseries.units.json", "summary.json"]
+            .iter()
+            .map(|f| (f.to_string(), std::fs::read(dir.join("r").join(f)).unwrap()))
+            .collect();
+    // The top drive runs away at t = 1 s: the run fails after writing 100 rows.
+    write(
+        dir.join("bad.json"),
+        r#"{"duration": 2, "inputs": {"topdrive.speed": [[0, 8], [1, 8], [1.0001, 1e200]]}}"#,
+    );
+    refused(
+        &dir,
+        &["simulate", "--scenario", "bad.json", "--out", "r"],
+        &["non-finite", "t = 1"],
+    );
+    for (name, bytes) in &before {
+        assert!(
+            std::fs::read(dir.join("r").join(name)).unwrap() == *bytes,
+            "{name} changed by the failed run"
+        );
+    }
+    let mut left: Vec<String> = std::fs::read_dir(dir.join("r"))
+        .unwrap()
+        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+        .collect();
+    left.sort();
+    assert_eq!(
+        left,
+        ["summary.json", "timeseries.csv", "timeseries.units.json"],
+        "no temporary file is left"
+    );
+}
+
+#[test]
+fn outputs_are_not_written_through_a_symbolic_link() {
+    let dir = scratch("symlink");
+    std::fs::create_dir_all(dir.join("r")).unwrap();
+    std::os::unix::fs::symlink(dir.join("victim"), dir.join("r/timeseries.csv")).unwrap();
+    write(dir.join("short.json"), r#"{"duration": 0.1}"#);
+    refused(
+        &dir,
+        &["simulate", "--scenario", "short.json", "--out", "r"],
+        &["symbolic link"],
+    );
+    assert!(!dir.join("victim").exists(), "written through the link");
+    std::os::unix::fs::symlink(dir.join("victim"), dir.join("sweep.csv")).unwrap();
+    refused(
+        &dir,
+        &[
+            "sweep",
+            "--vary",
+            "hookload=4e5,4.1e5",
+            "--out",
+            "sweep.csv",
+        ],
+        &["symbolic link"],
+    );
+    assert!(!dir.join("victim").exists(), "written through the link");
+}
+
+#[test]
+fn runs_past_the_limits_are_refused_before_they_start() {
+    let dir = scratch("limits");
+    // 21 TB of rows; months of steps; a sweep of 1e11, 2^64 - 1 and 1e6 points.
+    refused(
+        &dir,
+        &["simulate", "--output-interval", "1e-9"],
+        &["output rows", "--allow-large"],
+    );
+    refused(
+        &dir,
+        &["simulate", "--duration", "1e9", "--output-interval", "1000"],
+        &["internal steps", "--allow-large"],
+    );
+    refused(
+        &dir,
+        &["sweep", "--vary", "hookload=1e5:4e5:100000000000"],
+        &["sweep points"],
+    );
+    refused(
+        &dir,
+        &[
+            "sweep",
+            "--vary",
+            "hookload=1e5:4e5:18446744073709551615",
+            "--vary",
+            "bit.blades=3,4",
+            "--allow-large",
+        ],
+        &["sweep points", "2^64"],
+    );
+    refused(
+        &dir,
+        &[
+            "sweep",
+            "--vary",
+            "hookload=1e5:4e5:1000",
+            "--vary",
+            "bit.blades=3:1002:1000",
+        ],
+        &["sweep points", "1000000"],
+    );
+    refused(
+        &dir,
+        &[
+            "sweep",
+            "--vary",
+            "hookload=1e5:4e5:201",
+            "--vary",
+            "bit.blades=3:52:50",
+        ],
+        &["10000", "--allow-large"],
+    );
+    // --allow-large lifts the step limit: this run starts, and fails where its input
+    // runs away at t = 1 s, not at the limit.
+    write(
+        dir.join("runaway.json"),
+        r#"{"inputs": {"topdrive.speed": [[0, 8], [1, 8], [1.0001, 1e200]]}}"#,
+    );
+    let args = [
+        "simulate",
+        "--scenario",
+        "runaway.json",
+        "--duration",
+        "1e9",
+        "--output-interval",
+        "1000",
+    ];
+    refused(&dir, &args, &["internal steps"]);
+    let with: Vec<&str> = args.iter().copied().chain(["--allow-large"]).collect();
+    refused(&dir, &with, &["non-finite", "at t = 0.99"]);
+    // A scenario that never ends is not read to the end.
+    refused(
+        &dir,
+        &["simulate", "--scenario", "/dev/zero"],
+        &["/dev/zero", "limit"],
+    );
+}
+
+#[test]
+fn sweep_checks_its_output_before_running() {
+    let dir = scratch("sweep-out");
+    write(dir.join("file"), "not a folder");
+    // Two runs of 1e5 s (2e9 steps) would take many minutes: the refusal must come first.
+    write(
+        dir.join("long.json"),
+        r#"{"duration": 1e5, "output_interval": 100}"#,
+    );
+    refused(
+        &dir,
+        &[
+            "sweep",
+            "--scenario",
+            "long.json",
+            "--vary",
+            "hookload=4e5,4.1e5",
+            "--out",
+            "file/sweep.csv",
+        ],
+        &["file"],
+    );
+}
+
+#[test]
+fn the_outputs_carry_the_inputs_and_their_units() {
+    let dir = scratch("units");
+    write(
+        dir.join("ramp.json"),
+        r#"{"duration": 0.5, "output_interval": 0.05, "inputs": {"topdrive.speed": [[0, 8], [0.5, 6]]}}"#,
+    );
+    assert!(drillsim(&dir, &["simulate", "--scenario", "ramp.json", "--out", "r"]).ok);
+    let csv = read(dir.join("r/timeseries.csv"));
+    let names = header(&csv);
+    assert_eq!(names[..3], ["time", "hookload", "topdrive.speed"]);
+    // The ramp is in the time series.
+    for (t, w) in column(&csv, "time")
+        .iter()
+        .zip(column(&csv, "topdrive.speed"))
+    {
+        assert!((w - (8.0 - 4.0 * t)).abs() < 1e-12, "{t}: {w}");
+    }
+    // The sidecar names every column once, with the variable table's SI unit.
+    let units: serde_json::Map<String, serde_json::Value> =
+        serde_json::from_str(&read(dir.join("r/timeseries.units.json"))).unwrap();
+    let mut keys: Vec<&String> = units.keys().collect();
+    let mut cols: Vec<&String> = names.iter().collect();
+    keys.sort();
+    cols.sort();
+    assert_eq!(keys, cols);
+    assert_eq!(units["time"], "s");
+    for v in drillsim::variables::VARIABLES {
+        if let Some(u) = units.get(v.name) {
+            let expected = if v.unit.is_empty() { "1" } else { v.unit };
+            assert_eq!(u, expected, "{}", v.name);
+        }
+    }
+    // summary.json: every measure has its unit.
+    let summary: serde_json::Value =
+        serde_json::from_str(&read(dir.join("r/summary.json"))).unwrap();
+    let u = summary["units"].as_object().unwrap();
+    for (k, v) in summary.as_object().unwrap() {
+        if v.is_number() || k == "window" || k == "energy" {
+            assert!(u.contains_key(k), "summary key `{k}` has no unit");
+        }
+    }
+    assert_eq!(u["avg_rop"], "m/s");
+    // --outputs chooses the columns, in the order given.
+    assert!(
+        drillsim(
+            &dir,
+            &[
+                "simulate",
+                "--duration",
+                "0.2",
+                "--outputs",
+                "bit.rop,hookload",
+                "--out",
+                "c"
+            ]
+        )
+        .ok
+    );
+    assert_eq!(
+        header(&read(dir.join("c/timeseries.csv"))),
+        ["time", "bit.rop", "hookload"]
+    );
+    let units: serde_json::Value =
+        serde_json::from_str(&read(dir.join("c/timeseries.units.json"))).unwrap();
+    assert_eq!(
+        units,
+        serde_json::json!({"time": "s", "bit.rop": "m/s", "hookload": "N"})
+    );
+}
+
+/// The text of an SVG's `<text>` elements.
+fn svg_texts(path: &Path) -> Vec<String> {
+    let svg = read(path);
+    svg.split("<text")
+        .skip(1)
+        .filter_map(|s| Some(s.split_once('>')?.1.split('<').next()?.trim().to_string()))
+        .collect()
+}
+
+fn assert_figure(stem: &Path, labels: &[&str]) {
+    let png = std::fs::read(stem.with_extension("png")).unwrap();
+    assert!(
+        png.len() > 1000 && png.starts_with(b"\x89PNG"),
+        "{}",
+        stem.display()
+    );
+    let texts = svg_texts(&stem.with_extension("svg"));
+    for l in labels {
+        assert!(
+            texts.iter().any(|t| t == l),
+            "{}: no `{l}` in {texts:?}",
+            stem.display()
+        );
+    }
+}
+
+#[test]
+fn plot_writes_time_series_and_sweep_figures_with_units_on_the_axes() {
+    let dir = scratch("plot");
+    assert!(drillsim(&dir, &["simulate", "--duration", "1", "--out", "r"]).ok);
+    let r = drillsim(
+        &dir,
+        &[
+            "plot",
+            "--run",
+            "r",
+            "--columns",
+            "bit.speed,surface.torque,bit.stuck",
+        ],
+    );
+    assert!(r.ok, "{}", r.stderr);
+    assert_figure(
+        &dir.join("r/plot-bit_speed"),
+        &["time (s)", "bit.speed (rad/s)"],
+    );
+    assert_figure(
+        &dir.join("r/plot-surface_torque"),
+        &["time (s)", "surface.torque (N.m)"],
+    );
+    assert_figure(
+        &dir.join("r/plot-bit_stuck"),
+        &["time (s)", "bit.stuck (-)"],
+    );
+    refused(
+        &dir,
+        &["plot", "--run", "r", "--columns", "bit.sped"],
+        &["did you mean `bit.speed`"],
+    );
+
+    write(dir.join("short.json"), r#"{"duration": 1}"#);
+    let sweep = [
+        "sweep",
+        "--scenario",
+        "short.json",
+        "--vary",
+        "hookload=400e3:440e3:3",
+        "--vary",
+        "regulator.enabled=false,true",
+        "--out",
+        "s/sweep.csv",
+    ];
+    assert!(drillsim(&dir, &sweep).ok);
+    let r = drillsim(
+        &dir,
+        &[
+            "plot",
+            "--sweep",
+            "s/sweep.csv",
+            "--x",
+            "hookload",
+            "--columns",
+            "avg_rop,efficiency",
+        ],
+    );
+    assert!(r.ok, "{}", r.stderr);
+    let legend = ["regulator.enabled = false", "regulator.enabled = true"];
+    assert_figure(
+        &dir.join("s/sweep-avg_rop"),
+        &["hookload (N)", "avg_rop (m/s)", legend[0], legend[1]],
+    );
+    assert_figure(
+        &dir.join("s/sweep-efficiency"),
+        &["hookload (N)", "efficiency (-)"],
+    );
+    refused(
+        &dir,
+        &["plot", "--sweep", "s/sweep.csv", "--x", "hookloda"],
+        &["did you mean `hookload`"],
+    );
+}
