@@ -33,7 +33,9 @@ pub struct RunReport {
 pub fn communication_point_count(duration: f64, interval: f64) -> Option<u64> {
     let n = (duration / interval - 1e-9).ceil();
     // 2^64 as f64; `as u64` would saturate silently.
-    (n.is_finite() && n >= 0.0 && n < 18_446_744_073_709_551_616.0).then_some(n as u64)
+    (0.0..18_446_744_073_709_551_616.0)
+        .contains(&n)
+        .then_some(n as u64)
 }
 
 /// The communication points an FMI importer such as fmpy uses: `next = k * interval`,

@@ -43,8 +43,11 @@ fn flag(path: &Path, message: impl Into<String>) -> Error {
     }
 }
 
-/// The input columns of the CSV text `text`: `(input, [(time, value)])` in column order.
-pub fn parse(path: &Path, text: &str) -> Result<Vec<(InputId, Vec<(f64, f64)>)>, Error> {
+/// One input column: the input and its `(time, value)` rows.
+pub type InputColumn = (InputId, Vec<(f64, f64)>);
+
+/// The input columns of the CSV text `text`, in column order.
+pub fn parse(path: &Path, text: &str) -> Result<Vec<InputColumn>, Error> {
     let mut lines = text
         .lines()
         .enumerate()

@@ -19,6 +19,9 @@ const MAX_CSV_BYTES: u64 = 2 << 30;
 /// so a stick-slip spike survives the thinning.
 const MAX_POINTS: usize = 20_000;
 
+/// `(x, y)` points of one line.
+type Points = Vec<(f64, f64)>;
+
 /// Flags of `drillsim plot`.
 #[derive(Args, Debug)]
 pub struct PlotArgs {
@@ -310,7 +313,7 @@ pub fn plot_sweep(csv: &Path, args: &PlotArgs) -> Result<Vec<PathBuf>, Error> {
             .iter()
             .map(|o| table.raw(o, csv, "--sweep"))
             .collect::<Result<_, _>>()?;
-        let mut groups: Vec<(Vec<&str>, Vec<(f64, f64)>)> = Vec::new();
+        let mut groups: Vec<(Vec<&str>, Points)> = Vec::new();
         for row in 0..x.len() {
             let key: Vec<&str> = other_cells.iter().map(|c| c[row].as_str()).collect();
             if !(x[row].is_finite() && y[row].is_finite()) {

@@ -172,7 +172,7 @@ fn solve_depth_of_cut(linear: f64, friction: f64, scale: f64, excess: f64) -> f6
     };
     let residual = |d: f64| linear * d + friction * share(d) - excess;
     let (mut lo, mut hi) = (0.0_f64, (excess / linear).min(f64::MAX));
-    if !(hi > 0.0) {
+    if hi.is_nan() || hi <= 0.0 {
         return 0.0;
     }
     for _ in 0..2200 {
