@@ -255,6 +255,17 @@ fn svg_texts(path: &Path) -> Vec<String> {
         .collect()
 }
 
+/// `name - offset (unit)` for the label `name (unit)` of a series drawn about its middle.
+fn axis_with_offset(text: &str, label: &str) -> bool {
+    let Some((name, unit)) = label.split_once(' ') else {
+        return false;
+    };
+    text.strip_prefix(name)
+        .and_then(|r| r.strip_suffix(unit))
+        .and_then(|r| r.trim().strip_prefix("- "))
+        .is_some_and(|offset| offset.trim().parse::<f64>().is_ok())
+}
+
 fn assert_figure(stem: &Path, labels: &[&str]) {
     let png = std::fs::read(stem.with_extension("png")).unwrap();
     assert!(
@@ -265,7 +276,7 @@ fn assert_figure(stem: &Path, labels: &[&str]) {
     let texts = svg_texts(&stem.with_extension("svg"));
     for l in labels {
         assert!(
-            texts.iter().any(|t| t == l),
+            texts.iter().any(|t| t == l || axis_with_offset(t, l)),
             "{}: no `{l}` in {texts:?}",
             stem.display()
         );

@@ -113,13 +113,18 @@ fn units(path: &Path) -> Result<serde_json::Map<String, serde_json::Value>, Erro
     }
 }
 
-/// `name (unit)`, the studies' axis style; `-` for a dimensionless quantity.
-fn label(name: &str, units: &serde_json::Map<String, serde_json::Value>) -> String {
+/// `(unit)` of `name`, the studies' axis style; `(-)` for a dimensionless quantity.
+fn unit(name: &str, units: &serde_json::Map<String, serde_json::Value>) -> String {
     match units.get(name).and_then(|u| u.as_str()) {
-        Some("1") => format!("{name} (-)"),
-        Some(u) => format!("{name} ({u})"),
-        None => format!("{name} (unit unknown)"),
+        Some("1") => "(-)".to_string(),
+        Some(u) => format!("({u})"),
+        None => "(unit unknown)".to_string(),
     }
+}
+
+/// `name (unit)`.
+fn label(name: &str, units: &serde_json::Map<String, serde_json::Value>) -> String {
+    format!("{name} {}", unit(name, units))
 }
 
 /// At most [`MAX_POINTS`] points of `(t, y)`: each bucket's minimum and maximum in time
@@ -166,6 +171,33 @@ fn span(values: impl Iterator<Item = f64>) -> (f64, f64) {
     }
 }
 
+/// A tick label that tells apart the ticks of an axis spanning `span` (about ten ticks):
+/// fixed decimals for ordinary spans, exponent notation for tiny or huge ones.
+fn tick(v: f64, span: f64) -> String {
+    if !(span.is_finite() && (1e-2..1e6).contains(&span)) {
+        format!("{v:.2e}")
+    } else {
+        let decimals = (2.0 - span.log10()).ceil().clamp(0.0, 4.0) as usize;
+        format!("{v:.decimals$}")
+    }
+}
+
+/// The offset to subtract from a series that varies by less than 1e-4 of its size (a
+/// stationary run's speed varies by 1e-7 rad/s around 8.4): 0 otherwise.
+fn offset(points: &[(f64, f64)]) -> f64 {
+    let (lo, hi) = points
+        .iter()
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), p| {
+            (a.min(p.1), b.max(p.1))
+        });
+    let mid = 0.5 * (lo + hi);
+    if mid.is_finite() && hi - lo < 1e-4 * mid.abs() {
+        mid
+    } else {
+        0.0
+    }
+}
+
 fn draw_series<DB: DrawingBackend>(
     root: DrawingArea<DB, plotters::coord::Shift>,
     title: &str,
@@ -186,10 +218,13 @@ where
         .y_label_area_size(80)
         .build_cartesian_2d(x0..x1, y0..y1)
         .map_err(e)?;
+    let (x_span, y_span) = (x1 - x0, y1 - y0);
     chart
         .configure_mesh()
         .x_desc("time (s)")
         .y_desc(y_label)
+        .x_label_formatter(&|v| tick(*v, x_span))
+        .y_label_formatter(&|v| tick(*v, y_span))
         .label_style(("sans-serif", 15))
         .draw()
         .map_err(e)?;
@@ -202,13 +237,23 @@ where
     root.present().map_err(e)
 }
 
-/// Writes `stem.png` and `stem.svg` with `y(t)`.
+/// Writes `stem.png` and `stem.svg` with `y(t)` of the quantity `name` in `unit`: a series
+/// too flat for its size is drawn as its difference from its middle, which the axis says.
 fn time_series_chart(
     stem: &Path,
-    title: &str,
-    y_label: &str,
+    name: &str,
+    unit: &str,
     points: &[(f64, f64)],
 ) -> Result<(), Error> {
+    let off = offset(points);
+    let shifted: Vec<(f64, f64)>;
+    let (y_label, points) = if off != 0.0 {
+        shifted = points.iter().map(|&(t, y)| (t, y - off)).collect();
+        (format!("{name} - {off} {unit}"), &shifted[..])
+    } else {
+        (format!("{name} {unit}"), points)
+    };
+    let (title, y_label) = (name, y_label.as_str());
     let png = stem.with_extension("png");
     let svg = stem.with_extension("svg");
     draw_series(
@@ -253,7 +298,7 @@ pub fn plot_run(run: &Path, args: &PlotArgs) -> Result<Vec<PathBuf>, Error> {
         time_series_chart(
             &stem,
             name.trim(),
-            &label(name.trim(), &units),
+            &unit(name.trim(), &units),
             &thin(&time, &y),
         )?;
         written.push(stem.with_extension("svg"));
