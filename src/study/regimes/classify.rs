@@ -1,0 +1,80 @@
+//! The regime of a settled run, from its time fractions and severity: bit bounce, then
+//! stick-slip, then an oscillation in full contact, else steady. Ordered rules, so a new
+//! class (the depth-of-cut limit's) is one more row.
+
+use crate::measures::Summary;
+use plotters::style::RGBColor;
+
+/// A time fraction above this counts (stick, lift-off, depth-of-cut limit), -.
+pub const FRACTION: f64 = 1e-3;
+/// A stick-slip severity above this, without stick or lift-off, is a limit cycle, -.
+pub const SEVERITY: f64 = 0.02;
+
+/// What a settled run does.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Regime {
+    /// The stationary state (or an oscillation below [`SEVERITY`]).
+    Steady,
+    /// A limit cycle in full contact, no stick, no lift-off (the axial regenerative cycle).
+    Oscillating,
+    /// Torsional stick-slip: the bit stops.
+    StickSlip,
+    /// Bit bounce: the bit leaves the rock.
+    BitBounce,
+    /// The bit body rides on the rock at the depth-of-cut limit (`MODEL.md` 11).
+    DocLimited,
+}
+
+impl Regime {
+    /// All regimes in the order of [`Regime::index`].
+    pub const ALL: [Regime; 5] = [
+        Regime::Steady,
+        Regime::Oscillating,
+        Regime::StickSlip,
+        Regime::BitBounce,
+        Regime::DocLimited,
+    ];
+    /// Name for tables and legends.
+    pub fn label(&self) -> &'static str {
+        match self {
+            Regime::Steady => "steady",
+            Regime::Oscillating => "oscillating",
+            Regime::StickSlip => "stick-slip",
+            Regime::BitBounce => "bit bounce",
+            Regime::DocLimited => "doc-limited",
+        }
+    }
+    /// Position in [`Regime::ALL`].
+    pub fn index(&self) -> usize {
+        Regime::ALL.iter().position(|r| r == self).expect("listed")
+    }
+    pub(super) fn colour(&self) -> RGBColor {
+        match self {
+            Regime::Steady => RGBColor(120, 190, 120),
+            Regime::Oscillating => RGBColor(240, 200, 80),
+            Regime::StickSlip => RGBColor(210, 60, 50),
+            Regime::BitBounce => RGBColor(90, 80, 200),
+            Regime::DocLimited => RGBColor(60, 60, 60),
+        }
+    }
+}
+
+/// A predicate on a settled window.
+type Rule = fn(&Summary) -> bool;
+
+/// The classifier: the first rule that holds names the regime, else steady. The
+/// depth-of-cut limit's class is one more row, `(Regime::DocLimited, |s|
+/// s.doc_limited_fraction > FRACTION)`, once the summary reports that fraction.
+const RULES: &[(Regime, Rule)] = &[
+    (Regime::BitBounce, |s| s.off_bottom_fraction > FRACTION),
+    (Regime::StickSlip, |s| s.stick_fraction > FRACTION),
+    (Regime::Oscillating, |s| s.severity > SEVERITY),
+];
+
+/// The regime of a settled window.
+pub fn classify(s: &Summary) -> Regime {
+    RULES
+        .iter()
+        .find(|(_, holds)| holds(s))
+        .map_or(Regime::Steady, |r| r.0)
+}
