@@ -30,6 +30,8 @@ pub struct StepRecord {
     pub stuck: bool,
     /// Off bottom during the step.
     pub off_bottom: bool,
+    /// At the depth-of-cut limit during the step (at its midpoint).
+    pub doc_limited: bool,
 }
 
 impl StepRecord {
@@ -67,6 +69,7 @@ pub struct Measures {
     applied_weight: f64,
     stuck_time: f64,
     off_bottom_time: f64,
+    doc_limited_time: f64,
     /// Extremes of the bit speed; meaningful once `time > 0` (finite, so that the state
     /// serializes to any format).
     min_speed: f64,
@@ -87,6 +90,7 @@ impl Default for Measures {
             applied_weight: 0.0,
             stuck_time: 0.0,
             off_bottom_time: 0.0,
+            doc_limited_time: 0.0,
             min_speed: 0.0,
             max_speed: 0.0,
         }
@@ -114,6 +118,8 @@ pub struct Summary {
     pub stick_fraction: f64,
     /// Fraction of the time the bit is off bottom, -.
     pub off_bottom_fraction: f64,
+    /// Fraction of the time the depth of cut is at the limit `bit.doc_limit`, -.
+    pub doc_limited_fraction: f64,
     /// Stick-slip severity `(max Phi_b' - min Phi_b') / (2 <Omega_0>)`, -.
     pub severity: f64,
     /// Mean applied weight `W_0 = W_s - H_0`, N.
@@ -157,6 +163,9 @@ impl Measures {
         if r.off_bottom {
             self.off_bottom_time += r.dt;
         }
+        if r.doc_limited {
+            self.doc_limited_time += r.dt;
+        }
         if self.time == r.dt {
             (self.min_speed, self.max_speed) = (r.bit_speed, r.bit_speed);
         } else {
@@ -178,6 +187,7 @@ impl Measures {
         self.applied_weight += o.applied_weight;
         self.stuck_time += o.stuck_time;
         self.off_bottom_time += o.off_bottom_time;
+        self.doc_limited_time += o.doc_limited_time;
         if o.time > 0.0 {
             if self.time == o.time {
                 (self.min_speed, self.max_speed) = (o.min_speed, o.max_speed);
@@ -233,6 +243,7 @@ impl Measures {
             mse: self.mse(bit_radius),
             stick_fraction: avg(self.stuck_time),
             off_bottom_fraction: avg(self.off_bottom_time),
+            doc_limited_fraction: avg(self.doc_limited_time),
             severity: if mean_speed != 0.0 {
                 (max_s - min_s) / (2.0 * mean_speed.abs())
             } else {

@@ -30,6 +30,9 @@ pub struct Outputs {
     pub stuck: bool,
     /// `bit.off_bottom`: the bit is above the rock (no contact).
     pub off_bottom: bool,
+    /// `bit.doc_limited`: the depth of cut is at the limit `bit.doc_limit` (at the last
+    /// step's midpoint): the cutting forces are saturated and the bit body rides on the rock.
+    pub doc_limited: bool,
     /// `surface.torque`: `C_p (Phi_td - Phi_a)`, N m.
     pub surface_torque: f64,
     /// `regulator.contraction`: `c`, m.

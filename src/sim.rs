@@ -14,7 +14,7 @@ use crate::energy::EnergyLedger;
 use crate::error::Error;
 use crate::inputs::InputSignal;
 use crate::measures::{Measures, StepRecord, Summary, WindowMeasures};
-use crate::model::bit_rock::bit_rock_law;
+use crate::model::bit_rock::bounded_bit_rock_law;
 use crate::model::formation::Formation;
 use crate::model::stationary::{stationary, Stationary};
 use crate::model::string::*;
@@ -119,6 +119,61 @@ fn check_signal(name: &str, s: &InputSignal) -> Result<(), Error> {
             reason: "must be finite".to_string(),
         })
     }
+}
+
+/// Solves per step at most, for the body contact's reach to cover the solved travel.
+const BODY_CONTACT_ATTEMPTS: u32 = 4;
+/// Relative overshoot of the next midpoint past `d_max` that triggers another attempt.
+const BODY_CONTACT_SLACK: f64 = 1e-9;
+
+/// The bit body's contact with the rock at the depth-of-cut limit for one step.
+#[derive(Debug, Clone, Copy)]
+struct BodyContact {
+    /// Slope `S'` of the rock ahead of the blade, m/rad: the least secant over the blade's
+    /// reach in the step, so that the gap `d_max - d` has at least the rate
+    /// `-(U_b' - S' Phi_b')` over the whole step.
+    slope: f64,
+    /// `(d_max - d) / h` where the midpoint is still short of the limit (else 0), m/s: the
+    /// gap the step may close.
+    closing_rate: f64,
+}
+
+/// Whether the bit body touches the rock in this step, and its contact's geometry.
+///
+/// The gap is `d_max - d` with its exact rate `-(U_b' - S'(psi_b) Phi_b')` (`MODEL.md` 11,
+/// the exact gap rate, not the axial-velocity approximation). The regenerative surface has
+/// ledges (where the bit rose while stuck), steeper than a step can resolve: a blade that
+/// crosses one in a step sees its whole rise. The axial velocity alone lets `d` grow by the
+/// ledge's height (centimetres in bit bounce) and a midpoint-only check lets one step carry
+/// it across the limit. So `S'` is the least secant of the rock over the blade's reach in
+/// the step (`reach`, rad), the contact acts when the midpoint is at the limit or the
+/// predicted motion (`axial_rate`, m/s, over `reach`) would carry the next midpoint past
+/// it (or `forced`, when a solve without it did), and its law is the velocity-level
+/// `gap / h + gap rate >= 0`, `lambda >= 0`, complementary. The body stops the bit at
+/// `d_max` and never pushes it back: it puts no work in (passive).
+fn body_contact(
+    surface: &Surface,
+    doc_limit: f64,
+    depth_of_cut: f64,
+    phi: f64,
+    axial_rate: f64,
+    reach: f64,
+    h: f64,
+    forced: bool,
+) -> Option<BodyContact> {
+    if !doc_limit.is_finite() {
+        return None;
+    }
+    let (slope, rise) = if reach > 0.0 {
+        surface.reach_ahead(phi, reach)
+    } else {
+        (surface.slope_ahead(phi), 0.0)
+    };
+    let predicted = depth_of_cut + h * axial_rate + rise;
+    (forced || depth_of_cut >= doc_limit || predicted >= doc_limit).then(|| BodyContact {
+        slope,
+        closing_rate: (doc_limit - depth_of_cut).max(0.0) / h,
+    })
 }
 
 impl Derived {
@@ -278,6 +333,7 @@ impl Simulation {
             depth_of_cut: st.depth_of_cut,
             stuck: false,
             off_bottom: false,
+            doc_limited: st.depth_of_cut >= self.params.bit.doc_limit,
             surface_torque: self.params.string.c_p
                 * (self.state.topdrive_angle - m.upper_angle(&z)),
             contraction: z[CONTRACTION],
@@ -465,87 +521,148 @@ impl Simulation {
         let phi_td_end = s.topdrive_angle + h * omega_mid;
 
         let rock = d.formation.under_bit(z_mid[BIT_AXIAL]);
-        let depth_of_cut = z_mid[BIT_AXIAL] - s.surface.rock_ahead(z_mid[BIT_ANGLE]);
-        let law = bit_rock_law(&p.bit, &rock, depth_of_cut);
+        let rock_ahead = s.surface.rock_ahead(z_mid[BIT_ANGLE]);
+        let depth_of_cut = z_mid[BIT_AXIAL] - rock_ahead;
+        let law = bounded_bit_rock_law(&p.bit, &rock, depth_of_cut);
         let forces = m.smooth_forces(&z_mid, &v, phi_td_mid, hookload, law.wob_cutting);
         let v_free = v + m.mass_inv * (forces.generalized * h);
 
-        let mut sets = [RowSet::Inactive; N_CONTACTS];
-        sets[ROW_WEARFLAT] = RowSet::Interval {
-            lo: 0.0,
-            hi: h * law.wob_contact_bound,
-        };
-        sets[ROW_BIT_TORQUE] = RowSet::Coupled {
-            normal: ROW_WEARFLAT,
-            beta: law.beta,
-            lo_offset: 0.0,
-            hi_offset: h * law.tob_cutting_bound,
-        };
-        if !m.locked {
-            let c = z_mid[CONTRACTION];
-            if c <= 0.0 {
-                sets[ROW_STOP_OPEN] = RowSet::Interval {
-                    lo: 0.0,
-                    hi: f64::INFINITY,
-                };
-            }
-            if c >= p.regulator.stroke {
-                sets[ROW_STOP_CLOSED] = RowSet::Interval {
-                    lo: 0.0,
-                    hi: f64::INFINITY,
-                };
-            }
-        }
-        if d.friction_upper > 0.0 {
-            sets[ROW_STAB_UPPER] = RowSet::Disc {
-                radius: h * d.friction_upper,
+        // The blade's travel over the step sets the secant slope of the body contact: first
+        // the free motion's, then (where the solved motion would still carry the next
+        // midpoint past the limit) the solved motion's, a few times at most.
+        // Predicted motion: free, with the wear-flat force at its bound.
+        let v_pred = v_free + d.mass_inv_w.column(ROW_WEARFLAT) * (h * law.wob_contact_bound);
+        let mut reach = h * v_pred[BIT_ANGLE];
+        let mut forced = false;
+        let mut attempts = 0;
+        let (body, stuck, lambda, report, directions, v_end) = loop {
+            let body = body_contact(
+                &s.surface,
+                p.bit.doc_limit,
+                depth_of_cut,
+                z_mid[BIT_ANGLE],
+                v_pred[BIT_AXIAL],
+                reach,
+                h,
+                forced,
+            );
+            let body_slope = body.map_or(0.0, |b| b.slope);
+            let mut sets = [RowSet::Inactive; N_CONTACTS];
+            // At the depth-of-cut limit the bit body rides on the rock: a unilateral contact
+            // `[0, +inf)` on the same row, so the friction bound below is beta times the whole
+            // contact force.
+            sets[ROW_WEARFLAT] = RowSet::Interval {
+                lo: 0.0,
+                hi: if body.is_some() {
+                    f64::INFINITY
+                } else {
+                    h * law.wob_contact_bound
+                },
             };
-            sets[ROW_STAB_UPPER + 1] = RowSet::DiscSecond;
-        }
-        if d.friction_lower > 0.0 {
-            sets[ROW_STAB_LOWER] = RowSet::Disc {
-                radius: h * d.friction_lower,
+            sets[ROW_BIT_TORQUE] = RowSet::Coupled {
+                normal: ROW_WEARFLAT,
+                beta: law.beta,
+                lo_offset: 0.0,
+                hi_offset: h * law.tob_cutting_bound,
             };
-            sets[ROW_STAB_LOWER + 1] = RowSet::DiscSecond;
-        }
-        let b_vec = m.directions.transpose() * v_free;
-        let b: [f64; N_CONTACTS] = b_vec.into();
-        let mut lambda = s.impulses;
-        if s.last_step > 0.0 && s.last_step != h {
-            let scale = h / s.last_step;
-            lambda.iter_mut().for_each(|l| *l *= scale);
-        }
-        let report = d.solver.solve(
-            &b,
-            &sets,
-            &mut lambda,
-            p.solver.tolerance,
-            p.solver.max_iterations as u32,
-        );
-        let lambda_vec = SMatrix::<f64, N_CONTACTS, 1>::from(lambda);
-        let mut v_end = v_free + d.mass_inv_w * lambda_vec;
+            if !m.locked {
+                let c = z_mid[CONTRACTION];
+                if c <= 0.0 {
+                    sets[ROW_STOP_OPEN] = RowSet::Interval {
+                        lo: 0.0,
+                        hi: f64::INFINITY,
+                    };
+                }
+                if c >= p.regulator.stroke {
+                    sets[ROW_STOP_CLOSED] = RowSet::Interval {
+                        lo: 0.0,
+                        hi: f64::INFINITY,
+                    };
+                }
+            }
+            if d.friction_upper > 0.0 {
+                sets[ROW_STAB_UPPER] = RowSet::Disc {
+                    radius: h * d.friction_upper,
+                };
+                sets[ROW_STAB_UPPER + 1] = RowSet::DiscSecond;
+            }
+            if d.friction_lower > 0.0 {
+                sets[ROW_STAB_LOWER] = RowSet::Disc {
+                    radius: h * d.friction_lower,
+                };
+                sets[ROW_STAB_LOWER + 1] = RowSet::DiscSecond;
+            }
+            let limited_solver;
+            let (directions, mass_inv_w, solver) = if body.is_some() {
+                let mut w = m.directions;
+                w[(BIT_ANGLE, ROW_WEARFLAT)] = body_slope;
+                let mass_inv_w = m.mass_inv * w;
+                limited_solver = ProxSolver::new(w.transpose() * mass_inv_w);
+                (w, mass_inv_w, &limited_solver)
+            } else {
+                (m.directions, d.mass_inv_w, &d.solver)
+            };
+            let b_vec = directions.transpose() * v_free;
+            let mut b: [f64; N_CONTACTS] = b_vec.into();
+            if let Some(body) = body {
+                b[ROW_WEARFLAT] += body.closing_rate;
+            }
+            let mut lambda = s.impulses;
+            if s.last_step > 0.0 && s.last_step != h {
+                let scale = h / s.last_step;
+                lambda.iter_mut().for_each(|l| *l *= scale);
+            }
+            let report = solver.solve(
+                &b,
+                &sets,
+                &mut lambda,
+                p.solver.tolerance,
+                p.solver.max_iterations as u32,
+            );
+            let lambda_vec = SMatrix::<f64, N_CONTACTS, 1>::from(lambda);
+            let mut v_end = v_free + mass_inv_w * lambda_vec;
 
-        // Sticking rows hold their relative velocity at exactly zero (the law's equality
-        // branch); the solve leaves round-off there, which would turn a stuck bit's angle.
-        // Only a converged solve has identified the sticking rows.
-        let inside = |row: usize| {
-            let (lo, hi) = sets[row].bounds(&lambda).expect("a scalar row");
-            lambda[row] > lo && lambda[row] < hi
+            // Sticking rows hold their relative velocity at exactly zero (the law's equality
+            // branch); the solve leaves round-off there, which would turn a stuck bit's angle.
+            // Only a converged solve has identified the sticking rows.
+            let inside = |row: usize| {
+                let (lo, hi) = sets[row].bounds(&lambda).expect("a scalar row");
+                lambda[row] > lo && lambda[row] < hi
+            };
+            let stuck = inside(ROW_BIT_TORQUE);
+            if report.converged {
+                if stuck {
+                    v_end[BIT_ANGLE] = 0.0;
+                }
+                if inside(ROW_WEARFLAT) {
+                    // Gap rate zero: `U_b' = S' Phi_b'` (just `U_b' = 0` below the limit).
+                    v_end[BIT_AXIAL] = match body {
+                        Some(body) => body.slope * v_end[BIT_ANGLE] + body.closing_rate,
+                        None => 0.0,
+                    };
+                }
+                if lambda[ROW_STOP_OPEN] > 0.0 || lambda[ROW_STOP_CLOSED] > 0.0 {
+                    v_end[CONTRACTION] = 0.0;
+                }
+            }
+            attempts += 1;
+            let travel = h * v_end[BIT_ANGLE];
+            let next_depth = depth_of_cut + h * v_end[BIT_AXIAL]
+                - (s.surface.rock_ahead(z_mid[BIT_ANGLE] + travel) - rock_ahead);
+            if attempts < BODY_CONTACT_ATTEMPTS
+                && next_depth > p.bit.doc_limit * (1.0 + BODY_CONTACT_SLACK)
+            {
+                forced = true;
+                reach = reach.max(travel);
+                continue;
+            }
+            break (body, stuck, lambda, report, directions, v_end);
         };
-        let stuck = inside(ROW_BIT_TORQUE);
-        if report.converged {
-            if inside(ROW_WEARFLAT) {
-                v_end[BIT_AXIAL] = 0.0;
-            }
-            if stuck {
-                v_end[BIT_ANGLE] = 0.0;
-            }
-            if lambda[ROW_STOP_OPEN] > 0.0 || lambda[ROW_STOP_CLOSED] > 0.0 {
-                v_end[CONTRACTION] = 0.0;
-            }
-        }
+        let body_slope = body.map_or(0.0, |b| b.slope);
         let z_end = z_mid + v_end * (0.5 * h);
         let (wearflat, torque) = (lambda[ROW_WEARFLAT], lambda[ROW_BIT_TORQUE]);
+        // At the limit: past it at the midpoint, or brought onto it by the body this step.
+        let doc_limited = law.doc_limited || (body.is_some() && wearflat > 0.0);
 
         // Energy: each force's work over the step's displacement dz = h (v + v') / 2.
         let dz = (v + v_end) * (0.5 * h);
@@ -559,8 +676,11 @@ impl Simulation {
         e.gravity += m.gravity_work(&dz, hookload);
         e.damping += m.damping_work(&v, &dz);
         e.cutting += law.wob_cutting * dz[BIT_AXIAL] + tob_cutting * dz[BIT_ANGLE];
-        e.wearflat += wob_contact * dz[BIT_AXIAL] + tob_friction * dz[BIT_ANGLE];
-        let rel = m.directions.transpose() * dz;
+        // The contact's generalized force is `wob_contact (-1, S')`; at the limit its torque
+        // part `S' wob_contact` is the rock surface's normal reaction, not friction.
+        let contact_slide = dz[BIT_AXIAL] - body_slope * dz[BIT_ANGLE];
+        e.wearflat += wob_contact * contact_slide + tob_friction * dz[BIT_ANGLE];
+        let rel = directions.transpose() * dz;
         e.stops -= (lambda[ROW_STOP_OPEN] * rel[ROW_STOP_OPEN]
             + lambda[ROW_STOP_CLOSED] * rel[ROW_STOP_CLOSED])
             / h;
@@ -577,12 +697,15 @@ impl Simulation {
             wob_contact,
             tob_cutting,
             tob_friction,
-            bit_work: (law.wob_cutting + wob_contact) * dz[BIT_AXIAL] + tob * dz[BIT_ANGLE],
+            bit_work: (law.wob_cutting + wob_contact) * dz[BIT_AXIAL]
+                - wob_contact * body_slope * dz[BIT_ANGLE]
+                + tob * dz[BIT_ANGLE],
             bit_speed: v_end[BIT_ANGLE],
             topdrive_speed: omega_mid,
             applied_weight: d.weight - hookload,
             stuck,
             off_bottom: law.off_bottom,
+            doc_limited,
         };
         let mut running = s.running;
         running.add(&record);
@@ -599,6 +722,7 @@ impl Simulation {
             depth_of_cut,
             stuck,
             off_bottom: law.off_bottom,
+            doc_limited,
             surface_torque: p.string.c_p * (phi_td_end - m.upper_angle(&z_end)),
             contraction: z_end[CONTRACTION],
             layer: rock.layer,

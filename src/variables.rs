@@ -277,6 +277,7 @@ pub static VARIABLES: &[Variable] = &[
     var("solver.tolerance", 134, real!(solver.tolerance), "", "", "Relative tolerance of the prox Gauss-Seidel iteration"),
     var("solver.max_iterations", 135, int!(solver.max_iterations), "", "", "Cap on Gauss-Seidel sweeps per step"),
     var("bit.profile_table", 136, Access::StringParam(|p| p.bit.profile_table.as_str(), |p, x| p.bit.profile_table = x), "", "", "Bit profile as JSON [[rho, f], ...] from [0, 0] to [1, 1], used when bit.profile = 3"),
+    var("bit.doc_limit", 137, real!(bit.doc_limit), "m", "mm", "Depth-of-cut limit d_max per blade (cutter exposure; the bit body carries the rest)"),
     // Outputs.
     var("bit.depth", 200, Access::RealOut(|o| o.bit_depth), "m", "", "Bit axial position U_b"),
     var("bit.rop", 201, Access::RealOut(|o| o.bit_rop), "m/s", "m/h", "Bit axial velocity (rate of penetration)"),
@@ -304,6 +305,7 @@ pub static VARIABLES: &[Variable] = &[
     var("stabilizer.upper_tangential", 223, Access::RealOut(|o| o.stabilizer_upper_tangential), "N", "kN", "Tangential friction force on the upper stabilizer"),
     var("stabilizer.lower_axial", 224, Access::RealOut(|o| o.stabilizer_lower_axial), "N", "kN", "Axial friction force on the lower stabilizer"),
     var("stabilizer.lower_tangential", 225, Access::RealOut(|o| o.stabilizer_lower_tangential), "N", "kN", "Tangential friction force on the lower stabilizer"),
+    var("bit.doc_limited", 226, Access::BoolOut(|o| o.doc_limited), "", "", "Depth of cut at the limit bit.doc_limit (the bit body rides on the rock)"),
 ];
 
 /// The variable with this name.

@@ -42,6 +42,7 @@ fn invalid_values(name: &str) -> Option<Vec<Bad>> {
         | "bit.zeta"
         | "bit.xi"
         | "bit.height"
+        | "bit.doc_limit"
         | "rock.epsilon"
         | "well.stabilizer_radius"
         | "solver.tolerance" => r(&[0.0, -0.0, -1.0, -1e300]),

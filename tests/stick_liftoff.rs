@@ -61,7 +61,9 @@ fn while_the_bit_moves_up_the_wearflat_force_is_exactly_zero() {
         for _ in 0..300_000 {
             sim.step().unwrap();
             let o = *sim.outputs();
-            if o.bit_rop < 0.0 {
+            // At the depth-of-cut limit the bit body rides up a rising rock surface: a
+            // contact force while moving up is then the body's, not the wear flat's.
+            if o.bit_rop < 0.0 && !o.doc_limited {
                 up += 1;
                 assert_eq!(
                     o.wob_contact,

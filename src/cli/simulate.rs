@@ -194,6 +194,7 @@ fn display_one(r: &RunReport) -> String {
          bit speed            {:.1} .. {:.1} rpm (top drive {:.1} rpm)\n\
          stick fraction       {:.4}\n\
          off-bottom fraction  {:.4}\n\
+         doc-limited fraction {:.4}\n\
          stick-slip severity  {:.3}\n\
          energy input         {:.4} MJ (residual {:.3e} J, {:.1e} of input)\n\
          wall time            {:.3} s",
@@ -211,6 +212,7 @@ fn display_one(r: &RunReport) -> String {
         s.mean_topdrive_speed * 60.0 / (2.0 * std::f64::consts::PI),
         s.stick_fraction,
         s.off_bottom_fraction,
+        s.doc_limited_fraction,
         s.severity,
         e.input() * 1e-6,
         e.residual(),

@@ -11,7 +11,7 @@ pub mod string;
 pub mod surface;
 pub mod well;
 
-pub use bit_rock::{bit_rock_law, BitRockLaw};
+pub use bit_rock::{bit_rock_law, bounded_bit_rock_law, BitRockLaw};
 pub use formation::{Formation, LayerSpan, Rock, RockUnderBit};
 pub use params::Params;
 pub use profile::Profile;

@@ -71,6 +71,11 @@ pub struct BitParams {
     /// `bit.profile_table`: JSON `[[rho, f], ...]` from `[0, 0]` to `[1, 1]`, monotone; used
     /// when `profile` is 3. Default empty.
     pub profile_table: String,
+    /// `bit.doc_limit`: depth-of-cut limit `d_max` per blade, m (`MODEL.md` 11): the cutters'
+    /// exposure, past which the bit body rides on the rock. Default 5e-3 (2.5 times the
+    /// largest stationary depth of cut of the defaults); a value out of reach (1 m) switches it
+    /// off.
+    pub doc_limit: f64,
 }
 
 /// Homogeneous rock (used when no `formation` is given).
@@ -165,6 +170,7 @@ impl Default for Params {
                 height: 0.222,
                 profile: 1,
                 profile_table: String::new(),
+                doc_limit: 5e-3,
             },
             rock: RockParams {
                 epsilon: 150e6,
@@ -238,6 +244,7 @@ impl Params {
         positive("bit.xi", b.xi)?;
         non_negative("bit.wearflat", b.wearflat)?;
         positive("bit.height", b.height)?;
+        positive("bit.doc_limit", b.doc_limit)?;
         super::profile::Profile::from_params(b.profile, &b.profile_table)?;
         positive("rock.epsilon", self.rock.epsilon)?;
         non_negative("rock.sigma", self.rock.sigma)?;

@@ -80,6 +80,43 @@ impl Surface {
         left + frac * (right - left)
     }
 
+    /// Slope `dS/dpsi` of the uncut rock just ahead of a blade at absolute angle `phi`, m/rad:
+    /// the derivative of [`Surface::rock_ahead`] in the cell the blade is in. The exact rate
+    /// of the depth of cut is `d' = U_b' - slope Phi_b'`.
+    #[inline]
+    pub fn slope_ahead(&self, phi: f64) -> f64 {
+        let m = (phi / self.cell).floor() as i64;
+        let left = if m == self.front_node {
+            self.front_uncut
+        } else {
+            self.depth[self.node(m)]
+        };
+        (self.depth[self.node(m + 1)] - left) / self.cell
+    }
+
+    /// Over `0 < x <= travel` ahead of a blade at `phi` (`travel > 0`): the least secant
+    /// slope `min (S(phi + x) - S(phi)) / x`, m/rad (the rock over that stretch lies nowhere
+    /// above the line through `S(phi)` of that slope), and the largest rise
+    /// `max (S(phi) - S(phi + x))`, m. The surface is linear between nodes, so the nodes in
+    /// the stretch and its end are the only candidates.
+    pub fn reach_ahead(&self, phi: f64, travel: f64) -> (f64, f64) {
+        let start = self.rock_ahead(phi);
+        let end = phi + travel;
+        let change = self.rock_ahead(end) - start;
+        let (mut least, mut rise) = (change / travel, -change);
+        let first = (phi / self.cell).floor() as i64 + 1;
+        let last = ((end / self.cell).floor() as i64).min(first + self.depth.len() as i64);
+        for m in first..=last {
+            let x = m as f64 * self.cell - phi;
+            if x > 0.0 && x <= travel {
+                let change = self.rock_ahead(m as f64 * self.cell) - start;
+                least = least.min(change / x);
+                rise = rise.max(-change);
+            }
+        }
+        (least, rise)
+    }
+
     /// Moves the blade from `(phi0, u0)` to `(phi1, u1)`, both linear in between, cutting
     /// the rock it sweeps forward below. Backward motion cuts nothing.
     pub fn sweep(&mut self, phi0: f64, u0: f64, phi1: f64, u1: f64) {
@@ -137,6 +174,26 @@ mod tests {
             assert!(
                 (got - d).abs() < 1e-12 * d.max(1.0),
                 "step {k}: {got} vs {d}"
+            );
+        }
+    }
+
+    #[test]
+    fn the_slope_ahead_is_the_derivative_of_the_rock_ahead() {
+        let mut s = Surface::stationary(512, SECTOR, 0.3, 0.0, 2e-3);
+        // A stationary helix deepens ahead at d per sector.
+        assert!((s.slope_ahead(0.3) - 2e-3 / SECTOR).abs() < 1e-12);
+        // An irregular cut, then central differences inside one cell.
+        s.sweep(0.3, 0.0, 1.1, 4e-3);
+        s.sweep(1.1, 4e-3, 2.0, -1e-3);
+        for phi in [2.05, 2.6, 3.3] {
+            let cell = SECTOR / 512.0;
+            let x = (phi / cell).floor() * cell + 0.5 * cell;
+            let e = 1e-3 * cell;
+            let fd = (s.rock_ahead(x + e) - s.rock_ahead(x - e)) / (2.0 * e);
+            assert!(
+                (s.slope_ahead(x) - fd).abs() < 1e-9 * fd.abs().max(1.0),
+                "{phi}"
             );
         }
     }
