@@ -277,7 +277,10 @@ pub struct WindowMeasures {
     pub whole_periods: Measures,
     /// Number of whole repetitions in `whole_periods`.
     pub periods: u32,
+    /// Per layer slot, over the same whole repetitions as `whole_periods`.
+    pub whole_period_layers: Vec<Measures>,
     current_period: Measures,
+    current_period_layers: Vec<Measures>,
     seen_period: Option<i64>,
     tracking: bool,
 }
@@ -292,7 +295,9 @@ impl WindowMeasures {
             per_layer: vec![Measures::default(); layers + 1],
             whole_periods: Measures::default(),
             periods: 0,
+            whole_period_layers: vec![Measures::default(); layers + 1],
             current_period: Measures::default(),
+            current_period_layers: vec![Measures::default(); layers + 1],
             seen_period: None,
             tracking: false,
         }
@@ -302,6 +307,18 @@ impl WindowMeasures {
     /// with -1 above the formation's top; `bit_radius` for the MSE.
     pub fn layer_summaries(&self, bit_radius: f64) -> Vec<(i32, Summary)> {
         self.per_layer
+            .iter()
+            .enumerate()
+            .filter(|(_, m)| m.duration() > 0.0)
+            .map(|(slot, m)| (slot as i32 - 1, m.summary(bit_radius)))
+            .collect()
+    }
+
+    /// Like [`WindowMeasures::layer_summaries`], over the whole repetitions only: the same
+    /// stretch of time as `whole_periods`, so that the layers' drilled depths and durations
+    /// add up to its own.
+    pub fn whole_period_layer_summaries(&self, bit_radius: f64) -> Vec<(i32, Summary)> {
+        self.whole_period_layers
             .iter()
             .enumerate()
             .filter(|(_, m)| m.duration() > 0.0)
@@ -323,16 +340,27 @@ impl WindowMeasures {
             Some(p) if period > p => {
                 if self.tracking {
                     self.whole_periods.merge(&self.current_period);
+                    for (whole, current) in self
+                        .whole_period_layers
+                        .iter_mut()
+                        .zip(&self.current_period_layers)
+                    {
+                        whole.merge(current);
+                    }
                     self.periods += 1;
                 }
                 self.tracking = true;
                 self.current_period = Measures::default();
+                self.current_period_layers
+                    .iter_mut()
+                    .for_each(|m| *m = Measures::default());
                 self.seen_period = Some(period);
             }
             Some(_) => {}
         }
         if self.tracking {
             self.current_period.add(r);
+            self.current_period_layers[slot].add(r);
         }
     }
 }

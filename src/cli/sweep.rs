@@ -45,6 +45,20 @@ pub struct StudyArgs {
     /// One run at a time (default: all cores).
     #[arg(long)]
     pub serial: bool,
+    /// Bit profile for the runs (default: the base scenario's `bit.profile`).
+    #[arg(long)]
+    pub profile: Option<StudyProfile>,
+}
+
+/// The bit profiles `--profile` offers (`bit.profile` 0, 1, 2).
+#[derive(ValueEnum, Clone, Copy, Debug)]
+pub enum StudyProfile {
+    /// Flat: the whole blade crosses a layer boundary at once.
+    Flat,
+    /// Cone `f = rho`.
+    Cone,
+    /// Parabola `f = rho^2`.
+    Parabola,
 }
 
 fn base(path: &Option<PathBuf>) -> Result<Scenario, crate::Error> {
@@ -76,7 +90,10 @@ pub fn run_sweep(args: SweepArgs) -> Result<String, crate::Error> {
 
 /// Runs `drillsim study`.
 pub fn run_study(args: StudyArgs) -> Result<String, crate::Error> {
-    let sc = base(&args.scenario)?;
+    let mut sc = base(&args.scenario)?;
+    if let Some(profile) = args.profile {
+        sc.params.bit.profile = profile as i32;
+    }
     let (dir, name) = match args.name {
         StudyName::Deviated => ("out/study-deviated", "deviated"),
         StudyName::Interbedded => ("out/study-interbedded", "interbedded"),

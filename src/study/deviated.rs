@@ -1,10 +1,13 @@
 //! `drillsim study deviated`: paper 001 Figs. 9-10. BM against DR at inclinations 45 and
 //! 0 degrees, hookload 370 to 440 kN, 80 rpm: settled average ROP and drilling efficiency
-//! against the applied weight `W_0 = W_s - H_0`.
+//! against the applied weight `W_0 = W_s - H_0`. Runs flagged as bit bounce are marked,
+//! not ranked.
 
 use super::plot::{line_chart, Series};
 use super::settle::{settle, Settled};
-use super::{count_above, count_rising, csv, io, markdown_table, run_cases};
+use super::{
+    count_above, count_rising, io, is_bounce, markdown_table, run_cases, write_csv_with_units,
+};
 use crate::error::Error;
 use crate::scenario::Scenario;
 use std::path::Path;
@@ -62,20 +65,23 @@ pub fn run(base: &Scenario, out: &Path, serial: bool) -> Result<String, Error> {
         let sim = c.scenario(base).build().expect("validated");
         sim.model().weight_upper + sim.model().weight_lower - c.hookload
     };
-    let header = [
-        "model",
-        "inclination_deg",
-        "hookload_kN",
-        "applied_weight_kN",
-        "avg_rop_m_per_h",
-        "efficiency",
-        "cutting_force_ratio",
-        "stick_fraction",
-        "off_bottom_fraction",
-        "severity",
-        "window_s",
-        "window_change",
-        "converged",
+    let columns = [
+        ("model", ""),
+        ("inclination", "rad"),
+        ("hookload", "N"),
+        ("applied_weight", "N"),
+        ("avg_rop", "m/s"),
+        ("efficiency", ""),
+        ("cutting_force_ratio", ""),
+        ("mse", "Pa"),
+        ("stick_fraction", ""),
+        ("off_bottom_fraction", ""),
+        ("doc_limited_fraction", ""),
+        ("severity", ""),
+        ("bounce", ""),
+        ("window", "s"),
+        ("window_change", ""),
+        ("converged", ""),
     ];
     let rows: Vec<Vec<String>> = cases
         .iter()
@@ -84,31 +90,37 @@ pub fn run(base: &Scenario, out: &Path, serial: bool) -> Result<String, Error> {
             let s = &r.summary;
             vec![
                 if c.regulator { "DR" } else { "BM" }.to_string(),
-                format!("{}", c.inclination),
-                format!("{:.0}", c.hookload * 1e-3),
-                format!("{:.1}", applied(c) * 1e-3),
-                format!("{:.3}", s.avg_rop * 3600.0),
+                format!("{:.6}", c.inclination.to_radians()),
+                format!("{:.0}", c.hookload),
+                format!("{:.0}", applied(c)),
+                format!("{:.5e}", s.avg_rop),
                 format!("{:.4}", s.efficiency),
                 format!("{:.4}", s.cutting_force_ratio),
+                format!("{:.4e}", s.mse.unwrap_or(f64::NAN)),
                 format!("{:.3}", s.stick_fraction),
                 format!("{:.3}", s.off_bottom_fraction),
+                format!("{:.4}", s.doc_limited_fraction),
                 format!("{:.3}", s.severity),
+                is_bounce(s).to_string(),
                 format!("{:.0}", r.window),
                 format!("{:.2e}", r.change),
                 format!("{}", r.converged),
             ]
         })
         .collect();
-    std::fs::write(out.join("deviated.csv"), csv(&header, &rows)).map_err(|e| io(out, e))?;
+    write_csv_with_units(&out.join("deviated.csv"), &columns, &rows)?;
+    let header: Vec<&str> = columns.iter().map(|c| c.0).collect();
 
-    let pick = |reg: bool, inc: f64, f: &dyn Fn(&Settled) -> f64| -> Vec<(f64, f64)> {
-        cases
-            .iter()
-            .zip(&results)
-            .filter(|(c, _)| c.regulator == reg && c.inclination == inc)
-            .map(|(c, r)| (applied(c) * 1e-3, f(r)))
-            .collect()
-    };
+    let pick_flagged =
+        |reg: bool, inc: f64, f: &dyn Fn(&Settled) -> f64| -> (Vec<(f64, f64)>, Vec<bool>) {
+            cases
+                .iter()
+                .zip(&results)
+                .filter(|(c, _)| c.regulator == reg && c.inclination == inc)
+                .map(|(c, r)| ((applied(c) * 1e-3, f(r)), is_bounce(&r.summary)))
+                .unzip()
+        };
+    let pick = |reg: bool, inc: f64, f: &dyn Fn(&Settled) -> f64| pick_flagged(reg, inc, f).0;
     let rop = |r: &Settled| r.summary.avg_rop * 3600.0;
     let eff = |r: &Settled| r.summary.efficiency;
     for (name, f, label) in [
@@ -122,17 +134,19 @@ pub fn run(base: &Scenario, out: &Path, serial: bool) -> Result<String, Error> {
         let mut series = Vec::new();
         for (k, inc) in INCLINATIONS.iter().enumerate() {
             for reg in [false, true] {
+                let (points, flagged) = pick_flagged(reg, *inc, f);
                 series.push(Series {
                     label: format!("{} {inc} deg", if reg { "DR" } else { "BM" }),
-                    points: pick(reg, *inc, f),
+                    points,
                     colour: k,
                     dashed: reg,
+                    flagged,
                 });
             }
         }
         line_chart(
             &out.join(name),
-            &format!("Deviated well, 80 rpm: {label}"),
+            &format!("Deviated well, 80 rpm: {label} (x: bit bounce)"),
             "applied weight W_0 (kN)",
             label,
             &series,
@@ -146,22 +160,34 @@ pub fn run(base: &Scenario, out: &Path, serial: bool) -> Result<String, Error> {
             pick(reg, inc, f).iter().map(|p| p.1).collect::<Vec<_>>()
         };
         let stick: Vec<f64> = col(false, &|r: &Settled| r.summary.stick_fraction);
+        let bounces = |reg: bool| {
+            col(reg, &|r: &Settled| is_bounce(&r.summary) as u8 as f64)
+                .iter()
+                .filter(|&&b| b > 0.0)
+                .count()
+        };
         trends.push_str(&format!(
-            "- {inc} deg: DR above BM in average ROP at {}, in efficiency at {}; ROP rising with W_0: BM {}, DR {}; BM sticks (stick fraction > 0) at {} hookloads.\n",
+            "- {inc} deg: DR above BM in average ROP at {}, in efficiency at {}; ROP rising with W_0: BM {}, DR {}; BM sticks (stick fraction > 0) at {} hookloads; bit bounce (off bottom more than {} % of the time) at {} hookloads for BM, {} for DR.\n",
             count_above(&col(true, &rop), &col(false, &rop), "hookloads"),
             count_above(&col(true, &eff), &col(false, &eff), "hookloads"),
             count_rising(&col(false, &rop).iter().rev().copied().collect::<Vec<_>>()),
             count_rising(&col(true, &rop).iter().rev().copied().collect::<Vec<_>>()),
             stick.iter().filter(|&&s| s > 0.0).count(),
+            100.0 * super::BOUNCE_OFF_BOTTOM,
+            bounces(false),
+            bounces(true),
         ));
     }
     let unconverged = results.iter().filter(|r| !r.converged).count();
     let report = format!(
         "# Deviated-well study (paper 001, Figs. 9-10)\n\n\
+         Paper 001: *Performance Analysis of a Downhole Regulator on Rate-Of-Penetration and Drilling Efficiency: An Autonomous Load Management at Bit*.\n\n\
          Written by `drillsim study deviated` on this machine; every number below comes from that run.\n\n\
          - Base scenario: {}; the study sets the model, the inclination, the formation and the hookload itself.\n\
          - {} runs ({} cores), wall time {wall:.1} s.\n\
-         - Each run starts on the stationary state, drops a {:.0} s transient, then averages over a window that doubles from 60 s (up to 960 s) until doubling it changes average ROP, efficiency and cutting force ratio by less than 1 %: {} of {} runs converged{}.\n\n\
+         - Each run starts on the stationary state, drops a {:.0} s transient, then averages over a window that doubles from 60 s (up to 960 s) until doubling it changes average ROP, efficiency and cutting force ratio by less than 1 %: {} of {} runs converged{}.\n\
+         - `bounce` flags runs off bottom more than {} % of the time: their efficiency and MSE describe bit bounce, not better drilling; the figures mark them with a cross.\n\
+         - Values in SI units; `deviated.units.json` gives each column's unit.\n\n\
          ## Trends\n\n{trends}\n\
          ## Figures\n\n![average ROP](deviated_rop.png)\n\n![efficiency](deviated_efficiency.png)\n\n\
          ## Table (`deviated.csv`)\n\n{}",
@@ -172,6 +198,7 @@ pub fn run(base: &Scenario, out: &Path, serial: bool) -> Result<String, Error> {
         results.len() - unconverged,
         results.len(),
         if unconverged > 0 { " (the others are reported with their last window change)" } else { "" },
+        100.0 * super::BOUNCE_OFF_BOTTOM,
         markdown_table(&header, &rows),
     );
     std::fs::write(out.join("report.md"), &report).map_err(|e| io(out, e))?;

@@ -98,6 +98,34 @@ pub fn count_rising(v: &[f64]) -> String {
     format!("{k} of {} steps up", v.len().saturating_sub(1))
 }
 
+/// Off-bottom time fraction above which a run is reported as bit bounce, -.
+pub const BOUNCE_OFF_BOTTOM: f64 = 0.01;
+
+/// Whether a run's measures are those of bit bounce (off bottom more than
+/// [`BOUNCE_OFF_BOTTOM`] of the time): its efficiency and MSE describe bouncing, not
+/// better drilling.
+pub fn is_bounce(s: &crate::measures::Summary) -> bool {
+    s.off_bottom_fraction > BOUNCE_OFF_BOTTOM
+}
+
+/// Writes the CSV at `path` and its units sidecar `<stem>.units.json` (`{column: unit}`,
+/// SI, an empty unit for a dimensionless or non-numeric column).
+pub fn write_csv_with_units(
+    path: &std::path::Path,
+    columns: &[(&str, &str)],
+    rows: &[Vec<String>],
+) -> Result<(), Error> {
+    let header: Vec<&str> = columns.iter().map(|c| c.0).collect();
+    std::fs::write(path, csv(&header, rows)).map_err(|e| io(path, e))?;
+    let units: serde_json::Map<String, serde_json::Value> = columns
+        .iter()
+        .map(|(c, u)| (c.to_string(), serde_json::Value::from(*u)))
+        .collect();
+    let sidecar = path.with_extension("units.json");
+    let text = serde_json::to_string_pretty(&units).expect("plain data") + "\n";
+    std::fs::write(&sidecar, text).map_err(|e| io(&sidecar, e))
+}
+
 pub(crate) fn io(path: &std::path::Path, e: impl std::fmt::Display) -> Error {
     Error::Io {
         path: path.display().to_string(),
@@ -125,8 +153,8 @@ pub fn base_description(base: &crate::scenario::Scenario) -> String {
         })
         .collect();
     if changed.is_empty() {
-        "the defaults of MODEL.md 9".to_string()
+        "the defaults".to_string()
     } else {
-        format!("the defaults of MODEL.md 9 except {}", changed.join(", "))
+        format!("the defaults except {}", changed.join(", "))
     }
 }

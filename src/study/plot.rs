@@ -1,5 +1,6 @@
 //! Figures in the papers' style, written as PNG and SVG: line charts (BM solid, DR dashed,
-//! one colour per group) and a time series over shaded layers (soft green, hard red).
+//! one colour per group, a cross over the points of runs flagged as bit bounce) and time
+//! series over shaded layers (soft green, hard red), one panel per quantity.
 
 use plotters::coord::Shift;
 use plotters::prelude::*;
@@ -16,6 +17,8 @@ pub struct Series {
     pub colour: usize,
     /// Dashed (DR) or solid (BM).
     pub dashed: bool,
+    /// Points to mark with a cross (bit bounce), by index into `points`; may be empty.
+    pub flagged: Vec<bool>,
 }
 
 /// Line colours: red and blue first, as in paper 001's Figs. 12-15.
@@ -89,6 +92,15 @@ where
         chart
             .draw_series(s.points.iter().map(|&p| Circle::new(p, 3, colour.filled())))
             .map_err(e)?;
+        chart
+            .draw_series(
+                s.points
+                    .iter()
+                    .zip(&s.flagged)
+                    .filter(|(_, &f)| f)
+                    .map(|(&p, _)| Cross::new(p, 8, BLACK.stroke_width(2))),
+            )
+            .map_err(e)?;
     }
     chart
         .configure_series_labels()
@@ -129,6 +141,25 @@ pub fn line_chart(
 fn draw_layers<DB: DrawingBackend>(
     root: DrawingArea<DB, Shift>,
     title: &str,
+    panels: &[(&str, &[f64])],
+    t: &[f64],
+    layer: &[i32],
+) -> Result<(), String>
+where
+    DB::ErrorType: 'static,
+{
+    let e = |e: DrawingAreaErrorKind<DB::ErrorType>| e.to_string();
+    root.fill(&WHITE).map_err(e)?;
+    let root = root.titled(title, ("sans-serif", 22)).map_err(e)?;
+    let areas = root.split_evenly((panels.len().max(1), 1));
+    for (area, &(y_label, y)) in areas.into_iter().zip(panels) {
+        draw_layer_panel(area, y_label, t, y, layer)?;
+    }
+    root.present().map_err(e)
+}
+
+fn draw_layer_panel<DB: DrawingBackend>(
+    root: DrawingArea<DB, Shift>,
     y_label: &str,
     t: &[f64],
     y: &[f64],
@@ -138,14 +169,12 @@ where
     DB::ErrorType: 'static,
 {
     let e = |e: DrawingAreaErrorKind<DB::ErrorType>| e.to_string();
-    root.fill(&WHITE).map_err(e)?;
     let (x0, x1) = (
         t.first().copied().unwrap_or(0.0),
         t.last().copied().unwrap_or(1.0),
     );
     let (y0, y1) = range(y.iter().copied());
     let mut chart = ChartBuilder::on(&root)
-        .caption(title, ("sans-serif", 22))
         .margin(12)
         .x_label_area_size(45)
         .y_label_area_size(70)
@@ -191,35 +220,33 @@ where
             BLACK.stroke_width(1),
         ))
         .map_err(e)?;
-    root.present().map_err(e)
+    Ok(())
 }
 
-/// Writes `stem.png` and `stem.svg`: `y(t)` over the layers drilled (soft green, hard red,
-/// a black line where the bit tip enters the next layer).
+/// Writes `stem.png` and `stem.svg`: one panel per `(y label, y(t))` over the layers drilled
+/// (soft green, hard red, a black line where the bit tip enters the next layer).
 pub fn layered_time_series(
     stem: &Path,
     title: &str,
-    y_label: &str,
+    panels: &[(&str, &[f64])],
     t: &[f64],
-    y: &[f64],
     layer: &[i32],
 ) -> Result<(), String> {
     let png = stem.with_extension("png");
     let svg = stem.with_extension("svg");
+    let size = (1200, 120 + 380 * panels.len() as u32);
     draw_layers(
-        BitMapBackend::new(&png, (1200, 500)).into_drawing_area(),
+        BitMapBackend::new(&png, size).into_drawing_area(),
         title,
-        y_label,
+        panels,
         t,
-        y,
         layer,
     )?;
     draw_layers(
-        SVGBackend::new(&svg, (1200, 500)).into_drawing_area(),
+        SVGBackend::new(&svg, size).into_drawing_area(),
         title,
-        y_label,
+        panels,
         t,
-        y,
         layer,
     )
 }

@@ -16,7 +16,8 @@ pub const CONVERGED: f64 = 0.01;
 pub struct Settled {
     /// Measures over the final (longest) window.
     pub summary: Summary,
-    /// Per-layer measures over the same window `(layer index, measures)`.
+    /// Per-layer measures over the same window `(layer index, measures)`: over the same
+    /// whole layer repetitions for a repeating formation.
     pub layers: Vec<(i32, Summary)>,
     /// Largest relative change of the measures when the window last doubled.
     pub change: f64,
@@ -56,11 +57,14 @@ pub fn settle(
     let periodic = crate::model::Formation::from_params(&scenario.params)?.repeats();
     let snapshot = |sim: &crate::sim::Simulation| {
         let w = sim.window().expect("window set");
-        let layers = w.layer_summaries(a);
-        let s = if periodic {
-            w.whole_periods.summary(a)
+        // Whole layer pairs: the layers' measures over the same pairs as the average.
+        let (s, layers) = if periodic {
+            (
+                w.whole_periods.summary(a),
+                w.whole_period_layer_summaries(a),
+            )
         } else {
-            w.total.summary(a)
+            (w.total.summary(a), w.layer_summaries(a))
         };
         (s, layers)
     };
