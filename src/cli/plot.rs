@@ -389,6 +389,7 @@ pub fn plot_sweep(csv: &Path, args: &PlotArgs) -> Result<Vec<PathBuf>, Error> {
                     points,
                     colour: k,
                     dashed: false,
+                    flagged: Vec::new(),
                 }
             })
             .collect();

@@ -168,12 +168,14 @@ pub fn run_tools(
                     points: rop,
                     colour: 0,
                     dashed: false,
+                    flagged: Vec::new(),
                 },
                 Series {
                     label: "efficiency".into(),
                     points: eff,
                     colour: 1,
                     dashed: true,
+                    flagged: Vec::new(),
                 },
             ],
         )
