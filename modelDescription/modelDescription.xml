@@ -2,10 +2,14 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="DrillString"
-  guid="{a6c77ab9-390d-b912-c13f-ba1418f19f8d}"
+  guid="{9ed44ec4-ba6b-978f-94ca-66e9bcec64f2}"
   description="Lumped axial-torsional drill-string dynamics: benchmark (BM) and downhole-regulator (DR) models"
+  author="The drillsim authors"
   version="0.1.0"
-  generationTool="drillsim 0.1.0">
+  license="MIT OR Apache-2.0"
+  generationTool="drillsim 0.1.0"
+  generationDateAndTime="2026-12-14T00:00:00Z"
+  variableNamingConvention="structured">
   <CoSimulation
     modelIdentifier="DrillString"
     canHandleVariableCommunicationStepSize="true"
@@ -75,6 +79,16 @@
       <BaseUnit s="1"/>
     </Unit>
   </UnitDefinitions>
+  <TypeDefinitions>
+    <SimpleType name="BitProfile">
+      <Enumeration>
+        <Item name="flat" value="0" description="Flat bit face"/>
+        <Item name="cone" value="1" description="Conical bit face of height bit.height"/>
+        <Item name="parabola" value="2" description="Parabolic bit face of height bit.height"/>
+        <Item name="table" value="3" description="The tabulated profile bit.profile_table"/>
+      </Enumeration>
+    </SimpleType>
+  </TypeDefinitions>
   <LogCategories>
     <Category name="logEvents" description="Stick, slip, lift-off, touch-down and layer entry of the bit"/>
     <Category name="logStatusError" description="Rejected calls and failed steps (on unless switched off)"/>
@@ -84,11 +98,11 @@
   <ModelVariables>
     <!-- 1 -->
     <ScalarVariable name="hookload" valueReference="0" description="Hook load H_0" causality="input" variability="continuous">
-      <Real unit="N" displayUnit="kN" start="420000.0"/>
+      <Real unit="N" displayUnit="kN" min="0.0" max="100000000.0" start="420000.0"/>
     </ScalarVariable>
     <!-- 2 -->
     <ScalarVariable name="topdrive.speed" valueReference="1" description="Top-drive angular velocity Omega_0" causality="input" variability="continuous">
-      <Real unit="rad/s" displayUnit="rpm" start="8.377580409572781"/>
+      <Real unit="rad/s" displayUnit="rpm" min="-100.0" max="100.0" start="8.377580409572781"/>
     </ScalarVariable>
     <!-- 3 -->
     <ScalarVariable name="regulator.enabled" valueReference="100" description="true: downhole-regulator (DR) model; false: benchmark model (BM), regulator locked" causality="parameter" variability="fixed" initial="exact">
@@ -96,103 +110,103 @@
     </ScalarVariable>
     <!-- 4 -->
     <ScalarVariable name="string.M_a" valueReference="101" description="Mass above the regulator" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" start="62090.0"/>
+      <Real unit="kg" min="0.0" start="62090.0"/>
     </ScalarVariable>
     <!-- 5 -->
     <ScalarVariable name="string.M_b" valueReference="102" description="Mass below the regulator" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" start="4497.0"/>
+      <Real unit="kg" min="0.0" start="4497.0"/>
     </ScalarVariable>
     <!-- 6 -->
     <ScalarVariable name="string.I_a" valueReference="103" description="Inertia above the regulator" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg.m2" start="124.2"/>
+      <Real unit="kg.m2" min="0.0" start="124.2"/>
     </ScalarVariable>
     <!-- 7 -->
     <ScalarVariable name="string.I_b" valueReference="104" description="Inertia below the regulator" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg.m2" start="19.4"/>
+      <Real unit="kg.m2" min="0.0" start="19.4"/>
     </ScalarVariable>
     <!-- 8 -->
     <ScalarVariable name="string.C_p" valueReference="105" description="Pipe torsional stiffness" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.m/rad" start="628.3"/>
+      <Real unit="N.m/rad" min="0.0" start="628.3"/>
     </ScalarVariable>
     <!-- 9 -->
     <ScalarVariable name="string.D_a" valueReference="106" description="Axial damping" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.s/m" start="1200000.0"/>
+      <Real unit="N.s/m" min="0.0" start="1200000.0"/>
     </ScalarVariable>
     <!-- 10 -->
     <ScalarVariable name="string.D_ta" valueReference="107" description="Torsional damping above the regulator" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.m.s/rad" start="50.0"/>
+      <Real unit="N.m.s/rad" min="0.0" start="50.0"/>
     </ScalarVariable>
     <!-- 11 -->
     <ScalarVariable name="string.D_tb" valueReference="108" description="Torsional damping below the regulator" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.m.s/rad" start="10.0"/>
+      <Real unit="N.m.s/rad" min="0.0" start="10.0"/>
     </ScalarVariable>
     <!-- 12 -->
-    <ScalarVariable name="mud.density" valueReference="109" description="Drilling mud density" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg/m3" start="1200.0"/>
+    <ScalarVariable name="mud.density" valueReference="109" description="Drilling mud density (below string.steel_density)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg/m3" min="0.0" start="1200.0"/>
     </ScalarVariable>
     <!-- 13 -->
     <ScalarVariable name="string.steel_density" valueReference="110" description="Steel density" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg/m3" start="7850.0"/>
+      <Real unit="kg/m3" min="0.0" start="7850.0"/>
     </ScalarVariable>
     <!-- 14 -->
     <ScalarVariable name="regulator.lead" valueReference="111" description="Helical spline lead h_b (per turn)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="1.0"/>
+      <Real unit="m" min="0.0" start="1.0"/>
     </ScalarVariable>
     <!-- 15 -->
     <ScalarVariable name="regulator.K" valueReference="112" description="Regulator spring stiffness K_b" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N/m" start="1000000.0"/>
+      <Real unit="N/m" min="0.0" start="1000000.0"/>
     </ScalarVariable>
     <!-- 16 -->
     <ScalarVariable name="regulator.F_pre" valueReference="113" description="Regulator spring preload" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N" displayUnit="kN" start="150000.0"/>
+      <Real unit="N" displayUnit="kN" min="0.0" start="150000.0"/>
     </ScalarVariable>
     <!-- 17 -->
     <ScalarVariable name="regulator.D" valueReference="114" description="Regulator damper D_b" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.s/m" start="50000.0"/>
+      <Real unit="N.s/m" min="0.0" start="50000.0"/>
     </ScalarVariable>
     <!-- 18 -->
     <ScalarVariable name="regulator.stroke" valueReference="115" description="Regulator stroke c_max" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" start="0.15"/>
+      <Real unit="m" displayUnit="mm" min="0.0" start="0.15"/>
     </ScalarVariable>
     <!-- 19 -->
     <ScalarVariable name="bit.radius" valueReference="116" description="Bit radius a" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" start="0.1111"/>
+      <Real unit="m" displayUnit="mm" min="0.0" start="0.1111"/>
     </ScalarVariable>
     <!-- 20 -->
     <ScalarVariable name="bit.blades" valueReference="117" description="Number of blades n" causality="parameter" variability="fixed" initial="exact">
-      <Integer start="4"/>
+      <Integer min="1" start="4"/>
     </ScalarVariable>
     <!-- 21 -->
     <ScalarVariable name="bit.zeta" valueReference="118" description="Inclination of the cutting force zeta" causality="parameter" variability="fixed" initial="exact">
-      <Real start="0.7"/>
+      <Real min="0.0" start="0.7"/>
     </ScalarVariable>
     <!-- 22 -->
     <ScalarVariable name="bit.xi" valueReference="119" description="Orientation of the wear-flat contact force xi" causality="parameter" variability="fixed" initial="exact">
-      <Real start="1.0"/>
+      <Real min="0.0" start="1.0"/>
     </ScalarVariable>
     <!-- 23 -->
     <ScalarVariable name="bit.wearflat" valueReference="120" description="Wear-flat length l" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" start="0.0006"/>
+      <Real unit="m" displayUnit="mm" min="0.0" start="0.0006"/>
     </ScalarVariable>
     <!-- 24 -->
     <ScalarVariable name="bit.height" valueReference="121" description="Bit profile height b" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" start="0.222"/>
+      <Real unit="m" displayUnit="mm" min="0.0" start="0.222"/>
     </ScalarVariable>
     <!-- 25 -->
     <ScalarVariable name="bit.profile" valueReference="122" description="Bit profile: 0 flat, 1 cone, 2 parabola, 3 table (bit.profile_table)" causality="parameter" variability="fixed" initial="exact">
-      <Integer start="1"/>
+      <Enumeration declaredType="BitProfile" start="1"/>
     </ScalarVariable>
     <!-- 26 -->
     <ScalarVariable name="rock.epsilon" valueReference="123" description="Intrinsic specific energy of homogeneous rock" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="Pa" displayUnit="MPa" start="150000000.0"/>
+      <Real unit="Pa" displayUnit="MPa" min="0.0" start="150000000.0"/>
     </ScalarVariable>
     <!-- 27 -->
     <ScalarVariable name="rock.sigma" valueReference="124" description="Wear-flat contact pressure of homogeneous rock" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="Pa" displayUnit="MPa" start="150000000.0"/>
+      <Real unit="Pa" displayUnit="MPa" min="0.0" start="150000000.0"/>
     </ScalarVariable>
     <!-- 28 -->
     <ScalarVariable name="rock.mu" valueReference="125" description="Wear-flat friction coefficient of homogeneous rock" causality="parameter" variability="fixed" initial="exact">
-      <Real start="0.75"/>
+      <Real min="0.0" start="0.75"/>
     </ScalarVariable>
     <!-- 29 -->
     <ScalarVariable name="formation" valueReference="126" description="Layered formation as JSON (empty: homogeneous rock.*)" causality="parameter" variability="fixed" initial="exact">
@@ -200,39 +214,39 @@
     </ScalarVariable>
     <!-- 30 -->
     <ScalarVariable name="well.inclination" valueReference="127" description="Well inclination Theta" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" displayUnit="deg" start="0.0"/>
+      <Real unit="rad" displayUnit="deg" min="0.0" max="1.5707963267948966" start="0.0"/>
     </ScalarVariable>
     <!-- 31 -->
     <ScalarVariable name="well.delta" valueReference="128" description="Share Delta of the normal force on the upper stabilizer" causality="parameter" variability="fixed" initial="exact">
-      <Real start="0.5"/>
+      <Real min="0.0" max="1.0" start="0.5"/>
     </ScalarVariable>
     <!-- 32 -->
     <ScalarVariable name="well.mu_w" valueReference="129" description="Stabilizer-wall friction coefficient" causality="parameter" variability="fixed" initial="exact">
-      <Real start="0.25"/>
+      <Real min="0.0" start="0.25"/>
     </ScalarVariable>
     <!-- 33 -->
     <ScalarVariable name="well.stabilizer_radius" valueReference="130" description="Stabilizer radius r_s" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" start="0.108"/>
+      <Real unit="m" displayUnit="mm" min="0.0" start="0.108"/>
     </ScalarVariable>
     <!-- 34 -->
     <ScalarVariable name="well.M_ds" valueReference="131" description="Mass of the inclined string section" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" start="20000.0"/>
+      <Real unit="kg" min="0.0" start="20000.0"/>
     </ScalarVariable>
     <!-- 35 -->
     <ScalarVariable name="solver.step" valueReference="132" description="Internal time step" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" start="0.0001"/>
+      <Real unit="s" min="1e-9" max="0.01" start="0.0001"/>
     </ScalarVariable>
     <!-- 36 -->
     <ScalarVariable name="solver.surface_cells" valueReference="133" description="Cells of the bottom-hole surface on one blade sector" causality="parameter" variability="fixed" initial="exact">
-      <Integer start="4096"/>
+      <Integer min="16" max="1048576" start="4096"/>
     </ScalarVariable>
     <!-- 37 -->
     <ScalarVariable name="solver.tolerance" valueReference="134" description="Relative tolerance of the prox Gauss-Seidel iteration" causality="parameter" variability="fixed" initial="exact">
-      <Real start="1e-13"/>
+      <Real min="0.0" start="1e-13"/>
     </ScalarVariable>
     <!-- 38 -->
     <ScalarVariable name="solver.max_iterations" valueReference="135" description="Cap on Gauss-Seidel sweeps per step" causality="parameter" variability="fixed" initial="exact">
-      <Integer start="200"/>
+      <Integer min="1" start="200"/>
     </ScalarVariable>
     <!-- 39 -->
     <ScalarVariable name="bit.profile_table" valueReference="136" description="Bit profile as JSON [[rho, f], ...] from [0, 0] to [1, 1], used when bit.profile = 3" causality="parameter" variability="fixed" initial="exact">

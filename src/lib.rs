@@ -13,8 +13,11 @@
 //! uses nothing of ours.
 
 #![warn(missing_docs)]
+// Only the FMI adapters (`fmi`, `fmi3`) may use unsafe code; each allows it where needed.
+#![deny(unsafe_code)]
 
 pub mod cli;
+pub mod cosim;
 pub mod energy;
 pub mod error;
 pub mod fmi;

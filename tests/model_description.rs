@@ -57,3 +57,63 @@ fn document_matches_the_variable_table() {
         assert!(doc.contains(&format!("<Category name=\"{cat}\"")));
     }
 }
+
+/// The ranges of the table reach the document (`min`/`max` on each variable's type
+/// element), `bit.profile` is an Enumeration with its items, and the header attributes the
+/// issue asks for are there.
+#[test]
+fn ranges_enumerations_and_header_attributes_come_from_the_table() {
+    let doc = xml::model_description();
+    for attr in [
+        "variableNamingConvention=\"structured\"",
+        "author=\"",
+        "license=\"",
+        "generationDateAndTime=\"",
+    ] {
+        assert!(doc.contains(attr), "missing {attr}");
+    }
+    let element = |name: &str| {
+        let at = doc
+            .find(&format!("name=\"{name}\" valueReference="))
+            .unwrap();
+        let rest = &doc[at..];
+        let open = rest.find("\n      <").unwrap();
+        rest[open..rest.find("/>").unwrap()].to_string()
+    };
+    let mut with_range = 0;
+    for v in VARIABLES {
+        let e = element(v.name);
+        if v.enumeration.is_some() {
+            assert!(e.contains("<Enumeration declaredType="), "{}: {e}", v.name);
+            continue;
+        }
+        if let Some(b) = v.range.min {
+            let text = format!(" min=\"");
+            let at = e
+                .find(&text)
+                .unwrap_or_else(|| panic!("{}: no min in {e}", v.name));
+            let value: f64 = e[at + text.len()..]
+                .split('"')
+                .next()
+                .unwrap()
+                .parse()
+                .unwrap();
+            assert_eq!(value, b.value, "{}", v.name);
+            with_range += 1;
+        }
+        if let Some(b) = v.range.max {
+            let at = e
+                .find(" max=\"")
+                .unwrap_or_else(|| panic!("{}: no max", v.name));
+            let value: f64 = e[at + 6..].split('"').next().unwrap().parse().unwrap();
+            assert_eq!(value, b.value, "{}", v.name);
+        }
+    }
+    assert!(with_range > 30, "only {with_range} variables with a min");
+    for item in drillsim::variables::BIT_PROFILES {
+        assert!(doc.contains(&format!(
+            "<Item name=\"{}\" value=\"{}\"",
+            item.name, item.value
+        )));
+    }
+}

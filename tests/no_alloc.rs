@@ -4,6 +4,7 @@
 //! case, `Simulation::advance_to` over several communication intervals, and `fmi2DoStep`.
 
 mod common;
+mod fmi_driver;
 use common::*;
 use drillsim::{InputSignal, Simulation};
 use std::alloc::{GlobalAlloc, Layout, System};
@@ -141,25 +142,8 @@ fn advance_to_over_several_communication_intervals_allocates_nothing() {
 fn fmi2_do_step_without_a_logger_allocates_nothing() {
     use drillsim::fmi::types::*;
     use drillsim::fmi::*;
-    let cb = fmi2CallbackFunctions {
-        logger: None,
-        allocateMemory: None,
-        freeMemory: None,
-        stepFinished: None,
-        componentEnvironment: std::ptr::null_mut(),
-    };
-    let guid = std::ffi::CString::new(xml::guid()).unwrap();
     unsafe {
-        let c = fmi2Instantiate(
-            c"a".as_ptr(),
-            fmi2CoSimulation,
-            guid.as_ptr(),
-            std::ptr::null(),
-            &cb,
-            fmi2False,
-            fmi2False,
-        );
-        assert!(!c.is_null());
+        let c = fmi_driver::instantiate(c"a", None);
         assert_eq!(fmi2EnterInitializationMode(c), fmi2OK);
         assert_eq!(fmi2ExitInitializationMode(c), fmi2OK);
         assert_eq!(fmi2DoStep(c, 0.0, 0.01, fmi2True), fmi2OK);

@@ -11,8 +11,8 @@ use drillsim::fmi::*;
 use drillsim::scenario::Scenario;
 use drillsim::variables::{Access, Causality, VARIABLES};
 use drillsim::Error;
-use fmi_driver::{logger, Env};
-use std::ffi::{c_void, CString};
+use fmi_driver::{instantiate, Env};
+use std::ffi::CString;
 
 /// A clearly invalid value of one parameter, and the settings it needs (e.g. a profile
 /// table only counts with `bit.profile` = 3).
@@ -113,25 +113,8 @@ fn every_parameter_has_invalid_values_to_try() {
 /// profile table) and returns (status of the set, status of the exit, last error message).
 fn through_fmi(vr: u32, name: &str, bad: Bad) -> (fmi2Status, fmi2Status, String, u64) {
     let env = Box::<Env>::default();
-    let cb = fmi2CallbackFunctions {
-        logger: logger(),
-        allocateMemory: None,
-        freeMemory: None,
-        stepFinished: None,
-        componentEnvironment: &*env as *const Env as *mut c_void,
-    };
-    let guid = CString::new(xml::guid()).unwrap();
     unsafe {
-        let c = fmi2Instantiate(
-            c"ranges".as_ptr(),
-            fmi2CoSimulation,
-            guid.as_ptr(),
-            std::ptr::null(),
-            &cb,
-            fmi2False,
-            fmi2False,
-        );
-        assert!(!c.is_null());
+        let c = instantiate(c"ranges", Some(&env));
         assert_eq!(fmi2EnterInitializationMode(c), fmi2OK);
         if name == "bit.profile_table" {
             let (p, three) = (122u32, 3);

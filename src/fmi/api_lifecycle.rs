@@ -1,7 +1,7 @@
 //! The exported FMI functions of an instance's life: platform and version, debug
 //! logging, instantiate and free, setup, initialization, terminate and reset.
 
-#![allow(non_snake_case)]
+#![allow(non_snake_case, unsafe_code)]
 
 use super::*;
 
@@ -47,8 +47,8 @@ pub unsafe extern "C" fn fmi2SetDebugLogging(
         let mut chosen = Vec::with_capacity(names.len());
         for &name in names {
             let name = text(name);
-            match Category::ALL.iter().find(|c| Some(c.name()) == name) {
-                Some(cat) => chosen.push(*cat),
+            match name.and_then(Category::by_name) {
+                Some(cat) => chosen.push(cat),
                 None => {
                     return inst.fail(format_args!(
                         "{F}: unknown log category {name:?} (logEvents, logStatusError, logAll)"
@@ -61,22 +61,6 @@ pub unsafe extern "C" fn fmi2SetDebugLogging(
         }
         Ok(())
     })
-}
-
-/// Logs through the importer's logger before an instance exists.
-unsafe fn log_without_instance(f: &fmi2CallbackFunctions, name: fmi2String, msg: &str) {
-    if let Some(logger) = f.logger {
-        let msg = CString::new(msg.replace('\0', "?")).unwrap_or_default();
-        let name = if name.is_null() { c"".as_ptr() } else { name };
-        logger(
-            f.componentEnvironment,
-            name,
-            fmi2Error,
-            c"logStatusError".as_ptr(),
-            c"%s".as_ptr(),
-            msg.as_ptr(),
-        );
-    }
 }
 
 /// Creates an instance; NULL (with a logged message) for a wrong GUID, Model Exchange,
@@ -100,8 +84,17 @@ pub unsafe extern "C" fn fmi2Instantiate(
             return std::ptr::null_mut();
         }
         let f = &*functions;
+        let sink = match f.logger {
+            Some(cb) => Sink::Fmi2(cb, f.componentEnvironment),
+            None => Sink::None,
+        };
         let fail = |msg: String| {
-            log_without_instance(f, instanceName, &format!("fmi2Instantiate: {msg}"));
+            let mut log = Logger::new(text(instanceName).unwrap_or(""), sink, false);
+            log.log(
+                fmi2Error,
+                Category::StatusError,
+                format_args!("fmi2Instantiate: {msg}"),
+            );
             std::ptr::null_mut()
         };
         let name = match text(instanceName) {
@@ -123,13 +116,7 @@ pub unsafe extern "C" fn fmi2Instantiate(
             }
             None => return fail(format!("fmuGUID is NULL (expected {expected})")),
         }
-        let name = CString::new(name).expect("from a C string");
-        let log = Logger::new(
-            name,
-            f.logger,
-            f.componentEnvironment,
-            loggingOn != fmi2False,
-        );
+        let log = Logger::new(name, sink, loggingOn != fmi2False);
         let mut inst = Box::new(Instance::new(log));
         inst.log
             .log(fmi2OK, Category::All, format_args!("fmi2Instantiate"));
@@ -170,13 +157,8 @@ pub unsafe extern "C" fn fmi2SetupExperiment(
 ) -> fmi2Status {
     let _ = (toleranceDefined, tolerance, stopTimeDefined, stopTime);
     guard(c, "fmi2SetupExperiment", mask::INSTANTIATED, |inst| {
-        if !startTime.is_finite() {
-            return inst.fail(format_args!(
-                "fmi2SetupExperiment: startTime = {startTime} must be finite"
-            ));
-        }
-        inst.start_time = startTime;
-        Ok(())
+        let r = inst.slave.setup_experiment(startTime, None);
+        inst.check("fmi2SetupExperiment", r)
     })
 }
 
@@ -191,8 +173,8 @@ pub unsafe extern "C" fn fmi2EnterInitializationMode(c: fmi2Component) -> fmi2St
         "fmi2EnterInitializationMode",
         mask::INSTANTIATED,
         |inst| {
-            inst.machine = Machine::InitializationMode;
-            Ok(())
+            let r = inst.slave.enter_initialization();
+            inst.check("fmi2EnterInitializationMode", r)
         },
     )
 }
@@ -204,7 +186,8 @@ pub unsafe extern "C" fn fmi2EnterInitializationMode(c: fmi2Component) -> fmi2St
 #[no_mangle]
 pub unsafe extern "C" fn fmi2ExitInitializationMode(c: fmi2Component) -> fmi2Status {
     guard(c, "fmi2ExitInitializationMode", mask::INIT, |inst| {
-        inst.exit_initialization()
+        let r = inst.slave.exit_initialization();
+        inst.check("fmi2ExitInitializationMode", r)
     })
 }
 
@@ -215,8 +198,8 @@ pub unsafe extern "C" fn fmi2ExitInitializationMode(c: fmi2Component) -> fmi2Sta
 #[no_mangle]
 pub unsafe extern "C" fn fmi2Terminate(c: fmi2Component) -> fmi2Status {
     guard(c, "fmi2Terminate", mask::STEP, |inst| {
-        inst.machine = Machine::Terminated;
-        Ok(())
+        let r = inst.slave.terminate();
+        inst.check("fmi2Terminate", r)
     })
 }
 

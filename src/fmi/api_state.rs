@@ -1,6 +1,6 @@
 //! The exported FMU state functions: get, set, free, serialize and deserialize.
 
-#![allow(non_snake_case)]
+#![allow(non_snake_case, unsafe_code)]
 
 use super::*;
 
@@ -20,9 +20,9 @@ pub unsafe extern "C" fn fmi2GetFMUstate(
         }
         let p = *FMUstate as *mut FmuState;
         if p.is_null() {
-            *FMUstate = inst.register_state(FmuState::of(inst)) as fmi2FMUstate;
+            *FMUstate = inst.register_state(FmuState::of(&inst.slave)) as fmi2FMUstate;
         } else if inst.is_registered(p) {
-            (*p).update_from(inst);
+            (*p).update_from(&inst.slave);
         } else {
             return inst.fail(format_args!(
                 "{F}: *FMUstate is not an FMU state of this instance"
@@ -44,7 +44,7 @@ pub unsafe extern "C" fn fmi2SetFMUstate(c: fmi2Component, FMUstate: fmi2FMUstat
         if !inst.is_registered(p) {
             return inst.fail(format_args!("{F}: not an FMU state of this instance"));
         }
-        (*p).restore(inst);
+        (*p).restore(&mut inst.slave);
         Ok(())
     })
 }
@@ -77,10 +77,8 @@ fn serialized(inst: &mut Instance, func: &str, s: fmi2FMUstate) -> FmiResult<Vec
         return inst.fail(format_args!("{func}: not an FMU state of this instance"));
     }
     // SAFETY: registered, so a live FmuState.
-    match unsafe { &*p }.serialize(xml::guid()) {
-        Ok(bytes) => Ok(bytes),
-        Err(e) => inst.fail(format_args!("{func}: {e}")),
-    }
+    let r = unsafe { &*p }.serialize(xml::guid());
+    inst.check(func, r)
 }
 
 /// The size of the serialized FMU state.
@@ -158,10 +156,8 @@ pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
             serializedState as *const u8,
             size,
         )?;
-        let s = match FmuState::deserialize(bytes, xml::guid()) {
-            Ok(s) => s,
-            Err(e) => return inst.fail(format_args!("{F}: {e}")),
-        };
+        let r = FmuState::deserialize(bytes, xml::guid());
+        let s = inst.check(F, r)?;
         let old = *FMUstate as *mut FmuState;
         if inst.is_registered(old) {
             *old = s;

@@ -1,7 +1,7 @@
 //! The exported stepping functions: input derivatives, doStep, and the status queries
 //! (with the functions this FMU does not provide, which log and return fmi2Error).
 
-#![allow(non_snake_case)]
+#![allow(non_snake_case, unsafe_code)]
 
 use super::*;
 
@@ -52,7 +52,8 @@ pub unsafe extern "C" fn fmi2SetRealInputDerivatives(
         let vrs = slice(inst, "fmi2SetRealInputDerivatives", "vr", vr, nvr)?;
         let orders = slice(inst, "fmi2SetRealInputDerivatives", "order", order, nvr)?;
         let values = slice(inst, "fmi2SetRealInputDerivatives", "value", value, nvr)?;
-        inst.set_input_derivatives(vrs, orders, values)
+        let r = inst.slave.set_input_derivatives(vrs, orders, values);
+        inst.check(F, r)
     })
 }
 
@@ -97,7 +98,12 @@ pub unsafe extern "C" fn fmi2DoStep(
                 "fmi2DoStep(t = {currentCommunicationPoint}, h = {communicationStepSize})"
             ),
         );
-        inst.do_step(currentCommunicationPoint, communicationStepSize)
+        let r = inst
+            .slave
+            .do_step(currentCommunicationPoint, communicationStepSize)
+            .map(|_| ());
+        inst.log_events();
+        inst.check("fmi2DoStep", r)
     })
 }
 
@@ -154,7 +160,7 @@ pub unsafe extern "C" fn fmi2GetRealStatus(
         if value.is_null() {
             return inst.fail(format_args!("{F}: value is NULL"));
         }
-        *value = inst.start_time + inst.sim_time();
+        *value = inst.slave.time();
         Ok(())
     })
 }

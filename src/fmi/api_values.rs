@@ -1,22 +1,26 @@
 //! The exported get and set functions by value reference, for every FMI type.
 
-#![allow(non_snake_case)]
+#![allow(non_snake_case, unsafe_code)]
 
 use super::*;
+use crate::cosim::values::Scalar;
+use std::ffi::CString;
 
-/// Shared body of `fmi2GetReal`, `fmi2GetInteger` and `fmi2GetBoolean`.
-unsafe fn get<T>(
+/// Shared body of `fmi2GetReal`, `fmi2GetInteger` and `fmi2GetBoolean`: the slave's
+/// generic get for the table type `S`, converted to the C type `T`.
+unsafe fn get<S: Scalar, T>(
     c: fmi2Component,
     func: &'static str,
     vr: *const fmi2ValueReference,
     nvr: usize,
     value: *mut T,
-    read: fn(&mut Instance, &[u32], &mut [T]) -> FmiResult,
+    convert: fn(S) -> T,
 ) -> fmi2Status {
     guard(c, func, mask::GET, |inst| {
         let vrs = slice(inst, func, "vr", vr, nvr)?;
         let out = slice_mut(inst, func, "value", value, nvr)?;
-        read(inst, vrs, out)
+        let r = inst.slave.get::<S>(vrs, |i, x| out[i] = convert(x));
+        inst.check(func, r)
     })
 }
 
@@ -31,7 +35,7 @@ pub unsafe extern "C" fn fmi2GetReal(
     nvr: usize,
     value: *mut fmi2Real,
 ) -> fmi2Status {
-    get(c, "fmi2GetReal", vr, nvr, value, Instance::get_real)
+    get::<f64, _>(c, "fmi2GetReal", vr, nvr, value, |x| x)
 }
 
 /// Reads Integer parameters and outputs.
@@ -45,7 +49,7 @@ pub unsafe extern "C" fn fmi2GetInteger(
     nvr: usize,
     value: *mut fmi2Integer,
 ) -> fmi2Status {
-    get(c, "fmi2GetInteger", vr, nvr, value, Instance::get_integer)
+    get::<i32, _>(c, "fmi2GetInteger", vr, nvr, value, |x| x)
 }
 
 /// Reads Boolean parameters and outputs.
@@ -59,7 +63,7 @@ pub unsafe extern "C" fn fmi2GetBoolean(
     nvr: usize,
     value: *mut fmi2Boolean,
 ) -> fmi2Status {
-    get(c, "fmi2GetBoolean", vr, nvr, value, Instance::get_boolean)
+    get::<bool, _>(c, "fmi2GetBoolean", vr, nvr, value, |x| x as fmi2Boolean)
 }
 
 /// Reads String parameters; the strings stay valid until the next `fmi2GetString`.
@@ -76,27 +80,40 @@ pub unsafe extern "C" fn fmi2GetString(
     guard(c, "fmi2GetString", mask::GET, |inst| {
         let vrs = slice(inst, "fmi2GetString", "vr", vr, nvr)?;
         let out = slice_mut(inst, "fmi2GetString", "value", value, nvr)?;
-        let strings = inst.get_string(vrs)?;
-        for (o, s) in out.iter_mut().zip(strings) {
+        let mut strings = std::mem::take(&mut inst.strings);
+        strings.clear();
+        for vr in vrs {
+            match inst.slave.get_string(*vr) {
+                // Set strings never hold NUL (they came from C strings).
+                Ok(s) => strings.push(CString::new(s).unwrap_or_default()),
+                Err(e) => {
+                    inst.strings = strings;
+                    return inst.refuse("fmi2GetString", e);
+                }
+            }
+        }
+        for (o, s) in out.iter_mut().zip(&strings) {
             *o = s.as_ptr();
         }
+        inst.strings = strings;
         Ok(())
     })
 }
 
 /// Shared body of `fmi2SetReal`, `fmi2SetInteger` and `fmi2SetBoolean`.
-unsafe fn set<T>(
+unsafe fn set<S: Scalar, T: Copy>(
     c: fmi2Component,
     func: &'static str,
     vr: *const fmi2ValueReference,
     nvr: usize,
     value: *const T,
-    write: fn(&mut Instance, &[u32], &[T]) -> FmiResult,
+    convert: fn(T) -> S,
 ) -> fmi2Status {
     guard(c, func, mask::SET, |inst| {
         let vrs = slice(inst, func, "vr", vr, nvr)?;
         let values = slice(inst, func, "value", value, nvr)?;
-        write(inst, vrs, values)
+        let r = inst.slave.set::<S>(vrs, |i| convert(values[i]));
+        inst.check(func, r)
     })
 }
 
@@ -112,7 +129,7 @@ pub unsafe extern "C" fn fmi2SetReal(
     nvr: usize,
     value: *const fmi2Real,
 ) -> fmi2Status {
-    set(c, "fmi2SetReal", vr, nvr, value, Instance::set_real)
+    set::<f64, _>(c, "fmi2SetReal", vr, nvr, value, |x| x)
 }
 
 /// Sets Integer parameters (before initialization ends).
@@ -126,7 +143,7 @@ pub unsafe extern "C" fn fmi2SetInteger(
     nvr: usize,
     value: *const fmi2Integer,
 ) -> fmi2Status {
-    set(c, "fmi2SetInteger", vr, nvr, value, Instance::set_integer)
+    set::<i32, _>(c, "fmi2SetInteger", vr, nvr, value, |x| x)
 }
 
 /// Sets Boolean parameters (before initialization ends).
@@ -140,7 +157,7 @@ pub unsafe extern "C" fn fmi2SetBoolean(
     nvr: usize,
     value: *const fmi2Boolean,
 ) -> fmi2Status {
-    set(c, "fmi2SetBoolean", vr, nvr, value, Instance::set_boolean)
+    set::<bool, _>(c, "fmi2SetBoolean", vr, nvr, value, |x| x != fmi2False)
 }
 
 /// Sets String parameters (before initialization ends): `formation`.
@@ -158,6 +175,7 @@ pub unsafe extern "C" fn fmi2SetString(
         let vrs = slice(inst, "fmi2SetString", "vr", vr, nvr)?;
         let values = slice(inst, "fmi2SetString", "value", value, nvr)?;
         let texts: Vec<Option<&str>> = values.iter().map(|s| text(*s)).collect();
-        inst.set_string(vrs, &texts)
+        let r = inst.slave.set_strings(vrs, &texts);
+        inst.check("fmi2SetString", r)
     })
 }

@@ -1,5 +1,5 @@
-//! The FMI 2.0 Co-Simulation C API, and the only place (with its submodules) that has
-//! `unsafe` and `extern "C"`. This file holds what every exported function shares (the
+//! The FMI 2.0 Co-Simulation C API: a thin adapter over the version-neutral
+//! [`crate::cosim::Slave`], and the only place that has `unsafe` and `extern "C"`. This file holds what every exported function shares (the
 //! instance lookup, the state-mask and panic guard, the pointer checks); the functions
 //! themselves are in `api_lifecycle`, `api_values`, `api_state` and `api_step`, re-exported
 //! here.
@@ -11,26 +11,29 @@
 //! `fmi2Error` (NULL from `fmi2Instantiate`).
 //!
 //! - [`types`]: the FMI platform types, spelled as in the standard's headers;
-//! - [`instance`]: one instance, its state machine, logger, get/set and stepping;
-//! - [`state`]: FMU state copy, restore and serialization;
+//! - [`instance`]: one instance (slave, logger, state registry) and its state masks;
+//! - [`logger`]: the one logger of both FMI versions;
+//! - [`state`]: the registry of FMU states;
 //! - [`xml`]: `modelDescription.xml` and the GUID;
 //! - [`package`]: the `.fmu` archive.
 
-#![allow(non_snake_case)]
+#![allow(non_snake_case, unsafe_code)]
 
 mod api_lifecycle;
 mod api_state;
 mod api_step;
 mod api_values;
 pub mod instance;
+pub mod logger;
 pub mod package;
 pub mod state;
 pub mod types;
 pub mod xml;
 
-use instance::{mask, Category, FmiResult, Instance, Logger, Machine};
+use instance::{mask, Category, FmiResult, Instance};
+use logger::{Logger, Sink};
 use state::FmuState;
-use std::ffi::{c_char, CStr, CString};
+use std::ffi::{c_char, CStr};
 use std::panic::{catch_unwind, AssertUnwindSafe};
 use types::*;
 
@@ -84,7 +87,7 @@ fn guard(
         Ok(Err(status)) => status,
         Err(p) => {
             let _ = catch_unwind(AssertUnwindSafe(|| {
-                inst.machine = Machine::Error;
+                inst.slave.mode = crate::cosim::Mode::Error;
                 let _ = inst.fail::<()>(format_args!(
                     "{func}: internal error ({}); the instance is now in the error state",
                     panic_text(p.as_ref())
@@ -106,12 +109,9 @@ unsafe fn slice<'a, T>(
     p: *const T,
     n: usize,
 ) -> FmiResult<&'a [T]> {
-    if n == 0 {
-        Ok(&[])
-    } else if p.is_null() {
-        inst.fail(format_args!("{func}: {arg} is NULL with {n} values"))
-    } else {
-        Ok(std::slice::from_raw_parts(p, n))
+    match raw_slice(p, n) {
+        Some(s) => Ok(s),
+        None => inst.fail(format_args!("{func}: {arg} is NULL with {n} values")),
     }
 }
 
@@ -126,12 +126,37 @@ unsafe fn slice_mut<'a, T>(
     p: *mut T,
     n: usize,
 ) -> FmiResult<&'a mut [T]> {
+    match raw_slice_mut(p, n) {
+        Some(s) => Ok(s),
+        None => inst.fail(format_args!("{func}: {arg} is NULL with {n} values")),
+    }
+}
+
+/// `p[..n]`; None if `p` is NULL and `n > 0` (NULL with `n == 0` is the empty slice).
+///
+/// # Safety
+/// A non-NULL `p` must point to `n` readable values.
+pub(crate) unsafe fn raw_slice<'a, T>(p: *const T, n: usize) -> Option<&'a [T]> {
     if n == 0 {
-        Ok(&mut [])
+        Some(&[])
     } else if p.is_null() {
-        inst.fail(format_args!("{func}: {arg} is NULL with {n} values"))
+        None
     } else {
-        Ok(std::slice::from_raw_parts_mut(p, n))
+        Some(std::slice::from_raw_parts(p, n))
+    }
+}
+
+/// `p[..n]` for writing; None if `p` is NULL and `n > 0`.
+///
+/// # Safety
+/// A non-NULL `p` must point to `n` writable values.
+pub(crate) unsafe fn raw_slice_mut<'a, T>(p: *mut T, n: usize) -> Option<&'a mut [T]> {
+    if n == 0 {
+        Some(&mut [])
+    } else if p.is_null() {
+        None
+    } else {
+        Some(std::slice::from_raw_parts_mut(p, n))
     }
 }
 
@@ -139,7 +164,7 @@ unsafe fn slice_mut<'a, T>(
 ///
 /// # Safety
 /// A non-NULL `s` must be NUL-terminated.
-unsafe fn text<'a>(s: fmi2String) -> Option<&'a str> {
+pub(crate) unsafe fn text<'a>(s: *const c_char) -> Option<&'a str> {
     if s.is_null() {
         None
     } else {

@@ -8,8 +8,7 @@
 //! fails when it is stale (refresh: `cargo run --release -- fmu --write-generated`).
 
 use super::instance::Category;
-use crate::model::Params;
-use crate::variables::{Access, Causality, VarType, Variable, UNITS, VARIABLES};
+use crate::variables::{Causality, Range, Start, VarType, Variable, UNITS, VARIABLES};
 use std::fmt::Write;
 use std::sync::OnceLock;
 
@@ -17,6 +16,15 @@ use std::sync::OnceLock;
 pub const MODEL_IDENTIFIER: &str = "DrillString";
 /// `modelName`.
 pub const MODEL_NAME: &str = "DrillString";
+
+/// `author` of the model descriptions.
+pub const AUTHOR: &str = "The drillsim authors";
+/// `license` of the model descriptions: the crate's.
+pub const LICENSE: &str = env!("CARGO_PKG_LICENSE");
+/// `generationDateAndTime`: the date of the last change to the variable table or the
+/// model description's generator, fixed (not the build's clock) so that the document,
+/// and with it the GUID, is reproducible. Update it with the table.
+pub const GENERATION_DATE: &str = "2026-12-14T00:00:00Z";
 
 /// The GUID of this build's model description, e.g. `{1234abcd-...}`.
 pub fn guid() -> &'static str {
@@ -51,7 +59,7 @@ fn hash_guid(bytes: &[u8]) -> String {
 }
 
 /// XML attribute text.
-fn esc(s: &str) -> String {
+pub(crate) fn esc(s: &str) -> String {
     let mut out = String::with_capacity(s.len());
     for c in s.chars() {
         match c {
@@ -68,7 +76,7 @@ fn esc(s: &str) -> String {
 
 /// A real as the shortest text that reads back to the same `f64` (Rust's `{:?}`, which
 /// writes a valid `xs:double` for every finite value: `0.1`, `62090.0`, `1e-13`).
-fn real(x: f64) -> String {
+pub(crate) fn real(x: f64) -> String {
     assert!(x.is_finite(), "model description values are finite");
     format!("{x:?}")
 }
@@ -83,37 +91,61 @@ fn attrs_of(v: &Variable) -> (&'static str, &'static str, Option<&'static str>) 
     }
 }
 
-fn type_element(v: &Variable, defaults: &Params) -> String {
+/// ` min=".." max=".."` of a range (an exclusive bound appears as the bound itself).
+pub(crate) fn range_attrs(r: &Range, integer: bool) -> String {
+    let num = |x: f64| {
+        if integer {
+            format!("{}", x as i64)
+        } else {
+            real(x)
+        }
+    };
     let mut a = String::new();
+    if let Some(b) = r.min {
+        let _ = write!(a, " min=\"{}\"", num(b.value));
+    }
+    if let Some(b) = r.max {
+        let _ = write!(a, " max=\"{}\"", num(b.value));
+    }
+    a
+}
+
+fn type_element(v: &Variable) -> String {
+    let mut a = String::new();
+    if let Some((type_name, _)) = v.enumeration {
+        let _ = write!(a, " declaredType=\"{type_name}\"");
+    }
     if v.var_type() == VarType::Real && !v.unit.is_empty() {
         let _ = write!(a, " unit=\"{}\"", esc(v.unit));
         if !v.display_unit.is_empty() {
             let _ = write!(a, " displayUnit=\"{}\"", esc(v.display_unit));
         }
     }
-    let start = match v.access {
-        Access::RealParam(get, _) => Some(real(get(defaults))),
-        Access::IntParam(get, _) => Some(get(defaults).to_string()),
-        Access::BoolParam(get, _) => Some(get(defaults).to_string()),
-        Access::StringParam(get, _) => Some(esc(get(defaults))),
-        Access::Input(_, start) => Some(real(start)),
-        _ => None,
+    if v.enumeration.is_none() && v.causality() != Causality::Output {
+        a.push_str(&range_attrs(&v.range, v.var_type() == VarType::Integer));
+    }
+    let start = match v.start {
+        Start::Real(x) => Some(real(x)),
+        Start::Int(x) => Some(x.to_string()),
+        Start::Bool(x) => Some(x.to_string()),
+        Start::Text(x) => Some(esc(x)),
+        Start::None => None,
     };
     if let Some(s) = start {
         let _ = write!(a, " start=\"{s}\"");
     }
-    let name = match v.var_type() {
-        VarType::Real => "Real",
-        VarType::Integer => "Integer",
-        VarType::Boolean => "Boolean",
-        VarType::String => "String",
+    let name = match (v.var_type(), v.enumeration) {
+        (_, Some(_)) => "Enumeration",
+        (VarType::Real, _) => "Real",
+        (VarType::Integer, _) => "Integer",
+        (VarType::Boolean, _) => "Boolean",
+        (VarType::String, _) => "String",
     };
     format!("<{name}{a}/>")
 }
 
 fn generate(guid: Option<&str>) -> String {
     let mut x = String::with_capacity(32 * 1024);
-    let defaults = Params::default();
     let version = env!("CARGO_PKG_VERSION");
     x.push_str("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n");
     x.push_str("<fmiModelDescription\n  fmiVersion=\"2.0\"\n");
@@ -126,8 +158,12 @@ fn generate(guid: Option<&str>) -> String {
         "  description=\"{}\"",
         esc("Lumped axial-torsional drill-string dynamics: benchmark (BM) and downhole-regulator (DR) models")
     );
+    let _ = writeln!(x, "  author=\"{}\"", esc(AUTHOR));
     let _ = writeln!(x, "  version=\"{version}\"");
-    let _ = writeln!(x, "  generationTool=\"drillsim {version}\">");
+    let _ = writeln!(x, "  license=\"{}\"", esc(LICENSE));
+    let _ = writeln!(x, "  generationTool=\"drillsim {version}\"");
+    let _ = writeln!(x, "  generationDateAndTime=\"{GENERATION_DATE}\"");
+    x.push_str("  variableNamingConvention=\"structured\">\n");
     let _ = writeln!(
         x,
         "  <CoSimulation\n    modelIdentifier=\"{MODEL_IDENTIFIER}\"\n    \
@@ -164,6 +200,28 @@ fn generate(guid: Option<&str>) -> String {
     }
     x.push_str("  </UnitDefinitions>\n");
 
+    x.push_str("  <TypeDefinitions>\n");
+    for v in VARIABLES {
+        let Some((type_name, items)) = v.enumeration else {
+            continue;
+        };
+        let _ = writeln!(
+            x,
+            "    <SimpleType name=\"{type_name}\">\n      <Enumeration>"
+        );
+        for i in items {
+            let _ = writeln!(
+                x,
+                "        <Item name=\"{}\" value=\"{}\" description=\"{}\"/>",
+                esc(i.name),
+                i.value,
+                esc(i.description)
+            );
+        }
+        x.push_str("      </Enumeration>\n    </SimpleType>\n");
+    }
+    x.push_str("  </TypeDefinitions>\n");
+
     x.push_str("  <LogCategories>\n");
     for c in Category::ALL {
         let _ = writeln!(
@@ -196,11 +254,7 @@ fn generate(guid: Option<&str>) -> String {
         if let Some(init) = initial {
             let _ = write!(x, " initial=\"{init}\"");
         }
-        let _ = writeln!(
-            x,
-            ">\n      {}\n    </ScalarVariable>",
-            type_element(v, &defaults)
-        );
+        let _ = writeln!(x, ">\n      {}\n    </ScalarVariable>", type_element(v));
     }
     x.push_str("  </ModelVariables>\n");
 

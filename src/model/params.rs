@@ -12,7 +12,7 @@ use serde::{Deserialize, Serialize};
 pub const GRAVITY: f64 = 9.81;
 
 /// The drill string as two lumped bodies, above and below the regulator.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
 pub struct StringParams {
     /// `string.M_a`: mass above the regulator (pipe and upper collars), kg. Default 62 090.
     pub m_a: f64,
@@ -35,7 +35,7 @@ pub struct StringParams {
 }
 
 /// The downhole regulator (anti-stall tool): preloaded spring, damper, helical spline, stops.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
 pub struct RegulatorParams {
     /// `regulator.enabled`: true for the DR model, false for the benchmark model (tool locked).
     pub enabled: bool,
@@ -52,7 +52,7 @@ pub struct RegulatorParams {
 }
 
 /// The PDC bit (Detournay's parameters).
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
 pub struct BitParams {
     /// `bit.radius`: bit radius `a`, m. Default 0.1111 (8.75 in).
     pub radius: f64,
@@ -74,7 +74,7 @@ pub struct BitParams {
 }
 
 /// Homogeneous rock (used when no `formation` is given).
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
 pub struct RockParams {
     /// `rock.epsilon`: intrinsic specific energy, Pa. Default 150e6 (soft rock).
     pub epsilon: f64,
@@ -85,7 +85,7 @@ pub struct RockParams {
 }
 
 /// The well trajectory and the stabilizers (`MODEL.md` 4).
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
 pub struct WellParams {
     /// `well.inclination`: inclination `Theta`, rad. Default 0 (vertical).
     pub inclination: f64,
@@ -100,7 +100,7 @@ pub struct WellParams {
 }
 
 /// The time stepping (`MODEL.md` 7).
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
 pub struct SolverParams {
     /// `solver.step`: fixed internal time step, s. Default 1e-4.
     pub step: f64,
@@ -133,62 +133,6 @@ pub struct Params {
     pub solver: SolverParams,
 }
 
-impl Default for Params {
-    fn default() -> Self {
-        Params {
-            string: StringParams {
-                m_a: 62_090.0,
-                m_b: 4_497.0,
-                i_a: 124.2,
-                i_b: 19.4,
-                c_p: 628.3,
-                d_a: 1.2e6,
-                d_ta: 50.0,
-                d_tb: 10.0,
-                steel_density: 7850.0,
-            },
-            mud_density: 1200.0,
-            regulator: RegulatorParams {
-                enabled: true,
-                lead: 1.0,
-                k: 1.0e6,
-                f_pre: 150e3,
-                d: 5e4,
-                stroke: 0.15,
-            },
-            bit: BitParams {
-                radius: 0.1111,
-                blades: 4,
-                zeta: 0.7,
-                xi: 1.0,
-                wearflat: 0.6e-3,
-                height: 0.222,
-                profile: 1,
-                profile_table: String::new(),
-            },
-            rock: RockParams {
-                epsilon: 150e6,
-                sigma: 150e6,
-                mu: 0.75,
-            },
-            formation: String::new(),
-            well: WellParams {
-                inclination: 0.0,
-                delta: 0.5,
-                mu_w: 0.25,
-                stabilizer_radius: 0.108,
-                m_ds: 20_000.0,
-            },
-            solver: SolverParams {
-                step: 1e-4,
-                surface_cells: 4096,
-                tolerance: 1e-13,
-                max_iterations: 200,
-            },
-        }
-    }
-}
-
 impl Params {
     /// Buoyancy factor `B_f = 1 - rho_mud / rho_steel`.
     pub fn buoyancy(&self) -> f64 {
@@ -200,90 +144,33 @@ impl Params {
         2.0 * std::f64::consts::PI / self.regulator.lead
     }
 
-    /// Checks every parameter against its physical range; the error names the first
-    /// parameter that is out of range, with its FMI name.
-    pub fn validate(&self) -> Result<(), Error> {
-        let s = &self.string;
-        let r = &self.regulator;
-        let b = &self.bit;
-        let w = &self.well;
-        let n = &self.solver;
-        positive("string.M_a", s.m_a)?;
-        positive("string.M_b", s.m_b)?;
-        positive("string.I_a", s.i_a)?;
-        positive("string.I_b", s.i_b)?;
-        positive("string.C_p", s.c_p)?;
-        non_negative("string.D_a", s.d_a)?;
-        non_negative("string.D_ta", s.d_ta)?;
-        non_negative("string.D_tb", s.d_tb)?;
-        positive("string.steel_density", s.steel_density)?;
-        non_negative("mud.density", self.mud_density)?;
-        if self.mud_density >= s.steel_density {
+    /// Every field zero or empty: the blank that `Params::default` fills from the
+    /// variable table (`crate::variables`), where each parameter's default and range live.
+    pub fn unset() -> Self {
+        Params {
+            string: StringParams::default(),
+            mud_density: 0.0,
+            regulator: RegulatorParams::default(),
+            bit: BitParams::default(),
+            rock: RockParams::default(),
+            formation: String::new(),
+            well: WellParams::default(),
+            solver: SolverParams::default(),
+        }
+    }
+
+    /// The checks that involve more than one parameter or a document (each parameter's
+    /// own range is checked from the variable table first, by `Params::validate`).
+    pub fn check_relations(&self) -> Result<(), Error> {
+        if self.mud_density >= self.string.steel_density {
             return Err(invalid(
                 "mud.density",
                 self.mud_density,
                 "must be below string.steel_density (the string would float)",
             ));
         }
-        positive("regulator.lead", r.lead)?;
-        non_negative("regulator.K", r.k)?;
-        non_negative("regulator.F_pre", r.f_pre)?;
-        non_negative("regulator.D", r.d)?;
-        positive("regulator.stroke", r.stroke)?;
-        positive("bit.radius", b.radius)?;
-        if b.blades < 1 {
-            return Err(invalid("bit.blades", b.blades as f64, "must be at least 1"));
-        }
-        positive("bit.zeta", b.zeta)?;
-        positive("bit.xi", b.xi)?;
-        non_negative("bit.wearflat", b.wearflat)?;
-        positive("bit.height", b.height)?;
-        super::profile::Profile::from_params(b.profile, &b.profile_table)?;
-        positive("rock.epsilon", self.rock.epsilon)?;
-        non_negative("rock.sigma", self.rock.sigma)?;
-        non_negative("rock.mu", self.rock.mu)?;
+        super::profile::Profile::from_params(self.bit.profile, &self.bit.profile_table)?;
         super::formation::Formation::from_params(self)?;
-        finite("well.inclination", w.inclination)?;
-        if !(0.0..=std::f64::consts::FRAC_PI_2).contains(&w.inclination) {
-            return Err(invalid(
-                "well.inclination",
-                w.inclination,
-                "must lie in [0, pi/2] rad",
-            ));
-        }
-        finite("well.delta", w.delta)?;
-        if !(0.0..=1.0).contains(&w.delta) {
-            return Err(invalid("well.delta", w.delta, "must lie in [0, 1]"));
-        }
-        non_negative("well.mu_w", w.mu_w)?;
-        positive("well.stabilizer_radius", w.stabilizer_radius)?;
-        non_negative("well.M_ds", w.m_ds)?;
-        positive("solver.step", n.step)?;
-        if n.step > 0.01 {
-            return Err(invalid("solver.step", n.step, "must be at most 0.01 s (the bit-rock law needs the step well below the blade-passing time)"));
-        }
-        if n.step < 1e-9 {
-            return Err(invalid(
-                "solver.step",
-                n.step,
-                "must be at least 1e-9 s (a smaller step stalls the time: t + step rounds to t)",
-            ));
-        }
-        if !(16..=1 << 20).contains(&n.surface_cells) {
-            return Err(invalid(
-                "solver.surface_cells",
-                n.surface_cells as f64,
-                "must lie in [16, 1048576]",
-            ));
-        }
-        positive("solver.tolerance", n.tolerance)?;
-        if n.max_iterations < 1 {
-            return Err(invalid(
-                "solver.max_iterations",
-                n.max_iterations as f64,
-                "must be at least 1",
-            ));
-        }
         Ok(())
     }
 }
@@ -293,31 +180,5 @@ fn invalid(name: &str, value: f64, reason: &str) -> Error {
         name: name.to_string(),
         value,
         reason: reason.to_string(),
-    }
-}
-
-fn finite(name: &str, v: f64) -> Result<(), Error> {
-    if v.is_finite() {
-        Ok(())
-    } else {
-        Err(invalid(name, v, "must be a finite number"))
-    }
-}
-
-fn positive(name: &str, v: f64) -> Result<(), Error> {
-    finite(name, v)?;
-    if v > 0.0 {
-        Ok(())
-    } else {
-        Err(invalid(name, v, "must be positive"))
-    }
-}
-
-fn non_negative(name: &str, v: f64) -> Result<(), Error> {
-    finite(name, v)?;
-    if v >= 0.0 {
-        Ok(())
-    } else {
-        Err(invalid(name, v, "must not be negative"))
     }
 }

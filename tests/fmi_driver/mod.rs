@@ -204,6 +204,34 @@ pub fn logger() -> fmi2CallbackLogger {
     })
 }
 
+/// A Co-Simulation instance named `name` of this build's FMU, logging into `env` through
+/// [`logger`] (no logger when `env` is None), with debug logging off. The one
+/// instantiation the tests share.
+pub fn instantiate(name: &CStr, env: Option<&Env>) -> fmi2Component {
+    let cb = fmi2CallbackFunctions {
+        logger: env.and(logger()),
+        allocateMemory: None,
+        freeMemory: None,
+        stepFinished: None,
+        componentEnvironment: env.map_or(std::ptr::null_mut(), |e| e as *const Env as *mut c_void),
+    };
+    let guid = CString::new(xml::guid()).unwrap();
+    // SAFETY: valid strings and callbacks; the FMU copies what it keeps.
+    let c = unsafe {
+        fmi2Instantiate(
+            name.as_ptr(),
+            fmi2CoSimulation,
+            guid.as_ptr(),
+            std::ptr::null(),
+            &cb,
+            fmi2False,
+            fmi2False,
+        )
+    };
+    assert!(!c.is_null(), "fmi2Instantiate returned NULL");
+    c
+}
+
 /// The driver's view of the state machine: the crate's states, or not known until probed.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 enum Model {

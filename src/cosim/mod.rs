@@ -1,0 +1,215 @@
+//! The version-neutral co-simulation slave: everything an FMU instance does, without
+//! knowing FMI. The FMI 2.0 and 3.0 adapters (`crate::fmi`, `crate::fmi3`) map their
+//! calls, state masks, statuses and logging onto it.
+//!
+//! - a mode machine ([`Mode`]);
+//! - the inputs keyed by id, with their interpolation ([`inputs`]);
+//! - the preview: in initialization, outputs are those of the simulation that exit
+//!   initialization would build from the current parameters and inputs (the stationary
+//!   drilling state at t = 0); built once and reused until a parameter or input changes;
+//! - exit initialization, which builds the [`Simulation`];
+//! - `do_step`, which returns the events of the step to the caller ([`step`]);
+//! - one generic get/set driven by the variable table ([`values`]);
+//! - snapshots for FMU states ([`snapshot`]).
+//!
+//! Every call either does all it was asked or nothing: arguments are checked first, then
+//! applied. Errors are typed ([`SlaveError`]); the slave holds no raw pointer and no
+//! logger.
+
+pub mod error;
+pub mod inputs;
+pub mod snapshot;
+pub mod step;
+pub mod values;
+
+pub use error::{SlaveError, SlaveResult};
+
+use crate::model::Params;
+use crate::outputs::Outputs;
+use crate::sim::Simulation;
+use crate::variables::InputId;
+use error::bad;
+use inputs::{start_inputs, Inputs};
+use serde::{Deserialize, Serialize};
+
+/// The slave's mode.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+pub enum Mode {
+    /// Just created or reset: parameters and inputs may be set.
+    Instantiated,
+    /// In initialization: parameters and inputs may be set, outputs read (the preview).
+    Initialization,
+    /// Stepping: inputs may be set, steps taken, outputs read.
+    Stepping,
+    /// Terminated: outputs stay readable.
+    Terminated,
+    /// A step failed: only reads, snapshots and reset.
+    Error,
+}
+
+/// One co-simulation slave.
+#[derive(Debug, Clone)]
+pub struct Slave {
+    pub(crate) mode: Mode,
+    pub(crate) params: Params,
+    pub(crate) inputs: Inputs,
+    /// Experiment start time: external time = start time + simulation time.
+    pub(crate) start_time: f64,
+    /// Experiment stop time, if defined: a step past it is refused.
+    pub(crate) stop_time: Option<f64>,
+    pub(crate) sim: Option<Simulation>,
+    preview: Option<Simulation>,
+}
+
+impl Default for Slave {
+    fn default() -> Self {
+        Slave::new()
+    }
+}
+
+impl Slave {
+    /// A just-created slave: default parameters, inputs at their start values.
+    pub fn new() -> Self {
+        Slave {
+            mode: Mode::Instantiated,
+            params: Params::default(),
+            inputs: start_inputs(),
+            start_time: 0.0,
+            stop_time: None,
+            sim: None,
+            preview: None,
+        }
+    }
+
+    /// The mode.
+    pub fn mode(&self) -> Mode {
+        self.mode
+    }
+
+    /// The current parameters.
+    pub fn params(&self) -> &Params {
+        &self.params
+    }
+
+    /// The running simulation (from exit initialization on).
+    pub fn simulation(&self) -> Option<&Simulation> {
+        self.sim.as_ref()
+    }
+
+    /// Back to the just-created state.
+    pub fn reset(&mut self) {
+        *self = Slave::new();
+    }
+
+    /// The experiment's start and (optional) stop time, in the external time.
+    pub fn setup_experiment(&mut self, start: f64, stop: Option<f64>) -> SlaveResult {
+        if !start.is_finite() {
+            return Err(bad(format!("startTime = {start} must be finite")));
+        }
+        self.start_time = start;
+        self.stop_time = stop;
+        Ok(())
+    }
+
+    /// Enters initialization.
+    pub fn enter_initialization(&mut self) -> SlaveResult {
+        self.expect_mode(&[Mode::Instantiated])?;
+        self.mode = Mode::Initialization;
+        Ok(())
+    }
+
+    /// Builds the simulation (a bad parameter is an error naming it; the slave stays in
+    /// initialization so that it can be corrected).
+    pub fn exit_initialization(&mut self) -> SlaveResult {
+        self.expect_mode(&[Mode::Initialization])?;
+        let sim = match self.preview.take() {
+            Some(sim) => sim,
+            None => self.build()?,
+        };
+        self.sim = Some(sim);
+        self.mode = Mode::Stepping;
+        Ok(())
+    }
+
+    /// Ends the simulation; outputs stay readable.
+    pub fn terminate(&mut self) -> SlaveResult {
+        self.expect_mode(&[Mode::Stepping])?;
+        self.mode = Mode::Terminated;
+        Ok(())
+    }
+
+    /// External time now: start time + simulated time (the start time before
+    /// initialization ends).
+    pub fn time(&self) -> f64 {
+        self.start_time + self.sim_time()
+    }
+
+    /// Simulated time now (0 before initialization ends).
+    pub fn sim_time(&self) -> f64 {
+        self.sim.as_ref().map_or(0.0, |s| s.time())
+    }
+
+    fn expect_mode(&self, allowed: &[Mode]) -> SlaveResult {
+        if allowed.contains(&self.mode) {
+            Ok(())
+        } else {
+            Err(SlaveError::WrongMode {
+                mode: mode_name(self.mode),
+            })
+        }
+    }
+
+    fn build(&self) -> Result<Simulation, crate::Error> {
+        Simulation::new(
+            self.params.clone(),
+            inputs::slot(&self.inputs, InputId::Hookload).signal(),
+            inputs::slot(&self.inputs, InputId::TopdriveSpeed).signal(),
+        )
+    }
+
+    /// The preview is stale once a parameter or input changes.
+    pub(crate) fn invalidate_preview(&mut self) {
+        self.preview = None;
+    }
+
+    /// The outputs now: of the simulation, or (before initialization ends) of the one
+    /// initialization would build.
+    pub fn outputs(&mut self) -> SlaveResult<Outputs> {
+        if let Some(sim) = &self.sim {
+            return Ok(*sim.outputs());
+        }
+        if self.preview.is_none() {
+            let sim = self.build().map_err(|e| {
+                bad(format!(
+                    "outputs are not available before initialization: {e}"
+                ))
+            })?;
+            self.preview = Some(sim);
+        }
+        Ok(*self.preview.as_ref().expect("built above").outputs())
+    }
+
+    /// Passes input `id`'s line to the running simulation.
+    fn apply_input(&mut self, id: InputId) -> SlaveResult {
+        let signal = inputs::slot(&self.inputs, id).signal();
+        let Some(sim) = &mut self.sim else {
+            return Ok(());
+        };
+        match id {
+            InputId::Hookload => sim.set_hookload(signal)?,
+            InputId::TopdriveSpeed => sim.set_topdrive_speed(signal)?,
+        }
+        Ok(())
+    }
+}
+
+/// A mode's name in messages (the FMI 2.0 state names).
+pub fn mode_name(m: Mode) -> &'static str {
+    match m {
+        Mode::Instantiated => "instantiated",
+        Mode::Initialization => "initializationMode",
+        Mode::Stepping => "stepComplete",
+        Mode::Terminated => "terminated",
+        Mode::Error => "error",
+    }
+}

@@ -1,0 +1,263 @@
+//! Get and set by value reference, one generic pair driven by the variable table: a
+//! [`Scalar`] type says which table accesses it reads and writes; the table row says the
+//! rest (causality, whether settable now, the value's checks).
+//!
+//! A set checks every value reference and value first, then applies them all: a refused
+//! set leaves the slave unchanged. Parameters are settable only before initialization
+//! ends; inputs at any time before termination; outputs never.
+
+use super::error::{bad, SlaveError, SlaveResult};
+use super::{Mode, Slave};
+use crate::outputs::Outputs;
+use crate::variables::{self, Access, VarType, Variable};
+
+/// A value type of the get/set functions: Real (`f64`), Integer (`i32`), Boolean (`bool`).
+pub trait Scalar: Copy + std::fmt::Display {
+    /// The table type it reads and writes.
+    const TYPE: VarType;
+    /// Reads variable `v` (`outputs` gives the outputs when `v` is one).
+    fn read(slave: &Slave, v: &Variable, outputs: &Outputs) -> Self;
+    /// Checks a value for `v` before anything is written.
+    fn check(v: &Variable, x: Self) -> SlaveResult {
+        let _ = (v, x);
+        Ok(())
+    }
+    /// Writes a checked value.
+    fn write(slave: &mut Slave, v: &Variable, x: Self) -> SlaveResult;
+}
+
+impl Scalar for f64 {
+    const TYPE: VarType = VarType::Real;
+    fn read(slave: &Slave, v: &Variable, outputs: &Outputs) -> f64 {
+        match v.access {
+            Access::RealParam(get, _) => get(&slave.params),
+            Access::Input(id, _) => slave.inputs[id as usize].signal().at(slave.sim_time()),
+            Access::RealOut(f) => f(outputs),
+            _ => unreachable!("a Real variable"),
+        }
+    }
+    fn check(v: &Variable, x: f64) -> SlaveResult {
+        if x.is_finite() {
+            Ok(())
+        } else {
+            Err(bad(format!("`{}` = {x}: must be finite", v.name)))
+        }
+    }
+    fn write(slave: &mut Slave, v: &Variable, x: f64) -> SlaveResult {
+        match v.access {
+            Access::RealParam(_, set) => set(&mut slave.params, x),
+            Access::Input(id, _) => {
+                let now = slave.sim_time();
+                slave.inputs[id as usize].set_value(now, x);
+                slave.apply_input(id)?;
+            }
+            _ => unreachable!("checked settable"),
+        }
+        Ok(())
+    }
+}
+
+impl Scalar for i32 {
+    const TYPE: VarType = VarType::Integer;
+    fn read(slave: &Slave, v: &Variable, outputs: &Outputs) -> i32 {
+        match v.access {
+            Access::IntParam(get, _) => get(&slave.params),
+            Access::IntOut(f) => f(outputs),
+            _ => unreachable!("an Integer variable"),
+        }
+    }
+    fn write(slave: &mut Slave, v: &Variable, x: i32) -> SlaveResult {
+        if let Access::IntParam(_, set) = v.access {
+            set(&mut slave.params, x);
+        }
+        Ok(())
+    }
+}
+
+impl Scalar for bool {
+    const TYPE: VarType = VarType::Boolean;
+    fn read(slave: &Slave, v: &Variable, outputs: &Outputs) -> bool {
+        match v.access {
+            Access::BoolParam(get, _) => get(&slave.params),
+            Access::BoolOut(f) => f(outputs),
+            _ => unreachable!("a Boolean variable"),
+        }
+    }
+    fn write(slave: &mut Slave, v: &Variable, x: bool) -> SlaveResult {
+        if let Access::BoolParam(_, set) = v.access {
+            set(&mut slave.params, x);
+        }
+        Ok(())
+    }
+}
+
+/// The variable behind `vr`, if it is of type `ty`.
+pub fn lookup(vr: u32, ty: VarType) -> SlaveResult<&'static Variable> {
+    match variables::by_vr(vr) {
+        Some(v) if v.var_type() == ty => Ok(v),
+        Some(v) => Err(SlaveError::WrongType {
+            vr,
+            name: v.name,
+            actual: v.var_type(),
+            asked: ty,
+        }),
+        None => Err(SlaveError::UnknownReference(vr)),
+    }
+}
+
+fn is_output(v: &Variable) -> bool {
+    matches!(
+        v.access,
+        Access::RealOut(..) | Access::IntOut(..) | Access::BoolOut(..)
+    )
+}
+
+impl Slave {
+    /// Whether `v` may be set now.
+    fn check_settable(&self, v: &Variable) -> SlaveResult {
+        if is_output(v) {
+            return Err(SlaveError::NotSettable {
+                name: v.name,
+                why: "is an output and cannot be set".into(),
+            });
+        }
+        let ok = match v.access {
+            Access::Input(..) => matches!(
+                self.mode,
+                Mode::Instantiated | Mode::Initialization | Mode::Stepping
+            ),
+            _ => matches!(self.mode, Mode::Instantiated | Mode::Initialization),
+        };
+        if ok {
+            Ok(())
+        } else {
+            Err(SlaveError::NotSettable {
+                name: v.name,
+                why: format!(
+                    "is fixed and cannot be set in state {} (only before initialization ends)",
+                    super::mode_name(self.mode)
+                ),
+            })
+        }
+    }
+
+    /// Reads `vrs` and hands each value to `put(index, value)`.
+    pub fn get<T: Scalar>(&mut self, vrs: &[u32], mut put: impl FnMut(usize, T)) -> SlaveResult {
+        let mut outputs: Option<Outputs> = None;
+        for (i, &vr) in vrs.iter().enumerate() {
+            let v = lookup(vr, T::TYPE)?;
+            let o = match (is_output(v), outputs) {
+                (true, None) => {
+                    let o = self.outputs()?;
+                    outputs = Some(o);
+                    o
+                }
+                (_, Some(o)) => o,
+                (false, None) => Outputs::default(),
+            };
+            put(i, T::read(self, v, &o));
+        }
+        Ok(())
+    }
+
+    /// Sets `vrs[i]` to `value(i)`: all or nothing.
+    pub fn set<T: Scalar>(&mut self, vrs: &[u32], value: impl Fn(usize) -> T) -> SlaveResult {
+        for (i, &vr) in vrs.iter().enumerate() {
+            let v = lookup(vr, T::TYPE)?;
+            self.check_settable(v)?;
+            T::check(v, value(i))?;
+        }
+        for (i, &vr) in vrs.iter().enumerate() {
+            let v = lookup(vr, T::TYPE)?;
+            T::write(self, v, value(i))?;
+        }
+        self.invalidate_preview();
+        Ok(())
+    }
+
+    /// A String parameter.
+    pub fn get_string(&self, vr: u32) -> SlaveResult<&str> {
+        let v = lookup(vr, VarType::String)?;
+        let Access::StringParam(get, _) = v.access else {
+            unreachable!("a String variable")
+        };
+        Ok(get(&self.params))
+    }
+
+    /// Sets String parameters; `None` for a value that is not a string (NULL or not
+    /// UTF-8). A non-empty `formation` must at least be a JSON object; the model validates
+    /// the rest when initialization ends.
+    pub fn set_strings(&mut self, vrs: &[u32], values: &[Option<&str>]) -> SlaveResult {
+        for (vr, s) in vrs.iter().zip(values) {
+            let v = lookup(*vr, VarType::String)?;
+            self.check_settable(v)?;
+            let Some(s) = s else {
+                return Err(bad(format!("value of `{}` is NULL or not UTF-8", v.name)));
+            };
+            if v.name == "formation" && !s.trim().is_empty() {
+                match serde_json::from_str::<serde_json::Value>(s) {
+                    Ok(serde_json::Value::Object(_)) => {}
+                    Ok(_) => {
+                        return Err(bad(
+                            "`formation` must be empty or a JSON object like {\"layers\": [...]}",
+                        ))
+                    }
+                    Err(e) => {
+                        return Err(bad(format!(
+                            "`formation` is not valid JSON (line {} column {}): {e}",
+                            e.line(),
+                            e.column()
+                        )))
+                    }
+                }
+            }
+        }
+        for (vr, s) in vrs.iter().zip(values) {
+            if let (Ok(v), Some(s)) = (lookup(*vr, VarType::String), s) {
+                if let Access::StringParam(_, set) = v.access {
+                    set(&mut self.params, s.to_string());
+                }
+            }
+        }
+        self.invalidate_preview();
+        Ok(())
+    }
+
+    /// First derivatives of inputs (order 1 only), from the current time on.
+    pub fn set_input_derivatives(
+        &mut self,
+        vrs: &[u32],
+        orders: &[i32],
+        values: &[f64],
+    ) -> SlaveResult {
+        for ((vr, order), x) in vrs.iter().zip(orders).zip(values) {
+            let v = lookup(*vr, VarType::Real)?;
+            if !matches!(v.access, Access::Input(..)) {
+                return Err(bad(format!("`{}` is not an input", v.name)));
+            }
+            self.check_settable(v)?;
+            if *order != 1 {
+                return Err(bad(format!(
+                    "`{}`: derivative order {order} is not supported (only 1)",
+                    v.name
+                )));
+            }
+            if !x.is_finite() {
+                return Err(bad(format!(
+                    "derivative of `{}` = {x}: must be finite",
+                    v.name
+                )));
+            }
+        }
+        let now = self.sim_time();
+        for (vr, x) in vrs.iter().zip(values) {
+            let Some(Access::Input(id, _)) = variables::by_vr(*vr).map(|v| v.access) else {
+                unreachable!("checked above")
+            };
+            self.inputs[id as usize].set_slope(now, *x);
+            self.apply_input(id)?;
+        }
+        self.invalidate_preview();
+        Ok(())
+    }
+}

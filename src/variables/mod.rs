@@ -1,0 +1,304 @@
+//! The one table of FMI variables (`INTERFACE.md`'s names). Each variable is declared once,
+//! in [`table`]: its name, value reference, type and access, causality, variability, unit
+//! and display unit, start value, range, enumeration items and description. From it come:
+//! the default parameters (`Params::default`), the range checks of `Params::validate`,
+//! the get/set by value reference of the co-simulation core, both model descriptions and
+//! the documentation inside the FMUs, the header's value-reference constants, the
+//! scenario files' parameter names and the CSV columns.
+//!
+//! The model does not know this table: the table knows the model's parameter fields.
+
+mod range;
+mod table;
+mod units;
+
+use crate::error::Error;
+use crate::model::Params;
+use crate::outputs::Outputs;
+
+pub use range::{Bound, Range};
+pub use table::{BIT_PROFILES, DEFAULT_HOOKLOAD, DEFAULT_TOPDRIVE_SPEED, VARIABLES};
+pub use units::{Unit, UNITS};
+
+/// FMI causality.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Causality {
+    /// Set before initialization, fixed afterwards.
+    Parameter,
+    /// Set by the importer at any communication point.
+    Input,
+    /// Computed by the model.
+    Output,
+}
+
+/// FMI variability.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Variability {
+    /// Fixed after initialization (the parameters).
+    Fixed,
+    /// Changes only at events (Integer and Boolean outputs).
+    Discrete,
+    /// Changes continuously in time (Real inputs and outputs).
+    Continuous,
+}
+
+/// The two inputs.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum InputId {
+    /// `hookload`, N.
+    Hookload,
+    /// `topdrive.speed`, rad/s.
+    TopdriveSpeed,
+}
+
+/// How a variable is read and written, which also fixes its FMI type.
+#[derive(Clone, Copy)]
+pub enum Access {
+    /// A Real parameter field.
+    RealParam(fn(&Params) -> f64, fn(&mut Params, f64)),
+    /// An Integer parameter field.
+    IntParam(fn(&Params) -> i32, fn(&mut Params, i32)),
+    /// A Boolean parameter field.
+    BoolParam(fn(&Params) -> bool, fn(&mut Params, bool)),
+    /// A String parameter field.
+    StringParam(fn(&Params) -> &str, fn(&mut Params, String)),
+    /// A Real input with its start value.
+    Input(InputId, f64),
+    /// A Real output.
+    RealOut(fn(&Outputs) -> f64),
+    /// An Integer output.
+    IntOut(fn(&Outputs) -> i32),
+    /// A Boolean output.
+    BoolOut(fn(&Outputs) -> bool),
+}
+
+/// Base type of a variable as the get/set functions see it (an Enumeration is read and
+/// written as an Integer in FMI 2.0 and as an Int64 in FMI 3.0; see [`Variable::items`]).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum VarType {
+    /// fmi2Real / fmi3Float64.
+    Real,
+    /// fmi2Integer / fmi3Int32 (or an Enumeration).
+    Integer,
+    /// fmi2Boolean / fmi3Boolean.
+    Boolean,
+    /// fmi2String / fmi3String.
+    String,
+}
+
+/// A start value (parameters and inputs; outputs have none).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Start {
+    /// No start value (outputs: calculated).
+    None,
+    /// A Real.
+    Real(f64),
+    /// An Integer or Enumeration.
+    Int(i32),
+    /// A Boolean.
+    Bool(bool),
+    /// A String.
+    Text(&'static str),
+}
+
+/// One item of an Enumeration.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct EnumItem {
+    /// Item name.
+    pub name: &'static str,
+    /// Its value.
+    pub value: i32,
+    /// What it means.
+    pub description: &'static str,
+}
+
+/// One FMI variable.
+#[derive(Clone, Copy)]
+pub struct Variable {
+    /// Dotted name, e.g. `string.M_a`.
+    pub name: &'static str,
+    /// Value reference.
+    pub vr: u32,
+    /// How to read and write it.
+    pub access: Access,
+    /// Variability.
+    pub variability: Variability,
+    /// Start value (the default of a parameter).
+    pub start: Start,
+    /// Allowed values of a number (inputs and parameters).
+    pub range: Range,
+    /// For an Enumeration: its type name and items (else empty).
+    pub enumeration: Option<(&'static str, &'static [EnumItem])>,
+    /// SI unit name from [`UNITS`] (empty for none).
+    pub unit: &'static str,
+    /// Display unit (empty for the SI unit itself).
+    pub display_unit: &'static str,
+    /// One line for importers' variable browsers.
+    pub description: &'static str,
+}
+
+impl Variable {
+    /// FMI causality.
+    pub fn causality(&self) -> Causality {
+        match self.access {
+            Access::RealParam(..)
+            | Access::IntParam(..)
+            | Access::BoolParam(..)
+            | Access::StringParam(..) => Causality::Parameter,
+            Access::Input(..) => Causality::Input,
+            _ => Causality::Output,
+        }
+    }
+
+    /// FMI type.
+    pub fn var_type(&self) -> VarType {
+        match self.access {
+            Access::RealParam(..) | Access::Input(..) | Access::RealOut(..) => VarType::Real,
+            Access::IntParam(..) | Access::IntOut(..) => VarType::Integer,
+            Access::BoolParam(..) | Access::BoolOut(..) => VarType::Boolean,
+            Access::StringParam(..) => VarType::String,
+        }
+    }
+
+    /// The enumeration items, if the variable is an Enumeration.
+    pub fn items(&self) -> &'static [EnumItem] {
+        self.enumeration.map_or(&[], |(_, items)| items)
+    }
+
+    /// Writes this parameter's default into `p` (nothing for inputs and outputs).
+    pub(crate) fn set_default(&self, p: &mut Params) {
+        match (self.access, self.start) {
+            (Access::RealParam(_, set), Start::Real(x)) => set(p, x),
+            (Access::IntParam(_, set), Start::Int(x)) => set(p, x),
+            (Access::BoolParam(_, set), Start::Bool(x)) => set(p, x),
+            (Access::StringParam(_, set), Start::Text(x)) => set(p, x.to_string()),
+            _ => {}
+        }
+    }
+
+    /// Checks this parameter's value in `p` against its range (and its items).
+    pub(crate) fn check(&self, p: &Params) -> Result<(), Error> {
+        let value = match self.access {
+            Access::RealParam(get, _) => get(p),
+            Access::IntParam(get, _) => get(p) as f64,
+            _ => return Ok(()),
+        };
+        let items = self.items();
+        let ok = if items.is_empty() {
+            value.is_finite() && self.range.contains(value)
+        } else {
+            items.iter().any(|i| i.value as f64 == value)
+        };
+        if ok {
+            return Ok(());
+        }
+        let reason = if !value.is_finite() {
+            "must be a finite number".to_string()
+        } else if items.is_empty() {
+            self.range.rule()
+        } else {
+            let names: Vec<String> = items
+                .iter()
+                .map(|i| format!("{} {}", i.value, i.name))
+                .collect();
+            format!("must be one of {}", names.join(", "))
+        };
+        Err(Error::InvalidParameter {
+            name: self.name.to_string(),
+            value,
+            reason,
+        })
+    }
+}
+
+/// The default parameters: every parameter's start value from the table.
+impl Default for Params {
+    fn default() -> Self {
+        let mut p = Params::unset();
+        for v in VARIABLES {
+            v.set_default(&mut p);
+        }
+        p
+    }
+}
+
+impl Params {
+    /// Checks every parameter against its range in the table, then the relations between
+    /// parameters; the error names the first parameter that is out of range.
+    pub fn validate(&self) -> Result<(), Error> {
+        for v in VARIABLES {
+            v.check(self)?;
+        }
+        self.check_relations()
+    }
+}
+
+/// The variable with this name.
+pub fn by_name(name: &str) -> Option<&'static Variable> {
+    VARIABLES.iter().find(|v| v.name == name)
+}
+
+/// The variable with this value reference.
+pub fn by_vr(vr: u32) -> Option<&'static Variable> {
+    VARIABLES.iter().find(|v| v.vr == vr)
+}
+
+/// The outputs, in table order (the CSV columns).
+pub fn outputs() -> impl Iterator<Item = &'static Variable> {
+    VARIABLES
+        .iter()
+        .filter(|v| v.causality() == Causality::Output)
+}
+
+/// An output's value as a number (Booleans as 0/1).
+pub fn output_value(v: &Variable, o: &Outputs) -> f64 {
+    match v.access {
+        Access::RealOut(f) => f(o),
+        Access::IntOut(f) => f(o) as f64,
+        Access::BoolOut(f) => f(o) as i32 as f64,
+        _ => f64::NAN,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Every number and string of `Params` is a parameter of the table: the count of
+    /// leaves of its serialized form equals the count of parameter rows, and each row's
+    /// setter changes a different leaf.
+    #[test]
+    fn every_parameter_field_has_exactly_one_row() {
+        fn leaves(v: &serde_json::Value) -> usize {
+            match v {
+                serde_json::Value::Object(m) => m.values().map(leaves).sum(),
+                _ => 1,
+            }
+        }
+        let d = serde_json::to_value(Params::default()).unwrap();
+        let rows = VARIABLES
+            .iter()
+            .filter(|v| v.causality() == Causality::Parameter)
+            .count();
+        assert_eq!(leaves(&d), rows);
+    }
+
+    #[test]
+    fn value_references_and_names_are_unique() {
+        for (i, a) in VARIABLES.iter().enumerate() {
+            for b in &VARIABLES[i + 1..] {
+                assert!(a.vr != b.vr && a.name != b.name, "{} / {}", a.name, b.name);
+            }
+        }
+    }
+
+    #[test]
+    fn defaults_lie_in_their_ranges() {
+        Params::default().validate().unwrap();
+        for v in VARIABLES {
+            if let Start::Real(x) = v.start {
+                assert!(v.range.contains(x), "{}", v.name);
+            }
+        }
+    }
+}

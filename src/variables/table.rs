@@ -1,0 +1,234 @@
+//! The rows of the variable table: every FMI variable declared once, with its value
+//! reference, access, start value, range, unit, display unit and description. Value
+//! references are stable: append, never renumber.
+//!
+//! The defaults are those of the model's reference parameter set (the papers' section on
+//! the benchmark and regulator parameters); the ranges are the physical ones that
+//! `Params::validate` enforces.
+
+use super::units::RPM;
+use super::*;
+
+#[allow(clippy::too_many_arguments)]
+pub(super) const fn param(
+    name: &'static str,
+    vr: u32,
+    access: Access,
+    start: Start,
+    range: Range,
+    unit: &'static str,
+    display_unit: &'static str,
+    description: &'static str,
+) -> Variable {
+    Variable {
+        name,
+        vr,
+        access,
+        variability: Variability::Fixed,
+        start,
+        range,
+        enumeration: None,
+        unit,
+        display_unit,
+        description,
+    }
+}
+
+pub(super) const fn enumeration(
+    name: &'static str,
+    vr: u32,
+    access: Access,
+    start: i32,
+    type_name: &'static str,
+    items: &'static [EnumItem],
+    description: &'static str,
+) -> Variable {
+    Variable {
+        enumeration: Some((type_name, items)),
+        ..param(
+            name,
+            vr,
+            access,
+            Start::Int(start),
+            Range::ANY,
+            "",
+            "",
+            description,
+        )
+    }
+}
+
+#[allow(clippy::too_many_arguments)]
+pub(super) const fn input(
+    name: &'static str,
+    vr: u32,
+    id: InputId,
+    start: f64,
+    range: Range,
+    unit: &'static str,
+    display_unit: &'static str,
+    description: &'static str,
+) -> Variable {
+    Variable {
+        variability: Variability::Continuous,
+        ..param(
+            name,
+            vr,
+            Access::Input(id, start),
+            Start::Real(start),
+            range,
+            unit,
+            display_unit,
+            description,
+        )
+    }
+}
+
+pub(super) const fn output(
+    name: &'static str,
+    vr: u32,
+    access: Access,
+    unit: &'static str,
+    display_unit: &'static str,
+    description: &'static str,
+) -> Variable {
+    let variability = match access {
+        Access::RealOut(..) => Variability::Continuous,
+        _ => Variability::Discrete,
+    };
+    Variable {
+        variability,
+        ..param(
+            name,
+            vr,
+            access,
+            Start::None,
+            Range::ANY,
+            unit,
+            display_unit,
+            description,
+        )
+    }
+}
+
+macro_rules! real {
+    ($($f:ident).+) => {
+        Access::RealParam(|p: &Params| p.$($f).+, |p: &mut Params, x: f64| p.$($f).+ = x)
+    };
+}
+macro_rules! int {
+    ($($f:ident).+) => {
+        Access::IntParam(|p: &Params| p.$($f).+, |p: &mut Params, x: i32| p.$($f).+ = x)
+    };
+}
+
+/// Nominal top-drive speed, 80 rpm in rad/s.
+pub const DEFAULT_TOPDRIVE_SPEED: f64 = 80.0 / RPM;
+/// Nominal hookload, N.
+pub const DEFAULT_HOOKLOAD: f64 = 420e3;
+
+/// Items of the `bit.profile` enumeration.
+pub static BIT_PROFILES: &[EnumItem] = &[
+    EnumItem {
+        name: "flat",
+        value: 0,
+        description: "Flat bit face",
+    },
+    EnumItem {
+        name: "cone",
+        value: 1,
+        description: "Conical bit face of height bit.height",
+    },
+    EnumItem {
+        name: "parabola",
+        value: 2,
+        description: "Parabolic bit face of height bit.height",
+    },
+    EnumItem {
+        name: "table",
+        value: 3,
+        description: "The tabulated profile bit.profile_table",
+    },
+];
+
+const POS: Range = Range::above(0.0);
+const NONNEG: Range = Range::at_least(0.0);
+const ANY: Range = Range::ANY;
+const STEP_RANGE: Range = Range::between(1e-9, 0.01).because(
+    "the bit-rock law needs the step well below the blade-passing time; below 1e-9 s, t + step rounds to t",
+);
+
+use Start::{Bool as B, Int as I, Real as R, Text as S};
+
+/// The table.
+#[rustfmt::skip]
+pub static VARIABLES: &[Variable] = &[
+    // Inputs.
+    input("hookload", 0, InputId::Hookload, DEFAULT_HOOKLOAD, Range::between(0.0, 1e8), "N", "kN", "Hook load H_0"),
+    input("topdrive.speed", 1, InputId::TopdriveSpeed, DEFAULT_TOPDRIVE_SPEED, Range::between(-100.0, 100.0), "rad/s", "rpm", "Top-drive angular velocity Omega_0"),
+    // Parameters.
+    param("regulator.enabled", 100, Access::BoolParam(|p| p.regulator.enabled, |p, x| p.regulator.enabled = x), B(true), ANY, "", "", "true: downhole-regulator (DR) model; false: benchmark model (BM), regulator locked"),
+    param("string.M_a", 101, real!(string.m_a), R(62_090.0), POS, "kg", "", "Mass above the regulator"),
+    param("string.M_b", 102, real!(string.m_b), R(4_497.0), POS, "kg", "", "Mass below the regulator"),
+    param("string.I_a", 103, real!(string.i_a), R(124.2), POS, "kg.m2", "", "Inertia above the regulator"),
+    param("string.I_b", 104, real!(string.i_b), R(19.4), POS, "kg.m2", "", "Inertia below the regulator"),
+    param("string.C_p", 105, real!(string.c_p), R(628.3), POS, "N.m/rad", "", "Pipe torsional stiffness"),
+    param("string.D_a", 106, real!(string.d_a), R(1.2e6), NONNEG, "N.s/m", "", "Axial damping"),
+    param("string.D_ta", 107, real!(string.d_ta), R(50.0), NONNEG, "N.m.s/rad", "", "Torsional damping above the regulator"),
+    param("string.D_tb", 108, real!(string.d_tb), R(10.0), NONNEG, "N.m.s/rad", "", "Torsional damping below the regulator"),
+    param("mud.density", 109, real!(mud_density), R(1200.0), NONNEG, "kg/m3", "", "Drilling mud density (below string.steel_density)"),
+    param("string.steel_density", 110, real!(string.steel_density), R(7850.0), POS, "kg/m3", "", "Steel density"),
+    param("regulator.lead", 111, real!(regulator.lead), R(1.0), POS, "m", "", "Helical spline lead h_b (per turn)"),
+    param("regulator.K", 112, real!(regulator.k), R(1.0e6), NONNEG, "N/m", "", "Regulator spring stiffness K_b"),
+    param("regulator.F_pre", 113, real!(regulator.f_pre), R(150e3), NONNEG, "N", "kN", "Regulator spring preload"),
+    param("regulator.D", 114, real!(regulator.d), R(5e4), NONNEG, "N.s/m", "", "Regulator damper D_b"),
+    param("regulator.stroke", 115, real!(regulator.stroke), R(0.15), POS, "m", "mm", "Regulator stroke c_max"),
+    param("bit.radius", 116, real!(bit.radius), R(0.1111), POS, "m", "mm", "Bit radius a"),
+    param("bit.blades", 117, int!(bit.blades), I(4), Range::at_least(1.0), "", "", "Number of blades n"),
+    param("bit.zeta", 118, real!(bit.zeta), R(0.7), POS, "", "", "Inclination of the cutting force zeta"),
+    param("bit.xi", 119, real!(bit.xi), R(1.0), POS, "", "", "Orientation of the wear-flat contact force xi"),
+    param("bit.wearflat", 120, real!(bit.wearflat), R(0.6e-3), NONNEG, "m", "mm", "Wear-flat length l"),
+    param("bit.height", 121, real!(bit.height), R(0.222), POS, "m", "mm", "Bit profile height b"),
+    enumeration("bit.profile", 122, int!(bit.profile), 1, "BitProfile", BIT_PROFILES, "Bit profile: 0 flat, 1 cone, 2 parabola, 3 table (bit.profile_table)"),
+    param("rock.epsilon", 123, real!(rock.epsilon), R(150e6), POS, "Pa", "MPa", "Intrinsic specific energy of homogeneous rock"),
+    param("rock.sigma", 124, real!(rock.sigma), R(150e6), NONNEG, "Pa", "MPa", "Wear-flat contact pressure of homogeneous rock"),
+    param("rock.mu", 125, real!(rock.mu), R(0.75), NONNEG, "", "", "Wear-flat friction coefficient of homogeneous rock"),
+    param("formation", 126, Access::StringParam(|p| p.formation.as_str(), |p, x| p.formation = x), S(""), ANY, "", "", "Layered formation as JSON (empty: homogeneous rock.*)"),
+    param("well.inclination", 127, real!(well.inclination), R(0.0), Range::between(0.0, std::f64::consts::FRAC_PI_2), "rad", "deg", "Well inclination Theta"),
+    param("well.delta", 128, real!(well.delta), R(0.5), Range::between(0.0, 1.0), "", "", "Share Delta of the normal force on the upper stabilizer"),
+    param("well.mu_w", 129, real!(well.mu_w), R(0.25), NONNEG, "", "", "Stabilizer-wall friction coefficient"),
+    param("well.stabilizer_radius", 130, real!(well.stabilizer_radius), R(0.108), POS, "m", "mm", "Stabilizer radius r_s"),
+    param("well.M_ds", 131, real!(well.m_ds), R(20_000.0), NONNEG, "kg", "", "Mass of the inclined string section"),
+    param("solver.step", 132, real!(solver.step), R(1e-4), STEP_RANGE, "s", "", "Internal time step"),
+    param("solver.surface_cells", 133, int!(solver.surface_cells), I(4096), Range::between(16.0, (1 << 20) as f64), "", "", "Cells of the bottom-hole surface on one blade sector"),
+    param("solver.tolerance", 134, real!(solver.tolerance), R(1e-13), POS, "", "", "Relative tolerance of the prox Gauss-Seidel iteration"),
+    param("solver.max_iterations", 135, int!(solver.max_iterations), I(200), Range::at_least(1.0), "", "", "Cap on Gauss-Seidel sweeps per step"),
+    param("bit.profile_table", 136, Access::StringParam(|p| p.bit.profile_table.as_str(), |p, x| p.bit.profile_table = x), S(""), ANY, "", "", "Bit profile as JSON [[rho, f], ...] from [0, 0] to [1, 1], used when bit.profile = 3"),
+    // Outputs.
+    output("bit.depth", 200, Access::RealOut(|o| o.bit_depth), "m", "", "Bit axial position U_b"),
+    output("bit.rop", 201, Access::RealOut(|o| o.bit_rop), "m/s", "m/h", "Bit axial velocity (rate of penetration)"),
+    output("bit.speed", 202, Access::RealOut(|o| o.bit_speed), "rad/s", "rpm", "Bit angular velocity"),
+    output("bit.wob", 203, Access::RealOut(|o| o.wob), "N", "kN", "Weight on bit W"),
+    output("bit.wob_cutting", 204, Access::RealOut(|o| o.wob_cutting), "N", "kN", "Cutting weight on bit W_c"),
+    output("bit.wob_contact", 205, Access::RealOut(|o| o.wob_contact), "N", "kN", "Wear-flat contact force W_f"),
+    output("bit.tob", 206, Access::RealOut(|o| o.tob), "N.m", "kN.m", "Torque on bit T"),
+    output("bit.tob_cutting", 207, Access::RealOut(|o| o.tob_cutting), "N.m", "kN.m", "Cutting torque T_c"),
+    output("bit.tob_friction", 208, Access::RealOut(|o| o.tob_friction), "N.m", "kN.m", "Wear-flat friction torque T_f"),
+    output("bit.depth_of_cut", 209, Access::RealOut(|o| o.depth_of_cut), "m", "mm", "Depth of cut per blade d"),
+    output("bit.stuck", 210, Access::BoolOut(|o| o.stuck), "", "", "Bit torsionally stuck"),
+    output("bit.off_bottom", 211, Access::BoolOut(|o| o.off_bottom), "", "", "Bit off bottom (no contact)"),
+    output("surface.torque", 212, Access::RealOut(|o| o.surface_torque), "N.m", "kN.m", "Pipe torque at the top drive"),
+    output("regulator.contraction", 213, Access::RealOut(|o| o.contraction), "m", "mm", "Regulator contraction c"),
+    output("formation.layer", 214, Access::IntOut(|o| o.layer), "", "", "Index of the layer at the bit tip (-1 above the formation's top)"),
+    output("avg.rop", 215, Access::RealOut(|o| o.avg_rop), "m/s", "m/h", "Average ROP since initialization"),
+    output("avg.efficiency", 216, Access::RealOut(|o| o.avg_efficiency), "", "", "Drilling efficiency since initialization"),
+    output("avg.mse", 217, Access::RealOut(|o| o.avg_mse), "Pa", "MPa", "Mechanical specific energy since initialization"),
+    output("energy.input", 218, Access::RealOut(|o| o.energy_input), "J", "MJ", "Work of the top drive and of gravity less hookload"),
+    output("energy.dissipated", 219, Access::RealOut(|o| o.energy_dissipated), "J", "MJ", "Energy dissipated"),
+    output("energy.stored", 220, Access::RealOut(|o| o.energy_stored), "J", "MJ", "Kinetic and elastic energy"),
+    output("formation.boundary_radius", 221, Access::RealOut(|o| o.boundary_radius), "", "", "Radius (over the bit radius) inside which the blade is in the tip's layer"),
+    output("stabilizer.upper_axial", 222, Access::RealOut(|o| o.stabilizer_upper_axial), "N", "kN", "Axial friction force on the upper stabilizer"),
+    output("stabilizer.upper_tangential", 223, Access::RealOut(|o| o.stabilizer_upper_tangential), "N", "kN", "Tangential friction force on the upper stabilizer"),
+    output("stabilizer.lower_axial", 224, Access::RealOut(|o| o.stabilizer_lower_axial), "N", "kN", "Axial friction force on the lower stabilizer"),
+    output("stabilizer.lower_tangential", 225, Access::RealOut(|o| o.stabilizer_lower_tangential), "N", "kN", "Tangential friction force on the lower stabilizer"),
+];
