@@ -20,7 +20,8 @@ const char *fmi2GetTypesPlatform(void);
 // `"2.0"`.
 const char *fmi2GetVersion(void);
 
-// Switches log categories on or off; `nCategories == 0` means all of them.
+// Switches log categories on or off; `nCategories == 0` means all of them. Switching on
+// a list makes the listed categories the only ones (`logStatusError` included).
 //
 // # Safety
 // FMI calling rules: `c` from `fmi2Instantiate`, `categories` holds `nCategories` strings.
@@ -48,8 +49,8 @@ fmi2Component fmi2Instantiate(fmi2String instanceName,
 // `c` from `fmi2Instantiate`, not used afterwards.
 void fmi2FreeInstance(fmi2Component c);
 
-// Records the start time (FMU time = start time + simulated time); tolerance and stop
-// time are not used.
+// Records the start time (FMU time = start time + simulated time) and, if defined, the
+// stop time: a step past it is an error. The tolerance is not used.
 //
 // # Safety
 // FMI calling rules.
@@ -251,7 +252,7 @@ fmi2Status fmi2DoStep(fmi2Component c,
 // FMI calling rules.
 fmi2Status fmi2CancelStep(fmi2Component c);
 
-// Not provided (fmi2DoStep never returns fmi2Pending): fmi2Error.
+// Never answerable (fmi2DoStep never returns fmi2Pending): fmi2Discard.
 //
 // # Safety
 // FMI calling rules.
@@ -259,7 +260,7 @@ fmi2Status fmi2GetStatus(fmi2Component c,
                          fmi2StatusKind s,
                          fmi2Status *value);
 
-// `fmi2LastSuccessfulTime`: the FMU's time; other kinds: fmi2Error.
+// `fmi2LastSuccessfulTime`: the FMU's time; other kinds: fmi2Discard.
 //
 // # Safety
 // FMI calling rules.
@@ -267,7 +268,7 @@ fmi2Status fmi2GetRealStatus(fmi2Component c,
                              fmi2StatusKind s,
                              fmi2Real *value);
 
-// Not provided: fmi2Error.
+// No Integer status: fmi2Discard.
 //
 // # Safety
 // FMI calling rules.
@@ -275,7 +276,7 @@ fmi2Status fmi2GetIntegerStatus(fmi2Component c,
                                 fmi2StatusKind s,
                                 fmi2Integer *value);
 
-// `fmi2Terminated`: always false (the FMU never asks to stop); other kinds: fmi2Error.
+// `fmi2Terminated`: always false (the FMU never asks to stop); other kinds: fmi2Discard.
 //
 // # Safety
 // FMI calling rules.
@@ -283,7 +284,7 @@ fmi2Status fmi2GetBooleanStatus(fmi2Component c,
                                 fmi2StatusKind s,
                                 fmi2Boolean *value);
 
-// Not provided (fmi2DoStep never returns fmi2Pending): fmi2Error.
+// Never answerable (fmi2DoStep never returns fmi2Pending): fmi2Discard.
 //
 // # Safety
 // FMI calling rules.

@@ -422,14 +422,15 @@ impl Simulation {
             });
         }
         let h = self.params.solver.step;
-        if self.state.time < target && self.state.time + h == self.state.time {
-            return Err(Error::InvalidInput {
-                name: "time".into(),
-                value: self.state.time,
-                reason: "too large for solver.step to advance it".into(),
-            });
-        }
         while self.state.time < target {
+            // Checked on every step: the time's resolution coarsens as it grows (2^40 s).
+            if self.state.time + h == self.state.time {
+                return Err(Error::InvalidInput {
+                    name: "time".into(),
+                    value: self.state.time,
+                    reason: "too large for solver.step to advance it".into(),
+                });
+            }
             let remaining = target - self.state.time;
             if remaining <= h * (1.0 + 1e-9) {
                 self.step_by(remaining)?;
@@ -512,8 +513,13 @@ impl Simulation {
         let b: [f64; N_CONTACTS] = b_vec.into();
         let mut lambda = s.impulses;
         if s.last_step > 0.0 && s.last_step != h {
+            // After a tiny (e.g. subnormal) step the scale overflows: start cold instead.
             let scale = h / s.last_step;
-            lambda.iter_mut().for_each(|l| *l *= scale);
+            if scale.is_finite() && scale <= 1e12 {
+                lambda.iter_mut().for_each(|l| *l *= scale);
+            } else {
+                lambda = [0.0; N_CONTACTS];
+            }
         }
         let report = d.solver.solve(
             &b,

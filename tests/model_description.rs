@@ -117,3 +117,21 @@ fn ranges_enumerations_and_header_attributes_come_from_the_table() {
         )));
     }
 }
+
+/// Issue 12 item 9: no output depends directly on an input in step mode
+/// (`dependencies=""` on every `ModelStructure/Outputs` entry); the initial unknowns keep
+/// no `dependencies` attribute (in initialization they depend on the inputs).
+#[test]
+fn outputs_declare_no_direct_dependencies() {
+    let doc = xml::model_description();
+    let section = |name: &str| {
+        let a = doc.find(&format!("<{name}>")).unwrap();
+        let b = doc.find(&format!("</{name}>")).unwrap();
+        doc[a..b].to_string()
+    };
+    let outputs = section("Outputs");
+    let n = outputs.matches("<Unknown ").count();
+    assert!(n > 20);
+    assert_eq!(outputs.matches("dependencies=\"\"").count(), n);
+    assert!(!section("InitialUnknowns").contains("dependencies"));
+}

@@ -16,6 +16,7 @@
 //! applied. Errors are typed ([`SlaveError`]); the slave holds no raw pointer and no
 //! logger.
 
+pub mod crc;
 pub mod error;
 pub mod inputs;
 pub mod snapshot;
@@ -105,6 +106,13 @@ impl Slave {
     pub fn setup_experiment(&mut self, start: f64, stop: Option<f64>) -> SlaveResult {
         if !start.is_finite() {
             return Err(bad(format!("startTime = {start} must be finite")));
+        }
+        if let Some(stop) = stop {
+            if !(stop.is_finite() && stop >= start) {
+                return Err(bad(format!(
+                    "stopTime = {stop} must be finite and not before startTime = {start}"
+                )));
+            }
         }
         self.start_time = start;
         self.stop_time = stop;

@@ -2,23 +2,33 @@
 //! input lines, start and stop time and the whole [`Simulation`], rock surface included),
 //! and their serialized form.
 //!
-//! Serialized layout: the 20-byte tag [`TAG`] and then CBOR (`ciborium`) of a record with
-//! a format version and the model's GUID. CBOR keeps every `f64` exactly, infinities
-//! included (the running measures start at +-inf), which JSON cannot. Deserializing checks
-//! the tag, the version, the GUID and the parameters, so garbage or a blob of another
-//! model gives an error message, never a crash.
+//! Serialized layout: the 20-byte tag [`TAG`], CBOR (`ciborium`) of a record with a format
+//! version and the model's GUID, and the CRC-32 of everything before it (4 bytes, little
+//! endian). CBOR keeps every `f64` exactly, infinities included (the running measures
+//! start at +-inf), which JSON cannot. The CRC refuses every single-bit flip and every
+//! burst up to 32 bits; a blob that decodes is then checked for every invariant a running
+//! slave keeps ([`check_invariants`]) before it is used, so garbage, a crafted record or a
+//! blob of another model gives an error message, never a crash or a wrong result.
 
+use super::crc::crc32;
 use super::error::{SlaveError, SlaveResult};
 use super::inputs::Inputs;
 use super::{mode_name, Mode, Slave};
+use crate::model::string::{BIT_ANGLE, BIT_AXIAL};
 use crate::model::Params;
 use crate::sim::{SimState, Simulation};
+use crate::variables::{Access, InputId, VARIABLES};
 use serde::{Deserialize, Serialize};
 
 /// Leading bytes of a serialized state.
 pub const TAG: &[u8; 20] = b"drillsim-fmu2-state\n";
 /// Version of the serialized record.
-pub const VERSION: u32 = 1;
+pub const VERSION: u32 = 2;
+/// Largest velocity a restored state may hold, m/s or rad/s: far above any drilling
+/// motion (the top drive is limited to 100 rad/s).
+pub const MAX_VELOCITY: f64 = 1e4;
+/// Largest position a restored state may hold, m or rad.
+pub const MAX_POSITION: f64 = 1e15;
 
 /// A saved slave.
 #[derive(Debug, Clone)]
@@ -53,6 +63,98 @@ struct Record {
     start_time: f64,
     stop_time: Option<f64>,
     sim: Option<SimState>,
+}
+
+/// The checks a decoded state must pass: what a running slave always keeps true.
+/// (`Simulation::from_parts` has checked the parameters, finiteness, the time and the
+/// surface's cell count.)
+fn check_invariants(
+    mode: Mode,
+    inputs: &Inputs,
+    start_time: f64,
+    stop_time: Option<f64>,
+    sim: Option<&Simulation>,
+) -> SlaveResult {
+    if !start_time.is_finite() || stop_time.is_some_and(|t| !(t >= start_time && t.is_finite())) {
+        return Err(corrupt(
+            "start or stop time not finite, or stop before start",
+        ));
+    }
+    let running = matches!(mode, Mode::Stepping | Mode::Terminated | Mode::Error);
+    if running != sim.is_some() {
+        return Err(corrupt(format!(
+            "state {} with{} a simulation",
+            mode_name(mode),
+            if sim.is_some() { "" } else { "out" }
+        )));
+    }
+    let now = sim.map_or(0.0, |s| s.time());
+    for v in VARIABLES {
+        let Access::Input(id, _) = v.access else {
+            continue;
+        };
+        let slot = &inputs[id as usize];
+        let ok = v.range.contains(slot.value)
+            && slot.slope.is_finite()
+            && slot.from.is_finite()
+            && (0.0..=now).contains(&slot.from)
+            && slot.signal().at(now).is_finite();
+        if !ok {
+            return Err(corrupt(format!(
+                "input `{}` = {} + {} (t - {}): the value {}, the line finite from before now",
+                v.name,
+                slot.value,
+                slot.slope,
+                slot.from,
+                v.range.rule()
+            )));
+        }
+        if let Some(sim) = sim {
+            let held = match id {
+                InputId::Hookload => sim.hookload(),
+                InputId::TopdriveSpeed => sim.topdrive_speed(),
+            };
+            if *held != slot.signal() {
+                return Err(corrupt(format!(
+                    "input `{}` of the simulation differs from its slot",
+                    v.name
+                )));
+            }
+        }
+    }
+    let Some(sim) = sim else {
+        return Ok(());
+    };
+    let st = sim.state();
+    let p = sim.params();
+    if st.window.is_some() {
+        return Err(corrupt("an FMU has no averaging window"));
+    }
+    let bounded = |xs: &[f64], max: f64| xs.iter().all(|x| x.abs() <= max);
+    if !bounded(&st.velocity, MAX_VELOCITY)
+        || !bounded(&st.position, MAX_POSITION)
+        || !bounded(&[st.topdrive_angle], MAX_POSITION)
+    {
+        return Err(corrupt(format!(
+            "velocities {:?} or positions {:?} out of bounds ({MAX_VELOCITY}, {MAX_POSITION})",
+            st.velocity, st.position
+        )));
+    }
+    let cell = 2.0 * std::f64::consts::PI / p.bit.blades as f64 / p.solver.surface_cells as f64;
+    if (st.surface.cell() - cell).abs() > 1e-12 * cell {
+        return Err(corrupt(format!(
+            "surface cell of {} rad (expected {cell} rad)",
+            st.surface.cell()
+        )));
+    }
+    if !(0.0..=1.0).contains(&st.last_step) {
+        return Err(corrupt(format!("last step of {} s", st.last_step)));
+    }
+    let o = sim.outputs();
+    if o.bit_depth != st.position[BIT_AXIAL] || o.bit_speed != st.velocity[BIT_ANGLE] {
+        return Err(corrupt("outputs do not match the state"));
+    }
+    Ok(())
 }
 
 fn corrupt(msg: impl std::fmt::Display) -> SlaveError {
@@ -122,6 +224,8 @@ impl Snapshot {
         let mut bytes = TAG.to_vec();
         ciborium::into_writer(&record, &mut bytes)
             .map_err(|e| SlaveError::BadState(e.to_string()))?;
+        let crc = crc32(&bytes);
+        bytes.extend_from_slice(&crc.to_le_bytes());
         Ok(bytes)
     }
 
@@ -132,6 +236,14 @@ impl Snapshot {
                 "not a drillsim FMU state (missing format tag)".into(),
             ));
         };
+        let Some(split) = body.len().checked_sub(4) else {
+            return Err(corrupt("truncated"));
+        };
+        let (body, sum) = body.split_at(split);
+        let expected = u32::from_le_bytes(sum.try_into().expect("4 bytes"));
+        if crc32(&bytes[..bytes.len() - 4]) != expected {
+            return Err(corrupt("checksum mismatch (truncated or altered)"));
+        }
         let r: Record = ciborium::from_reader(body).map_err(corrupt)?;
         if r.version != VERSION {
             return Err(SlaveError::BadState(format!(
@@ -145,21 +257,6 @@ impl Snapshot {
                 r.guid
             )));
         }
-        let inputs_ok = r
-            .inputs
-            .iter()
-            .all(|s| s.value.is_finite() && s.slope.is_finite() && s.from.is_finite());
-        if !inputs_ok || !r.start_time.is_finite() {
-            return Err(corrupt("non-finite inputs or start time"));
-        }
-        let running = matches!(r.mode, Mode::Stepping | Mode::Terminated | Mode::Error);
-        if running != r.sim.is_some() {
-            return Err(corrupt(format!(
-                "state {} with{} a simulation",
-                mode_name(r.mode),
-                if r.sim.is_some() { "" } else { "out" }
-            )));
-        }
         let sim = match r.sim {
             Some(state) => Some(
                 Simulation::from_parts(r.params.clone(), state)
@@ -167,6 +264,7 @@ impl Snapshot {
             ),
             None => None,
         };
+        check_invariants(r.mode, &r.inputs, r.start_time, r.stop_time, sim.as_ref())?;
         Ok(Snapshot {
             mode: r.mode,
             params: r.params,

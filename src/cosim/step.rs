@@ -31,17 +31,42 @@ impl Slave {
         };
         sim.clear_events();
         let now = start + sim.time();
-        if !t.is_finite() || !h.is_finite() || h < 0.0 {
+        if !t.is_finite() || !h.is_finite() || h <= 0.0 {
             return Err(bad(format!(
-                "currentCommunicationPoint = {t} and communicationStepSize = {h} must be finite, the step size not negative"
+                "currentCommunicationPoint = {t} and communicationStepSize = {h} must be finite, the step size positive (not negative, not zero)"
             )));
         }
-        if (t - now).abs() > 1e-9 * t.abs().max(1.0) {
+        // The importer's time and ours may differ by the rounding of their sums: a part in
+        // 1e9 of the simulated time, plus a few units in the last place of the time itself
+        // (which dominate for a large start time, such as epoch seconds).
+        let tolerance = 1e-9 * (now - start).abs().max(1.0) + 4.0 * ulp(t.abs().max(now.abs()));
+        if (t - now).abs() > tolerance {
             return Err(bad(format!(
                 "currentCommunicationPoint = {t} s is not the FMU's time {now} s"
             )));
         }
-        let target = (t + h - start).max(sim.time());
+        let end = t + h;
+        if end == t {
+            return Err(bad(format!(
+                "communicationStepSize = {h} s does not advance the time t = {t} s (below its resolution; use a smaller startTime)"
+            )));
+        }
+        if let Some(stop) = self.stop_time {
+            // Rounding of the importer's sum t + h is tolerated, no more.
+            if end - stop > 4.0 * ulp(stop.abs()) + 1e-12 * (stop - start).abs().max(1.0) {
+                return Err(bad(format!(
+                    "a step to t = {end} s passes stopTime = {stop} s"
+                )));
+            }
+        }
+        let target = (end - start).max(sim.time());
+        let step = sim.params().solver.step;
+        if target <= sim.time() || target + step == target {
+            return Err(bad(format!(
+                "the step to t = {end} s cannot advance the simulated time {} s (too large for solver.step = {step} s)",
+                sim.time()
+            )));
+        }
         match sim.advance_to(target) {
             Ok(()) => {
                 for slot in &mut self.inputs {
@@ -64,4 +89,10 @@ impl Slave {
             }
         }
     }
+}
+
+/// The distance from `x >= 0` to the next larger double.
+fn ulp(x: f64) -> f64 {
+    let next = f64::from_bits(x.to_bits() + 1);
+    next - x
 }

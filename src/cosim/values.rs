@@ -37,11 +37,15 @@ impl Scalar for f64 {
         }
     }
     fn check(v: &Variable, x: f64) -> SlaveResult {
-        if x.is_finite() {
-            Ok(())
-        } else {
-            Err(bad(format!("`{}` = {x}: must be finite", v.name)))
+        if !x.is_finite() {
+            return Err(bad(format!("`{}` = {x}: must be finite", v.name)));
         }
+        // Inputs are checked now (their range is part of the interface); parameters when
+        // initialization ends, with the relations between them.
+        if matches!(v.access, Access::Input(..)) && !v.range.contains(x) {
+            return Err(bad(format!("`{}` = {x}: {}", v.name, v.range.rule())));
+        }
+        Ok(())
     }
     fn write(slave: &mut Slave, v: &Variable, x: f64) -> SlaveResult {
         match v.access {

@@ -17,7 +17,8 @@ pub extern "C" fn fmi2GetVersion() -> *const c_char {
     catch_unwind(|| c"2.0".as_ptr()).unwrap_or(std::ptr::null())
 }
 
-/// Switches log categories on or off; `nCategories == 0` means all of them.
+/// Switches log categories on or off; `nCategories == 0` means all of them. Switching on
+/// a list makes the listed categories the only ones (`logStatusError` included).
 ///
 /// # Safety
 /// FMI calling rules: `c` from `fmi2Instantiate`, `categories` holds `nCategories` strings.
@@ -39,9 +40,7 @@ pub unsafe extern "C" fn fmi2SetDebugLogging(
             nCategories,
         )?;
         if names.is_empty() {
-            for cat in Category::ALL {
-                inst.log.set_enabled(cat, on);
-            }
+            inst.log.choose(on, &Category::ALL);
             return Ok(());
         }
         let mut chosen = Vec::with_capacity(names.len());
@@ -56,9 +55,7 @@ pub unsafe extern "C" fn fmi2SetDebugLogging(
                 }
             }
         }
-        for cat in chosen {
-            inst.log.set_enabled(cat, on);
-        }
+        inst.log.choose(on, &chosen);
         Ok(())
     })
 }
@@ -141,8 +138,8 @@ pub unsafe extern "C" fn fmi2FreeInstance(c: fmi2Component) {
     }));
 }
 
-/// Records the start time (FMU time = start time + simulated time); tolerance and stop
-/// time are not used.
+/// Records the start time (FMU time = start time + simulated time) and, if defined, the
+/// stop time: a step past it is an error. The tolerance is not used.
 ///
 /// # Safety
 /// FMI calling rules.
@@ -155,9 +152,10 @@ pub unsafe extern "C" fn fmi2SetupExperiment(
     stopTimeDefined: fmi2Boolean,
     stopTime: fmi2Real,
 ) -> fmi2Status {
-    let _ = (toleranceDefined, tolerance, stopTimeDefined, stopTime);
+    let _ = (toleranceDefined, tolerance);
     guard(c, "fmi2SetupExperiment", mask::INSTANTIATED, |inst| {
-        let r = inst.slave.setup_experiment(startTime, None);
+        let stop = (stopTimeDefined != fmi2False).then_some(stopTime);
+        let r = inst.slave.setup_experiment(startTime, stop);
         inst.check("fmi2SetupExperiment", r)
     })
 }

@@ -1,5 +1,7 @@
 //! The exported stepping functions: input derivatives, doStep, and the status queries
-//! (with the functions this FMU does not provide, which log and return fmi2Error).
+//! (with the functions this FMU does not provide, which log and return fmi2Error). A
+//! status query this FMU cannot answer (it never returns fmi2Pending or fmi2Discard from
+//! fmi2DoStep) logs why and returns fmi2Discard, as the Reference-FMUs do.
 
 #![allow(non_snake_case, unsafe_code)]
 
@@ -90,14 +92,16 @@ pub unsafe extern "C" fn fmi2DoStep(
     noSetFMUStatePriorToCurrentPoint: fmi2Boolean,
 ) -> fmi2Status {
     let _ = noSetFMUStatePriorToCurrentPoint;
-    guard(c, "fmi2DoStep", mask::STEP, |inst| {
-        inst.log.log(
+    let trace = |log: &mut Logger| {
+        log.log(
             fmi2OK,
             Category::All,
             format_args!(
                 "fmi2DoStep(t = {currentCommunicationPoint}, h = {communicationStepSize})"
             ),
-        );
+        )
+    };
+    guard_traced(c, "fmi2DoStep", mask::STEP, trace, |inst| {
         let r = inst
             .slave
             .do_step(currentCommunicationPoint, communicationStepSize)
@@ -121,7 +125,7 @@ pub unsafe extern "C" fn fmi2CancelStep(c: fmi2Component) -> fmi2Status {
     )
 }
 
-/// Not provided (fmi2DoStep never returns fmi2Pending): fmi2Error.
+/// Never answerable (fmi2DoStep never returns fmi2Pending): fmi2Discard.
 ///
 /// # Safety
 /// FMI calling rules.
@@ -131,16 +135,16 @@ pub unsafe extern "C" fn fmi2GetStatus(
     s: fmi2StatusKind,
     value: *mut fmi2Status,
 ) -> fmi2Status {
-    let _ = (s, value);
-    unsupported(
-        c,
-        "fmi2GetStatus",
-        mask::STATUS,
-        "fmi2DoStep never returns fmi2Pending",
-    )
+    let _ = value;
+    const F: &str = "fmi2GetStatus";
+    guard(c, F, mask::STATUS, |inst| {
+        inst.discard(format_args!(
+            "{F}: status kind {s}: can only be asked after fmi2DoStep returned fmi2Pending, which it never does"
+        ))
+    })
 }
 
-/// `fmi2LastSuccessfulTime`: the FMU's time; other kinds: fmi2Error.
+/// `fmi2LastSuccessfulTime`: the FMU's time; other kinds: fmi2Discard.
 ///
 /// # Safety
 /// FMI calling rules.
@@ -153,7 +157,7 @@ pub unsafe extern "C" fn fmi2GetRealStatus(
     const F: &str = "fmi2GetRealStatus";
     guard(c, F, mask::STATUS, |inst| {
         if s != fmi2LastSuccessfulTime {
-            return inst.fail(format_args!(
+            return inst.discard(format_args!(
                 "{F}: status kind {s} not supported (only fmi2LastSuccessfulTime)"
             ));
         }
@@ -165,7 +169,7 @@ pub unsafe extern "C" fn fmi2GetRealStatus(
     })
 }
 
-/// Not provided: fmi2Error.
+/// No Integer status: fmi2Discard.
 ///
 /// # Safety
 /// FMI calling rules.
@@ -175,11 +179,16 @@ pub unsafe extern "C" fn fmi2GetIntegerStatus(
     s: fmi2StatusKind,
     value: *mut fmi2Integer,
 ) -> fmi2Status {
-    let _ = (s, value);
-    unsupported(c, "fmi2GetIntegerStatus", mask::STATUS, "no Integer status")
+    let _ = value;
+    const F: &str = "fmi2GetIntegerStatus";
+    guard(c, F, mask::STATUS, |inst| {
+        inst.discard(format_args!(
+            "{F}: status kind {s}: this FMU has no Integer status"
+        ))
+    })
 }
 
-/// `fmi2Terminated`: always false (the FMU never asks to stop); other kinds: fmi2Error.
+/// `fmi2Terminated`: always false (the FMU never asks to stop); other kinds: fmi2Discard.
 ///
 /// # Safety
 /// FMI calling rules.
@@ -192,7 +201,7 @@ pub unsafe extern "C" fn fmi2GetBooleanStatus(
     const F: &str = "fmi2GetBooleanStatus";
     guard(c, F, mask::STATUS, |inst| {
         if s != fmi2Terminated {
-            return inst.fail(format_args!(
+            return inst.discard(format_args!(
                 "{F}: status kind {s} not supported (only fmi2Terminated)"
             ));
         }
@@ -204,7 +213,7 @@ pub unsafe extern "C" fn fmi2GetBooleanStatus(
     })
 }
 
-/// Not provided (fmi2DoStep never returns fmi2Pending): fmi2Error.
+/// Never answerable (fmi2DoStep never returns fmi2Pending): fmi2Discard.
 ///
 /// # Safety
 /// FMI calling rules.
@@ -214,11 +223,11 @@ pub unsafe extern "C" fn fmi2GetStringStatus(
     s: fmi2StatusKind,
     value: *mut fmi2String,
 ) -> fmi2Status {
-    let _ = (s, value);
-    unsupported(
-        c,
-        "fmi2GetStringStatus",
-        mask::STATUS,
-        "fmi2DoStep never returns fmi2Pending",
-    )
+    let _ = value;
+    const F: &str = "fmi2GetStringStatus";
+    guard(c, F, mask::STATUS, |inst| {
+        inst.discard(format_args!(
+            "{F}: status kind {s}: can only be asked after fmi2DoStep returned fmi2Pending, which it never does"
+        ))
+    })
 }

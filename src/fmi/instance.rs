@@ -141,6 +141,13 @@ impl Instance {
         Err(fmi2Error)
     }
 
+    /// Logs a status query that cannot be answered (in `logStatusError`, with status
+    /// `fmi2Discard`) and returns `Err(fmi2Discard)`, as the Reference-FMUs do.
+    pub fn discard<T>(&mut self, args: std::fmt::Arguments) -> FmiResult<T> {
+        self.log.log(fmi2Discard, Category::StatusError, args);
+        Err(fmi2Discard)
+    }
+
     /// Logs a refused slave call as `func: why` and returns `Err(fmi2Error)`.
     pub fn refuse<T>(&mut self, func: &str, e: SlaveError) -> FmiResult<T> {
         self.fail(format_args!("{func}: {e}"))

@@ -84,6 +84,29 @@ pub enum Sink {
     ),
 }
 
+/// Longest message passed to the importer, bytes (a longer one, such as an error that
+/// echoes a huge JSON key, is cut at a character boundary and says how much was cut).
+pub const MAX_MESSAGE: usize = 4096;
+
+/// A formatter target that keeps the first [`MAX_MESSAGE`] bytes and counts the rest.
+struct Capped<'a> {
+    buf: &'a mut Vec<u8>,
+    cut: usize,
+}
+
+impl std::fmt::Write for Capped<'_> {
+    fn write_str(&mut self, s: &str) -> std::fmt::Result {
+        let room = MAX_MESSAGE.saturating_sub(self.buf.len());
+        let mut take = s.len().min(room);
+        while !s.is_char_boundary(take) {
+            take -= 1;
+        }
+        self.buf.extend_from_slice(&s.as_bytes()[..take]);
+        self.cut += s.len() - take;
+        Ok(())
+    }
+}
+
 /// The importer's logger and which categories are on.
 pub struct Logger {
     name: CString,
@@ -113,6 +136,18 @@ impl Logger {
         self.enabled[c as usize] = on;
     }
 
+    /// `fmiXSetDebugLogging`: `on` with a list makes the listed categories the only ones
+    /// on; `off` switches the listed ones off and leaves the others.
+    pub fn choose(&mut self, on: bool, listed: &[Category]) {
+        for c in Category::ALL {
+            if listed.contains(&c) {
+                self.enabled[c as usize] = on;
+            } else if on {
+                self.enabled[c as usize] = false;
+            }
+        }
+    }
+
     /// Whether messages of category `c` reach the logger (`logAll` includes the others).
     pub fn enabled(&self, c: Category) -> bool {
         !matches!(self.sink, Sink::None)
@@ -125,7 +160,15 @@ impl Logger {
             return;
         }
         self.buf.clear();
-        let _ = self.buf.write_fmt(args);
+        let mut w = Capped {
+            buf: &mut self.buf,
+            cut: 0,
+        };
+        let _ = std::fmt::Write::write_fmt(&mut w, args);
+        let cut = w.cut;
+        if cut > 0 {
+            let _ = write!(self.buf, " ... [{cut} more bytes cut]");
+        }
         for b in self.buf.iter_mut().filter(|b| **b == 0) {
             *b = b'?';
         }

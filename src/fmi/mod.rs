@@ -26,6 +26,7 @@ mod api_values;
 pub mod instance;
 pub mod logger;
 pub mod package;
+pub(crate) mod quiet;
 pub mod state;
 pub mod types;
 pub mod xml;
@@ -66,22 +67,35 @@ fn panic_text(p: &(dyn std::any::Any + Send)) -> &str {
         .unwrap_or("unknown panic")
 }
 
-/// Runs `f` on the instance behind `c` if `func` is allowed in its state.
+/// Runs `f` on the instance behind `c` if `func` is allowed in its state, tracing the
+/// call in `logAll`.
 fn guard(
     c: fmi2Component,
     func: &'static str,
     allowed: u32,
     f: impl FnOnce(&mut Instance) -> FmiResult,
 ) -> fmi2Status {
+    let trace = |log: &mut Logger| log.log(fmi2OK, Category::All, format_args!("{func}"));
+    guard_traced(c, func, allowed, trace, f)
+}
+
+/// [`guard`] with the call's own trace line (one per call).
+fn guard_traced(
+    c: fmi2Component,
+    func: &'static str,
+    allowed: u32,
+    trace: impl FnOnce(&mut Logger),
+    f: impl FnOnce(&mut Instance) -> FmiResult,
+) -> fmi2Status {
     // SAFETY: the importer passes a pointer from fmi2Instantiate (or NULL).
     let Some(inst) = (unsafe { instance(c) }) else {
         return fmi2Error;
     };
-    let r = catch_unwind(AssertUnwindSafe(|| {
+    let r = quiet::catch(|| {
         inst.check_state(func, allowed)?;
-        inst.log.log(fmi2OK, Category::All, format_args!("{func}"));
+        trace(&mut inst.log);
         f(&mut *inst)
-    }));
+    });
     match r {
         Ok(Ok(())) => fmi2OK,
         Ok(Err(status)) => status,

@@ -258,8 +258,10 @@ fn generate(guid: Option<&str>) -> String {
     }
     x.push_str("  </ModelVariables>\n");
 
-    // Outputs, and the initial unknowns (every output is calculated at initialization);
-    // no `dependencies` attribute: each may depend on every input and parameter.
+    // Outputs: none depends directly on an input in step mode (an input acts through
+    // the dynamics, over a step), so `dependencies=""`: no algebraic loop through this FMU.
+    // Initial unknowns: every output, with no `dependencies` attribute (in initialization
+    // the stationary state depends on the inputs and parameters directly).
     let outputs: Vec<usize> = VARIABLES
         .iter()
         .enumerate()
@@ -268,7 +270,7 @@ fn generate(guid: Option<&str>) -> String {
         .collect();
     x.push_str("  <ModelStructure>\n    <Outputs>\n");
     for i in &outputs {
-        let _ = writeln!(x, "      <Unknown index=\"{i}\"/>");
+        let _ = writeln!(x, "      <Unknown index=\"{i}\" dependencies=\"\"/>");
     }
     x.push_str("    </Outputs>\n    <InitialUnknowns>\n");
     for i in &outputs {

@@ -49,6 +49,11 @@ impl Surface {
         }
     }
 
+    /// Angular width of one cell, rad (checked when a saved state is restored).
+    pub fn cell(&self) -> f64 {
+        self.cell
+    }
+
     /// Number of nodes.
     pub fn cells(&self) -> usize {
         self.depth.len()

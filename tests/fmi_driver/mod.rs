@@ -7,7 +7,8 @@
 //! serialized into random or short buffers, deserialized from truncated or mutated bytes),
 //! and checks after each call:
 //! - the status is an `fmi2Status` value, and only `fmi2OK` or `fmi2Error` (this FMU
-//!   never answers anything else, and never `fmi2Fatal`);
+//!   never answers anything else, and never `fmi2Fatal`), or `fmi2Discard` from a status
+//!   query it cannot answer;
 //! - a call the instance's state does not allow is refused (`fmi2Error`, a "not allowed in
 //!   state" message): the driver keeps its own model of the state machine and checks it;
 //! - every `fmi2Error` logged a message in `logStatusError` (unless the driver switched
@@ -134,6 +135,12 @@ pub struct Env {
     pub errors: Cell<u64>,
     /// All messages.
     pub messages: Cell<u64>,
+    /// Messages in category `logAll`.
+    pub log_all: Cell<u64>,
+    /// Messages in category `logEvents`.
+    pub log_events: Cell<u64>,
+    /// Length of the longest message, bytes.
+    pub longest: Cell<usize>,
     /// The last error message.
     pub last_error: RefCell<String>,
     /// Messages that broke the contract (format not "%s", NULL or non-UTF-8 text).
@@ -169,6 +176,12 @@ unsafe extern "C" fn logger6(
         env.malformed.set(env.malformed.get() + 1);
         return;
     };
+    match CStr::from_ptr(category).to_bytes() {
+        b"logAll" => env.log_all.set(env.log_all.get() + 1),
+        b"logEvents" => env.log_events.set(env.log_events.get() + 1),
+        _ => {}
+    }
+    env.longest.set(env.longest.get().max(text.len()));
     if status == fmi2Error {
         env.errors.set(env.errors.get() + 1);
         if text.contains("internal error") {
@@ -208,6 +221,11 @@ pub fn logger() -> fmi2CallbackLogger {
 /// [`logger`] (no logger when `env` is None), with debug logging off. The one
 /// instantiation the tests share.
 pub fn instantiate(name: &CStr, env: Option<&Env>) -> fmi2Component {
+    instantiate_logging(name, env, false)
+}
+
+/// [`instantiate`] with `loggingOn` given.
+pub fn instantiate_logging(name: &CStr, env: Option<&Env>, logging_on: bool) -> fmi2Component {
     let cb = fmi2CallbackFunctions {
         logger: env.and(logger()),
         allocateMemory: None,
@@ -225,7 +243,7 @@ pub fn instantiate(name: &CStr, env: Option<&Env>) -> fmi2Component {
             std::ptr::null(),
             &cb,
             fmi2False,
-            fmi2False,
+            logging_on as fmi2Boolean,
         )
     };
     assert!(!c.is_null(), "fmi2Instantiate returned NULL");
@@ -419,8 +437,10 @@ impl Driver {
         self.stats.calls += 1;
         assert!(STATUSES.contains(&status), "{what}: status {status}");
         assert!(
-            status == fmi2OK || status == fmi2Error,
-            "{what}: status {status} (this FMU answers only OK or Error)"
+            status == fmi2OK
+                || status == fmi2Error
+                || (status == fmi2Discard && what.contains("Status")),
+            "{what}: status {status} (this FMU answers only OK or Error, and Discard to a status query it cannot answer)"
         );
         let s = &self.slots[i];
         let logged = s.env.errors.get() - before;
@@ -489,10 +509,19 @@ impl Driver {
         let st = unsafe { fmi2GetRealStatus(c, fmi2LastSuccessfulTime, &mut t) };
         self.check(i, "probe fmi2GetRealStatus", st, b);
         let m = if st == fmi2OK {
-            // StepComplete or Terminated: a zero-length step is allowed only in the first.
+            // StepComplete or Terminated: setting no input derivative is allowed only in
+            // the first (and changes nothing).
             let b = self.errors(i);
-            let st = unsafe { fmi2DoStep(c, t, 0.0, fmi2False) };
-            self.check(i, "probe fmi2DoStep", st, b);
+            let st = unsafe {
+                fmi2SetRealInputDerivatives(
+                    c,
+                    std::ptr::null(),
+                    0,
+                    std::ptr::null(),
+                    std::ptr::null(),
+                )
+            };
+            self.check(i, "probe fmi2SetRealInputDerivatives", st, b);
             if st == fmi2OK {
                 Machine::StepComplete
             } else {
@@ -804,8 +833,13 @@ impl Driver {
                     if n == 0 {
                         s.categories = [on; 3];
                     } else {
-                        for k in chosen {
-                            s.categories[k] = on;
+                        // On: the listed categories become the only ones.
+                        for k in 0..3 {
+                            if chosen.contains(&k) {
+                                s.categories[k] = on;
+                            } else if on {
+                                s.categories[k] = false;
+                            }
                         }
                     }
                 } else {
@@ -823,20 +857,16 @@ impl Driver {
                 } else {
                     r.real(1.0)
                 };
+                let stop_defined = r.below(2) as c_int;
+                let stop = r.real(10.0);
                 let st = unsafe {
-                    fmi2SetupExperiment(
-                        c,
-                        r.below(2) as c_int,
-                        1e-6,
-                        t,
-                        r.below(2) as c_int,
-                        r.real(10.0),
-                    )
+                    fmi2SetupExperiment(c, r.below(2) as c_int, 1e-6, t, stop_defined, stop)
                 };
                 self.check_refusal(i, "fmi2SetupExperiment", st, mask::INSTANTIATED);
                 self.check(i, "fmi2SetupExperiment", st, b);
                 if st == fmi2Error && self.allowed(i, mask::INSTANTIATED) == Some(true) {
-                    assert!(!t.is_finite());
+                    let bad_stop = stop_defined != 0 && !(stop.is_finite() && stop >= t);
+                    assert!(!t.is_finite() || bad_stop);
                 }
             }
             6..=8 => {
@@ -1509,7 +1539,8 @@ impl Driver {
 }
 
 /// The serialized state with one CBOR number replaced by NaN, an infinity, a huge or a
-/// negative value, or one array shortened (the record still decodes; its content is bad).
+/// negative value, or one array shortened (the record still decodes; its content is bad),
+/// sealed with a valid checksum.
 fn mutate_cbor(r: &mut Rng, bytes: &[u8]) -> Vec<u8> {
     use ciborium::Value;
     let tag = drillsim::fmi::state::TAG;
@@ -1559,5 +1590,13 @@ fn mutate_cbor(r: &mut Rng, bytes: &[u8]) -> Vec<u8> {
     }
     let mut out = tag.to_vec();
     ciborium::into_writer(&v, &mut out).unwrap();
-    out
+    seal(out)
+}
+
+/// `tag + CBOR` with the checksum the library appends (so that a crafted record reaches
+/// the invariant checks instead of stopping at the checksum).
+pub fn seal(mut bytes: Vec<u8>) -> Vec<u8> {
+    let crc = drillsim::fmi::package::crc32(&bytes);
+    bytes.extend_from_slice(&crc.to_le_bytes());
+    bytes
 }
