@@ -1,5 +1,5 @@
-//! Build script: runs cbindgen on `src/fmi` (the types and the four `api_*` files of
-//! exported functions) and writes the C header to `OUT_DIR/drillsim.h`
+//! Build script: runs cbindgen on `src/fmi` (the FMI 2.0 and FMI 3.0 types and the files
+//! of exported functions) and writes the C header to `OUT_DIR/drillsim.h`
 //! (exposed as `drillsim::fmi::GENERATED_HEADER`). It never touches `include/`: the
 //! committed `include/drillsim.h` is compared with this output by `tests/header.rs`, and
 //! refreshed with `cargo run --release -- fmu --write-generated`.
@@ -22,6 +22,14 @@ fn main() {
                 .with_src(root.join("src/fmi/api_values.rs"))
                 .with_src(root.join("src/fmi/api_state.rs"))
                 .with_src(root.join("src/fmi/api_step.rs"))
+                .with_src(root.join("src/fmi/fmi3/types.rs"))
+                .with_src(root.join("src/fmi/fmi3/api_lifecycle.rs"))
+                .with_src(root.join("src/fmi/fmi3/api_values.rs"))
+                .with_src(root.join("src/fmi/fmi3/api_state.rs"))
+                .with_src(root.join("src/fmi/fmi3/api_step.rs"))
+                .with_src(root.join("src/fmi/fmi3/unsupported.rs"))
+                .with_src(root.join("src/fmi/fmi3/unsupported_me.rs"))
+                .with_src(root.join("src/fmi/fmi3/unsupported_types.rs"))
                 .generate()
                 .map_err(|e| e.to_string())
         });

@@ -1,6 +1,7 @@
-/* drillsim: the FMI 2.0 Co-Simulation API of the drill-string simulator (model
- * identifier DrillString). Link with -ldrillsim; put the FMI 2.0 headers
- * (fmi2FunctionTypes.h, fmi2TypesPlatform.h) on the include path. */
+/* drillsim: the FMI 2.0 and FMI 3.0 Co-Simulation APIs of the drill-string simulator
+ * (model identifiers DrillString and DrillString3). Link with -ldrillsim; put the FMI 2.0
+ * headers (fmi2FunctionTypes.h, fmi2TypesPlatform.h) and the FMI 3.0 headers
+ * (fmi3FunctionTypes.h, fmi3PlatformTypes.h) on the include path. */
 
 #ifndef DRILLSIM_H
 #define DRILLSIM_H
@@ -9,6 +10,7 @@
  * `cargo run --release -- fmu --write-generated`. */
 
 #include "fmi2FunctionTypes.h"
+#include "fmi3FunctionTypes.h"
 
 #ifdef __cplusplus
 extern "C" {
@@ -291,6 +293,708 @@ fmi2Status fmi2GetBooleanStatus(fmi2Component c,
 fmi2Status fmi2GetStringStatus(fmi2Component c,
                                fmi2StatusKind s,
                                fmi2String *value);
+
+// `"3.0"`.
+const char *fmi3GetVersion(void);
+
+// Switches log categories on or off; `nCategories == 0` means all of them. Switching on
+// a list makes the listed categories the only ones.
+//
+// # Safety
+// FMI calling rules: `categories` holds `nCategories` strings.
+fmi3Status fmi3SetDebugLogging(fmi3Instance instance,
+                               fmi3Boolean loggingOn,
+                               size_t nCategories,
+                               const fmi3String *categories);
+
+// Creates a Co-Simulation instance; NULL (with a logged message) for a wrong
+// instantiation token or an empty instance name.
+//
+// # Safety
+// FMI calling rules: strings NUL-terminated.
+fmi3Instance fmi3InstantiateCoSimulation(fmi3String instanceName,
+                                         fmi3String instantiationToken,
+                                         fmi3String resourcePath,
+                                         fmi3Boolean visible,
+                                         fmi3Boolean loggingOn,
+                                         fmi3Boolean eventModeUsed,
+                                         fmi3Boolean earlyReturnAllowed,
+                                         const fmi3ValueReference *requiredIntermediateVariables,
+                                         size_t nRequiredIntermediateVariables,
+                                         fmi3InstanceEnvironment instanceEnvironment,
+                                         fmi3LogMessageCallback logMessage,
+                                         fmi3IntermediateUpdateCallback intermediateUpdate);
+
+// Not provided: NULL.
+//
+// # Safety
+// None needed (nothing is read).
+fmi3Instance fmi3InstantiateModelExchange(fmi3String instanceName,
+                                          fmi3String instantiationToken,
+                                          fmi3String resourcePath,
+                                          fmi3Boolean visible,
+                                          fmi3Boolean loggingOn,
+                                          fmi3InstanceEnvironment instanceEnvironment,
+                                          fmi3LogMessageCallback logMessage);
+
+// Not provided: NULL.
+//
+// # Safety
+// None needed (nothing is read).
+fmi3Instance fmi3InstantiateScheduledExecution(fmi3String instanceName,
+                                               fmi3String instantiationToken,
+                                               fmi3String resourcePath,
+                                               fmi3Boolean visible,
+                                               fmi3Boolean loggingOn,
+                                               fmi3InstanceEnvironment instanceEnvironment,
+                                               fmi3LogMessageCallback logMessage,
+                                               fmi3ClockUpdateCallback clockUpdate,
+                                               fmi3LockPreemptionCallback lockPreemption,
+                                               fmi3UnlockPreemptionCallback unlockPreemption);
+
+// Frees the instance and every FMU state it still owns. NULL is ignored.
+//
+// # Safety
+// `instance` from `fmi3InstantiateCoSimulation`, not used afterwards.
+void fmi3FreeInstance(fmi3Instance instance);
+
+// Enters initialization with the experiment's start and (optional) stop time.
+//
+// # Safety
+// FMI calling rules.
+fmi3Status fmi3EnterInitializationMode(fmi3Instance instance,
+                                       fmi3Boolean toleranceDefined,
+                                       fmi3Float64 tolerance,
+                                       fmi3Float64 startTime,
+                                       fmi3Boolean stopTimeDefined,
+                                       fmi3Float64 stopTime);
+
+// Builds the simulation; to event mode if the importer uses it, else to step mode.
+//
+// # Safety
+// FMI calling rules.
+fmi3Status fmi3ExitInitializationMode(fmi3Instance instance);
+
+// Step mode to event mode (only with `eventModeUsed`).
+//
+// # Safety
+// FMI calling rules.
+fmi3Status fmi3EnterEventMode(fmi3Instance instance);
+
+// Event mode to step mode.
+//
+// # Safety
+// FMI calling rules.
+fmi3Status fmi3EnterStepMode(fmi3Instance instance);
+
+// Event mode: no discrete states of its own to update (the events are the bit's).
+//
+// # Safety
+// FMI calling rules: each pointer NULL or writable.
+fmi3Status fmi3UpdateDiscreteStates(fmi3Instance instance,
+                                    fmi3Boolean *discreteStatesNeedUpdate,
+                                    fmi3Boolean *terminateSimulation,
+                                    fmi3Boolean *nominalsOfContinuousStatesChanged,
+                                    fmi3Boolean *valuesOfContinuousStatesChanged,
+                                    fmi3Boolean *nextEventTimeDefined,
+                                    fmi3Float64 *nextEventTime);
+
+// Ends the simulation; outputs stay readable.
+//
+// # Safety
+// FMI calling rules.
+fmi3Status fmi3Terminate(fmi3Instance instance);
+
+// Back to the just-instantiated state.
+//
+// # Safety
+// FMI calling rules.
+fmi3Status fmi3Reset(fmi3Instance instance);
+
+// Reads Float64 variables (Real parameters, inputs and outputs; `time`).
+//
+// # Safety
+// FMI calling rules: the arrays hold their counts.
+fmi3Status fmi3GetFloat64(fmi3Instance instance,
+                          const fmi3ValueReference *valueReferences,
+                          size_t nValueReferences,
+                          fmi3Float64 *values,
+                          size_t nValues);
+
+// Reads Int32 variables.
+//
+// # Safety
+// FMI calling rules: the arrays hold their counts.
+fmi3Status fmi3GetInt32(fmi3Instance instance,
+                        const fmi3ValueReference *valueReferences,
+                        size_t nValueReferences,
+                        fmi3Int32 *values,
+                        size_t nValues);
+
+// Reads Int64 variables: the Enumeration `bit.profile`.
+//
+// # Safety
+// FMI calling rules: the arrays hold their counts.
+fmi3Status fmi3GetInt64(fmi3Instance instance,
+                        const fmi3ValueReference *valueReferences,
+                        size_t nValueReferences,
+                        fmi3Int64 *values,
+                        size_t nValues);
+
+// Reads Boolean variables.
+//
+// # Safety
+// FMI calling rules: the arrays hold their counts.
+fmi3Status fmi3GetBoolean(fmi3Instance instance,
+                          const fmi3ValueReference *valueReferences,
+                          size_t nValueReferences,
+                          fmi3Boolean *values,
+                          size_t nValues);
+
+// Reads String parameters; the strings stay valid until the next `fmi3GetString`.
+//
+// # Safety
+// FMI calling rules: the arrays hold their counts.
+fmi3Status fmi3GetString(fmi3Instance instance,
+                         const fmi3ValueReference *valueReferences,
+                         size_t nValueReferences,
+                         fmi3String *values,
+                         size_t nValues);
+
+// Sets Float64 parameters (before initialization ends) and inputs.
+//
+// # Safety
+// FMI calling rules: the arrays hold their counts.
+fmi3Status fmi3SetFloat64(fmi3Instance instance,
+                          const fmi3ValueReference *valueReferences,
+                          size_t nValueReferences,
+                          const fmi3Float64 *values,
+                          size_t nValues);
+
+// Sets Int32 parameters (before initialization ends).
+//
+// # Safety
+// FMI calling rules: the arrays hold their counts.
+fmi3Status fmi3SetInt32(fmi3Instance instance,
+                        const fmi3ValueReference *valueReferences,
+                        size_t nValueReferences,
+                        const fmi3Int32 *values,
+                        size_t nValues);
+
+// Sets the Enumeration `bit.profile` (before initialization ends).
+//
+// # Safety
+// FMI calling rules: the arrays hold their counts.
+fmi3Status fmi3SetInt64(fmi3Instance instance,
+                        const fmi3ValueReference *valueReferences,
+                        size_t nValueReferences,
+                        const fmi3Int64 *values,
+                        size_t nValues);
+
+// Sets Boolean parameters (before initialization ends).
+//
+// # Safety
+// FMI calling rules: the arrays hold their counts.
+fmi3Status fmi3SetBoolean(fmi3Instance instance,
+                          const fmi3ValueReference *valueReferences,
+                          size_t nValueReferences,
+                          const fmi3Boolean *values,
+                          size_t nValues);
+
+// Sets String parameters (before initialization ends).
+//
+// # Safety
+// FMI calling rules: the arrays hold their counts.
+fmi3Status fmi3SetString(fmi3Instance instance,
+                         const fmi3ValueReference *valueReferences,
+                         size_t nValueReferences,
+                         const fmi3String *values,
+                         size_t nValues);
+
+// Saves the instance's state into a new FMU state, or into `*FMUState` if it is one.
+//
+// # Safety
+// FMI calling rules.
+fmi3Status fmi3GetFMUState(fmi3Instance instance,
+                           fmi3FMUState *FMUState);
+
+// Restores a state saved by `fmi3GetFMUState` or `fmi3DeserializeFMUState` (into step
+// mode, or event mode if the importer uses it and the state is running).
+//
+// # Safety
+// FMI calling rules.
+fmi3Status fmi3SetFMUState(fmi3Instance instance,
+                           fmi3FMUState FMUState);
+
+// Frees an FMU state and sets `*FMUState` to NULL; a NULL state is ignored.
+//
+// # Safety
+// FMI calling rules.
+fmi3Status fmi3FreeFMUState(fmi3Instance instance,
+                            fmi3FMUState *FMUState);
+
+// The size of the serialized FMU state.
+//
+// # Safety
+// FMI calling rules.
+fmi3Status fmi3SerializedFMUStateSize(fmi3Instance instance,
+                                      fmi3FMUState FMUState,
+                                      size_t *size);
+
+// Writes the serialized FMU state into `serializedState[..size]`.
+//
+// # Safety
+// FMI calling rules: `serializedState` holds `size` bytes.
+fmi3Status fmi3SerializeFMUState(fmi3Instance instance,
+                                 fmi3FMUState FMUState,
+                                 fmi3Byte *serializedState,
+                                 size_t size);
+
+// Makes a new FMU state of this instance from serialized bytes.
+//
+// # Safety
+// FMI calling rules: `serializedState` holds `size` bytes.
+fmi3Status fmi3DeserializeFMUState(fmi3Instance instance,
+                                   const fmi3Byte *serializedState,
+                                   size_t size,
+                                   fmi3FMUState *FMUState);
+
+// Advances from `currentCommunicationPoint` (the FMU's time) by `communicationStepSize`.
+// With `earlyReturnAllowed`, returns at the end of the first internal step with a stick,
+// slip, lift-off, touch-down or layer entry: `*earlyReturn` true and
+// `*lastSuccessfulTime` the time reached (with `eventModeUsed`, `*eventHandlingNeeded`
+// is then true). The event's time located inside the internal step is logged in
+// `logEvents`.
+//
+// # Safety
+// FMI calling rules: each output pointer NULL or writable.
+fmi3Status fmi3DoStep(fmi3Instance instance,
+                      fmi3Float64 currentCommunicationPoint,
+                      fmi3Float64 communicationStepSize,
+                      fmi3Boolean noSetFMUStatePriorToCurrentPoint,
+                      fmi3Boolean *eventHandlingNeeded,
+                      fmi3Boolean *terminateSimulation,
+                      fmi3Boolean *earlyReturn,
+                      fmi3Float64 *lastSuccessfulTime);
+
+// Not provided (this FMU has no clocks): fmi3Error.
+//
+// # Safety
+// FMI calling rules.
+fmi3Status fmi3GetClock(fmi3Instance instance,
+                        const fmi3ValueReference *valueReferences,
+                        size_t nValueReferences,
+                        fmi3Clock *values);
+
+// Not provided (this FMU has no clocks): fmi3Error.
+//
+// # Safety
+// FMI calling rules.
+fmi3Status fmi3SetClock(fmi3Instance instance,
+                        const fmi3ValueReference *valueReferences,
+                        size_t nValueReferences,
+                        const fmi3Clock *values);
+
+// Not provided (providesPerElementDependencies is false): fmi3Error.
+//
+// # Safety
+// FMI calling rules.
+fmi3Status fmi3GetNumberOfVariableDependencies(fmi3Instance instance,
+                                               fmi3ValueReference valueReference,
+                                               size_t *nDependencies);
+
+// Not provided (providesPerElementDependencies is false): fmi3Error.
+//
+// # Safety
+// FMI calling rules.
+fmi3Status fmi3GetVariableDependencies(fmi3Instance instance,
+                                       fmi3ValueReference dependent,
+                                       size_t *elementIndicesOfDependent,
+                                       fmi3ValueReference *independents,
+                                       size_t *elementIndicesOfIndependents,
+                                       fmi3DependencyKind *dependencyKinds,
+                                       size_t nDependencies);
+
+// Not provided (providesDirectionalDerivative and providesAdjointDerivatives are false): fmi3Error.
+//
+// # Safety
+// FMI calling rules.
+fmi3Status fmi3GetDirectionalDerivative(fmi3Instance instance,
+                                        const fmi3ValueReference *unknowns,
+                                        size_t nUnknowns,
+                                        const fmi3ValueReference *knowns,
+                                        size_t nKnowns,
+                                        const fmi3Float64 *seed,
+                                        size_t nSeed,
+                                        fmi3Float64 *sensitivity,
+                                        size_t nSensitivity);
+
+// Not provided (providesDirectionalDerivative and providesAdjointDerivatives are false): fmi3Error.
+//
+// # Safety
+// FMI calling rules.
+fmi3Status fmi3GetAdjointDerivative(fmi3Instance instance,
+                                    const fmi3ValueReference *unknowns,
+                                    size_t nUnknowns,
+                                    const fmi3ValueReference *knowns,
+                                    size_t nKnowns,
+                                    const fmi3Float64 *seed,
+                                    size_t nSeed,
+                                    fmi3Float64 *sensitivity,
+                                    size_t nSensitivity);
+
+// Not provided (this FMU has no structural parameters): fmi3Error.
+//
+// # Safety
+// FMI calling rules.
+fmi3Status fmi3EnterConfigurationMode(fmi3Instance instance);
+
+// Not provided (this FMU has no structural parameters): fmi3Error.
+//
+// # Safety
+// FMI calling rules.
+fmi3Status fmi3ExitConfigurationMode(fmi3Instance instance);
+
+// Not provided (this FMU has no clocks): fmi3Error.
+//
+// # Safety
+// FMI calling rules.
+fmi3Status fmi3GetIntervalDecimal(fmi3Instance instance,
+                                  const fmi3ValueReference *valueReferences,
+                                  size_t nValueReferences,
+                                  fmi3Float64 *intervals,
+                                  fmi3IntervalQualifier *qualifiers);
+
+// Not provided (this FMU has no clocks): fmi3Error.
+//
+// # Safety
+// FMI calling rules.
+fmi3Status fmi3GetIntervalFraction(fmi3Instance instance,
+                                   const fmi3ValueReference *valueReferences,
+                                   size_t nValueReferences,
+                                   fmi3UInt64 *counters,
+                                   fmi3UInt64 *resolutions,
+                                   fmi3IntervalQualifier *qualifiers);
+
+// Not provided (this FMU has no clocks): fmi3Error.
+//
+// # Safety
+// FMI calling rules.
+fmi3Status fmi3GetShiftDecimal(fmi3Instance instance,
+                               const fmi3ValueReference *valueReferences,
+                               size_t nValueReferences,
+                               fmi3Float64 *shifts);
+
+// Not provided (this FMU has no clocks): fmi3Error.
+//
+// # Safety
+// FMI calling rules.
+fmi3Status fmi3GetShiftFraction(fmi3Instance instance,
+                                const fmi3ValueReference *valueReferences,
+                                size_t nValueReferences,
+                                fmi3UInt64 *counters,
+                                fmi3UInt64 *resolutions);
+
+// Not provided (this FMU has no clocks): fmi3Error.
+//
+// # Safety
+// FMI calling rules.
+fmi3Status fmi3SetIntervalDecimal(fmi3Instance instance,
+                                  const fmi3ValueReference *valueReferences,
+                                  size_t nValueReferences,
+                                  const fmi3Float64 *intervals);
+
+// Not provided (this FMU has no clocks): fmi3Error.
+//
+// # Safety
+// FMI calling rules.
+fmi3Status fmi3SetIntervalFraction(fmi3Instance instance,
+                                   const fmi3ValueReference *valueReferences,
+                                   size_t nValueReferences,
+                                   const fmi3UInt64 *counters,
+                                   const fmi3UInt64 *resolutions);
+
+// Not provided (this FMU has no clocks): fmi3Error.
+//
+// # Safety
+// FMI calling rules.
+fmi3Status fmi3SetShiftDecimal(fmi3Instance instance,
+                               const fmi3ValueReference *valueReferences,
+                               size_t nValueReferences,
+                               const fmi3Float64 *shifts);
+
+// Not provided (this FMU has no clocks): fmi3Error.
+//
+// # Safety
+// FMI calling rules.
+fmi3Status fmi3SetShiftFraction(fmi3Instance instance,
+                                const fmi3ValueReference *valueReferences,
+                                size_t nValueReferences,
+                                const fmi3UInt64 *counters,
+                                const fmi3UInt64 *resolutions);
+
+// Not provided (providesEvaluateDiscreteStates is false): fmi3Error.
+//
+// # Safety
+// FMI calling rules.
+fmi3Status fmi3EvaluateDiscreteStates(fmi3Instance instance);
+
+// Not provided (maxOutputDerivativeOrder is 0): fmi3Error.
+//
+// # Safety
+// FMI calling rules.
+fmi3Status fmi3GetOutputDerivatives(fmi3Instance instance,
+                                    const fmi3ValueReference *valueReferences,
+                                    size_t nValueReferences,
+                                    const fmi3Int32 *orders,
+                                    fmi3Float64 *values,
+                                    size_t nValues);
+
+// Not provided (this FMU has no clocks): fmi3Error.
+//
+// # Safety
+// FMI calling rules.
+fmi3Status fmi3ActivateModelPartition(fmi3Instance instance,
+                                      fmi3ValueReference clockReference,
+                                      fmi3Float64 activationTime);
+
+// Not provided (Model Exchange is not provided): fmi3Error.
+//
+// # Safety
+// FMI calling rules.
+fmi3Status fmi3EnterContinuousTimeMode(fmi3Instance instance);
+
+// Not provided (Model Exchange is not provided): fmi3Error.
+//
+// # Safety
+// FMI calling rules.
+fmi3Status fmi3CompletedIntegratorStep(fmi3Instance instance,
+                                       fmi3Boolean noSetFMUStatePriorToCurrentPoint,
+                                       fmi3Boolean *enterEventMode,
+                                       fmi3Boolean *terminateSimulation);
+
+// Not provided (Model Exchange is not provided): fmi3Error.
+//
+// # Safety
+// FMI calling rules.
+fmi3Status fmi3SetTime(fmi3Instance instance,
+                       fmi3Float64 time);
+
+// Not provided (Model Exchange is not provided): fmi3Error.
+//
+// # Safety
+// FMI calling rules.
+fmi3Status fmi3SetContinuousStates(fmi3Instance instance,
+                                   const fmi3Float64 *continuousStates,
+                                   size_t nContinuousStates);
+
+// Not provided (Model Exchange is not provided): fmi3Error.
+//
+// # Safety
+// FMI calling rules.
+fmi3Status fmi3GetContinuousStateDerivatives(fmi3Instance instance,
+                                             fmi3Float64 *derivatives,
+                                             size_t nContinuousStates);
+
+// Not provided (Model Exchange is not provided): fmi3Error.
+//
+// # Safety
+// FMI calling rules.
+fmi3Status fmi3GetEventIndicators(fmi3Instance instance,
+                                  fmi3Float64 *eventIndicators,
+                                  size_t nEventIndicators);
+
+// Not provided (Model Exchange is not provided): fmi3Error.
+//
+// # Safety
+// FMI calling rules.
+fmi3Status fmi3GetContinuousStates(fmi3Instance instance,
+                                   fmi3Float64 *continuousStates,
+                                   size_t nContinuousStates);
+
+// Not provided (Model Exchange is not provided): fmi3Error.
+//
+// # Safety
+// FMI calling rules.
+fmi3Status fmi3GetNominalsOfContinuousStates(fmi3Instance instance,
+                                             fmi3Float64 *nominals,
+                                             size_t nContinuousStates);
+
+// Not provided (Model Exchange is not provided): fmi3Error.
+//
+// # Safety
+// FMI calling rules.
+fmi3Status fmi3GetNumberOfEventIndicators(fmi3Instance instance,
+                                          size_t *nEventIndicators);
+
+// Not provided (Model Exchange is not provided): fmi3Error.
+//
+// # Safety
+// FMI calling rules.
+fmi3Status fmi3GetNumberOfContinuousStates(fmi3Instance instance,
+                                           size_t *nContinuousStates);
+
+// Not provided (this FMU has no variables of this type): fmi3Error.
+//
+// # Safety
+// FMI calling rules.
+fmi3Status fmi3GetFloat32(fmi3Instance instance,
+                          const fmi3ValueReference *valueReferences,
+                          size_t nValueReferences,
+                          fmi3Float32 *values,
+                          size_t nValues);
+
+// Not provided (this FMU has no variables of this type): fmi3Error.
+//
+// # Safety
+// FMI calling rules.
+fmi3Status fmi3GetInt8(fmi3Instance instance,
+                       const fmi3ValueReference *valueReferences,
+                       size_t nValueReferences,
+                       fmi3Int8 *values,
+                       size_t nValues);
+
+// Not provided (this FMU has no variables of this type): fmi3Error.
+//
+// # Safety
+// FMI calling rules.
+fmi3Status fmi3GetUInt8(fmi3Instance instance,
+                        const fmi3ValueReference *valueReferences,
+                        size_t nValueReferences,
+                        fmi3UInt8 *values,
+                        size_t nValues);
+
+// Not provided (this FMU has no variables of this type): fmi3Error.
+//
+// # Safety
+// FMI calling rules.
+fmi3Status fmi3GetInt16(fmi3Instance instance,
+                        const fmi3ValueReference *valueReferences,
+                        size_t nValueReferences,
+                        fmi3Int16 *values,
+                        size_t nValues);
+
+// Not provided (this FMU has no variables of this type): fmi3Error.
+//
+// # Safety
+// FMI calling rules.
+fmi3Status fmi3GetUInt16(fmi3Instance instance,
+                         const fmi3ValueReference *valueReferences,
+                         size_t nValueReferences,
+                         fmi3UInt16 *values,
+                         size_t nValues);
+
+// Not provided (this FMU has no variables of this type): fmi3Error.
+//
+// # Safety
+// FMI calling rules.
+fmi3Status fmi3GetUInt32(fmi3Instance instance,
+                         const fmi3ValueReference *valueReferences,
+                         size_t nValueReferences,
+                         fmi3UInt32 *values,
+                         size_t nValues);
+
+// Not provided (this FMU has no variables of this type): fmi3Error.
+//
+// # Safety
+// FMI calling rules.
+fmi3Status fmi3GetUInt64(fmi3Instance instance,
+                         const fmi3ValueReference *valueReferences,
+                         size_t nValueReferences,
+                         fmi3UInt64 *values,
+                         size_t nValues);
+
+// Not provided (this FMU has no variables of this type): fmi3Error.
+//
+// # Safety
+// FMI calling rules.
+fmi3Status fmi3GetBinary(fmi3Instance instance,
+                         const fmi3ValueReference *valueReferences,
+                         size_t nValueReferences,
+                         size_t *valueSizes,
+                         fmi3Binary *values,
+                         size_t nValues);
+
+// Not provided (this FMU has no variables of this type): fmi3Error.
+//
+// # Safety
+// FMI calling rules.
+fmi3Status fmi3SetFloat32(fmi3Instance instance,
+                          const fmi3ValueReference *valueReferences,
+                          size_t nValueReferences,
+                          const fmi3Float32 *values,
+                          size_t nValues);
+
+// Not provided (this FMU has no variables of this type): fmi3Error.
+//
+// # Safety
+// FMI calling rules.
+fmi3Status fmi3SetInt8(fmi3Instance instance,
+                       const fmi3ValueReference *valueReferences,
+                       size_t nValueReferences,
+                       const fmi3Int8 *values,
+                       size_t nValues);
+
+// Not provided (this FMU has no variables of this type): fmi3Error.
+//
+// # Safety
+// FMI calling rules.
+fmi3Status fmi3SetUInt8(fmi3Instance instance,
+                        const fmi3ValueReference *valueReferences,
+                        size_t nValueReferences,
+                        const fmi3UInt8 *values,
+                        size_t nValues);
+
+// Not provided (this FMU has no variables of this type): fmi3Error.
+//
+// # Safety
+// FMI calling rules.
+fmi3Status fmi3SetInt16(fmi3Instance instance,
+                        const fmi3ValueReference *valueReferences,
+                        size_t nValueReferences,
+                        const fmi3Int16 *values,
+                        size_t nValues);
+
+// Not provided (this FMU has no variables of this type): fmi3Error.
+//
+// # Safety
+// FMI calling rules.
+fmi3Status fmi3SetUInt16(fmi3Instance instance,
+                         const fmi3ValueReference *valueReferences,
+                         size_t nValueReferences,
+                         const fmi3UInt16 *values,
+                         size_t nValues);
+
+// Not provided (this FMU has no variables of this type): fmi3Error.
+//
+// # Safety
+// FMI calling rules.
+fmi3Status fmi3SetUInt32(fmi3Instance instance,
+                         const fmi3ValueReference *valueReferences,
+                         size_t nValueReferences,
+                         const fmi3UInt32 *values,
+                         size_t nValues);
+
+// Not provided (this FMU has no variables of this type): fmi3Error.
+//
+// # Safety
+// FMI calling rules.
+fmi3Status fmi3SetUInt64(fmi3Instance instance,
+                         const fmi3ValueReference *valueReferences,
+                         size_t nValueReferences,
+                         const fmi3UInt64 *values,
+                         size_t nValues);
+
+// Not provided (this FMU has no variables of this type): fmi3Error.
+//
+// # Safety
+// FMI calling rules.
+fmi3Status fmi3SetBinary(fmi3Instance instance,
+                         const fmi3ValueReference *valueReferences,
+                         size_t nValueReferences,
+                         const size_t *valueSizes,
+                         const fmi3Binary *values,
+                         size_t nValues);
 
 #ifdef __cplusplus
 }  // extern "C"

@@ -1,6 +1,8 @@
 """The packaged DrillString.fmu through fmpy: validation, agreement with the command line,
 inputs from a table, FMU state rollback and serialization, reset, parallel instances, and
-error handling (every bad call returns an error status with a logged message)."""
+error handling (every bad call returns an error status with a logged message). The FMI 3.0
+DrillString3.fmu (beside it, or DRILLSIM_FMU3) is validated and simulated too, and must give
+the FMI 2.0 results."""
 
 import ctypes
 import math
@@ -22,6 +24,24 @@ DYNAMIC = {"hookload": 300e3}  # DR in stick-slip: events, regulator strokes
 
 def test_validate_fmu_finds_no_problems(fmu_path):
     assert validate_fmu(fmu_path) == []
+
+
+def fmu3_path(fmu_path):
+    import os
+
+    return os.environ.get("DRILLSIM_FMU3") or os.path.join(os.path.dirname(fmu_path), "DrillString3.fmu")
+
+
+def test_fmi3_fmu_validates_and_simulates_like_fmi2(fmu_path, output_names):
+    path3 = fmu3_path(fmu_path)
+    assert validate_fmu(path3) == []
+    start = {"regulator.enabled": False}
+    a = simulate_fmu(fmu_path, stop_time=2.0, output_interval=H, start_values=start, output=output_names)
+    b = simulate_fmu(path3, stop_time=2.0, output_interval=H, start_values=start, output=output_names)
+    assert len(a) == len(b) == round(2.0 / H) + 1
+    for col in output_names:
+        x, y = np.asarray(a[col], dtype=float), np.asarray(b[col], dtype=float)
+        np.testing.assert_allclose(y, x, rtol=1e-12, atol=1e-12, err_msg=col)
 
 
 @pytest.mark.parametrize(

@@ -18,6 +18,7 @@ fi
 
 echo "== FMU: package target/DrillString.fmu"
 cargo run --release --locked --quiet -- fmu --out target/DrillString.fmu
+cargo run --release --locked --quiet -- fmu --fmi-version 3 --out target/DrillString3.fmu
 GUID=$(.venv/bin/python -c "from fmpy import read_model_description as r; print(r('target/DrillString.fmu').guid)")
 FMI_HEADERS=$(.venv/bin/python -c "import fmpy, os; print(os.path.join(os.path.dirname(fmpy.__file__), 'c-code'))")
 

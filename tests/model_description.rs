@@ -135,3 +135,60 @@ fn outputs_declare_no_direct_dependencies() {
     assert_eq!(outputs.matches("dependencies=\"\"").count(), n);
     assert!(!section("InitialUnknowns").contains("dependencies"));
 }
+
+/// The committed FMI 3.0 `modelDescription/modelDescription3.xml` is what
+/// `drillsim::fmi::fmi3::xml` generates from the same table: every variable once (plus the
+/// independent `time`), the capability flags of the issue, the same ranges.
+#[test]
+fn fmi3_model_description_is_up_to_date_and_matches_the_table() {
+    use drillsim::fmi::fmi3::xml as xml3;
+    let path = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/modelDescription/modelDescription3.xml"
+    );
+    let doc = xml3::model_description();
+    assert_eq!(
+        std::fs::read_to_string(path).unwrap_or_default(),
+        doc,
+        "modelDescription3.xml is stale: cargo run --release -- fmu --write-generated"
+    );
+    assert!(doc.contains("fmiVersion=\"3.0\""));
+    assert!(doc.contains(&format!(
+        "instantiationToken=\"{}\"",
+        xml3::instantiation_token()
+    )));
+    for flag in [
+        "canHandleVariableCommunicationStepSize=\"true\"",
+        "canGetAndSetFMUState=\"true\"",
+        "canSerializeFMUState=\"true\"",
+        "hasEventMode=\"true\"",
+        "mightReturnEarlyFromDoStep=\"true\"",
+        "variableNamingConvention=\"structured\"",
+        "causality=\"independent\"",
+    ] {
+        assert!(doc.contains(flag), "missing {flag}");
+    }
+    for v in VARIABLES {
+        let tag = format!("name=\"{}\" valueReference=\"{}\"", v.name, v.vr);
+        assert_eq!(doc.matches(&tag).count(), 1, "{}", v.name);
+        if let (Some(b), None) = (v.range.min, v.enumeration) {
+            let at = doc.find(&tag).unwrap();
+            let line = doc[at..].lines().next().unwrap();
+            assert!(
+                line.contains(" min=\""),
+                "{}: {line} (min {})",
+                v.name,
+                b.value
+            );
+        }
+    }
+    assert!(
+        doc.contains("<Enumeration name=\"bit.profile\"")
+            && doc.contains("<EnumerationType name=\"BitProfile\">")
+    );
+    let outputs = VARIABLES
+        .iter()
+        .filter(|v| v.causality() == Causality::Output)
+        .count();
+    assert_eq!(doc.matches("dependencies=\"\"/>").count(), outputs);
+}

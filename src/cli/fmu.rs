@@ -16,6 +16,9 @@ pub struct FmuArgs {
     /// The shared library to package (default: libdrillsim.so beside this executable).
     #[arg(long)]
     pub library: Option<PathBuf>,
+    /// FMI version of the FMU: 2 (DrillString.fmu) or 3 (DrillString3.fmu).
+    #[arg(long, default_value_t = 2, value_parser = clap::value_parser!(u8).range(2..=3))]
+    pub fmi_version: u8,
     /// Rewrite include/drillsim.h and modelDescription/modelDescription.xml in the source
     /// tree this binary was built from.
     #[arg(long)]
@@ -53,12 +56,20 @@ fn run_inner(args: FmuArgs) -> Result<(), String> {
         let md = root.join("modelDescription/modelDescription.xml");
         write(&header, GENERATED_HEADER.as_bytes())?;
         write(&md, xml::model_description().as_bytes())?;
+        let md3 = root.join("modelDescription/modelDescription3.xml");
+        write(&md3, crate::fmi::fmi3::xml::model_description().as_bytes())?;
         println!("wrote {} and {}", header.display(), md.display());
         if args.out.is_none() {
             return Ok(());
         }
     }
-    let out = args.out.unwrap_or_else(|| PathBuf::from("DrillString.fmu"));
+    let v3 = args.fmi_version == 3;
+    let default = if v3 {
+        "DrillString3.fmu"
+    } else {
+        "DrillString.fmu"
+    };
+    let out = args.out.unwrap_or_else(|| PathBuf::from(default));
     let lib = match args.library {
         Some(p) => p,
         None => library_beside_exe()?,
@@ -69,13 +80,22 @@ fn run_inner(args: FmuArgs) -> Result<(), String> {
             lib.display()
         )
     })?;
-    let bytes = package::fmu(&so).map_err(|e| e.to_string())?;
+    let bytes = if v3 {
+        package::fmu3(&so)
+    } else {
+        package::fmu(&so)
+    };
+    let bytes = bytes.map_err(|e| e.to_string())?;
     write(&out, &bytes)?;
     println!(
         "wrote {} ({} bytes, GUID {})",
         out.display(),
         bytes.len(),
-        xml::guid()
+        if v3 {
+            crate::fmi::fmi3::xml::instantiation_token()
+        } else {
+            xml::guid()
+        }
     );
     Ok(())
 }

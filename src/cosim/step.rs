@@ -1,18 +1,63 @@
 //! The communication step: from the current communication point by a step size, with the
 //! internal step of the model, the last internal step shortened to land on the
 //! communication point. The events of the step go back to the caller.
+//!
+//! With early return (FMI 3.0 `earlyReturnAllowed`), the step stops at the end of the
+//! first internal step in which the bit sticks, slips, lifts off, touches down or enters
+//! a layer; the event is also located inside that internal step, by linear
+//! interpolation to the zero crossing of its indicator (the bit speed for stick and slip,
+//! the depth of cut for lift-off and touch-down; a layer entry is placed at the step's
+//! end). A depth-of-cut-limit event joins the list once that output exists.
 
 use super::error::{bad, SlaveError, SlaveResult};
 use super::{Mode, Slave};
-use crate::outputs::EventLog;
+use crate::outputs::{EventKind, EventLog, Outputs};
 
 /// What a communication step did.
 #[derive(Debug, Clone, Copy)]
 pub struct Stepped<'a> {
-    /// External time reached, s.
+    /// External time reached, s (before the requested end if the step returned early).
     pub time: f64,
     /// The events of the step (stick, slip, lift-off, touch-down, layer entry, solver cap).
     pub events: &'a EventLog,
+    /// The step returned early, at the event [`Stepped::located`].
+    pub early_return: bool,
+    /// With an early return: the event and its time located inside the internal step.
+    pub located: Option<(EventKind, f64)>,
+}
+
+/// Whether an event stops a step that may return early.
+pub fn stops_early(kind: EventKind) -> bool {
+    match kind {
+        EventKind::Stick
+        | EventKind::Slip
+        | EventKind::LiftOff
+        | EventKind::TouchDown
+        | EventKind::LayerEntry => true,
+        // Hook: the depth-of-cut-limit event stops a step too, once it exists.
+        EventKind::SolverCap => false,
+    }
+}
+
+/// The time in `[t0, t1]` where the line through `(t0, a)` and `(t1, b)` crosses zero
+/// (`t1` if it does not).
+fn crossing(t0: f64, a: f64, t1: f64, b: f64) -> f64 {
+    if a != b && a * b <= 0.0 {
+        (t0 + (t1 - t0) * a / (a - b)).clamp(t0, t1)
+    } else {
+        t1
+    }
+}
+
+/// Locates event `kind` inside the internal step from `(t0, before)` to `(t1, after)`.
+fn locate(kind: EventKind, t0: f64, before: &Outputs, t1: f64, after: &Outputs) -> f64 {
+    match kind {
+        EventKind::Stick | EventKind::Slip => crossing(t0, before.bit_speed, t1, after.bit_speed),
+        EventKind::LiftOff | EventKind::TouchDown => {
+            crossing(t0, before.depth_of_cut, t1, after.depth_of_cut)
+        }
+        _ => t1,
+    }
 }
 
 impl Slave {
@@ -24,6 +69,12 @@ impl Slave {
     /// One communication step from external time `t` (the slave's time) by `h`. A
     /// failing internal step moves the slave to [`Mode::Error`].
     pub fn do_step(&mut self, t: f64, h: f64) -> SlaveResult<Stepped<'_>> {
+        self.step_until(t, h, false)
+    }
+
+    /// [`Slave::do_step`] that may return early, at the first stopping event
+    /// ([`stops_early`]).
+    pub fn step_until(&mut self, t: f64, h: f64, early: bool) -> SlaveResult<Stepped<'_>> {
         self.expect_mode(&[Mode::Stepping])?;
         let start = self.start_time;
         let Some(sim) = &mut self.sim else {
@@ -67,7 +118,43 @@ impl Slave {
                 sim.time()
             )));
         }
-        match sim.advance_to(target) {
+        let mut located = None;
+        // Internal steps as `Simulation::advance_to` takes them (so that results are the
+        // same), one at a time so that the loop can stop at an event.
+        let result = loop {
+            if sim.time() >= target {
+                break Ok(());
+            }
+            if sim.time() + step == sim.time() {
+                break Err(crate::Error::InvalidInput {
+                    name: "time".into(),
+                    value: sim.time(),
+                    reason: "too large for solver.step to advance it".into(),
+                });
+            }
+            let (t0, before) = (sim.time(), *sim.outputs());
+            let seen = sim.events().events().len();
+            let r = if target - sim.time() <= step * (1.0 + 1e-9) {
+                sim.advance_to(target)
+            } else {
+                sim.step()
+            };
+            if r.is_err() {
+                break r;
+            }
+            if early {
+                let new = &sim.events().events()[seen..];
+                if let Some(e) = new.iter().find(|e| stops_early(e.kind)) {
+                    let t1 = sim.time();
+                    located = Some((
+                        e.kind,
+                        start + locate(e.kind, t0, &before, t1, sim.outputs()),
+                    ));
+                    break Ok(());
+                }
+            }
+        };
+        match result {
             Ok(()) => {
                 for slot in &mut self.inputs {
                     slot.derivative_set = false;
@@ -76,6 +163,8 @@ impl Slave {
                 Ok(Stepped {
                     time: start + sim.time(),
                     events: sim.events(),
+                    early_return: located.is_some() && sim.time() < target,
+                    located,
                 })
             }
             Err(source) => {

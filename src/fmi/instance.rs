@@ -7,10 +7,9 @@
 //! instance unchanged.
 
 use super::logger::Logger;
+use super::state::Registry;
 use super::types::*;
-use crate::cosim::snapshot::Snapshot;
 use crate::cosim::{Mode, Slave, SlaveError};
-use std::collections::HashSet;
 use std::ffi::CString;
 
 pub use super::logger::Category;
@@ -105,7 +104,7 @@ pub struct Instance {
     /// Strings handed out by the last `fmi2GetString`.
     pub(crate) strings: Vec<CString>,
     /// FMU states created for this instance and not yet freed.
-    pub(crate) states: HashSet<*mut Snapshot>,
+    pub(crate) states: Registry,
 }
 
 impl Instance {
@@ -116,7 +115,7 @@ impl Instance {
             log,
             slave: Slave::new(),
             strings: Vec::new(),
-            states: HashSet::new(),
+            states: Registry::default(),
         }
     }
 

@@ -23,6 +23,7 @@ mod api_lifecycle;
 mod api_state;
 mod api_step;
 mod api_values;
+pub mod fmi3;
 pub mod instance;
 pub mod logger;
 pub mod package;

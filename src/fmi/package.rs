@@ -1,6 +1,7 @@
-//! The `.fmu` archive: a zip with `modelDescription.xml`,
-//! `binaries/linux64/DrillString.so` and an empty `resources/`, written uncompressed ("stored") by hand, which needs
-//! no compression crate and which every FMI importer reads.
+//! The `.fmu` archives: zips with `modelDescription.xml`, the binary
+//! (`binaries/linux64/DrillString.so` for FMI 2.0, `binaries/x86_64-linux/DrillString3.so`
+//! for FMI 3.0: the same library) and an empty `resources/`, written uncompressed
+//! ("stored") by hand, which needs no compression crate and which every importer reads.
 
 use std::io::Write;
 
@@ -76,10 +77,8 @@ pub fn zip(entries: &[Entry]) -> std::io::Result<Vec<u8>> {
     Ok(out)
 }
 
-/// The `.fmu` bytes for the shared library `so` (the cdylib of this build).
-pub fn fmu(so: &[u8]) -> std::io::Result<Vec<u8>> {
-    let xml = super::xml::model_description();
-    let binary = format!("binaries/linux64/{}.so", super::xml::MODEL_IDENTIFIER);
+/// The `.fmu` archive of a model description and its binary at `binary` inside the zip.
+fn archive(xml: &str, binary: &str, so: &[u8]) -> std::io::Result<Vec<u8>> {
     zip(&[
         Entry {
             name: "modelDescription.xml",
@@ -87,7 +86,7 @@ pub fn fmu(so: &[u8]) -> std::io::Result<Vec<u8>> {
             executable: false,
         },
         Entry {
-            name: &binary,
+            name: binary,
             data: so,
             executable: true,
         },
@@ -97,4 +96,18 @@ pub fn fmu(so: &[u8]) -> std::io::Result<Vec<u8>> {
             executable: false,
         },
     ])
+}
+
+/// The FMI 2.0 `DrillString.fmu` bytes for the shared library `so` (the cdylib of this
+/// build, which exports both FMI versions).
+pub fn fmu(so: &[u8]) -> std::io::Result<Vec<u8>> {
+    let binary = format!("binaries/linux64/{}.so", super::xml::MODEL_IDENTIFIER);
+    archive(&super::xml::model_description(), &binary, so)
+}
+
+/// The FMI 3.0 `DrillString3.fmu` bytes for the same shared library.
+pub fn fmu3(so: &[u8]) -> std::io::Result<Vec<u8>> {
+    use super::fmi3::xml;
+    let binary = format!("binaries/{}/{}.so", xml::PLATFORM, xml::MODEL_IDENTIFIER);
+    archive(&xml::model_description(), &binary, so)
 }

@@ -8,23 +8,28 @@
 
 use super::instance::Instance;
 pub use crate::cosim::snapshot::{Snapshot as FmuState, TAG, VERSION};
+use std::collections::HashSet;
 
-impl Instance {
+/// The FMU states made by one instance (of either FMI version).
+#[derive(Default)]
+pub struct Registry(HashSet<*mut FmuState>);
+
+impl Registry {
     /// Registers a new state and returns its pointer.
-    pub(crate) fn register_state(&mut self, s: FmuState) -> *mut FmuState {
+    pub fn register(&mut self, s: FmuState) -> *mut FmuState {
         let p = Box::into_raw(Box::new(s));
-        self.states.insert(p);
+        self.0.insert(p);
         p
     }
 
     /// Whether `p` is a state of this instance that was not freed yet.
-    pub(crate) fn is_registered(&self, p: *mut FmuState) -> bool {
-        !p.is_null() && self.states.contains(&p)
+    pub fn contains(&self, p: *mut FmuState) -> bool {
+        !p.is_null() && self.0.contains(&p)
     }
 
     /// Frees a registered state; false if it is not one of ours.
-    pub(crate) fn free_state(&mut self, p: *mut FmuState) -> bool {
-        if self.states.remove(&p) {
+    pub fn free(&mut self, p: *mut FmuState) -> bool {
+        if self.0.remove(&p) {
             // SAFETY: registered, so from Box::into_raw and not yet freed.
             drop(unsafe { Box::from_raw(p) });
             true
@@ -33,11 +38,33 @@ impl Instance {
         }
     }
 
-    /// Frees every state still registered (at `fmi2FreeInstance`).
-    pub(crate) fn free_all_states(&mut self) {
-        for p in std::mem::take(&mut self.states) {
-            // SAFETY: as in free_state.
+    /// Frees every state still registered (when the instance is freed).
+    pub fn free_all(&mut self) {
+        for p in std::mem::take(&mut self.0) {
+            // SAFETY: as in free.
             drop(unsafe { Box::from_raw(p) });
         }
+    }
+}
+
+impl Instance {
+    /// Registers a new state and returns its pointer.
+    pub(crate) fn register_state(&mut self, s: FmuState) -> *mut FmuState {
+        self.states.register(s)
+    }
+
+    /// Whether `p` is a state of this instance that was not freed yet.
+    pub(crate) fn is_registered(&self, p: *mut FmuState) -> bool {
+        self.states.contains(p)
+    }
+
+    /// Frees a registered state; false if it is not one of ours.
+    pub(crate) fn free_state(&mut self, p: *mut FmuState) -> bool {
+        self.states.free(p)
+    }
+
+    /// Frees every state still registered (at `fmi2FreeInstance`).
+    pub(crate) fn free_all_states(&mut self) {
+        self.states.free_all();
     }
 }

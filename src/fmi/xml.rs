@@ -38,7 +38,7 @@ pub fn model_description() -> String {
 }
 
 /// 128 bits from two FNV-1a 64 hashes with different offset bases, as a GUID string.
-fn hash_guid(bytes: &[u8]) -> String {
+pub(crate) fn hash_guid(bytes: &[u8]) -> String {
     let fnv = |mut h: u64| {
         for b in bytes {
             h ^= *b as u64;
@@ -144,6 +144,45 @@ fn type_element(v: &Variable) -> String {
     format!("<{name}{a}/>")
 }
 
+/// `<UnitDefinitions>` (the same in both FMI versions).
+pub(crate) fn unit_definitions(x: &mut String) {
+    x.push_str("  <UnitDefinitions>\n");
+    for u in UNITS {
+        let _ = writeln!(x, "    <Unit name=\"{}\">", esc(u.name));
+        let mut base = String::new();
+        for (name, e) in ["kg", "m", "s", "rad"].iter().zip(u.base) {
+            if e != 0 {
+                let _ = write!(base, " {name}=\"{e}\"");
+            }
+        }
+        let _ = writeln!(x, "      <BaseUnit{base}/>");
+        for (name, factor) in u.display {
+            let _ = writeln!(
+                x,
+                "      <DisplayUnit name=\"{}\" factor=\"{}\"/>",
+                esc(name),
+                real(*factor)
+            );
+        }
+        x.push_str("    </Unit>\n");
+    }
+    x.push_str("  </UnitDefinitions>\n");
+}
+
+/// `<LogCategories>` (the same in both FMI versions).
+pub(crate) fn log_categories(x: &mut String) {
+    x.push_str("  <LogCategories>\n");
+    for c in Category::ALL {
+        let _ = writeln!(
+            x,
+            "    <Category name=\"{}\" description=\"{}\"/>",
+            c.name(),
+            esc(c.description())
+        );
+    }
+    x.push_str("  </LogCategories>\n");
+}
+
 fn generate(guid: Option<&str>) -> String {
     let mut x = String::with_capacity(32 * 1024);
     let version = env!("CARGO_PKG_VERSION");
@@ -178,27 +217,7 @@ fn generate(guid: Option<&str>) -> String {
          providesDirectionalDerivative=\"false\"/>"
     );
 
-    x.push_str("  <UnitDefinitions>\n");
-    for u in UNITS {
-        let _ = writeln!(x, "    <Unit name=\"{}\">", esc(u.name));
-        let mut base = String::new();
-        for (name, e) in ["kg", "m", "s", "rad"].iter().zip(u.base) {
-            if e != 0 {
-                let _ = write!(base, " {name}=\"{e}\"");
-            }
-        }
-        let _ = writeln!(x, "      <BaseUnit{base}/>");
-        for (name, factor) in u.display {
-            let _ = writeln!(
-                x,
-                "      <DisplayUnit name=\"{}\" factor=\"{}\"/>",
-                esc(name),
-                real(*factor)
-            );
-        }
-        x.push_str("    </Unit>\n");
-    }
-    x.push_str("  </UnitDefinitions>\n");
+    unit_definitions(&mut x);
 
     x.push_str("  <TypeDefinitions>\n");
     for v in VARIABLES {
@@ -222,16 +241,7 @@ fn generate(guid: Option<&str>) -> String {
     }
     x.push_str("  </TypeDefinitions>\n");
 
-    x.push_str("  <LogCategories>\n");
-    for c in Category::ALL {
-        let _ = writeln!(
-            x,
-            "    <Category name=\"{}\" description=\"{}\"/>",
-            c.name(),
-            esc(c.description())
-        );
-    }
-    x.push_str("  </LogCategories>\n");
+    log_categories(&mut x);
     x.push_str("  <DefaultExperiment startTime=\"0.0\" stopTime=\"60.0\" stepSize=\"0.01\"/>\n");
 
     x.push_str("  <ModelVariables>\n");

@@ -1,6 +1,6 @@
 /* A rig controller's view of the library: includes the generated drillsim.h together with
- * the FMI standard's fmi2Functions.h (any prototype that differs from the standard is a
- * compile error here), then instantiates, sets parameters, steps a few simulated seconds
+ * the FMI standards' fmi2Functions.h and fmi3Functions.h (any FMI 2.0 or FMI 3.0
+ * prototype that differs from its standard's is a compile error here), then instantiates, sets parameters, steps a few simulated seconds
  * through the C API, checks statuses and outputs, exercises FMU state and error paths,
  * and frees everything (run under valgrind by scripts/test-all.sh).
  *
@@ -9,6 +9,7 @@
  * Usage: fmu_c_api <GUID> */
 #include "drillsim.h"
 #include "fmi2Functions.h"
+#include "fmi3Functions.h"
 
 #include <math.h>
 #include <stdarg.h>

@@ -141,6 +141,8 @@ pub struct Env {
     pub log_events: Cell<u64>,
     /// Length of the longest message, bytes.
     pub longest: Cell<usize>,
+    /// The messages of category `logEvents`.
+    pub events: RefCell<Vec<String>>,
     /// The last error message.
     pub last_error: RefCell<String>,
     /// Messages that broke the contract (format not "%s", NULL or non-UTF-8 text).
@@ -178,7 +180,10 @@ unsafe extern "C" fn logger6(
     };
     match CStr::from_ptr(category).to_bytes() {
         b"logAll" => env.log_all.set(env.log_all.get() + 1),
-        b"logEvents" => env.log_events.set(env.log_events.get() + 1),
+        b"logEvents" => {
+            env.log_events.set(env.log_events.get() + 1);
+            env.events.borrow_mut().push(text.to_string());
+        }
         _ => {}
     }
     env.longest.set(env.longest.get().max(text.len()));

@@ -1,0 +1,224 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription
+  fmiVersion="3.0"
+  modelName="DrillString"
+  instantiationToken="{eb9853c7-f64c-36ba-81eb-88e6a5c9ac5d}"
+  description="Lumped axial-torsional drill-string dynamics: benchmark (BM) and downhole-regulator (DR) models"
+  author="The drillsim authors"
+  version="0.1.0"
+  license="MIT OR Apache-2.0"
+  generationTool="drillsim 0.1.0"
+  generationDateAndTime="2026-12-14T00:00:00Z"
+  variableNamingConvention="structured">
+  <CoSimulation
+    modelIdentifier="DrillString3"
+    canHandleVariableCommunicationStepSize="true"
+    canGetAndSetFMUState="true"
+    canSerializeFMUState="true"
+    canBeInstantiatedOnlyOncePerProcess="false"
+    providesDirectionalDerivative="false"
+    providesAdjointDerivatives="false"
+    maxOutputDerivativeOrder="0"
+    providesIntermediateUpdate="false"
+    mightReturnEarlyFromDoStep="true"
+    canReturnEarlyAfterIntermediateUpdate="false"
+    hasEventMode="true"/>
+  <UnitDefinitions>
+    <Unit name="N">
+      <BaseUnit kg="1" m="1" s="-2"/>
+      <DisplayUnit name="kN" factor="0.001"/>
+    </Unit>
+    <Unit name="N.m">
+      <BaseUnit kg="1" m="2" s="-2"/>
+      <DisplayUnit name="kN.m" factor="0.001"/>
+    </Unit>
+    <Unit name="m">
+      <BaseUnit m="1"/>
+      <DisplayUnit name="mm" factor="1000.0"/>
+    </Unit>
+    <Unit name="m/s">
+      <BaseUnit m="1" s="-1"/>
+      <DisplayUnit name="m/h" factor="3600.0"/>
+    </Unit>
+    <Unit name="rad/s">
+      <BaseUnit s="-1" rad="1"/>
+      <DisplayUnit name="rpm" factor="9.549296585513721"/>
+    </Unit>
+    <Unit name="rad">
+      <BaseUnit rad="1"/>
+      <DisplayUnit name="deg" factor="57.29577951308232"/>
+    </Unit>
+    <Unit name="kg">
+      <BaseUnit kg="1"/>
+    </Unit>
+    <Unit name="kg.m2">
+      <BaseUnit kg="1" m="2"/>
+    </Unit>
+    <Unit name="N.m/rad">
+      <BaseUnit kg="1" m="2" s="-2" rad="-1"/>
+    </Unit>
+    <Unit name="N.s/m">
+      <BaseUnit kg="1" s="-1"/>
+    </Unit>
+    <Unit name="N.m.s/rad">
+      <BaseUnit kg="1" m="2" s="-1" rad="-1"/>
+    </Unit>
+    <Unit name="kg/m3">
+      <BaseUnit kg="1" m="-3"/>
+    </Unit>
+    <Unit name="N/m">
+      <BaseUnit kg="1" s="-2"/>
+    </Unit>
+    <Unit name="Pa">
+      <BaseUnit kg="1" m="-1" s="-2"/>
+      <DisplayUnit name="MPa" factor="1e-6"/>
+    </Unit>
+    <Unit name="J">
+      <BaseUnit kg="1" m="2" s="-2"/>
+      <DisplayUnit name="MJ" factor="1e-6"/>
+    </Unit>
+    <Unit name="s">
+      <BaseUnit s="1"/>
+    </Unit>
+  </UnitDefinitions>
+  <TypeDefinitions>
+    <EnumerationType name="BitProfile">
+      <Item name="flat" value="0" description="Flat bit face"/>
+      <Item name="cone" value="1" description="Conical bit face of height bit.height"/>
+      <Item name="parabola" value="2" description="Parabolic bit face of height bit.height"/>
+      <Item name="table" value="3" description="The tabulated profile bit.profile_table"/>
+    </EnumerationType>
+  </TypeDefinitions>
+  <LogCategories>
+    <Category name="logEvents" description="Stick, slip, lift-off, touch-down and layer entry of the bit"/>
+    <Category name="logStatusError" description="Rejected calls and failed steps (on unless switched off)"/>
+    <Category name="logAll" description="Every FMI call"/>
+  </LogCategories>
+  <DefaultExperiment startTime="0.0" stopTime="60.0" stepSize="0.01"/>
+  <ModelVariables>
+    <Float64 name="time" valueReference="999" description="Simulation time" causality="independent" variability="continuous" unit="s"/>
+    <Float64 name="hookload" valueReference="0" description="Hook load H_0" causality="input" variability="continuous" unit="N" displayUnit="kN" min="0.0" max="100000000.0" start="420000.0"/>
+    <Float64 name="topdrive.speed" valueReference="1" description="Top-drive angular velocity Omega_0" causality="input" variability="continuous" unit="rad/s" displayUnit="rpm" min="-100.0" max="100.0" start="8.377580409572781"/>
+    <Boolean name="regulator.enabled" valueReference="100" description="true: downhole-regulator (DR) model; false: benchmark model (BM), regulator locked" causality="parameter" variability="fixed" initial="exact" start="true"/>
+    <Float64 name="string.M_a" valueReference="101" description="Mass above the regulator" causality="parameter" variability="fixed" initial="exact" unit="kg" min="0.0" start="62090.0"/>
+    <Float64 name="string.M_b" valueReference="102" description="Mass below the regulator" causality="parameter" variability="fixed" initial="exact" unit="kg" min="0.0" start="4497.0"/>
+    <Float64 name="string.I_a" valueReference="103" description="Inertia above the regulator" causality="parameter" variability="fixed" initial="exact" unit="kg.m2" min="0.0" start="124.2"/>
+    <Float64 name="string.I_b" valueReference="104" description="Inertia below the regulator" causality="parameter" variability="fixed" initial="exact" unit="kg.m2" min="0.0" start="19.4"/>
+    <Float64 name="string.C_p" valueReference="105" description="Pipe torsional stiffness" causality="parameter" variability="fixed" initial="exact" unit="N.m/rad" min="0.0" start="628.3"/>
+    <Float64 name="string.D_a" valueReference="106" description="Axial damping" causality="parameter" variability="fixed" initial="exact" unit="N.s/m" min="0.0" start="1200000.0"/>
+    <Float64 name="string.D_ta" valueReference="107" description="Torsional damping above the regulator" causality="parameter" variability="fixed" initial="exact" unit="N.m.s/rad" min="0.0" start="50.0"/>
+    <Float64 name="string.D_tb" valueReference="108" description="Torsional damping below the regulator" causality="parameter" variability="fixed" initial="exact" unit="N.m.s/rad" min="0.0" start="10.0"/>
+    <Float64 name="mud.density" valueReference="109" description="Drilling mud density (below string.steel_density)" causality="parameter" variability="fixed" initial="exact" unit="kg/m3" min="0.0" start="1200.0"/>
+    <Float64 name="string.steel_density" valueReference="110" description="Steel density" causality="parameter" variability="fixed" initial="exact" unit="kg/m3" min="0.0" start="7850.0"/>
+    <Float64 name="regulator.lead" valueReference="111" description="Helical spline lead h_b (per turn)" causality="parameter" variability="fixed" initial="exact" unit="m" min="0.0" start="1.0"/>
+    <Float64 name="regulator.K" valueReference="112" description="Regulator spring stiffness K_b" causality="parameter" variability="fixed" initial="exact" unit="N/m" min="0.0" start="1000000.0"/>
+    <Float64 name="regulator.F_pre" valueReference="113" description="Regulator spring preload" causality="parameter" variability="fixed" initial="exact" unit="N" displayUnit="kN" min="0.0" start="150000.0"/>
+    <Float64 name="regulator.D" valueReference="114" description="Regulator damper D_b" causality="parameter" variability="fixed" initial="exact" unit="N.s/m" min="0.0" start="50000.0"/>
+    <Float64 name="regulator.stroke" valueReference="115" description="Regulator stroke c_max" causality="parameter" variability="fixed" initial="exact" unit="m" displayUnit="mm" min="0.0" start="0.15"/>
+    <Float64 name="bit.radius" valueReference="116" description="Bit radius a" causality="parameter" variability="fixed" initial="exact" unit="m" displayUnit="mm" min="0.0" start="0.1111"/>
+    <Int32 name="bit.blades" valueReference="117" description="Number of blades n" causality="parameter" variability="fixed" initial="exact" min="1" start="4"/>
+    <Float64 name="bit.zeta" valueReference="118" description="Inclination of the cutting force zeta" causality="parameter" variability="fixed" initial="exact" min="0.0" start="0.7"/>
+    <Float64 name="bit.xi" valueReference="119" description="Orientation of the wear-flat contact force xi" causality="parameter" variability="fixed" initial="exact" min="0.0" start="1.0"/>
+    <Float64 name="bit.wearflat" valueReference="120" description="Wear-flat length l" causality="parameter" variability="fixed" initial="exact" unit="m" displayUnit="mm" min="0.0" start="0.0006"/>
+    <Float64 name="bit.height" valueReference="121" description="Bit profile height b" causality="parameter" variability="fixed" initial="exact" unit="m" displayUnit="mm" min="0.0" start="0.222"/>
+    <Enumeration name="bit.profile" valueReference="122" description="Bit profile: 0 flat, 1 cone, 2 parabola, 3 table (bit.profile_table)" causality="parameter" variability="fixed" initial="exact" declaredType="BitProfile" start="1"/>
+    <Float64 name="rock.epsilon" valueReference="123" description="Intrinsic specific energy of homogeneous rock" causality="parameter" variability="fixed" initial="exact" unit="Pa" displayUnit="MPa" min="0.0" start="150000000.0"/>
+    <Float64 name="rock.sigma" valueReference="124" description="Wear-flat contact pressure of homogeneous rock" causality="parameter" variability="fixed" initial="exact" unit="Pa" displayUnit="MPa" min="0.0" start="150000000.0"/>
+    <Float64 name="rock.mu" valueReference="125" description="Wear-flat friction coefficient of homogeneous rock" causality="parameter" variability="fixed" initial="exact" min="0.0" start="0.75"/>
+    <String name="formation" valueReference="126" description="Layered formation as JSON (empty: homogeneous rock.*)" causality="parameter" variability="fixed" initial="exact">
+      <Start value=""/>
+    </String>
+    <Float64 name="well.inclination" valueReference="127" description="Well inclination Theta" causality="parameter" variability="fixed" initial="exact" unit="rad" displayUnit="deg" min="0.0" max="1.5707963267948966" start="0.0"/>
+    <Float64 name="well.delta" valueReference="128" description="Share Delta of the normal force on the upper stabilizer" causality="parameter" variability="fixed" initial="exact" min="0.0" max="1.0" start="0.5"/>
+    <Float64 name="well.mu_w" valueReference="129" description="Stabilizer-wall friction coefficient" causality="parameter" variability="fixed" initial="exact" min="0.0" start="0.25"/>
+    <Float64 name="well.stabilizer_radius" valueReference="130" description="Stabilizer radius r_s" causality="parameter" variability="fixed" initial="exact" unit="m" displayUnit="mm" min="0.0" start="0.108"/>
+    <Float64 name="well.M_ds" valueReference="131" description="Mass of the inclined string section" causality="parameter" variability="fixed" initial="exact" unit="kg" min="0.0" start="20000.0"/>
+    <Float64 name="solver.step" valueReference="132" description="Internal time step" causality="parameter" variability="fixed" initial="exact" unit="s" min="1e-9" max="0.01" start="0.0001"/>
+    <Int32 name="solver.surface_cells" valueReference="133" description="Cells of the bottom-hole surface on one blade sector" causality="parameter" variability="fixed" initial="exact" min="16" max="1048576" start="4096"/>
+    <Float64 name="solver.tolerance" valueReference="134" description="Relative tolerance of the prox Gauss-Seidel iteration" causality="parameter" variability="fixed" initial="exact" min="0.0" start="1e-13"/>
+    <Int32 name="solver.max_iterations" valueReference="135" description="Cap on Gauss-Seidel sweeps per step" causality="parameter" variability="fixed" initial="exact" min="1" start="200"/>
+    <String name="bit.profile_table" valueReference="136" description="Bit profile as JSON [[rho, f], ...] from [0, 0] to [1, 1], used when bit.profile = 3" causality="parameter" variability="fixed" initial="exact">
+      <Start value=""/>
+    </String>
+    <Float64 name="bit.depth" valueReference="200" description="Bit axial position U_b" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="bit.rop" valueReference="201" description="Bit axial velocity (rate of penetration)" causality="output" variability="continuous" initial="calculated" unit="m/s" displayUnit="m/h"/>
+    <Float64 name="bit.speed" valueReference="202" description="Bit angular velocity" causality="output" variability="continuous" initial="calculated" unit="rad/s" displayUnit="rpm"/>
+    <Float64 name="bit.wob" valueReference="203" description="Weight on bit W" causality="output" variability="continuous" initial="calculated" unit="N" displayUnit="kN"/>
+    <Float64 name="bit.wob_cutting" valueReference="204" description="Cutting weight on bit W_c" causality="output" variability="continuous" initial="calculated" unit="N" displayUnit="kN"/>
+    <Float64 name="bit.wob_contact" valueReference="205" description="Wear-flat contact force W_f" causality="output" variability="continuous" initial="calculated" unit="N" displayUnit="kN"/>
+    <Float64 name="bit.tob" valueReference="206" description="Torque on bit T" causality="output" variability="continuous" initial="calculated" unit="N.m" displayUnit="kN.m"/>
+    <Float64 name="bit.tob_cutting" valueReference="207" description="Cutting torque T_c" causality="output" variability="continuous" initial="calculated" unit="N.m" displayUnit="kN.m"/>
+    <Float64 name="bit.tob_friction" valueReference="208" description="Wear-flat friction torque T_f" causality="output" variability="continuous" initial="calculated" unit="N.m" displayUnit="kN.m"/>
+    <Float64 name="bit.depth_of_cut" valueReference="209" description="Depth of cut per blade d" causality="output" variability="continuous" initial="calculated" unit="m" displayUnit="mm"/>
+    <Boolean name="bit.stuck" valueReference="210" description="Bit torsionally stuck" causality="output" variability="discrete" initial="calculated"/>
+    <Boolean name="bit.off_bottom" valueReference="211" description="Bit off bottom (no contact)" causality="output" variability="discrete" initial="calculated"/>
+    <Float64 name="surface.torque" valueReference="212" description="Pipe torque at the top drive" causality="output" variability="continuous" initial="calculated" unit="N.m" displayUnit="kN.m"/>
+    <Float64 name="regulator.contraction" valueReference="213" description="Regulator contraction c" causality="output" variability="continuous" initial="calculated" unit="m" displayUnit="mm"/>
+    <Int32 name="formation.layer" valueReference="214" description="Index of the layer at the bit tip (-1 above the formation&apos;s top)" causality="output" variability="discrete" initial="calculated"/>
+    <Float64 name="avg.rop" valueReference="215" description="Average ROP since initialization" causality="output" variability="continuous" initial="calculated" unit="m/s" displayUnit="m/h"/>
+    <Float64 name="avg.efficiency" valueReference="216" description="Drilling efficiency since initialization" causality="output" variability="continuous" initial="calculated"/>
+    <Float64 name="avg.mse" valueReference="217" description="Mechanical specific energy since initialization" causality="output" variability="continuous" initial="calculated" unit="Pa" displayUnit="MPa"/>
+    <Float64 name="energy.input" valueReference="218" description="Work of the top drive and of gravity less hookload" causality="output" variability="continuous" initial="calculated" unit="J" displayUnit="MJ"/>
+    <Float64 name="energy.dissipated" valueReference="219" description="Energy dissipated" causality="output" variability="continuous" initial="calculated" unit="J" displayUnit="MJ"/>
+    <Float64 name="energy.stored" valueReference="220" description="Kinetic and elastic energy" causality="output" variability="continuous" initial="calculated" unit="J" displayUnit="MJ"/>
+    <Float64 name="formation.boundary_radius" valueReference="221" description="Radius (over the bit radius) inside which the blade is in the tip&apos;s layer" causality="output" variability="continuous" initial="calculated"/>
+    <Float64 name="stabilizer.upper_axial" valueReference="222" description="Axial friction force on the upper stabilizer" causality="output" variability="continuous" initial="calculated" unit="N" displayUnit="kN"/>
+    <Float64 name="stabilizer.upper_tangential" valueReference="223" description="Tangential friction force on the upper stabilizer" causality="output" variability="continuous" initial="calculated" unit="N" displayUnit="kN"/>
+    <Float64 name="stabilizer.lower_axial" valueReference="224" description="Axial friction force on the lower stabilizer" causality="output" variability="continuous" initial="calculated" unit="N" displayUnit="kN"/>
+    <Float64 name="stabilizer.lower_tangential" valueReference="225" description="Tangential friction force on the lower stabilizer" causality="output" variability="continuous" initial="calculated" unit="N" displayUnit="kN"/>
+  </ModelVariables>
+  <ModelStructure>
+    <Output valueReference="200" dependencies=""/>
+    <Output valueReference="201" dependencies=""/>
+    <Output valueReference="202" dependencies=""/>
+    <Output valueReference="203" dependencies=""/>
+    <Output valueReference="204" dependencies=""/>
+    <Output valueReference="205" dependencies=""/>
+    <Output valueReference="206" dependencies=""/>
+    <Output valueReference="207" dependencies=""/>
+    <Output valueReference="208" dependencies=""/>
+    <Output valueReference="209" dependencies=""/>
+    <Output valueReference="210" dependencies=""/>
+    <Output valueReference="211" dependencies=""/>
+    <Output valueReference="212" dependencies=""/>
+    <Output valueReference="213" dependencies=""/>
+    <Output valueReference="214" dependencies=""/>
+    <Output valueReference="215" dependencies=""/>
+    <Output valueReference="216" dependencies=""/>
+    <Output valueReference="217" dependencies=""/>
+    <Output valueReference="218" dependencies=""/>
+    <Output valueReference="219" dependencies=""/>
+    <Output valueReference="220" dependencies=""/>
+    <Output valueReference="221" dependencies=""/>
+    <Output valueReference="222" dependencies=""/>
+    <Output valueReference="223" dependencies=""/>
+    <Output valueReference="224" dependencies=""/>
+    <Output valueReference="225" dependencies=""/>
+    <InitialUnknown valueReference="200"/>
+    <InitialUnknown valueReference="201"/>
+    <InitialUnknown valueReference="202"/>
+    <InitialUnknown valueReference="203"/>
+    <InitialUnknown valueReference="204"/>
+    <InitialUnknown valueReference="205"/>
+    <InitialUnknown valueReference="206"/>
+    <InitialUnknown valueReference="207"/>
+    <InitialUnknown valueReference="208"/>
+    <InitialUnknown valueReference="209"/>
+    <InitialUnknown valueReference="210"/>
+    <InitialUnknown valueReference="211"/>
+    <InitialUnknown valueReference="212"/>
+    <InitialUnknown valueReference="213"/>
+    <InitialUnknown valueReference="214"/>
+    <InitialUnknown valueReference="215"/>
+    <InitialUnknown valueReference="216"/>
+    <InitialUnknown valueReference="217"/>
+    <InitialUnknown valueReference="218"/>
+    <InitialUnknown valueReference="219"/>
+    <InitialUnknown valueReference="220"/>
+    <InitialUnknown valueReference="221"/>
+    <InitialUnknown valueReference="222"/>
+    <InitialUnknown valueReference="223"/>
+    <InitialUnknown valueReference="224"/>
+    <InitialUnknown valueReference="225"/>
+  </ModelStructure>
+</fmiModelDescription>

@@ -1,0 +1,377 @@
+//! The exported FMI 3.0 get and set functions of the types this FMU has: Float64 (Real
+//! variables and the independent variable `time`), Int32 (Integer), Int64 (the
+//! Enumeration), Boolean and String. Each is the slave's generic get/set of the table.
+
+#![allow(non_snake_case, unsafe_code, clippy::too_many_arguments)]
+
+use super::super::text;
+use super::*;
+use crate::cosim::values::Scalar;
+use crate::variables::{self, VarType};
+use std::ffi::CString;
+
+/// Checks that `nValues` matches `nValueReferences` (every variable here is a scalar).
+fn scalars(inst: &mut Instance3, func: &str, nvr: usize, nvalues: usize) -> Fmi3Result {
+    if nvr == nvalues {
+        Ok(())
+    } else {
+        inst.fail(format_args!(
+            "{func}: nValues = {nvalues} but nValueReferences = {nvr} (all variables are scalars)"
+        ))
+    }
+}
+
+/// Refuses an Enumeration through Int32 and anything else through Int64.
+fn check_enumerations(inst: &mut Instance3, func: &str, vrs: &[u32], want: bool) -> Fmi3Result {
+    for &vr in vrs {
+        if let Some(v) = variables::by_vr(vr) {
+            if v.var_type() == VarType::Integer && v.enumeration.is_some() != want {
+                let (is, use_) = if want {
+                    ("an Int32", "fmi3GetInt32/fmi3SetInt32")
+                } else {
+                    ("an Enumeration", "fmi3GetInt64/fmi3SetInt64")
+                };
+                return inst.fail(format_args!("{func}: `{}` is {is}: use {use_}", v.name));
+            }
+        }
+    }
+    Ok(())
+}
+
+/// Shared body of the numeric gets: `read(table value) -> C value` for each reference.
+unsafe fn get<S: Scalar, T>(
+    c: fmi3Instance,
+    func: &'static str,
+    vr: *const fmi3ValueReference,
+    nvr: usize,
+    value: *mut T,
+    nvalues: usize,
+    enums: Option<bool>,
+    convert: fn(S) -> T,
+) -> fmi3Status {
+    guard(c, func, mask3::GET, |inst| {
+        scalars(inst, func, nvr, nvalues)?;
+        let vrs = slice(inst, func, "valueReferences", vr, nvr)?;
+        let out = slice_mut(inst, func, "values", value, nvr)?;
+        if let Some(want) = enums {
+            check_enumerations(inst, func, vrs, want)?;
+        }
+        let r = inst.slave.get::<S>(vrs, |i, x| out[i] = convert(x));
+        inst.check(func, r)
+    })
+}
+
+/// Shared body of the numeric sets.
+unsafe fn set<S: Scalar, T: Copy>(
+    c: fmi3Instance,
+    func: &'static str,
+    vr: *const fmi3ValueReference,
+    nvr: usize,
+    value: *const T,
+    nvalues: usize,
+    enums: Option<bool>,
+    convert: fn(T) -> Option<S>,
+) -> fmi3Status {
+    guard(c, func, mask3::SET, |inst| {
+        scalars(inst, func, nvr, nvalues)?;
+        let vrs = slice(inst, func, "valueReferences", vr, nvr)?;
+        let values = slice(inst, func, "values", value, nvr)?;
+        if let Some(want) = enums {
+            check_enumerations(inst, func, vrs, want)?;
+        }
+        let mut converted = Vec::with_capacity(values.len());
+        for (&x, &r) in values.iter().zip(vrs) {
+            match convert(x) {
+                Some(y) => converted.push(y),
+                None => return inst.fail(format_args!("{func}: value for {r} out of range")),
+            }
+        }
+        let r = inst.slave.set::<S>(vrs, |i| converted[i]);
+        inst.check(func, r)
+    })
+}
+
+/// Reads Float64 variables (Real parameters, inputs and outputs; `time`).
+///
+/// # Safety
+/// FMI calling rules: the arrays hold their counts.
+#[no_mangle]
+pub unsafe extern "C" fn fmi3GetFloat64(
+    instance: fmi3Instance,
+    valueReferences: *const fmi3ValueReference,
+    nValueReferences: usize,
+    values: *mut fmi3Float64,
+    nValues: usize,
+) -> fmi3Status {
+    const F: &str = "fmi3GetFloat64";
+    guard(instance, F, mask3::GET, |inst| {
+        scalars(inst, F, nValueReferences, nValues)?;
+        let vrs = slice(
+            inst,
+            F,
+            "valueReferences",
+            valueReferences,
+            nValueReferences,
+        )?;
+        let out = slice_mut(inst, F, "values", values, nValueReferences)?;
+        for (vr, o) in vrs.iter().zip(out.iter_mut()) {
+            if *vr == TIME_VR {
+                *o = inst.slave.time();
+            } else {
+                let r = inst
+                    .slave
+                    .get::<f64>(std::slice::from_ref(vr), |_, x| *o = x);
+                inst.check(F, r)?;
+            }
+        }
+        Ok(())
+    })
+}
+
+/// Reads Int32 variables.
+///
+/// # Safety
+/// FMI calling rules: the arrays hold their counts.
+#[no_mangle]
+pub unsafe extern "C" fn fmi3GetInt32(
+    instance: fmi3Instance,
+    valueReferences: *const fmi3ValueReference,
+    nValueReferences: usize,
+    values: *mut fmi3Int32,
+    nValues: usize,
+) -> fmi3Status {
+    let (vr, n) = (valueReferences, nValueReferences);
+    get::<i32, _>(
+        instance,
+        "fmi3GetInt32",
+        vr,
+        n,
+        values,
+        nValues,
+        Some(false),
+        |x| x,
+    )
+}
+
+/// Reads Int64 variables: the Enumeration `bit.profile`.
+///
+/// # Safety
+/// FMI calling rules: the arrays hold their counts.
+#[no_mangle]
+pub unsafe extern "C" fn fmi3GetInt64(
+    instance: fmi3Instance,
+    valueReferences: *const fmi3ValueReference,
+    nValueReferences: usize,
+    values: *mut fmi3Int64,
+    nValues: usize,
+) -> fmi3Status {
+    let (vr, n) = (valueReferences, nValueReferences);
+    get::<i32, _>(
+        instance,
+        "fmi3GetInt64",
+        vr,
+        n,
+        values,
+        nValues,
+        Some(true),
+        i64::from,
+    )
+}
+
+/// Reads Boolean variables.
+///
+/// # Safety
+/// FMI calling rules: the arrays hold their counts.
+#[no_mangle]
+pub unsafe extern "C" fn fmi3GetBoolean(
+    instance: fmi3Instance,
+    valueReferences: *const fmi3ValueReference,
+    nValueReferences: usize,
+    values: *mut fmi3Boolean,
+    nValues: usize,
+) -> fmi3Status {
+    let (vr, n) = (valueReferences, nValueReferences);
+    get::<bool, _>(
+        instance,
+        "fmi3GetBoolean",
+        vr,
+        n,
+        values,
+        nValues,
+        None,
+        |x| x as u8,
+    )
+}
+
+/// Reads String parameters; the strings stay valid until the next `fmi3GetString`.
+///
+/// # Safety
+/// FMI calling rules: the arrays hold their counts.
+#[no_mangle]
+pub unsafe extern "C" fn fmi3GetString(
+    instance: fmi3Instance,
+    valueReferences: *const fmi3ValueReference,
+    nValueReferences: usize,
+    values: *mut fmi3String,
+    nValues: usize,
+) -> fmi3Status {
+    const F: &str = "fmi3GetString";
+    guard(instance, F, mask3::GET, |inst| {
+        scalars(inst, F, nValueReferences, nValues)?;
+        let vrs = slice(
+            inst,
+            F,
+            "valueReferences",
+            valueReferences,
+            nValueReferences,
+        )?;
+        let out = slice_mut(inst, F, "values", values, nValueReferences)?;
+        let mut strings = std::mem::take(&mut inst.strings);
+        strings.clear();
+        for vr in vrs {
+            match inst.slave.get_string(*vr) {
+                Ok(s) => strings.push(CString::new(s).unwrap_or_default()),
+                Err(e) => {
+                    inst.strings = strings;
+                    return inst.fail(format_args!("{F}: {e}"));
+                }
+            }
+        }
+        for (o, s) in out.iter_mut().zip(&strings) {
+            *o = s.as_ptr();
+        }
+        inst.strings = strings;
+        Ok(())
+    })
+}
+
+/// Sets Float64 parameters (before initialization ends) and inputs.
+///
+/// # Safety
+/// FMI calling rules: the arrays hold their counts.
+#[no_mangle]
+pub unsafe extern "C" fn fmi3SetFloat64(
+    instance: fmi3Instance,
+    valueReferences: *const fmi3ValueReference,
+    nValueReferences: usize,
+    values: *const fmi3Float64,
+    nValues: usize,
+) -> fmi3Status {
+    let (vr, n) = (valueReferences, nValueReferences);
+    set::<f64, _>(
+        instance,
+        "fmi3SetFloat64",
+        vr,
+        n,
+        values,
+        nValues,
+        None,
+        Some,
+    )
+}
+
+/// Sets Int32 parameters (before initialization ends).
+///
+/// # Safety
+/// FMI calling rules: the arrays hold their counts.
+#[no_mangle]
+pub unsafe extern "C" fn fmi3SetInt32(
+    instance: fmi3Instance,
+    valueReferences: *const fmi3ValueReference,
+    nValueReferences: usize,
+    values: *const fmi3Int32,
+    nValues: usize,
+) -> fmi3Status {
+    let (vr, n) = (valueReferences, nValueReferences);
+    set::<i32, _>(
+        instance,
+        "fmi3SetInt32",
+        vr,
+        n,
+        values,
+        nValues,
+        Some(false),
+        Some,
+    )
+}
+
+/// Sets the Enumeration `bit.profile` (before initialization ends).
+///
+/// # Safety
+/// FMI calling rules: the arrays hold their counts.
+#[no_mangle]
+pub unsafe extern "C" fn fmi3SetInt64(
+    instance: fmi3Instance,
+    valueReferences: *const fmi3ValueReference,
+    nValueReferences: usize,
+    values: *const fmi3Int64,
+    nValues: usize,
+) -> fmi3Status {
+    let (vr, n) = (valueReferences, nValueReferences);
+    let narrow = |x: i64| i32::try_from(x).ok();
+    set::<i32, _>(
+        instance,
+        "fmi3SetInt64",
+        vr,
+        n,
+        values,
+        nValues,
+        Some(true),
+        narrow,
+    )
+}
+
+/// Sets Boolean parameters (before initialization ends).
+///
+/// # Safety
+/// FMI calling rules: the arrays hold their counts.
+#[no_mangle]
+pub unsafe extern "C" fn fmi3SetBoolean(
+    instance: fmi3Instance,
+    valueReferences: *const fmi3ValueReference,
+    nValueReferences: usize,
+    values: *const fmi3Boolean,
+    nValues: usize,
+) -> fmi3Status {
+    let (vr, n) = (valueReferences, nValueReferences);
+    let truth = |x: u8| Some(x != 0);
+    set::<bool, _>(
+        instance,
+        "fmi3SetBoolean",
+        vr,
+        n,
+        values,
+        nValues,
+        None,
+        truth,
+    )
+}
+
+/// Sets String parameters (before initialization ends).
+///
+/// # Safety
+/// FMI calling rules: the arrays hold their counts.
+#[no_mangle]
+pub unsafe extern "C" fn fmi3SetString(
+    instance: fmi3Instance,
+    valueReferences: *const fmi3ValueReference,
+    nValueReferences: usize,
+    values: *const fmi3String,
+    nValues: usize,
+) -> fmi3Status {
+    const F: &str = "fmi3SetString";
+    guard(instance, F, mask3::SET, |inst| {
+        scalars(inst, F, nValueReferences, nValues)?;
+        let vrs = slice(
+            inst,
+            F,
+            "valueReferences",
+            valueReferences,
+            nValueReferences,
+        )?;
+        let values = slice(inst, F, "values", values, nValueReferences)?;
+        let texts: Vec<Option<&str>> = values.iter().map(|s| text(*s)).collect();
+        let r = inst.slave.set_strings(vrs, &texts);
+        inst.check(F, r)
+    })
+}

@@ -1,0 +1,177 @@
+//! One FMI 3.0 Co-Simulation instance: the co-simulation [`Slave`], the [`Logger`],
+//! the strings handed out by `fmi3GetString`, the FMU states and the FMI 3.0 state
+//! machine ([`Machine3`], with one allowed-states mask per function, [`mask3`]). Event
+//! mode is the slave's stepping mode seen by an importer that uses it
+//! (`eventModeUsed`): the slave itself knows no FMI states.
+
+use super::super::logger::{Category, Logger};
+use super::super::state::Registry;
+use super::types::*;
+use crate::cosim::{Mode, Slave, SlaveError};
+use std::ffi::CString;
+
+/// States of the FMI 3.0 Co-Simulation state machine.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Machine3 {
+    /// After instantiation or reset.
+    Instantiated,
+    /// Between `fmi3EnterInitializationMode` and `fmi3ExitInitializationMode`.
+    InitializationMode,
+    /// Event mode (only with `eventModeUsed`).
+    EventMode,
+    /// Step mode: `fmi3DoStep`.
+    StepMode,
+    /// After `fmi3Terminate`.
+    Terminated,
+    /// After a failed step: get, FMU state, reset and free only.
+    Error,
+}
+
+impl Machine3 {
+    /// This state's bit in the masks.
+    pub fn bit(self) -> u32 {
+        1 << self as u32
+    }
+    /// The state's name for messages.
+    pub fn name(self) -> &'static str {
+        match self {
+            Machine3::Instantiated => "Instantiated",
+            Machine3::InitializationMode => "Initialization Mode",
+            Machine3::EventMode => "Event Mode",
+            Machine3::StepMode => "Step Mode",
+            Machine3::Terminated => "Terminated",
+            Machine3::Error => "Error",
+        }
+    }
+}
+
+/// Allowed-states masks of the FMI 3.0 functions.
+pub mod mask3 {
+    use super::Machine3::*;
+    /// Instantiated.
+    pub const INSTANTIATED: u32 = 1 << Instantiated as u32;
+    /// Initialization Mode.
+    pub const INIT: u32 = 1 << InitializationMode as u32;
+    /// Event Mode.
+    pub const EVENT: u32 = 1 << EventMode as u32;
+    /// Step Mode.
+    pub const STEP: u32 = 1 << StepMode as u32;
+    /// Terminated.
+    pub const TERMINATED: u32 = 1 << Terminated as u32;
+    /// Error.
+    pub const ERROR: u32 = 1 << Error as u32;
+    /// Every state: debug logging, reset, FMU states, unsupported functions.
+    pub const ANY: u32 = INSTANTIATED | INIT | EVENT | STEP | TERMINATED | ERROR;
+    /// `fmi3Get*`.
+    pub const GET: u32 = INIT | EVENT | STEP | TERMINATED | ERROR;
+    /// `fmi3Set*` (per-variable rules on top).
+    pub const SET: u32 = INSTANTIATED | INIT | EVENT | STEP;
+    /// `fmi3Terminate`.
+    pub const TERMINATE: u32 = EVENT | STEP;
+}
+
+/// Marks a live FMI 3.0 instance.
+const MAGIC3: u64 = 0x4452_494c_4c33_494d;
+
+/// Result of an adapter operation: `Err` carries the status already logged.
+pub type Fmi3Result<T = ()> = Result<T, fmi3Status>;
+
+/// One FMI 3.0 instance.
+pub struct Instance3 {
+    magic: u64,
+    /// Logger and categories.
+    pub log: Logger,
+    /// The co-simulation slave.
+    pub slave: Slave,
+    /// The importer uses event mode (`eventModeUsed`).
+    pub event_mode_used: bool,
+    /// The importer allows early return (`earlyReturnAllowed`).
+    pub early_return_allowed: bool,
+    /// In event mode (with `eventModeUsed`, after initialization or an early return).
+    pub in_event_mode: bool,
+    /// Strings handed out by the last `fmi3GetString`.
+    pub(crate) strings: Vec<CString>,
+    /// FMU states of this instance.
+    pub(crate) states: Registry,
+}
+
+impl Instance3 {
+    /// A just-instantiated instance.
+    pub fn new(log: Logger, event_mode_used: bool, early_return_allowed: bool) -> Self {
+        Instance3 {
+            magic: MAGIC3,
+            log,
+            slave: Slave::new(),
+            event_mode_used,
+            early_return_allowed,
+            in_event_mode: false,
+            strings: Vec::new(),
+            states: Registry::default(),
+        }
+    }
+
+    /// Whether this looks like a live instance.
+    pub fn is_live(&self) -> bool {
+        self.magic == MAGIC3
+    }
+
+    /// Marks the instance dead before it is dropped.
+    pub fn kill(&mut self) {
+        self.magic = 0;
+    }
+
+    /// The FMI 3.0 state.
+    pub fn machine(&self) -> Machine3 {
+        match self.slave.mode() {
+            Mode::Instantiated => Machine3::Instantiated,
+            Mode::Initialization => Machine3::InitializationMode,
+            Mode::Stepping if self.in_event_mode => Machine3::EventMode,
+            Mode::Stepping => Machine3::StepMode,
+            Mode::Terminated => Machine3::Terminated,
+            Mode::Error => Machine3::Error,
+        }
+    }
+
+    /// Logs an error in `logStatusError` and returns `Err(fmi3Error)`.
+    pub fn fail<T>(&mut self, args: std::fmt::Arguments) -> Fmi3Result<T> {
+        self.log.log(fmi3Error, Category::StatusError, args);
+        Err(fmi3Error)
+    }
+
+    /// The slave's result as the adapter's, a refusal logged as `func: why`.
+    pub fn check<T>(&mut self, func: &str, r: Result<T, SlaveError>) -> Fmi3Result<T> {
+        r.or_else(|e| self.fail(format_args!("{func}: {e}")))
+    }
+
+    /// Checks that `func` may be called in the current state.
+    pub fn check_state(&mut self, func: &str, allowed: u32) -> Fmi3Result {
+        let m = self.machine();
+        if m.bit() & allowed != 0 {
+            return Ok(());
+        }
+        self.fail(format_args!("{func}: not allowed in state {}", m.name()))
+    }
+
+    /// Logs the events of the last step in `logEvents` (if on).
+    pub fn log_events(&mut self) {
+        if !self.log.enabled(Category::Events) {
+            return;
+        }
+        let start = self.slave.start_time;
+        let Some(events) = self.slave.events() else {
+            return;
+        };
+        for e in events.events() {
+            self.log.log(
+                fmi3OK,
+                Category::Events,
+                format_args!(
+                    "t = {} s: {} (layer {})",
+                    start + e.time,
+                    e.kind.name(),
+                    e.layer
+                ),
+            );
+        }
+    }
+}

@@ -1,0 +1,370 @@
+//! The FMI 3.0 functions this FMU does not provide (Model Exchange, Scheduled Execution,
+//! clocks, configuration mode, derivatives, the types it has no variables of): each logs
+//! why and returns fmi3Error, after the same instance and state checks as every other
+//! function (so that an importer can load every symbol of the standard).
+
+#![allow(non_snake_case, unsafe_code, clippy::too_many_arguments)]
+
+use super::types::*;
+use super::unsupported;
+
+/// Not provided (this FMU has no clocks): fmi3Error.
+///
+/// # Safety
+/// FMI calling rules.
+#[no_mangle]
+pub unsafe extern "C" fn fmi3GetClock(
+    instance: fmi3Instance,
+    valueReferences: *const fmi3ValueReference,
+    nValueReferences: usize,
+    values: *mut fmi3Clock,
+) -> fmi3Status {
+    let _ = (valueReferences, nValueReferences, values);
+    unsupported(instance, "fmi3GetClock", "this FMU has no clocks")
+}
+
+/// Not provided (this FMU has no clocks): fmi3Error.
+///
+/// # Safety
+/// FMI calling rules.
+#[no_mangle]
+pub unsafe extern "C" fn fmi3SetClock(
+    instance: fmi3Instance,
+    valueReferences: *const fmi3ValueReference,
+    nValueReferences: usize,
+    values: *const fmi3Clock,
+) -> fmi3Status {
+    let _ = (valueReferences, nValueReferences, values);
+    unsupported(instance, "fmi3SetClock", "this FMU has no clocks")
+}
+
+/// Not provided (providesPerElementDependencies is false): fmi3Error.
+///
+/// # Safety
+/// FMI calling rules.
+#[no_mangle]
+pub unsafe extern "C" fn fmi3GetNumberOfVariableDependencies(
+    instance: fmi3Instance,
+    valueReference: fmi3ValueReference,
+    nDependencies: *mut usize,
+) -> fmi3Status {
+    let _ = (valueReference, nDependencies);
+    unsupported(
+        instance,
+        "fmi3GetNumberOfVariableDependencies",
+        "providesPerElementDependencies is false",
+    )
+}
+
+/// Not provided (providesPerElementDependencies is false): fmi3Error.
+///
+/// # Safety
+/// FMI calling rules.
+#[no_mangle]
+pub unsafe extern "C" fn fmi3GetVariableDependencies(
+    instance: fmi3Instance,
+    dependent: fmi3ValueReference,
+    elementIndicesOfDependent: *mut usize,
+    independents: *mut fmi3ValueReference,
+    elementIndicesOfIndependents: *mut usize,
+    dependencyKinds: *mut fmi3DependencyKind,
+    nDependencies: usize,
+) -> fmi3Status {
+    let _ = (
+        dependent,
+        elementIndicesOfDependent,
+        independents,
+        elementIndicesOfIndependents,
+        dependencyKinds,
+        nDependencies,
+    );
+    unsupported(
+        instance,
+        "fmi3GetVariableDependencies",
+        "providesPerElementDependencies is false",
+    )
+}
+
+/// Not provided (providesDirectionalDerivative and providesAdjointDerivatives are false): fmi3Error.
+///
+/// # Safety
+/// FMI calling rules.
+#[no_mangle]
+pub unsafe extern "C" fn fmi3GetDirectionalDerivative(
+    instance: fmi3Instance,
+    unknowns: *const fmi3ValueReference,
+    nUnknowns: usize,
+    knowns: *const fmi3ValueReference,
+    nKnowns: usize,
+    seed: *const fmi3Float64,
+    nSeed: usize,
+    sensitivity: *mut fmi3Float64,
+    nSensitivity: usize,
+) -> fmi3Status {
+    let _ = (
+        unknowns,
+        nUnknowns,
+        knowns,
+        nKnowns,
+        seed,
+        nSeed,
+        sensitivity,
+        nSensitivity,
+    );
+    unsupported(
+        instance,
+        "fmi3GetDirectionalDerivative",
+        "providesDirectionalDerivative and providesAdjointDerivatives are false",
+    )
+}
+
+/// Not provided (providesDirectionalDerivative and providesAdjointDerivatives are false): fmi3Error.
+///
+/// # Safety
+/// FMI calling rules.
+#[no_mangle]
+pub unsafe extern "C" fn fmi3GetAdjointDerivative(
+    instance: fmi3Instance,
+    unknowns: *const fmi3ValueReference,
+    nUnknowns: usize,
+    knowns: *const fmi3ValueReference,
+    nKnowns: usize,
+    seed: *const fmi3Float64,
+    nSeed: usize,
+    sensitivity: *mut fmi3Float64,
+    nSensitivity: usize,
+) -> fmi3Status {
+    let _ = (
+        unknowns,
+        nUnknowns,
+        knowns,
+        nKnowns,
+        seed,
+        nSeed,
+        sensitivity,
+        nSensitivity,
+    );
+    unsupported(
+        instance,
+        "fmi3GetAdjointDerivative",
+        "providesDirectionalDerivative and providesAdjointDerivatives are false",
+    )
+}
+
+/// Not provided (this FMU has no structural parameters): fmi3Error.
+///
+/// # Safety
+/// FMI calling rules.
+#[no_mangle]
+pub unsafe extern "C" fn fmi3EnterConfigurationMode(instance: fmi3Instance) -> fmi3Status {
+    unsupported(
+        instance,
+        "fmi3EnterConfigurationMode",
+        "this FMU has no structural parameters",
+    )
+}
+
+/// Not provided (this FMU has no structural parameters): fmi3Error.
+///
+/// # Safety
+/// FMI calling rules.
+#[no_mangle]
+pub unsafe extern "C" fn fmi3ExitConfigurationMode(instance: fmi3Instance) -> fmi3Status {
+    unsupported(
+        instance,
+        "fmi3ExitConfigurationMode",
+        "this FMU has no structural parameters",
+    )
+}
+
+/// Not provided (this FMU has no clocks): fmi3Error.
+///
+/// # Safety
+/// FMI calling rules.
+#[no_mangle]
+pub unsafe extern "C" fn fmi3GetIntervalDecimal(
+    instance: fmi3Instance,
+    valueReferences: *const fmi3ValueReference,
+    nValueReferences: usize,
+    intervals: *mut fmi3Float64,
+    qualifiers: *mut fmi3IntervalQualifier,
+) -> fmi3Status {
+    let _ = (valueReferences, nValueReferences, intervals, qualifiers);
+    unsupported(instance, "fmi3GetIntervalDecimal", "this FMU has no clocks")
+}
+
+/// Not provided (this FMU has no clocks): fmi3Error.
+///
+/// # Safety
+/// FMI calling rules.
+#[no_mangle]
+pub unsafe extern "C" fn fmi3GetIntervalFraction(
+    instance: fmi3Instance,
+    valueReferences: *const fmi3ValueReference,
+    nValueReferences: usize,
+    counters: *mut fmi3UInt64,
+    resolutions: *mut fmi3UInt64,
+    qualifiers: *mut fmi3IntervalQualifier,
+) -> fmi3Status {
+    let _ = (
+        valueReferences,
+        nValueReferences,
+        counters,
+        resolutions,
+        qualifiers,
+    );
+    unsupported(
+        instance,
+        "fmi3GetIntervalFraction",
+        "this FMU has no clocks",
+    )
+}
+
+/// Not provided (this FMU has no clocks): fmi3Error.
+///
+/// # Safety
+/// FMI calling rules.
+#[no_mangle]
+pub unsafe extern "C" fn fmi3GetShiftDecimal(
+    instance: fmi3Instance,
+    valueReferences: *const fmi3ValueReference,
+    nValueReferences: usize,
+    shifts: *mut fmi3Float64,
+) -> fmi3Status {
+    let _ = (valueReferences, nValueReferences, shifts);
+    unsupported(instance, "fmi3GetShiftDecimal", "this FMU has no clocks")
+}
+
+/// Not provided (this FMU has no clocks): fmi3Error.
+///
+/// # Safety
+/// FMI calling rules.
+#[no_mangle]
+pub unsafe extern "C" fn fmi3GetShiftFraction(
+    instance: fmi3Instance,
+    valueReferences: *const fmi3ValueReference,
+    nValueReferences: usize,
+    counters: *mut fmi3UInt64,
+    resolutions: *mut fmi3UInt64,
+) -> fmi3Status {
+    let _ = (valueReferences, nValueReferences, counters, resolutions);
+    unsupported(instance, "fmi3GetShiftFraction", "this FMU has no clocks")
+}
+
+/// Not provided (this FMU has no clocks): fmi3Error.
+///
+/// # Safety
+/// FMI calling rules.
+#[no_mangle]
+pub unsafe extern "C" fn fmi3SetIntervalDecimal(
+    instance: fmi3Instance,
+    valueReferences: *const fmi3ValueReference,
+    nValueReferences: usize,
+    intervals: *const fmi3Float64,
+) -> fmi3Status {
+    let _ = (valueReferences, nValueReferences, intervals);
+    unsupported(instance, "fmi3SetIntervalDecimal", "this FMU has no clocks")
+}
+
+/// Not provided (this FMU has no clocks): fmi3Error.
+///
+/// # Safety
+/// FMI calling rules.
+#[no_mangle]
+pub unsafe extern "C" fn fmi3SetIntervalFraction(
+    instance: fmi3Instance,
+    valueReferences: *const fmi3ValueReference,
+    nValueReferences: usize,
+    counters: *const fmi3UInt64,
+    resolutions: *const fmi3UInt64,
+) -> fmi3Status {
+    let _ = (valueReferences, nValueReferences, counters, resolutions);
+    unsupported(
+        instance,
+        "fmi3SetIntervalFraction",
+        "this FMU has no clocks",
+    )
+}
+
+/// Not provided (this FMU has no clocks): fmi3Error.
+///
+/// # Safety
+/// FMI calling rules.
+#[no_mangle]
+pub unsafe extern "C" fn fmi3SetShiftDecimal(
+    instance: fmi3Instance,
+    valueReferences: *const fmi3ValueReference,
+    nValueReferences: usize,
+    shifts: *const fmi3Float64,
+) -> fmi3Status {
+    let _ = (valueReferences, nValueReferences, shifts);
+    unsupported(instance, "fmi3SetShiftDecimal", "this FMU has no clocks")
+}
+
+/// Not provided (this FMU has no clocks): fmi3Error.
+///
+/// # Safety
+/// FMI calling rules.
+#[no_mangle]
+pub unsafe extern "C" fn fmi3SetShiftFraction(
+    instance: fmi3Instance,
+    valueReferences: *const fmi3ValueReference,
+    nValueReferences: usize,
+    counters: *const fmi3UInt64,
+    resolutions: *const fmi3UInt64,
+) -> fmi3Status {
+    let _ = (valueReferences, nValueReferences, counters, resolutions);
+    unsupported(instance, "fmi3SetShiftFraction", "this FMU has no clocks")
+}
+
+/// Not provided (providesEvaluateDiscreteStates is false): fmi3Error.
+///
+/// # Safety
+/// FMI calling rules.
+#[no_mangle]
+pub unsafe extern "C" fn fmi3EvaluateDiscreteStates(instance: fmi3Instance) -> fmi3Status {
+    unsupported(
+        instance,
+        "fmi3EvaluateDiscreteStates",
+        "providesEvaluateDiscreteStates is false",
+    )
+}
+
+/// Not provided (maxOutputDerivativeOrder is 0): fmi3Error.
+///
+/// # Safety
+/// FMI calling rules.
+#[no_mangle]
+pub unsafe extern "C" fn fmi3GetOutputDerivatives(
+    instance: fmi3Instance,
+    valueReferences: *const fmi3ValueReference,
+    nValueReferences: usize,
+    orders: *const fmi3Int32,
+    values: *mut fmi3Float64,
+    nValues: usize,
+) -> fmi3Status {
+    let _ = (valueReferences, nValueReferences, orders, values, nValues);
+    unsupported(
+        instance,
+        "fmi3GetOutputDerivatives",
+        "maxOutputDerivativeOrder is 0",
+    )
+}
+
+/// Not provided (this FMU has no clocks): fmi3Error.
+///
+/// # Safety
+/// FMI calling rules.
+#[no_mangle]
+pub unsafe extern "C" fn fmi3ActivateModelPartition(
+    instance: fmi3Instance,
+    clockReference: fmi3ValueReference,
+    activationTime: fmi3Float64,
+) -> fmi3Status {
+    let _ = (clockReference, activationTime);
+    unsupported(
+        instance,
+        "fmi3ActivateModelPartition",
+        "this FMU has no clocks",
+    )
+}

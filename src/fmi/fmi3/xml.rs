@@ -1,0 +1,182 @@
+//! The FMI 3.0 `modelDescription.xml` of `DrillString3.fmu`, from the same variable table
+//! as FMI 2.0's, and its instantiation token (a hash of the document without it, as the
+//! FMI 2.0 GUID is).
+
+use super::TIME_VR;
+use crate::fmi::xml::{
+    esc, hash_guid, log_categories, range_attrs, real, unit_definitions, AUTHOR, GENERATION_DATE,
+    LICENSE,
+};
+use crate::variables::{Causality, Start, VarType, Variability, Variable, VARIABLES};
+use std::fmt::Write;
+use std::sync::OnceLock;
+
+/// `modelIdentifier`: the binary inside the FMU, `binaries/x86_64-linux/DrillString3.so`.
+pub const MODEL_IDENTIFIER: &str = "DrillString3";
+/// The FMI 3.0 platform tuple of the binary.
+pub const PLATFORM: &str = "x86_64-linux";
+
+/// The instantiation token of this build's FMI 3.0 model description.
+pub fn instantiation_token() -> &'static str {
+    static TOKEN: OnceLock<String> = OnceLock::new();
+    TOKEN.get_or_init(|| hash_guid(generate(None).as_bytes()))
+}
+
+/// The complete FMI 3.0 `modelDescription.xml`.
+pub fn model_description() -> String {
+    generate(Some(instantiation_token()))
+}
+
+fn variable(x: &mut String, v: &Variable) {
+    let element = match (v.var_type(), v.enumeration) {
+        (_, Some(_)) => "Enumeration",
+        (VarType::Real, _) => "Float64",
+        (VarType::Integer, _) => "Int32",
+        (VarType::Boolean, _) => "Boolean",
+        (VarType::String, _) => "String",
+    };
+    let (causality, initial) = match v.causality() {
+        Causality::Parameter => ("parameter", Some("exact")),
+        Causality::Input => ("input", None),
+        Causality::Output => ("output", Some("calculated")),
+    };
+    let variability = match v.variability {
+        Variability::Fixed => "fixed",
+        Variability::Discrete => "discrete",
+        Variability::Continuous => "continuous",
+    };
+    let _ = write!(
+        x,
+        "    <{element} name=\"{}\" valueReference=\"{}\"",
+        esc(v.name),
+        v.vr
+    );
+    if !v.description.is_empty() {
+        let _ = write!(x, " description=\"{}\"", esc(v.description));
+    }
+    let _ = write!(
+        x,
+        " causality=\"{causality}\" variability=\"{variability}\""
+    );
+    if let Some(i) = initial {
+        let _ = write!(x, " initial=\"{i}\"");
+    }
+    if let Some((type_name, _)) = v.enumeration {
+        let _ = write!(x, " declaredType=\"{type_name}\"");
+    }
+    if v.var_type() == VarType::Real && !v.unit.is_empty() {
+        let _ = write!(x, " unit=\"{}\"", esc(v.unit));
+        if !v.display_unit.is_empty() {
+            let _ = write!(x, " displayUnit=\"{}\"", esc(v.display_unit));
+        }
+    }
+    if v.enumeration.is_none() && v.causality() != Causality::Output {
+        x.push_str(&range_attrs(&v.range, v.var_type() == VarType::Integer));
+    }
+    match v.start {
+        Start::Real(s) => {
+            let _ = writeln!(x, " start=\"{}\"/>", real(s));
+        }
+        Start::Int(s) => {
+            let _ = writeln!(x, " start=\"{s}\"/>");
+        }
+        Start::Bool(s) => {
+            let _ = writeln!(x, " start=\"{s}\"/>");
+        }
+        Start::Text(s) => {
+            let _ = writeln!(
+                x,
+                ">\n      <Start value=\"{}\"/>\n    </{element}>",
+                esc(s)
+            );
+        }
+        Start::None => x.push_str("/>\n"),
+    }
+}
+
+fn generate(token: Option<&str>) -> String {
+    let mut x = String::with_capacity(32 * 1024);
+    let version = env!("CARGO_PKG_VERSION");
+    x.push_str("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n");
+    x.push_str("<fmiModelDescription\n  fmiVersion=\"3.0\"\n");
+    let _ = writeln!(x, "  modelName=\"DrillString\"");
+    if let Some(t) = token {
+        let _ = writeln!(x, "  instantiationToken=\"{t}\"");
+    }
+    let _ = writeln!(
+        x,
+        "  description=\"{}\"",
+        esc("Lumped axial-torsional drill-string dynamics: benchmark (BM) and downhole-regulator (DR) models")
+    );
+    let _ = writeln!(x, "  author=\"{}\"", esc(AUTHOR));
+    let _ = writeln!(x, "  version=\"{version}\"");
+    let _ = writeln!(x, "  license=\"{}\"", esc(LICENSE));
+    let _ = writeln!(x, "  generationTool=\"drillsim {version}\"");
+    let _ = writeln!(x, "  generationDateAndTime=\"{GENERATION_DATE}\"");
+    x.push_str("  variableNamingConvention=\"structured\">\n");
+    let _ = writeln!(
+        x,
+        "  <CoSimulation\n    modelIdentifier=\"{MODEL_IDENTIFIER}\"\n    \
+         canHandleVariableCommunicationStepSize=\"true\"\n    \
+         canGetAndSetFMUState=\"true\"\n    \
+         canSerializeFMUState=\"true\"\n    \
+         canBeInstantiatedOnlyOncePerProcess=\"false\"\n    \
+         providesDirectionalDerivative=\"false\"\n    \
+         providesAdjointDerivatives=\"false\"\n    \
+         maxOutputDerivativeOrder=\"0\"\n    \
+         providesIntermediateUpdate=\"false\"\n    \
+         mightReturnEarlyFromDoStep=\"true\"\n    \
+         canReturnEarlyAfterIntermediateUpdate=\"false\"\n    \
+         hasEventMode=\"true\"/>"
+    );
+    unit_definitions(&mut x);
+    x.push_str("  <TypeDefinitions>\n");
+    for v in VARIABLES {
+        let Some((type_name, items)) = v.enumeration else {
+            continue;
+        };
+        let _ = writeln!(x, "    <EnumerationType name=\"{type_name}\">");
+        for i in items {
+            let _ = writeln!(
+                x,
+                "      <Item name=\"{}\" value=\"{}\" description=\"{}\"/>",
+                esc(i.name),
+                i.value,
+                esc(i.description)
+            );
+        }
+        x.push_str("    </EnumerationType>\n");
+    }
+    x.push_str("  </TypeDefinitions>\n");
+    log_categories(&mut x);
+    x.push_str("  <DefaultExperiment startTime=\"0.0\" stopTime=\"60.0\" stepSize=\"0.01\"/>\n");
+    x.push_str("  <ModelVariables>\n");
+    let _ = writeln!(
+        x,
+        "    <Float64 name=\"time\" valueReference=\"{TIME_VR}\" description=\"Simulation time\" causality=\"independent\" variability=\"continuous\" unit=\"s\"/>"
+    );
+    for v in VARIABLES {
+        variable(&mut x, v);
+    }
+    x.push_str("  </ModelVariables>\n");
+    // As in FMI 2.0: no output depends directly on an input in step mode; the initial
+    // unknowns (every output) have no dependencies attribute.
+    x.push_str("  <ModelStructure>\n");
+    let outputs = || {
+        VARIABLES
+            .iter()
+            .filter(|v| v.causality() == Causality::Output)
+    };
+    for v in outputs() {
+        let _ = writeln!(
+            x,
+            "    <Output valueReference=\"{}\" dependencies=\"\"/>",
+            v.vr
+        );
+    }
+    for v in outputs() {
+        let _ = writeln!(x, "    <InitialUnknown valueReference=\"{}\"/>", v.vr);
+    }
+    x.push_str("  </ModelStructure>\n</fmiModelDescription>\n");
+    x
+}

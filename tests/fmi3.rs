@@ -1,0 +1,503 @@
+//! The FMI 3.0 Co-Simulation API (`DrillString3.fmu`) against the FMI 2.0 one, both from
+//! the same library and variable table: with no early return the results are equal to
+//! 1e-12; with early return the sequence of returns matches the FMI 2.0 run's stick,
+//! slip, lift-off and touch-down events to one internal step; FMU states roll back and
+//! serialize; the FMI 2.0 bad-call checks are mirrored; and the event times located inside
+//! the internal step are checked against a run with a 100 times finer step.
+
+mod fmi_driver;
+use drillsim::cosim::Slave;
+use drillsim::fmi::fmi3::types::*;
+use drillsim::fmi::fmi3::*;
+use drillsim::fmi::fmi3::{self, xml as xml3};
+use drillsim::fmi::types::*;
+use drillsim::fmi::*;
+use drillsim::variables::{outputs, VarType};
+use fmi_driver::{instantiate, Env};
+use std::cell::RefCell;
+use std::ffi::{c_char, c_void, CStr, CString};
+
+const H: f64 = 0.01;
+const HOOKLOAD: u32 = 0;
+const SOLVER_STEP: f64 = 1e-4;
+
+/// Messages of one FMI 3.0 instance: (status, category, text).
+#[derive(Default)]
+struct Log3(RefCell<Vec<(i32, String, String)>>);
+
+impl Log3 {
+    fn errors(&self) -> Vec<String> {
+        let log = self.0.borrow();
+        log.iter()
+            .filter(|m| m.0 == fmi3Error)
+            .map(|m| m.2.clone())
+            .collect()
+    }
+}
+
+unsafe extern "C" fn log3(
+    env: *mut c_void,
+    status: i32,
+    category: *const c_char,
+    msg: *const c_char,
+) {
+    let log = &*(env as *const Log3);
+    let text = |p: *const c_char| CStr::from_ptr(p).to_string_lossy().into_owned();
+    log.0.borrow_mut().push((status, text(category), text(msg)));
+}
+
+unsafe fn instantiate3(log: &Log3, event_mode: bool, early: bool) -> fmi3Instance {
+    let token = CString::new(xml3::instantiation_token()).unwrap();
+    let c = fmi3InstantiateCoSimulation(
+        c"three".as_ptr(),
+        token.as_ptr(),
+        std::ptr::null(),
+        fmi3False,
+        fmi3False,
+        event_mode as u8,
+        early as u8,
+        std::ptr::null(),
+        0,
+        log as *const Log3 as *mut c_void,
+        Some(log3),
+        None,
+    );
+    assert!(!c.is_null(), "{:?}", log.errors());
+    c
+}
+
+/// The value references of the Real outputs.
+fn real_outputs() -> Vec<u32> {
+    outputs()
+        .filter(|v| v.var_type() == VarType::Real)
+        .map(|v| v.vr)
+        .collect()
+}
+
+/// An FMI 3.0 instance in step mode, in the transient into stick-slip (hookload step to
+/// 300 kN at t = 0).
+unsafe fn running3(log: &Log3, early: bool) -> fmi3Instance {
+    let c = instantiate3(log, false, early);
+    assert_eq!(fmi3EnterInitializationMode(c, 0, 0.0, 0.0, 0, 0.0), fmi3OK);
+    assert_eq!(fmi3ExitInitializationMode(c), fmi3OK);
+    assert_eq!(fmi3SetFloat64(c, &HOOKLOAD, 1, &300e3, 1), fmi3OK);
+    c
+}
+
+/// The same on FMI 2.0.
+unsafe fn running2(env: &Env) -> fmi2Component {
+    let c = instantiate(c"two", Some(env));
+    let events = [c"logEvents".as_ptr(), c"logStatusError".as_ptr()];
+    assert_eq!(fmi2SetDebugLogging(c, fmi2True, 2, events.as_ptr()), fmi2OK);
+    assert_eq!(fmi2EnterInitializationMode(c), fmi2OK);
+    assert_eq!(fmi2ExitInitializationMode(c), fmi2OK);
+    assert_eq!(fmi2SetReal(c, &HOOKLOAD, 1, &300e3), fmi2OK);
+    c
+}
+
+#[test]
+fn without_early_return_fmi3_equals_fmi2() {
+    let vrs = real_outputs();
+    let (env, log) = (Box::<Env>::default(), Log3::default());
+    unsafe {
+        let (c2, c3) = (running2(&env), running3(&log, false));
+        let (mut a, mut b) = (vec![0.0; vrs.len()], vec![0.0; vrs.len()]);
+        for k in 0..1000 {
+            let t = k as f64 * H;
+            let next = (k + 1) as f64 * H;
+            assert_eq!(fmi2DoStep(c2, t, next - t, fmi2True), fmi2OK);
+            let (mut e, mut term, mut early, mut last) = (0, 0, 0, 0.0);
+            let st = fmi3DoStep(c3, t, next - t, 1, &mut e, &mut term, &mut early, &mut last);
+            assert_eq!((st, early, last), (fmi3OK, 0, next));
+            assert_eq!(
+                fmi2GetReal(c2, vrs.as_ptr(), vrs.len(), a.as_mut_ptr()),
+                fmi2OK
+            );
+            let n = vrs.len();
+            assert_eq!(
+                fmi3GetFloat64(c3, vrs.as_ptr(), n, b.as_mut_ptr(), n),
+                fmi3OK
+            );
+            for ((x, y), vr) in a.iter().zip(&b).zip(&vrs) {
+                assert!(
+                    (x - y).abs() <= 1e-12 * x.abs().max(1.0),
+                    "vr {vr} at {next}: {x} vs {y}"
+                );
+            }
+        }
+        assert!(env.events.borrow().len() >= 2, "the run has events");
+        fmi2FreeInstance(c2);
+        fmi3FreeInstance(c3);
+    }
+}
+
+/// The FMI 2.0 event log's (kind, time) of the bit's contact events.
+fn fmi2_events(env: &Env) -> Vec<(String, f64)> {
+    let mut out = Vec::new();
+    for m in env.events.borrow().iter() {
+        // "t = 0.1234 s: stick (layer 0)"
+        let rest = m.strip_prefix("t = ").unwrap();
+        let (t, rest) = rest.split_once(" s: ").unwrap();
+        let kind = rest.split(" (").next().unwrap();
+        if kind != "layer entry" && !kind.starts_with("solver") {
+            out.push((kind.to_string(), t.parse().unwrap()));
+        }
+    }
+    out
+}
+
+#[test]
+fn early_returns_match_the_fmi2_events_to_one_internal_step() {
+    let (env, log) = (Box::<Env>::default(), Log3::default());
+    let end = 10.0;
+    unsafe {
+        let c2 = running2(&env);
+        for k in 0..1000 {
+            let t = k as f64 * H;
+            assert_eq!(fmi2DoStep(c2, t, (k + 1) as f64 * H - t, fmi2True), fmi2OK);
+        }
+        fmi2FreeInstance(c2);
+        let expected = fmi2_events(&env);
+        assert!(expected.len() >= 3, "{expected:?}");
+
+        let c3 = running3(&log, true);
+        let cats = [c"logEvents".as_ptr(), c"logStatusError".as_ptr()];
+        assert_eq!(fmi3SetDebugLogging(c3, fmi3True, 2, cats.as_ptr()), fmi3OK);
+        let mut returns = Vec::new();
+        let mut t = 0.0;
+        let mut k = 1;
+        while t < end {
+            let next = k as f64 * H;
+            let (mut e, mut term, mut early, mut last) = (0, 0, 0, 0.0);
+            let st = fmi3DoStep(c3, t, next - t, 1, &mut e, &mut term, &mut early, &mut last);
+            assert_eq!(st, fmi3OK, "{:?}", log.errors());
+            if early != 0 {
+                assert!(last > t && last < next, "{t} {last} {next}");
+                returns.push(last);
+            } else {
+                assert_eq!(last, next);
+                k += 1;
+            }
+            t = last;
+        }
+        fmi3FreeInstance(c3);
+        // Each FMI 2.0 event (not at a communication point, where no early return is
+        // needed) has an early return within one internal step, and every early return is
+        // one of the events.
+        let inside: Vec<f64> = expected
+            .iter()
+            .map(|e| e.1)
+            .filter(|t| ((t / H).round() * H - t).abs() > 1e-9)
+            .collect();
+        assert!(!inside.is_empty());
+        for t in &inside {
+            assert!(
+                returns.iter().any(|r| (r - t).abs() <= SOLVER_STEP * 1.001),
+                "event at {t}: {returns:?}"
+            );
+        }
+        for r in &returns {
+            assert!(
+                expected
+                    .iter()
+                    .any(|e| (e.1 - r).abs() <= SOLVER_STEP * 1.001),
+                "return at {r}: {expected:?}"
+            );
+        }
+        let located = log
+            .0
+            .borrow()
+            .iter()
+            .filter(|m| m.2.contains("located at"))
+            .count();
+        assert_eq!(located, returns.len());
+    }
+}
+
+#[test]
+fn fmi3_states_roll_back_and_serialize() {
+    let log = Log3::default();
+    let vrs = real_outputs();
+    let n = vrs.len();
+    unsafe {
+        let c = running3(&log, false);
+        let step = |c: fmi3Instance, t: f64, h: f64| {
+            let (mut e, mut term, mut early, mut last) = (0, 0, 0, 0.0);
+            assert_eq!(
+                fmi3DoStep(c, t, h, 1, &mut e, &mut term, &mut early, &mut last),
+                fmi3OK
+            );
+        };
+        step(c, 0.0, 0.5);
+        let mut s: fmi3FMUState = std::ptr::null_mut();
+        assert_eq!(fmi3GetFMUState(c, &mut s), fmi3OK);
+        step(c, 0.5, 0.5);
+        let mut first = vec![0.0; n];
+        assert_eq!(
+            fmi3GetFloat64(c, vrs.as_ptr(), n, first.as_mut_ptr(), n),
+            fmi3OK
+        );
+        // Roll back and redo: bit-identical.
+        assert_eq!(fmi3SetFMUState(c, s), fmi3OK);
+        step(c, 0.5, 0.5);
+        let mut again = vec![0.0; n];
+        assert_eq!(
+            fmi3GetFloat64(c, vrs.as_ptr(), n, again.as_mut_ptr(), n),
+            fmi3OK
+        );
+        assert_eq!(first, again);
+        // Serialize, deserialize into a fresh instance, redo: bit-identical.
+        let mut size = 0;
+        assert_eq!(fmi3SerializedFMUStateSize(c, s, &mut size), fmi3OK);
+        let mut bytes = vec![0u8; size];
+        assert_eq!(
+            fmi3SerializeFMUState(c, s, bytes.as_mut_ptr(), size),
+            fmi3OK
+        );
+        let other = instantiate3(&log, false, false);
+        let mut s2: fmi3FMUState = std::ptr::null_mut();
+        assert_eq!(
+            fmi3DeserializeFMUState(other, bytes.as_ptr(), size, &mut s2),
+            fmi3OK
+        );
+        assert_eq!(fmi3SetFMUState(other, s2), fmi3OK);
+        step(other, 0.5, 0.5);
+        let mut third = vec![0.0; n];
+        assert_eq!(
+            fmi3GetFloat64(other, vrs.as_ptr(), n, third.as_mut_ptr(), n),
+            fmi3OK
+        );
+        assert_eq!(first, third);
+        // A flipped bit is refused.
+        bytes[size / 2] ^= 4;
+        let mut s3: fmi3FMUState = std::ptr::null_mut();
+        assert_eq!(
+            fmi3DeserializeFMUState(other, bytes.as_ptr(), size, &mut s3),
+            fmi3Error
+        );
+        assert_eq!(fmi3FreeFMUState(c, &mut s), fmi3OK);
+        assert!(s.is_null());
+        fmi3FreeInstance(c);
+        fmi3FreeInstance(other);
+    }
+}
+
+fn expect_error(log: &Log3, status: fmi3Status, words: &[&str]) {
+    assert_eq!(status, fmi3Error);
+    let errors = log.errors();
+    let last = errors.last().expect("a message");
+    for w in words {
+        assert!(last.contains(w), "{w:?} not in {last:?}");
+    }
+}
+
+/// The FMI 2.0 bad-call checks (`python_tests/test_fmu.py`), mirrored.
+#[test]
+fn bad_calls_return_errors_with_messages() {
+    let log = Log3::default();
+    unsafe {
+        let c = instantiate3(&log, false, false);
+        let (mut e, mut t, mut r, mut l) = (0, 0, 0, 0.0);
+        let st = fmi3DoStep(c, 0.0, H, 1, &mut e, &mut t, &mut r, &mut l);
+        expect_error(&log, st, &["not allowed in state Instantiated"]);
+        expect_error(
+            &log,
+            fmi3SetFloat64(c, &12345, 1, &1.0, 1),
+            &["unknown value reference 12345"],
+        );
+        let (blades, rop, profile) = (117u32, 201u32, 122u32);
+        expect_error(
+            &log,
+            fmi3SetFloat64(c, &blades, 1, &3.0, 1),
+            &["bit.blades"],
+        );
+        expect_error(&log, fmi3SetFloat64(c, &rop, 1, &3.0, 1), &["output"]);
+        expect_error(
+            &log,
+            fmi3SetFloat64(c, &HOOKLOAD, 1, &f64::NAN, 1),
+            &["must be finite"],
+        );
+        expect_error(&log, fmi3SetInt32(c, &profile, 1, &2, 1), &["Enumeration"]);
+        assert_eq!(fmi3SetInt64(c, &profile, 1, &2, 1), fmi3OK);
+        expect_error(&log, fmi3SetInt64(c, &blades, 1, &2, 1), &["bit.blades"]);
+        let bad = CString::new("{layers: 1").unwrap();
+        let formation = 126u32;
+        expect_error(
+            &log,
+            fmi3SetString(c, &formation, 1, &bad.as_ptr(), 1),
+            &["not valid JSON"],
+        );
+        expect_error(
+            &log,
+            fmi3SetFloat64(c, std::ptr::null(), 2, std::ptr::null(), 2),
+            &["NULL"],
+        );
+        assert_eq!(
+            fmi3SetFloat64(c, std::ptr::null(), 0, std::ptr::null(), 0),
+            fmi3OK
+        );
+        expect_error(&log, fmi3SetFloat64(c, &HOOKLOAD, 1, &1.0, 2), &["nValues"]);
+        assert_eq!(fmi3EnterInitializationMode(c, 0, 0.0, 0.0, 0, 0.0), fmi3OK);
+        let ma = 101u32;
+        assert_eq!(fmi3SetFloat64(c, &ma, 1, &-1.0, 1), fmi3OK);
+        expect_error(
+            &log,
+            fmi3ExitInitializationMode(c),
+            &["string.M_a", "must be positive"],
+        );
+        assert_eq!(fmi3SetFloat64(c, &ma, 1, &62090.0, 1), fmi3OK);
+        assert_eq!(fmi3ExitInitializationMode(c), fmi3OK);
+        let mb = 102u32;
+        expect_error(&log, fmi3SetFloat64(c, &mb, 1, &1.0, 1), &["fixed"]);
+        let st = fmi3DoStep(c, 1.0, H, 1, &mut e, &mut t, &mut r, &mut l);
+        expect_error(&log, st, &["not the FMU's time"]);
+        let st = fmi3DoStep(c, 0.0, -H, 1, &mut e, &mut t, &mut r, &mut l);
+        expect_error(&log, st, &["not negative"]);
+        expect_error(&log, fmi3EnterEventMode(c), &["eventModeUsed"]);
+        let mut x = 0.0;
+        expect_error(
+            &log,
+            fmi3GetDirectionalDerivative(c, &rop, 1, &HOOKLOAD, 1, &1.0, 1, &mut x, 1),
+            &["not supported"],
+        );
+        assert_eq!(
+            fmi3DoStep(c, 0.0, H, 1, &mut e, &mut t, &mut r, &mut l),
+            fmi3OK
+        );
+        let mut time = 0.0;
+        assert_eq!(fmi3GetFloat64(c, &fmi3::TIME_VR, 1, &mut time, 1), fmi3OK);
+        assert_eq!(time, H);
+        let mut p = 0i64;
+        assert_eq!(fmi3GetInt64(c, &profile, 1, &mut p, 1), fmi3OK);
+        assert_eq!(p, 2);
+        let garbage = b"not a state at all";
+        let mut s: fmi3FMUState = std::ptr::null_mut();
+        let st = fmi3DeserializeFMUState(c, garbage.as_ptr(), garbage.len(), &mut s);
+        expect_error(&log, st, &["not a drillsim FMU state"]);
+        assert_eq!(fmi3SetFMUState(c, 12345usize as fmi3FMUState), fmi3Error);
+        assert_eq!(
+            fmi3DoStep(
+                std::ptr::null_mut(),
+                0.0,
+                H,
+                1,
+                &mut e,
+                &mut t,
+                &mut r,
+                &mut l
+            ),
+            fmi3Error
+        );
+        // Still usable.
+        assert_eq!(
+            fmi3DoStep(c, H, H, 1, &mut e, &mut t, &mut r, &mut l),
+            fmi3OK
+        );
+        fmi3FreeInstance(c);
+        // A wrong instantiation token: NULL and a message.
+        let wrong = c"{00000000-0000-0000-0000-000000000000}";
+        let c = fmi3InstantiateCoSimulation(
+            c"x".as_ptr(),
+            wrong.as_ptr(),
+            std::ptr::null(),
+            0,
+            0,
+            0,
+            0,
+            std::ptr::null(),
+            0,
+            &log as *const Log3 as *mut c_void,
+            Some(log3),
+            None,
+        );
+        assert!(c.is_null());
+        assert!(log.errors().last().unwrap().contains("instantiationToken"));
+        assert!(fmi3InstantiateModelExchange(
+            c"x".as_ptr(),
+            wrong.as_ptr(),
+            std::ptr::null(),
+            0,
+            0,
+            std::ptr::null_mut(),
+            None
+        )
+        .is_null());
+    }
+}
+
+/// Event mode: after initialization and after each early return the importer may enter
+/// event mode, update (nothing to update) and go back to step mode.
+#[test]
+fn event_mode_round_trip() {
+    let log = Log3::default();
+    unsafe {
+        let c = instantiate3(&log, true, true);
+        assert_eq!(fmi3EnterInitializationMode(c, 0, 0.0, 0.0, 0, 0.0), fmi3OK);
+        assert_eq!(fmi3ExitInitializationMode(c), fmi3OK);
+        let (mut e, mut t, mut r, mut l) = (0, 0, 0, 0.0);
+        assert_eq!(
+            fmi3DoStep(c, 0.0, H, 1, &mut e, &mut t, &mut r, &mut l),
+            fmi3Error
+        );
+        let (mut a, mut b, mut d, mut f, mut g, mut next) = (1, 1, 1, 1, 1, 1.0);
+        assert_eq!(
+            fmi3UpdateDiscreteStates(c, &mut a, &mut b, &mut d, &mut f, &mut g, &mut next),
+            fmi3OK
+        );
+        assert_eq!((a, b, g), (0, 0, 0));
+        assert_eq!(fmi3EnterStepMode(c), fmi3OK);
+        assert_eq!(fmi3SetFloat64(c, &HOOKLOAD, 1, &300e3, 1), fmi3OK);
+        let mut now = 0.0;
+        while now < 1.0 {
+            assert_eq!(
+                fmi3DoStep(c, now, 1.0 - now, 1, &mut e, &mut t, &mut r, &mut l),
+                fmi3OK
+            );
+            now = l;
+            if r != 0 {
+                assert_eq!(e, fmi3True, "an early return asks for event handling");
+                assert_eq!(fmi3EnterEventMode(c), fmi3OK);
+                assert_eq!(fmi3EnterStepMode(c), fmi3OK);
+            }
+        }
+        fmi3FreeInstance(c);
+    }
+}
+
+/// The time of the first event located inside its internal step (by interpolation) is
+/// no farther from the first event of a 100 times finer run than the end of the step
+/// where the coarse run saw it, and lies inside that step.
+#[test]
+fn located_event_times_are_accurate() {
+    let first_event = |step: f64| {
+        let mut s = Slave::new();
+        s.set::<f64>(&[132], |_| step).unwrap();
+        s.enter_initialization().unwrap();
+        s.exit_initialization().unwrap();
+        s.set::<f64>(&[HOOKLOAD], |_| 300e3).unwrap();
+        let mut t = 0.0;
+        loop {
+            let r = s.step_until(t, 1.0, true).unwrap();
+            if r.early_return {
+                return (r.located.unwrap(), r.time);
+            }
+            t = r.time;
+            assert!(t < 10.0, "no event");
+        }
+    };
+    let ((kind, located), end) = first_event(SOLVER_STEP);
+    let ((fine_kind, _), fine_end) = first_event(SOLVER_STEP / 100.0);
+    assert_eq!(kind, fine_kind);
+    assert!(
+        located <= end && located >= end - SOLVER_STEP * 1.000001,
+        "{located} {end}"
+    );
+    assert!(
+        (located - fine_end).abs() <= (end - fine_end).abs() + 1e-12,
+        "{located} vs {end}, fine {fine_end}"
+    );
+    assert!(
+        (located - fine_end).abs() < SOLVER_STEP,
+        "{located} vs fine {fine_end}"
+    );
+}
