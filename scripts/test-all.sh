@@ -47,6 +47,7 @@ check_glibc "$PORTABLE_SO" "$PORTABLE_SO"
 
 echo "== FMU: package target/DrillString.fmu with the glibc $GLIBC_TARGET binary"
 cargo run --release --locked --quiet -- fmu --out target/DrillString.fmu --library "$PORTABLE_SO"
+cargo run --release --locked --quiet -- fmu --fmi-version 3 --out target/DrillString3.fmu --library "$PORTABLE_SO"
 .venv/bin/python - <<'PY'
 import zipfile
 with zipfile.ZipFile("target/DrillString.fmu") as z:

@@ -1,29 +1,11 @@
-//! The `.fmu` archive: a zip with `modelDescription.xml`,
-//! `binaries/linux64/DrillString.so` and an empty `resources/`, written uncompressed ("stored") by hand, which needs
-//! no compression crate and which every FMI importer reads.
+//! The `.fmu` archives: zips with `modelDescription.xml`, the binary
+//! (`binaries/linux64/DrillString.so` for FMI 2.0, `binaries/x86_64-linux/DrillString3.so`
+//! for FMI 3.0: the same library) and an empty `resources/`, written uncompressed
+//! ("stored") by hand, which needs no compression crate and which every importer reads.
 
 use std::io::Write;
 
-/// CRC-32 (IEEE 802.3, reflected polynomial 0xEDB88320), as zip requires.
-pub fn crc32(data: &[u8]) -> u32 {
-    let mut table = [0u32; 256];
-    for (i, t) in table.iter_mut().enumerate() {
-        let mut c = i as u32;
-        for _ in 0..8 {
-            c = if c & 1 != 0 {
-                0xEDB8_8320 ^ (c >> 1)
-            } else {
-                c >> 1
-            };
-        }
-        *t = c;
-    }
-    let mut crc = !0u32;
-    for b in data {
-        crc = table[((crc ^ *b as u32) & 0xff) as usize] ^ (crc >> 8);
-    }
-    !crc
-}
+pub use crate::cosim::crc::crc32;
 
 /// One file of the archive: its path inside the zip, its bytes and whether it is executable.
 pub struct Entry<'a> {
@@ -95,10 +77,8 @@ pub fn zip(entries: &[Entry]) -> std::io::Result<Vec<u8>> {
     Ok(out)
 }
 
-/// The `.fmu` bytes for the shared library `so` (the cdylib of this build).
-pub fn fmu(so: &[u8]) -> std::io::Result<Vec<u8>> {
-    let xml = super::xml::model_description();
-    let binary = format!("binaries/linux64/{}.so", super::xml::MODEL_IDENTIFIER);
+/// The `.fmu` archive of a model description and its binary at `binary` inside the zip.
+fn archive(xml: &str, binary: &str, so: &[u8]) -> std::io::Result<Vec<u8>> {
     zip(&[
         Entry {
             name: "modelDescription.xml",
@@ -106,7 +86,7 @@ pub fn fmu(so: &[u8]) -> std::io::Result<Vec<u8>> {
             executable: false,
         },
         Entry {
-            name: &binary,
+            name: binary,
             data: so,
             executable: true,
         },
@@ -118,12 +98,16 @@ pub fn fmu(so: &[u8]) -> std::io::Result<Vec<u8>> {
     ])
 }
 
-#[cfg(test)]
-mod tests {
-    use super::*;
+/// The FMI 2.0 `DrillString.fmu` bytes for the shared library `so` (the cdylib of this
+/// build, which exports both FMI versions).
+pub fn fmu(so: &[u8]) -> std::io::Result<Vec<u8>> {
+    let binary = format!("binaries/linux64/{}.so", super::xml::MODEL_IDENTIFIER);
+    archive(&super::xml::model_description(), &binary, so)
+}
 
-    #[test]
-    fn crc32_check_value() {
-        assert_eq!(crc32(b"123456789"), 0xCBF4_3926);
-    }
+/// The FMI 3.0 `DrillString3.fmu` bytes for the same shared library.
+pub fn fmu3(so: &[u8]) -> std::io::Result<Vec<u8>> {
+    use super::fmi3::xml;
+    let binary = format!("binaries/{}/{}.so", xml::PLATFORM, xml::MODEL_IDENTIFIER);
+    archive(&xml::model_description(), &binary, so)
 }

@@ -1,0 +1,187 @@
+//! The communication step: from the current communication point by a step size, with the
+//! internal step of the model, the last internal step shortened to land on the
+//! communication point. The events of the step go back to the caller.
+//!
+//! With early return (FMI 3.0 `earlyReturnAllowed`), the step stops at the end of the
+//! first internal step in which the bit sticks, slips, lifts off, touches down or enters
+//! a layer; the event is also located inside that internal step, by linear
+//! interpolation to the zero crossing of its indicator (the bit speed for stick and slip,
+//! the depth of cut for lift-off and touch-down; a layer entry is placed at the step's
+//! end). A depth-of-cut-limit event joins the list once that output exists.
+
+use super::error::{bad, SlaveError, SlaveResult};
+use super::{Mode, Slave};
+use crate::outputs::{EventKind, EventLog, Outputs};
+
+/// What a communication step did.
+#[derive(Debug, Clone, Copy)]
+pub struct Stepped<'a> {
+    /// External time reached, s (before the requested end if the step returned early).
+    pub time: f64,
+    /// The events of the step (stick, slip, lift-off, touch-down, layer entry, solver cap).
+    pub events: &'a EventLog,
+    /// The step returned early, at the event [`Stepped::located`].
+    pub early_return: bool,
+    /// With an early return: the event and its time located inside the internal step.
+    pub located: Option<(EventKind, f64)>,
+}
+
+/// Whether an event stops a step that may return early.
+pub fn stops_early(kind: EventKind) -> bool {
+    match kind {
+        EventKind::Stick
+        | EventKind::Slip
+        | EventKind::LiftOff
+        | EventKind::TouchDown
+        | EventKind::LayerEntry => true,
+        // Hook: the depth-of-cut-limit event stops a step too, once it exists.
+        EventKind::SolverCap => false,
+    }
+}
+
+/// The time in `[t0, t1]` where the line through `(t0, a)` and `(t1, b)` crosses zero
+/// (`t1` if it does not).
+fn crossing(t0: f64, a: f64, t1: f64, b: f64) -> f64 {
+    if a != b && a * b <= 0.0 {
+        (t0 + (t1 - t0) * a / (a - b)).clamp(t0, t1)
+    } else {
+        t1
+    }
+}
+
+/// Locates event `kind` inside the internal step from `(t0, before)` to `(t1, after)`.
+fn locate(kind: EventKind, t0: f64, before: &Outputs, t1: f64, after: &Outputs) -> f64 {
+    match kind {
+        EventKind::Stick | EventKind::Slip => crossing(t0, before.bit_speed, t1, after.bit_speed),
+        EventKind::LiftOff | EventKind::TouchDown => {
+            crossing(t0, before.depth_of_cut, t1, after.depth_of_cut)
+        }
+        _ => t1,
+    }
+}
+
+impl Slave {
+    /// The events of the last step (also after a failed one).
+    pub fn events(&self) -> Option<&EventLog> {
+        self.sim.as_ref().map(|s| s.events())
+    }
+
+    /// One communication step from external time `t` (the slave's time) by `h`. A
+    /// failing internal step moves the slave to [`Mode::Error`].
+    pub fn do_step(&mut self, t: f64, h: f64) -> SlaveResult<Stepped<'_>> {
+        self.step_until(t, h, false)
+    }
+
+    /// [`Slave::do_step`] that may return early, at the first stopping event
+    /// ([`stops_early`]).
+    pub fn step_until(&mut self, t: f64, h: f64, early: bool) -> SlaveResult<Stepped<'_>> {
+        self.expect_mode(&[Mode::Stepping])?;
+        let start = self.start_time;
+        let Some(sim) = &mut self.sim else {
+            return Err(bad("no simulation"));
+        };
+        sim.clear_events();
+        let now = start + sim.time();
+        if !t.is_finite() || !h.is_finite() || h <= 0.0 {
+            return Err(bad(format!(
+                "currentCommunicationPoint = {t} and communicationStepSize = {h} must be finite, the step size positive (not negative, not zero)"
+            )));
+        }
+        // The importer's time and ours may differ by the rounding of their sums: a part in
+        // 1e9 of the simulated time, plus a few units in the last place of the time itself
+        // (which dominate for a large start time, such as epoch seconds).
+        let tolerance = 1e-9 * (now - start).abs().max(1.0) + 4.0 * ulp(t.abs().max(now.abs()));
+        if (t - now).abs() > tolerance {
+            return Err(bad(format!(
+                "currentCommunicationPoint = {t} s is not the FMU's time {now} s"
+            )));
+        }
+        let end = t + h;
+        if end == t {
+            return Err(bad(format!(
+                "communicationStepSize = {h} s does not advance the time t = {t} s (below its resolution; use a smaller startTime)"
+            )));
+        }
+        if let Some(stop) = self.stop_time {
+            // Rounding of the importer's sum t + h is tolerated, no more.
+            if end - stop > 4.0 * ulp(stop.abs()) + 1e-12 * (stop - start).abs().max(1.0) {
+                return Err(bad(format!(
+                    "a step to t = {end} s passes stopTime = {stop} s"
+                )));
+            }
+        }
+        let target = (end - start).max(sim.time());
+        let step = sim.params().solver.step;
+        if target <= sim.time() || target + step == target {
+            return Err(bad(format!(
+                "the step to t = {end} s cannot advance the simulated time {} s (too large for solver.step = {step} s)",
+                sim.time()
+            )));
+        }
+        let mut located = None;
+        // Internal steps as `Simulation::advance_to` takes them (so that results are the
+        // same), one at a time so that the loop can stop at an event.
+        let result = loop {
+            if sim.time() >= target {
+                break Ok(());
+            }
+            if sim.time() + step == sim.time() {
+                break Err(crate::Error::InvalidInput {
+                    name: "time".into(),
+                    value: sim.time(),
+                    reason: "too large for solver.step to advance it".into(),
+                });
+            }
+            let (t0, before) = (sim.time(), *sim.outputs());
+            let seen = sim.events().events().len();
+            let r = if target - sim.time() <= step * (1.0 + 1e-9) {
+                sim.advance_to(target)
+            } else {
+                sim.step()
+            };
+            if r.is_err() {
+                break r;
+            }
+            if early {
+                let new = &sim.events().events()[seen..];
+                if let Some(e) = new.iter().find(|e| stops_early(e.kind)) {
+                    let t1 = sim.time();
+                    located = Some((
+                        e.kind,
+                        start + locate(e.kind, t0, &before, t1, sim.outputs()),
+                    ));
+                    break Ok(());
+                }
+            }
+        };
+        match result {
+            Ok(()) => {
+                for slot in &mut self.inputs {
+                    slot.derivative_set = false;
+                }
+                let sim = self.sim.as_ref().expect("checked above");
+                Ok(Stepped {
+                    time: start + sim.time(),
+                    events: sim.events(),
+                    early_return: located.is_some() && sim.time() < target,
+                    located,
+                })
+            }
+            Err(source) => {
+                self.mode = Mode::Error;
+                Err(SlaveError::StepFailed {
+                    from: t,
+                    step: h,
+                    reached: self.time(),
+                    source,
+                })
+            }
+        }
+    }
+}
+
+/// The distance from `x >= 0` to the next larger double.
+fn ulp(x: f64) -> f64 {
+    let next = f64::from_bits(x.to_bits() + 1);
+    next - x
+}
