@@ -17,6 +17,7 @@ pub const SUMMARY_UNITS: &[(&str, &str)] = &[
     ("mse", "Pa"),
     ("stick_fraction", "1"),
     ("off_bottom_fraction", "1"),
+    ("doc_limited_fraction", "1"),
     ("severity", "1"),
     ("applied_weight", "N"),
     ("mean_wob", "N"),
