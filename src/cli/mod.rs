@@ -10,6 +10,7 @@ pub mod plot;
 pub mod simulate;
 pub mod summary;
 pub mod sweep;
+pub mod time_series;
 
 use clap::{Parser, Subcommand};
 
