@@ -1,7 +1,8 @@
 //! `drillsim plot`: figures of results already written, in the studies' style (PNG and
 //! SVG, `name (unit)` on the axes, the units read from the sidecars the runs write):
-//! - `--run DIR` (drawn by [`super::time_series`]): the time series of chosen columns of `DIR/timeseries.csv`, one figure
-//!   per column (`DIR/plot-<column>.png|svg`, dots in the name written as `_`);
+//! - `--run DIR`: the time series of chosen columns of `DIR/timeseries.csv`, one figure
+//!   per column (`DIR/plot-<column>.png|svg`, dots in the name written as `_`; drawn by
+//!   [`super::time_series`]);
 //! - `--sweep FILE.csv`: chosen measures against a varied name, one line per combination
 //!   of the other varied names (`sweep-<measure>.png|svg` beside the CSV).
 
