@@ -11,6 +11,7 @@ pub mod simulate;
 pub mod stability;
 pub mod summary;
 pub mod sweep;
+pub mod time_series;
 
 use clap::{Parser, Subcommand};
 
