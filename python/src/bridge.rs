@@ -2,7 +2,8 @@
 //! summary document, the sweep grid and its CSV rows, and the variable table. When the
 //! driver or the table moves, retarget it here and nowhere else.
 
-use drillsim::cli::simulate::{run_with, summary_json};
+use drillsim::cli::summary::summary_json;
+use drillsim::driver::run_with;
 use drillsim::scenario::Scenario;
 use drillsim::study::sweep;
 use drillsim::variables::{self, Causality, VarType};
