@@ -4,11 +4,16 @@
 //! One step of length `h` from `(z, v)`:
 //! 1. positions to the midpoint, `z_M = z + h/2 v`; the rock surface gives the depth of cut;
 //! 2. smooth forces at `(t_M, z_M, v)`, free velocity `v_free = v + h M^-1 Q`;
-//! 3. all set-valued impulses together by projected Gauss-Seidel on velocity level;
+//! 3. all set-valued impulses together by projected Gauss-Seidel on velocity level; at the
+//!    depth-of-cut limit the wear-flat row is the bit body's unilateral contact (exact gap
+//!    rate, `body_contact`), re-solved at most a few times until its reach covers the
+//!    solved travel;
 //! 4. `v' = v_free + M^-1 W Lambda`, positions to the end `z' = z_M + h/2 v'`;
 //! 5. the blade's sweep from the old to the new position cuts the rock surface.
 //!
-//! `M`, `W` and `G = W^T M^-1 W` are constant and factored once; a step allocates nothing.
+//! `M`, `W` and `G = W^T M^-1 W` are constant and factored once; only a step at the
+//! depth-of-cut limit turns the wear-flat column and forms its own `G` (on the stack). A
+//! step allocates nothing.
 
 use crate::energy::EnergyLedger;
 use crate::error::Error;

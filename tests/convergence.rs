@@ -14,6 +14,9 @@ fn average_rop(step: f64, regulator: bool, window: f64) -> f64 {
     sim.advance_to(window).unwrap();
     let s = sim.running_summary();
     assert!(s.stick_fraction > 0.0, "the window must contain stick-slip");
+    // Below the depth-of-cut limit throughout: the orders are those of the step itself,
+    // the same as without the limit (the outputs are bit-identical there).
+    assert_eq!(s.doc_limited_fraction, 0.0);
     s.avg_rop
 }
 
