@@ -8,11 +8,15 @@ use drillsim::scenario::Scenario;
 use drillsim::study::regimes::{classify, Case, Regime, Start};
 
 fn regime(d_ta: f64, regulator: bool, speed_rpm: f64, start: Start) -> Regime {
+    regime_at(d_ta, regulator, 420e3, speed_rpm, start)
+}
+
+fn regime_at(d_ta: f64, regulator: bool, hookload: f64, speed_rpm: f64, start: Start) -> Regime {
     let mut base = Scenario::default();
     base.params.string.d_ta = d_ta;
     let c = Case {
         regulator,
-        hookload: 420e3,
+        hookload,
         speed: rpm(speed_rpm),
         start,
         settings: Vec::new(),
@@ -40,6 +44,25 @@ fn the_classifier_reproduces_the_default_regimes() {
     );
     assert_eq!(
         regime(350.0, false, 150.0, Start::Stationary),
+        Regime::Steady
+    );
+}
+
+/// `MODEL.md` 9: near the torsional boundary a limit cycle coexists with a linearly
+/// stable state. At 460 kN and 160 rpm the BM's stationary state is linearly stable and a
+/// 1 % disturbance dies out, but a start from rest ends on a limit cycle.
+#[test]
+fn a_limit_cycle_coexists_with_a_linearly_stable_state() {
+    use drillsim::stability::{map::analyse, Discretization};
+    let p = common::params(false);
+    let linear = analyse(&p, 460e3, rpm(160.0), Discretization::default()).unwrap();
+    assert_eq!(linear.stable(), Some(true), "{linear:?}");
+    assert_eq!(
+        regime_at(50.0, false, 460e3, 160.0, Start::Stationary),
+        Regime::Steady
+    );
+    assert_ne!(
+        regime_at(50.0, false, 460e3, 160.0, Start::FromRest),
         Regime::Steady
     );
 }
