@@ -73,7 +73,8 @@ pub struct Linearization {
 /// Linearizes the model of `params` (BM or DR by `regulator.enabled`) about its stationary
 /// state for hookload `hookload` (N) and top-drive speed `speed` (rad/s). `Ok(None)` when
 /// that state does not drill (`V = 0`: the bit rests on the rock or the string does not
-/// turn), where the full-contact linearization does not apply.
+/// turn), or when its depth of cut reaches `bit.doc_limit` (the cutting saturated): there
+/// the full-contact linearization does not apply.
 pub fn linearize(
     params: &Params,
     hookload: f64,
@@ -83,7 +84,9 @@ pub fn linearize(
     let model = StringModel::new(params)?;
     let rock = Formation::from_params(params)?.under_bit(0.0);
     let st = stationary(params, &model, &rock, hookload, speed);
-    if !(st.rop > 0.0 && speed > 0.0) {
+    // Beyond the depth-of-cut limit the cutting saturates and the bit body carries the
+    // rest: no regenerative feedback, and not the full-contact state linearized here.
+    if !(st.rop > 0.0 && speed > 0.0) || st.depth_of_cut >= params.bit.doc_limit {
         return Ok(None);
     }
     let configuration = if model.locked {

@@ -212,6 +212,7 @@ pub fn run(base: &Scenario, out: &Path, serial: bool, spec: &RegimeSpec) -> Resu
         ),
         ("stick_fraction", "-"),
         ("off_bottom_fraction", "-"),
+        ("doc_limited_fraction", "-"),
         ("severity", "-"),
         ("avg_rop", "m/s"),
         ("efficiency", "-"),
@@ -248,6 +249,7 @@ pub fn run(base: &Scenario, out: &Path, serial: bool, spec: &RegimeSpec) -> Resu
                     classify(m).label().to_string(),
                     cell(m.stick_fraction),
                     cell(m.off_bottom_fraction),
+                    cell(m.doc_limited_fraction),
                     cell(m.severity),
                     cell(m.avg_rop),
                     cell(m.efficiency),
@@ -255,7 +257,7 @@ pub fn run(base: &Scenario, out: &Path, serial: bool, spec: &RegimeSpec) -> Resu
                     m.mse.map_or(String::new(), cell),
                 ]);
             }
-            Err(_) => row.extend(std::iter::repeat_n(String::new(), 8)),
+            Err(_) => row.extend(std::iter::repeat_n(String::new(), 9)),
         }
         row.extend([
             lin.verdict().to_string(),
@@ -340,7 +342,7 @@ pub fn run(base: &Scenario, out: &Path, serial: bool, spec: &RegimeSpec) -> Resu
          - Grid: {nh} hookloads from {:.0} to {:.0} kN x {nw} speeds from {:.0} to {:.0} rpm, BM and DR, each started near the stationary state (a {:.0} % speed step) and from rest: {} runs; {} tool-setting runs at {:.0} kN, {:.0} rpm. {failed} runs failed.\n\
          - Wall time {wall:.0} s on {} cores: maps {map_wall:.0} s, linear maps ({}x finer grid) {lin_wall:.1} s, tool settings {tool_wall:.0} s.\n\
          - Settling: each run drops {:.0} s, then averages over a window doubling from {:.0} s up to {:.0} s until ROP, efficiency and cutting force ratio change by less than 1 %; {unconverged} map runs did not converge within that (limit cycles with long periods, reported with their last window).\n\
-         - Regimes: bit bounce if off bottom more than {FRACTION} of the time, else stick-slip if stuck more than that, else oscillating if the severity exceeds {SEVERITY}, else steady.\n\n\
+         - Regimes: bit bounce if off bottom more than {FRACTION} of the time, else stick-slip if stuck more than that, else doc-limited if at the depth-of-cut limit more than that, else oscillating if the severity exceeds {SEVERITY}, else steady.\n\n\
          ## Regime counts\n\n{counts}\n\
          ## DR/BM ratios over the map (started near the stationary state)\n\n\
          - average ROP: {}\n- efficiency: {}\n\n\

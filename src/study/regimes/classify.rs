@@ -1,6 +1,6 @@
 //! The regime of a settled run, from its time fractions and severity: bit bounce, then
-//! stick-slip, then an oscillation in full contact, else steady. Ordered rules, so a new
-//! class (the depth-of-cut limit's) is one more row.
+//! stick-slip, then riding on the depth-of-cut limit, then an oscillation in full
+//! contact, else steady. Ordered rules: a new class is one more row.
 
 use crate::measures::Summary;
 use plotters::style::RGBColor;
@@ -62,12 +62,11 @@ impl Regime {
 /// A predicate on a settled window.
 type Rule = fn(&Summary) -> bool;
 
-/// The classifier: the first rule that holds names the regime, else steady. The
-/// depth-of-cut limit's class is one more row, `(Regime::DocLimited, |s|
-/// s.doc_limited_fraction > FRACTION)`, once the summary reports that fraction.
+/// The classifier: the first rule that holds names the regime, else steady.
 const RULES: &[(Regime, Rule)] = &[
     (Regime::BitBounce, |s| s.off_bottom_fraction > FRACTION),
     (Regime::StickSlip, |s| s.stick_fraction > FRACTION),
+    (Regime::DocLimited, |s| s.doc_limited_fraction > FRACTION),
     (Regime::Oscillating, |s| s.severity > SEVERITY),
 ];
 

@@ -114,7 +114,7 @@ pub fn run_tools(
     let mut tool_table = Vec::new();
     let mut k = 1;
     for (name, label, scale, values) in &settings {
-        let (mut rop, mut eff) = (Vec::new(), Vec::new());
+        let (mut rop, mut eff, mut bounce) = (Vec::new(), Vec::new(), Vec::new());
         for &v in values {
             if let Ok(s) = &tool_results[k] {
                 let (a, b) = (
@@ -123,6 +123,7 @@ pub fn run_tools(
                 );
                 rop.push((v * scale, a));
                 eff.push((v * scale, b));
+                bounce.push(classify(&s.summary) == Regime::BitBounce);
                 tool_rows.push(vec![
                     name.to_string(),
                     cell(v),
@@ -168,12 +169,14 @@ pub fn run_tools(
                     points: rop,
                     colour: 0,
                     dashed: false,
+                    flagged: bounce.clone(),
                 },
                 Series {
                     label: "efficiency".into(),
                     points: eff,
                     colour: 1,
                     dashed: true,
+                    flagged: bounce,
                 },
             ],
         )
