@@ -3,6 +3,7 @@
 //! FMI 2.0 Co-Simulation function. Refresh: `cargo run --release -- fmu --write-generated`.
 
 use drillsim::fmi::GENERATED_HEADER;
+use drillsim::variables::{docs::macro_name, VARIABLES};
 
 const FMI2_CS_FUNCTIONS: &[&str] = &[
     "fmi2GetTypesPlatform",
@@ -59,9 +60,9 @@ fn committed_header_is_up_to_date() {
     let path = concat!(env!("CARGO_MANIFEST_DIR"), "/include/drillsim.h");
     let committed = std::fs::read_to_string(path).unwrap_or_default();
     assert!(
-        committed == GENERATED_HEADER,
+        committed == drillsim::fmi::header(),
         "include/drillsim.h is stale; refresh it with `cargo run --release -- fmu --write-generated`\nfirst difference at {}",
-        first_difference(&committed, GENERATED_HEADER)
+        first_difference(&committed, &drillsim::fmi::header())
     );
 }
 
@@ -81,4 +82,23 @@ fn header_declares_every_fmi2_function_with_fmi_types() {
         "the header must not define types"
     );
     assert!(!GENERATED_HEADER.contains("#define fmi2"));
+}
+
+/// The header's constants come from the table: the GUID, the instantiation token and a
+/// value-reference macro per variable.
+#[test]
+fn header_defines_the_guid_and_every_value_reference() {
+    let h = drillsim::fmi::header();
+    let guid = format!("#define DRILLSIM_GUID \"{}\"", drillsim::fmi::xml::guid());
+    assert!(h.contains(&guid));
+    let token = drillsim::fmi::fmi3::xml::instantiation_token();
+    assert!(h.contains(&format!("#define DRILLSIM_INSTANTIATION_TOKEN \"{token}\"")));
+    for v in VARIABLES {
+        assert!(
+            h.contains(&format!("#define {} {}u\n", macro_name(v.name), v.vr)),
+            "{}",
+            v.name
+        );
+    }
+    assert!(h.trim_end().ends_with("#endif  /* DRILLSIM_H */"));
 }

@@ -192,3 +192,29 @@ fn fmi3_model_description_is_up_to_date_and_matches_the_table() {
         .count();
     assert_eq!(doc.matches("dependencies=\"\"/>").count(), outputs);
 }
+
+/// `docs/variables.md` is what the table generates, and both FMUs carry the generated
+/// `documentation/index.html` (stored, so its text is in the archive's bytes).
+#[test]
+fn documentation_comes_from_the_table() {
+    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/docs/variables.md");
+    assert_eq!(
+        std::fs::read_to_string(path).unwrap_or_default(),
+        drillsim::variables::docs::markdown(),
+        "docs/variables.md is stale: cargo run --release -- fmu --write-generated"
+    );
+    for fmu in [
+        drillsim::fmi::package::fmu(b"so").unwrap(),
+        drillsim::fmi::package::fmu3(b"so").unwrap(),
+    ] {
+        let text = String::from_utf8_lossy(&fmu);
+        assert!(text.contains("documentation/index.html"));
+        for v in VARIABLES {
+            assert!(
+                text.contains(&format!("<td>{}</td><td>{}</td>", v.name, v.vr)),
+                "{}",
+                v.name
+            );
+        }
+    }
+}

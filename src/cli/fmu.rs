@@ -1,9 +1,11 @@
-//! `drillsim fmu`: packages `DrillString.fmu` (the in-process `modelDescription.xml` and
-//! the `libdrillsim.so` next to this executable), and `--write-generated` refreshes the
-//! committed generated files `include/drillsim.h` and `modelDescription/modelDescription.xml`
-//! that `tests/header.rs` and `tests/model_description.rs` compare against.
+//! `drillsim fmu`: packages `DrillString.fmu` (or with `--fmi-version 3`
+//! `DrillString3.fmu`: the in-process model description and the `libdrillsim.so` next to
+//! this executable), and `--write-generated` refreshes the committed generated files
+//! `include/drillsim.h`, `modelDescription/modelDescription.xml`,
+//! `modelDescription/modelDescription3.xml` and `docs/variables.md` that `tests/header.rs`
+//! and `tests/model_description.rs` compare against.
 
-use crate::fmi::{package, xml, GENERATED_HEADER};
+use crate::fmi::{header, package, xml};
 use clap::Args;
 use std::path::{Path, PathBuf};
 
@@ -52,13 +54,22 @@ pub fn run(args: FmuArgs) -> i32 {
 fn run_inner(args: FmuArgs) -> Result<(), String> {
     if args.write_generated {
         let root = Path::new(env!("CARGO_MANIFEST_DIR"));
-        let header = root.join("include/drillsim.h");
-        let md = root.join("modelDescription/modelDescription.xml");
-        write(&header, GENERATED_HEADER.as_bytes())?;
-        write(&md, xml::model_description().as_bytes())?;
-        let md3 = root.join("modelDescription/modelDescription3.xml");
-        write(&md3, crate::fmi::fmi3::xml::model_description().as_bytes())?;
-        println!("wrote {} and {}", header.display(), md.display());
+        let files = [
+            ("include/drillsim.h", header()),
+            (
+                "modelDescription/modelDescription.xml",
+                xml::model_description(),
+            ),
+            (
+                "modelDescription/modelDescription3.xml",
+                crate::fmi::fmi3::xml::model_description(),
+            ),
+            ("docs/variables.md", crate::variables::docs::markdown()),
+        ];
+        for (path, text) in files {
+            write(&root.join(path), text.as_bytes())?;
+            println!("wrote {}", root.join(path).display());
+        }
         if args.out.is_none() {
             return Ok(());
         }

@@ -37,6 +37,8 @@ pub enum Command {
     Sweep(sweep::SweepArgs),
     /// Rerun one of paper 001's studies: table, figures and report.
     Study(sweep::StudyArgs),
+    /// Print every variable (unit, default, range, description) as a Markdown table.
+    Variables,
 }
 
 fn report(result: Result<String, crate::Error>) -> i32 {
@@ -59,6 +61,10 @@ pub fn main() -> i32 {
         Command::Fmu(args) => fmu::run(args),
         Command::Sweep(args) => report(sweep::run_sweep(args)),
         Command::Study(args) => report(sweep::run_study(args)),
+        Command::Variables => {
+            print!("{}", crate::variables::docs::markdown());
+            0
+        }
         Command::Simulate { scenario, out } => {
             let sc = match &scenario {
                 Some(path) => Scenario::from_file(path),

@@ -44,9 +44,32 @@ pub use api_state::*;
 pub use api_step::*;
 pub use api_values::*;
 
-/// The C header cbindgen generated from this module at build time (`build.rs`); the
-/// committed `include/drillsim.h` must equal it (`tests/header.rs`).
+/// The C header cbindgen generated from this module at build time (`build.rs`): the
+/// functions. [`header`] adds the constants of the variable table.
 pub const GENERATED_HEADER: &str = include_str!(concat!(env!("OUT_DIR"), "/drillsim.h"));
+
+/// `include/drillsim.h`: the generated functions and, before the include guard's end,
+/// the GUID, the FMI 3.0 instantiation token and every variable's value reference as
+/// macros, so that a C program needs nothing else to find them (`tests/header.rs`
+/// compares the committed file with this).
+pub fn header() -> String {
+    let end = "#endif  /* DRILLSIM_H */";
+    let body = GENERATED_HEADER
+        .trim_end()
+        .strip_suffix(end)
+        .unwrap_or(GENERATED_HEADER);
+    format!(
+        "{body}/* From the variable table (src/variables): the model descriptions' GUID (FMI 2.0)\n \
+         * and instantiation token (FMI 3.0), and the value reference of every variable. */\n\
+         #define DRILLSIM_GUID \"{}\"\n\
+         #define DRILLSIM_INSTANTIATION_TOKEN \"{}\"\n\
+         #define DRILLSIM_VR_TIME {}u\n{}\n{end}\n",
+        xml::guid(),
+        fmi3::xml::instantiation_token(),
+        fmi3::TIME_VR,
+        crate::variables::docs::c_macros()
+    )
+}
 
 /// The instance behind `c`, if `c` is a live instance pointer.
 ///

@@ -77,8 +77,10 @@ pub fn zip(entries: &[Entry]) -> std::io::Result<Vec<u8>> {
     Ok(out)
 }
 
-/// The `.fmu` archive of a model description and its binary at `binary` inside the zip.
-fn archive(xml: &str, binary: &str, so: &[u8]) -> std::io::Result<Vec<u8>> {
+/// The `.fmu` archive of a model description, its binary at `binary` inside the zip and
+/// the documentation page generated from the variable table.
+fn archive(xml: &str, binary: &str, so: &[u8], title: &str) -> std::io::Result<Vec<u8>> {
+    let doc = crate::variables::docs::html(title);
     zip(&[
         Entry {
             name: "modelDescription.xml",
@@ -95,6 +97,11 @@ fn archive(xml: &str, binary: &str, so: &[u8]) -> std::io::Result<Vec<u8>> {
             data: &[],
             executable: false,
         },
+        Entry {
+            name: "documentation/index.html",
+            data: doc.as_bytes(),
+            executable: false,
+        },
     ])
 }
 
@@ -102,12 +109,22 @@ fn archive(xml: &str, binary: &str, so: &[u8]) -> std::io::Result<Vec<u8>> {
 /// build, which exports both FMI versions).
 pub fn fmu(so: &[u8]) -> std::io::Result<Vec<u8>> {
     let binary = format!("binaries/linux64/{}.so", super::xml::MODEL_IDENTIFIER);
-    archive(&super::xml::model_description(), &binary, so)
+    archive(
+        &super::xml::model_description(),
+        &binary,
+        so,
+        "DrillString (FMI 2.0)",
+    )
 }
 
 /// The FMI 3.0 `DrillString3.fmu` bytes for the same shared library.
 pub fn fmu3(so: &[u8]) -> std::io::Result<Vec<u8>> {
     use super::fmi3::xml;
     let binary = format!("binaries/{}/{}.so", xml::PLATFORM, xml::MODEL_IDENTIFIER);
-    archive(&xml::model_description(), &binary, so)
+    archive(
+        &xml::model_description(),
+        &binary,
+        so,
+        "DrillString3 (FMI 3.0)",
+    )
 }

@@ -8,6 +8,7 @@
 //!
 //! The model does not know this table: the table knows the model's parameter fields.
 
+pub mod docs;
 mod range;
 mod table;
 mod units;

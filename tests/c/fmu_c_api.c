@@ -56,15 +56,21 @@ static void logger(fmi2ComponentEnvironment env, fmi2String name, fmi2Status sta
         }                                                                  \
     } while (0)
 
-/* Value references from modelDescription.xml. */
+/* Value references from the header's macros (generated from the variable table). */
 enum {
-    VR_HOOKLOAD = 0, VR_TOPDRIVE = 1, VR_REGULATOR = 100, VR_M_A = 101, VR_BLADES = 117,
-    VR_FORMATION = 126, VR_DEPTH = 200, VR_ROP = 201, VR_SPEED = 202, VR_WOB = 203,
-    VR_STUCK = 210, VR_LAYER = 214
+    VR_HOOKLOAD = DRILLSIM_VR_HOOKLOAD, VR_TOPDRIVE = DRILLSIM_VR_TOPDRIVE_SPEED,
+    VR_REGULATOR = DRILLSIM_VR_REGULATOR_ENABLED, VR_M_A = DRILLSIM_VR_STRING_M_A,
+    VR_BLADES = DRILLSIM_VR_BIT_BLADES, VR_FORMATION = DRILLSIM_VR_FORMATION,
+    VR_DEPTH = DRILLSIM_VR_BIT_DEPTH, VR_ROP = DRILLSIM_VR_BIT_ROP, VR_SPEED = DRILLSIM_VR_BIT_SPEED,
+    VR_WOB = DRILLSIM_VR_BIT_WOB, VR_STUCK = DRILLSIM_VR_BIT_STUCK,
+    VR_LAYER = DRILLSIM_VR_FORMATION_LAYER
 };
 
 int main(int argc, char **argv) {
-    const char *guid = argc > 1 ? argv[1] : "";
+    /* The GUID comes from the header; the one the FMU's model description holds (from
+     * the command line) must be the same. */
+    const char *guid = DRILLSIM_GUID;
+    CHECK(argc < 2 || strcmp(argv[1], DRILLSIM_GUID) == 0);
     fmi2CallbackFunctions cb = {logger, NULL, NULL, NULL, NULL};
     size_t n_functions = sizeof all_functions / sizeof all_functions[0];
     for (size_t i = 0; i < n_functions; i++) CHECK(all_functions[i] != NULL);
