@@ -88,7 +88,7 @@ fn ranges_enumerations_and_header_attributes_come_from_the_table() {
             continue;
         }
         if let Some(b) = v.range.min {
-            let text = format!(" min=\"");
+            let text = " min=\"";
             let at = e
                 .find(&text)
                 .unwrap_or_else(|| panic!("{}: no min in {e}", v.name));

@@ -1,5 +1,7 @@
 //! The FMI 2.0 Co-Simulation C API: a thin adapter over the version-neutral
-//! [`crate::cosim::Slave`], and the only place that has `unsafe` and `extern "C"`. This file holds what every exported function shares (the
+//! [`crate::cosim::Slave`]; with the FMI 3.0 adapter [`fmi3`] (which shares this module's
+//! pointer helpers, panic guard and [`logger`]), the only place that has `unsafe` and
+//! `extern "C"`. This file holds what every exported function shares (the
 //! instance lookup, the state-mask and panic guard, the pointer checks); the functions
 //! themselves are in `api_lifecycle`, `api_values`, `api_state` and `api_step`, re-exported
 //! here.
@@ -84,7 +86,7 @@ unsafe fn instance<'a>(c: fmi2Component) -> Option<&'a mut Instance> {
     inst.is_live().then_some(inst)
 }
 
-fn panic_text(p: &(dyn std::any::Any + Send)) -> &str {
+pub(crate) fn panic_text(p: &(dyn std::any::Any + Send)) -> &str {
     p.downcast_ref::<&str>()
         .copied()
         .or_else(|| p.downcast_ref::<String>().map(|s| s.as_str()))

@@ -15,7 +15,7 @@ fn default_text(v: &Variable) -> String {
             None => x.to_string(),
         },
         Start::Bool(x) => x.to_string(),
-        Start::Text(s) if s.is_empty() => "(empty)".into(),
+        Start::Text("") => "(empty)".into(),
         Start::Text(s) => s.to_string(),
     }
 }

@@ -858,7 +858,8 @@ impl Driver {
             }
             4..=5 => {
                 let t = if r.chance(0.8) {
-                    r.pick(&[0.0, 10.0, -5.0, 1e6])
+                    // Huge start times too (issue 12 item 5): epoch seconds, beyond 2^53 s.
+                    r.pick(&[0.0, 10.0, -5.0, 1e6, 1.7e9, 1e17, 1e300])
                 } else {
                     r.real(1.0)
                 };
@@ -1522,10 +1523,12 @@ impl Driver {
             1 => now + 1.0,
             _ => now,
         };
-        let h = match r.below(12) {
+        let h = match r.below(13) {
             0 => r.real(0.01),
             1 => 0.0,
             2 => r.unit() * 0.3,
+            // Subnormal and tiny steps (issue 12 item 6).
+            3 => r.pick(&[5e-324, 1e-310, 1e-300, 1e-12]),
             _ => r.pick(&[1e-5, 1e-3, 0.01, 0.02]),
         };
         // Bounded work per call (a huge step is valid, just long).

@@ -39,7 +39,7 @@ pub use unsupported_types::*;
 
 use super::logger::{Category, Logger};
 use super::quiet;
-use instance::{mask3, Fmi3Result, Instance3, Machine3};
+use instance::{mask3, Fmi3Result, Instance3};
 use types::*;
 
 /// Value reference of the independent variable `time`.
@@ -77,11 +77,12 @@ fn guard(
     match r {
         Ok(Ok(())) => fmi3OK,
         Ok(Err(status)) => status,
-        Err(_) => {
+        Err(p) => {
             let _ = quiet::catch(|| {
                 inst.slave.mode = crate::cosim::Mode::Error;
                 let _ = inst.fail::<()>(format_args!(
-                    "{func}: internal error; the instance is now in the error state"
+                    "{func}: internal error ({}); the instance is now in the error state",
+                    super::panic_text(p.as_ref())
                 ));
             });
             fmi3Error
@@ -138,6 +139,3 @@ fn unsupported(c: fmi3Instance, func: &'static str, why: &str) -> fmi3Status {
         inst.fail(format_args!("{func}: not supported ({why})"))
     })
 }
-
-/// Keeps the state enum in the public API for tests.
-pub type State = Machine3;
