@@ -464,9 +464,9 @@ fn event_mode_round_trip() {
     }
 }
 
-/// The time of the first event located inside its internal step (by interpolation) is
-/// no farther from the first event of a 100 times finer run than the end of the step
-/// where the coarse run saw it, and lies inside that step.
+/// The time of the first event (a stick) located inside its internal step lies inside
+/// that step and is closer to the first event of a 100 times finer run than the end of
+/// the step where the coarse run saw it.
 #[test]
 fn located_event_times_are_accurate() {
     let first_event = |step: f64| {
@@ -488,12 +488,16 @@ fn located_event_times_are_accurate() {
     let ((kind, located), end) = first_event(SOLVER_STEP);
     let ((fine_kind, _), fine_end) = first_event(SOLVER_STEP / 100.0);
     assert_eq!(kind, fine_kind);
+    println!(
+        "first event {kind:?}: located {located} s, step end {end} s, 100x finer run {fine_end} s"
+    );
     assert!(
         located <= end && located >= end - SOLVER_STEP * 1.000001,
         "{located} {end}"
     );
+    // Strictly closer than the step's end (measured: 3.2e-5 s off instead of 4.2e-5 s).
     assert!(
-        (located - fine_end).abs() <= (end - fine_end).abs() + 1e-12,
+        (located - fine_end).abs() < (end - fine_end).abs(),
         "{located} vs {end}, fine {fine_end}"
     );
     assert!(

@@ -49,10 +49,29 @@ fn crossing(t0: f64, a: f64, t1: f64, b: f64) -> f64 {
     }
 }
 
-/// Locates event `kind` inside the internal step from `(t0, before)` to `(t1, after)`.
-fn locate(kind: EventKind, t0: f64, before: &Outputs, t1: f64, after: &Outputs) -> f64 {
+/// Locates event `kind` inside the internal step from `(t0, before)` to `(t1, after)`;
+/// `earlier` is the time and bit speed one internal step before `t0`, if known.
+///
+/// A sticking bit's speed is set to exactly zero at the step's end, so the line through
+/// the step's ends would always place a stick there; the bit's deceleration before the
+/// step, extrapolated to zero speed, locates it inside the step instead.
+fn locate(
+    kind: EventKind,
+    earlier: Option<(f64, f64)>,
+    t0: f64,
+    before: &Outputs,
+    t1: f64,
+    after: &Outputs,
+) -> f64 {
     match kind {
-        EventKind::Stick | EventKind::Slip => crossing(t0, before.bit_speed, t1, after.bit_speed),
+        EventKind::Stick => match earlier {
+            Some((te, ve)) if te < t0 && before.bit_speed > 0.0 && before.bit_speed < ve => {
+                let slope = (before.bit_speed - ve) / (t0 - te);
+                (t0 - before.bit_speed / slope).clamp(t0, t1)
+            }
+            _ => crossing(t0, before.bit_speed, t1, after.bit_speed),
+        },
+        EventKind::Slip => crossing(t0, before.bit_speed, t1, after.bit_speed),
         EventKind::LiftOff | EventKind::TouchDown => {
             crossing(t0, before.depth_of_cut, t1, after.depth_of_cut)
         }
@@ -119,6 +138,7 @@ impl Slave {
             )));
         }
         let mut located = None;
+        let mut earlier: Option<(f64, f64)> = None;
         // Internal steps as `Simulation::advance_to` takes them (so that results are the
         // same), one at a time so that the loop can stop at an event.
         let result = loop {
@@ -132,7 +152,15 @@ impl Slave {
                     reason: "too large for solver.step to advance it".into(),
                 });
             }
-            let (t0, before) = (sim.time(), *sim.outputs());
+            // Only an early-return step needs the outputs before the internal step.
+            let (t0, before) = (
+                sim.time(),
+                if early {
+                    *sim.outputs()
+                } else {
+                    Outputs::default()
+                },
+            );
             let seen = sim.events().events().len();
             let r = if target - sim.time() <= step * (1.0 + 1e-9) {
                 sim.advance_to(target)
@@ -146,12 +174,11 @@ impl Slave {
                 let new = &sim.events().events()[seen..];
                 if let Some(e) = new.iter().find(|e| stops_early(e.kind)) {
                     let t1 = sim.time();
-                    located = Some((
-                        e.kind,
-                        start + locate(e.kind, t0, &before, t1, sim.outputs()),
-                    ));
+                    let at = locate(e.kind, earlier, t0, &before, t1, sim.outputs());
+                    located = Some((e.kind, start + at));
                     break Ok(());
                 }
+                earlier = Some((t0, before.bit_speed));
             }
         };
         match result {
