@@ -51,6 +51,8 @@ pub enum Command {
     Plot(plot::PlotArgs),
     /// Linear stability map of BM and DR over hookload x speed: CSV, figures, report.
     Stability(stability::StabilityArgs),
+    /// Print every variable (unit, default, range, description) as a Markdown table.
+    Variables,
 }
 
 fn report(result: Result<String, crate::Error>) -> i32 {
@@ -76,5 +78,9 @@ pub fn main() -> i32 {
         Command::Simulate(args) => report(simulate::run(&args)),
         Command::Plot(args) => report(plot::run(&args)),
         Command::Stability(args) => report(stability::run(args)),
+        Command::Variables => {
+            print!("{}", crate::variables::docs::markdown());
+            0
+        }
     }
 }

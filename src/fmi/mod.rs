@@ -1,5 +1,7 @@
 //! The FMI 2.0 Co-Simulation C API: a thin adapter over the version-neutral
-//! [`crate::cosim::Slave`], and the only place that has `unsafe` and `extern "C"`. This file holds what every exported function shares (the
+//! [`crate::cosim::Slave`]; with the FMI 3.0 adapter [`fmi3`] (which shares this module's
+//! pointer helpers, panic guard and [`logger`]), the only place that has `unsafe` and
+//! `extern "C"`. This file holds what every exported function shares (the
 //! instance lookup, the state-mask and panic guard, the pointer checks); the functions
 //! themselves are in `api_lifecycle`, `api_values`, `api_state` and `api_step`, re-exported
 //! here.
@@ -44,9 +46,32 @@ pub use api_state::*;
 pub use api_step::*;
 pub use api_values::*;
 
-/// The C header cbindgen generated from this module at build time (`build.rs`); the
-/// committed `include/drillsim.h` must equal it (`tests/header.rs`).
+/// The C header cbindgen generated from this module at build time (`build.rs`): the
+/// functions. [`header`] adds the constants of the variable table.
 pub const GENERATED_HEADER: &str = include_str!(concat!(env!("OUT_DIR"), "/drillsim.h"));
+
+/// `include/drillsim.h`: the generated functions and, before the include guard's end,
+/// the GUID, the FMI 3.0 instantiation token and every variable's value reference as
+/// macros, so that a C program needs nothing else to find them (`tests/header.rs`
+/// compares the committed file with this).
+pub fn header() -> String {
+    let end = "#endif  /* DRILLSIM_H */";
+    let body = GENERATED_HEADER
+        .trim_end()
+        .strip_suffix(end)
+        .unwrap_or(GENERATED_HEADER);
+    format!(
+        "{body}/* From the variable table (src/variables): the model descriptions' GUID (FMI 2.0)\n \
+         * and instantiation token (FMI 3.0), and the value reference of every variable. */\n\
+         #define DRILLSIM_GUID \"{}\"\n\
+         #define DRILLSIM_INSTANTIATION_TOKEN \"{}\"\n\
+         #define DRILLSIM_VR_TIME {}u\n{}\n{end}\n",
+        xml::guid(),
+        fmi3::xml::instantiation_token(),
+        fmi3::TIME_VR,
+        crate::variables::docs::c_macros()
+    )
+}
 
 /// The instance behind `c`, if `c` is a live instance pointer.
 ///
@@ -61,7 +86,7 @@ unsafe fn instance<'a>(c: fmi2Component) -> Option<&'a mut Instance> {
     inst.is_live().then_some(inst)
 }
 
-fn panic_text(p: &(dyn std::any::Any + Send)) -> &str {
+pub(crate) fn panic_text(p: &(dyn std::any::Any + Send)) -> &str {
     p.downcast_ref::<&str>()
         .copied()
         .or_else(|| p.downcast_ref::<String>().map(|s| s.as_str()))
