@@ -1,7 +1,7 @@
 //! `drillsim sweep` and `drillsim study`: the command-line glue of [`crate::study`].
 
 use crate::scenario::Scenario;
-use crate::study::{deviated, interbedded, regimes, sweep};
+use crate::study::{deviated, interbedded, regimes, sweep, work_precision};
 use clap::{Args, ValueEnum};
 use std::path::PathBuf;
 
@@ -36,6 +36,8 @@ pub enum StudyName {
     Interbedded,
     /// Regime maps over hookload x speed, BM and DR, beside the linear boundary.
     Regimes,
+    /// Error of the measures against CPU time over `solver.step` (docs/performance.md).
+    WorkPrecision,
 }
 
 /// Flags of `drillsim study`.
@@ -170,12 +172,14 @@ pub fn run_study(args: StudyArgs) -> Result<String, crate::Error> {
         StudyName::Deviated => ("out/study-deviated", "deviated"),
         StudyName::Interbedded => ("out/study-interbedded", "interbedded"),
         StudyName::Regimes => ("out/study-regimes", "regimes"),
+        StudyName::WorkPrecision => ("out/study-work-precision", "work-precision"),
     };
     let out = args.out.unwrap_or_else(|| PathBuf::from(dir));
     let report = match args.name {
         StudyName::Deviated => deviated::run(&sc, &out, args.serial)?,
         StudyName::Interbedded => interbedded::run(&sc, &out, args.serial)?,
         StudyName::Regimes => regimes::run(&sc, &out, args.serial, &Default::default())?,
+        StudyName::WorkPrecision => work_precision::report::run(&sc, &out, args.serial)?,
     };
     let first = report
         .lines()
@@ -183,8 +187,12 @@ pub fn run_study(args: StudyArgs) -> Result<String, crate::Error> {
         .take(8)
         .collect::<Vec<_>>()
         .join("\n");
+    let file = match args.name {
+        StudyName::WorkPrecision => "performance.md",
+        _ => "report.md",
+    };
     Ok(format!(
-        "{name} study written to {}/report.md\n{first}",
+        "{name} study written to {}/{file}\n{first}",
         out.display()
     ))
 }

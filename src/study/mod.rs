@@ -8,6 +8,7 @@ pub mod plot;
 pub mod regimes;
 pub mod settle;
 pub mod sweep;
+pub mod work_precision;
 
 pub(crate) use crate::error::io_err as io;
 use crate::error::Error;

@@ -1,0 +1,230 @@
+//! The work-precision report: `performance.md` with its tables, a CSV and one figure per
+//! measure (log10 error against log10 CPU time, PNG and SVG) in `performance/`, written
+//! by `drillsim study work-precision --out docs` at the time of the run.
+
+use super::{
+    observed_order, run_all, values, CaseData, Regime, CASES, CLOCK, DR_STICK_SLIP_RPM, MEASURES,
+    REFERENCE_STEP, STEADY_DAMPING, STEADY_RPM, STEPS,
+};
+use crate::error::Error;
+use crate::scenario::Scenario;
+use crate::study::plot::{line_chart, Series};
+use crate::study::{csv, io, markdown_table, relative_change};
+use std::fmt::Write;
+use std::path::Path;
+
+/// The accuracy the recommendation asks of average ROP, efficiency and stick fraction
+/// (relative, relative, absolute): the issue's 1 %.
+pub const TOLERANCE: f64 = 0.01;
+
+fn load_average() -> String {
+    std::fs::read_to_string("/proc/loadavg")
+        .ok()
+        .and_then(|s| s.split_whitespace().next().map(str::to_string))
+        .unwrap_or_else(|| "unknown".into())
+}
+
+fn slug(name: &str) -> String {
+    name.replace(' ', "_")
+}
+
+fn sci(x: f64) -> String {
+    format!("{x:.2e}")
+}
+
+/// One row per run: the reference first (its error column says so), then coarse to fine.
+fn rows(data: &[CaseData]) -> Vec<Vec<String>> {
+    let mut rows = Vec::new();
+    for d in data {
+        let errors: Vec<Option<[f64; 4]>> = std::iter::once(None)
+            .chain(d.errors().into_iter().map(Some))
+            .collect();
+        for (p, e) in std::iter::once(&d.reference).chain(&d.points).zip(errors) {
+            let v = values(&p.summary);
+            let mut row = vec![
+                d.case.label(),
+                format!("{:e}", p.step),
+                p.steps.to_string(),
+                format!("{:.3}", p.cpu_seconds),
+                format!("{:.0}", 1e9 * p.cpu_seconds / p.steps as f64),
+            ];
+            for k in 0..4 {
+                row.push(format!("{:.6}", v[k]));
+                row.push(e.map_or("reference".into(), |e| sci(e[k])));
+            }
+            rows.push(row);
+        }
+    }
+    rows
+}
+
+fn header() -> Vec<String> {
+    let mut h: Vec<String> = ["case", "step_s", "steps", "cpu_s", "cpu_ns_per_step"]
+        .iter()
+        .map(|s| s.to_string())
+        .collect();
+    for (name, unit, relative) in MEASURES {
+        h.push(format!("{}_{}", slug(name), unit.replace('/', "_per_")));
+        h.push(format!(
+            "{}_error_{}",
+            slug(name),
+            if relative { "rel" } else { "abs" }
+        ));
+    }
+    h
+}
+
+fn figures(data: &[CaseData], dir: &Path) -> Result<(), Error> {
+    for (k, (name, _, relative)) in MEASURES.iter().enumerate() {
+        let series: Vec<Series> = data
+            .iter()
+            .map(|d| Series {
+                label: d.case.label(),
+                points: d
+                    .points
+                    .iter()
+                    .zip(d.errors())
+                    .filter(|(p, e)| e[k] > 0.0 && p.cpu_seconds > 0.0)
+                    .map(|(p, e)| (p.cpu_seconds.log10(), e[k].log10()))
+                    .collect(),
+                colour: (d.case.regime == Regime::Steady) as usize,
+                dashed: d.case.regulator,
+            })
+            .collect();
+        line_chart(
+            &dir.join(format!("wp_{}", slug(name))),
+            &format!("Work-precision: {name}"),
+            "log10 CPU time of the run (s)",
+            &format!(
+                "log10 {} error of {name} (-)",
+                if *relative { "relative" } else { "absolute" }
+            ),
+            &series,
+        )
+        .map_err(|e| io(dir, e))?;
+    }
+    Ok(())
+}
+
+fn findings(data: &[CaseData]) -> String {
+    let mut t = String::new();
+    let finest = STEPS[STEPS.len() - 1];
+    for d in data {
+        let e = d.errors();
+        let last = e[e.len() - 1];
+        let r = &d.reference;
+        let floor: Vec<String> = (0..4)
+            .map(|k| {
+                let (a, b) = (values(&r.first_half)[k], values(&r.summary)[k]);
+                sci(if MEASURES[k].2 {
+                    relative_change(a, b)
+                } else {
+                    (a - b).abs()
+                })
+            })
+            .collect();
+        let orders: Vec<String> = d
+            .points
+            .windows(2)
+            .zip(e.windows(2))
+            .map(|(p, e)| {
+                observed_order(p[0].step, e[0][0], p[1].step, e[1][0])
+                    .map_or("-".into(), |o| format!("{o:.2}"))
+            })
+            .collect();
+        let within = d
+            .largest_step_within(TOLERANCE)
+            .map_or("none of the steps".into(), |h| format!("{h:e} s"));
+        let _ = writeln!(
+            t,
+            "- **{}**: at {finest:e} s the errors are ROP {}, efficiency {}, stick fraction {} (absolute), severity {}. \
+             The reference's own window floor (first half of the window against the whole) is ROP {}, efficiency {}, stick fraction {}, severity {}. \
+             Observed order of the ROP error between neighbouring steps, coarse to fine: {}. \
+             Largest step whose ROP, efficiency and stick fraction (and every finer step's) stay within {:.0} %: {within}.",
+            d.case.label(),
+            sci(last[0]), sci(last[1]), sci(last[2]), sci(last[3]),
+            floor[0], floor[1], floor[2], floor[3],
+            orders.join(", "),
+            100.0 * TOLERANCE,
+        );
+    }
+    t
+}
+
+fn recommendation(data: &[CaseData]) -> String {
+    let steps: Vec<Option<f64>> = data
+        .iter()
+        .map(|d| d.largest_step_within(TOLERANCE))
+        .collect();
+    let worst = steps.iter().copied().collect::<Option<Vec<f64>>>();
+    let severity_1e5: Vec<String> = data
+        .iter()
+        .map(|d| {
+            let e = d.errors();
+            format!("{} {}", d.case.label(), sci(e[e.len() - 1][3]))
+        })
+        .collect();
+    let mut t = match worst.and_then(|v| v.into_iter().reduce(f64::min)) {
+        Some(h) => format!(
+            "Over all four cases, every step up to **{h:e} s** keeps average ROP, efficiency and stick fraction within {:.0} % of the reference (the smallest of the per-case steps above). ",
+            100.0 * TOLERANCE
+        ),
+        None => format!(
+            "Not every case reaches {:.0} % at any studied step (see the per-case lines and their window floors): the stick-slip averages over a finite window of an irregular cycle differ from the reference by as much as the window's own floor, whatever the step. ",
+            100.0 * TOLERANCE
+        ),
+    };
+    let _ = write!(
+        t,
+        "The default `solver.step` (1e-4 s) is not changed by this study: changing it changes every published report, and that is the lead's decision. \
+         Severity (the bit-speed extremes over the window) is a maximum, not an average, and converges the slowest: its relative error at the finest step is {}.",
+        severity_1e5.join(", ")
+    );
+    t
+}
+
+/// Runs the study on `base` and writes `out/performance.md`, `out/performance/`.
+pub fn run(base: &Scenario, out: &Path, serial: bool) -> Result<String, Error> {
+    let dir = out.join("performance");
+    std::fs::create_dir_all(&dir).map_err(|e| io(&dir, e))?;
+    let (load_before, start) = (load_average(), std::time::Instant::now());
+    let data = run_all(base, serial)?;
+    let (load_after, wall) = (load_average(), start.elapsed().as_secs_f64());
+    let header = header();
+    let header: Vec<&str> = header.iter().map(String::as_str).collect();
+    let rows = rows(&data);
+    std::fs::write(dir.join("work_precision.csv"), csv(&header, &rows)).map_err(|e| io(&dir, e))?;
+    figures(&data, &dir)?;
+    let images: String = MEASURES
+        .iter()
+        .map(|(name, _, _)| format!("![{name}](performance/wp_{}.png)\n\n", slug(name)))
+        .collect();
+    let runs = CASES.len() * (STEPS.len() + 1);
+    let report = format!(
+        "# Performance: work-precision of the internal step\n\n\
+         Written by `drillsim study work-precision --out docs`; every number below comes from that run.\n\n\
+         ## Set-up\n\n\
+         - Base scenario: {base}. Each case sets the model, the speed and the window itself.\n\
+         - **BM stick-slip**: the defaults (420 kN, 80 rpm). **DR stick-slip**: the DR at {dr} rpm (at 80 rpm the DR does not stick). Both start on the stationary state, drop 90 s while the cycle grows, and average over the next 120 s (tens of cycles).\n\
+         - **BM steady**, **DR steady**: `string.D_ta` = {damp}, the top drive ramped from 80 to {rpm} rpm over the first second; the string settles on the stationary state. That state is the same at every step (the discrete stationary state is the continuous one), so the window is [0, 40] s and holds the transient after the speed change: its integration error is what the step costs here.\n\
+         - Steps {steps} s; the reference runs at {reference:e} s. Errors are relative (`|a - b| / max(|a|, |b|)`) for average ROP, efficiency and severity, absolute for the stick fraction.\n\
+         - Clock: {CLOCK}. {runs} runs on {threads} threads, wall time {wall:.0} s. The machine is shared with other work (1-minute load average {load_before} before, {load_after} after, on {threads} cores), so absolute times scatter by tens of percent; the ratios between steps are the robust part.\n\n\
+         ## Findings\n\n{findings}\n\
+         ## Which default step the data supports\n\n{recommendation}\n\n\
+         ## Figures\n\nBM solid, DR dashed; stick-slip red, steady blue. Points with an error of exactly 0 are left out of the log axes.\n\n{images}\
+         ## Table (`performance/work_precision.csv`)\n\nAverage ROP in m/h, the other measures dimensionless; CPU time in s, and per internal step in ns.\n\n{table}",
+        base = crate::study::base_description(base),
+        dr = DR_STICK_SLIP_RPM,
+        damp = STEADY_DAMPING,
+        rpm = STEADY_RPM,
+        steps = STEPS.map(|h| format!("{h:e}")).join(", "),
+        reference = REFERENCE_STEP,
+        threads = if serial { 1 } else { rayon::current_num_threads() },
+        findings = findings(&data),
+        recommendation = recommendation(&data),
+        table = markdown_table(&header, &rows),
+    );
+    let path = out.join("performance.md");
+    std::fs::write(&path, &report).map_err(|e| io(&path, e))?;
+    Ok(report)
+}

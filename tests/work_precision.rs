@@ -1,0 +1,67 @@
+//! The work-precision study's data path (`drillsim::study::work_precision`) against two
+//! properties of the Moreau-Jean midpoint step in steady drilling: it is first order (the
+//! smooth forces are taken at the step's start velocity, so the scheme is not the
+//! second-order midpoint rule), and its discrete stationary state is the continuous one
+//! (a run that starts on it stays on it at any step).
+
+use drillsim::scenario::Scenario;
+use drillsim::study::work_precision::{richardson_order, run_point, Case, Regime, CASES};
+use drillsim::InputSignal;
+
+fn steady_cases() -> impl Iterator<Item = Case> {
+    CASES.into_iter().filter(|c| c.regime == Regime::Steady)
+}
+
+/// Average ROP and efficiency over the steady window (the transient after the speed ramp)
+/// at h, h/2, h/4: the Richardson estimate of the order is 1 within 0.15.
+#[test]
+fn steady_averages_converge_at_first_order() {
+    let base = Scenario::default();
+    for case in steady_cases() {
+        let runs: Vec<_> = [1e-3, 5e-4, 2.5e-4]
+            .iter()
+            .map(|&h| run_point(&base, &case, h).unwrap().summary)
+            .collect();
+        let rop = richardson_order(2.0, [0, 1, 2].map(|k| runs[k].avg_rop)).unwrap();
+        let eff = richardson_order(2.0, [0, 1, 2].map(|k| runs[k].efficiency)).unwrap();
+        for (name, p) in [("average ROP", rop), ("efficiency", eff)] {
+            assert!(
+                (p - 1.0).abs() < 0.15,
+                "{}: observed order of {name} {p:.3}, expected 1",
+                case.label()
+            );
+        }
+    }
+}
+
+/// Started on the stationary state at the steady case's damping and speed, the averages
+/// are the same at 1e-2 s and 1e-4 s to a part in 1e9: the steady error of the study is
+/// the transient's only.
+#[test]
+fn stationary_state_does_not_depend_on_the_step() {
+    for regulator in [false, true] {
+        let at = |h: f64| {
+            let mut sc = Scenario::default();
+            sc.params.regulator.enabled = regulator;
+            sc.params.string.d_ta = drillsim::study::work_precision::STEADY_DAMPING;
+            sc.params.solver.step = h;
+            sc.topdrive_speed = InputSignal::constant(
+                drillsim::study::work_precision::STEADY_RPM * std::f64::consts::PI / 30.0,
+            );
+            let mut sim = sc.build().unwrap();
+            sim.advance_to(5.0).unwrap();
+            sim.summary()
+        };
+        let (coarse, fine) = (at(1e-2), at(1e-4));
+        assert!(fine.avg_rop > 0.0 && fine.stick_fraction == 0.0);
+        for (name, a, b) in [
+            ("average ROP", coarse.avg_rop, fine.avg_rop),
+            ("efficiency", coarse.efficiency, fine.efficiency),
+        ] {
+            assert!(
+                ((a - b) / b).abs() < 1e-9,
+                "regulator {regulator}: {name} {a} at 1e-2 s, {b} at 1e-4 s"
+            );
+        }
+    }
+}
