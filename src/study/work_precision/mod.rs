@@ -18,6 +18,8 @@ const RPM: f64 = std::f64::consts::PI / 30.0;
 pub const STEPS: [f64; 7] = [1e-2, 5e-3, 1e-3, 5e-4, 1e-4, 5e-5, 1e-5];
 /// The reference run's step, s: four times finer than the finest studied step.
 pub const REFERENCE_STEP: f64 = 2.5e-6;
+/// Steps at or below this, s, make up the scatter floor of [`CaseData::floor`].
+pub const FLOOR_STEP: f64 = 1e-4;
 /// `string.D_ta` of the steady cases, N m s/rad: enough torsional damping above the
 /// regulator that 150 rpm drills on the stationary state (the default, 50, sticks).
 pub const STEADY_DAMPING: f64 = 350.0;
@@ -35,6 +37,9 @@ pub enum Regime {
     /// Steady drilling reached from a speed change: the top drive ramps from 80 to
     /// [`STEADY_RPM`] over the first second and the string settles on the stationary state.
     Steady,
+    /// The default scenario's DR (420 kN, 80 rpm): a torsional limit cycle that does not
+    /// stick, the run most users start from.
+    Oscillating,
 }
 
 /// One case of the study.
@@ -46,8 +51,8 @@ pub struct Case {
     pub regime: Regime,
 }
 
-/// The four cases: BM and DR, each in stick-slip and in steady drilling.
-pub const CASES: [Case; 4] = [
+/// The cases: BM and DR, each in stick-slip and in steady drilling, and the default DR.
+pub const CASES: [Case; 5] = [
     Case {
         regulator: false,
         regime: Regime::StickSlip,
@@ -63,6 +68,10 @@ pub const CASES: [Case; 4] = [
     Case {
         regulator: true,
         regime: Regime::Steady,
+    },
+    Case {
+        regulator: true,
+        regime: Regime::Oscillating,
     },
 ];
 
@@ -75,18 +84,19 @@ impl Case {
             match self.regime {
                 Regime::StickSlip => "stick-slip",
                 Regime::Steady => "steady",
+                Regime::Oscillating => "default (oscillating)",
             }
         )
     }
 
-    /// The averaging window `(start, end)`, s. Stick-slip: the cycle grows for about 60 s
-    /// (BM) and 90 s (DR) from the stationary start, so 90 s are dropped and 120 s (tens
-    /// of cycles) averaged. Steady: the settled state is the same at every step (the
+    /// The averaging window `(start, end)`, s. Stick-slip and oscillating: the cycle grows
+    /// for about 60 s (BM) and 90 s (DR) from the stationary start, so 90 s are dropped and
+    /// 120 s (tens of cycles) averaged. Steady: the settled state is the same at every step (the
     /// discrete stationary state is the continuous one), so the window starts at 0 and the
     /// step's error is that of the transient after the speed change, over 40 s.
     pub fn window(&self) -> (f64, f64) {
         match self.regime {
-            Regime::StickSlip => (90.0, 210.0),
+            Regime::StickSlip | Regime::Oscillating => (90.0, 210.0),
             Regime::Steady => (0.0, 40.0),
         }
     }
@@ -100,7 +110,7 @@ impl Case {
             Regime::StickSlip if self.regulator => {
                 sc.topdrive_speed = InputSignal::constant(DR_STICK_SLIP_RPM * RPM);
             }
-            Regime::StickSlip => {}
+            Regime::StickSlip | Regime::Oscillating => {}
             Regime::Steady => {
                 sc.params.string.d_ta = STEADY_DAMPING;
                 sc.topdrive_speed =
@@ -247,14 +257,31 @@ impl CaseData {
             .collect()
     }
 
+    /// The scatter floor of each measure: the largest error among the runs at steps of
+    /// [`FLOOR_STEP`] and finer. Over a finite window of an irregular cycle every run is
+    /// its own sample of the cycle, so these runs differ from the reference by about this
+    /// much whatever the step; an error below it is not the step's.
+    pub fn floor(&self) -> [f64; 4] {
+        let e = self.errors();
+        std::array::from_fn(|k| {
+            self.points
+                .iter()
+                .zip(&e)
+                .filter(|(p, _)| p.step <= FLOOR_STEP)
+                .map(|(_, e)| e[k])
+                .fold(0.0, f64::max)
+        })
+    }
+
     /// The largest step at which it and every finer step keep each of the first three
     /// measures (average ROP, efficiency, stick fraction) within `tolerance` of the
-    /// reference (`None`: not even the finest).
+    /// reference, or within the case's [`CaseData::floor`] where that is larger (`None`:
+    /// not even the finest).
     pub fn largest_step_within(&self, tolerance: f64) -> Option<f64> {
-        let e = self.errors();
+        let (e, floor) = (self.errors(), self.floor());
         let ok: Vec<bool> = e
             .iter()
-            .map(|e| e[..3].iter().all(|&x| x <= tolerance))
+            .map(|e| (0..3).all(|k| e[k] <= tolerance.max(floor[k])))
             .collect();
         (0..ok.len())
             .find(|&k| ok[k..].iter().all(|&b| b))

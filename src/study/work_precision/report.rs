@@ -3,8 +3,8 @@
 //! by `drillsim study work-precision --out docs` at the time of the run.
 
 use super::{
-    observed_order, run_all, values, CaseData, Regime, CASES, CLOCK, DR_STICK_SLIP_RPM, MEASURES,
-    REFERENCE_STEP, STEADY_DAMPING, STEADY_RPM, STEPS,
+    observed_order, run_all, values, CaseData, Regime, CASES, CLOCK, DR_STICK_SLIP_RPM, FLOOR_STEP,
+    MEASURES, REFERENCE_STEP, STEADY_DAMPING, STEADY_RPM, STEPS,
 };
 use crate::error::Error;
 use crate::scenario::Scenario;
@@ -87,7 +87,7 @@ fn figures(data: &[CaseData], dir: &Path) -> Result<(), Error> {
                     .filter(|(p, e)| e[k] > 0.0 && p.cpu_seconds > 0.0)
                     .map(|(p, e)| (p.cpu_seconds.log10(), e[k].log10()))
                     .collect(),
-                colour: (d.case.regime == Regime::Steady) as usize,
+                colour: d.case.regime as usize,
                 dashed: d.case.regulator,
             })
             .collect();
@@ -106,46 +106,80 @@ fn figures(data: &[CaseData], dir: &Path) -> Result<(), Error> {
     Ok(())
 }
 
+fn join_sci(v: [f64; 4]) -> String {
+    format!(
+        "ROP {}, efficiency {}, stick fraction {} (absolute), severity {}",
+        sci(v[0]),
+        sci(v[1]),
+        sci(v[2]),
+        sci(v[3])
+    )
+}
+
 fn findings(data: &[CaseData]) -> String {
     let mut t = String::new();
     let finest = STEPS[STEPS.len() - 1];
     for d in data {
         let e = d.errors();
-        let last = e[e.len() - 1];
         let r = &d.reference;
-        let floor: Vec<String> = (0..4)
-            .map(|k| {
+        let _ = write!(
+            t,
+            "- **{}**: at {finest:e} s the errors are {}. ",
+            d.case.label(),
+            join_sci(e[e.len() - 1])
+        );
+        if d.case.regime == Regime::Steady {
+            let orders: Vec<String> = d
+                .points
+                .windows(2)
+                .zip(e.windows(2))
+                .map(|(p, e)| {
+                    observed_order(p[0].step, e[0][0], p[1].step, e[1][0])
+                        .map_or("-".into(), |o| format!("{o:.2}"))
+                })
+                .collect();
+            let _ = write!(
+                t,
+                "Observed order of the ROP error between neighbouring steps, coarse to fine: {}. ",
+                orders.join(", ")
+            );
+            let twin = data
+                .iter()
+                .find(|o| o.case.regime == Regime::Steady && o.case.regulator != d.case.regulator);
+            if d.case.regulator
+                && twin.is_some_and(|o| {
+                    o.reference.summary == r.summary
+                        && o.points
+                            .iter()
+                            .zip(&d.points)
+                            .all(|(a, b)| a.summary == b.summary)
+                })
+            {
+                t.push_str("Every run equals the BM's to the last digit: at this load the regulator stays on its stop, so the DR is the BM here. ");
+            }
+        } else {
+            let change: [f64; 4] = std::array::from_fn(|k| {
                 let (a, b) = (values(&r.first_half)[k], values(&r.summary)[k]);
-                sci(if MEASURES[k].2 {
+                if MEASURES[k].2 {
                     relative_change(a, b)
                 } else {
                     (a - b).abs()
-                })
-            })
-            .collect();
-        let orders: Vec<String> = d
-            .points
-            .windows(2)
-            .zip(e.windows(2))
-            .map(|(p, e)| {
-                observed_order(p[0].step, e[0][0], p[1].step, e[1][0])
-                    .map_or("-".into(), |o| format!("{o:.2}"))
-            })
-            .collect();
+                }
+            });
+            let _ = write!(
+                t,
+                "Scatter floor (the largest error at steps of {FLOOR_STEP:e} s and finer): {}. The reference's own window change (first half against the whole window): {}. ",
+                join_sci(d.floor()),
+                join_sci(change)
+            );
+        }
         let within = d
             .largest_step_within(TOLERANCE)
             .map_or("none of the steps".into(), |h| format!("{h:e} s"));
         let _ = writeln!(
             t,
-            "- **{}**: at {finest:e} s the errors are ROP {}, efficiency {}, stick fraction {} (absolute), severity {}. \
-             The reference's own window floor (first half of the window against the whole) is ROP {}, efficiency {}, stick fraction {}, severity {}. \
-             Observed order of the ROP error between neighbouring steps, coarse to fine: {}. \
-             Largest step whose ROP, efficiency and stick fraction (and every finer step's) stay within {:.0} %: {within}.",
-            d.case.label(),
-            sci(last[0]), sci(last[1]), sci(last[2]), sci(last[3]),
-            floor[0], floor[1], floor[2], floor[3],
-            orders.join(", "),
-            100.0 * TOLERANCE,
+            "Largest step whose ROP, efficiency and stick fraction (and every finer step's) stay within {:.0} % or the scatter floor: **{within}**.",
+            100.0 * TOLERANCE
         );
     }
     t
@@ -156,29 +190,54 @@ fn recommendation(data: &[CaseData]) -> String {
         .iter()
         .map(|d| d.largest_step_within(TOLERANCE))
         .collect();
-    let worst = steps.iter().copied().collect::<Option<Vec<f64>>>();
-    let severity_1e5: Vec<String> = data
-        .iter()
-        .map(|d| {
-            let e = d.errors();
-            format!("{} {}", d.case.label(), sci(e[e.len() - 1][3]))
-        })
-        .collect();
-    let mut t = match worst.and_then(|v| v.into_iter().reduce(f64::min)) {
-        Some(h) => format!(
-            "Over all four cases, every step up to **{h:e} s** keeps average ROP, efficiency and stick fraction within {:.0} % of the reference (the smallest of the per-case steps above). ",
-            100.0 * TOLERANCE
-        ),
+    let mut t = match steps.iter().copied().collect::<Option<Vec<f64>>>() {
+        Some(v) => {
+            let h = v.iter().copied().fold(f64::INFINITY, f64::min);
+            let mut t = format!(
+                "Over all cases, every step up to **{h:e} s** keeps average ROP, efficiency and stick fraction within {:.0} % of the reference, or within the scatter that no step removes (the smallest of the per-case steps above; {:.0}x the present default). ",
+                100.0 * TOLERANCE,
+                h / 1e-4
+            );
+            if let Some(k) = STEPS.iter().position(|&s| s == h).filter(|&k| k > 0) {
+                let limiting: Vec<String> = data
+                    .iter()
+                    .zip(&steps)
+                    .filter(|(_, s)| **s == Some(h))
+                    .map(|(d, _)| format!("{} ({})", d.case.label(), join_sci(d.errors()[k - 1])))
+                    .collect();
+                let _ = write!(
+                    t,
+                    "At the next coarser step, {:e} s, the limiting case errs by: {}. ",
+                    STEPS[k - 1],
+                    limiting.join("; ")
+                );
+            }
+            t
+        }
         None => format!(
-            "Not every case reaches {:.0} % at any studied step (see the per-case lines and their window floors): the stick-slip averages over a finite window of an irregular cycle differ from the reference by as much as the window's own floor, whatever the step. ",
+            "Not every case reaches {:.0} % at any studied step (see the per-case lines). ",
             100.0 * TOLERANCE
         ),
     };
+    let severity: Vec<String> = data
+        .iter()
+        .map(|d| {
+            let e = d.errors();
+            format!(
+                "{} {} (at {:e} s: {})",
+                d.case.label(),
+                sci(e[e.len() - 1][3]),
+                STEPS[STEPS.len() - 2],
+                sci(e[e.len() - 2][3])
+            )
+        })
+        .collect();
     let _ = write!(
         t,
-        "The default `solver.step` (1e-4 s) is not changed by this study: changing it changes every published report, and that is the lead's decision. \
-         Severity (the bit-speed extremes over the window) is a maximum, not an average, and converges the slowest: its relative error at the finest step is {}.",
-        severity_1e5.join(", ")
+        "The default `solver.step` (1e-4 s) is not changed by this study: changing it changes every published report, and that is the lead's decision.\n\n\
+         Severity (the bit-speed extremes over the window) is a maximum, not an average, so it is left out of the criterion. Its relative error at {:e} s (and at the next coarser step): {}. Where it is of the order of 1e-3 or more at the finest step, severity is not converged.",
+        STEPS[STEPS.len() - 1],
+        severity.join(", ")
     );
     t
 }
@@ -206,12 +265,13 @@ pub fn run(base: &Scenario, out: &Path, serial: bool) -> Result<String, Error> {
          ## Set-up\n\n\
          - Base scenario: {base}. Each case sets the model, the speed and the window itself.\n\
          - **BM stick-slip**: the defaults (420 kN, 80 rpm). **DR stick-slip**: the DR at {dr} rpm (at 80 rpm the DR does not stick). Both start on the stationary state, drop 90 s while the cycle grows, and average over the next 120 s (tens of cycles).\n\
+         - **DR default (oscillating)**: the default scenario's DR (420 kN, 80 rpm), a torsional limit cycle without stick, over the same window.\n\
          - **BM steady**, **DR steady**: `string.D_ta` = {damp}, the top drive ramped from 80 to {rpm} rpm over the first second; the string settles on the stationary state. That state is the same at every step (the discrete stationary state is the continuous one), so the window is [0, 40] s and holds the transient after the speed change: its integration error is what the step costs here.\n\
          - Steps {steps} s; the reference runs at {reference:e} s. Errors are relative (`|a - b| / max(|a|, |b|)`) for average ROP, efficiency and severity, absolute for the stick fraction.\n\
          - Clock: {CLOCK}. {runs} runs on {threads} threads, wall time {wall:.0} s. The machine is shared with other work (1-minute load average {load_before} before, {load_after} after, on {threads} cores), so absolute times scatter by tens of percent; the ratios between steps are the robust part.\n\n\
          ## Findings\n\n{findings}\n\
          ## Which default step the data supports\n\n{recommendation}\n\n\
-         ## Figures\n\nBM solid, DR dashed; stick-slip red, steady blue. Points with an error of exactly 0 are left out of the log axes.\n\n{images}\
+         ## Figures\n\nBM solid, DR dashed; stick-slip red, steady blue, the default DR green. Points with an error of exactly 0 are left out of the log axes.\n\n{images}\
          ## Table (`performance/work_precision.csv`)\n\nAverage ROP in m/h, the other measures dimensionless; CPU time in s, and per internal step in ns.\n\n{table}",
         base = crate::study::base_description(base),
         dr = DR_STICK_SLIP_RPM,
