@@ -141,35 +141,11 @@ pub struct Point {
 }
 
 /// The clock that [`thread_cpu_seconds`] reads, as the report says it.
-#[cfg(target_os = "linux")]
-pub const CLOCK: &str = "CPU time of the thread that ran it (`getrusage(RUSAGE_THREAD)`, user + system): time the thread waited for a core on the shared machine is not counted, cache and frequency effects of the other load are";
-/// The clock that [`thread_cpu_seconds`] reads, as the report says it.
-#[cfg(not(target_os = "linux"))]
-pub const CLOCK: &str = "wall time (no per-thread CPU clock on this platform): on a loaded machine it includes the time the run waited for a core";
+pub const CLOCK: &str = "CPU time of the thread that ran it (the `cpu-time` crate's thread clock, user + system): time the thread waited for a core on the shared machine is not counted, cache and frequency effects of the other load are";
 
-/// CPU time consumed by the calling thread so far, s.
-#[cfg(target_os = "linux")]
+/// CPU time consumed by the calling thread so far, s (`CLOCK_THREAD_CPUTIME_ID`).
 pub fn thread_cpu_seconds() -> f64 {
-    // SAFETY: getrusage writes one plain-data struct that we own; RUSAGE_THREAD is valid
-    // on Linux >= 2.6.26.
-    let mut u: libc::rusage = unsafe { std::mem::zeroed() };
-    let rc = unsafe { libc::getrusage(libc::RUSAGE_THREAD, &mut u) };
-    assert_eq!(
-        rc, 0,
-        "getrusage(RUSAGE_THREAD) cannot fail with valid arguments"
-    );
-    let s = |t: libc::timeval| t.tv_sec as f64 + 1e-6 * t.tv_usec as f64;
-    s(u.ru_utime) + s(u.ru_stime)
-}
-
-/// Wall time since the first call, s (see [`CLOCK`]).
-#[cfg(not(target_os = "linux"))]
-pub fn thread_cpu_seconds() -> f64 {
-    static START: std::sync::OnceLock<std::time::Instant> = std::sync::OnceLock::new();
-    START
-        .get_or_init(std::time::Instant::now)
-        .elapsed()
-        .as_secs_f64()
+    cpu_time::ThreadTime::now().as_duration().as_secs_f64()
 }
 
 /// Runs `case` on `base` at `step`, on the calling thread.

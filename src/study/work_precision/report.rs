@@ -89,6 +89,7 @@ fn figures(data: &[CaseData], dir: &Path) -> Result<(), Error> {
                     .collect(),
                 colour: d.case.regime as usize,
                 dashed: d.case.regulator,
+                flagged: Vec::new(),
             })
             .collect();
         line_chart(
