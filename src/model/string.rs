@@ -9,7 +9,7 @@
 //! locked (`c == 0`), one code path for both. Locking replaces the `c` row and column of
 //! the mass matrix by the identity and zeroes every force on `c`, so `c' == 0` exactly.
 
-use super::params::{Params, GRAVITY};
+use super::params::Params;
 use nalgebra::{Matrix3, SMatrix, Vector3};
 
 /// Index of `U_b` in `z`.
@@ -42,8 +42,6 @@ pub type ContactDirections = SMatrix<f64, 3, N_CONTACTS>;
 pub struct SmoothForces {
     /// Generalized force on `z`.
     pub generalized: Vector3<f64>,
-    /// Axial load on the upper body `W_a - H_0`, N.
-    pub upper_axial_load: f64,
     /// Pipe torque `C_p (Phi_td - Phi_a)`, N m.
     pub pipe_torque: f64,
 }
@@ -212,7 +210,6 @@ impl StringModel {
         }
         SmoothForces {
             generalized,
-            upper_axial_load,
             pipe_torque,
         }
     }
@@ -252,10 +249,4 @@ impl StringModel {
         let d = self.body_velocities(dz);
         (self.weight_upper - hookload) * d.upper_axial + self.weight_lower * d.bit_axial
     }
-}
-
-/// `B_f g` times a mass: the buoyed weight, N.
-#[inline]
-pub fn buoyed_weight(params: &Params, mass: f64) -> f64 {
-    params.buoyancy() * mass * GRAVITY
 }

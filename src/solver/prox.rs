@@ -128,11 +128,6 @@ impl<const N: usize> ProxSolver<N> {
         ProxSolver { g, r, r_disc }
     }
 
-    /// The Delassus matrix.
-    pub fn delassus(&self) -> &SMatrix<f64, N, N> {
-        &self.g
-    }
-
     /// Puts every impulse that lies within `tol` (of the largest) of a bound exactly on it,
     /// the bounds of coupled rows taken at the final normal impulse. A caller that reads
     /// "strictly inside" as "sticking" then never mistakes a slipping row, left a rounding
