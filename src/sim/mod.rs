@@ -29,57 +29,12 @@ use crate::model::Params;
 use crate::outputs::{Event, EventKind, EventLog, Outputs};
 use crate::solver::{ProxSolver, RowSet};
 use nalgebra::{SMatrix, Vector3};
-use serde::{Deserialize, Serialize};
 
-/// The part of a simulation that changes as it runs: everything an FMU state must hold.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-pub struct SimState {
-    /// Simulated time, s.
-    pub time: f64,
-    /// Generalized positions `[U_b, Phi_b, c]`.
-    pub position: [f64; 3],
-    /// Generalized velocities.
-    pub velocity: [f64; 3],
-    /// Top-drive angle `Phi_td`, rad.
-    pub topdrive_angle: f64,
-    /// The rock surface under one blade sector.
-    pub surface: Surface,
-    /// Last step's impulses (the solver's warm start), N s.
-    pub impulses: [f64; N_CONTACTS],
-    /// Length of the last step, s.
-    pub last_step: f64,
-    /// Hookload signal.
-    pub hookload: InputSignal,
-    /// Top-drive speed signal.
-    pub topdrive_speed: InputSignal,
-    /// Energy ledger.
-    pub energy: EnergyLedger,
-    /// Measures since initialization.
-    pub running: Measures,
-    /// Measures over the chosen window.
-    pub window: Option<WindowMeasures>,
-    /// Outputs after the last step.
-    pub outputs: Outputs,
-}
+mod body_contact;
+mod state;
 
-impl SimState {
-    /// True when every number of the state is finite (the measures' integrals included).
-    pub fn is_finite(&self) -> bool {
-        // The serialized form lists every number (CBOR keeps NaN apart from None).
-        ciborium::value::Value::serialized(self).is_ok_and(|v| all_finite(&v))
-    }
-}
-
-fn all_finite(v: &ciborium::value::Value) -> bool {
-    use ciborium::value::Value;
-    match v {
-        Value::Float(x) => x.is_finite(),
-        Value::Array(a) => a.iter().all(all_finite),
-        Value::Map(m) => m.iter().all(|(k, v)| all_finite(k) && all_finite(v)),
-        Value::Tag(_, v) => all_finite(v),
-        _ => true,
-    }
-}
+use body_contact::{body_contact, BODY_CONTACT_ATTEMPTS, BODY_CONTACT_SLACK};
+pub use state::SimState;
 
 /// Constants derived from the parameters once.
 #[derive(Debug, Clone)]
@@ -124,61 +79,6 @@ fn check_signal(name: &str, s: &InputSignal) -> Result<(), Error> {
             reason: "must be finite".to_string(),
         })
     }
-}
-
-/// Solves per step at most, for the body contact's reach to cover the solved travel.
-const BODY_CONTACT_ATTEMPTS: u32 = 4;
-/// Relative overshoot of the next midpoint past `d_max` that triggers another attempt.
-const BODY_CONTACT_SLACK: f64 = 1e-9;
-
-/// The bit body's contact with the rock at the depth-of-cut limit for one step.
-#[derive(Debug, Clone, Copy)]
-struct BodyContact {
-    /// Slope `S'` of the rock ahead of the blade, m/rad: the least secant over the blade's
-    /// reach in the step, so that the gap `d_max - d` has at least the rate
-    /// `-(U_b' - S' Phi_b')` over the whole step.
-    slope: f64,
-    /// `(d_max - d) / h` where the midpoint is still short of the limit (else 0), m/s: the
-    /// gap the step may close.
-    closing_rate: f64,
-}
-
-/// Whether the bit body touches the rock in this step, and its contact's geometry.
-///
-/// The gap is `d_max - d` with its exact rate `-(U_b' - S'(psi_b) Phi_b')` (`MODEL.md` 11,
-/// the exact gap rate, not the axial-velocity approximation). The regenerative surface has
-/// ledges (where the bit rose while stuck), steeper than a step can resolve: a blade that
-/// crosses one in a step sees its whole rise. The axial velocity alone lets `d` grow by the
-/// ledge's height (centimetres in bit bounce) and a midpoint-only check lets one step carry
-/// it across the limit. So `S'` is the least secant of the rock over the blade's reach in
-/// the step (`reach`, rad), the contact acts when the midpoint is at the limit or the
-/// predicted motion (`axial_rate`, m/s, over `reach`) would carry the next midpoint past
-/// it (or `forced`, when a solve without it did), and its law is the velocity-level
-/// `gap / h + gap rate >= 0`, `lambda >= 0`, complementary. The body stops the bit at
-/// `d_max` and never pushes it back: it puts no work in (passive).
-fn body_contact(
-    surface: &Surface,
-    doc_limit: f64,
-    depth_of_cut: f64,
-    phi: f64,
-    axial_rate: f64,
-    reach: f64,
-    h: f64,
-    forced: bool,
-) -> Option<BodyContact> {
-    if !doc_limit.is_finite() {
-        return None;
-    }
-    let (slope, rise) = if reach > 0.0 {
-        surface.reach_ahead(phi, reach)
-    } else {
-        (surface.slope_ahead(phi), 0.0)
-    };
-    let predicted = depth_of_cut + h * axial_rate + rise;
-    (forced || depth_of_cut >= doc_limit || predicted >= doc_limit).then(|| BodyContact {
-        slope,
-        closing_rate: (doc_limit - depth_of_cut).max(0.0) / h,
-    })
 }
 
 impl Derived {

@@ -1,0 +1,60 @@
+//! The changing state of a simulation: everything an FMU state must hold, and its
+//! finiteness check.
+
+use crate::energy::EnergyLedger;
+use crate::inputs::InputSignal;
+use crate::measures::{Measures, WindowMeasures};
+use crate::model::string::N_CONTACTS;
+use crate::model::surface::Surface;
+use crate::outputs::Outputs;
+use serde::{Deserialize, Serialize};
+
+/// The part of a simulation that changes as it runs: everything an FMU state must hold.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct SimState {
+    /// Simulated time, s.
+    pub time: f64,
+    /// Generalized positions `[U_b, Phi_b, c]`.
+    pub position: [f64; 3],
+    /// Generalized velocities.
+    pub velocity: [f64; 3],
+    /// Top-drive angle `Phi_td`, rad.
+    pub topdrive_angle: f64,
+    /// The rock surface under one blade sector.
+    pub surface: Surface,
+    /// Last step's impulses (the solver's warm start), N s.
+    pub impulses: [f64; N_CONTACTS],
+    /// Length of the last step, s.
+    pub last_step: f64,
+    /// Hookload signal.
+    pub hookload: InputSignal,
+    /// Top-drive speed signal.
+    pub topdrive_speed: InputSignal,
+    /// Energy ledger.
+    pub energy: EnergyLedger,
+    /// Measures since initialization.
+    pub running: Measures,
+    /// Measures over the chosen window.
+    pub window: Option<WindowMeasures>,
+    /// Outputs after the last step.
+    pub outputs: Outputs,
+}
+
+impl SimState {
+    /// True when every number of the state is finite (the measures' integrals included).
+    pub fn is_finite(&self) -> bool {
+        // The serialized form lists every number (CBOR keeps NaN apart from None).
+        ciborium::value::Value::serialized(self).is_ok_and(|v| all_finite(&v))
+    }
+}
+
+fn all_finite(v: &ciborium::value::Value) -> bool {
+    use ciborium::value::Value;
+    match v {
+        Value::Float(x) => x.is_finite(),
+        Value::Array(a) => a.iter().all(all_finite),
+        Value::Map(m) => m.iter().all(|(k, v)| all_finite(k) && all_finite(v)),
+        Value::Tag(_, v) => all_finite(v),
+        _ => true,
+    }
+}
