@@ -398,3 +398,35 @@ fn an_input_outside_its_range_is_refused() {
         fmi2FreeInstance(c);
     }
 }
+
+/// Item 4, before initialization: a state saved in Instantiated mode carries no
+/// simulation, only the parameters; one with a non-finite parameter is refused (it was
+/// accepted, and the instance then held `string.M_a` = inf, which no fmi2SetReal allows).
+#[test]
+fn a_state_from_before_initialization_with_a_non_finite_parameter_is_refused() {
+    let instantiated_state = || unsafe {
+        let env = Box::<Env>::default();
+        let c = instantiate(c"before", Some(&env));
+        let mut s: fmi2FMUstate = std::ptr::null_mut();
+        assert_eq!(fmi2GetFMUstate(c, &mut s), fmi2OK);
+        let mut n = 0;
+        assert_eq!(fmi2SerializedFMUstateSize(c, s, &mut n), fmi2OK);
+        let mut bytes = vec![0u8; n];
+        let p = bytes.as_mut_ptr() as *mut fmi2Byte;
+        assert_eq!(fmi2SerializeFMUstate(c, s, p, n), fmi2OK);
+        fmi2FreeInstance(c);
+        bytes
+    };
+    let with_mass = |x: f64| {
+        let mut v = record(&instantiated_state());
+        *field(field(field(&mut v, "params"), "string"), "m_a") = Value::Float(x);
+        let mut out = state::TAG.to_vec();
+        ciborium::into_writer(&v, &mut out).unwrap();
+        seal(out)
+    };
+    // The same edit with a finite value is accepted: the refusal is the value's.
+    assert!(load(&with_mass(1e4)).is_ok(), "a finite mass must load");
+    for x in [f64::INFINITY, f64::NAN] {
+        refused(&format!("string.M_a = {x}"), &with_mass(x));
+    }
+}

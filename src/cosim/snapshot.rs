@@ -262,7 +262,23 @@ impl Snapshot {
                 Simulation::from_parts(r.params.clone(), state)
                     .map_err(|e| SlaveError::BadState(format!("FMU state does not fit: {e}")))?,
             ),
-            None => None,
+            None => {
+                // Before initialization the ranges are not checked yet (that is the exit
+                // of initialization's job), but every Real parameter must be finite, as
+                // its own set would have required.
+                for v in crate::variables::VARIABLES {
+                    if let crate::variables::Access::RealParam(get, _) = v.access {
+                        let x = get(&r.params);
+                        if !x.is_finite() {
+                            return Err(SlaveError::BadState(format!(
+                                "FMU state does not fit: `{}` = {x}: must be finite",
+                                v.name
+                            )));
+                        }
+                    }
+                }
+                None
+            }
         };
         check_invariants(r.mode, &r.inputs, r.start_time, r.stop_time, sim.as_ref())?;
         Ok(Snapshot {
