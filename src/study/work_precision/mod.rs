@@ -25,8 +25,9 @@ pub const FLOOR_STEP: f64 = 1e-4;
 pub const STEADY_DAMPING: f64 = 350.0;
 /// Top-drive speed of the steady cases after the ramp, rpm.
 pub const STEADY_RPM: f64 = 150.0;
-/// Top-drive speed of the DR stick-slip case, rpm: the DR does not stick at the default
-/// 80 rpm, it does at 40 rpm (about 23 % of the time once the cycle has grown).
+/// Top-drive speed of the DR stick-slip case, rpm: at 40 rpm the DR sticks about 23 % of
+/// the time once the cycle has grown (at the default 80 rpm it starts as a torsional
+/// oscillation without stick, see [`Regime::DefaultScenario`]).
 pub const DR_STICK_SLIP_RPM: f64 = 40.0;
 
 /// Which dynamics a case exercises.
@@ -37,9 +38,10 @@ pub enum Regime {
     /// Steady drilling reached from a speed change: the top drive ramps from 80 to
     /// [`STEADY_RPM`] over the first second and the string settles on the stationary state.
     Steady,
-    /// The default scenario's DR (420 kN, 80 rpm): a torsional limit cycle that does not
-    /// stick, the run most users start from.
-    Oscillating,
+    /// The default scenario's DR (420 kN, 80 rpm), the run most users start from: a
+    /// torsional oscillation without stick over the first minute that grows into
+    /// stick-slip by the study's window.
+    DefaultScenario,
 }
 
 /// One case of the study.
@@ -71,32 +73,33 @@ pub const CASES: [Case; 5] = [
     },
     Case {
         regulator: true,
-        regime: Regime::Oscillating,
+        regime: Regime::DefaultScenario,
     },
 ];
 
 impl Case {
-    /// "BM stick-slip", "DR steady", ...
+    /// "BM stick-slip (80 rpm)", "DR steady", ...
     pub fn label(&self) -> String {
         format!(
             "{} {}",
             if self.regulator { "DR" } else { "BM" },
-            match self.regime {
-                Regime::StickSlip => "stick-slip",
-                Regime::Steady => "steady",
-                Regime::Oscillating => "default (oscillating)",
+            match (self.regime, self.regulator) {
+                (Regime::StickSlip, false) => "stick-slip (80 rpm)".to_string(),
+                (Regime::StickSlip, true) => format!("stick-slip ({DR_STICK_SLIP_RPM} rpm)"),
+                (Regime::Steady, _) => "steady".to_string(),
+                (Regime::DefaultScenario, _) => "default (80 rpm)".to_string(),
             }
         )
     }
 
-    /// The averaging window `(start, end)`, s. Stick-slip and oscillating: the cycle grows
+    /// The averaging window `(start, end)`, s. Stick-slip and default: the cycle grows
     /// for about 60 s (BM) and 90 s (DR) from the stationary start, so 90 s are dropped and
     /// 120 s (tens of cycles) averaged. Steady: the settled state is the same at every step (the
     /// discrete stationary state is the continuous one), so the window starts at 0 and the
     /// step's error is that of the transient after the speed change, over 40 s.
     pub fn window(&self) -> (f64, f64) {
         match self.regime {
-            Regime::StickSlip | Regime::Oscillating => (90.0, 210.0),
+            Regime::StickSlip | Regime::DefaultScenario => (90.0, 210.0),
             Regime::Steady => (0.0, 40.0),
         }
     }
@@ -110,7 +113,7 @@ impl Case {
             Regime::StickSlip if self.regulator => {
                 sc.topdrive_speed = InputSignal::constant(DR_STICK_SLIP_RPM * RPM);
             }
-            Regime::StickSlip | Regime::Oscillating => {}
+            Regime::StickSlip | Regime::DefaultScenario => {}
             Regime::Steady => {
                 sc.params.string.d_ta = STEADY_DAMPING;
                 sc.topdrive_speed =

@@ -116,6 +116,14 @@ fn join_sci(v: [f64; 4]) -> String {
     )
 }
 
+/// Whether the four measures of `a` and `b` agree to round-off (a part in 1e9).
+fn same(a: &crate::measures::Summary, b: &crate::measures::Summary) -> bool {
+    values(a)
+        .iter()
+        .zip(values(b))
+        .all(|(x, y)| relative_change(*x, y) < 1e-9)
+}
+
 fn findings(data: &[CaseData]) -> String {
     let mut t = String::new();
     let finest = STEPS[STEPS.len() - 1];
@@ -148,14 +156,14 @@ fn findings(data: &[CaseData]) -> String {
                 .find(|o| o.case.regime == Regime::Steady && o.case.regulator != d.case.regulator);
             if d.case.regulator
                 && twin.is_some_and(|o| {
-                    o.reference.summary == r.summary
+                    same(&o.reference.summary, &r.summary)
                         && o.points
                             .iter()
                             .zip(&d.points)
-                            .all(|(a, b)| a.summary == b.summary)
+                            .all(|(a, b)| same(&a.summary, &b.summary))
                 })
             {
-                t.push_str("Every run equals the BM's to the last digit: at this load the regulator stays on its stop, so the DR is the BM here. ");
+                t.push_str("Every run equals the BM's to a part in 1e9 (round-off): at this load the regulator stays on its stop, so the DR is the BM here. ");
             }
         } else {
             let change: [f64; 4] = std::array::from_fn(|k| {
@@ -232,12 +240,29 @@ fn recommendation(data: &[CaseData]) -> String {
             )
         })
         .collect();
+    let unconverged: Vec<String> = data
+        .iter()
+        .filter(|d| {
+            let e = d.errors();
+            let n = e.len();
+            e[n - 1][3] > 1e-3 && e[n - 1][3] >= e[n - 2][3]
+        })
+        .map(|d| d.case.label())
+        .collect();
     let _ = write!(
         t,
         "The default `solver.step` (1e-4 s) is not changed by this study: changing it changes every published report, and that is the lead's decision.\n\n\
-         Severity (the bit-speed extremes over the window) is a maximum, not an average, so it is left out of the criterion. Its relative error at {:e} s (and at the next coarser step): {}. Where it is of the order of 1e-3 or more at the finest step, severity is not converged.",
+         Severity (the bit-speed extremes over the window) is a maximum, not an average, so it is left out of the criterion. Its relative error at {:e} s (and at the next coarser step): {}. {}",
         STEPS[STEPS.len() - 1],
-        severity.join(", ")
+        severity.join(", "),
+        if unconverged.is_empty() {
+            "It is converged to better than 1e-3 in every case.".to_string()
+        } else {
+            format!(
+                "Severity is **not converged** at the finest step (relative error above 1e-3 there, and no smaller than at the next coarser step) in: {}.",
+                unconverged.join(", ")
+            )
+        }
     );
     t
 }
@@ -264,8 +289,8 @@ pub fn run(base: &Scenario, out: &Path, serial: bool) -> Result<String, Error> {
          Written by `drillsim study work-precision --out docs`; every number below comes from that run.\n\n\
          ## Set-up\n\n\
          - Base scenario: {base}. Each case sets the model, the speed and the window itself.\n\
-         - **BM stick-slip**: the defaults (420 kN, 80 rpm). **DR stick-slip**: the DR at {dr} rpm (at 80 rpm the DR does not stick). Both start on the stationary state, drop 90 s while the cycle grows, and average over the next 120 s (tens of cycles).\n\
-         - **DR default (oscillating)**: the default scenario's DR (420 kN, 80 rpm), a torsional limit cycle without stick, over the same window.\n\
+         - **BM stick-slip (80 rpm)**: the defaults (420 kN, 80 rpm). **DR stick-slip ({dr} rpm)**: the DR at {dr} rpm. Both start on the stationary state, drop 90 s while the cycle grows, and average over the next 120 s (tens of cycles).\n\
+         - **DR default (80 rpm)**: the default scenario's DR (420 kN, 80 rpm) over the same window. It oscillates without sticking over the default 60 s, but by 90 s the cycle has grown into stick-slip: stick fraction {default_stick:.3} over the window in the reference.\n\
          - **BM steady**, **DR steady**: `string.D_ta` = {damp}, the top drive ramped from 80 to {rpm} rpm over the first second; the string settles on the stationary state. That state is the same at every step (the discrete stationary state is the continuous one), so the window is [0, 40] s and holds the transient after the speed change: its integration error is what the step costs here.\n\
          - Steps {steps} s; the reference runs at {reference:e} s. Errors are relative (`|a - b| / max(|a|, |b|)`) for average ROP, efficiency and severity, absolute for the stick fraction.\n\
          - Clock: {CLOCK}. {runs} runs on {threads} threads, wall time {wall:.0} s. The machine is shared with other work (1-minute load average {load_before} before, {load_after} after, on {threads} cores), so absolute times scatter by tens of percent; the ratios between steps are the robust part.\n\n\
@@ -275,6 +300,10 @@ pub fn run(base: &Scenario, out: &Path, serial: bool) -> Result<String, Error> {
          ## Table (`performance/work_precision.csv`)\n\nAverage ROP in m/h, the other measures dimensionless; CPU time in s, and per internal step in ns.\n\n{table}",
         base = crate::study::base_description(base),
         dr = DR_STICK_SLIP_RPM,
+        default_stick = data
+            .iter()
+            .find(|d| d.case.regime == Regime::DefaultScenario)
+            .map_or(f64::NAN, |d| d.reference.summary.stick_fraction),
         damp = STEADY_DAMPING,
         rpm = STEADY_RPM,
         steps = STEPS.map(|h| format!("{h:e}")).join(", "),
