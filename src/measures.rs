@@ -1,4 +1,4 @@
-//! The performance measures of `MODEL.md` 8 (paper 001 eqs. 19-24), accumulated step by
+//! The performance measures of `docs/model.md` 8 (paper 001 eqs. 19-24), accumulated step by
 //! step over a time window: averages are integrals divided by the window's length.
 
 use serde::{Deserialize, Serialize};
@@ -261,7 +261,7 @@ impl Measures {
 
 /// The measures over a time window: in total, per layer of the formation's description
 /// (slot 0 above the top, slot `k + 1` for layer `k`), and over whole repetitions of a
-/// repeating layer sequence only (`MODEL.md` 8: whole layer pairs), the first partial
+/// repeating layer sequence only (`docs/model.md` 8: whole layer pairs), the first partial
 /// repetition and the last unfinished one left out. Fixed size whatever the duration.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct WindowMeasures {

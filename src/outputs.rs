@@ -1,4 +1,4 @@
-//! What a simulation reports after each step (the FMI outputs of `INTERFACE.md`), and the
+//! What a simulation reports after each step (the FMI outputs of `docs/variables.md`), and the
 //! events (stick, slip, lift-off, touch-down, layer entry) that happened since last asked.
 
 use serde::{Deserialize, Serialize};

@@ -66,7 +66,7 @@ pub struct Scenario {
 }
 
 impl Default for Scenario {
-    /// The built-in default scenario: DR, `MODEL.md` 9's defaults, 60 s.
+    /// The built-in default scenario: DR, `docs/model.md` 9's defaults, 60 s.
     fn default() -> Self {
         Scenario {
             duration: 60.0,

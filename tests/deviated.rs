@@ -1,4 +1,4 @@
-//! Deviated wells (`MODEL.md` 4, paper 001 eqs. 4-5): inclination takes axial weight off
+//! Deviated wells (`docs/model.md` 4, paper 001 eqs. 4-5): inclination takes axial weight off
 //! the string and presses both stabilizers on the wall, where isotropic (disc) Coulomb
 //! friction acts as a set-valued law in the same prox solve as the bit.
 

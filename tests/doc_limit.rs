@@ -1,4 +1,4 @@
-//! The depth-of-cut limit (`MODEL.md` 11): a bounded, passive bit. In bit bounce, after a
+//! The depth-of-cut limit (`docs/model.md` 11): a bounded, passive bit. In bit bounce, after a
 //! hookload drop, with a light regulator damper and in layered rock the depth of cut never
 //! passes `d_max` by more than the stated bound, the cutting work is positive, the MSE is
 //! above zero and the energy balance closes; where the depth of cut stays below the limit

@@ -81,7 +81,7 @@ fn balance_closes_through_stick_slip_with_the_regulator_working() {
 
 #[test]
 fn balance_closes_through_bit_bounce() {
-    // Far less axial damping: the bit bounces off bottom (MODEL.md 9).
+    // Far less axial damping: the bit bounces off bottom (docs/model.md 9).
     for regulator in [false, true] {
         let mut p = params(regulator);
         p.string.d_a = 1e5;

@@ -1,4 +1,4 @@
-//! Layered formations (`MODEL.md` 5): the layer-transition laws as sums over the radial
+//! Layered formations (`docs/model.md` 5): the layer-transition laws as sums over the radial
 //! intervals each layer owns under the bit, their limits, their continuity, and the
 //! per-layer and whole-repetition measures.
 

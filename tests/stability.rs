@@ -1,5 +1,5 @@
-//! The linear stability analysis (`MODEL.md` 13) against what can fail: exact roots of
-//! an uncoupled case, `MODEL.md` 9's statements, the simulation's own growth rates and
+//! The linear stability analysis (`docs/model.md` 13) against what can fail: exact roots of
+//! an uncoupled case, `docs/model.md` 9's statements, the simulation's own growth rates and
 //! frequencies, and the discretization's convergence.
 
 mod common;
@@ -96,7 +96,7 @@ fn uncoupled_regulator_roots_match_the_quadratic_pencil() {
     }
 }
 
-/// `MODEL.md` 9: with the defaults the BM's torsional mode is unstable at 20-200 rpm.
+/// `docs/model.md` 9: with the defaults the BM's torsional mode is unstable at 20-200 rpm.
 #[test]
 fn default_benchmark_torsional_mode_is_unstable_from_20_to_200_rpm() {
     let p = with(50.0, false);
@@ -110,7 +110,7 @@ fn default_benchmark_torsional_mode_is_unstable_from_20_to_200_rpm() {
     }
 }
 
-/// `MODEL.md` 9: with `D_ta = 350` the torsional mode is stable at every speed, and an
+/// `docs/model.md` 9: with `D_ta = 350` the torsional mode is stable at every speed, and an
 /// axial regenerative mode (4-5 Hz) is unstable below about 113 rpm.
 #[test]
 fn heavy_torsional_damping_leaves_an_axial_mode_unstable_below_113_rpm() {

@@ -1,4 +1,4 @@
-//! The regime classifier and the regime maps against `MODEL.md` 9's statements about the
+//! The regime classifier and the regime maps against `docs/model.md` 9's statements about the
 //! defaults, and the maps' files.
 
 mod common;
@@ -29,7 +29,7 @@ fn regime_at(d_ta: f64, regulator: bool, hookload: f64, speed_rpm: f64, start: S
     classify(&s.summary)
 }
 
-/// `MODEL.md` 9: the BM at 60-80 rpm sticks and slips without bit bounce; with
+/// `docs/model.md` 9: the BM at 60-80 rpm sticks and slips without bit bounce; with
 /// `D_ta = 350` it rides an axial limit cycle below 113 rpm without stick or lift-off,
 /// and is steady above.
 #[test]
@@ -48,7 +48,7 @@ fn the_classifier_reproduces_the_default_regimes() {
     );
 }
 
-/// `MODEL.md` 9: near the torsional boundary a limit cycle coexists with a linearly
+/// `docs/model.md` 9: near the torsional boundary a limit cycle coexists with a linearly
 /// stable state. At 460 kN and 160 rpm the BM's stationary state is linearly stable and a
 /// 1 % disturbance dies out, but a start from rest ends on a limit cycle.
 #[test]

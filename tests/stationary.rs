@@ -1,4 +1,4 @@
-//! The analytic stationary state of `MODEL.md` 6 as an oracle: the formulas reproduce the
+//! The analytic stationary state of `docs/model.md` 6 as an oracle: the formulas reproduce the
 //! spec's quoted numbers, a run started on the state stays on it, and where it is stable a
 //! run started elsewhere converges to it, BM and DR alike.
 
@@ -8,7 +8,7 @@ use drillsim::{InputSignal, Simulation};
 
 #[test]
 fn formulas_give_the_spec_numbers_at_the_defaults() {
-    // MODEL.md 9: about 34 m/h at a bit torque of about 8.2 kN m (soft rock, 420 kN, 80 rpm).
+    // docs/model.md 9: about 34 m/h at a bit torque of about 8.2 kN m (soft rock, 420 kN, 80 rpm).
     let sim = constant(params(true), 420e3, rpm(80.0));
     let st = sim.stationary_now();
     assert!(
@@ -17,7 +17,7 @@ fn formulas_give_the_spec_numbers_at_the_defaults() {
         st.rop * 3600.0
     );
     assert!((st.tob() - 8.2e3).abs() < 0.1e3, "TOB {} N m", st.tob());
-    // The same from MODEL.md 6 written out independently here.
+    // The same from docs/model.md 6 written out independently here.
     let (n, a, zeta, eps, sigma, l, mu, xi) = (4.0, 0.1111, 0.7, 150e6, 150e6, 0.6e-3, 0.75, 1.0);
     let p = params(true);
     let ws = p.buoyancy() * (p.string.m_a + p.string.m_b) * 9.81;
@@ -27,7 +27,7 @@ fn formulas_give_the_spec_numbers_at_the_defaults() {
     let d = 2.0 * std::f64::consts::PI * v / (n * omega);
     let t = 0.5 * n * a * a * eps * d + mu * xi * a / 2.0 * n * a * sigma * l;
     assert!(rel(st.rop, v) < 1e-14 && rel(st.tob(), t) < 1e-14 && rel(st.depth_of_cut, d) < 1e-14);
-    // At 420 kN the tool rests on its open stop (MODEL.md 9).
+    // At 420 kN the tool rests on its open stop (docs/model.md 9).
     assert_eq!(st.contraction, 0.0);
 }
 

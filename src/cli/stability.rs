@@ -1,4 +1,4 @@
-//! `drillsim stability`: the linear stability map (`MODEL.md` 13) of the BM and the DR
+//! `drillsim stability`: the linear stability map (`docs/model.md` 13) of the BM and the DR
 //! over hookload x top-drive speed: spectral abscissa, frequency of the rightmost pair,
 //! verdict and leading mode per point, as a CSV (SI values, units in `<stem>.units.json`),
 //! one colour map per model with the stability boundary, and a short generated report.

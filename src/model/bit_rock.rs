@@ -1,8 +1,8 @@
-//! Detournay's bit-rock interface laws (`MODEL.md` 3, paper 001 eqs. 6-10): the cutting
+//! Detournay's bit-rock interface laws (`docs/model.md` 3, paper 001 eqs. 6-10): the cutting
 //! forces from the depth of cut, and the bounds of the set-valued wear-flat contact force
 //! and bit torque. The set-valued laws themselves are solved in the prox step.
 //!
-//! The cutters bite at most `d_max = bit.doc_limit` per blade (`MODEL.md` 11): the cutting
+//! The cutters bite at most `d_max = bit.doc_limit` per blade (`docs/model.md` 11): the cutting
 //! forces saturate there, and at the limit the contact bound is lifted (the bit body
 //! carries whatever the cutters cannot; the step makes the contact set `[0, +inf)`).
 
@@ -45,7 +45,7 @@ pub fn bounded_bit_rock_law(bit: &BitParams, rock: &RockUnderBit, d: f64) -> Bit
 /// depth of cut `d` in the rock `rock`: the stationary solution's coefficients.
 ///
 /// `d == 0` counts as touching (on bottom, no cutting): a bit resting on the rock below
-/// the cutting threshold is then a state of rest, as in `MODEL.md` 6's `V = 0` case.
+/// the cutting threshold is then a state of rest, as in `docs/model.md` 6's `V = 0` case.
 #[inline]
 pub fn bit_rock_law(bit: &BitParams, rock: &RockUnderBit, d: f64) -> BitRockLaw {
     let n = bit.blades as f64;

@@ -1,4 +1,4 @@
-//! The rock under the bit (`MODEL.md` 5): homogeneous rock, or horizontal layers below a
+//! The rock under the bit (`docs/model.md` 5): homogeneous rock, or horizontal layers below a
 //! top depth, optionally repeated. Each layer the bit spans owns the radial interval of the
 //! blade points at its depths, found with the profile's inverse; the bit-rock laws then
 //! use the layer-weighted sums of [`RockUnderBit`], so any number of layers under the bit

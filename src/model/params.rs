@@ -1,13 +1,13 @@
 //! Every physical and numerical parameter of the model, with its unit and default
-//! (`MODEL.md` section 9), and the checks that reject values outside the physical range.
+//! (`docs/model.md` section 9), and the checks that reject values outside the physical range.
 //!
-//! Field names follow the FMI variable names of `INTERFACE.md` (`string.M_a` is
+//! Field names follow the FMI variable names of `docs/variables.md` (`string.M_a` is
 //! `params.string.m_a`); the one table in [`crate::variables`] maps each name to its field.
 
 use crate::error::Error;
 use serde::{Deserialize, Serialize};
 
-/// Standard gravity used for all weights, m/s2. `MODEL.md` 9 quotes `W_s = 553.4 kN`,
+/// Standard gravity used for all weights, m/s2. `docs/model.md` 9 quotes `W_s = 553.4 kN`,
 /// which is `B_f (M_a + M_b) g` with this value.
 pub const GRAVITY: f64 = 9.81;
 
@@ -71,7 +71,7 @@ pub struct BitParams {
     /// `bit.profile_table`: JSON `[[rho, f], ...]` from `[0, 0]` to `[1, 1]`, monotone; used
     /// when `profile` is 3. Default empty.
     pub profile_table: String,
-    /// `bit.doc_limit`: depth-of-cut limit `d_max` per blade, m (`MODEL.md` 11): the cutters'
+    /// `bit.doc_limit`: depth-of-cut limit `d_max` per blade, m (`docs/model.md` 11): the cutters'
     /// exposure, past which the bit body rides on the rock. Default 5e-3 (2.5 times the
     /// largest stationary depth of cut of the defaults); a value out of reach (1 m) switches it
     /// off.
@@ -89,7 +89,7 @@ pub struct RockParams {
     pub mu: f64,
 }
 
-/// The well trajectory and the stabilizers (`MODEL.md` 4).
+/// The well trajectory and the stabilizers (`docs/model.md` 4).
 #[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
 pub struct WellParams {
     /// `well.inclination`: inclination `Theta`, rad. Default 0 (vertical).
@@ -104,7 +104,7 @@ pub struct WellParams {
     pub m_ds: f64,
 }
 
-/// The time stepping (`MODEL.md` 7).
+/// The time stepping (`docs/model.md` 7).
 #[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
 pub struct SolverParams {
     /// `solver.step`: fixed internal time step, s. Default 1e-4.
@@ -130,7 +130,7 @@ pub struct Params {
     pub bit: BitParams,
     /// Homogeneous rock.
     pub rock: RockParams,
-    /// `formation`: layered formation as JSON (`INTERFACE.md`); empty for homogeneous rock.
+    /// `formation`: layered formation as JSON (`docs/variables.md`); empty for homogeneous rock.
     pub formation: String,
     /// The well.
     pub well: WellParams,

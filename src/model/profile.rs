@@ -1,4 +1,4 @@
-//! The bit profile `z = b f(rho)` (`MODEL.md` 5): the height of the cutting edge above the
+//! The bit profile `z = b f(rho)` (`docs/model.md` 5): the height of the cutting edge above the
 //! bit tip at dimensionless radius `rho = r / a`, with `f(0) = 0`, `f(1) = 1`, monotone.
 //!
 //! What the layer laws need is its generalized inverse `G(y) = sup{rho in [0, 1] : f(rho) <= y}`

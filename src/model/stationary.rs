@@ -1,4 +1,4 @@
-//! The analytic stationary drilling state for constant inputs (`MODEL.md` 6): the first
+//! The analytic stationary drilling state for constant inputs (`docs/model.md` 6): the first
 //! test oracle and the initial state of every run. Covers the deviated well too, where
 //! both stabilizers slip at the constant `(V, r_s Omega)` and their friction opposes it.
 

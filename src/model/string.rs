@@ -1,6 +1,6 @@
 //! The drill string as a mechanical system: generalized coordinates, the constant mass
 //! matrix, the smooth generalized forces and the constant directions of the set-valued
-//! forces (`MODEL.md` 1-2).
+//! forces (`docs/model.md` 1-2).
 //!
 //! Coordinates are `z = [U_b, Phi_b, c]`: the bit's axial position and angle and the
 //! regulator contraction. They span the same configuration space as paper 001's
@@ -180,7 +180,7 @@ impl StringModel {
     }
 
     /// Smooth generalized forces at position `z`, velocity `v`, top-drive angle `phi_td`,
-    /// hookload `hookload` and axial cutting force `wob_cutting` (`MODEL.md` 2's table).
+    /// hookload `hookload` and axial cutting force `wob_cutting` (`docs/model.md` 2's table).
     #[inline]
     pub fn smooth_forces(
         &self,

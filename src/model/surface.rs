@@ -1,4 +1,4 @@
-//! The bottom-hole surface on one blade sector (`MODEL.md` 3): the regenerative delay
+//! The bottom-hole surface on one blade sector (`docs/model.md` 3): the regenerative delay
 //! without a stored history. The rock depth `S(psi)` is kept at the nodes of a periodic
 //! grid over `psi in [0, 2 pi / n)`; between nodes it is linear, so a helical (stationary)
 //! surface is represented exactly.

@@ -1,4 +1,4 @@
-//! The well trajectory (`MODEL.md` 4, paper 001 eqs. 4-5): how inclination takes weight off
+//! The well trajectory (`docs/model.md` 4, paper 001 eqs. 4-5): how inclination takes weight off
 //! the string's axis and presses the stabilizers on the wall.
 
 use super::params::{Params, GRAVITY};

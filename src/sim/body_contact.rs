@@ -1,4 +1,4 @@
-//! The bit body's contact with the rock at the depth-of-cut limit (`MODEL.md` 11): when
+//! The bit body's contact with the rock at the depth-of-cut limit (`docs/model.md` 11): when
 //! it acts in a step, and the geometry of its row (the exact gap rate).
 
 use crate::model::surface::Surface;
@@ -22,7 +22,7 @@ pub(super) struct BodyContact {
 
 /// Whether the bit body touches the rock in this step, and its contact's geometry.
 ///
-/// The gap is `d_max - d` with its exact rate `-(U_b' - S'(psi_b) Phi_b')` (`MODEL.md` 11,
+/// The gap is `d_max - d` with its exact rate `-(U_b' - S'(psi_b) Phi_b')` (`docs/model.md` 11,
 /// the exact gap rate, not the axial-velocity approximation). The regenerative surface has
 /// ledges (where the bit rose while stuck), steeper than a step can resolve: a blade that
 /// crosses one in a step sees its whole rise. The axial velocity alone lets `d` grow by the

@@ -1,4 +1,4 @@
-//! The simulation: state, the Moreau-Jean midpoint time step (`MODEL.md` 7), stepping to a
+//! The simulation: state, the Moreau-Jean midpoint time step (`docs/model.md` 7), stepping to a
 //! time with the last step shortened, energy bookkeeping and the performance measures.
 //!
 //! One step of length `h` from `(z, v)`:

@@ -1,5 +1,5 @@
 //! Proximal-point projections and the projected Gauss-Seidel solve of the set-valued
-//! force laws on velocity level (`MODEL.md` 7). Knows nothing of drilling: rows are
+//! force laws on velocity level (`docs/model.md` 7). Knows nothing of drilling: rows are
 //! impulses `Lambda_i` with relative velocities `gamma = b + G Lambda` and a convex set
 //! each, and the law is `Lambda_i = prox_C(Lambda_i - r_i gamma_i)`, i.e. `-gamma in N_C(Lambda)`.
 

@@ -1,5 +1,5 @@
 //! The linearization of the lumped BM and DR about the stationary drilling state
-//! (`MODEL.md` 13), in the coordinates of [`crate::model::string`]: `x = [U_b, Phi_b, c]`
+//! (`docs/model.md` 13), in the coordinates of [`crate::model::string`]: `x = [U_b, Phi_b, c]`
 //! perturbed (DR off its stops), or `x = [U_b, Phi_b]` (BM, or a DR whose tool sits on a
 //! stop).
 //!

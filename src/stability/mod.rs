@@ -1,4 +1,4 @@
-//! Linear stability of the stationary drilling state (`MODEL.md` 13): the linearization
+//! Linear stability of the stationary drilling state (`docs/model.md` 13): the linearization
 //! about the state of [`crate::model::stationary`], the rightmost characteristic roots of
 //! the resulting delay equation, the name of the mode that goes unstable, and maps of the
 //! verdict over hookload and top-drive speed.

@@ -1,5 +1,5 @@
 //! A linear system with one constant regenerative delay: the form every linearized drill
-//! string takes (`MODEL.md` 13).
+//! string takes (`docs/model.md` 13).
 //!
 //! ```text
 //! M x''(t) + C x'(t) + K x(t) + e g^T (x(t) - x(t - tau)) = 0

@@ -1,4 +1,4 @@
-//! Reruns of the papers' studies (`MODEL.md` 10) and the sweep machinery they share:
+//! Reruns of the papers' studies (`docs/model.md` 10) and the sweep machinery they share:
 //! many independent runs on all cores, averages from a settled state only, tables,
 //! figures and a report written by the code at the time of the run.
 

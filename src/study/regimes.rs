@@ -1,5 +1,5 @@
 //! `drillsim study regimes`: simulated regime maps over hookload x top-drive speed for BM
-//! and DR beside the linear stability boundary (`MODEL.md` 10 and 13): the regime, the
+//! and DR beside the linear stability boundary (`docs/model.md` 10 and 13): the regime, the
 //! stick and off-bottom fractions, the settled average ROP and efficiency, the DR/BM
 //! ratios, the same ratios at the nominal load over the tool's settings, and a second map
 //! started from rest (a large disturbance) that finds limit cycles coexisting with a

@@ -1,4 +1,4 @@
-//! The one table of FMI variables (`INTERFACE.md`'s names). Each variable is declared once,
+//! The one table of FMI variables (`docs/variables.md`'s names). Each variable is declared once,
 //! in [`table`]: its name, value reference, type and access, causality, variability, unit
 //! and display unit, start value, range, enumeration items and description. From it come:
 //! the default parameters (`Params::default`), the range checks of `Params::validate`,

@@ -21,7 +21,7 @@ pub enum Regime {
     StickSlip,
     /// Bit bounce: the bit leaves the rock.
     BitBounce,
-    /// The bit body rides on the rock at the depth-of-cut limit (`MODEL.md` 11).
+    /// The bit body rides on the rock at the depth-of-cut limit (`docs/model.md` 11).
     DocLimited,
 }
 

@@ -13,7 +13,7 @@ use crate::study::{io, run_cases};
 use std::path::Path;
 
 /// The tool settings swept at the nominal load: FMI name, display label, display unit
-/// factor, and values (SI). The ranges bracket `MODEL.md` 9's defaults; see the report.
+/// factor, and values (SI). The ranges bracket `docs/model.md` 9's defaults; see the report.
 pub fn tool_settings() -> Vec<(&'static str, &'static str, f64, Vec<f64>)> {
     let geometric = |a: f64, b: f64, n: usize| -> Vec<f64> {
         (0..n)
