@@ -10,7 +10,7 @@ through native bindings (the same code as the ``drillsim`` command line and the 
 - :func:`sweep`: a grid of runs, on all cores or on a Dask cluster;
 - :func:`plot_timeseries`, :func:`plot_sweep`: matplotlib figures;
 - :func:`variables`: every parameter, input and output with unit and description;
-- :func:`stability`: planned (raises ``NotImplementedError``).
+- :func:`stability`: the linear stability map of BM and DR over hookload x speed.
 
 Everything is in SI units; the model and its choices are in docs/model.md of the
 repository, the variables in docs/variables.md.

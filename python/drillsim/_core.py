@@ -110,14 +110,29 @@ def summary(scenario=None, **keywords) -> dict:
     return json.loads(summary_text)
 
 
-def stability(*args, **kwargs):
-    """Linear stability of the stationary state (spectral abscissa, frequency of the
-    rightmost roots, stable or not, over a grid of hookload and top-drive speed).
-
-    Planned, not implemented in this build: the library has no stability analysis yet,
-    and this function will wrap it once it exists rather than compute anything of its own.
+def stability(scenario=None, hookload=None, speed_rpm=None, intervals=24, **keywords) -> pd.DataFrame:
+    """Linear stability of the stationary state of the BM and the DR over a grid of
+    hookload (N, default 300-470 kN in 35 points) x top-drive speed (rpm, default 20-200 in
+    37 points): one row per model and point with the stationary ROP and contraction, the
+    spectral abscissa (1/s), the frequency of the rightmost root (Hz), the verdict and the
+    mode that decides it (torsional or axial), as ``drillsim stability`` writes them
+    (``stability.csv``; speeds in the ``topdrive_speed`` column in rad/s).
+    ``df.attrs["units"]`` is the command line's units sidecar. ``scenario`` and keywords as
+    in :func:`simulate`; ``intervals`` is the Chebyshev discretization's size.
     """
-    raise NotImplementedError(
-        "drillsim.stability: the linear stability analysis is not part of this build yet "
-        "(planned; see docs/model.md)"
+    hookloads = np.linspace(300e3, 470e3, 35) if hookload is None else np.atleast_1d(hookload)
+    speeds = np.linspace(20.0, 200.0, 37) if speed_rpm is None else np.atleast_1d(speed_rpm)
+    doc = _scenario.document(scenario, **keywords)
+    text, units = _native.stability(
+        _scenario.to_json(doc),
+        [float(h) for h in hookloads],
+        [float(w) * (np.pi / 30.0) for w in speeds],  # rpm as the CLI converts it
+        int(intervals),
     )
+    import io
+
+    from ._sweep import read_csv_exact
+
+    df = read_csv_exact(io.StringIO(text))
+    df.attrs["units"] = json.loads(units)
+    return df

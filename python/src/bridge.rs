@@ -10,6 +10,39 @@ use drillsim::variables::{self, Causality, VarType};
 use drillsim::Error;
 use serde_json::Value;
 
+/// The linear stability map of the BM and the DR over `hookloads` (N) x `speeds`
+/// (rad/s) for a scenario document: the command line's `stability.csv` text and its
+/// units sidecar (JSON), from the same rows.
+pub fn stability(
+    scenario_json: &str,
+    hookloads: Vec<f64>,
+    speeds: Vec<f64>,
+    intervals: usize,
+) -> Result<(String, String), Error> {
+    use drillsim::cli::stability::{both_models, rows, COLUMNS};
+    use drillsim::stability::{Discretization, MapPoint, MapSpec};
+    let scenario = Scenario::parse(scenario_json)?;
+    let spec = MapSpec {
+        hookloads,
+        speeds,
+        discretization: Discretization {
+            intervals: intervals.max(2),
+            ..Discretization::default()
+        },
+    };
+    let maps = both_models(&scenario.params, &spec, false)?;
+    let refs: Vec<(&str, &[MapPoint])> = maps.iter().map(|(m, _, p)| (*m, p.as_slice())).collect();
+    let header: Vec<&str> = COLUMNS.iter().map(|c| c.0).collect();
+    let units: serde_json::Map<String, Value> = COLUMNS
+        .iter()
+        .map(|(c, u)| (c.to_string(), Value::from(*u)))
+        .collect();
+    Ok((
+        drillsim::study::csv(&header, &rows(&refs)),
+        Value::Object(units).to_string(),
+    ))
+}
+
 /// One variable of the table: name, causality, type, SI unit, description.
 pub struct VariableInfo {
     /// Dotted FMI name.

@@ -65,6 +65,21 @@ fn simulate<'py>(
     })
 }
 
+/// The linear stability map of BM and DR over hookloads (N) x speeds (rad/s) for a
+/// scenario document: `(csv_text, units_json)`, the command line's `stability.csv`.
+#[pyfunction]
+#[pyo3(signature = (scenario_json, hookloads, speeds, intervals=24))]
+fn stability(
+    py: Python<'_>,
+    scenario_json: &str,
+    hookloads: Vec<f64>,
+    speeds: Vec<f64>,
+    intervals: usize,
+) -> PyResult<(String, String)> {
+    py.detach(|| bridge::stability(scenario_json, hookloads, speeds, intervals))
+        .map_err(value_error)
+}
+
 /// The sweep grid of `--vary` specs over a base scenario: one JSON point per run.
 #[pyfunction]
 fn sweep_points(py: Python<'_>, base_json: &str, specs: Vec<String>) -> PyResult<Vec<String>> {
@@ -99,6 +114,7 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(sweep_points, m)?)?;
     m.add_function(wrap_pyfunction!(sweep_csv, m)?)?;
     m.add_function(wrap_pyfunction!(sweep_case_csv, m)?)?;
+    m.add_function(wrap_pyfunction!(stability, m)?)?;
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
     Ok(())
 }

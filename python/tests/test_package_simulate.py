@@ -98,8 +98,3 @@ def test_bad_input_names_the_field():
         drillsim.simulate(**{"bit.rop": 1.0})
     with pytest.raises(ValueError, match="duration"):
         drillsim.summary(duration=-1)
-
-
-def test_stability_is_a_placeholder():
-    with pytest.raises(NotImplementedError, match="not part of this build"):
-        drillsim.stability()

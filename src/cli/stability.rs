@@ -39,8 +39,8 @@ pub struct StabilityArgs {
 
 /// Parses `start:stop:count` (both ends included, count >= 2) for the flag `flag`.
 pub fn parse_range(flag: &str, spec: &str) -> Result<Vec<f64>, Error> {
-    let err = |m: &str| Error::Scenario {
-        field: format!("--{flag} {spec}"),
+    let err = |m: &str| Error::Flag {
+        flag: format!("--{flag} {spec}"),
         message: m.to_string(),
     };
     let parts: Vec<&str> = spec.split(':').collect();
@@ -93,6 +93,12 @@ pub const COLUMNS: &[(&str, &str)] = &[
 
 /// Writes `stem.csv` and `stem.units.json` for the points of both models.
 pub fn write_csv(stem: &Path, maps: &[(&str, &[MapPoint])]) -> Result<(), Error> {
+    write_table(stem, COLUMNS, &rows(maps))
+}
+
+/// The CSV rows (the columns of [`COLUMNS`]) of the points of each model, as the command
+/// line writes them and the Python package reads them.
+pub fn rows(maps: &[(&str, &[MapPoint])]) -> Vec<Vec<String>> {
     let f = cell;
     let mut rows = Vec::new();
     for (model, points) in maps {
@@ -124,7 +130,7 @@ pub fn write_csv(stem: &Path, maps: &[(&str, &[MapPoint])]) -> Result<(), Error>
             ]);
         }
     }
-    write_table(stem, COLUMNS, &rows)
+    rows
 }
 
 /// The verdict grid (1 unstable, 0 stable, NaN not drilling) in display units (kN, rpm).
@@ -201,6 +207,23 @@ fn summary(model: &str, points: &[MapPoint]) -> String {
     )
 }
 
+/// The maps of the BM and the DR (the base parameters with the regulator locked, then
+/// unlocked) over `spec`'s grid: `(model, its parameters, its points)`.
+pub fn both_models(
+    base: &crate::model::Params,
+    spec: &MapSpec,
+    serial: bool,
+) -> Result<Vec<(&'static str, crate::model::Params, Vec<MapPoint>)>, Error> {
+    let mut maps = Vec::new();
+    for (model, enabled) in [("BM", false), ("DR", true)] {
+        let mut p = base.clone();
+        p.regulator.enabled = enabled;
+        let points = stability_map(&p, spec, serial, &format!("stability {model}"))?;
+        maps.push((model, p, points));
+    }
+    Ok(maps)
+}
+
 /// Runs `drillsim stability`.
 pub fn run(args: StabilityArgs) -> Result<String, Error> {
     let base = args
@@ -221,16 +244,7 @@ pub fn run(args: StabilityArgs) -> Result<String, Error> {
     let out = &args.out;
     std::fs::create_dir_all(out).map_err(|e| io(out, e))?;
     let start = std::time::Instant::now();
-    let mut maps = Vec::new();
-    for (model, enabled) in [("BM", false), ("DR", true)] {
-        let mut p = base.params.clone();
-        p.regulator.enabled = enabled;
-        maps.push((
-            model,
-            p.clone(),
-            stability_map(&p, &spec, args.serial, &format!("stability {model}"))?,
-        ));
-    }
+    let maps = both_models(&base.params, &spec, args.serial)?;
     let wall = start.elapsed().as_secs_f64();
     let refs: Vec<(&str, &[MapPoint])> = maps.iter().map(|(m, _, p)| (*m, p.as_slice())).collect();
     write_csv(&out.join("stability"), &refs)?;
