@@ -39,16 +39,24 @@ fn valid_state() -> Vec<u8> {
     unsafe {
         let c = running(0.0, None);
         assert_eq!(fmi2DoStep(c, 0.0, 0.1, fmi2True), fmi2OK);
-        let mut s: fmi2FMUstate = std::ptr::null_mut();
-        assert_eq!(fmi2GetFMUstate(c, &mut s), fmi2OK);
-        let mut n = 0;
-        assert_eq!(fmi2SerializedFMUstateSize(c, s, &mut n), fmi2OK);
-        let mut bytes = vec![0u8; n];
-        let p = bytes.as_mut_ptr() as *mut fmi2Byte;
-        assert_eq!(fmi2SerializeFMUstate(c, s, p, n), fmi2OK);
-        fmi2FreeInstance(c);
-        bytes
+        serialized_and_freed(c)
     }
+}
+
+/// The serialized FMU state of instance `c`, which is then freed.
+///
+/// # Safety
+/// `c` is a live instance.
+unsafe fn serialized_and_freed(c: fmi2Component) -> Vec<u8> {
+    let mut s: fmi2FMUstate = std::ptr::null_mut();
+    assert_eq!(fmi2GetFMUstate(c, &mut s), fmi2OK);
+    let mut n = 0;
+    assert_eq!(fmi2SerializedFMUstateSize(c, s, &mut n), fmi2OK);
+    let mut bytes = vec![0u8; n];
+    let p = bytes.as_mut_ptr() as *mut fmi2Byte;
+    assert_eq!(fmi2SerializeFMUstate(c, s, p, n), fmi2OK);
+    fmi2FreeInstance(c);
+    bytes
 }
 
 /// The record of a serialized state, as CBOR.
@@ -407,15 +415,7 @@ fn a_state_from_before_initialization_with_a_non_finite_parameter_is_refused() {
     let instantiated_state = || unsafe {
         let env = Box::<Env>::default();
         let c = instantiate(c"before", Some(&env));
-        let mut s: fmi2FMUstate = std::ptr::null_mut();
-        assert_eq!(fmi2GetFMUstate(c, &mut s), fmi2OK);
-        let mut n = 0;
-        assert_eq!(fmi2SerializedFMUstateSize(c, s, &mut n), fmi2OK);
-        let mut bytes = vec![0u8; n];
-        let p = bytes.as_mut_ptr() as *mut fmi2Byte;
-        assert_eq!(fmi2SerializeFMUstate(c, s, p, n), fmi2OK);
-        fmi2FreeInstance(c);
-        bytes
+        serialized_and_freed(c)
     };
     let with_mass = |x: f64| {
         let mut v = record(&instantiated_state());

@@ -183,14 +183,16 @@ pub(crate) fn log_categories(x: &mut String) {
     x.push_str("  </LogCategories>\n");
 }
 
-fn generate(guid: Option<&str>) -> String {
-    let mut x = String::with_capacity(32 * 1024);
+/// The XML declaration and the `fmiModelDescription` element's attributes, the same for
+/// both FMI versions but for the version and the identity attribute (FMI 2.0's `guid`,
+/// FMI 3.0's `instantiationToken`; absent while the identity is being hashed).
+pub(crate) fn write_header(x: &mut String, fmi_version: &str, identity: (&str, Option<&str>)) {
     let version = env!("CARGO_PKG_VERSION");
     x.push_str("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n");
-    x.push_str("<fmiModelDescription\n  fmiVersion=\"2.0\"\n");
+    let _ = writeln!(x, "<fmiModelDescription\n  fmiVersion=\"{fmi_version}\"");
     let _ = writeln!(x, "  modelName=\"{MODEL_NAME}\"");
-    if let Some(g) = guid {
-        let _ = writeln!(x, "  guid=\"{g}\"");
+    if let (name, Some(value)) = identity {
+        let _ = writeln!(x, "  {name}=\"{value}\"");
     }
     let _ = writeln!(
         x,
@@ -203,6 +205,11 @@ fn generate(guid: Option<&str>) -> String {
     let _ = writeln!(x, "  generationTool=\"drillsim {version}\"");
     let _ = writeln!(x, "  generationDateAndTime=\"{GENERATION_DATE}\"");
     x.push_str("  variableNamingConvention=\"structured\">\n");
+}
+
+fn generate(guid: Option<&str>) -> String {
+    let mut x = String::with_capacity(32 * 1024);
+    write_header(&mut x, "2.0", ("guid", guid));
     let _ = writeln!(
         x,
         "  <CoSimulation\n    modelIdentifier=\"{MODEL_IDENTIFIER}\"\n    \

@@ -4,8 +4,7 @@
 
 use super::TIME_VR;
 use crate::fmi::xml::{
-    esc, hash_guid, log_categories, range_attrs, real, unit_definitions, AUTHOR, GENERATION_DATE,
-    LICENSE,
+    esc, hash_guid, log_categories, range_attrs, real, unit_definitions, write_header,
 };
 use crate::variables::{Causality, Start, VarType, Variability, Variable, VARIABLES};
 use std::fmt::Write;
@@ -96,24 +95,7 @@ fn variable(x: &mut String, v: &Variable) {
 
 fn generate(token: Option<&str>) -> String {
     let mut x = String::with_capacity(32 * 1024);
-    let version = env!("CARGO_PKG_VERSION");
-    x.push_str("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n");
-    x.push_str("<fmiModelDescription\n  fmiVersion=\"3.0\"\n");
-    let _ = writeln!(x, "  modelName=\"DrillString\"");
-    if let Some(t) = token {
-        let _ = writeln!(x, "  instantiationToken=\"{t}\"");
-    }
-    let _ = writeln!(
-        x,
-        "  description=\"{}\"",
-        esc("Lumped axial-torsional drill-string dynamics: benchmark (BM) and downhole-regulator (DR) models")
-    );
-    let _ = writeln!(x, "  author=\"{}\"", esc(AUTHOR));
-    let _ = writeln!(x, "  version=\"{version}\"");
-    let _ = writeln!(x, "  license=\"{}\"", esc(LICENSE));
-    let _ = writeln!(x, "  generationTool=\"drillsim {version}\"");
-    let _ = writeln!(x, "  generationDateAndTime=\"{GENERATION_DATE}\"");
-    x.push_str("  variableNamingConvention=\"structured\">\n");
+    write_header(&mut x, "3.0", ("instantiationToken", token));
     let _ = writeln!(
         x,
         "  <CoSimulation\n    modelIdentifier=\"{MODEL_IDENTIFIER}\"\n    \
