@@ -178,32 +178,6 @@ impl Instance {
 
     /// Logs the events of the last step in `logEvents` (if on).
     pub fn log_events(&mut self) {
-        if !self.log.enabled(Category::Events) {
-            return;
-        }
-        let start = self.slave.start_time;
-        let Some(events) = self.slave.events() else {
-            return;
-        };
-        for e in events.events() {
-            self.log.log(
-                fmi2OK,
-                Category::Events,
-                format_args!(
-                    "t = {} s: {} (layer {})",
-                    start + e.time,
-                    e.kind.name(),
-                    e.layer
-                ),
-            );
-        }
-        let dropped = events.dropped();
-        if dropped > 0 {
-            self.log.log(
-                fmi2OK,
-                Category::Events,
-                format_args!("{dropped} more events in this step were not recorded"),
-            );
-        }
+        self.log.log_events(&self.slave);
     }
 }

@@ -154,6 +154,37 @@ impl Logger {
             && (self.enabled[c as usize] || self.enabled[Category::All as usize])
     }
 
+    /// Logs the events of `slave`'s last step in `logEvents` (if on), with the status OK
+    /// (0 in FMI 2.0 and 3.0 alike), and how many the step could not record.
+    pub fn log_events(&mut self, slave: &crate::cosim::Slave) {
+        if !self.enabled(Category::Events) {
+            return;
+        }
+        let Some(events) = slave.events() else {
+            return;
+        };
+        for e in events.events() {
+            self.log(
+                fmi2OK,
+                Category::Events,
+                format_args!(
+                    "t = {} s: {} (layer {})",
+                    slave.start_time + e.time,
+                    e.kind.name(),
+                    e.layer
+                ),
+            );
+        }
+        let dropped = events.dropped();
+        if dropped > 0 {
+            self.log(
+                fmi2OK,
+                Category::Events,
+                format_args!("{dropped} more events in this step were not recorded"),
+            );
+        }
+    }
+
     /// Sends one message if its category is on.
     pub fn log(&mut self, status: c_int, c: Category, args: std::fmt::Arguments) {
         if !self.enabled(c) {

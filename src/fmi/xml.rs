@@ -207,6 +207,24 @@ pub(crate) fn write_header(x: &mut String, fmi_version: &str, identity: (&str, O
     x.push_str("  variableNamingConvention=\"structured\">\n");
 }
 
+/// The `<Item>` elements of an enumeration type, each line indented by `indent` (the one
+/// element both FMI versions write alike).
+pub(crate) fn enumeration_items(
+    x: &mut String,
+    items: &[crate::variables::EnumItem],
+    indent: &str,
+) {
+    for i in items {
+        let _ = writeln!(
+            x,
+            "{indent}<Item name=\"{}\" value=\"{}\" description=\"{}\"/>",
+            esc(i.name),
+            i.value,
+            esc(i.description)
+        );
+    }
+}
+
 fn generate(guid: Option<&str>) -> String {
     let mut x = String::with_capacity(32 * 1024);
     write_header(&mut x, "2.0", ("guid", guid));
@@ -235,15 +253,7 @@ fn generate(guid: Option<&str>) -> String {
             x,
             "    <SimpleType name=\"{type_name}\">\n      <Enumeration>"
         );
-        for i in items {
-            let _ = writeln!(
-                x,
-                "        <Item name=\"{}\" value=\"{}\" description=\"{}\"/>",
-                esc(i.name),
-                i.value,
-                esc(i.description)
-            );
-        }
+        enumeration_items(&mut x, items, "        ");
         x.push_str("      </Enumeration>\n    </SimpleType>\n");
     }
     x.push_str("  </TypeDefinitions>\n");

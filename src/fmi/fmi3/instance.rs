@@ -154,24 +154,6 @@ impl Instance3 {
 
     /// Logs the events of the last step in `logEvents` (if on).
     pub fn log_events(&mut self) {
-        if !self.log.enabled(Category::Events) {
-            return;
-        }
-        let start = self.slave.start_time;
-        let Some(events) = self.slave.events() else {
-            return;
-        };
-        for e in events.events() {
-            self.log.log(
-                fmi3OK,
-                Category::Events,
-                format_args!(
-                    "t = {} s: {} (layer {})",
-                    start + e.time,
-                    e.kind.name(),
-                    e.layer
-                ),
-            );
-        }
+        self.log.log_events(&self.slave);
     }
 }

@@ -4,7 +4,8 @@
 
 use super::TIME_VR;
 use crate::fmi::xml::{
-    esc, hash_guid, log_categories, range_attrs, real, unit_definitions, write_header,
+    enumeration_items, esc, hash_guid, log_categories, range_attrs, real, unit_definitions,
+    write_header,
 };
 use crate::variables::{Causality, Start, VarType, Variability, Variable, VARIABLES};
 use std::fmt::Write;
@@ -118,15 +119,7 @@ fn generate(token: Option<&str>) -> String {
             continue;
         };
         let _ = writeln!(x, "    <EnumerationType name=\"{type_name}\">");
-        for i in items {
-            let _ = writeln!(
-                x,
-                "      <Item name=\"{}\" value=\"{}\" description=\"{}\"/>",
-                esc(i.name),
-                i.value,
-                esc(i.description)
-            );
-        }
+        enumeration_items(&mut x, items, "      ");
         x.push_str("    </EnumerationType>\n");
     }
     x.push_str("  </TypeDefinitions>\n");
