@@ -183,18 +183,8 @@ impl Slave {
     /// The outputs now: of the simulation, or (before initialization ends) of the one
     /// initialization would build.
     pub fn outputs(&mut self) -> SlaveResult<Outputs> {
-        if let Some(sim) = &self.sim {
-            return Ok(*sim.outputs());
-        }
-        if self.preview.is_none() {
-            let sim = self.build().map_err(|e| {
-                bad(format!(
-                    "outputs are not available before initialization: {e}"
-                ))
-            })?;
-            self.preview = Some(sim);
-        }
-        Ok(*self.preview.as_ref().expect("built above").outputs())
+        self.prepare_outputs()?;
+        Ok(*self.current_outputs().expect("prepared above"))
     }
 
     /// Passes input `id`'s line to the running simulation.

@@ -15,8 +15,8 @@ use crate::variables::{self, Access, VarType, Variable};
 pub trait Scalar: Copy + std::fmt::Display {
     /// The table type it reads and writes.
     const TYPE: VarType;
-    /// Reads variable `v` (`outputs` gives the outputs when `v` is one).
-    fn read(slave: &Slave, v: &Variable, outputs: &Outputs) -> Self;
+    /// Reads variable `v` (`outputs` gives the outputs; present whenever `v` is one).
+    fn read(slave: &Slave, v: &Variable, outputs: Option<&Outputs>) -> Self;
     /// Checks a value for `v` before anything is written.
     fn check(v: &Variable, x: Self) -> SlaveResult {
         let _ = (v, x);
@@ -28,11 +28,11 @@ pub trait Scalar: Copy + std::fmt::Display {
 
 impl Scalar for f64 {
     const TYPE: VarType = VarType::Real;
-    fn read(slave: &Slave, v: &Variable, outputs: &Outputs) -> f64 {
+    fn read(slave: &Slave, v: &Variable, outputs: Option<&Outputs>) -> f64 {
         match v.access {
             Access::RealParam(get, _) => get(&slave.params),
             Access::Input(id, _) => slave.inputs[id as usize].signal().at(slave.sim_time()),
-            Access::RealOut(f) => f(outputs),
+            Access::RealOut(f) => f(outputs.expect(OUTPUTS_READY)),
             _ => unreachable!("a Real variable"),
         }
     }
@@ -63,10 +63,10 @@ impl Scalar for f64 {
 
 impl Scalar for i32 {
     const TYPE: VarType = VarType::Integer;
-    fn read(slave: &Slave, v: &Variable, outputs: &Outputs) -> i32 {
+    fn read(slave: &Slave, v: &Variable, outputs: Option<&Outputs>) -> i32 {
         match v.access {
             Access::IntParam(get, _) => get(&slave.params),
-            Access::IntOut(f) => f(outputs),
+            Access::IntOut(f) => f(outputs.expect(OUTPUTS_READY)),
             _ => unreachable!("an Integer variable"),
         }
     }
@@ -80,10 +80,10 @@ impl Scalar for i32 {
 
 impl Scalar for bool {
     const TYPE: VarType = VarType::Boolean;
-    fn read(slave: &Slave, v: &Variable, outputs: &Outputs) -> bool {
+    fn read(slave: &Slave, v: &Variable, outputs: Option<&Outputs>) -> bool {
         match v.access {
             Access::BoolParam(get, _) => get(&slave.params),
-            Access::BoolOut(f) => f(outputs),
+            Access::BoolOut(f) => f(outputs.expect(OUTPUTS_READY)),
             _ => unreachable!("a Boolean variable"),
         }
     }
@@ -95,7 +95,10 @@ impl Scalar for bool {
     }
 }
 
-/// The variable behind `vr`, if it is of type `ty`.
+/// [`Slave::get`] hands the outputs to every read of an output.
+const OUTPUTS_READY: &str = "get prepares the outputs before reading an output";
+
+/// The variable behind `vr` (the table's value-reference index), if it is of type `ty`.
 pub fn lookup(vr: u32, ty: VarType) -> SlaveResult<&'static Variable> {
     match variables::by_vr(vr) {
         Some(v) if v.var_type() == ty => Ok(v),
@@ -145,23 +148,51 @@ impl Slave {
         }
     }
 
-    /// Reads `vrs` and hands each value to `put(index, value)`.
+    /// Reads `vrs` and hands each value to `put(index, value)`. Every reference is
+    /// checked before any value is read; the outputs are borrowed once for the call (built
+    /// first if they are the preview's), never copied per value.
     pub fn get<T: Scalar>(&mut self, vrs: &[u32], mut put: impl FnMut(usize, T)) -> SlaveResult {
-        let mut outputs: Option<Outputs> = None;
+        let mut any_output = false;
+        for &vr in vrs {
+            any_output |= is_output(lookup(vr, T::TYPE)?);
+        }
+        if any_output {
+            self.prepare_outputs()?;
+        }
+        let slave = &*self;
+        let outputs = if any_output {
+            slave.current_outputs()
+        } else {
+            None
+        };
         for (i, &vr) in vrs.iter().enumerate() {
             let v = lookup(vr, T::TYPE)?;
-            let o = match (is_output(v), outputs) {
-                (true, None) => {
-                    let o = self.outputs()?;
-                    outputs = Some(o);
-                    o
-                }
-                (_, Some(o)) => o,
-                (false, None) => Outputs::default(),
-            };
-            put(i, T::read(self, v, &o));
+            put(i, T::read(slave, v, outputs));
         }
         Ok(())
+    }
+
+    /// Makes [`Slave::current_outputs`] available: before initialization ends, builds
+    /// the preview (the simulation exit initialization would build) unless it is current.
+    pub(crate) fn prepare_outputs(&mut self) -> SlaveResult {
+        if self.sim.is_none() && self.preview.is_none() {
+            let sim = self.build().map_err(|e| {
+                bad(format!(
+                    "outputs are not available before initialization: {e}"
+                ))
+            })?;
+            self.preview = Some(sim);
+        }
+        Ok(())
+    }
+
+    /// The outputs now, by reference: of the simulation, else of the preview (once
+    /// [`Slave::prepare_outputs`] has built it).
+    pub(crate) fn current_outputs(&self) -> Option<&Outputs> {
+        self.sim
+            .as_ref()
+            .or(self.preview.as_ref())
+            .map(|s| s.outputs())
     }
 
     /// Sets `vrs[i]` to `value(i)`: all or nothing.
@@ -263,5 +294,75 @@ impl Slave {
         }
         self.invalidate_preview();
         Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::variables::VARIABLES;
+
+    /// Every value reference of the table finds its own row, with its own type; asked as
+    /// another type it is refused naming both; a reference no row has is refused.
+    #[test]
+    fn every_reference_maps_to_its_row_and_unknown_ones_are_refused() {
+        let types = [
+            VarType::Real,
+            VarType::Integer,
+            VarType::Boolean,
+            VarType::String,
+        ];
+        for v in VARIABLES {
+            let found = lookup(v.vr, v.var_type()).expect("its own type");
+            assert!(std::ptr::eq(found, v), "{}", v.name);
+            for ty in types.into_iter().filter(|&t| t != v.var_type()) {
+                match lookup(v.vr, ty) {
+                    Err(SlaveError::WrongType { vr, asked, .. }) => {
+                        assert_eq!((vr, asked), (v.vr, ty))
+                    }
+                    other => panic!("{} as {ty:?}: {:?}", v.name, other.map(|v| v.name)),
+                }
+            }
+        }
+        let known: Vec<u32> = VARIABLES.iter().map(|v| v.vr).collect();
+        for vr in (0..1000).chain([u32::MAX]).filter(|vr| !known.contains(vr)) {
+            for ty in types {
+                assert!(
+                    matches!(lookup(vr, ty), Err(SlaveError::UnknownReference(r)) if r == vr),
+                    "vr {vr}"
+                );
+            }
+        }
+    }
+
+    /// A get of every Real output at once gives the outputs' own values, in the asked
+    /// order; one unknown reference among them fails the whole get before any value.
+    #[test]
+    fn get_reads_the_outputs_and_refuses_an_unknown_reference_first() {
+        let mut slave = Slave::new();
+        slave.enter_initialization().unwrap();
+        slave.exit_initialization().unwrap();
+        slave.do_step(0.0, 0.05).unwrap();
+        let outputs = slave.outputs().unwrap();
+        let reals: Vec<&Variable> = VARIABLES
+            .iter()
+            .filter(|v| is_output(v) && v.var_type() == VarType::Real)
+            .rev()
+            .collect();
+        let vrs: Vec<u32> = reals.iter().map(|v| v.vr).collect();
+        let mut got = vec![f64::NAN; vrs.len()];
+        slave.get::<f64>(&vrs, |i, x| got[i] = x).unwrap();
+        for (v, x) in reals.iter().zip(&got) {
+            let Access::RealOut(f) = v.access else {
+                unreachable!()
+            };
+            assert_eq!(x.to_bits(), f(&outputs).to_bits(), "{}", v.name);
+        }
+        let mut with_unknown = vrs.clone();
+        with_unknown.insert(3, 9_999);
+        let mut written = 0;
+        let r = slave.get::<f64>(&with_unknown, |_, _| written += 1);
+        assert!(matches!(r, Err(SlaveError::UnknownReference(9_999))));
+        assert_eq!(written, 0);
     }
 }
