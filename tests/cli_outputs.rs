@@ -246,6 +246,58 @@ fn the_outputs_carry_the_inputs_and_their_units() {
     );
 }
 
+/// timeseries.csv reads back to exactly the values of the run: the same scenario run
+/// through the library gives, row by row and column by column, the same f64 bits as the
+/// parsed file (the CSV's shortest round-trip numbers lose nothing), and the columns are
+/// `time`, the inputs, then every output in table order.
+#[test]
+fn the_time_series_reads_back_to_the_same_values() {
+    use drillsim::variables::{self, Access};
+    let dir = scratch("roundtrip");
+    // A top-drive ramp: the input columns vary too.
+    write(
+        dir.join("s.json"),
+        r#"{"duration": 3, "output_interval": 0.01, "inputs": {"topdrive.speed": [[0, 8.4], [3, 6]]}}"#,
+    );
+    assert!(drillsim(&dir, &["simulate", "--scenario", "s.json", "--out", "r"]).ok);
+    let csv = read(dir.join("r/timeseries.csv"));
+    let sc = drillsim::scenario::Scenario::from_file(&dir.join("s.json")).unwrap();
+    let table: Vec<&variables::Variable> = variables::VARIABLES
+        .iter()
+        .filter(|v| {
+            matches!(
+                v.access,
+                Access::Input(..) | Access::RealOut(_) | Access::IntOut(_) | Access::BoolOut(_)
+            )
+        })
+        .collect();
+    let names: Vec<&str> = std::iter::once("time")
+        .chain(table.iter().map(|v| v.name))
+        .collect();
+    assert_eq!(header(&csv), names);
+    let mut expected: Vec<Vec<f64>> = Vec::new();
+    drillsim::driver::run_with(&sc, |t, sim| {
+        let row = std::iter::once(t).chain(table.iter().map(|v| match v.access {
+            Access::Input(variables::InputId::Hookload, _) => sim.hookload().at(t),
+            Access::Input(variables::InputId::TopdriveSpeed, _) => sim.topdrive_speed().at(t),
+            _ => variables::output_value(v, sim.outputs()),
+        }));
+        expected.push(row.collect());
+        Ok(())
+    })
+    .unwrap();
+    let rows: Vec<&str> = csv.lines().skip(1).collect();
+    assert_eq!(rows.len(), expected.len());
+    assert_eq!(rows.len(), 301);
+    for (line, want) in rows.iter().zip(&expected) {
+        let got: Vec<f64> = line.split(',').map(|x| x.parse().unwrap()).collect();
+        assert_eq!(got.len(), want.len(), "{line}");
+        for ((x, y), name) in got.iter().zip(want).zip(&names) {
+            assert_eq!(x.to_bits(), y.to_bits(), "{name}: {x} read back, {y} run");
+        }
+    }
+}
+
 /// The text of an SVG's `<text>` elements.
 fn svg_texts(path: &Path) -> Vec<String> {
     let svg = read(path);
