@@ -1002,8 +1002,8 @@ fmi3Status fmi3SetBinary(fmi3Instance instance,
 
 /* From the variable table (src/variables): the model descriptions' GUID (FMI 2.0)
  * and instantiation token (FMI 3.0), and the value reference of every variable. */
-#define DRILLSIM_GUID "{df6c5b2f-ef81-1ffa-ac7d-c55f2374b9a5}"
-#define DRILLSIM_INSTANTIATION_TOKEN "{f482bbda-f3a6-e281-348e-08bc8c209176}"
+#define DRILLSIM_GUID "{4c7747b0-f583-bfd8-10d4-e5cb714e7c59}"
+#define DRILLSIM_INSTANTIATION_TOKEN "{d988c919-2edd-95a3-7a1e-778e125f77e2}"
 #define DRILLSIM_VR_TIME 999u
 #define DRILLSIM_VR_HOOKLOAD 0u
 #define DRILLSIM_VR_TOPDRIVE_SPEED 1u

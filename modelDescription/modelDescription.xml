@@ -2,7 +2,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="DrillString"
-  guid="{df6c5b2f-ef81-1ffa-ac7d-c55f2374b9a5}"
+  guid="{4c7747b0-f583-bfd8-10d4-e5cb714e7c59}"
   description="Lumped axial-torsional drill-string dynamics: benchmark (BM) and downhole-regulator (DR) models"
   author="The drillsim authors"
   version="0.1.0"
@@ -234,7 +234,7 @@
     </ScalarVariable>
     <!-- 35 -->
     <ScalarVariable name="solver.step" valueReference="132" description="Internal time step" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" min="1e-9" max="0.01" start="0.0001"/>
+      <Real unit="s" min="1e-9" max="0.01" start="0.001"/>
     </ScalarVariable>
     <!-- 36 -->
     <ScalarVariable name="solver.surface_cells" valueReference="133" description="Cells of the bottom-hole surface on one blade sector" causality="parameter" variability="fixed" initial="exact">

@@ -142,7 +142,20 @@ fn runs_past_the_limits_are_refused_before_they_start() {
     ];
     refused(&dir, &args, &["internal steps"]);
     let with: Vec<&str> = args.iter().copied().chain(["--allow-large"]).collect();
-    refused(&dir, &with, &["non-finite", "at t = 0.99"]);
+    // The step that fails is the first whose midpoint sees the runaway (after 1.0001 s):
+    // the error names its start, within one internal step of 1 s whatever the step.
+    let message = refused(&dir, &with, &["non-finite", "at t = "]);
+    let at: f64 = message
+        .split("at t = ")
+        .nth(1)
+        .and_then(|rest| rest.split_whitespace().next())
+        .and_then(|x| x.parse().ok())
+        .unwrap_or_else(|| panic!("no time in: {message}"));
+    let step = drillsim::Params::default().solver.step;
+    assert!(
+        (at - 1.0).abs() <= step * 1.001,
+        "failed at t = {at} s: {message}"
+    );
     // A scenario that never ends is not read to the end.
     refused(
         &dir,

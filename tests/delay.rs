@@ -31,7 +31,8 @@ fn max_delay_mismatch(cells: i32) -> (f64, f64) {
         })
         .collect();
     let (mut worst, mut mean_d, mut count) = (0.0f64, 0.0, 0.0);
-    for _ in 0..150_000 {
+    // 15 s of the transient, whatever the step.
+    for _ in 0..(15.0 / h).round() as usize {
         let z = sim.state().position;
         let v = sim.state().velocity;
         let mid = (z[1] + 0.5 * h * v[1], z[0] + 0.5 * h * v[0]);

@@ -108,7 +108,7 @@ fn bit_bounce_with_the_defaults_stays_within_the_bound() {
     // still bounces at the lower hookloads, and reaches the limit there.
     let mut bounced = 0;
     for h0 in [370e3, 380e3, 390e3, 400e3, 410e3] {
-        for h in [2e-4, 1e-4] {
+        for h in [1e-3, 2e-4, 1e-4] {
             let run = watch(constant(with_step(params(true), h), h0, rpm(80.0)), 20.0);
             check(&format!("DR {} kN", h0 / 1e3), &run, h);
             if run.off_bottom_fraction > 0.02 && run.limited_steps > 0 {
@@ -125,7 +125,7 @@ fn bit_bounce_with_the_defaults_stays_within_the_bound() {
 #[test]
 fn a_hookload_step_from_420_to_300_kn_stays_within_the_bound() {
     for regulator in [false, true] {
-        for h in [2e-4, 1e-4] {
+        for h in [1e-3, 2e-4, 1e-4] {
             let hookload = InputSignal::Table(vec![(0.0, 420e3), (2.0, 420e3), (2.01, 300e3)]);
             let sim = Simulation::new(
                 with_step(params(regulator), h),
@@ -145,7 +145,7 @@ fn a_hookload_step_from_420_to_300_kn_stays_within_the_bound() {
 
 #[test]
 fn a_light_regulator_damper_stays_within_the_bound() {
-    for h in [2e-4, 1e-4, 5e-5] {
+    for h in [1e-3, 2e-4, 1e-4, 5e-5] {
         let mut p = with_step(params(true), h);
         p.regulator.d = 5e3;
         let run = watch(constant(p, 400e3, rpm(80.0)), 20.0);
@@ -162,21 +162,26 @@ fn layered_rock_stays_within_the_bound() {
         format!(r#"{{"thickness": {t}, "epsilon": {e}, "sigma": {e}, "mu": {mu}}}"#)
     };
     let mut limited = 0;
-    for (regulator, hookload) in [(false, 370e3), (true, 370e3), (true, 400e3)] {
-        let mut p = with_step(params(regulator), 1e-4);
-        let b = 0.25 * p.bit.height;
-        p.formation = format!(
-            r#"{{"top": -0.03, "repeat": true, "layers": [{}, {}]}}"#,
-            layer(b, 150e6, 0.75),
-            layer(b, 200e6, 1.0)
-        );
-        let run = watch(constant(p, hookload, rpm(80.0)), 20.0);
-        check(
-            &format!("layers H = b/4, DR={regulator} {} kN", hookload / 1e3),
-            &run,
-            1e-4,
-        );
-        limited += (run.limited_steps > 0) as u32;
+    for h in [1e-3, 1e-4] {
+        for (regulator, hookload) in [(false, 370e3), (true, 370e3), (true, 400e3)] {
+            let mut p = with_step(params(regulator), h);
+            let b = 0.25 * p.bit.height;
+            p.formation = format!(
+                r#"{{"top": -0.03, "repeat": true, "layers": [{}, {}]}}"#,
+                layer(b, 150e6, 0.75),
+                layer(b, 200e6, 1.0)
+            );
+            let run = watch(constant(p, hookload, rpm(80.0)), 20.0);
+            check(
+                &format!(
+                    "layers H = b/4, DR={regulator} {} kN, h = {h:e} s",
+                    hookload / 1e3
+                ),
+                &run,
+                h,
+            );
+            limited += (run.limited_steps > 0) as u32;
+        }
     }
     assert!(limited > 0, "some layered run must reach the limit");
 }

@@ -85,6 +85,13 @@ fn balance_closes_through_bit_bounce() {
     for regulator in [false, true] {
         let mut p = params(regulator);
         p.string.d_a = 1e5;
+        // The step this case was written for, set here: at the 1e-3 s default (a finding
+        // reported with it) the benchmark bounce leaves 2.3 % of the solves at the cap and
+        // one of them (at 10 s) opens the balance to 5.7e-5 of the input, the known limit
+        // above rather than an O(h) error (at 5e-4 s, 11 % capped and the balance closed to
+        // 1e-8); and the DR's chaotic bounce misses its stops over these 60 s (as it does at
+        // 2e-4 s). tests/doc_limit.rs closes the balance through bounce at 1e-3 s too.
+        p.solver.step = 1e-4;
         let sim = constant(p, 420e3, rpm(80.0));
         let mut run = sim.clone();
         // Known limit: the benchmark bit, stuck against a cut face at the depth-of-cut

@@ -117,11 +117,18 @@ fn refused(what: &str, bytes: &[u8]) {
     }
 }
 
-/// Item 2: a state just below 2^40 s. The first step crosses 2^40 s, where solver.step
-/// (1e-4 s) no longer advances the time: an error, not a hang.
+/// Item 2: a state just below the first power of two at which solver.step no longer
+/// advances the time (where half a unit in the last place exceeds the step: 2^40 s for
+/// 1e-4 s, 2^44 s for the default 1e-3 s). The first step crosses it: an error, not a hang.
 #[test]
-fn a_step_across_2_to_the_40_seconds_is_an_error_not_a_hang() {
-    let t0 = (1u64 << 40) as f64 - 0.25;
+fn a_step_across_the_time_where_the_step_stops_advancing_is_an_error_not_a_hang() {
+    let step = drillsim::Params::default().solver.step;
+    let t0 = 2f64.powi((53.0 + step.log2()).floor() as i32 + 1) - 0.25;
+    let edge = t0 + 0.25;
+    assert!(
+        t0 + step != t0 && edge + step == edge,
+        "the step stops advancing at {edge} s"
+    );
     let bytes = crafted(|v| *field(field(v, "sim"), "time") = Value::Float(t0));
     let status = within(20, move || unsafe {
         let c = instantiate(c"big", None);

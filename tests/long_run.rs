@@ -9,8 +9,8 @@ use common::*;
 use drillsim::variables::{self, output_value};
 use drillsim::{InputSignal, Simulation};
 
-/// The internal step of this run, s. 1e8 default steps (1e-4 s) would take about a
-/// minute in release on two cores; see docs/hardening.md for the measured times.
+/// The internal step of this run, s, set here (the default is 1e-3 s): 1e8 steps of 1e-4 s
+/// take about a minute in release on two cores; see docs/hardening.md for the measured times.
 const STEP: f64 = 1e-4;
 /// Simulated duration, s.
 const DURATION: f64 = 10_000.0;

@@ -134,7 +134,9 @@ fn advance_to_over_several_communication_intervals_allocates_nothing() {
             }
         });
         assert_eq!(n, 0, "{what}: {n} allocations in 20 advance_to calls");
-        assert!(sim.solver_stats().steps > 2000);
+        // Every internal step of the 0.746 s was taken (and counted), whatever the step.
+        let steps = (0.5 + 20.0 * 0.0123) / sim.params().solver.step;
+        assert!(sim.solver_stats().steps as f64 >= steps.floor());
     }
 }
 

@@ -270,7 +270,12 @@ fn small_disturbances_grow_or_decay_at_the_predicted_rate_and_frequency() {
         },
     ];
     for c in cases {
-        let p = with(c.d_ta, c.regulator);
+        let mut p = with(c.d_ta, c.regulator);
+        // The simulation checks the analysis, so it runs at a step fine enough to be
+        // converged for these rates: 1e-4 s. At the 1e-3 s default the rates differ from
+        // the predicted ones by up to 3.8 % (the 5.2 Hz axial mode at 120 rpm: -0.4183
+        // against -0.4347 1/s), the frequencies by up to 0.2 %.
+        p.solver.step = 1e-4;
         let pt = analyse(&p, c.hookload, rpm(c.speed_rpm), Discretization::default()).unwrap();
         // The axial signal follows the rightmost axial root, the angular one the torsional.
         let root = if c.angular { pt.torsional } else { pt.axial }.unwrap();

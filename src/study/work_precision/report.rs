@@ -202,10 +202,18 @@ fn recommendation(data: &[CaseData]) -> String {
     let mut t = match steps.iter().copied().collect::<Option<Vec<f64>>>() {
         Some(v) => {
             let h = v.iter().copied().fold(f64::INFINITY, f64::min);
+            let default = crate::model::Params::default().solver.step;
+            let against_default = if h == default {
+                "the default `solver.step`".to_string()
+            } else {
+                format!(
+                    "{:.3}x the default `solver.step`, {default:e} s",
+                    h / default
+                )
+            };
             let mut t = format!(
-                "Over all cases, every step up to **{h:e} s** keeps average ROP, efficiency and stick fraction within {:.0} % of the reference, or within the scatter that no step removes (the smallest of the per-case steps above; {:.0}x the present default). ",
+                "Over all cases, every step up to **{h:e} s** keeps average ROP, efficiency and stick fraction within {:.0} % of the reference, or within the scatter that no step removes (the smallest of the per-case steps above; {against_default}). ",
                 100.0 * TOLERANCE,
-                h / 1e-4
             );
             if let Some(k) = STEPS.iter().position(|&s| s == h).filter(|&k| k > 0) {
                 let limiting: Vec<String> = data
@@ -252,8 +260,9 @@ fn recommendation(data: &[CaseData]) -> String {
         .collect();
     let _ = write!(
         t,
-        "The default `solver.step` (1e-4 s) is not changed by this study: changing it changes every published report, and that is the lead's decision.\n\n\
+        "The default `solver.step` is {:e} s; the section \"Default step\" below says why.\n\n\
          Severity (the bit-speed extremes over the window) is a maximum, not an average, so it is left out of the criterion. Its relative error at {:e} s (and at the next coarser step): {}. {}",
+        crate::model::Params::default().solver.step,
         STEPS[STEPS.len() - 1],
         severity.join(", "),
         if unconverged.is_empty() {
@@ -315,6 +324,22 @@ pub fn run(base: &Scenario, out: &Path, serial: bool) -> Result<String, Error> {
         table = markdown_table(&header, &rows),
     );
     let path = out.join("performance.md");
-    std::fs::write(&path, &report).map_err(|e| io(&path, e))?;
+    let kept = kept_sections(&path);
+    std::fs::write(&path, format!("{report}{kept}")).map_err(|e| io(&path, e))?;
     Ok(report)
+}
+
+/// The line after which `performance.md` holds sections written by hand (the step's cost,
+/// the default step, the rig cycle): a rerun of the study rewrites everything above it
+/// and keeps everything from it on.
+pub const KEPT_MARKER: &str =
+    "<!-- The sections below are not generated: `drillsim study work-precision` keeps them. -->";
+
+/// The marker and what follows it in the existing `path`, with one blank line before it
+/// (empty when the file or the marker is missing).
+fn kept_sections(path: &Path) -> String {
+    std::fs::read_to_string(path)
+        .ok()
+        .and_then(|old| old.find(KEPT_MARKER).map(|at| format!("\n{}", &old[at..])))
+        .unwrap_or_default()
 }
