@@ -120,7 +120,13 @@ pub fn write_f64(w: &mut impl Write, x: f64) -> std::io::Result<()> {
     if let Some(integer) = text.strip_suffix(b".0") {
         return w.write_all(integer);
     }
-    match text.iter().position(|&b| b == b'+') {
+    // Only a finite value of 1e16 or more has a positive exponent: no scan for the rest.
+    let plus = if x.abs() >= 1e16 && x.is_finite() {
+        text.iter().position(|&b| b == b'+')
+    } else {
+        None
+    };
+    match plus {
         Some(plus) => {
             w.write_all(&text[..plus])?;
             w.write_all(&text[plus + 1..])
