@@ -148,23 +148,23 @@ impl Slave {
         }
     }
 
-    /// Reads `vrs` and hands each value to `put(index, value)`. Every reference is
-    /// checked before any value is read; the outputs are borrowed once for the call (built
-    /// first if they are the preview's), never copied per value.
+    /// Reads `vrs` and hands each value to `put(index, value)`; an unknown reference or
+    /// one of another type stops it with an error (the values handed so far are then
+    /// undefined, as FMI has them). The outputs are borrowed once for the call, never
+    /// copied per value; before initialization ends they are the preview's, built first if
+    /// an output is asked for.
     pub fn get<T: Scalar>(&mut self, vrs: &[u32], mut put: impl FnMut(usize, T)) -> SlaveResult {
-        let mut any_output = false;
-        for &vr in vrs {
-            any_output |= is_output(lookup(vr, T::TYPE)?);
-        }
-        if any_output {
-            self.prepare_outputs()?;
+        if self.sim.is_none() {
+            let mut any_output = false;
+            for &vr in vrs {
+                any_output |= is_output(lookup(vr, T::TYPE)?);
+            }
+            if any_output {
+                self.prepare_outputs()?;
+            }
         }
         let slave = &*self;
-        let outputs = if any_output {
-            slave.current_outputs()
-        } else {
-            None
-        };
+        let outputs = slave.current_outputs();
         for (i, &vr) in vrs.iter().enumerate() {
             let v = lookup(vr, T::TYPE)?;
             put(i, T::read(slave, v, outputs));
@@ -336,7 +336,7 @@ mod tests {
     }
 
     /// A get of every Real output at once gives the outputs' own values, in the asked
-    /// order; one unknown reference among them fails the whole get before any value.
+    /// order; one unknown reference among them fails the get, after the values before it.
     #[test]
     fn get_reads_the_outputs_and_refuses_an_unknown_reference_first() {
         let mut slave = Slave::new();
@@ -363,6 +363,11 @@ mod tests {
         let mut written = 0;
         let r = slave.get::<f64>(&with_unknown, |_, _| written += 1);
         assert!(matches!(r, Err(SlaveError::UnknownReference(9_999))));
-        assert_eq!(written, 0);
+        assert_eq!(written, 3);
+        // Before initialization ends the outputs are the preview's, built on demand.
+        let mut fresh = Slave::new();
+        let mut rop = f64::NAN;
+        fresh.get::<f64>(&[201], |_, x| rop = x).unwrap();
+        assert!(rop > 0.0, "the stationary ROP of the preview: {rop}");
     }
 }
