@@ -273,3 +273,67 @@ fn whole_repetitions_cover_whole_layer_pairs() {
     let a = sim.params().bit.radius;
     assert!(w.per_layer[1].summary(a).avg_rop > w.per_layer[2].summary(a).avg_rop);
 }
+
+/// Every field of the laws, as bits (so that 0.0 and -0.0 differ).
+fn law_bits(r: &RockUnderBit) -> [u64; 7] {
+    [
+        r.epsilon_axial.to_bits(),
+        r.epsilon_torque.to_bits(),
+        r.sigma_axial.to_bits(),
+        r.mu_sigma_torque.to_bits(),
+        r.layer as u64,
+        r.boundary_radius.to_bits(),
+        r.period as u64,
+    ]
+}
+
+/// The hinted lookup (`under_bit`, O(1) while the tip stays in its layer) gives the same
+/// bits as the general sum with a binary search (`under_bit_uncached`) at random depths:
+/// walks of drilling-sized steps, back-and-forth jumps that leave the hint stale, and
+/// jumps anywhere; for thick and thin layers, repeated or not, every profile.
+#[test]
+fn the_hinted_layer_lookup_equals_the_uncached_one_bit_for_bit() {
+    let mut rng = 0x9E37_79B9_7F4A_7C15u64;
+    let mut unit = move || {
+        // xorshift64*
+        rng ^= rng >> 12;
+        rng ^= rng << 25;
+        rng ^= rng >> 27;
+        (rng.wrapping_mul(0x2545_F491_4F6C_DD1D) >> 11) as f64 / (1u64 << 53) as f64
+    };
+    let mut p = params(true);
+    let b = p.bit.height;
+    let thick = vec![(0.4, SOFT), (0.25, HARD), (1.3, SOFT), (0.6, HARD)];
+    let thin: Vec<(f64, Rock)> = (0..5)
+        .map(|k| (b / (3.0 + k as f64), if k % 2 == 0 { SOFT } else { HARD }))
+        .collect();
+    let mut checked = 0;
+    for (profile, table) in [(0, ""), (1, ""), (2, ""), (3, "[[0,0],[0.3,0.6],[1,1]]")] {
+        p.bit.profile = profile;
+        p.bit.profile_table = table.into();
+        for layers in [&thick, &thin] {
+            for repeat in [false, true] {
+                let f = formation(&mut p, 0.3, repeat, layers);
+                let mut tip = -0.5;
+                for _ in 0..20_000 {
+                    let u = unit();
+                    tip = if u < 0.9 {
+                        tip + 2e-4 * unit()
+                    } else if u < 0.97 {
+                        tip - 0.5 * unit()
+                    } else {
+                        -1.0 + 12.0 * unit()
+                    };
+                    let (hinted, reference) = (f.under_bit(tip), f.under_bit_uncached(tip));
+                    assert_eq!(
+                        law_bits(&hinted),
+                        law_bits(&reference),
+                        "profile {profile}, repeat {repeat}, tip {tip}: {hinted:?} vs {reference:?}"
+                    );
+                    checked += 1;
+                }
+            }
+        }
+    }
+    assert_eq!(checked, 4 * 2 * 2 * 20_000);
+}

@@ -6,6 +6,7 @@ pub mod bit_rock;
 pub mod formation;
 pub mod params;
 pub mod profile;
+pub mod rock;
 pub mod stationary;
 pub mod string;
 pub mod surface;

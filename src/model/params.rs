@@ -4,6 +4,8 @@
 //! Field names follow the FMI variable names of `docs/variables.md` (`string.M_a` is
 //! `params.string.m_a`); the one table in [`crate::variables`] maps each name to its field.
 
+use super::formation::{Formation, Rock};
+use super::profile::Profile;
 use crate::error::Error;
 use serde::{Deserialize, Serialize};
 
@@ -174,9 +176,29 @@ impl Params {
                 "must be below string.steel_density (the string would float)",
             ));
         }
-        super::profile::Profile::from_params(self.bit.profile, &self.bit.profile_table)?;
-        super::formation::Formation::from_params(self)?;
+        Profile::from_params(self.bit.profile, &self.bit.profile_table)?;
+        Formation::from_params(self)?;
         Ok(())
+    }
+}
+
+// Here and not in `formation`, so that the formation needs nothing of the parameters (the
+// parameters' checks need the formation's parser).
+impl Formation {
+    /// The formation of the parameters: homogeneous `rock.*` when `formation` is empty,
+    /// else the layered formation its JSON describes (under `rock.*`, for `bit.profile` and
+    /// `bit.height`). Errors name the layer and the field.
+    pub fn from_params(params: &Params) -> Result<Formation, Error> {
+        let above = Rock {
+            epsilon: params.rock.epsilon,
+            sigma: params.rock.sigma,
+            mu: params.rock.mu,
+        };
+        if params.formation.trim().is_empty() {
+            return Ok(Formation::Homogeneous(above));
+        }
+        let profile = Profile::from_params(params.bit.profile, &params.bit.profile_table)?;
+        Formation::parse(&params.formation, above, profile, params.bit.height)
     }
 }
 
