@@ -42,6 +42,8 @@ pub struct Layered {
     layers: Vec<(f64, Rock)>,
     /// Depth of each layer's top below `top`, and the period at the end.
     offsets: Vec<f64>,
+    /// The period, `offsets`' last entry (kept apart: the lookup reads it three times).
+    period: f64,
     above: Rock,
     profile: Profile,
     height: f64,
@@ -72,6 +74,7 @@ impl Layered {
             repeat,
             layers,
             offsets,
+            period: depth,
             above,
             profile,
             height,
@@ -94,18 +97,14 @@ impl Layered {
         self.repeat
     }
 
-    fn period(&self) -> f64 {
-        *self.offsets.last().expect("at least one layer")
-    }
-
     /// Segment `(top, bottom)` of layer `k` in repetition `p`.
     fn segment(&self, p: i64, k: usize) -> (f64, f64) {
-        let base = self.top + p as f64 * self.period();
+        let base = self.top + p as f64 * self.period;
         let bottom = if k + 1 < self.layers.len() {
             base + self.offsets[k + 1]
         } else if self.repeat {
             // The very expression of the next repetition's top, so that the two meet exactly.
-            self.top + (p + 1) as f64 * self.period()
+            self.top + (p + 1) as f64 * self.period
         } else {
             f64::INFINITY
         };
@@ -118,8 +117,8 @@ impl Layered {
     fn repetition(&self, x: f64) -> (i64, f64) {
         let y = x - self.top;
         if self.repeat {
-            let p = (y / self.period()).floor();
-            (p as i64, y - p * self.period())
+            let p = (y / self.period).floor();
+            (p as i64, y - p * self.period)
         } else {
             (0, y)
         }
