@@ -561,7 +561,8 @@ fmi3Status fmi3DeserializeFMUState(fmi3Instance instance,
 
 // Advances from `currentCommunicationPoint` (the FMU's time) by `communicationStepSize`.
 // With `earlyReturnAllowed`, returns at the end of the first internal step with a stick,
-// slip, lift-off, touch-down or layer entry: `*earlyReturn` true and
+// slip, lift-off, touch-down, depth-of-cut limit reached or left, or layer entry:
+// `*earlyReturn` true and
 // `*lastSuccessfulTime` the time reached (with `eventModeUsed`, `*eventHandlingNeeded`
 // is then true). The event's time located inside the internal step is logged in
 // `logEvents`.
@@ -1002,8 +1003,8 @@ fmi3Status fmi3SetBinary(fmi3Instance instance,
 
 /* From the variable table (src/variables): the model descriptions' GUID (FMI 2.0)
  * and instantiation token (FMI 3.0), and the value reference of every variable. */
-#define DRILLSIM_GUID "{df6c5b2f-ef81-1ffa-ac7d-c55f2374b9a5}"
-#define DRILLSIM_INSTANTIATION_TOKEN "{f482bbda-f3a6-e281-348e-08bc8c209176}"
+#define DRILLSIM_GUID "{03ae49e3-4f93-b0f5-1a55-ad9a4143b0f0}"
+#define DRILLSIM_INSTANTIATION_TOKEN "{f5d8bae1-f91b-48d0-608f-9f0bfe0b0e25}"
 #define DRILLSIM_VR_TIME 999u
 #define DRILLSIM_VR_HOOKLOAD 0u
 #define DRILLSIM_VR_TOPDRIVE_SPEED 1u

@@ -2,7 +2,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="DrillString"
-  guid="{df6c5b2f-ef81-1ffa-ac7d-c55f2374b9a5}"
+  guid="{03ae49e3-4f93-b0f5-1a55-ad9a4143b0f0}"
   description="Lumped axial-torsional drill-string dynamics: benchmark (BM) and downhole-regulator (DR) models"
   author="The drillsim authors"
   version="0.1.0"
@@ -90,7 +90,7 @@
     </SimpleType>
   </TypeDefinitions>
   <LogCategories>
-    <Category name="logEvents" description="Stick, slip, lift-off, touch-down and layer entry of the bit"/>
+    <Category name="logEvents" description="Stick, slip, lift-off, touch-down, depth-of-cut limit reached or left, and layer entry of the bit"/>
     <Category name="logStatusError" description="Rejected calls and failed steps (on unless switched off)"/>
     <Category name="logAll" description="Every FMI call"/>
   </LogCategories>

@@ -2,7 +2,7 @@
 <fmiModelDescription
   fmiVersion="3.0"
   modelName="DrillString"
-  instantiationToken="{f482bbda-f3a6-e281-348e-08bc8c209176}"
+  instantiationToken="{f5d8bae1-f91b-48d0-608f-9f0bfe0b0e25}"
   description="Lumped axial-torsional drill-string dynamics: benchmark (BM) and downhole-regulator (DR) models"
   author="The drillsim authors"
   version="0.1.0"
@@ -90,7 +90,7 @@
     </EnumerationType>
   </TypeDefinitions>
   <LogCategories>
-    <Category name="logEvents" description="Stick, slip, lift-off, touch-down and layer entry of the bit"/>
+    <Category name="logEvents" description="Stick, slip, lift-off, touch-down, depth-of-cut limit reached or left, and layer entry of the bit"/>
     <Category name="logStatusError" description="Rejected calls and failed steps (on unless switched off)"/>
     <Category name="logAll" description="Every FMI call"/>
   </LogCategories>

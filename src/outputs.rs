@@ -1,5 +1,6 @@
 //! What a simulation reports after each step (the FMI outputs of `docs/variables.md`), and the
-//! events (stick, slip, lift-off, touch-down, layer entry) that happened since last asked.
+//! events (stick, slip, lift-off, touch-down, depth-of-cut limit reached and left, layer
+//! entry) that happened since last asked.
 
 use serde::{Deserialize, Serialize};
 
@@ -110,6 +111,11 @@ pub enum EventKind {
     LiftOff,
     /// The bit came back onto the rock.
     TouchDown,
+    /// The depth of cut reached the limit `bit.doc_limit` (`bit.doc_limited` became true):
+    /// the bit body rides on the rock.
+    DocLimitReached,
+    /// The depth of cut left the limit (`bit.doc_limited` became false).
+    DocLimitLeft,
     /// The bit tip entered another layer.
     LayerEntry,
     /// The prox solver stopped at its sweep cap before its tolerance.
@@ -124,6 +130,8 @@ impl EventKind {
             EventKind::Slip => "slip",
             EventKind::LiftOff => "lift-off",
             EventKind::TouchDown => "touch-down",
+            EventKind::DocLimitReached => "depth-of-cut limit reached",
+            EventKind::DocLimitLeft => "depth-of-cut limit left",
             EventKind::LayerEntry => "layer entry",
             EventKind::SolverCap => "solver sweep cap reached",
         }

@@ -12,6 +12,7 @@ use drillsim::fmi::fmi3::*;
 use drillsim::fmi::fmi3::{self, xml as xml3};
 use drillsim::fmi::types::*;
 use drillsim::fmi::*;
+use drillsim::outputs::EventKind;
 use drillsim::variables::{outputs, VarType};
 use fmi_driver::{instantiate, Env};
 use std::cell::RefCell;
@@ -504,4 +505,115 @@ fn located_event_times_are_accurate() {
         (located - fine_end).abs() < SOLVER_STEP,
         "{located} vs fine {fine_end}"
     );
+}
+
+/// A layered formation whose top the bit reaches within a second of the hookload step.
+const LAYERS: &str = r#"{"top": 0.004, "repeat": true, "layers": [
+    {"thickness": 0.02, "epsilon": 200e6, "sigma": 200e6, "mu": 1.0},
+    {"thickness": 0.03, "epsilon": 150e6, "sigma": 150e6, "mu": 0.75}]}"#;
+
+/// The time located for the first event of `kind`, and the end of its internal step, in
+/// the layered run with internal step `step`, returning early at every event.
+fn first_located(step: f64, kind: EventKind) -> (f64, f64) {
+    let mut s = Slave::new();
+    s.set::<f64>(&[132], |_| step).unwrap();
+    s.set_strings(&[126], &[Some(LAYERS)]).unwrap();
+    s.enter_initialization().unwrap();
+    s.exit_initialization().unwrap();
+    s.set::<f64>(&[HOOKLOAD], |_| 300e3).unwrap();
+    let mut t = 0.0;
+    loop {
+        let r = s.step_until(t, 1.0, true).unwrap();
+        if let Some((k, at)) = r.located {
+            if k == kind {
+                return (at, r.time);
+            }
+        }
+        t = r.time;
+        assert!(t < 10.0, "no {kind:?}");
+    }
+}
+
+/// A layer entry is located by interpolating the bit tip's depth to the boundary's: the
+/// time lies within the internal step (or the half step before it, where the tip crossed
+/// before the step's midpoint did), closer to the entry located in a 100 times finer run
+/// than the end of the step where the coarse run saw it, and its error converges at first
+/// order, the order of the trajectory itself (measured: 3.1e-5 s at 1e-4 s, 2.7e-6 s at
+/// 1e-5 s, against 8.5e-5 s for the step's end): the location adds no error of its own.
+#[test]
+fn located_layer_entries_are_accurate() {
+    let (located, end) = first_located(SOLVER_STEP, EventKind::LayerEntry);
+    let (ten, _) = first_located(SOLVER_STEP / 10.0, EventKind::LayerEntry);
+    let (fine, _) = first_located(SOLVER_STEP / 100.0, EventKind::LayerEntry);
+    println!(
+        "first layer entry: located {located} s (step end {end} s), 10x finer {ten} s, 100x finer {fine} s"
+    );
+    assert!(
+        located <= end && located >= end - 1.5 * SOLVER_STEP * 1.000001,
+        "{located} {end}"
+    );
+    let error = (located - fine).abs();
+    assert!(
+        error < (end - fine).abs(),
+        "{located} vs {end}, fine {fine}"
+    );
+    assert!(error < 0.5 * SOLVER_STEP, "{located} vs fine {fine}");
+    let rate = error / (ten - fine).abs();
+    assert!(
+        rate > 5.0,
+        "error {error} s at h, {} s at h/10",
+        (ten - fine).abs()
+    );
+}
+
+/// Reaching and leaving the depth-of-cut limit are events: each stops an FMI 3.0 step that
+/// may return early, with `bit.doc_limited` then as the event says, and is named in the
+/// log with its time located between the midpoints where the limit flag changed.
+#[test]
+fn the_depth_of_cut_limit_returns_early_and_is_logged() {
+    const DOC_LIMITED: u32 = 226;
+    const FORMATION: u32 = 126;
+    let log = Log3::default();
+    unsafe {
+        let c = instantiate3(&log, false, true);
+        let layers = CString::new(LAYERS).unwrap();
+        assert_eq!(fmi3SetString(c, &FORMATION, 1, &layers.as_ptr(), 1), fmi3OK);
+        assert_eq!(fmi3EnterInitializationMode(c, 0, 0.0, 0.0, 0, 0.0), fmi3OK);
+        assert_eq!(fmi3ExitInitializationMode(c), fmi3OK);
+        assert_eq!(fmi3SetFloat64(c, &HOOKLOAD, 1, &300e3, 1), fmi3OK);
+        let cats = [c"logEvents".as_ptr()];
+        assert_eq!(fmi3SetDebugLogging(c, fmi3True, 1, cats.as_ptr()), fmi3OK);
+        let (mut reached, mut left) = (0, 0);
+        let mut t = 0.0;
+        while t < 4.0 && (reached < 3 || left < 3) {
+            let (mut e, mut term, mut early, mut last) = (0, 0, 0, 0.0);
+            log.0.borrow_mut().clear();
+            let st = fmi3DoStep(c, t, 4.0 - t, 1, &mut e, &mut term, &mut early, &mut last);
+            assert_eq!(st, fmi3OK);
+            t = last;
+            if early == 0 {
+                continue;
+            }
+            let messages = log.0.borrow();
+            let Some(m) = messages.iter().find(|m| m.2.contains("located at")) else {
+                panic!("an early return without its located event: {messages:?}");
+            };
+            let mut limited = 2;
+            assert_eq!(fmi3GetBoolean(c, &DOC_LIMITED, 1, &mut limited, 1), fmi3OK);
+            for (words, flag, count) in [
+                ("depth-of-cut limit reached located", 1, &mut reached),
+                ("depth-of-cut limit left located", 0, &mut left),
+            ] {
+                if m.2.contains(words) {
+                    assert_eq!(limited, flag, "{}", m.2);
+                    let at = m.2.rsplit("t = ").next().unwrap();
+                    let at: f64 = at.trim_end_matches(" s").parse().unwrap();
+                    assert!(at <= last && at >= last - 1.5 * SOLVER_STEP, "{}", m.2);
+                    *count += 1;
+                }
+            }
+        }
+        assert!(reached >= 3 && left >= 3, "{reached} reached, {left} left");
+        fmi3FreeInstance(c);
+    }
 }

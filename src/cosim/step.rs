@@ -3,14 +3,16 @@
 //! communication point. The events of the step go back to the caller.
 //!
 //! With early return (FMI 3.0 `earlyReturnAllowed`), the step stops at the end of the
-//! first internal step in which the bit sticks, slips, lifts off, touches down or enters
-//! a layer; the event is also located inside that internal step, by linear
-//! interpolation to the zero crossing of its indicator (the bit speed for stick and slip,
-//! the depth of cut for lift-off and touch-down; a layer entry is placed at the step's
-//! end). A depth-of-cut-limit event joins the list once that output exists.
+//! first internal step in which the bit sticks, slips, lifts off, touches down, reaches or
+//! leaves the depth-of-cut limit, or enters a layer; the event is also located inside that
+//! internal step, by linear interpolation to the zero crossing of its indicator: the bit
+//! speed for stick and slip, the depth of cut for lift-off and touch-down, the depth of cut
+//! less `bit.doc_limit` for the limit, the bit tip's depth less the depth of the layer
+//! boundary it crossed for a layer entry.
 
 use super::error::{bad, SlaveError, SlaveResult};
 use super::{Mode, Slave};
+use crate::model::Formation;
 use crate::outputs::{EventKind, EventLog, Outputs};
 
 /// What a communication step did.
@@ -18,7 +20,8 @@ use crate::outputs::{EventKind, EventLog, Outputs};
 pub struct Stepped<'a> {
     /// External time reached, s (before the requested end if the step returned early).
     pub time: f64,
-    /// The events of the step (stick, slip, lift-off, touch-down, layer entry, solver cap).
+    /// The events of the step (stick, slip, lift-off, touch-down, depth-of-cut limit
+    /// reached or left, layer entry, solver cap).
     pub events: &'a EventLog,
     /// The step returned early, at the event [`Stepped::located`].
     pub early_return: bool,
@@ -33,8 +36,9 @@ pub fn stops_early(kind: EventKind) -> bool {
         | EventKind::Slip
         | EventKind::LiftOff
         | EventKind::TouchDown
+        | EventKind::DocLimitReached
+        | EventKind::DocLimitLeft
         | EventKind::LayerEntry => true,
-        // Hook: the depth-of-cut-limit event stops a step too, once it exists.
         EventKind::SolverCap => false,
     }
 }
@@ -49,12 +53,40 @@ fn crossing(t0: f64, a: f64, t1: f64, b: f64) -> f64 {
     }
 }
 
+/// The time where the line through `(t0, a)` and `(t1, b)` crosses zero, clamped to
+/// `[lo, t1]` (`t1` if the line is flat): for an indicator that may have crossed before
+/// `t0`, as far back as `lo`.
+fn line_crossing(lo: f64, t0: f64, a: f64, t1: f64, b: f64) -> f64 {
+    let t = t0 + (t1 - t0) * a / (a - b);
+    if a != b && t.is_finite() {
+        t.clamp(lo, t1)
+    } else {
+        t1
+    }
+}
+
+/// What locating an event needs besides the outputs.
+struct Model<'a> {
+    formation: &'a Formation,
+    doc_limit: f64,
+    /// The internal step before `t0`, s (0 at the start).
+    previous_step: f64,
+}
+
 /// Locates event `kind` inside the internal step from `(t0, before)` to `(t1, after)`;
 /// `earlier` is the time and bit speed one internal step before `t0`, if known.
 ///
 /// A sticking bit's speed is set to exactly zero at the step's end, so the line through
 /// the step's ends would always place a stick there; the bit's deceleration before the
 /// step, extrapolated to zero speed, locates it inside the step instead.
+///
+/// The depth-of-cut limit and the layer are decided at each step's midpoint, so these
+/// events lie between the midpoint of the step before and this step's: the depth of cut
+/// (a midpoint value) is interpolated between the two midpoints; the tip's depth (an
+/// end-of-step value) between the step's ends, extrapolated back to the midpoint before
+/// where the tip crossed in the second half of the step before. The tip at the step's end
+/// lies in the layer entered (moving down it is past the midpoint, moving up short of
+/// it), whose boundary on the side it came from is the one crossed.
 fn locate(
     kind: EventKind,
     earlier: Option<(f64, f64)>,
@@ -62,6 +94,7 @@ fn locate(
     before: &Outputs,
     t1: f64,
     after: &Outputs,
+    model: &Model,
 ) -> f64 {
     match kind {
         EventKind::Stick => match earlier {
@@ -75,7 +108,22 @@ fn locate(
         EventKind::LiftOff | EventKind::TouchDown => {
             crossing(t0, before.depth_of_cut, t1, after.depth_of_cut)
         }
-        _ => t1,
+        EventKind::DocLimitReached | EventKind::DocLimitLeft => {
+            let (m0, m1) = (t0 - 0.5 * model.previous_step, 0.5 * (t0 + t1));
+            let (a, b) = (before.depth_of_cut, after.depth_of_cut);
+            line_crossing(m0, m0, a - model.doc_limit, m1, b - model.doc_limit)
+        }
+        EventKind::LayerEntry => {
+            let (d0, d1) = (before.bit_depth, after.bit_depth);
+            match model.formation.entered_through(d1, d1 > d0) {
+                Some(boundary) => {
+                    let lo = t0 - 0.5 * model.previous_step;
+                    line_crossing(lo, t0, d0 - boundary, t1, d1 - boundary)
+                }
+                None => t1,
+            }
+        }
+        EventKind::SolverCap => t1,
     }
 }
 
@@ -161,6 +209,7 @@ impl Slave {
                     Outputs::default()
                 },
             );
+            let previous_step = sim.state().last_step;
             let seen = sim.events().events().len();
             let r = if target - sim.time() <= step * (1.0 + 1e-9) {
                 sim.advance_to(target)
@@ -174,7 +223,12 @@ impl Slave {
                 let new = &sim.events().events()[seen..];
                 if let Some(e) = new.iter().find(|e| stops_early(e.kind)) {
                     let t1 = sim.time();
-                    let at = locate(e.kind, earlier, t0, &before, t1, sim.outputs());
+                    let model = Model {
+                        formation: sim.formation(),
+                        doc_limit: sim.params().bit.doc_limit,
+                        previous_step,
+                    };
+                    let at = locate(e.kind, earlier, t0, &before, t1, sim.outputs(), &model);
                     located = Some((e.kind, start + at));
                     break Ok(());
                 }

@@ -16,7 +16,8 @@ use std::io::Write;
 /// Log categories of the model descriptions.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Category {
-    /// Stick, slip, lift-off, touch-down, layer entry, solver cap.
+    /// Stick, slip, lift-off, touch-down, depth-of-cut limit reached or left, layer
+    /// entry, solver cap.
     Events = 0,
     /// Every rejected call and failed step.
     StatusError = 1,
@@ -38,7 +39,7 @@ impl Category {
     /// One line for `LogCategories`.
     pub fn description(self) -> &'static str {
         match self {
-            Category::Events => "Stick, slip, lift-off, touch-down and layer entry of the bit",
+            Category::Events => "Stick, slip, lift-off, touch-down, depth-of-cut limit reached or left, and layer entry of the bit",
             Category::StatusError => "Rejected calls and failed steps (on unless switched off)",
             Category::All => "Every FMI call",
         }

@@ -67,6 +67,15 @@ impl Formation {
         }
     }
 
+    /// The layer boundary (depth, m) through which a tip at `tip` entered its layer, moving
+    /// `down` or up; `None` for homogeneous rock or where the layer has no such boundary.
+    pub fn entered_through(&self, tip: f64, down: bool) -> Option<f64> {
+        match self {
+            Formation::Homogeneous(_) => None,
+            Formation::Layered(l) => l.entered_through(tip, down),
+        }
+    }
+
     /// [`Formation::under_bit`] by the general sum with a binary search, without the hint:
     /// the reference for tests. The same bits.
     pub fn under_bit_uncached(&self, tip: f64) -> RockUnderBit {

@@ -273,6 +273,10 @@ impl Simulation {
     pub fn model(&self) -> &StringModel {
         &self.derived.model
     }
+    /// The formation (for locating layer entries inside a step).
+    pub fn formation(&self) -> &Formation {
+        &self.derived.formation
+    }
     /// Simulated time, s.
     pub fn time(&self) -> f64 {
         self.state.time
@@ -689,6 +693,18 @@ impl Simulation {
                 EventKind::LiftOff
             } else {
                 EventKind::TouchDown
+            };
+            self.events.push(Event {
+                kind,
+                time: t_end,
+                layer: rock.layer,
+            });
+        }
+        if doc_limited != prev.doc_limited {
+            let kind = if doc_limited {
+                EventKind::DocLimitReached
+            } else {
+                EventKind::DocLimitLeft
             };
             self.events.push(Event {
                 kind,

@@ -6,7 +6,8 @@ use super::*;
 
 /// Advances from `currentCommunicationPoint` (the FMU's time) by `communicationStepSize`.
 /// With `earlyReturnAllowed`, returns at the end of the first internal step with a stick,
-/// slip, lift-off, touch-down or layer entry: `*earlyReturn` true and
+/// slip, lift-off, touch-down, depth-of-cut limit reached or left, or layer entry:
+/// `*earlyReturn` true and
 /// `*lastSuccessfulTime` the time reached (with `eventModeUsed`, `*eventHandlingNeeded`
 /// is then true). The event's time located inside the internal step is logged in
 /// `logEvents`.

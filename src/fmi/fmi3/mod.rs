@@ -7,7 +7,8 @@
 //!   Boolean and String; the independent variable `time` has value reference
 //!   [`TIME_VR`].
 //! - `hasEventMode` with `earlyReturnAllowed`: `fmi3DoStep` returns early at the end of
-//!   the first internal step with a stick, slip, lift-off, touch-down or layer entry,
+//!   the first internal step with a stick, slip, lift-off, touch-down, depth-of-cut
+//!   limit reached or left, or layer entry,
 //!   with `earlyReturn` and `lastSuccessfulTime` set (the event's time located inside the
 //!   internal step is logged in `logEvents`).
 //! - FMU states: get, set, serialize and deserialize, as in FMI 2.0.

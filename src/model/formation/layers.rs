@@ -202,6 +202,26 @@ impl Layered {
         }
     }
 
+    /// The boundary through which a tip at depth `tip` entered its layer: the layer's top
+    /// if it moved `down`, its bottom if it moved up (the formation's top for a tip that
+    /// left it upward); `None` where there is none (into the last layer from below without
+    /// `repeat`, into the rock above the top from above).
+    pub fn entered_through(&self, tip: f64, down: bool) -> Option<f64> {
+        if !tip.is_finite() {
+            return None;
+        }
+        if tip < self.top {
+            return (!down).then_some(self.top);
+        }
+        let (p, r) = self.repetition(tip);
+        let (top, bottom) = self.segment(p, self.search(r));
+        if down {
+            Some(top)
+        } else {
+            bottom.is_finite().then_some(bottom)
+        }
+    }
+
     /// The rock under the bit with its tip at `tip`, from the hint.
     #[inline]
     pub fn under_bit(&self, tip: f64) -> RockUnderBit {
