@@ -518,8 +518,9 @@ fmi3Status fmi3SetString(fmi3Instance instance,
 fmi3Status fmi3GetFMUState(fmi3Instance instance,
                            fmi3FMUState *FMUState);
 
-// Restores a state saved by `fmi3GetFMUState` or `fmi3DeserializeFMUState` (into step
-// mode, or event mode if the importer uses it and the state is running).
+// Restores a state saved by `fmi3GetFMUState` or `fmi3DeserializeFMUState`, into the
+// mode it was taken in: event mode for a state taken there (step mode for an instance
+// created without `eventModeUsed`, which may not enter event mode).
 //
 // # Safety
 // FMI calling rules.

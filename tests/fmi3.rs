@@ -617,3 +617,79 @@ fn the_depth_of_cut_limit_returns_early_and_is_logged() {
         fmi3FreeInstance(c);
     }
 }
+
+/// An FMU state holds everything needed to continue, the state machine's state included
+/// (FMI 3.0, 2.2.6.4, and the super state "FMU State Setable", where get and set are allowed
+/// in every state): a state taken in event mode restores into event mode, one taken in step
+/// mode into step mode, one taken in initialization mode into initialization mode, also
+/// through serialize and deserialize; in an instance without `eventModeUsed` an event-mode
+/// state lands in step mode.
+#[test]
+fn fmi3_states_restore_the_mode_they_were_taken_in() {
+    let log = Log3::default();
+    unsafe {
+        // Which of event, step and initialization mode the instance is in, by the calls
+        // each allows (a refused call changes nothing).
+        let mode = |c: fmi3Instance| {
+            let (mut a, mut b, mut d, mut f, mut g, mut next) = (0, 0, 0, 0, 0, 0.0);
+            if fmi3UpdateDiscreteStates(c, &mut a, &mut b, &mut d, &mut f, &mut g, &mut next)
+                == fmi3OK
+            {
+                return "event";
+            }
+            let (mut e, mut t, mut r, mut l) = (0, 0, 0, 0.0);
+            let now = {
+                let mut x = 0.0;
+                assert_eq!(fmi3GetFloat64(c, &fmi3::TIME_VR, 1, &mut x, 1), fmi3OK);
+                x
+            };
+            if fmi3DoStep(c, now, H, 1, &mut e, &mut t, &mut r, &mut l) == fmi3OK {
+                return "step";
+            }
+            if fmi3ExitInitializationMode(c) == fmi3OK {
+                return "initialization";
+            }
+            "other"
+        };
+        let state = |c: fmi3Instance| {
+            let mut s: fmi3FMUState = std::ptr::null_mut();
+            assert_eq!(fmi3GetFMUState(c, &mut s), fmi3OK);
+            s
+        };
+        let c = instantiate3(&log, true, true);
+        assert_eq!(fmi3EnterInitializationMode(c, 0, 0.0, 0.0, 0, 0.0), fmi3OK);
+        let in_init = state(c);
+        assert_eq!(fmi3ExitInitializationMode(c), fmi3OK);
+        let in_event = state(c);
+        assert_eq!(fmi3EnterStepMode(c), fmi3OK);
+        let in_step = state(c);
+
+        assert_eq!(fmi3SetFMUState(c, in_event), fmi3OK);
+        assert_eq!(mode(c), "event");
+        assert_eq!(fmi3SetFMUState(c, in_step), fmi3OK);
+        assert_eq!(mode(c), "step");
+        assert_eq!(fmi3SetFMUState(c, in_init), fmi3OK);
+        assert_eq!(mode(c), "initialization");
+
+        // Serialized, into a fresh instance with event mode, and into one without.
+        let mut size = 0;
+        assert_eq!(fmi3SerializedFMUStateSize(c, in_event, &mut size), fmi3OK);
+        let mut bytes = vec![0u8; size];
+        assert_eq!(
+            fmi3SerializeFMUState(c, in_event, bytes.as_mut_ptr(), size),
+            fmi3OK
+        );
+        for (event_mode_used, expected) in [(true, "event"), (false, "step")] {
+            let other = instantiate3(&log, event_mode_used, true);
+            let mut s: fmi3FMUState = std::ptr::null_mut();
+            assert_eq!(
+                fmi3DeserializeFMUState(other, bytes.as_ptr(), size, &mut s),
+                fmi3OK
+            );
+            assert_eq!(fmi3SetFMUState(other, s), fmi3OK);
+            assert_eq!(mode(other), expected, "eventModeUsed = {event_mode_used}");
+            fmi3FreeInstance(other);
+        }
+        fmi3FreeInstance(c);
+    }
+}

@@ -39,6 +39,8 @@ pub struct Snapshot {
     start_time: f64,
     stop_time: Option<f64>,
     sim: Option<Simulation>,
+    /// The taking adapter's own sub-mode, opaque to the slave (FMI 3.0: event mode).
+    adapter_mode: u8,
 }
 
 #[derive(Serialize)]
@@ -51,6 +53,7 @@ struct RecordRef<'a> {
     start_time: f64,
     stop_time: Option<f64>,
     sim: Option<&'a SimState>,
+    adapter_mode: u8,
 }
 
 #[derive(Deserialize)]
@@ -63,6 +66,9 @@ struct Record {
     start_time: f64,
     stop_time: Option<f64>,
     sim: Option<SimState>,
+    /// Absent in states saved before it existed: 0.
+    #[serde(default)]
+    adapter_mode: u8,
 }
 
 /// The checks a decoded state must pass: what a running slave always keeps true.
@@ -182,7 +188,18 @@ impl Snapshot {
             start_time: s.start_time,
             stop_time: s.stop_time,
             sim: s.sim.clone(),
+            adapter_mode: 0,
         }
+    }
+
+    /// The adapter's sub-mode saved with the snapshot (0 unless set).
+    pub fn adapter_mode(&self) -> u8 {
+        self.adapter_mode
+    }
+
+    /// Saves an adapter's sub-mode with the snapshot (FMI 3.0: 1 in event mode).
+    pub fn set_adapter_mode(&mut self, mode: u8) {
+        self.adapter_mode = mode;
     }
 
     /// Overwrites `self` with the slave's current state, reusing buffers.
@@ -193,6 +210,7 @@ impl Snapshot {
         self.start_time = s.start_time;
         self.stop_time = s.stop_time;
         copy_sim(&mut self.sim, &s.sim);
+        self.adapter_mode = 0;
     }
 
     /// Restores the slave to this state.
@@ -220,6 +238,7 @@ impl Snapshot {
             start_time: self.start_time,
             stop_time: self.stop_time,
             sim: self.sim.as_ref().map(|s| s.state()),
+            adapter_mode: self.adapter_mode,
         };
         let mut bytes = TAG.to_vec();
         ciborium::into_writer(&record, &mut bytes)
@@ -288,6 +307,7 @@ impl Snapshot {
             start_time: r.start_time,
             stop_time: r.stop_time,
             sim,
+            adapter_mode: r.adapter_mode,
         })
     }
 }

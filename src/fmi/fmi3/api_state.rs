@@ -1,11 +1,27 @@
 //! The exported FMI 3.0 FMU-state functions: get, set, free, serialize and deserialize.
 //! The states are the same snapshots as FMI 2.0's, sealed with FMI 3.0's
-//! instantiation token.
+//! instantiation token, and remember whether they were taken in event mode: an FMU state
+//! holds "all information required to continue the simulation" (FMI 3.0, 2.2.6.4), the
+//! state machine's state included, so a restore lands in the mode the state was taken in
+//! (Instantiated, Initialization, Event, Step Mode, Terminated or Error).
 
 #![allow(non_snake_case, unsafe_code)]
 
 use super::super::state::FmuState;
 use super::*;
+use crate::cosim::Mode;
+
+/// The snapshot's adapter mode of a state taken in event mode.
+const IN_EVENT_MODE: u8 = 1;
+
+/// The FMI 3.0 sub-mode of the slave's stepping mode, as saved in a snapshot.
+fn adapter_mode(inst: &Instance3) -> u8 {
+    if inst.in_event_mode {
+        IN_EVENT_MODE
+    } else {
+        0
+    }
+}
 
 /// Saves the instance's state into a new FMU state, or into `*FMUState` if it is one.
 ///
@@ -22,10 +38,14 @@ pub unsafe extern "C" fn fmi3GetFMUState(
             return inst.fail(format_args!("{F}: FMUState is NULL"));
         }
         let p = *FMUState as *mut FmuState;
+        let mode = adapter_mode(inst);
         if p.is_null() {
-            *FMUState = inst.states.register(FmuState::of(&inst.slave)) as fmi3FMUState;
+            let mut s = FmuState::of(&inst.slave);
+            s.set_adapter_mode(mode);
+            *FMUState = inst.states.register(s) as fmi3FMUState;
         } else if inst.states.contains(p) {
             (*p).update_from(&inst.slave);
+            (*p).set_adapter_mode(mode);
         } else {
             return inst.fail(format_args!(
                 "{F}: *FMUState is not an FMU state of this instance"
@@ -35,8 +55,9 @@ pub unsafe extern "C" fn fmi3GetFMUState(
     })
 }
 
-/// Restores a state saved by `fmi3GetFMUState` or `fmi3DeserializeFMUState` (into step
-/// mode, or event mode if the importer uses it and the state is running).
+/// Restores a state saved by `fmi3GetFMUState` or `fmi3DeserializeFMUState`, into the
+/// mode it was taken in: event mode for a state taken there (step mode for an instance
+/// created without `eventModeUsed`, which may not enter event mode).
 ///
 /// # Safety
 /// FMI calling rules.
@@ -52,7 +73,9 @@ pub unsafe extern "C" fn fmi3SetFMUState(
             return inst.fail(format_args!("{F}: not an FMU state of this instance"));
         }
         (*p).restore(&mut inst.slave);
-        inst.in_event_mode = false;
+        inst.in_event_mode = (*p).adapter_mode() == IN_EVENT_MODE
+            && inst.slave.mode() == Mode::Stepping
+            && inst.event_mode_used;
         Ok(())
     })
 }
@@ -154,6 +177,12 @@ pub unsafe extern "C" fn fmi3DeserializeFMUState(
         let bytes = slice(inst, F, "serializedState", serializedState, size)?;
         let r = FmuState::deserialize(bytes, xml::instantiation_token());
         let s = inst.check(F, r)?;
+        if s.adapter_mode() > IN_EVENT_MODE {
+            return inst.fail(format_args!(
+                "{F}: corrupt drillsim FMU state: unknown FMI 3.0 mode {}",
+                s.adapter_mode()
+            ));
+        }
         let old = *FMUState as *mut FmuState;
         if inst.states.contains(old) {
             *old = s;
