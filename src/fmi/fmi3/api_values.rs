@@ -38,50 +38,112 @@ fn check_enumerations(inst: &mut Instance3, func: &str, vrs: &[u32], want: bool)
     Ok(())
 }
 
-/// Shared body of the numeric gets: `read(table value) -> C value` for each reference.
+/// How one FMI 3.0 numeric type maps onto a table type `S`: the functions' names, whether
+/// it carries the Enumerations (`Some(true)`), the other integers (`Some(false)`) or
+/// neither, the conversions both ways (`None`: out of the table type's range) and, for
+/// Float64, the independent variable `time`.
+struct Typed<S, T> {
+    get: &'static str,
+    set: &'static str,
+    enums: Option<bool>,
+    to_c: fn(S) -> T,
+    from_c: fn(T) -> Option<S>,
+    time: Option<fn(f64) -> T>,
+}
+
+const FLOAT64: Typed<f64, fmi3Float64> = Typed {
+    get: "fmi3GetFloat64",
+    set: "fmi3SetFloat64",
+    enums: None,
+    to_c: |x| x,
+    from_c: Some,
+    time: Some(|t| t),
+};
+const INT32: Typed<i32, fmi3Int32> = Typed {
+    get: "fmi3GetInt32",
+    set: "fmi3SetInt32",
+    enums: Some(false),
+    to_c: |x| x,
+    from_c: Some,
+    time: None,
+};
+const INT64: Typed<i32, fmi3Int64> = Typed {
+    get: "fmi3GetInt64",
+    set: "fmi3SetInt64",
+    enums: Some(true),
+    to_c: i64::from,
+    from_c: |x| i32::try_from(x).ok(),
+    time: None,
+};
+const BOOLEAN: Typed<bool, fmi3Boolean> = Typed {
+    get: "fmi3GetBoolean",
+    set: "fmi3SetBoolean",
+    enums: None,
+    to_c: |x| x as u8,
+    from_c: |x| Some(x != 0),
+    time: None,
+};
+
+/// The body of every numeric get: checks, then the table's values converted (`time` one
+/// by one where it is asked for).
 unsafe fn get<S: Scalar, T>(
     c: fmi3Instance,
-    func: &'static str,
+    ty: &Typed<S, T>,
     vr: *const fmi3ValueReference,
     nvr: usize,
     value: *mut T,
     nvalues: usize,
-    enums: Option<bool>,
-    convert: fn(S) -> T,
 ) -> fmi3Status {
+    let func = ty.get;
     guard(c, func, mask3::GET, |inst| {
         scalars(inst, func, nvr, nvalues)?;
         let vrs = slice(inst, func, "valueReferences", vr, nvr)?;
         let out = slice_mut(inst, func, "values", value, nvr)?;
-        if let Some(want) = enums {
+        if let Some(want) = ty.enums {
             check_enumerations(inst, func, vrs, want)?;
         }
-        let r = inst.slave.get::<S>(vrs, |i, x| out[i] = convert(x));
-        inst.check(func, r)
+        match ty.time {
+            Some(time) if vrs.contains(&TIME_VR) => {
+                for (vr, o) in vrs.iter().zip(out.iter_mut()) {
+                    if *vr == TIME_VR {
+                        *o = time(inst.slave.time());
+                    } else {
+                        let r = inst
+                            .slave
+                            .get::<S>(std::slice::from_ref(vr), |_, x| *o = (ty.to_c)(x));
+                        inst.check(func, r)?;
+                    }
+                }
+                Ok(())
+            }
+            _ => {
+                let r = inst.slave.get::<S>(vrs, |i, x| out[i] = (ty.to_c)(x));
+                inst.check(func, r)
+            }
+        }
     })
 }
 
-/// Shared body of the numeric sets.
+/// The body of every numeric set: checks, conversions (all or nothing), then the table.
 unsafe fn set<S: Scalar, T: Copy>(
     c: fmi3Instance,
-    func: &'static str,
+    ty: &Typed<S, T>,
     vr: *const fmi3ValueReference,
     nvr: usize,
     value: *const T,
     nvalues: usize,
-    enums: Option<bool>,
-    convert: fn(T) -> Option<S>,
 ) -> fmi3Status {
+    let func = ty.set;
     guard(c, func, mask3::SET, |inst| {
         scalars(inst, func, nvr, nvalues)?;
         let vrs = slice(inst, func, "valueReferences", vr, nvr)?;
         let values = slice(inst, func, "values", value, nvr)?;
-        if let Some(want) = enums {
+        if let Some(want) = ty.enums {
             check_enumerations(inst, func, vrs, want)?;
         }
         let mut converted = Vec::with_capacity(values.len());
         for (&x, &r) in values.iter().zip(vrs) {
-            match convert(x) {
+            match (ty.from_c)(x) {
                 Some(y) => converted.push(y),
                 None => return inst.fail(format_args!("{func}: value for {r} out of range")),
             }
@@ -103,29 +165,14 @@ pub unsafe extern "C" fn fmi3GetFloat64(
     values: *mut fmi3Float64,
     nValues: usize,
 ) -> fmi3Status {
-    const F: &str = "fmi3GetFloat64";
-    guard(instance, F, mask3::GET, |inst| {
-        scalars(inst, F, nValueReferences, nValues)?;
-        let vrs = slice(
-            inst,
-            F,
-            "valueReferences",
-            valueReferences,
-            nValueReferences,
-        )?;
-        let out = slice_mut(inst, F, "values", values, nValueReferences)?;
-        for (vr, o) in vrs.iter().zip(out.iter_mut()) {
-            if *vr == TIME_VR {
-                *o = inst.slave.time();
-            } else {
-                let r = inst
-                    .slave
-                    .get::<f64>(std::slice::from_ref(vr), |_, x| *o = x);
-                inst.check(F, r)?;
-            }
-        }
-        Ok(())
-    })
+    get(
+        instance,
+        &FLOAT64,
+        valueReferences,
+        nValueReferences,
+        values,
+        nValues,
+    )
 }
 
 /// Reads Int32 variables.
@@ -140,16 +187,13 @@ pub unsafe extern "C" fn fmi3GetInt32(
     values: *mut fmi3Int32,
     nValues: usize,
 ) -> fmi3Status {
-    let (vr, n) = (valueReferences, nValueReferences);
-    get::<i32, _>(
+    get(
         instance,
-        "fmi3GetInt32",
-        vr,
-        n,
+        &INT32,
+        valueReferences,
+        nValueReferences,
         values,
         nValues,
-        Some(false),
-        |x| x,
     )
 }
 
@@ -165,16 +209,13 @@ pub unsafe extern "C" fn fmi3GetInt64(
     values: *mut fmi3Int64,
     nValues: usize,
 ) -> fmi3Status {
-    let (vr, n) = (valueReferences, nValueReferences);
-    get::<i32, _>(
+    get(
         instance,
-        "fmi3GetInt64",
-        vr,
-        n,
+        &INT64,
+        valueReferences,
+        nValueReferences,
         values,
         nValues,
-        Some(true),
-        i64::from,
     )
 }
 
@@ -190,16 +231,13 @@ pub unsafe extern "C" fn fmi3GetBoolean(
     values: *mut fmi3Boolean,
     nValues: usize,
 ) -> fmi3Status {
-    let (vr, n) = (valueReferences, nValueReferences);
-    get::<bool, _>(
+    get(
         instance,
-        "fmi3GetBoolean",
-        vr,
-        n,
+        &BOOLEAN,
+        valueReferences,
+        nValueReferences,
         values,
         nValues,
-        None,
-        |x| x as u8,
     )
 }
 
@@ -257,16 +295,13 @@ pub unsafe extern "C" fn fmi3SetFloat64(
     values: *const fmi3Float64,
     nValues: usize,
 ) -> fmi3Status {
-    let (vr, n) = (valueReferences, nValueReferences);
-    set::<f64, _>(
+    set(
         instance,
-        "fmi3SetFloat64",
-        vr,
-        n,
+        &FLOAT64,
+        valueReferences,
+        nValueReferences,
         values,
         nValues,
-        None,
-        Some,
     )
 }
 
@@ -282,16 +317,13 @@ pub unsafe extern "C" fn fmi3SetInt32(
     values: *const fmi3Int32,
     nValues: usize,
 ) -> fmi3Status {
-    let (vr, n) = (valueReferences, nValueReferences);
-    set::<i32, _>(
+    set(
         instance,
-        "fmi3SetInt32",
-        vr,
-        n,
+        &INT32,
+        valueReferences,
+        nValueReferences,
         values,
         nValues,
-        Some(false),
-        Some,
     )
 }
 
@@ -307,17 +339,13 @@ pub unsafe extern "C" fn fmi3SetInt64(
     values: *const fmi3Int64,
     nValues: usize,
 ) -> fmi3Status {
-    let (vr, n) = (valueReferences, nValueReferences);
-    let narrow = |x: i64| i32::try_from(x).ok();
-    set::<i32, _>(
+    set(
         instance,
-        "fmi3SetInt64",
-        vr,
-        n,
+        &INT64,
+        valueReferences,
+        nValueReferences,
         values,
         nValues,
-        Some(true),
-        narrow,
     )
 }
 
@@ -333,17 +361,13 @@ pub unsafe extern "C" fn fmi3SetBoolean(
     values: *const fmi3Boolean,
     nValues: usize,
 ) -> fmi3Status {
-    let (vr, n) = (valueReferences, nValueReferences);
-    let truth = |x: u8| Some(x != 0);
-    set::<bool, _>(
+    set(
         instance,
-        "fmi3SetBoolean",
-        vr,
-        n,
+        &BOOLEAN,
+        valueReferences,
+        nValueReferences,
         values,
         nValues,
-        None,
-        truth,
     )
 }
 

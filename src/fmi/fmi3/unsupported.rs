@@ -3,10 +3,22 @@
 //! why and returns fmi3Error, after the same instance and state checks as every other
 //! function (so that an importer can load every symbol of the standard).
 
-#![allow(non_snake_case, unsafe_code, clippy::too_many_arguments)]
+// The arguments are part of the C signature (and of the generated header), unused here.
+#![allow(
+    non_snake_case,
+    unsafe_code,
+    unused_variables,
+    clippy::too_many_arguments
+)]
 
 use super::types::*;
 use super::unsupported;
+
+/// Why they are refused (each shared by several functions).
+const NO_CLOCKS: &str = "this FMU has no clocks";
+const NO_DEPENDENCIES: &str = "providesPerElementDependencies is false";
+const NO_DERIVATIVES: &str =
+    "providesDirectionalDerivative and providesAdjointDerivatives are false";
 
 /// Not provided (this FMU has no clocks): fmi3Error.
 ///
@@ -19,8 +31,7 @@ pub unsafe extern "C" fn fmi3GetClock(
     nValueReferences: usize,
     values: *mut fmi3Clock,
 ) -> fmi3Status {
-    let _ = (valueReferences, nValueReferences, values);
-    unsupported(instance, "fmi3GetClock", "this FMU has no clocks")
+    unsupported(instance, "fmi3GetClock", NO_CLOCKS)
 }
 
 /// Not provided (this FMU has no clocks): fmi3Error.
@@ -34,8 +45,7 @@ pub unsafe extern "C" fn fmi3SetClock(
     nValueReferences: usize,
     values: *const fmi3Clock,
 ) -> fmi3Status {
-    let _ = (valueReferences, nValueReferences, values);
-    unsupported(instance, "fmi3SetClock", "this FMU has no clocks")
+    unsupported(instance, "fmi3SetClock", NO_CLOCKS)
 }
 
 /// Not provided (providesPerElementDependencies is false): fmi3Error.
@@ -48,11 +58,10 @@ pub unsafe extern "C" fn fmi3GetNumberOfVariableDependencies(
     valueReference: fmi3ValueReference,
     nDependencies: *mut usize,
 ) -> fmi3Status {
-    let _ = (valueReference, nDependencies);
     unsupported(
         instance,
         "fmi3GetNumberOfVariableDependencies",
-        "providesPerElementDependencies is false",
+        NO_DEPENDENCIES,
     )
 }
 
@@ -70,19 +79,7 @@ pub unsafe extern "C" fn fmi3GetVariableDependencies(
     dependencyKinds: *mut fmi3DependencyKind,
     nDependencies: usize,
 ) -> fmi3Status {
-    let _ = (
-        dependent,
-        elementIndicesOfDependent,
-        independents,
-        elementIndicesOfIndependents,
-        dependencyKinds,
-        nDependencies,
-    );
-    unsupported(
-        instance,
-        "fmi3GetVariableDependencies",
-        "providesPerElementDependencies is false",
-    )
+    unsupported(instance, "fmi3GetVariableDependencies", NO_DEPENDENCIES)
 }
 
 /// Not provided (providesDirectionalDerivative and providesAdjointDerivatives are false): fmi3Error.
@@ -101,21 +98,7 @@ pub unsafe extern "C" fn fmi3GetDirectionalDerivative(
     sensitivity: *mut fmi3Float64,
     nSensitivity: usize,
 ) -> fmi3Status {
-    let _ = (
-        unknowns,
-        nUnknowns,
-        knowns,
-        nKnowns,
-        seed,
-        nSeed,
-        sensitivity,
-        nSensitivity,
-    );
-    unsupported(
-        instance,
-        "fmi3GetDirectionalDerivative",
-        "providesDirectionalDerivative and providesAdjointDerivatives are false",
-    )
+    unsupported(instance, "fmi3GetDirectionalDerivative", NO_DERIVATIVES)
 }
 
 /// Not provided (providesDirectionalDerivative and providesAdjointDerivatives are false): fmi3Error.
@@ -134,21 +117,7 @@ pub unsafe extern "C" fn fmi3GetAdjointDerivative(
     sensitivity: *mut fmi3Float64,
     nSensitivity: usize,
 ) -> fmi3Status {
-    let _ = (
-        unknowns,
-        nUnknowns,
-        knowns,
-        nKnowns,
-        seed,
-        nSeed,
-        sensitivity,
-        nSensitivity,
-    );
-    unsupported(
-        instance,
-        "fmi3GetAdjointDerivative",
-        "providesDirectionalDerivative and providesAdjointDerivatives are false",
-    )
+    unsupported(instance, "fmi3GetAdjointDerivative", NO_DERIVATIVES)
 }
 
 /// Not provided (this FMU has no structural parameters): fmi3Error.
@@ -189,8 +158,7 @@ pub unsafe extern "C" fn fmi3GetIntervalDecimal(
     intervals: *mut fmi3Float64,
     qualifiers: *mut fmi3IntervalQualifier,
 ) -> fmi3Status {
-    let _ = (valueReferences, nValueReferences, intervals, qualifiers);
-    unsupported(instance, "fmi3GetIntervalDecimal", "this FMU has no clocks")
+    unsupported(instance, "fmi3GetIntervalDecimal", NO_CLOCKS)
 }
 
 /// Not provided (this FMU has no clocks): fmi3Error.
@@ -206,18 +174,7 @@ pub unsafe extern "C" fn fmi3GetIntervalFraction(
     resolutions: *mut fmi3UInt64,
     qualifiers: *mut fmi3IntervalQualifier,
 ) -> fmi3Status {
-    let _ = (
-        valueReferences,
-        nValueReferences,
-        counters,
-        resolutions,
-        qualifiers,
-    );
-    unsupported(
-        instance,
-        "fmi3GetIntervalFraction",
-        "this FMU has no clocks",
-    )
+    unsupported(instance, "fmi3GetIntervalFraction", NO_CLOCKS)
 }
 
 /// Not provided (this FMU has no clocks): fmi3Error.
@@ -231,8 +188,7 @@ pub unsafe extern "C" fn fmi3GetShiftDecimal(
     nValueReferences: usize,
     shifts: *mut fmi3Float64,
 ) -> fmi3Status {
-    let _ = (valueReferences, nValueReferences, shifts);
-    unsupported(instance, "fmi3GetShiftDecimal", "this FMU has no clocks")
+    unsupported(instance, "fmi3GetShiftDecimal", NO_CLOCKS)
 }
 
 /// Not provided (this FMU has no clocks): fmi3Error.
@@ -247,8 +203,7 @@ pub unsafe extern "C" fn fmi3GetShiftFraction(
     counters: *mut fmi3UInt64,
     resolutions: *mut fmi3UInt64,
 ) -> fmi3Status {
-    let _ = (valueReferences, nValueReferences, counters, resolutions);
-    unsupported(instance, "fmi3GetShiftFraction", "this FMU has no clocks")
+    unsupported(instance, "fmi3GetShiftFraction", NO_CLOCKS)
 }
 
 /// Not provided (this FMU has no clocks): fmi3Error.
@@ -262,8 +217,7 @@ pub unsafe extern "C" fn fmi3SetIntervalDecimal(
     nValueReferences: usize,
     intervals: *const fmi3Float64,
 ) -> fmi3Status {
-    let _ = (valueReferences, nValueReferences, intervals);
-    unsupported(instance, "fmi3SetIntervalDecimal", "this FMU has no clocks")
+    unsupported(instance, "fmi3SetIntervalDecimal", NO_CLOCKS)
 }
 
 /// Not provided (this FMU has no clocks): fmi3Error.
@@ -278,12 +232,7 @@ pub unsafe extern "C" fn fmi3SetIntervalFraction(
     counters: *const fmi3UInt64,
     resolutions: *const fmi3UInt64,
 ) -> fmi3Status {
-    let _ = (valueReferences, nValueReferences, counters, resolutions);
-    unsupported(
-        instance,
-        "fmi3SetIntervalFraction",
-        "this FMU has no clocks",
-    )
+    unsupported(instance, "fmi3SetIntervalFraction", NO_CLOCKS)
 }
 
 /// Not provided (this FMU has no clocks): fmi3Error.
@@ -297,8 +246,7 @@ pub unsafe extern "C" fn fmi3SetShiftDecimal(
     nValueReferences: usize,
     shifts: *const fmi3Float64,
 ) -> fmi3Status {
-    let _ = (valueReferences, nValueReferences, shifts);
-    unsupported(instance, "fmi3SetShiftDecimal", "this FMU has no clocks")
+    unsupported(instance, "fmi3SetShiftDecimal", NO_CLOCKS)
 }
 
 /// Not provided (this FMU has no clocks): fmi3Error.
@@ -313,8 +261,7 @@ pub unsafe extern "C" fn fmi3SetShiftFraction(
     counters: *const fmi3UInt64,
     resolutions: *const fmi3UInt64,
 ) -> fmi3Status {
-    let _ = (valueReferences, nValueReferences, counters, resolutions);
-    unsupported(instance, "fmi3SetShiftFraction", "this FMU has no clocks")
+    unsupported(instance, "fmi3SetShiftFraction", NO_CLOCKS)
 }
 
 /// Not provided (providesEvaluateDiscreteStates is false): fmi3Error.
@@ -343,7 +290,6 @@ pub unsafe extern "C" fn fmi3GetOutputDerivatives(
     values: *mut fmi3Float64,
     nValues: usize,
 ) -> fmi3Status {
-    let _ = (valueReferences, nValueReferences, orders, values, nValues);
     unsupported(
         instance,
         "fmi3GetOutputDerivatives",
@@ -361,10 +307,5 @@ pub unsafe extern "C" fn fmi3ActivateModelPartition(
     clockReference: fmi3ValueReference,
     activationTime: fmi3Float64,
 ) -> fmi3Status {
-    let _ = (clockReference, activationTime);
-    unsupported(
-        instance,
-        "fmi3ActivateModelPartition",
-        "this FMU has no clocks",
-    )
+    unsupported(instance, "fmi3ActivateModelPartition", NO_CLOCKS)
 }

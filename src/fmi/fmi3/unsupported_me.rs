@@ -1,7 +1,13 @@
 //! The FMI 3.0 Model Exchange functions (not provided): each logs why and returns
 //! fmi3Error, after the same instance and state checks as every other function.
 
-#![allow(non_snake_case, unsafe_code, clippy::too_many_arguments)]
+// The arguments are part of the C signature (and of the generated header), unused here.
+#![allow(
+    non_snake_case,
+    unsafe_code,
+    unused_variables,
+    clippy::too_many_arguments
+)]
 
 use super::types::*;
 use super::unsupported;
@@ -30,11 +36,6 @@ pub unsafe extern "C" fn fmi3CompletedIntegratorStep(
     enterEventMode: *mut fmi3Boolean,
     terminateSimulation: *mut fmi3Boolean,
 ) -> fmi3Status {
-    let _ = (
-        noSetFMUStatePriorToCurrentPoint,
-        enterEventMode,
-        terminateSimulation,
-    );
     unsupported(
         instance,
         "fmi3CompletedIntegratorStep",
@@ -48,7 +49,6 @@ pub unsafe extern "C" fn fmi3CompletedIntegratorStep(
 /// FMI calling rules.
 #[no_mangle]
 pub unsafe extern "C" fn fmi3SetTime(instance: fmi3Instance, time: fmi3Float64) -> fmi3Status {
-    let _ = (time,);
     unsupported(instance, "fmi3SetTime", "Model Exchange is not provided")
 }
 
@@ -62,7 +62,6 @@ pub unsafe extern "C" fn fmi3SetContinuousStates(
     continuousStates: *const fmi3Float64,
     nContinuousStates: usize,
 ) -> fmi3Status {
-    let _ = (continuousStates, nContinuousStates);
     unsupported(
         instance,
         "fmi3SetContinuousStates",
@@ -80,7 +79,6 @@ pub unsafe extern "C" fn fmi3GetContinuousStateDerivatives(
     derivatives: *mut fmi3Float64,
     nContinuousStates: usize,
 ) -> fmi3Status {
-    let _ = (derivatives, nContinuousStates);
     unsupported(
         instance,
         "fmi3GetContinuousStateDerivatives",
@@ -98,7 +96,6 @@ pub unsafe extern "C" fn fmi3GetEventIndicators(
     eventIndicators: *mut fmi3Float64,
     nEventIndicators: usize,
 ) -> fmi3Status {
-    let _ = (eventIndicators, nEventIndicators);
     unsupported(
         instance,
         "fmi3GetEventIndicators",
@@ -116,7 +113,6 @@ pub unsafe extern "C" fn fmi3GetContinuousStates(
     continuousStates: *mut fmi3Float64,
     nContinuousStates: usize,
 ) -> fmi3Status {
-    let _ = (continuousStates, nContinuousStates);
     unsupported(
         instance,
         "fmi3GetContinuousStates",
@@ -134,7 +130,6 @@ pub unsafe extern "C" fn fmi3GetNominalsOfContinuousStates(
     nominals: *mut fmi3Float64,
     nContinuousStates: usize,
 ) -> fmi3Status {
-    let _ = (nominals, nContinuousStates);
     unsupported(
         instance,
         "fmi3GetNominalsOfContinuousStates",
@@ -151,7 +146,6 @@ pub unsafe extern "C" fn fmi3GetNumberOfEventIndicators(
     instance: fmi3Instance,
     nEventIndicators: *mut usize,
 ) -> fmi3Status {
-    let _ = (nEventIndicators,);
     unsupported(
         instance,
         "fmi3GetNumberOfEventIndicators",
@@ -168,7 +162,6 @@ pub unsafe extern "C" fn fmi3GetNumberOfContinuousStates(
     instance: fmi3Instance,
     nContinuousStates: *mut usize,
 ) -> fmi3Status {
-    let _ = (nContinuousStates,);
     unsupported(
         instance,
         "fmi3GetNumberOfContinuousStates",

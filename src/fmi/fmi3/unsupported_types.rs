@@ -2,10 +2,19 @@
 //! the 8-, 16- and unsigned integers, Binary): each logs why and returns fmi3Error, after
 //! the same instance and state checks as every other function.
 
-#![allow(non_snake_case, unsafe_code, clippy::too_many_arguments)]
+// The arguments are part of the C signature (and of the generated header), unused here.
+#![allow(
+    non_snake_case,
+    unsafe_code,
+    unused_variables,
+    clippy::too_many_arguments
+)]
 
 use super::types::*;
 use super::unsupported;
+
+/// Why each of these is refused.
+const NO_VARIABLES: &str = "this FMU has no variables of this type";
 
 /// Not provided (this FMU has no variables of this type): fmi3Error.
 ///
@@ -19,12 +28,7 @@ pub unsafe extern "C" fn fmi3GetFloat32(
     values: *mut fmi3Float32,
     nValues: usize,
 ) -> fmi3Status {
-    let _ = (valueReferences, nValueReferences, values, nValues);
-    unsupported(
-        instance,
-        "fmi3GetFloat32",
-        "this FMU has no variables of this type",
-    )
+    unsupported(instance, "fmi3GetFloat32", NO_VARIABLES)
 }
 
 /// Not provided (this FMU has no variables of this type): fmi3Error.
@@ -39,12 +43,7 @@ pub unsafe extern "C" fn fmi3GetInt8(
     values: *mut fmi3Int8,
     nValues: usize,
 ) -> fmi3Status {
-    let _ = (valueReferences, nValueReferences, values, nValues);
-    unsupported(
-        instance,
-        "fmi3GetInt8",
-        "this FMU has no variables of this type",
-    )
+    unsupported(instance, "fmi3GetInt8", NO_VARIABLES)
 }
 
 /// Not provided (this FMU has no variables of this type): fmi3Error.
@@ -59,12 +58,7 @@ pub unsafe extern "C" fn fmi3GetUInt8(
     values: *mut fmi3UInt8,
     nValues: usize,
 ) -> fmi3Status {
-    let _ = (valueReferences, nValueReferences, values, nValues);
-    unsupported(
-        instance,
-        "fmi3GetUInt8",
-        "this FMU has no variables of this type",
-    )
+    unsupported(instance, "fmi3GetUInt8", NO_VARIABLES)
 }
 
 /// Not provided (this FMU has no variables of this type): fmi3Error.
@@ -79,12 +73,7 @@ pub unsafe extern "C" fn fmi3GetInt16(
     values: *mut fmi3Int16,
     nValues: usize,
 ) -> fmi3Status {
-    let _ = (valueReferences, nValueReferences, values, nValues);
-    unsupported(
-        instance,
-        "fmi3GetInt16",
-        "this FMU has no variables of this type",
-    )
+    unsupported(instance, "fmi3GetInt16", NO_VARIABLES)
 }
 
 /// Not provided (this FMU has no variables of this type): fmi3Error.
@@ -99,12 +88,7 @@ pub unsafe extern "C" fn fmi3GetUInt16(
     values: *mut fmi3UInt16,
     nValues: usize,
 ) -> fmi3Status {
-    let _ = (valueReferences, nValueReferences, values, nValues);
-    unsupported(
-        instance,
-        "fmi3GetUInt16",
-        "this FMU has no variables of this type",
-    )
+    unsupported(instance, "fmi3GetUInt16", NO_VARIABLES)
 }
 
 /// Not provided (this FMU has no variables of this type): fmi3Error.
@@ -119,12 +103,7 @@ pub unsafe extern "C" fn fmi3GetUInt32(
     values: *mut fmi3UInt32,
     nValues: usize,
 ) -> fmi3Status {
-    let _ = (valueReferences, nValueReferences, values, nValues);
-    unsupported(
-        instance,
-        "fmi3GetUInt32",
-        "this FMU has no variables of this type",
-    )
+    unsupported(instance, "fmi3GetUInt32", NO_VARIABLES)
 }
 
 /// Not provided (this FMU has no variables of this type): fmi3Error.
@@ -139,12 +118,7 @@ pub unsafe extern "C" fn fmi3GetUInt64(
     values: *mut fmi3UInt64,
     nValues: usize,
 ) -> fmi3Status {
-    let _ = (valueReferences, nValueReferences, values, nValues);
-    unsupported(
-        instance,
-        "fmi3GetUInt64",
-        "this FMU has no variables of this type",
-    )
+    unsupported(instance, "fmi3GetUInt64", NO_VARIABLES)
 }
 
 /// Not provided (this FMU has no variables of this type): fmi3Error.
@@ -160,18 +134,7 @@ pub unsafe extern "C" fn fmi3GetBinary(
     values: *mut fmi3Binary,
     nValues: usize,
 ) -> fmi3Status {
-    let _ = (
-        valueReferences,
-        nValueReferences,
-        valueSizes,
-        values,
-        nValues,
-    );
-    unsupported(
-        instance,
-        "fmi3GetBinary",
-        "this FMU has no variables of this type",
-    )
+    unsupported(instance, "fmi3GetBinary", NO_VARIABLES)
 }
 
 /// Not provided (this FMU has no variables of this type): fmi3Error.
@@ -186,12 +149,7 @@ pub unsafe extern "C" fn fmi3SetFloat32(
     values: *const fmi3Float32,
     nValues: usize,
 ) -> fmi3Status {
-    let _ = (valueReferences, nValueReferences, values, nValues);
-    unsupported(
-        instance,
-        "fmi3SetFloat32",
-        "this FMU has no variables of this type",
-    )
+    unsupported(instance, "fmi3SetFloat32", NO_VARIABLES)
 }
 
 /// Not provided (this FMU has no variables of this type): fmi3Error.
@@ -206,12 +164,7 @@ pub unsafe extern "C" fn fmi3SetInt8(
     values: *const fmi3Int8,
     nValues: usize,
 ) -> fmi3Status {
-    let _ = (valueReferences, nValueReferences, values, nValues);
-    unsupported(
-        instance,
-        "fmi3SetInt8",
-        "this FMU has no variables of this type",
-    )
+    unsupported(instance, "fmi3SetInt8", NO_VARIABLES)
 }
 
 /// Not provided (this FMU has no variables of this type): fmi3Error.
@@ -226,12 +179,7 @@ pub unsafe extern "C" fn fmi3SetUInt8(
     values: *const fmi3UInt8,
     nValues: usize,
 ) -> fmi3Status {
-    let _ = (valueReferences, nValueReferences, values, nValues);
-    unsupported(
-        instance,
-        "fmi3SetUInt8",
-        "this FMU has no variables of this type",
-    )
+    unsupported(instance, "fmi3SetUInt8", NO_VARIABLES)
 }
 
 /// Not provided (this FMU has no variables of this type): fmi3Error.
@@ -246,12 +194,7 @@ pub unsafe extern "C" fn fmi3SetInt16(
     values: *const fmi3Int16,
     nValues: usize,
 ) -> fmi3Status {
-    let _ = (valueReferences, nValueReferences, values, nValues);
-    unsupported(
-        instance,
-        "fmi3SetInt16",
-        "this FMU has no variables of this type",
-    )
+    unsupported(instance, "fmi3SetInt16", NO_VARIABLES)
 }
 
 /// Not provided (this FMU has no variables of this type): fmi3Error.
@@ -266,12 +209,7 @@ pub unsafe extern "C" fn fmi3SetUInt16(
     values: *const fmi3UInt16,
     nValues: usize,
 ) -> fmi3Status {
-    let _ = (valueReferences, nValueReferences, values, nValues);
-    unsupported(
-        instance,
-        "fmi3SetUInt16",
-        "this FMU has no variables of this type",
-    )
+    unsupported(instance, "fmi3SetUInt16", NO_VARIABLES)
 }
 
 /// Not provided (this FMU has no variables of this type): fmi3Error.
@@ -286,12 +224,7 @@ pub unsafe extern "C" fn fmi3SetUInt32(
     values: *const fmi3UInt32,
     nValues: usize,
 ) -> fmi3Status {
-    let _ = (valueReferences, nValueReferences, values, nValues);
-    unsupported(
-        instance,
-        "fmi3SetUInt32",
-        "this FMU has no variables of this type",
-    )
+    unsupported(instance, "fmi3SetUInt32", NO_VARIABLES)
 }
 
 /// Not provided (this FMU has no variables of this type): fmi3Error.
@@ -306,12 +239,7 @@ pub unsafe extern "C" fn fmi3SetUInt64(
     values: *const fmi3UInt64,
     nValues: usize,
 ) -> fmi3Status {
-    let _ = (valueReferences, nValueReferences, values, nValues);
-    unsupported(
-        instance,
-        "fmi3SetUInt64",
-        "this FMU has no variables of this type",
-    )
+    unsupported(instance, "fmi3SetUInt64", NO_VARIABLES)
 }
 
 /// Not provided (this FMU has no variables of this type): fmi3Error.
@@ -327,16 +255,5 @@ pub unsafe extern "C" fn fmi3SetBinary(
     values: *const fmi3Binary,
     nValues: usize,
 ) -> fmi3Status {
-    let _ = (
-        valueReferences,
-        nValueReferences,
-        valueSizes,
-        values,
-        nValues,
-    );
-    unsupported(
-        instance,
-        "fmi3SetBinary",
-        "this FMU has no variables of this type",
-    )
+    unsupported(instance, "fmi3SetBinary", NO_VARIABLES)
 }
