@@ -215,6 +215,18 @@ fn early_returns_match_the_fmi2_events_to_one_internal_step() {
     }
 }
 
+/// The serialized bytes of FMU state `s` of instance `c`.
+unsafe fn serialize3(c: fmi3Instance, s: fmi3FMUState) -> Vec<u8> {
+    let mut size = 0;
+    assert_eq!(fmi3SerializedFMUStateSize(c, s, &mut size), fmi3OK);
+    let mut bytes = vec![0u8; size];
+    assert_eq!(
+        fmi3SerializeFMUState(c, s, bytes.as_mut_ptr(), size),
+        fmi3OK
+    );
+    bytes
+}
+
 #[test]
 fn fmi3_states_roll_back_and_serialize() {
     let log = Log3::default();
@@ -248,13 +260,8 @@ fn fmi3_states_roll_back_and_serialize() {
         );
         assert_eq!(first, again);
         // Serialize, deserialize into a fresh instance, redo: bit-identical.
-        let mut size = 0;
-        assert_eq!(fmi3SerializedFMUStateSize(c, s, &mut size), fmi3OK);
-        let mut bytes = vec![0u8; size];
-        assert_eq!(
-            fmi3SerializeFMUState(c, s, bytes.as_mut_ptr(), size),
-            fmi3OK
-        );
+        let mut bytes = serialize3(c, s);
+        let size = bytes.len();
         let other = instantiate3(&log, false, false);
         let mut s2: fmi3FMUState = std::ptr::null_mut();
         assert_eq!(
@@ -672,13 +679,8 @@ fn fmi3_states_restore_the_mode_they_were_taken_in() {
         assert_eq!(mode(c), "initialization");
 
         // Serialized, into a fresh instance with event mode, and into one without.
-        let mut size = 0;
-        assert_eq!(fmi3SerializedFMUStateSize(c, in_event, &mut size), fmi3OK);
-        let mut bytes = vec![0u8; size];
-        assert_eq!(
-            fmi3SerializeFMUState(c, in_event, bytes.as_mut_ptr(), size),
-            fmi3OK
-        );
+        let bytes = serialize3(c, in_event);
+        let size = bytes.len();
         for (event_mode_used, expected) in [(true, "event"), (false, "step")] {
             let other = instantiate3(&log, event_mode_used, true);
             let mut s: fmi3FMUState = std::ptr::null_mut();

@@ -48,13 +48,7 @@ fn valid_state() -> Vec<u8> {
 /// # Safety
 /// `c` is a live instance.
 unsafe fn serialized_and_freed(c: fmi2Component) -> Vec<u8> {
-    let mut s: fmi2FMUstate = std::ptr::null_mut();
-    assert_eq!(fmi2GetFMUstate(c, &mut s), fmi2OK);
-    let mut n = 0;
-    assert_eq!(fmi2SerializedFMUstateSize(c, s, &mut n), fmi2OK);
-    let mut bytes = vec![0u8; n];
-    let p = bytes.as_mut_ptr() as *mut fmi2Byte;
-    assert_eq!(fmi2SerializeFMUstate(c, s, p, n), fmi2OK);
+    let bytes = fmi_driver::serialized(c);
     fmi2FreeInstance(c);
     bytes
 }

@@ -2,6 +2,8 @@
 //! "Findings"), each asserting the correct behaviour; all are fixed. A would-be hang runs
 //! in a thread and fails after a timeout instead of hanging.
 
+mod fmi_driver;
+
 use drillsim::fmi::types::*;
 use drillsim::fmi::*;
 use drillsim::scenario::Scenario;
@@ -45,7 +47,7 @@ fn a_formation_top_far_above_the_bit_does_not_hang() {
 fn a_serialized_state_with_nan_is_refused() {
     let bytes = serialized_state_with_time(f64::NAN);
     unsafe {
-        let c = instantiate();
+        let c = fmi_driver::instantiate(c"bug", None);
         let mut s: fmi2FMUstate = std::ptr::null_mut();
         let st = fmi2DeSerializeFMUstate(c, bytes.as_ptr() as *const fmi2Byte, bytes.len(), &mut s);
         if st == fmi2OK {
@@ -68,7 +70,7 @@ fn a_serialized_state_with_nan_is_refused() {
 fn a_step_at_a_huge_time_does_not_hang() {
     let bytes = serialized_state_with_time(1e17);
     within(5, move || unsafe {
-        let c = instantiate();
+        let c = fmi_driver::instantiate(c"bug", None);
         let mut s: fmi2FMUstate = std::ptr::null_mut();
         let st = fmi2DeSerializeFMUstate(c, bytes.as_ptr() as *const fmi2Byte, bytes.len(), &mut s);
         if st == fmi2OK {
@@ -128,47 +130,13 @@ fn every_output_is_finite_or_initialization_fails() {
     }
 }
 
-fn instantiate() -> fmi2Component {
-    let cb = fmi2CallbackFunctions {
-        logger: None,
-        allocateMemory: None,
-        freeMemory: None,
-        stepFinished: None,
-        componentEnvironment: std::ptr::null_mut(),
-    };
-    let guid = std::ffi::CString::new(xml::guid()).unwrap();
-    let c = unsafe {
-        fmi2Instantiate(
-            c"bug".as_ptr(),
-            fmi2CoSimulation,
-            guid.as_ptr(),
-            std::ptr::null(),
-            &cb,
-            fmi2False,
-            fmi2False,
-        )
-    };
-    assert!(!c.is_null());
-    c
-}
-
 /// A valid serialized FMU state (after 0.1 s) with its simulation time replaced.
 fn serialized_state_with_time(time: f64) -> Vec<u8> {
     use ciborium::Value;
     unsafe {
-        let c = instantiate();
-        assert_eq!(fmi2EnterInitializationMode(c), fmi2OK);
-        assert_eq!(fmi2ExitInitializationMode(c), fmi2OK);
+        let c = fmi_driver::initialized(c"bug", 0.0).unwrap();
         assert_eq!(fmi2DoStep(c, 0.0, 0.1, fmi2True), fmi2OK);
-        let mut s: fmi2FMUstate = std::ptr::null_mut();
-        assert_eq!(fmi2GetFMUstate(c, &mut s), fmi2OK);
-        let mut n = 0;
-        assert_eq!(fmi2SerializedFMUstateSize(c, s, &mut n), fmi2OK);
-        let mut bytes = vec![0u8; n];
-        assert_eq!(
-            fmi2SerializeFMUstate(c, s, bytes.as_mut_ptr() as *mut fmi2Byte, n),
-            fmi2OK
-        );
+        let bytes = fmi_driver::serialized(c);
         fmi2FreeInstance(c);
         let tag = drillsim::fmi::state::TAG.len();
         let mut v: Value = ciborium::from_reader(&bytes[tag..]).unwrap();

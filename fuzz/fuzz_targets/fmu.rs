@@ -1,9 +1,9 @@
-//! What the FMI fuzz targets share: an instance through the C API without a logger, the
-//! fuzzer's bytes read as numbers, and an output read by its FMI name.
-#![allow(dead_code)] // each target uses a part of it
+//! What the FMI fuzz targets share: the fuzzer's bytes read as numbers, and (from the
+//! tests' `tests/fmi_driver`) an instance through the C API without a logger, an output
+//! read by its FMI name, a serialized state.
+#![allow(dead_code, unused_imports)] // each target uses a part of it
 
 use drillsim::fmi::types::*;
-use drillsim::fmi::*;
 
 /// Reads the fuzzer's bytes as numbers; zeros once they run out.
 pub struct Bytes<'a>(pub &'a [u8]);
@@ -30,51 +30,17 @@ impl Bytes<'_> {
     }
 }
 
+/// The instance, initialization, output and state helpers the tests use.
+#[path = "../../tests/fmi_driver/mod.rs"]
+mod fmi_driver;
+pub use fmi_driver::{real, serialized};
+
 /// A fresh instance (no logger), or a panic.
 pub fn instantiate() -> fmi2Component {
-    let cb = fmi2CallbackFunctions {
-        logger: None,
-        allocateMemory: None,
-        freeMemory: None,
-        stepFinished: None,
-        componentEnvironment: std::ptr::null_mut(),
-    };
-    let guid = std::ffi::CString::new(xml::guid()).unwrap();
-    let c = unsafe {
-        fmi2Instantiate(
-            c"fuzz".as_ptr(),
-            fmi2CoSimulation,
-            guid.as_ptr(),
-            std::ptr::null(),
-            &cb,
-            fmi2False,
-            fmi2False,
-        )
-    };
-    assert!(!c.is_null());
-    c
+    fmi_driver::instantiate(c"fuzz", None)
 }
 
 /// An instance set up at `start` and initialized, or None if either call was refused.
 pub fn initialized(start: f64) -> Option<fmi2Component> {
-    let c = instantiate();
-    unsafe {
-        let ok = fmi2SetupExperiment(c, fmi2False, 0.0, start, fmi2False, 0.0) == fmi2OK
-            && fmi2EnterInitializationMode(c) == fmi2OK
-            && fmi2ExitInitializationMode(c) == fmi2OK;
-        if ok {
-            Some(c)
-        } else {
-            fmi2FreeInstance(c);
-            None
-        }
-    }
-}
-
-/// The Real output `name`.
-pub fn real(c: fmi2Component, name: &str) -> f64 {
-    let vr = drillsim::variables::by_name(name).expect("a variable").vr;
-    let mut x = f64::NAN;
-    assert_eq!(unsafe { fmi2GetReal(c, &vr, 1, &mut x) }, fmi2OK);
-    x
+    fmi_driver::initialized(c"fuzz", start)
 }

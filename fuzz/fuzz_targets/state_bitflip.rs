@@ -18,12 +18,7 @@ fn valid() -> &'static (Vec<u8>, f64) {
     STATE.get_or_init(|| unsafe {
         let c = fmu::initialized(0.0).unwrap();
         assert_eq!(fmi2DoStep(c, 0.0, 0.1, fmi2True), fmi2OK);
-        let mut s: fmi2FMUstate = std::ptr::null_mut();
-        assert_eq!(fmi2GetFMUstate(c, &mut s), fmi2OK);
-        let mut n = 0;
-        assert_eq!(fmi2SerializedFMUstateSize(c, s, &mut n), fmi2OK);
-        let mut bytes = vec![0u8; n];
-        assert_eq!(fmi2SerializeFMUstate(c, s, bytes.as_mut_ptr() as *mut fmi2Byte, n), fmi2OK);
+        let bytes = fmu::serialized(c);
         let depth = fmu::real(c, "bit.depth");
         fmi2FreeInstance(c);
         (bytes, depth)

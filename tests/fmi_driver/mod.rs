@@ -255,6 +255,48 @@ pub fn instantiate_logging(name: &CStr, env: Option<&Env>, logging_on: bool) -> 
     c
 }
 
+/// An instance (no logger) set up at `start` and initialized, or None if either call was refused.
+pub fn initialized(name: &CStr, start: f64) -> Option<fmi2Component> {
+    let c = instantiate(name, None);
+    // SAFETY: a live instance.
+    unsafe {
+        let ok = fmi2SetupExperiment(c, fmi2False, 0.0, start, fmi2False, 0.0) == fmi2OK
+            && fmi2EnterInitializationMode(c) == fmi2OK
+            && fmi2ExitInitializationMode(c) == fmi2OK;
+        if ok {
+            Some(c)
+        } else {
+            fmi2FreeInstance(c);
+            None
+        }
+    }
+}
+
+/// The Real output `name`.
+pub fn real(c: fmi2Component, name: &str) -> f64 {
+    let vr = drillsim::variables::by_name(name).expect("a variable").vr;
+    let mut x = f64::NAN;
+    // SAFETY: a live instance, one value reference, one value.
+    assert_eq!(unsafe { fmi2GetReal(c, &vr, 1, &mut x) }, fmi2OK);
+    x
+}
+
+/// The instance's current state, serialized (the state itself is freed).
+pub fn serialized(c: fmi2Component) -> Vec<u8> {
+    // SAFETY: a live instance; the buffer holds the size asked for.
+    unsafe {
+        let mut s: fmi2FMUstate = std::ptr::null_mut();
+        assert_eq!(fmi2GetFMUstate(c, &mut s), fmi2OK);
+        let mut n = 0;
+        assert_eq!(fmi2SerializedFMUstateSize(c, s, &mut n), fmi2OK);
+        let mut bytes = vec![0u8; n];
+        let out = bytes.as_mut_ptr() as *mut fmi2Byte;
+        assert_eq!(fmi2SerializeFMUstate(c, s, out, n), fmi2OK);
+        assert_eq!(fmi2FreeFMUstate(c, &mut s), fmi2OK);
+        bytes
+    }
+}
+
 /// The driver's view of the state machine: the crate's states, or not known until probed.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 enum Model {
