@@ -186,6 +186,21 @@ impl EventLog {
         }
     }
 
+    /// Records `on` or `off` at `time` where a flag changed from `before` to `now`.
+    #[inline]
+    pub fn push_change(
+        &mut self,
+        (before, now): (bool, bool),
+        (on, off): (EventKind, EventKind),
+        time: f64,
+        layer: i32,
+    ) {
+        if now != before {
+            let kind = if now { on } else { off };
+            self.push(Event { kind, time, layer });
+        }
+    }
+
     /// The recorded events.
     pub fn events(&self) -> &[Event] {
         &self.events[..self.len]

@@ -700,18 +700,10 @@ impl Simulation {
                 layer: rock.layer,
             });
         }
-        if doc_limited != prev.doc_limited {
-            let kind = if doc_limited {
-                EventKind::DocLimitReached
-            } else {
-                EventKind::DocLimitLeft
-            };
-            self.events.push(Event {
-                kind,
-                time: t_end,
-                layer: rock.layer,
-            });
-        }
+        let limit_events = (EventKind::DocLimitReached, EventKind::DocLimitLeft);
+        let limited = (prev.doc_limited, doc_limited);
+        self.events
+            .push_change(limited, limit_events, t_end, rock.layer);
         if rock.layer != prev.layer {
             self.events.push(Event {
                 kind: EventKind::LayerEntry,
