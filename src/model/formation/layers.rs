@@ -250,13 +250,16 @@ impl Layered {
     fn whole_bit_in_one_layer(&self, tip: f64) -> Option<RockUnderBit> {
         let b = self.height;
         let shallowest = tip - b;
-        if !(shallowest >= self.top) {
+        // Written so that NaN fails each test.
+        let in_formation = shallowest >= self.top;
+        if !in_formation {
             return None;
         }
         let (p, r) = self.repetition(shallowest);
         let k = self.search_hinted(r);
         let (top, bottom) = self.segment(p, k);
-        if !(bottom > tip && (tip - bottom) / b < 0.0 && (tip - top) / b >= 1.0) {
+        let whole = bottom > tip && (tip - bottom) / b < 0.0 && (tip - top) / b >= 1.0;
+        if !whole {
             return None;
         }
         let mut sum = LayerSum::new();
