@@ -91,7 +91,8 @@ pub mod mask {
 /// Marks a live instance, to reject pointers that are not ours.
 const MAGIC: u64 = 0x4452_494c_4c53_494d;
 
-/// Result of an adapter operation: `Err` carries the status already logged.
+/// Result of an adapter operation (FMI 2.0 or 3.0, whose statuses are both a C `int`):
+/// `Err` carries the status already logged.
 pub type FmiResult<T = ()> = Result<T, fmi2Status>;
 
 /// One FMI 2.0 instance.

@@ -102,7 +102,7 @@ pub unsafe extern "C" fn fmi3FreeFMUState(
     })
 }
 
-fn serialized(inst: &mut Instance3, func: &str, s: fmi3FMUState) -> Fmi3Result<Vec<u8>> {
+fn serialized(inst: &mut Instance3, func: &str, s: fmi3FMUState) -> FmiResult<Vec<u8>> {
     let p = s as *mut FmuState;
     if !inst.states.contains(p) {
         return inst.fail(format_args!("{func}: not an FMU state of this instance"));

@@ -11,7 +11,7 @@ use crate::variables::{self, VarType};
 use std::ffi::CString;
 
 /// Checks that `nValues` matches `nValueReferences` (every variable here is a scalar).
-fn scalars(inst: &mut Instance3, func: &str, nvr: usize, nvalues: usize) -> Fmi3Result {
+fn scalars(inst: &mut Instance3, func: &str, nvr: usize, nvalues: usize) -> FmiResult {
     if nvr == nvalues {
         Ok(())
     } else {
@@ -22,7 +22,7 @@ fn scalars(inst: &mut Instance3, func: &str, nvr: usize, nvalues: usize) -> Fmi3
 }
 
 /// Refuses an Enumeration through Int32 and anything else through Int64.
-fn check_enumerations(inst: &mut Instance3, func: &str, vrs: &[u32], want: bool) -> Fmi3Result {
+fn check_enumerations(inst: &mut Instance3, func: &str, vrs: &[u32], want: bool) -> FmiResult {
     for &vr in vrs {
         if let Some(v) = variables::by_vr(vr) {
             if v.var_type() == VarType::Integer && v.enumeration.is_some() != want {

@@ -73,8 +73,8 @@ pub mod mask3 {
 /// Marks a live FMI 3.0 instance.
 const MAGIC3: u64 = 0x4452_494c_4c33_494d;
 
-/// Result of an adapter operation: `Err` carries the status already logged.
-pub type Fmi3Result<T = ()> = Result<T, fmi3Status>;
+/// The FMI 2.0 adapter's result type serves: `fmi3Status` is `fmi2Status` (a C `int`).
+pub use super::super::instance::FmiResult;
 
 /// One FMI 3.0 instance.
 pub struct Instance3 {
@@ -133,18 +133,18 @@ impl Instance3 {
     }
 
     /// Logs an error in `logStatusError` and returns `Err(fmi3Error)`.
-    pub fn fail<T>(&mut self, args: std::fmt::Arguments) -> Fmi3Result<T> {
+    pub fn fail<T>(&mut self, args: std::fmt::Arguments) -> FmiResult<T> {
         self.log.log(fmi3Error, Category::StatusError, args);
         Err(fmi3Error)
     }
 
     /// The slave's result as the adapter's, a refusal logged as `func: why`.
-    pub fn check<T>(&mut self, func: &str, r: Result<T, SlaveError>) -> Fmi3Result<T> {
+    pub fn check<T>(&mut self, func: &str, r: Result<T, SlaveError>) -> FmiResult<T> {
         r.or_else(|e| self.fail(format_args!("{func}: {e}")))
     }
 
     /// Checks that `func` may be called in the current state.
-    pub fn check_state(&mut self, func: &str, allowed: u32) -> Fmi3Result {
+    pub fn check_state(&mut self, func: &str, allowed: u32) -> FmiResult {
         let m = self.machine();
         if m.bit() & allowed != 0 {
             return Ok(());

@@ -40,7 +40,7 @@ pub use unsupported_types::*;
 
 use super::logger::{Category, Logger};
 use super::quiet;
-use instance::{mask3, Fmi3Result, Instance3};
+use instance::{mask3, FmiResult, Instance3};
 use types::*;
 
 /// Value reference of the independent variable `time`.
@@ -64,7 +64,7 @@ fn guard(
     c: fmi3Instance,
     func: &'static str,
     allowed: u32,
-    f: impl FnOnce(&mut Instance3) -> Fmi3Result,
+    f: impl FnOnce(&mut Instance3) -> FmiResult,
 ) -> fmi3Status {
     // SAFETY: the importer passes a pointer from fmi3InstantiateCoSimulation (or NULL).
     let Some(inst) = (unsafe { instance(c) }) else {
@@ -101,7 +101,7 @@ unsafe fn slice<'a, T>(
     arg: &str,
     p: *const T,
     n: usize,
-) -> Fmi3Result<&'a [T]> {
+) -> FmiResult<&'a [T]> {
     match super::raw_slice(p, n) {
         Some(s) => Ok(s),
         None => inst.fail(format_args!("{func}: {arg} is NULL with {n} values")),
@@ -118,7 +118,7 @@ unsafe fn slice_mut<'a, T>(
     arg: &str,
     p: *mut T,
     n: usize,
-) -> Fmi3Result<&'a mut [T]> {
+) -> FmiResult<&'a mut [T]> {
     match super::raw_slice_mut(p, n) {
         Some(s) => Ok(s),
         None => inst.fail(format_args!("{func}: {arg} is NULL with {n} values")),
