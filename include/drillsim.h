@@ -518,8 +518,9 @@ fmi3Status fmi3SetString(fmi3Instance instance,
 fmi3Status fmi3GetFMUState(fmi3Instance instance,
                            fmi3FMUState *FMUState);
 
-// Restores a state saved by `fmi3GetFMUState` or `fmi3DeserializeFMUState` (into step
-// mode, or event mode if the importer uses it and the state is running).
+// Restores a state saved by `fmi3GetFMUState` or `fmi3DeserializeFMUState`, into the
+// mode it was taken in: event mode for a state taken there (step mode for an instance
+// created without `eventModeUsed`, which may not enter event mode).
 //
 // # Safety
 // FMI calling rules.
@@ -561,7 +562,8 @@ fmi3Status fmi3DeserializeFMUState(fmi3Instance instance,
 
 // Advances from `currentCommunicationPoint` (the FMU's time) by `communicationStepSize`.
 // With `earlyReturnAllowed`, returns at the end of the first internal step with a stick,
-// slip, lift-off, touch-down or layer entry: `*earlyReturn` true and
+// slip, lift-off, touch-down, depth-of-cut limit reached or left, or layer entry:
+// `*earlyReturn` true and
 // `*lastSuccessfulTime` the time reached (with `eventModeUsed`, `*eventHandlingNeeded`
 // is then true). The event's time located inside the internal step is logged in
 // `logEvents`.
@@ -1002,8 +1004,8 @@ fmi3Status fmi3SetBinary(fmi3Instance instance,
 
 /* From the variable table (src/variables): the model descriptions' GUID (FMI 2.0)
  * and instantiation token (FMI 3.0), and the value reference of every variable. */
-#define DRILLSIM_GUID "{4c7747b0-f583-bfd8-10d4-e5cb714e7c59}"
-#define DRILLSIM_INSTANTIATION_TOKEN "{d988c919-2edd-95a3-7a1e-778e125f77e2}"
+#define DRILLSIM_GUID "{afdf4ff1-d4c6-86a9-e8f5-5bc95b3b0f3a}"
+#define DRILLSIM_INSTANTIATION_TOKEN "{a902b1c2-c727-5c30-e296-1857bbaa548f}"
 #define DRILLSIM_VR_TIME 999u
 #define DRILLSIM_VR_HOOKLOAD 0u
 #define DRILLSIM_VR_TOPDRIVE_SPEED 1u

@@ -2,7 +2,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="DrillString"
-  guid="{4c7747b0-f583-bfd8-10d4-e5cb714e7c59}"
+  guid="{afdf4ff1-d4c6-86a9-e8f5-5bc95b3b0f3a}"
   description="Lumped axial-torsional drill-string dynamics: benchmark (BM) and downhole-regulator (DR) models"
   author="The drillsim authors"
   version="0.1.0"
@@ -90,7 +90,7 @@
     </SimpleType>
   </TypeDefinitions>
   <LogCategories>
-    <Category name="logEvents" description="Stick, slip, lift-off, touch-down and layer entry of the bit"/>
+    <Category name="logEvents" description="Stick, slip, lift-off, touch-down, depth-of-cut limit reached or left, and layer entry of the bit"/>
     <Category name="logStatusError" description="Rejected calls and failed steps (on unless switched off)"/>
     <Category name="logAll" description="Every FMI call"/>
   </LogCategories>

@@ -2,7 +2,7 @@
 <fmiModelDescription
   fmiVersion="3.0"
   modelName="DrillString"
-  instantiationToken="{d988c919-2edd-95a3-7a1e-778e125f77e2}"
+  instantiationToken="{a902b1c2-c727-5c30-e296-1857bbaa548f}"
   description="Lumped axial-torsional drill-string dynamics: benchmark (BM) and downhole-regulator (DR) models"
   author="The drillsim authors"
   version="0.1.0"
@@ -90,7 +90,7 @@
     </EnumerationType>
   </TypeDefinitions>
   <LogCategories>
-    <Category name="logEvents" description="Stick, slip, lift-off, touch-down and layer entry of the bit"/>
+    <Category name="logEvents" description="Stick, slip, lift-off, touch-down, depth-of-cut limit reached or left, and layer entry of the bit"/>
     <Category name="logStatusError" description="Rejected calls and failed steps (on unless switched off)"/>
     <Category name="logAll" description="Every FMI call"/>
   </LogCategories>

@@ -273,6 +273,10 @@ impl Simulation {
     pub fn model(&self) -> &StringModel {
         &self.derived.model
     }
+    /// The formation (for locating layer entries inside a step).
+    pub fn formation(&self) -> &Formation {
+        &self.derived.formation
+    }
     /// Simulated time, s.
     pub fn time(&self) -> f64 {
         self.state.time
@@ -696,6 +700,10 @@ impl Simulation {
                 layer: rock.layer,
             });
         }
+        let limit_events = (EventKind::DocLimitReached, EventKind::DocLimitLeft);
+        let limited = (prev.doc_limited, doc_limited);
+        self.events
+            .push_change(limited, limit_events, t_end, rock.layer);
         if rock.layer != prev.layer {
             self.events.push(Event {
                 kind: EventKind::LayerEntry,

@@ -7,7 +7,8 @@
 //!   Boolean and String; the independent variable `time` has value reference
 //!   [`TIME_VR`].
 //! - `hasEventMode` with `earlyReturnAllowed`: `fmi3DoStep` returns early at the end of
-//!   the first internal step with a stick, slip, lift-off, touch-down or layer entry,
+//!   the first internal step with a stick, slip, lift-off, touch-down, depth-of-cut
+//!   limit reached or left, or layer entry,
 //!   with `earlyReturn` and `lastSuccessfulTime` set (the event's time located inside the
 //!   internal step is logged in `logEvents`).
 //! - FMU states: get, set, serialize and deserialize, as in FMI 2.0.
@@ -39,7 +40,7 @@ pub use unsupported_types::*;
 
 use super::logger::{Category, Logger};
 use super::quiet;
-use instance::{mask3, Fmi3Result, Instance3};
+use instance::{mask3, FmiResult, Instance3};
 use types::*;
 
 /// Value reference of the independent variable `time`.
@@ -63,7 +64,7 @@ fn guard(
     c: fmi3Instance,
     func: &'static str,
     allowed: u32,
-    f: impl FnOnce(&mut Instance3) -> Fmi3Result,
+    f: impl FnOnce(&mut Instance3) -> FmiResult,
 ) -> fmi3Status {
     // SAFETY: the importer passes a pointer from fmi3InstantiateCoSimulation (or NULL).
     let Some(inst) = (unsafe { instance(c) }) else {
@@ -100,7 +101,7 @@ unsafe fn slice<'a, T>(
     arg: &str,
     p: *const T,
     n: usize,
-) -> Fmi3Result<&'a [T]> {
+) -> FmiResult<&'a [T]> {
     match super::raw_slice(p, n) {
         Some(s) => Ok(s),
         None => inst.fail(format_args!("{func}: {arg} is NULL with {n} values")),
@@ -117,7 +118,7 @@ unsafe fn slice_mut<'a, T>(
     arg: &str,
     p: *mut T,
     n: usize,
-) -> Fmi3Result<&'a mut [T]> {
+) -> FmiResult<&'a mut [T]> {
     match super::raw_slice_mut(p, n) {
         Some(s) => Ok(s),
         None => inst.fail(format_args!("{func}: {arg} is NULL with {n} values")),
