@@ -2,7 +2,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="DrillString"
-  guid="{df6c5b2f-ef81-1ffa-ac7d-c55f2374b9a5}"
+  guid="{92727ac2-96c7-9dc2-5a5b-77610f57d431}"
   description="Lumped axial-torsional drill-string dynamics: benchmark (BM) and downhole-regulator (DR) models"
   author="The drillsim authors"
   version="0.1.0"
@@ -257,122 +257,172 @@
       <Real unit="m" displayUnit="mm" min="0.0" start="0.005"/>
     </ScalarVariable>
     <!-- 41 -->
+    <ScalarVariable name="string.elements" valueReference="138" description="Elements N of the distributed drill pipe (1: lumped model, the pipe a spring string.C_p)" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="1" max="1000" start="1"/>
+    </ScalarVariable>
+    <!-- 42 -->
+    <ScalarVariable name="pipe.length" valueReference="139" description="Drill pipe length L (above the upper collars)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0.0" start="1500.0"/>
+    </ScalarVariable>
+    <!-- 43 -->
+    <ScalarVariable name="pipe.outer_diameter" valueReference="140" description="Drill pipe outer diameter" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" min="0.0" start="0.127"/>
+    </ScalarVariable>
+    <!-- 44 -->
+    <ScalarVariable name="pipe.inner_diameter" valueReference="141" description="Drill pipe inner diameter (below pipe.outer_diameter)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" min="0.0" start="0.1086"/>
+    </ScalarVariable>
+    <!-- 45 -->
+    <ScalarVariable name="pipe.mass_factor" valueReference="142" description="Pipe mass over the body&apos;s rho A L (tool joints; mass only)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="1.0" start="1.1"/>
+    </ScalarVariable>
+    <!-- 46 -->
+    <ScalarVariable name="pipe.youngs_modulus" valueReference="143" description="Young&apos;s modulus E of the pipe" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Pa" displayUnit="MPa" min="0.0" start="207000000000.0"/>
+    </ScalarVariable>
+    <!-- 47 -->
     <ScalarVariable name="bit.depth" valueReference="200" description="Bit axial position U_b" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 42 -->
+    <!-- 48 -->
     <ScalarVariable name="bit.rop" valueReference="201" description="Bit axial velocity (rate of penetration)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s" displayUnit="m/h"/>
     </ScalarVariable>
-    <!-- 43 -->
+    <!-- 49 -->
     <ScalarVariable name="bit.speed" valueReference="202" description="Bit angular velocity" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="rpm"/>
     </ScalarVariable>
-    <!-- 44 -->
+    <!-- 50 -->
     <ScalarVariable name="bit.wob" valueReference="203" description="Weight on bit W" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
-    <!-- 45 -->
+    <!-- 51 -->
     <ScalarVariable name="bit.wob_cutting" valueReference="204" description="Cutting weight on bit W_c" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
-    <!-- 46 -->
+    <!-- 52 -->
     <ScalarVariable name="bit.wob_contact" valueReference="205" description="Wear-flat contact force W_f" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
-    <!-- 47 -->
+    <!-- 53 -->
     <ScalarVariable name="bit.tob" valueReference="206" description="Torque on bit T" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m" displayUnit="kN.m"/>
     </ScalarVariable>
-    <!-- 48 -->
+    <!-- 54 -->
     <ScalarVariable name="bit.tob_cutting" valueReference="207" description="Cutting torque T_c" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m" displayUnit="kN.m"/>
     </ScalarVariable>
-    <!-- 49 -->
+    <!-- 55 -->
     <ScalarVariable name="bit.tob_friction" valueReference="208" description="Wear-flat friction torque T_f" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m" displayUnit="kN.m"/>
     </ScalarVariable>
-    <!-- 50 -->
+    <!-- 56 -->
     <ScalarVariable name="bit.depth_of_cut" valueReference="209" description="Depth of cut per blade d" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <!-- 51 -->
+    <!-- 57 -->
     <ScalarVariable name="bit.stuck" valueReference="210" description="Bit torsionally stuck" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <!-- 52 -->
+    <!-- 58 -->
     <ScalarVariable name="bit.off_bottom" valueReference="211" description="Bit off bottom (no contact)" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <!-- 53 -->
+    <!-- 59 -->
     <ScalarVariable name="surface.torque" valueReference="212" description="Pipe torque at the top drive" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m" displayUnit="kN.m"/>
     </ScalarVariable>
-    <!-- 54 -->
+    <!-- 60 -->
     <ScalarVariable name="regulator.contraction" valueReference="213" description="Regulator contraction c" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <!-- 55 -->
+    <!-- 61 -->
     <ScalarVariable name="formation.layer" valueReference="214" description="Index of the layer at the bit tip (-1 above the formation&apos;s top)" causality="output" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
-    <!-- 56 -->
+    <!-- 62 -->
     <ScalarVariable name="avg.rop" valueReference="215" description="Average ROP since initialization" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s" displayUnit="m/h"/>
     </ScalarVariable>
-    <!-- 57 -->
+    <!-- 63 -->
     <ScalarVariable name="avg.efficiency" valueReference="216" description="Drilling efficiency since initialization" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <!-- 58 -->
+    <!-- 64 -->
     <ScalarVariable name="avg.mse" valueReference="217" description="Mechanical specific energy since initialization" causality="output" variability="continuous" initial="calculated">
       <Real unit="Pa" displayUnit="MPa"/>
     </ScalarVariable>
-    <!-- 59 -->
+    <!-- 65 -->
     <ScalarVariable name="energy.input" valueReference="218" description="Work of the top drive and of gravity less hookload" causality="output" variability="continuous" initial="calculated">
       <Real unit="J" displayUnit="MJ"/>
     </ScalarVariable>
-    <!-- 60 -->
+    <!-- 66 -->
     <ScalarVariable name="energy.dissipated" valueReference="219" description="Energy dissipated" causality="output" variability="continuous" initial="calculated">
       <Real unit="J" displayUnit="MJ"/>
     </ScalarVariable>
-    <!-- 61 -->
+    <!-- 67 -->
     <ScalarVariable name="energy.stored" valueReference="220" description="Kinetic and elastic energy" causality="output" variability="continuous" initial="calculated">
       <Real unit="J" displayUnit="MJ"/>
     </ScalarVariable>
-    <!-- 62 -->
+    <!-- 68 -->
     <ScalarVariable name="formation.boundary_radius" valueReference="221" description="Radius (over the bit radius) inside which the blade is in the tip&apos;s layer" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <!-- 63 -->
+    <!-- 69 -->
     <ScalarVariable name="stabilizer.upper_axial" valueReference="222" description="Axial friction force on the upper stabilizer" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
-    <!-- 64 -->
+    <!-- 70 -->
     <ScalarVariable name="stabilizer.upper_tangential" valueReference="223" description="Tangential friction force on the upper stabilizer" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
-    <!-- 65 -->
+    <!-- 71 -->
     <ScalarVariable name="stabilizer.lower_axial" valueReference="224" description="Axial friction force on the lower stabilizer" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
-    <!-- 66 -->
+    <!-- 72 -->
     <ScalarVariable name="stabilizer.lower_tangential" valueReference="225" description="Tangential friction force on the lower stabilizer" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
-    <!-- 67 -->
+    <!-- 73 -->
     <ScalarVariable name="bit.doc_limited" valueReference="226" description="Depth of cut at the limit bit.doc_limit (the bit body rides on the rock)" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
+    </ScalarVariable>
+    <!-- 74 -->
+    <ScalarVariable name="surface.tension" valueReference="227" description="Axial force in the top pipe element (N = 1: the hookload)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <!-- 75 -->
+    <ScalarVariable name="pipe.twist" valueReference="228" description="Twist of the pipe Phi_td - Phi_a (top drive over the upper collars)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <!-- 76 -->
+    <ScalarVariable name="pipe.speed_top" valueReference="229" description="Angular velocity at the top of the pipe (the top drive)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="rpm"/>
+    </ScalarVariable>
+    <!-- 77 -->
+    <ScalarVariable name="pipe.speed_middle" valueReference="230" description="Angular velocity at mid-length of the pipe (N = 1: mean of top and bottom)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="rpm"/>
+    </ScalarVariable>
+    <!-- 78 -->
+    <ScalarVariable name="pipe.speed_bottom" valueReference="231" description="Angular velocity at the bottom of the pipe (the upper collars, Phi_a&apos;)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="rpm"/>
+    </ScalarVariable>
+    <!-- 79 -->
+    <ScalarVariable name="pipe.velocity_top" valueReference="232" description="Axial velocity at the top of the pipe (N = 1: the upper body&apos;s U&apos;)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 80 -->
+    <ScalarVariable name="pipe.velocity_middle" valueReference="233" description="Axial velocity at mid-length of the pipe (N = 1: U&apos;)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 81 -->
+    <ScalarVariable name="pipe.velocity_bottom" valueReference="234" description="Axial velocity at the bottom of the pipe (the upper collars, U&apos;)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="41" dependencies=""/>
-      <Unknown index="42" dependencies=""/>
-      <Unknown index="43" dependencies=""/>
-      <Unknown index="44" dependencies=""/>
-      <Unknown index="45" dependencies=""/>
-      <Unknown index="46" dependencies=""/>
       <Unknown index="47" dependencies=""/>
       <Unknown index="48" dependencies=""/>
       <Unknown index="49" dependencies=""/>
@@ -394,14 +444,22 @@
       <Unknown index="65" dependencies=""/>
       <Unknown index="66" dependencies=""/>
       <Unknown index="67" dependencies=""/>
+      <Unknown index="68" dependencies=""/>
+      <Unknown index="69" dependencies=""/>
+      <Unknown index="70" dependencies=""/>
+      <Unknown index="71" dependencies=""/>
+      <Unknown index="72" dependencies=""/>
+      <Unknown index="73" dependencies=""/>
+      <Unknown index="74" dependencies=""/>
+      <Unknown index="75" dependencies=""/>
+      <Unknown index="76" dependencies=""/>
+      <Unknown index="77" dependencies=""/>
+      <Unknown index="78" dependencies=""/>
+      <Unknown index="79" dependencies=""/>
+      <Unknown index="80" dependencies=""/>
+      <Unknown index="81" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="41"/>
-      <Unknown index="42"/>
-      <Unknown index="43"/>
-      <Unknown index="44"/>
-      <Unknown index="45"/>
-      <Unknown index="46"/>
       <Unknown index="47"/>
       <Unknown index="48"/>
       <Unknown index="49"/>
@@ -423,6 +481,20 @@
       <Unknown index="65"/>
       <Unknown index="66"/>
       <Unknown index="67"/>
+      <Unknown index="68"/>
+      <Unknown index="69"/>
+      <Unknown index="70"/>
+      <Unknown index="71"/>
+      <Unknown index="72"/>
+      <Unknown index="73"/>
+      <Unknown index="74"/>
+      <Unknown index="75"/>
+      <Unknown index="76"/>
+      <Unknown index="77"/>
+      <Unknown index="78"/>
+      <Unknown index="79"/>
+      <Unknown index="80"/>
+      <Unknown index="81"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -2,7 +2,7 @@
 <fmiModelDescription
   fmiVersion="3.0"
   modelName="DrillString"
-  instantiationToken="{f482bbda-f3a6-e281-348e-08bc8c209176}"
+  instantiationToken="{7948d160-ffa4-0898-3cc8-748fd96c7141}"
   description="Lumped axial-torsional drill-string dynamics: benchmark (BM) and downhole-regulator (DR) models"
   author="The drillsim authors"
   version="0.1.0"
@@ -141,6 +141,12 @@
       <Start value=""/>
     </String>
     <Float64 name="bit.doc_limit" valueReference="137" description="Depth-of-cut limit d_max per blade (cutter exposure; the bit body carries the rest)" causality="parameter" variability="fixed" initial="exact" unit="m" displayUnit="mm" min="0.0" start="0.005"/>
+    <Int32 name="string.elements" valueReference="138" description="Elements N of the distributed drill pipe (1: lumped model, the pipe a spring string.C_p)" causality="parameter" variability="fixed" initial="exact" min="1" max="1000" start="1"/>
+    <Float64 name="pipe.length" valueReference="139" description="Drill pipe length L (above the upper collars)" causality="parameter" variability="fixed" initial="exact" unit="m" min="0.0" start="1500.0"/>
+    <Float64 name="pipe.outer_diameter" valueReference="140" description="Drill pipe outer diameter" causality="parameter" variability="fixed" initial="exact" unit="m" displayUnit="mm" min="0.0" start="0.127"/>
+    <Float64 name="pipe.inner_diameter" valueReference="141" description="Drill pipe inner diameter (below pipe.outer_diameter)" causality="parameter" variability="fixed" initial="exact" unit="m" displayUnit="mm" min="0.0" start="0.1086"/>
+    <Float64 name="pipe.mass_factor" valueReference="142" description="Pipe mass over the body&apos;s rho A L (tool joints; mass only)" causality="parameter" variability="fixed" initial="exact" min="1.0" start="1.1"/>
+    <Float64 name="pipe.youngs_modulus" valueReference="143" description="Young&apos;s modulus E of the pipe" causality="parameter" variability="fixed" initial="exact" unit="Pa" displayUnit="MPa" min="0.0" start="207000000000.0"/>
     <Float64 name="bit.depth" valueReference="200" description="Bit axial position U_b" causality="output" variability="continuous" initial="calculated" unit="m"/>
     <Float64 name="bit.rop" valueReference="201" description="Bit axial velocity (rate of penetration)" causality="output" variability="continuous" initial="calculated" unit="m/s" displayUnit="m/h"/>
     <Float64 name="bit.speed" valueReference="202" description="Bit angular velocity" causality="output" variability="continuous" initial="calculated" unit="rad/s" displayUnit="rpm"/>
@@ -168,6 +174,14 @@
     <Float64 name="stabilizer.lower_axial" valueReference="224" description="Axial friction force on the lower stabilizer" causality="output" variability="continuous" initial="calculated" unit="N" displayUnit="kN"/>
     <Float64 name="stabilizer.lower_tangential" valueReference="225" description="Tangential friction force on the lower stabilizer" causality="output" variability="continuous" initial="calculated" unit="N" displayUnit="kN"/>
     <Boolean name="bit.doc_limited" valueReference="226" description="Depth of cut at the limit bit.doc_limit (the bit body rides on the rock)" causality="output" variability="discrete" initial="calculated"/>
+    <Float64 name="surface.tension" valueReference="227" description="Axial force in the top pipe element (N = 1: the hookload)" causality="output" variability="continuous" initial="calculated" unit="N" displayUnit="kN"/>
+    <Float64 name="pipe.twist" valueReference="228" description="Twist of the pipe Phi_td - Phi_a (top drive over the upper collars)" causality="output" variability="continuous" initial="calculated" unit="rad" displayUnit="deg"/>
+    <Float64 name="pipe.speed_top" valueReference="229" description="Angular velocity at the top of the pipe (the top drive)" causality="output" variability="continuous" initial="calculated" unit="rad/s" displayUnit="rpm"/>
+    <Float64 name="pipe.speed_middle" valueReference="230" description="Angular velocity at mid-length of the pipe (N = 1: mean of top and bottom)" causality="output" variability="continuous" initial="calculated" unit="rad/s" displayUnit="rpm"/>
+    <Float64 name="pipe.speed_bottom" valueReference="231" description="Angular velocity at the bottom of the pipe (the upper collars, Phi_a&apos;)" causality="output" variability="continuous" initial="calculated" unit="rad/s" displayUnit="rpm"/>
+    <Float64 name="pipe.velocity_top" valueReference="232" description="Axial velocity at the top of the pipe (N = 1: the upper body&apos;s U&apos;)" causality="output" variability="continuous" initial="calculated" unit="m/s"/>
+    <Float64 name="pipe.velocity_middle" valueReference="233" description="Axial velocity at mid-length of the pipe (N = 1: U&apos;)" causality="output" variability="continuous" initial="calculated" unit="m/s"/>
+    <Float64 name="pipe.velocity_bottom" valueReference="234" description="Axial velocity at the bottom of the pipe (the upper collars, U&apos;)" causality="output" variability="continuous" initial="calculated" unit="m/s"/>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="200" dependencies=""/>
@@ -197,6 +211,14 @@
     <Output valueReference="224" dependencies=""/>
     <Output valueReference="225" dependencies=""/>
     <Output valueReference="226" dependencies=""/>
+    <Output valueReference="227" dependencies=""/>
+    <Output valueReference="228" dependencies=""/>
+    <Output valueReference="229" dependencies=""/>
+    <Output valueReference="230" dependencies=""/>
+    <Output valueReference="231" dependencies=""/>
+    <Output valueReference="232" dependencies=""/>
+    <Output valueReference="233" dependencies=""/>
+    <Output valueReference="234" dependencies=""/>
     <InitialUnknown valueReference="200"/>
     <InitialUnknown valueReference="201"/>
     <InitialUnknown valueReference="202"/>
@@ -224,5 +246,13 @@
     <InitialUnknown valueReference="224"/>
     <InitialUnknown valueReference="225"/>
     <InitialUnknown valueReference="226"/>
+    <InitialUnknown valueReference="227"/>
+    <InitialUnknown valueReference="228"/>
+    <InitialUnknown valueReference="229"/>
+    <InitialUnknown valueReference="230"/>
+    <InitialUnknown valueReference="231"/>
+    <InitialUnknown valueReference="232"/>
+    <InitialUnknown valueReference="233"/>
+    <InitialUnknown valueReference="234"/>
   </ModelStructure>
 </fmiModelDescription>

@@ -63,6 +63,8 @@ pub struct Outputs {
     pub energy_dissipated: f64,
     /// `energy.stored`: kinetic plus elastic energy, J.
     pub energy_stored: f64,
+    /// `surface.tension`, `pipe.*`: the pipe's top force, twist and velocities.
+    pub pipe: crate::sim::PipeOutputs,
 }
 
 impl Outputs {
@@ -95,6 +97,7 @@ impl Outputs {
             self.energy_stored,
         ]
         .iter()
+        .chain(self.pipe.values().iter())
         .all(|x| x.is_finite())
     }
 }

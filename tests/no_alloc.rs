@@ -98,6 +98,19 @@ fn a_thousand_dr_steps_allocate_nothing() {
     steps(stick_slip(true), "DR");
 }
 
+#[test]
+fn a_thousand_steps_of_a_distributed_string_allocate_nothing() {
+    let mut p = params(true);
+    p.string.elements = 50;
+    let sim = Simulation::new(
+        p,
+        InputSignal::constant(420e3),
+        InputSignal::Table(vec![(0.0, rpm(80.0)), (0.2, rpm(50.0))]),
+    )
+    .unwrap();
+    steps(sim, "DR, 50 pipe elements");
+}
+
 fn layered_deviated() -> Simulation {
     let mut p = params(true);
     p.well.inclination = 0.6;

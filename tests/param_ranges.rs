@@ -45,7 +45,13 @@ fn invalid_values(name: &str) -> Option<Vec<Bad>> {
         | "bit.doc_limit"
         | "rock.epsilon"
         | "well.stabilizer_radius"
-        | "solver.tolerance" => r(&[0.0, -0.0, -1.0, -1e300]),
+        | "solver.tolerance"
+        | "pipe.length"
+        | "pipe.outer_diameter"
+        | "pipe.inner_diameter"
+        | "pipe.youngs_modulus" => r(&[0.0, -0.0, -1.0, -1e300]),
+        // Tool joints only add mass.
+        "pipe.mass_factor" => r(&[0.99, 0.0, -1.0]),
         "regulator.stroke" => r(&[0.0, -0.1]),
         // Not negative.
         "string.D_a" | "string.D_ta" | "string.D_tb" | "regulator.K" | "regulator.F_pre"
@@ -63,6 +69,7 @@ fn invalid_values(name: &str) -> Option<Vec<Bad>> {
         "bit.profile" => i(&[-1, 4, i32::MAX]),
         "solver.surface_cells" => i(&[0, 15, -4096, (1 << 20) + 1, i32::MAX]),
         "solver.max_iterations" => i(&[0, -1, i32::MIN]),
+        "string.elements" => i(&[0, -1, 1001, i32::MIN, i32::MAX]),
         // Documents.
         "formation" => Some(vec![
             Text(r#"{"layers": []}"#),

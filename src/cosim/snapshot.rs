@@ -22,8 +22,9 @@ use serde::{Deserialize, Serialize};
 
 /// Leading bytes of a serialized state.
 pub const TAG: &[u8; 20] = b"drillsim-fmu2-state\n";
-/// Version of the serialized record.
-pub const VERSION: u32 = 2;
+/// Version of the serialized record (3: the state holds the distributed pipe's nodes and
+/// the outputs the pipe's).
+pub const VERSION: u32 = 3;
 /// Largest velocity a restored state may hold, m/s or rad/s: far above any drilling
 /// motion (the top drive is limited to 100 rad/s).
 pub const MAX_VELOCITY: f64 = 1e4;
@@ -131,9 +132,14 @@ fn check_invariants(
         return Err(corrupt("an FMU has no averaging window"));
     }
     let bounded = |xs: &[f64], max: f64| xs.iter().all(|x| x.abs() <= max);
+    let ch = &st.chain;
     if !bounded(&st.velocity, MAX_VELOCITY)
         || !bounded(&st.position, MAX_POSITION)
         || !bounded(&[st.topdrive_angle], MAX_POSITION)
+        || !bounded(&ch.axial_velocity, MAX_VELOCITY)
+        || !bounded(&ch.angular_velocity, MAX_VELOCITY)
+        || !bounded(&ch.axial_position, MAX_POSITION)
+        || !bounded(&ch.angle, MAX_POSITION)
     {
         return Err(corrupt(format!(
             "velocities {:?} or positions {:?} out of bounds ({MAX_VELOCITY}, {MAX_POSITION})",

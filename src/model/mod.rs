@@ -5,6 +5,7 @@
 pub mod bit_rock;
 pub mod formation;
 pub mod params;
+pub mod pipe;
 pub mod profile;
 pub mod stationary;
 pub mod string;

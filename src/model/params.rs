@@ -30,8 +30,31 @@ pub struct StringParams {
     pub d_ta: f64,
     /// `string.D_tb`: torsional damping below the regulator, N m s/rad. Default 10.
     pub d_tb: f64,
-    /// `string.steel_density`: steel density for buoyancy, kg/m3. Default 7850.
+    /// `string.steel_density`: steel density for buoyancy (and the pipe's mass), kg/m3.
+    /// Default 7850.
     pub steel_density: f64,
+    /// `string.elements`: elements `N` of the distributed drill pipe (`docs/model.md` 12).
+    /// 1 is the lumped model (the pipe a spring `C_p` and a share of `M_a`, `I_a`). Default 1.
+    pub elements: i32,
+}
+
+/// The drill pipe's geometry and material, from which the distributed string (`N >= 2`)
+/// takes its masses and stiffnesses (`docs/model.md` 12). The lumped `string.M_a`,
+/// `string.I_a` and `string.C_p` follow from the same geometry at the defaults.
+#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
+pub struct PipeParams {
+    /// `pipe.length`: length `L` of the drill pipe above the upper collars, m. Default 1500.
+    pub length: f64,
+    /// `pipe.outer_diameter`: pipe body outer diameter, m. Default 0.127 (5 in).
+    pub outer_diameter: f64,
+    /// `pipe.inner_diameter`: pipe body inner diameter, m. Default 0.1086.
+    pub inner_diameter: f64,
+    /// `pipe.mass_factor`: mass per length over the body's `rho A` (the tool joints), -.
+    /// Applies to the mass only: the lumped `string.I_a` default was derived so (the joints'
+    /// polar inertia neglected). Default 1.1.
+    pub mass_factor: f64,
+    /// `pipe.youngs_modulus`: Young's modulus `E` of the pipe steel, Pa. Default 207e9.
+    pub youngs_modulus: f64,
 }
 
 /// The downhole regulator (anti-stall tool): preloaded spring, damper, helical spline, stops.
@@ -122,6 +145,8 @@ pub struct SolverParams {
 pub struct Params {
     /// The drill string.
     pub string: StringParams,
+    /// The drill pipe's geometry (used by the distributed string, `string.elements >= 2`).
+    pub pipe: PipeParams,
     /// `mud.density`: drilling-mud density for buoyancy, kg/m3. Default 1200.
     pub mud_density: f64,
     /// The downhole regulator.
@@ -154,6 +179,7 @@ impl Params {
     pub fn unset() -> Self {
         Params {
             string: StringParams::default(),
+            pipe: PipeParams::default(),
             mud_density: 0.0,
             regulator: RegulatorParams::default(),
             bit: BitParams::default(),
@@ -176,11 +202,21 @@ impl Params {
         }
         super::profile::Profile::from_params(self.bit.profile, &self.bit.profile_table)?;
         super::formation::Formation::from_params(self)?;
+        if self.pipe.inner_diameter >= self.pipe.outer_diameter {
+            return Err(invalid(
+                "pipe.inner_diameter",
+                self.pipe.inner_diameter,
+                "must be below pipe.outer_diameter",
+            ));
+        }
+        // The distributed string's own checks (the collars' remaining mass and inertia,
+        // the explicit stability limit of the step).
+        super::pipe::ChainModel::new(self)?;
         Ok(())
     }
 }
 
-fn invalid(name: &str, value: f64, reason: &str) -> Error {
+pub(crate) fn invalid(name: &str, value: f64, reason: &str) -> Error {
     Error::InvalidParameter {
         name: name.to_string(),
         value,

@@ -31,15 +31,19 @@ use crate::solver::{ProxSolver, RowSet};
 use nalgebra::{SMatrix, Vector3};
 
 mod body_contact;
+mod chain;
 mod state;
 
 use body_contact::{body_contact, BODY_CONTACT_ATTEMPTS, BODY_CONTACT_SLACK};
+use chain::Chain;
+pub use chain::{ChainState, PipeOutputs};
 pub use state::SimState;
 
 /// Constants derived from the parameters once.
 #[derive(Debug, Clone)]
 struct Derived {
     model: StringModel,
+    chain: Option<Chain>,
     formation: Formation,
     solver: ProxSolver<N_CONTACTS>,
     mass_inv_w: SMatrix<f64, 3, N_CONTACTS>,
@@ -67,6 +71,7 @@ pub struct Simulation {
     state: SimState,
     events: EventLog,
     stats: SolverStats,
+    chain_next: ChainState,
 }
 
 fn check_signal(name: &str, s: &InputSignal) -> Result<(), Error> {
@@ -84,7 +89,10 @@ fn check_signal(name: &str, s: &InputSignal) -> Result<(), Error> {
 impl Derived {
     fn new(params: &Params) -> Result<Self, Error> {
         params.validate()?;
-        let model = StringModel::new(params)?;
+        let (chain, model) = match Chain::new(params)? {
+            Some((chain, core)) => (Some(chain), core),
+            None => (None, StringModel::new(params)?),
+        };
         let formation = Formation::from_params(params)?;
         let w = model.directions;
         let mass_inv_w = model.mass_inv * w;
@@ -93,6 +101,7 @@ impl Derived {
         let weight = model.weight_upper + model.weight_lower;
         Ok(Derived {
             model,
+            chain,
             formation,
             solver,
             mass_inv_w,
@@ -100,6 +109,11 @@ impl Derived {
             friction_lower,
             weight,
         })
+    }
+
+    /// The lumped model: the stepped one for `N = 1`, the one the chain refines otherwise.
+    fn lumped(&self) -> &StringModel {
+        self.chain.as_ref().map_or(&self.model, |c| &c.lumped)
     }
 }
 
@@ -116,7 +130,7 @@ impl Simulation {
         let h0 = hookload.at(0.0);
         let omega0 = topdrive_speed.at(0.0);
         let rock = derived.formation.under_bit(0.0);
-        let st = stationary(&params, &derived.model, &rock, h0, omega0);
+        let st = stationary(&params, derived.lumped(), &rock, h0, omega0);
         let finite = [
             st.rop,
             st.speed,
@@ -136,6 +150,9 @@ impl Simulation {
         let position = Vector3::new(0.0, 0.0, st.contraction);
         let velocity = Vector3::new(st.rop, st.speed, 0.0);
         let topdrive_angle = m.upper_angle(&position) + st.pipe_torque / params.string.c_p;
+        let chain = derived.chain.as_ref();
+        let (chain_state, topdrive_angle) =
+            chain::stationary(chain, m, &st, &position, h0, topdrive_angle);
         let sector = 2.0 * std::f64::consts::PI / params.bit.blades as f64;
         let surface = Surface::stationary(
             params.solver.surface_cells as usize,
@@ -144,7 +161,10 @@ impl Simulation {
             0.0,
             st.depth_of_cut,
         );
-        let stored = m.kinetic_energy(&velocity) + m.elastic_energy(&position, topdrive_angle);
+        let mut stored = m.kinetic_energy(&velocity) + m.elastic_energy(&position, topdrive_angle);
+        if let Some(c) = chain {
+            stored += chain::stored_energy(&c.model, &chain_state, m, &position, topdrive_angle);
+        }
         let mut impulses = [0.0; N_CONTACTS];
         impulses[ROW_WEARFLAT] = st.wob_contact * params.solver.step;
         impulses[ROW_BIT_TORQUE] = st.tob() * params.solver.step;
@@ -166,10 +186,12 @@ impl Simulation {
             running: Measures::default(),
             window: None,
             outputs: Outputs::default(),
+            chain: chain_state,
         };
         let mut sim = Simulation {
             params,
             derived,
+            chain_next: state.chain.clone(),
             state,
             events: EventLog::default(),
             stats: SolverStats::default(),
@@ -213,9 +235,22 @@ impl Simulation {
                 ),
             });
         }
+        let elements = derived.chain.as_ref().map_or(0, |c| c.model.elements);
+        if !state.chain.fits(elements) {
+            return Err(Error::InvalidParameter {
+                name: "string.elements".into(),
+                value: params.string.elements as f64,
+                reason: format!(
+                    "does not match the saved pipe chain of {} axial and {} torsional nodes",
+                    state.chain.axial_position.len(),
+                    state.chain.angle.len()
+                ),
+            });
+        }
         Ok(Simulation {
             params,
             derived,
+            chain_next: state.chain.clone(),
             state,
             events: EventLog::default(),
             stats: SolverStats::default(),
@@ -225,6 +260,17 @@ impl Simulation {
     fn stationary_outputs(&self, st: &Stationary) -> Outputs {
         let m = &self.derived.model;
         let z = Vector3::from(self.state.position);
+        let (surface_torque, pipe) = chain::outputs(
+            self.derived.chain.as_ref(),
+            &self.state.chain,
+            m,
+            &self.params,
+            &z,
+            &Vector3::from(self.state.velocity),
+            self.state.topdrive_angle,
+            self.state.topdrive_speed.at(0.0),
+            self.state.hookload.at(0.0),
+        );
         Outputs {
             bit_depth: z[BIT_AXIAL],
             bit_rop: st.rop,
@@ -239,8 +285,7 @@ impl Simulation {
             stuck: false,
             off_bottom: false,
             doc_limited: st.depth_of_cut >= self.params.bit.doc_limit,
-            surface_torque: self.params.string.c_p
-                * (self.state.topdrive_angle - m.upper_angle(&z)),
+            surface_torque,
             contraction: z[CONTRACTION],
             layer: self.derived.formation.under_bit(0.0).layer,
             boundary_radius: self.derived.formation.under_bit(0.0).boundary_radius,
@@ -254,6 +299,7 @@ impl Simulation {
             energy_input: 0.0,
             energy_dissipated: 0.0,
             energy_stored: self.state.energy.stored,
+            pipe,
         }
     }
 
@@ -269,9 +315,10 @@ impl Simulation {
     pub fn set_state(&mut self, state: &SimState) {
         self.state.clone_from(state);
     }
-    /// The mechanical model.
+    /// The lumped mechanical model (`string.elements = 1`; for more elements the lumped
+    /// model the chain refines: its weights are the whole string's).
     pub fn model(&self) -> &StringModel {
-        &self.derived.model
+        self.derived.lumped()
     }
     /// Simulated time, s.
     pub fn time(&self) -> f64 {
@@ -307,7 +354,7 @@ impl Simulation {
             .under_bit(self.state.position[BIT_AXIAL]);
         stationary(
             &self.params,
-            &self.derived.model,
+            self.derived.lumped(),
             &rock,
             self.state.hookload.at(t),
             self.state.topdrive_speed.at(t),
@@ -369,6 +416,7 @@ impl Simulation {
         };
         std::mem::size_of::<SimState>()
             + self.state.surface.heap_bytes()
+            + self.state.chain.heap_bytes()
             + table(&self.state.hookload)
             + table(&self.state.topdrive_speed)
     }
@@ -425,12 +473,17 @@ impl Simulation {
         // Exact for inputs linear over the step: the midpoint rule on each half.
         let phi_td_mid = s.topdrive_angle + 0.5 * h * s.topdrive_speed.at(t + 0.25 * h);
         let phi_td_end = s.topdrive_angle + h * omega_mid;
+        let chain = d.chain.as_ref();
+        let next = &mut self.chain_next;
+        let link = chain::step(chain, &s.chain, next, m, h, &z_mid, phi_td_mid, hookload);
+        let core_hookload = link.core_hookload(hookload);
 
         let rock = d.formation.under_bit(z_mid[BIT_AXIAL]);
         let rock_ahead = s.surface.rock_ahead(z_mid[BIT_ANGLE]);
         let depth_of_cut = z_mid[BIT_AXIAL] - rock_ahead;
         let law = bounded_bit_rock_law(&p.bit, &rock, depth_of_cut);
-        let forces = m.smooth_forces(&z_mid, &v, phi_td_mid, hookload, law.wob_cutting);
+        let forces = m.smooth_forces(&z_mid, &v, phi_td_mid, core_hookload, law.wob_cutting);
+        let forces = link.load_core(m, forces);
         let v_free = v + m.mass_inv * (forces.generalized * h);
 
         // The blade's travel over the step sets the secant slope of the body contact: first
@@ -584,7 +637,7 @@ impl Simulation {
         let tob_cutting = tob - tob_friction;
         let mut e = s.energy;
         e.topdrive += forces.pipe_torque * (phi_td_end - s.topdrive_angle);
-        e.gravity += m.gravity_work(&dz, hookload);
+        e.gravity += m.gravity_work(&dz, core_hookload);
         e.damping += m.damping_work(&v, &dz);
         e.cutting += law.wob_cutting * dz[BIT_AXIAL] + tob_cutting * dz[BIT_ANGLE];
         // The contact's generalized force is `wob_contact (-1, S')`; at the limit its torque
@@ -600,6 +653,10 @@ impl Simulation {
             .sum::<f64>()
             / h;
         e.stored = m.kinetic_energy(&v_end) + m.elastic_energy(&z_end, phi_td_end);
+        let turn = phi_td_end - s.topdrive_angle;
+        chain::account(
+            chain, &link, &s.chain, next, m, &mut e, turn, hookload, &z_end, phi_td_end,
+        );
 
         let record = StepRecord {
             dt: h,
@@ -620,6 +677,10 @@ impl Simulation {
         };
         let mut running = s.running;
         running.add(&record);
+        let omega_end = s.topdrive_speed.at(t + h);
+        let (surface_torque, pipe) = chain::outputs(
+            chain, next, m, p, &z_end, &v_end, phi_td_end, omega_end, hookload,
+        );
         let outputs = Outputs {
             bit_depth: z_end[BIT_AXIAL],
             bit_rop: v_end[BIT_AXIAL],
@@ -634,7 +695,7 @@ impl Simulation {
             stuck,
             off_bottom: law.off_bottom,
             doc_limited,
-            surface_torque: p.string.c_p * (phi_td_end - m.upper_angle(&z_end)),
+            surface_torque,
             contraction: z_end[CONTRACTION],
             layer: rock.layer,
             boundary_radius: rock.boundary_radius,
@@ -648,6 +709,7 @@ impl Simulation {
             energy_input: e.input(),
             energy_dissipated: e.dissipated(),
             energy_stored: e.stored,
+            pipe,
         };
         // Nothing is committed unless every output is finite: a failing step loses nothing.
         if !outputs.is_finite() || !record.is_finite() {
@@ -721,6 +783,7 @@ impl Simulation {
         s.topdrive_angle = phi_td_end;
         s.impulses = lambda;
         s.last_step = h;
+        std::mem::swap(&mut s.chain, next);
         Ok(())
     }
 }

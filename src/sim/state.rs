@@ -1,6 +1,7 @@
 //! The changing state of a simulation: everything an FMU state must hold, and its
 //! finiteness check.
 
+use super::chain::ChainState;
 use crate::energy::EnergyLedger;
 use crate::inputs::InputSignal;
 use crate::measures::{Measures, WindowMeasures};
@@ -38,6 +39,8 @@ pub struct SimState {
     pub window: Option<WindowMeasures>,
     /// Outputs after the last step.
     pub outputs: Outputs,
+    /// The distributed pipe's nodes (empty for `string.elements = 1`).
+    pub chain: ChainState,
 }
 
 impl SimState {

@@ -158,6 +158,10 @@ const STEP_RANGE: Range = Range::between(1e-9, 0.01).because(
     "the bit-rock law needs the step well below the blade-passing time; below 1e-9 s, t + step rounds to t",
 );
 
+const ELEMENTS_RANGE: Range = Range::between(1.0, crate::model::pipe::MAX_ELEMENTS as f64).because(
+    "1.5 m elements at the default length are shorter than a 9 m pipe joint, where a lumped element stops describing uniform pipe",
+);
+
 use Start::{Bool as B, Int as I, Real as R, Text as S};
 
 /// The table.
@@ -205,6 +209,12 @@ pub static VARIABLES: &[Variable] = &[
     param("solver.max_iterations", 135, int!(solver.max_iterations), I(200), Range::at_least(1.0), "", "", "Cap on Gauss-Seidel sweeps per step"),
     param("bit.profile_table", 136, Access::StringParam(|p| p.bit.profile_table.as_str(), |p, x| p.bit.profile_table = x), S(""), ANY, "", "", "Bit profile as JSON [[rho, f], ...] from [0, 0] to [1, 1], used when bit.profile = 3"),
     param("bit.doc_limit", 137, real!(bit.doc_limit), R(5e-3), POS, "m", "mm", "Depth-of-cut limit d_max per blade (cutter exposure; the bit body carries the rest)"),
+    param("string.elements", 138, int!(string.elements), I(1), ELEMENTS_RANGE, "", "", "Elements N of the distributed drill pipe (1: lumped model, the pipe a spring string.C_p)"),
+    param("pipe.length", 139, real!(pipe.length), R(1500.0), POS, "m", "", "Drill pipe length L (above the upper collars)"),
+    param("pipe.outer_diameter", 140, real!(pipe.outer_diameter), R(0.127), POS, "m", "mm", "Drill pipe outer diameter"),
+    param("pipe.inner_diameter", 141, real!(pipe.inner_diameter), R(0.1086), POS, "m", "mm", "Drill pipe inner diameter (below pipe.outer_diameter)"),
+    param("pipe.mass_factor", 142, real!(pipe.mass_factor), R(1.1), Range::at_least(1.0), "", "", "Pipe mass over the body's rho A L (tool joints; mass only)"),
+    param("pipe.youngs_modulus", 143, real!(pipe.youngs_modulus), R(207e9), POS, "Pa", "MPa", "Young's modulus E of the pipe"),
     // Outputs.
     output("bit.depth", 200, Access::RealOut(|o| o.bit_depth), "m", "", "Bit axial position U_b"),
     output("bit.rop", 201, Access::RealOut(|o| o.bit_rop), "m/s", "m/h", "Bit axial velocity (rate of penetration)"),
@@ -233,4 +243,12 @@ pub static VARIABLES: &[Variable] = &[
     output("stabilizer.lower_axial", 224, Access::RealOut(|o| o.stabilizer_lower_axial), "N", "kN", "Axial friction force on the lower stabilizer"),
     output("stabilizer.lower_tangential", 225, Access::RealOut(|o| o.stabilizer_lower_tangential), "N", "kN", "Tangential friction force on the lower stabilizer"),
     output("bit.doc_limited", 226, Access::BoolOut(|o| o.doc_limited), "", "", "Depth of cut at the limit bit.doc_limit (the bit body rides on the rock)"),
+    output("surface.tension", 227, Access::RealOut(|o| o.pipe.tension), "N", "kN", "Axial force in the top pipe element (N = 1: the hookload)"),
+    output("pipe.twist", 228, Access::RealOut(|o| o.pipe.twist), "rad", "deg", "Twist of the pipe Phi_td - Phi_a (top drive over the upper collars)"),
+    output("pipe.speed_top", 229, Access::RealOut(|o| o.pipe.speed_top), "rad/s", "rpm", "Angular velocity at the top of the pipe (the top drive)"),
+    output("pipe.speed_middle", 230, Access::RealOut(|o| o.pipe.speed_middle), "rad/s", "rpm", "Angular velocity at mid-length of the pipe (N = 1: mean of top and bottom)"),
+    output("pipe.speed_bottom", 231, Access::RealOut(|o| o.pipe.speed_bottom), "rad/s", "rpm", "Angular velocity at the bottom of the pipe (the upper collars, Phi_a')"),
+    output("pipe.velocity_top", 232, Access::RealOut(|o| o.pipe.velocity_top), "m/s", "", "Axial velocity at the top of the pipe (N = 1: the upper body's U')"),
+    output("pipe.velocity_middle", 233, Access::RealOut(|o| o.pipe.velocity_middle), "m/s", "", "Axial velocity at mid-length of the pipe (N = 1: U')"),
+    output("pipe.velocity_bottom", 234, Access::RealOut(|o| o.pipe.velocity_bottom), "m/s", "", "Axial velocity at the bottom of the pipe (the upper collars, U')"),
 ];

@@ -1,0 +1,310 @@
+//! The drill pipe as a chain of `N` lumped elements (`docs/model.md` 12): the pipe's mass,
+//! polar inertia and stiffnesses from its geometry, the element properties of the chain
+//! and of the upper collars at its lower end, the core model the chain hangs on, and the
+//! explicit step's stability limit.
+//!
+//! Every lumped parameter keeps its meaning at every `N`: `string.C_p` is the whole pipe's
+//! torsional stiffness (an element has `N C_p`), `E A / L` its axial stiffness (an element
+//! has `N E A / L`), `string.M_a` and `string.I_a` the upper assembly's mass and
+//! Rayleigh-equivalent inertia. For `N >= 2` the pipe's own mass `m_p` and inertia `I_p`
+//! leave the rigid upper body, which keeps the upper collars: `M_a - m_p` and
+//! `I_a - I_p / 3`, plus the lower half of the last element. Weight and the dampers `D_a`,
+//! `D_ta` are spread over the upper assembly in proportion to mass and inertia (viscous,
+//! per unit length), so a rigid motion feels exactly the lumped totals.
+//!
+//! Topology, torsion: the top-drive angle (prescribed), `N` springs `N C_p` through the
+//! pipe nodes `1..N-1` (inertia `I_p / N` each) down to the collars' angle `Phi_a`. Axially:
+//! the top node 0 (mass `m_p / 2N`, carrying the hookload), nodes `1..N-1` (`m_p / N`),
+//! and `N` springs `N E A / L`, the last one to the collars' axial coordinate.
+
+use super::params::{invalid, Params};
+use super::string::StringModel;
+use crate::error::Error;
+use nalgebra::{DMatrix, DVector};
+
+/// Largest `string.elements`: 1.5 m elements at the default length, shorter than one
+/// 9 m pipe joint, below which a lumped-mass element no longer stands for a length of
+/// uniform pipe; the state stays small (4 N numbers), and the explicit limit allows it at
+/// 1e-4 s (up to 2.4e-4 s).
+pub const MAX_ELEMENTS: i32 = 1000;
+
+/// Share of the explicit step's stability limit a step may use: `h^2 w^2 + 2 h c` must
+/// stay below `4 SAFETY^2` (exactly `4` is the Stormer-Verlet limit of a mode of
+/// frequency `w` with a velocity damping rate `c`).
+pub const STABILITY_SAFETY: f64 = 0.8;
+
+/// The pipe's totals from its geometry and the string's steel.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct PipeProperties {
+    /// Length `L`, m.
+    pub length: f64,
+    /// Mass `m_p = mass_factor rho A L`, kg.
+    pub mass: f64,
+    /// Polar inertia `I_p = rho J L`, kg m2.
+    pub inertia: f64,
+    /// Axial stiffness of the whole pipe `E A / L`, N/m.
+    pub axial_stiffness: f64,
+    /// Torsional stiffness of the whole pipe, `string.C_p`, N m/rad.
+    pub torsional_stiffness: f64,
+}
+
+impl PipeProperties {
+    /// The pipe of `params.pipe` in the steel of `string.steel_density`.
+    pub fn new(params: &Params) -> Self {
+        let g = &params.pipe;
+        let rho = params.string.steel_density;
+        let (od2, id2) = (g.outer_diameter.powi(2), g.inner_diameter.powi(2));
+        let area = std::f64::consts::FRAC_PI_4 * (od2 - id2);
+        let polar = std::f64::consts::PI / 32.0 * (od2 * od2 - id2 * id2);
+        PipeProperties {
+            length: g.length,
+            mass: g.mass_factor * rho * area * g.length,
+            inertia: rho * polar * g.length,
+            axial_stiffness: g.youngs_modulus * area / g.length,
+            torsional_stiffness: params.string.c_p,
+        }
+    }
+
+    /// Torsional wave speed `c_t = L sqrt(C_p / I_p)` (= `sqrt(G / rho)`), m/s.
+    pub fn torsional_wave_speed(&self) -> f64 {
+        self.length * (self.torsional_stiffness / self.inertia).sqrt()
+    }
+
+    /// Axial wave speed `L sqrt((E A / L) / m_p)` (= `sqrt(E / (mass_factor rho))`), m/s.
+    pub fn axial_wave_speed(&self) -> f64 {
+        self.length * (self.axial_stiffness / self.mass).sqrt()
+    }
+}
+
+/// The chain's element properties, built once from the parameters (`N >= 2`).
+#[derive(Debug, Clone, PartialEq)]
+pub struct ChainModel {
+    /// Elements `N`.
+    pub elements: usize,
+    /// The pipe's totals.
+    pub pipe: PipeProperties,
+    /// Axial stiffness of one element `N E A / L`, N/m.
+    pub axial_stiffness: f64,
+    /// Torsional stiffness of one element `N C_p`, N m/rad.
+    pub torsional_stiffness: f64,
+    /// Masses of the axial nodes `0..N-1`, kg (`m_p / 2N` at the top, `m_p / N` below).
+    pub node_mass: Vec<f64>,
+    /// Buoyed axial weights of the axial nodes, N.
+    pub node_weight: Vec<f64>,
+    /// Axial damping of the axial nodes, N s/m.
+    pub node_axial_damping: Vec<f64>,
+    /// Inertias of the torsional nodes `1..N-1` (index 0 is node 1), kg m2.
+    pub node_inertia: Vec<f64>,
+    /// Torsional damping of the torsional nodes, N m s/rad.
+    pub node_torsional_damping: Vec<f64>,
+    /// Upper collars' mass `M_a - m_p + m_p / 2N`, kg.
+    pub collar_mass: f64,
+    /// Upper collars' inertia `I_a - I_p / 3 + I_p / 2N`, kg m2.
+    pub collar_inertia: f64,
+    /// Upper collars' share of the upper weight, N.
+    pub collar_weight: f64,
+    /// Upper collars' share of `D_a`, N s/m.
+    pub collar_axial_damping: f64,
+    /// Upper collars' share of `D_ta`, N m s/rad.
+    pub collar_torsional_damping: f64,
+}
+
+impl ChainModel {
+    /// The chain of `params` (`None` for `string.elements = 1`, the lumped model). Refuses
+    /// a pipe heavier than `string.M_a` or stiffer in inertia than `string.I_a` allows,
+    /// and a `solver.step` beyond the explicit stability limit.
+    pub fn new(params: &Params) -> Result<Option<Self>, Error> {
+        let s = &params.string;
+        if s.elements <= 1 {
+            return Ok(None);
+        }
+        let n = s.elements as usize;
+        let nf = n as f64;
+        let pipe = PipeProperties::new(params);
+        let collar_mass_rest = s.m_a - pipe.mass;
+        if collar_mass_rest <= 0.0 {
+            return Err(invalid(
+                "string.M_a",
+                s.m_a,
+                &format!(
+                    "must exceed the pipe's mass {:.1} kg (pipe.*, string.steel_density) when \
+                     string.elements >= 2: the rest is the upper collars",
+                    pipe.mass
+                ),
+            ));
+        }
+        let collar_inertia_rest = s.i_a - pipe.inertia / 3.0;
+        if collar_inertia_rest <= 0.0 {
+            return Err(invalid(
+                "string.I_a",
+                s.i_a,
+                &format!(
+                    "must exceed a third of the pipe's polar inertia, {:.2} kg m2 (pipe.*, \
+                     string.steel_density), when string.elements >= 2: the rest is the upper collars",
+                    pipe.inertia / 3.0
+                ),
+            ));
+        }
+        let element_mass = pipe.mass / nf;
+        let element_inertia = pipe.inertia / nf;
+        let mut node_mass = vec![element_mass; n];
+        node_mass[0] = 0.5 * element_mass;
+        let collar_mass = collar_mass_rest + 0.5 * element_mass;
+        let node_inertia = vec![element_inertia; n - 1];
+        let collar_inertia = collar_inertia_rest + 0.5 * element_inertia;
+        // The upper assembly's totals: sum of the node masses and the collars' is M_a.
+        let weight_upper = super::well::axial_weights(params).0;
+        let per_mass = |total: f64, m: f64| total * (m / s.m_a);
+        let inertia_total = collar_inertia + node_inertia.iter().sum::<f64>();
+        let per_inertia = |total: f64, i: f64| total * (i / inertia_total);
+        let chain = ChainModel {
+            elements: n,
+            pipe,
+            axial_stiffness: nf * pipe.axial_stiffness,
+            torsional_stiffness: nf * pipe.torsional_stiffness,
+            node_weight: node_mass
+                .iter()
+                .map(|&m| per_mass(weight_upper, m))
+                .collect(),
+            node_axial_damping: node_mass.iter().map(|&m| per_mass(s.d_a, m)).collect(),
+            node_torsional_damping: node_inertia
+                .iter()
+                .map(|&i| per_inertia(s.d_ta, i))
+                .collect(),
+            node_mass,
+            node_inertia,
+            collar_mass,
+            collar_inertia,
+            collar_weight: per_mass(weight_upper, collar_mass),
+            collar_axial_damping: per_mass(s.d_a, collar_mass),
+            collar_torsional_damping: per_inertia(s.d_ta, collar_inertia),
+        };
+        chain.check_step(params.solver.step)?;
+        Ok(Some(chain))
+    }
+
+    /// Upper bounds of the chain's highest angular frequencies `(axial, torsional)`, rad/s:
+    /// Gershgorin's bound on `M^-1 K`, the largest row sum of `|K|` over its node's mass
+    /// (`4 k / m` for a node between two elements, `2 k / m` for an end; the chain's own
+    /// rows, the collars' other forces being the lumped model's).
+    pub fn frequency_bounds(&self) -> (f64, f64) {
+        let k = self.axial_stiffness;
+        let mut axial = 2.0 * k / self.node_mass[0];
+        for &m in &self.node_mass[1..] {
+            axial = axial.max(4.0 * k / m);
+        }
+        axial = axial.max(2.0 * k / self.collar_mass);
+        let kt = self.torsional_stiffness;
+        let mut torsional = 2.0 * kt / self.collar_inertia;
+        for &i in &self.node_inertia {
+            torsional = torsional.max(4.0 * kt / i);
+        }
+        (axial.sqrt(), torsional.sqrt())
+    }
+
+    /// Largest damping rate `D / m` of a node, `(axial, torsional)`, 1/s.
+    fn damping_rates(&self) -> (f64, f64) {
+        let max_rate = |d: &[f64], m: &[f64], dc: f64, mc: f64| {
+            d.iter().zip(m).map(|(d, m)| d / m).fold(dc / mc, f64::max)
+        };
+        (
+            max_rate(
+                &self.node_axial_damping,
+                &self.node_mass,
+                self.collar_axial_damping,
+                self.collar_mass,
+            ),
+            max_rate(
+                &self.node_torsional_damping,
+                &self.node_inertia,
+                self.collar_torsional_damping,
+                self.collar_inertia,
+            ),
+        )
+    }
+
+    /// The largest stable step, s: the root of `h^2 w^2 + 2 h c = 4 SAFETY^2` for the
+    /// tighter of the axial and torsional chains.
+    pub fn max_step(&self) -> f64 {
+        let (wa, wt) = self.frequency_bounds();
+        let (ca, ct) = self.damping_rates();
+        let limit = 4.0 * STABILITY_SAFETY * STABILITY_SAFETY;
+        let root = |w: f64, c: f64| (-c + (c * c + limit * w * w).sqrt()) / (w * w);
+        root(wa, ca).min(root(wt, ct))
+    }
+
+    fn check_step(&self, step: f64) -> Result<(), Error> {
+        let max = self.max_step();
+        if step <= max {
+            return Ok(());
+        }
+        let (wa, wt) = self.frequency_bounds();
+        Err(invalid(
+            "string.elements",
+            self.elements as f64,
+            &format!(
+                "with solver.step = {step:e} s the explicit chain is unstable: its highest \
+                 frequencies reach {wa:.0} rad/s (axial) and {wt:.0} rad/s (torsional), which \
+                 needs solver.step <= {max:.3e} s (or fewer elements)"
+            ),
+        ))
+    }
+
+    /// The core model (regulator, bit, stabilizers; `docs/model.md` 2) with the upper body
+    /// reduced to the upper collars: their mass, inertia and shares of weight and damping,
+    /// and no pipe spring (the chain's last elements act on it instead).
+    pub fn core_model(&self, params: &Params) -> Result<StringModel, Error> {
+        let mut p = params.clone();
+        p.string.m_a = self.collar_mass;
+        p.string.i_a = self.collar_inertia;
+        p.string.d_a = self.collar_axial_damping;
+        p.string.d_ta = self.collar_torsional_damping;
+        p.string.c_p = 0.0;
+        let mut model = StringModel::new(&p)?;
+        model.weight_upper = self.collar_weight;
+        Ok(model)
+    }
+
+    /// Stiffness and (diagonal) mass of the undamped torsional chain with the top-drive
+    /// end clamped and a rigid tip of inertia `tip` (the collars' `collar_inertia` plus what
+    /// moves with them) at the bottom: `N` coordinates, nodes `1..N-1` and the tip.
+    pub fn torsional_matrices(&self, tip: f64) -> (DMatrix<f64>, DVector<f64>) {
+        let n = self.elements;
+        let mut mass = DVector::zeros(n);
+        for (j, &i) in self.node_inertia.iter().enumerate() {
+            mass[j] = i;
+        }
+        mass[n - 1] = tip;
+        // Spring 1 ties node 1 to the clamped top; spring j + 1 ties node j to node j + 1.
+        (chain_stiffness(n, self.torsional_stiffness, true), mass)
+    }
+
+    /// Stiffness and mass of the undamped axial chain with the top free (a constant
+    /// hookload) and a rigid tip of mass `tip` at the bottom: `N + 1` coordinates, nodes
+    /// `0..N-1` and the tip. It has one rigid-body mode at zero frequency.
+    pub fn axial_matrices(&self, tip: f64) -> (DMatrix<f64>, DVector<f64>) {
+        let n = self.elements;
+        let mut mass = DVector::zeros(n + 1);
+        for (j, &m) in self.node_mass.iter().enumerate() {
+            mass[j] = m;
+        }
+        mass[n] = tip;
+        (chain_stiffness(n + 1, self.axial_stiffness, false), mass)
+    }
+}
+
+/// The tridiagonal stiffness of `dofs` nodes in a row joined by springs `k`, with one
+/// more spring from the first node to a fixed point when `clamped_top`.
+fn chain_stiffness(dofs: usize, k: f64, clamped_top: bool) -> DMatrix<f64> {
+    let mut stiffness = DMatrix::zeros(dofs, dofs);
+    if clamped_top {
+        stiffness[(0, 0)] += k;
+    }
+    for j in 0..dofs - 1 {
+        stiffness[(j, j)] += k;
+        stiffness[(j + 1, j + 1)] += k;
+        stiffness[(j, j + 1)] -= k;
+        stiffness[(j + 1, j)] -= k;
+    }
+    stiffness
+}

@@ -1,0 +1,417 @@
+//! The distributed pipe's part of the time step (`docs/model.md` 12): its state, its
+//! stationary start, its explicit Stormer-Verlet update inside the Moreau-Jean step, its
+//! pull on the upper collars, its energy and the pipe outputs.
+//!
+//! The chain's forces are smooth, so the Moreau-Jean step treats them as it treats every
+//! smooth force: positions to the midpoint, forces at `(z_mid, v)`, velocities
+//! `v' = v + h m^-1 F`, positions to the end; that is Stormer-Verlet. The chain meets the
+//! core (collars, regulator, bit) only through its last elements' force and torque on the
+//! collars at the midpoint, a smooth generalized force: no chain coordinate enters the
+//! set-valued rows, so `W`, `G` and the prox solve are the lumped model's.
+//!
+//! Axial coordinates are displacements from the unstretched chain in the frame of the
+//! collars' coordinate `U_b + c` (so `U = U_b + c - s_max` up to its constant): element
+//! `i` (1..N) joins node `i - 1` to node `i`, node `N` being the collars, and carries the
+//! tension `N E A / L (x_i - x_{i-1})`. Element `i` carries the torque
+//! `N C_p (theta_{i-1} - theta_i)` down the pipe, node 0 being the top drive.
+//!
+//! For `string.elements = 1` there is no chain: every function here returns the lumped
+//! model's values computed by the lumped model's expressions (bit-identical runs).
+
+use crate::energy::EnergyLedger;
+use crate::model::pipe::ChainModel;
+use crate::model::stationary::Stationary;
+use crate::model::string::{SmoothForces, StringModel, BIT_ANGLE, BIT_AXIAL, CONTRACTION};
+use crate::model::Params;
+use nalgebra::Vector3;
+use serde::{Deserialize, Serialize};
+
+/// The chain's changing state (empty for `N = 1`).
+#[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
+pub struct ChainState {
+    /// Axial displacements of the nodes `0..N-1` (top first), m, downward.
+    pub axial_position: Vec<f64>,
+    /// Their axial velocities, m/s.
+    pub axial_velocity: Vec<f64>,
+    /// Angles of the nodes `1..N-1`, rad.
+    pub angle: Vec<f64>,
+    /// Their angular velocities, rad/s.
+    pub angular_velocity: Vec<f64>,
+}
+
+impl ChainState {
+    /// Heap bytes held.
+    pub fn heap_bytes(&self) -> usize {
+        std::mem::size_of::<f64>()
+            * (self.axial_position.capacity()
+                + self.axial_velocity.capacity()
+                + self.angle.capacity()
+                + self.angular_velocity.capacity())
+    }
+
+    /// True when the lengths fit a chain of `elements` (0 for the lumped model).
+    pub fn fits(&self, elements: usize) -> bool {
+        let (axial, torsional) = if elements >= 2 {
+            (elements, elements - 1)
+        } else {
+            (0, 0)
+        };
+        self.axial_position.len() == axial
+            && self.axial_velocity.len() == axial
+            && self.angle.len() == torsional
+            && self.angular_velocity.len() == torsional
+    }
+}
+
+/// The pipe outputs (`docs/variables.md`): `pipe.*` and `surface.tension`.
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
+pub struct PipeOutputs {
+    /// `surface.tension`: axial force in the top element, N (`N = 1`: the hookload).
+    pub tension: f64,
+    /// `pipe.twist`: `Phi_td - Phi_a`, rad.
+    pub twist: f64,
+    /// `pipe.speed_top`: angular velocity at the top (the top drive), rad/s.
+    pub speed_top: f64,
+    /// `pipe.speed_middle`: angular velocity at mid-length, rad/s.
+    pub speed_middle: f64,
+    /// `pipe.speed_bottom`: angular velocity at the bottom (the collars), rad/s.
+    pub speed_bottom: f64,
+    /// `pipe.velocity_top`: axial velocity at the top, m/s.
+    pub velocity_top: f64,
+    /// `pipe.velocity_middle`: axial velocity at mid-length, m/s.
+    pub velocity_middle: f64,
+    /// `pipe.velocity_bottom`: axial velocity at the bottom (the collars), m/s.
+    pub velocity_bottom: f64,
+}
+
+impl PipeOutputs {
+    /// The numbers, for finiteness checks.
+    pub fn values(&self) -> [f64; 8] {
+        [
+            self.tension,
+            self.twist,
+            self.speed_top,
+            self.speed_middle,
+            self.speed_bottom,
+            self.velocity_top,
+            self.velocity_middle,
+            self.velocity_bottom,
+        ]
+    }
+}
+
+/// The chain and the lumped model it refines (whose weights and dampers the stationary
+/// state uses).
+#[derive(Debug, Clone)]
+pub(crate) struct Chain {
+    pub model: ChainModel,
+    pub lumped: StringModel,
+}
+
+impl Chain {
+    /// The chain of `params` with the core model it hangs on, or `None` for `N = 1`.
+    pub fn new(params: &Params) -> Result<Option<(Chain, StringModel)>, crate::error::Error> {
+        let Some(model) = ChainModel::new(params)? else {
+            return Ok(None);
+        };
+        let core = model.core_model(params)?;
+        let lumped = StringModel::new(params)?;
+        Ok(Some((Chain { model, lumped }, core)))
+    }
+}
+
+/// What the chain does to the core over one step, from the midpoint.
+#[derive(Debug, Clone, Copy, Default)]
+pub(crate) struct Link {
+    active: bool,
+    /// Tension in the last element (pulls the collars up), N.
+    tension_bottom: f64,
+    /// Torque of the last element on the collars, N m.
+    torque_bottom: f64,
+    /// Torque of the first element on the top drive, N m.
+    torque_top: f64,
+}
+
+impl Link {
+    /// The hookload the core's own upper body carries: all of it for `N = 1`, none when
+    /// the chain's top node carries it.
+    #[inline]
+    pub fn core_hookload(&self, hookload: f64) -> f64 {
+        if self.active {
+            0.0
+        } else {
+            hookload
+        }
+    }
+
+    /// Adds the last element's pull and torque on the collars to the core's smooth
+    /// generalized force (`dU = dU_b + dc`, `dPhi_a = dPhi_b + kappa dc`).
+    #[inline]
+    pub fn load_core(&self, m: &StringModel, mut f: SmoothForces) -> SmoothForces {
+        if self.active {
+            let g = &mut f.generalized;
+            g[BIT_AXIAL] -= self.tension_bottom;
+            g[BIT_ANGLE] += self.torque_bottom;
+            if !m.locked {
+                g[CONTRACTION] += -self.tension_bottom + m.kappa * self.torque_bottom;
+            }
+        }
+        f
+    }
+}
+
+#[inline]
+fn collar_axial(z: &Vector3<f64>) -> f64 {
+    z[BIT_AXIAL] + z[CONTRACTION]
+}
+
+/// The chain's whole step of length `h` into `next` (`now` untouched): positions to the
+/// midpoint, forces there with the collars at `z_mid` and the top drive at `phi_td_mid`,
+/// velocities, positions to the end. Returns the midpoint forces on the collars.
+#[allow(clippy::too_many_arguments)]
+pub(crate) fn step(
+    chain: Option<&Chain>,
+    now: &ChainState,
+    next: &mut ChainState,
+    m: &StringModel,
+    h: f64,
+    z_mid: &Vector3<f64>,
+    phi_td_mid: f64,
+    hookload: f64,
+) -> Link {
+    let Some(chain) = chain else {
+        return Link::default();
+    };
+    let c = &chain.model;
+    let n = c.elements;
+    if !next.fits(n) {
+        // Only the first step after a construction or restore: then the lengths stay.
+        next.clone_from(now);
+    }
+    let half = 0.5 * h;
+    // Axial: node j between element j (above, tension `above`) and element j + 1.
+    let k = c.axial_stiffness;
+    let x = &now.axial_position;
+    let v = &now.axial_velocity;
+    let mut above = hookload;
+    let mut x_mid = x[0] + half * v[0];
+    for j in 0..n {
+        let x_below = if j + 1 < n {
+            x[j + 1] + half * v[j + 1]
+        } else {
+            collar_axial(z_mid)
+        };
+        let below = k * (x_below - x_mid);
+        let force = c.node_weight[j] - c.node_axial_damping[j] * v[j] + below - above;
+        let v_end = v[j] + h * force / c.node_mass[j];
+        next.axial_velocity[j] = v_end;
+        next.axial_position[j] = x_mid + half * v_end;
+        above = below;
+        x_mid = x_below;
+    }
+    let tension_bottom = above;
+    // Torsion: node j (1..N-1) between element j (torque `above`) and element j + 1.
+    let kt = c.torsional_stiffness;
+    let th = &now.angle;
+    let w = &now.angular_velocity;
+    let mut th_mid = th[0] + half * w[0];
+    let torque_top = kt * (phi_td_mid - th_mid);
+    let mut above = torque_top;
+    for j in 0..n - 1 {
+        let th_below = if j + 2 < n {
+            th[j + 1] + half * w[j + 1]
+        } else {
+            m.upper_angle(z_mid)
+        };
+        let below = kt * (th_mid - th_below);
+        let torque = above - below - c.node_torsional_damping[j] * w[j];
+        let w_end = w[j] + h * torque / c.node_inertia[j];
+        next.angular_velocity[j] = w_end;
+        next.angle[j] = th_mid + half * w_end;
+        above = below;
+        th_mid = th_below;
+    }
+    Link {
+        active: true,
+        tension_bottom,
+        torque_bottom: above,
+        torque_top,
+    }
+}
+
+/// Kinetic energy of the chain's nodes and elastic energy of its elements (the first to
+/// the top drive, the last to the collars at `z`), J.
+pub(crate) fn stored_energy(
+    c: &ChainModel,
+    s: &ChainState,
+    m: &StringModel,
+    z: &Vector3<f64>,
+    phi_td: f64,
+) -> f64 {
+    let n = c.elements;
+    let mut kinetic = 0.0;
+    for j in 0..n {
+        kinetic += c.node_mass[j] * s.axial_velocity[j].powi(2);
+    }
+    for j in 0..n - 1 {
+        kinetic += c.node_inertia[j] * s.angular_velocity[j].powi(2);
+    }
+    let mut stretch2 = (collar_axial(z) - s.axial_position[n - 1]).powi(2);
+    for j in 1..n {
+        stretch2 += (s.axial_position[j] - s.axial_position[j - 1]).powi(2);
+    }
+    let mut twist2 = (phi_td - s.angle[0]).powi(2) + (s.angle[n - 2] - m.upper_angle(z)).powi(2);
+    for j in 1..n - 1 {
+        twist2 += (s.angle[j - 1] - s.angle[j]).powi(2);
+    }
+    0.5 * (kinetic + c.axial_stiffness * stretch2 + c.torsional_stiffness * twist2)
+}
+
+/// The chain's share of the step's energy ledger: the top drive's work through the first
+/// element, the weights' and the hookload's work on the nodes, the nodes' dampers, and
+/// the chain's stored energy at the end added to `e.stored`.
+#[allow(clippy::too_many_arguments)]
+pub(crate) fn account(
+    chain: Option<&Chain>,
+    link: &Link,
+    now: &ChainState,
+    next: &ChainState,
+    m: &StringModel,
+    e: &mut EnergyLedger,
+    topdrive_turn: f64,
+    hookload: f64,
+    z_end: &Vector3<f64>,
+    phi_td_end: f64,
+) {
+    let Some(chain) = chain else {
+        return;
+    };
+    let c = &chain.model;
+    e.topdrive += link.torque_top * topdrive_turn;
+    let mut gravity = -hookload * (next.axial_position[0] - now.axial_position[0]);
+    let mut damping = 0.0;
+    for j in 0..c.elements {
+        let dx = next.axial_position[j] - now.axial_position[j];
+        gravity += c.node_weight[j] * dx;
+        damping += c.node_axial_damping[j] * now.axial_velocity[j] * dx;
+    }
+    for j in 0..c.elements - 1 {
+        let dth = next.angle[j] - now.angle[j];
+        damping += c.node_torsional_damping[j] * now.angular_velocity[j] * dth;
+    }
+    e.gravity += gravity;
+    e.damping += damping;
+    e.stored += stored_energy(c, next, m, z_end, phi_td_end);
+}
+
+/// The stationary chain for the lumped stationary state `st` (`docs/model.md` 6): rigid
+/// motion at `(V, Omega)` with each element's static stretch and twist, the loads summed
+/// from the bottom (weights less damping at `V`; damping at `Omega`), so that its forces
+/// balance exactly. Returns the state and the top-drive angle (`lumped_angle` for `N = 1`).
+pub(crate) fn stationary(
+    chain: Option<&Chain>,
+    m: &StringModel,
+    st: &Stationary,
+    z: &Vector3<f64>,
+    hookload: f64,
+    lumped_angle: f64,
+) -> (ChainState, f64) {
+    let Some(chain) = chain else {
+        return (ChainState::default(), lumped_angle);
+    };
+    let c = &chain.model;
+    let n = c.elements;
+    let (speed_v, speed_w) = (st.rop, st.speed);
+    let mut s = ChainState {
+        axial_position: vec![0.0; n],
+        axial_velocity: vec![speed_v; n],
+        angle: vec![0.0; n - 1],
+        angular_velocity: vec![speed_w; n - 1],
+    };
+    let load = |j: usize| c.node_weight[j] - c.node_axial_damping[j] * speed_v;
+    // Tension in the last element: the hookload less every node's load above the collars.
+    let mut tension = hookload - (0..n).map(load).sum::<f64>();
+    let mut x_below = collar_axial(z);
+    for j in (0..n).rev() {
+        let x = x_below - tension / c.axial_stiffness;
+        s.axial_position[j] = x;
+        tension += load(j);
+        x_below = x;
+    }
+    // Torque in the last element: the lumped pipe torque less the nodes' damping.
+    let drag = |j: usize| c.node_torsional_damping[j] * speed_w;
+    let mut torque = st.pipe_torque - (0..n - 1).map(drag).sum::<f64>();
+    let mut th_below = m.upper_angle(z);
+    for j in (0..n - 1).rev() {
+        let th = th_below + torque / c.torsional_stiffness;
+        s.angle[j] = th;
+        torque += drag(j);
+        th_below = th;
+    }
+    let topdrive_angle = th_below + torque / c.torsional_stiffness;
+    (s, topdrive_angle)
+}
+
+/// The surface torque and the pipe outputs at the end of a step (`N = 1`: the lumped
+/// pipe spring, the top drive and the upper body).
+#[allow(clippy::too_many_arguments)]
+pub(crate) fn outputs(
+    chain: Option<&Chain>,
+    s: &ChainState,
+    m: &StringModel,
+    p: &Params,
+    z: &Vector3<f64>,
+    v: &Vector3<f64>,
+    phi_td: f64,
+    topdrive_speed: f64,
+    hookload: f64,
+) -> (f64, PipeOutputs) {
+    let body = m.body_velocities(v);
+    let twist = phi_td - m.upper_angle(z);
+    let Some(chain) = chain else {
+        let out = PipeOutputs {
+            tension: hookload,
+            twist,
+            speed_top: topdrive_speed,
+            speed_middle: 0.5 * (topdrive_speed + body.upper_angular),
+            speed_bottom: body.upper_angular,
+            velocity_top: body.upper_axial,
+            velocity_middle: body.upper_axial,
+            velocity_bottom: body.upper_axial,
+        };
+        return (p.string.c_p * twist, out);
+    };
+    let c = &chain.model;
+    let n = c.elements;
+    // Node i (0..=N) at depth i L / N along the pipe; interpolate at mid-length.
+    let angular = |i: usize| match i {
+        0 => topdrive_speed,
+        i if i == n => body.upper_angular,
+        i => s.angular_velocity[i - 1],
+    };
+    let axial = |i: usize| {
+        if i == n {
+            body.upper_axial
+        } else {
+            s.axial_velocity[i]
+        }
+    };
+    let middle = |f: &dyn Fn(usize) -> f64| {
+        if n % 2 == 0 {
+            f(n / 2)
+        } else {
+            0.5 * (f(n / 2) + f(n / 2 + 1))
+        }
+    };
+    let out = PipeOutputs {
+        tension: c.axial_stiffness * (s.axial_position[1] - s.axial_position[0]),
+        twist,
+        speed_top: topdrive_speed,
+        speed_middle: middle(&angular),
+        speed_bottom: body.upper_angular,
+        velocity_top: s.axial_velocity[0],
+        velocity_middle: middle(&axial),
+        velocity_bottom: body.upper_axial,
+    };
+    (c.torsional_stiffness * (phi_td - s.angle[0]), out)
+}

@@ -1,0 +1,111 @@
+//! `string.elements = 1` is the lumped model bit for bit (`docs/model.md` 12): whole runs
+//! (BM and DR, stick-slip and bit bounce) hash to the same bits as the lumped model's code
+//! before the distributed pipe existed (commit 7e1738b, the same function run there), and
+//! the pipe's geometry leaves them untouched.
+//!
+//! The expected digests are that independent run's results; a change of the step that
+//! alters the lumped model's round-off on purpose must regenerate them (run this digest
+//! function on the code before and after, and say why they differ).
+
+use drillsim::{InputSignal, Params, Simulation};
+
+fn rpm(x: f64) -> f64 {
+    x * std::f64::consts::PI / 30.0
+}
+
+fn fnv(h: &mut u64, x: f64) {
+    for b in x.to_bits().to_le_bytes() {
+        *h ^= b as u64;
+        *h = h.wrapping_mul(0x100000001b3);
+    }
+}
+
+/// FNV-1a over the state, the outputs the lumped model had and the energy ledger, every
+/// 10 ms for 10 s, at the step 1e-4 s.
+fn digest(mut p: Params, regulator: bool, d_a: f64) -> u64 {
+    p.regulator.enabled = regulator;
+    p.string.d_a = d_a;
+    p.solver.step = 1e-4;
+    let speed = if d_a > 1e6 {
+        InputSignal::Table(vec![(0.0, rpm(80.0)), (1.0, rpm(80.0)), (2.0, rpm(50.0))])
+    } else {
+        InputSignal::constant(rpm(80.0))
+    };
+    let mut sim = Simulation::new(p, InputSignal::constant(420e3), speed).unwrap();
+    let mut h: u64 = 0xcbf29ce484222325;
+    for k in 1..=1000 {
+        sim.advance_to(k as f64 * 0.01).unwrap();
+        let st = sim.state();
+        for x in st.position.iter().chain(st.velocity.iter()) {
+            fnv(&mut h, *x);
+        }
+        fnv(&mut h, st.topdrive_angle);
+        let o = sim.outputs();
+        for x in [
+            o.bit_depth,
+            o.bit_rop,
+            o.bit_speed,
+            o.wob,
+            o.wob_cutting,
+            o.wob_contact,
+            o.tob,
+            o.tob_cutting,
+            o.tob_friction,
+            o.depth_of_cut,
+            o.surface_torque,
+            o.contraction,
+            o.stabilizer_upper_axial,
+            o.stabilizer_lower_tangential,
+            o.avg_rop,
+            o.avg_efficiency,
+            o.avg_mse,
+            o.energy_input,
+            o.energy_dissipated,
+            o.energy_stored,
+        ] {
+            fnv(&mut h, x);
+        }
+        let e = sim.energy();
+        for x in [
+            e.topdrive,
+            e.gravity,
+            e.damping,
+            e.cutting,
+            e.wearflat,
+            e.stops,
+            e.stabilizers,
+            e.stored,
+        ] {
+            fnv(&mut h, x);
+        }
+    }
+    h
+}
+
+/// The lumped model's digests at 7e1738b.
+const LUMPED: [(&str, bool, f64, u64); 4] = [
+    ("bm_stick_slip", false, 1.2e6, 0xbb52ec98d3c1f08e),
+    ("dr_stick_slip", true, 1.2e6, 0x34c23cb569583d81),
+    ("bm_bounce", false, 1e5, 0x0fb0a609897b4406),
+    ("dr_bounce", true, 1e5, 0x7125342216335e2d),
+];
+
+#[test]
+fn one_element_is_the_lumped_model_bit_for_bit() {
+    for (name, regulator, d_a, expected) in LUMPED {
+        let got = digest(Params::default(), regulator, d_a);
+        assert_eq!(got, expected, "{name}: {got:016x} vs {expected:016x}");
+    }
+}
+
+#[test]
+fn one_element_ignores_the_pipe_geometry() {
+    let mut p = Params::default();
+    p.pipe.length = 900.0;
+    p.pipe.outer_diameter = 0.2;
+    p.pipe.inner_diameter = 0.05;
+    p.pipe.mass_factor = 1.5;
+    p.pipe.youngs_modulus = 1e11;
+    let (name, regulator, d_a, expected) = LUMPED[1];
+    assert_eq!(digest(p, regulator, d_a), expected, "{name}");
+}

@@ -1,0 +1,270 @@
+//! The distributed pipe in the time step (`docs/model.md` 12): the step's free vibration
+//! has the chain's natural frequencies, a torque wave reaches the collars after `L / c_t`,
+//! the stationary chain stays stationary, and the energy balance closes as in section 7.
+
+mod common;
+use common::*;
+use drillsim::model::pipe::ChainModel;
+use drillsim::{InputSignal, Params, Simulation};
+use nalgebra::{DMatrix, DVector, SymmetricEigen};
+
+/// Mode shapes (columns, M-normalized) and frequencies of `K phi = w^2 M phi`, ascending.
+fn modes(k: &DMatrix<f64>, m: &DVector<f64>) -> (DMatrix<f64>, Vec<f64>) {
+    let scale = m.map(|x| 1.0 / x.sqrt());
+    let a = DMatrix::from_fn(k.nrows(), k.ncols(), |i, j| scale[i] * k[(i, j)] * scale[j]);
+    let eig = SymmetricEigen::new(a);
+    let mut order: Vec<usize> = (0..m.len()).collect();
+    order.sort_by(|&a, &b| eig.eigenvalues[a].partial_cmp(&eig.eigenvalues[b]).unwrap());
+    let shapes = DMatrix::from_fn(m.len(), m.len(), |i, j| {
+        scale[i] * eig.eigenvectors[(i, order[j])]
+    });
+    let w = order
+        .iter()
+        .map(|&j| eig.eigenvalues[j].max(0.0).sqrt())
+        .collect();
+    (shapes, w)
+}
+
+/// Undamped BM whose bit lifts off the rock (hookload 1 kN above the weight), with `n`
+/// elements: the pipe and the collars-with-bit vibrate freely.
+fn free_string(n: i32, speed: InputSignal) -> (Simulation, ChainModel) {
+    let mut p = params(false);
+    p.string.elements = n;
+    p.string.d_a = 0.0;
+    p.string.d_ta = 0.0;
+    p.string.d_tb = 0.0;
+    p.solver.step = 1e-3;
+    let chain = ChainModel::new(&p).unwrap().unwrap();
+    let (upper, lower) = drillsim::model::well::axial_weights(&p);
+    let hookload = InputSignal::constant(upper + lower + 1e3);
+    (Simulation::new(p, hookload, speed).unwrap(), chain)
+}
+
+/// Period of a signal from its zero crossings (linear interpolation between samples), s.
+fn period(samples: &[(f64, f64)]) -> f64 {
+    let mut crossings = Vec::new();
+    for w in samples.windows(2) {
+        let ((t0, y0), (t1, y1)) = (w[0], w[1]);
+        if y0 < 0.0 && y1 >= 0.0 || y0 > 0.0 && y1 <= 0.0 {
+            crossings.push(t0 + (t1 - t0) * y0 / (y0 - y1));
+        }
+    }
+    assert!(
+        crossings.len() >= 6,
+        "too few zero crossings: {}",
+        crossings.len()
+    );
+    2.0 * (crossings[crossings.len() - 1] - crossings[0]) / (crossings.len() - 1) as f64
+}
+
+#[test]
+fn the_step_vibrates_at_the_chains_first_torsional_and_axial_frequencies() {
+    // A short turn of the top drive, then it holds still (clamped): free torsion. The
+    // lifted bit is a step load at the tip: free axial vibration about a rigid rise.
+    let turn = InputSignal::Table(vec![(0.0, 0.0), (0.05, 0.0), (0.1, 1.0), (0.15, 0.0)]);
+    let (mut sim, chain) = free_string(50, turn);
+    let p = sim.params().clone();
+    let n = chain.elements;
+    let (k, m) = chain.torsional_matrices(chain.collar_inertia + p.string.i_b);
+    let (shapes_t, w_t) = modes(&k, &m);
+    let (k, m) = chain.axial_matrices(chain.collar_mass + p.string.m_b);
+    let (shapes_a, w_a) = modes(&k, &m);
+    // Modal velocities of the first torsional and first elastic axial mode: the
+    // projection `phi^T M v` removes every other mode, the rigid rise included.
+    let (mut torsion, mut axial) = (Vec::new(), Vec::new());
+    let mut t = 0.2;
+    while t < 25.0 {
+        sim.advance_to(t).unwrap();
+        let s = sim.state();
+        let tip_w = s.velocity[1];
+        let tip_v = s.velocity[0];
+        let mut q_t = 0.0;
+        for j in 0..n - 1 {
+            q_t += shapes_t[(j, 0)] * chain.node_inertia[j] * s.chain.angular_velocity[j];
+        }
+        q_t += shapes_t[(n - 1, 0)] * (chain.collar_inertia + p.string.i_b) * tip_w;
+        let mut q_a = 0.0;
+        for j in 0..n {
+            q_a += shapes_a[(j, 1)] * chain.node_mass[j] * s.chain.axial_velocity[j];
+        }
+        q_a += shapes_a[(n, 1)] * (chain.collar_mass + p.string.m_b) * tip_v;
+        torsion.push((t, q_t));
+        axial.push((t, q_a));
+        t += 2e-3;
+    }
+    assert!(sim.outputs().off_bottom, "the bit must hang free");
+    let period_t = period(&torsion);
+    let period_a = period(&axial);
+    let (f_t, f_a) = (
+        2.0 * std::f64::consts::PI / w_t[0],
+        2.0 * std::f64::consts::PI / w_a[1],
+    );
+    println!(
+        "torsional period {period_t:.5} s (chain {f_t:.5}), axial {period_a:.5} s (chain {f_a:.5})"
+    );
+    assert!(rel(period_t, f_t) < 1e-3, "torsional {period_t} vs {f_t}");
+    assert!(rel(period_a, f_a) < 1e-3, "axial {period_a} vs {f_a}");
+}
+
+/// Time from a top-drive speed step to the collars' first motion (speed above a 1e-3 share
+/// of the step), s.
+fn arrival(n: i32) -> (f64, f64) {
+    let start = 0.1;
+    let jump = InputSignal::Table(vec![(0.0, 0.0), (start, 0.0), (start + 1e-4, 1.0)]);
+    let (mut sim, chain) = free_string(n, jump);
+    let mut p = sim.params().clone();
+    p.solver.step = 1e-4;
+    let state = sim.state().clone();
+    sim = Simulation::from_parts(p, state).unwrap();
+    let mut t = start;
+    loop {
+        t += 1e-4;
+        sim.advance_to(t).unwrap();
+        if sim.outputs().pipe.speed_bottom > 1e-3 {
+            break;
+        }
+        assert!(t < 2.0, "no wave arrived");
+    }
+    let transit = chain.pipe.length / chain.pipe.torsional_wave_speed();
+    (t - start, transit)
+}
+
+#[test]
+fn a_torque_step_at_the_top_drive_reaches_the_collars_after_the_wave_transit_time() {
+    // The lumped chain is dispersive: a precursor runs ahead of the front, spread over a
+    // few element transit times (a width growing slower than N), so the first motion
+    // converges to L / c_t as the elements shrink.
+    let mut last_gap = f64::INFINITY;
+    for n in [25, 50, 100, 200] {
+        let (t, transit) = arrival(n);
+        let element = transit / n as f64;
+        let gap = (t - transit).abs();
+        println!(
+            "N = {n}: first motion after {t:.4} s, L / c_t = {transit:.4} s ({:+.2} element transits)",
+            (t - transit) / element
+        );
+        assert!(
+            gap < 5.0 * element,
+            "arrival {t} s vs L / c_t = {transit} s at N = {n}"
+        );
+        assert!(
+            gap < 0.6 * last_gap,
+            "the gap must shrink with N: {gap} after {last_gap}"
+        );
+        last_gap = gap;
+    }
+    assert!(
+        last_gap < 0.03 * arrival(200).1,
+        "within 3 % of L / c_t at N = 200"
+    );
+}
+
+#[test]
+fn the_stationary_chain_stays_stationary() {
+    for regulator in [false, true] {
+        let mut p = params(regulator);
+        p.string.elements = 40;
+        let lumped = constant(params(regulator), 420e3, rpm(80.0));
+        let mut sim = constant(p, 420e3, rpm(80.0));
+        let st = sim.stationary_now();
+        // At t = 0 the chain changes nothing at the bit and the top drive feels the
+        // lumped pipe torque.
+        let (o, ol) = (*sim.outputs(), *lumped.outputs());
+        assert_eq!(
+            (o.bit_rop, o.bit_speed, o.wob, o.tob),
+            (ol.bit_rop, ol.bit_speed, ol.wob, ol.tob)
+        );
+        assert!(rel(o.surface_torque, st.pipe_torque) < 1e-12);
+        sim.advance_to(1.0).unwrap();
+        let s = sim.state();
+        for &v in &s.chain.axial_velocity {
+            assert!(
+                rel(v, st.rop) < 1e-9,
+                "axial node velocity {v} vs {}",
+                st.rop
+            );
+        }
+        for &w in &s.chain.angular_velocity {
+            assert!(
+                rel(w, st.speed) < 1e-9,
+                "angular node velocity {w} vs {}",
+                st.speed
+            );
+        }
+        let o = sim.outputs();
+        assert!(rel(o.bit_rop, st.rop) < 1e-9 && rel(o.bit_speed, st.speed) < 1e-9);
+        assert!(
+            rel(o.surface_torque, st.pipe_torque) < 1e-9,
+            "{}",
+            o.surface_torque
+        );
+        assert!(rel(o.contraction.max(1e-300), st.contraction.max(1e-300)) < 1e-6);
+    }
+}
+
+fn check_balance(mut sim: Simulation, seconds: f64) -> drillsim::energy::EnergyLedger {
+    let mut worst: f64 = 0.0;
+    let mut t = 0.0;
+    while t < seconds {
+        t += 1.0;
+        sim.advance_to(t).unwrap();
+        let e = sim.energy();
+        worst = worst.max(e.residual().abs() / e.input().abs());
+    }
+    println!("worst energy residual {worst:.2e} of the input");
+    assert!(
+        worst < 1e-6,
+        "energy residual reached {worst:e} of the input"
+    );
+    *sim.energy()
+}
+
+#[test]
+fn the_energy_balance_closes_with_the_chain_through_stick_slip_and_bounce() {
+    let speed = InputSignal::Table(vec![(0.0, rpm(80.0)), (1.0, rpm(80.0)), (2.0, rpm(50.0))]);
+    for regulator in [false, true] {
+        let mut p = params(regulator);
+        p.string.elements = 20;
+        let sim = Simulation::new(p, InputSignal::constant(420e3), speed.clone()).unwrap();
+        let mut run = sim.clone();
+        let e = check_balance(sim, 30.0);
+        run.advance_to(30.0).unwrap();
+        assert!(
+            run.running_summary().stick_fraction > 0.05,
+            "the run must stick"
+        );
+        assert!(e.damping > 0.0 && e.cutting > 0.0 && e.topdrive > 0.0);
+    }
+    let mut p = params(true);
+    p.string.elements = 20;
+    p.string.d_a = 1e5;
+    let sim = constant(p, 420e3, rpm(80.0));
+    let mut run = sim.clone();
+    check_balance(sim, 20.0);
+    run.advance_to(20.0).unwrap();
+    assert!(
+        run.running_summary().off_bottom_fraction > 0.0,
+        "the bit must bounce"
+    );
+}
+
+#[test]
+fn a_saved_state_of_another_chain_is_refused() {
+    let mut p: Params = params(true);
+    p.string.elements = 10;
+    let mut sim = constant(p.clone(), 420e3, rpm(80.0));
+    sim.advance_to(0.1).unwrap();
+    let state = sim.state().clone();
+    // The same chain restores and continues bit for bit.
+    let mut copy = Simulation::from_parts(p.clone(), state.clone()).unwrap();
+    sim.advance_to(0.2).unwrap();
+    copy.advance_to(0.2).unwrap();
+    assert_eq!(sim.state(), copy.state());
+    for n in [1, 9, 11] {
+        p.string.elements = n;
+        let err = Simulation::from_parts(p.clone(), state.clone())
+            .unwrap_err()
+            .to_string();
+        assert!(err.contains("string.elements"), "{err}");
+    }
+}
