@@ -25,10 +25,17 @@
 //!
 //! A layered formation is linearized in the rock under the bit at the start depth, as if
 //! that rock went on forever.
+//!
+//! The distributed pipe (`string.elements` `N >= 2`, `docs/model.md` 12) appends its nodes'
+//! coordinates: the axial displacements of nodes `0..N-1`, then the angles of nodes
+//! `1..N-1`, with the chain's own masses, springs and dampers (`ChainModel`, the same the
+//! step uses); the upper body keeps the collars' mass and inertia, and the top drive,
+//! speed-controlled, holds its end of the first torsional element still.
 
 use super::system::{Body, LinearSystem, Motion};
 use crate::error::Error;
 use crate::model::bit_rock::bit_rock_law;
+use crate::model::pipe::ChainModel;
 use crate::model::stationary::{stationary, Stationary};
 use crate::model::well::stabilizer_friction_bounds;
 use crate::model::{Formation, Params, StringModel};
@@ -99,22 +106,44 @@ pub fn linearize(
         Configuration::RegulatorFree
     };
     let free = configuration == Configuration::RegulatorFree;
-    let m = if free { 3 } else { 2 };
+    let core = if free { 3 } else { 2 };
+    let chain = ChainModel::new(params)?;
+    let (axial_nodes, torsional_nodes) = chain
+        .as_ref()
+        .map_or((0, 0), |c| (c.elements, c.elements - 1));
+    let m = core + axial_nodes + torsional_nodes;
     let s = &params.string;
     let k = model.kappa;
     // Body coordinates as maps of [U_b, Phi_b, c] (U = U_b + c + const, Phi_a = Phi_b + k c),
-    // cut to the first m coordinates when the tool is locked.
-    let map = |v: [f64; 3]| DVector::from_iterator(m, v.into_iter().take(m));
+    // cut to the first `core` coordinates when the tool is locked, the chain's after them.
+    let map = |v: [f64; 3]| {
+        DVector::from_iterator(
+            m,
+            v.into_iter()
+                .take(core)
+                .chain(std::iter::repeat(0.0))
+                .take(m),
+        )
+    };
+    let (upper_mass, upper_inertia, upper_damping, upper_torsional_damping) = match &chain {
+        Some(c) => (
+            c.collar_mass,
+            c.collar_inertia,
+            c.collar_axial_damping,
+            c.collar_torsional_damping,
+        ),
+        None => (s.m_a, s.i_a, s.d_a, s.d_ta),
+    };
     let upper_axial = map([1.0, 0.0, 1.0]);
     let bit_axial = map([1.0, 0.0, 0.0]);
     let upper_angle = map([0.0, 1.0, k]);
     let bit_angle = map([0.0, 1.0, 0.0]);
     let contraction = map([0.0, 0.0, 1.0]);
-    let bodies = vec![
+    let mut bodies = vec![
         Body {
             name: "upper body, axial",
             motion: Motion::Axial,
-            inertia: s.m_a,
+            inertia: upper_mass,
             map: upper_axial.clone(),
         },
         Body {
@@ -126,7 +155,7 @@ pub fn linearize(
         Body {
             name: "upper body, torsion",
             motion: Motion::Torsional,
-            inertia: s.i_a,
+            inertia: upper_inertia,
             map: upper_angle.clone(),
         },
         Body {
@@ -137,13 +166,60 @@ pub fn linearize(
         },
     ];
     let outer = |a: &DVector<f64>, c: f64| a * a.transpose() * c;
+    let mut stiffness = DMatrix::zeros(m, m);
+    let mut damping = outer(&upper_axial, upper_damping)
+        + outer(&upper_angle, upper_torsional_damping)
+        + outer(&bit_angle, s.d_tb);
+    let mut motions = [Motion::Axial, Motion::Torsional, Motion::Axial][..core].to_vec();
+    let mut coordinates = ["U_b", "Phi_b", "c"][..core].to_vec();
+    match &chain {
+        None => stiffness += outer(&upper_angle, s.c_p),
+        Some(c) => {
+            let unit = |i: usize| DVector::from_fn(m, |j, _| if j == i { 1.0 } else { 0.0 });
+            let axial = |j: usize| unit(core + j);
+            let angle = |j: usize| unit(core + axial_nodes + j - 1);
+            for j in 0..axial_nodes {
+                bodies.push(Body {
+                    name: "pipe node, axial",
+                    motion: Motion::Axial,
+                    inertia: c.node_mass[j],
+                    map: axial(j),
+                });
+                damping += outer(&axial(j), c.node_axial_damping[j]);
+                let below = if j + 1 < axial_nodes {
+                    axial(j + 1)
+                } else {
+                    upper_axial.clone()
+                };
+                stiffness += outer(&(below - axial(j)), c.axial_stiffness);
+            }
+            // The first torsional element ends at the top drive, held by its speed control.
+            stiffness += outer(&angle(1), c.torsional_stiffness);
+            for j in 1..=torsional_nodes {
+                bodies.push(Body {
+                    name: "pipe node, torsion",
+                    motion: Motion::Torsional,
+                    inertia: c.node_inertia[j - 1],
+                    map: angle(j),
+                });
+                damping += outer(&angle(j), c.node_torsional_damping[j - 1]);
+                let below = if j < torsional_nodes {
+                    angle(j + 1)
+                } else {
+                    upper_angle.clone()
+                };
+                stiffness += outer(&(angle(j) - below), c.torsional_stiffness);
+            }
+            motions.extend(std::iter::repeat_n(Motion::Axial, axial_nodes));
+            motions.extend(std::iter::repeat_n(Motion::Torsional, torsional_nodes));
+            coordinates.extend(std::iter::repeat_n("x_pipe", axial_nodes));
+            coordinates.extend(std::iter::repeat_n("theta_pipe", torsional_nodes));
+        }
+    }
     let mut mass = DMatrix::zeros(m, m);
     for b in &bodies {
         mass += outer(&b.map, b.inertia);
     }
-    let mut stiffness = outer(&upper_angle, s.c_p);
-    let mut damping =
-        outer(&upper_axial, s.d_a) + outer(&upper_angle, s.d_ta) + outer(&bit_angle, s.d_tb);
     if free {
         stiffness += outer(&contraction, params.regulator.k);
         damping += outer(&contraction, params.regulator.d);
@@ -170,11 +246,10 @@ pub fn linearize(
     let cut_force = &bit_axial * unit.wob_cutting + &bit_angle * unit.tob_cutting_bound;
     let cut_gauge = &bit_axial - &bit_angle * (st.rop / speed);
     let delay = 2.0 * std::f64::consts::PI / (params.bit.blades as f64 * speed);
-    let names = ["U_b", "Phi_b", "c"];
     Ok(Some(Linearization {
         system: LinearSystem {
-            coordinates: names[..m].to_vec(),
-            motions: [Motion::Axial, Motion::Torsional, Motion::Axial][..m].to_vec(),
+            coordinates,
+            motions,
             mass,
             damping,
             stiffness,
