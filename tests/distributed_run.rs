@@ -261,10 +261,21 @@ fn a_saved_state_of_another_chain_is_refused() {
     copy.advance_to(0.2).unwrap();
     assert_eq!(sim.state(), copy.state());
     for n in [1, 9, 11] {
-        p.string.elements = n;
-        let err = Simulation::from_parts(p.clone(), state.clone())
+        let mut other = p.clone();
+        other.string.elements = n;
+        let err = Simulation::from_parts(other, state.clone())
             .unwrap_err()
             .to_string();
         assert!(err.contains("string.elements"), "{err}");
     }
+    // A crafted chain whose arrays disagree in length is refused too.
+    let mut crafted = state.clone();
+    crafted.chain.angular_velocity.pop();
+    let err = Simulation::from_parts(p.clone(), crafted)
+        .unwrap_err()
+        .to_string();
+    assert!(err.contains("string.elements"), "{err}");
+    let mut crafted = state;
+    crafted.chain.axial_position.push(0.0);
+    assert!(Simulation::from_parts(p, crafted).is_err());
 }
