@@ -38,6 +38,8 @@ pub enum StudyName {
     Regimes,
     /// Error of the measures against CPU time over `solver.step` (docs/performance.md).
     WorkPrecision,
+    /// The deviated, interbedded and regime studies at 1 and 20 pipe elements (docs/model.md 12).
+    Distributed,
 }
 
 /// Flags of `drillsim study`.
@@ -190,6 +192,7 @@ pub fn run_study(args: StudyArgs) -> Result<String, crate::Error> {
         StudyName::Interbedded => ("out/study-interbedded", "interbedded"),
         StudyName::Regimes => ("out/study-regimes", "regimes"),
         StudyName::WorkPrecision => ("out/study-work-precision", "work-precision"),
+        StudyName::Distributed => ("out/study-distributed", "distributed"),
     };
     let out = args.out.unwrap_or_else(|| PathBuf::from(dir));
     let report = match args.name {
@@ -197,6 +200,7 @@ pub fn run_study(args: StudyArgs) -> Result<String, crate::Error> {
         StudyName::Interbedded => interbedded::run(&sc, &out, args.serial)?,
         StudyName::Regimes => regimes::run(&sc, &out, args.serial, &Default::default())?,
         StudyName::WorkPrecision => work_precision::report::run(&sc, &out, args.serial)?,
+        StudyName::Distributed => crate::study::distributed::run(&sc, &out, args.serial)?,
     };
     let first = report
         .lines()

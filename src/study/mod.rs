@@ -3,6 +3,7 @@
 //! figures and a report written by the code at the time of the run.
 
 pub mod deviated;
+pub mod distributed;
 pub mod interbedded;
 pub mod plot;
 pub mod regimes;
