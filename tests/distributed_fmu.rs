@@ -78,6 +78,9 @@ fn a_serialized_chain_continues_bit_for_bit() {
     }
 }
 
+/// An edit of a decoded state record.
+type Edit = fn(&mut Value);
+
 fn field<'a>(v: &'a mut Value, key: &str) -> &'a mut Value {
     let m = v.as_map_mut().expect("a map");
     &mut m
@@ -96,7 +99,7 @@ fn a_state_whose_chain_does_not_fit_is_refused() {
         fmi2FreeInstance(c);
         b
     };
-    let edits: [(&str, fn(&mut Value)); 3] = [
+    let edits: [(&str, Edit); 3] = [
         ("another element count", |v| {
             *field(field(field(v, "params"), "string"), "elements") = Value::Integer(21.into())
         }),
