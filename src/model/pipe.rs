@@ -243,9 +243,10 @@ impl ChainModel {
             "string.elements",
             self.elements as f64,
             &format!(
-                "with solver.step = {step:e} s the explicit chain is unstable: its highest \
-                 frequencies reach {wa:.0} rad/s (axial) and {wt:.0} rad/s (torsional), which \
-                 needs solver.step <= {max:.3e} s (or fewer elements)"
+                "{} elements with solver.step = {step:e} s make the explicit chain unstable: \
+                 its highest frequencies reach {wa:.0} rad/s (axial) and {wt:.0} rad/s \
+                 (torsional), which needs solver.step <= {max:.3e} s (or fewer string.elements)",
+                self.elements
             ),
         ))
     }
