@@ -5,7 +5,9 @@
 pub mod bit_rock;
 pub mod formation;
 pub mod params;
+pub mod pipe;
 pub mod profile;
+mod relations;
 pub mod rock;
 pub mod stationary;
 pub mod string;
