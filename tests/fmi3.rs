@@ -581,6 +581,8 @@ fn the_depth_of_cut_limit_returns_early_and_is_logged() {
     const DOC_LIMITED: u32 = 226;
     const FORMATION: u32 = 126;
     let log = Log3::default();
+    // This run keeps the default internal step.
+    let default_step = drillsim::Params::default().solver.step;
     unsafe {
         let c = instantiate3(&log, false, true);
         let layers = CString::new(LAYERS).unwrap();
@@ -615,7 +617,7 @@ fn the_depth_of_cut_limit_returns_early_and_is_logged() {
                     assert_eq!(limited, flag, "{}", m.2);
                     let at = m.2.rsplit("t = ").next().unwrap();
                     let at: f64 = at.trim_end_matches(" s").parse().unwrap();
-                    assert!(at <= last && at >= last - 1.5 * SOLVER_STEP, "{}", m.2);
+                    assert!(at <= last && at >= last - 1.5 * default_step, "{}", m.2);
                     *count += 1;
                 }
             }
