@@ -1,0 +1,218 @@
+//! Building a simulation: the constants derived once from the parameters (mass matrix,
+//! directions, the Delassus matrix and its solver), the stationary start of `docs/model.md` 6,
+//! and the rebuild from a saved state.
+
+use super::report::{build_outputs, BitReport};
+use super::{SimState, Simulation, SolverStats};
+use crate::energy::EnergyLedger;
+use crate::error::Error;
+use crate::inputs::InputSignal;
+use crate::measures::Measures;
+use crate::model::formation::Formation;
+use crate::model::stationary::stationary;
+use crate::model::string::*;
+use crate::model::surface::Surface;
+use crate::model::well::stabilizer_friction_bounds;
+use crate::model::Params;
+use crate::outputs::EventLog;
+use crate::solver::ProxSolver;
+use nalgebra::{SMatrix, Vector3};
+
+/// Constants derived from the parameters once.
+#[derive(Debug, Clone)]
+pub(super) struct Derived {
+    pub(super) model: StringModel,
+    pub(super) formation: Formation,
+    pub(super) solver: ProxSolver<N_CONTACTS>,
+    pub(super) mass_inv_w: SMatrix<f64, 3, N_CONTACTS>,
+    /// Bound of the upper stabilizer's friction force, N (0 in a vertical well).
+    pub(super) friction_upper: f64,
+    /// Bound of the lower stabilizer's friction force, N.
+    pub(super) friction_lower: f64,
+    /// Buoyed weight of the whole string `W_a + W_b`, N.
+    pub(super) weight: f64,
+}
+
+pub(super) fn check_signal(name: &str, s: &InputSignal) -> Result<(), Error> {
+    if s.is_finite() {
+        Ok(())
+    } else {
+        Err(Error::InvalidInput {
+            name: name.to_string(),
+            value: f64::NAN,
+            reason: "must be finite".to_string(),
+        })
+    }
+}
+
+impl Derived {
+    fn new(params: &Params) -> Result<Self, Error> {
+        params.validate()?;
+        let model = StringModel::new(params)?;
+        let formation = Formation::from_params(params)?;
+        let w = model.directions;
+        let mass_inv_w = model.mass_inv * w;
+        let solver = ProxSolver::new(w.transpose() * mass_inv_w);
+        let (friction_upper, friction_lower) = stabilizer_friction_bounds(params);
+        let weight = model.weight_upper + model.weight_lower;
+        Ok(Derived {
+            model,
+            formation,
+            solver,
+            mass_inv_w,
+            friction_upper,
+            friction_lower,
+            weight,
+        })
+    }
+}
+
+impl Simulation {
+    /// A simulation at `t = 0` in the stationary state of the initial inputs.
+    pub fn new(
+        params: Params,
+        hookload: InputSignal,
+        topdrive_speed: InputSignal,
+    ) -> Result<Self, Error> {
+        check_signal("hookload", &hookload)?;
+        check_signal("topdrive.speed", &topdrive_speed)?;
+        let derived = Derived::new(&params)?;
+        let h0 = hookload.at(0.0);
+        let omega0 = topdrive_speed.at(0.0);
+        let rock = derived.formation.under_bit(0.0);
+        let st = stationary(&params, &derived.model, &rock, h0, omega0);
+        let finite = [
+            st.rop,
+            st.speed,
+            st.depth_of_cut,
+            st.wob(),
+            st.tob(),
+            st.pipe_torque,
+            st.contraction,
+        ];
+        if !finite.iter().all(|x| x.is_finite()) {
+            return Err(Error::NonFinite {
+                time: 0.0,
+                what: "stationary initial state (parameters or inputs too extreme)",
+            });
+        }
+        let m = &derived.model;
+        let position = Vector3::new(0.0, 0.0, st.contraction);
+        let velocity = Vector3::new(st.rop, st.speed, 0.0);
+        let topdrive_angle = m.upper_angle(&position) + st.pipe_torque / params.string.c_p;
+        let sector = 2.0 * std::f64::consts::PI / params.bit.blades as f64;
+        let surface = Surface::stationary(
+            params.solver.surface_cells as usize,
+            sector,
+            0.0,
+            0.0,
+            st.depth_of_cut,
+        );
+        let stored = m.kinetic_energy(&velocity) + m.elastic_energy(&position, topdrive_angle);
+        let mut impulses = [0.0; N_CONTACTS];
+        impulses[ROW_WEARFLAT] = st.wob_contact * params.solver.step;
+        impulses[ROW_BIT_TORQUE] = st.tob() * params.solver.step;
+        let energy = EnergyLedger {
+            stored_initial: stored,
+            stored,
+            ..Default::default()
+        };
+        let running = Measures::default();
+        let bit = BitReport {
+            depth_of_cut: st.depth_of_cut,
+            wob_cutting: st.wob_cutting,
+            wob_contact: st.wob_contact,
+            tob: st.tob(),
+            tob_cutting: st.tob_cutting,
+            tob_friction: st.tob_friction,
+            stuck: false,
+            off_bottom: false,
+            doc_limited: st.depth_of_cut >= params.bit.doc_limit,
+        };
+        let stabilizers = [
+            st.stabilizer_upper.0,
+            st.stabilizer_upper.1,
+            st.stabilizer_lower.0,
+            st.stabilizer_lower.1,
+        ];
+        let outputs = build_outputs(
+            m,
+            &params,
+            &position,
+            &velocity,
+            topdrive_angle,
+            &bit,
+            &rock,
+            stabilizers,
+            &running,
+            &energy,
+        );
+        let state = SimState {
+            time: 0.0,
+            position: position.into(),
+            velocity: velocity.into(),
+            topdrive_angle,
+            surface,
+            impulses,
+            last_step: params.solver.step,
+            hookload,
+            topdrive_speed,
+            energy,
+            running,
+            window: None,
+            outputs,
+        };
+        let sim = Simulation {
+            params,
+            derived,
+            state,
+            events: EventLog::default(),
+            stats: SolverStats::default(),
+        };
+        if !sim.state.is_finite() {
+            return Err(Error::NonFinite {
+                time: 0.0,
+                what: "initial state or outputs (parameters or inputs too extreme)",
+            });
+        }
+        Ok(sim)
+    }
+
+    /// Rebuilds a simulation from parameters and a saved state (FMU state, deserialization).
+    /// A state with a non-finite number, or a time so large that a step no longer
+    /// advances it, is refused.
+    pub fn from_parts(params: Params, state: SimState) -> Result<Self, Error> {
+        let derived = Derived::new(&params)?;
+        if !state.is_finite() {
+            return Err(Error::NonFinite {
+                time: state.time,
+                what: "number in the saved state",
+            });
+        }
+        if state.time < 0.0 || state.time + params.solver.step == state.time {
+            return Err(Error::InvalidInput {
+                name: "state time".into(),
+                value: state.time,
+                reason: "must be non-negative and small enough for solver.step to advance it"
+                    .into(),
+            });
+        }
+        if state.surface.cells() != params.solver.surface_cells as usize {
+            return Err(Error::InvalidParameter {
+                name: "solver.surface_cells".into(),
+                value: params.solver.surface_cells as f64,
+                reason: format!(
+                    "does not match the saved surface of {} cells",
+                    state.surface.cells()
+                ),
+            });
+        }
+        Ok(Simulation {
+            params,
+            derived,
+            state,
+            events: EventLog::default(),
+            stats: SolverStats::default(),
+        })
+    }
+}

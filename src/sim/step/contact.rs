@@ -1,0 +1,211 @@
+//! Phase 3 of the step: all set-valued impulses together on velocity level (`docs/model.md`
+//! 7): the row sets of the laws, the warm start, the solve, and the exact zeros of sticking
+//! rows. At the depth-of-cut limit the wear-flat row becomes the bit body's unilateral
+//! contact with its turned column (`body_contact`), re-solved at most a few times until its
+//! reach covers the solved travel.
+
+use super::free_motion::FreeMotion;
+use super::midpoint::Midpoint;
+use crate::model::string::*;
+use crate::model::Params;
+use crate::sim::body_contact::{body_contact, BodyContact};
+use crate::sim::body_contact::{BODY_CONTACT_ATTEMPTS, BODY_CONTACT_SLACK};
+use crate::sim::build::Derived;
+use crate::sim::SimState;
+use crate::solver::{ProxSolver, RowSet, SolveReport};
+use nalgebra::{SMatrix, Vector3};
+
+/// The solved impulses of one step and the velocity they give.
+#[derive(Debug, Clone, Copy)]
+pub(super) struct Solved {
+    /// The bit body's contact at the depth-of-cut limit, if it acted.
+    pub(super) body: Option<BodyContact>,
+    /// The bit torque's row sticks (strictly inside its interval).
+    pub(super) stuck: bool,
+    /// Impulses, N s.
+    pub(super) lambda: [f64; N_CONTACTS],
+    /// The solver's report.
+    pub(super) report: SolveReport,
+    /// Velocity at the end of the step.
+    pub(super) v_end: Vector3<f64>,
+}
+
+impl Solved {
+    /// Slope `S'` of the body contact's row (0 without it), m/rad.
+    #[inline]
+    pub(super) fn body_slope(&self) -> f64 {
+        self.body.map_or(0.0, |b| b.slope)
+    }
+}
+
+/// The admissible sets of every row for a step of length `h` (with the bit body's contact
+/// at the limit if `body`).
+#[inline]
+fn row_sets(d: &Derived, p: &Params, mid: &Midpoint, body: bool, h: f64) -> [RowSet; N_CONTACTS] {
+    let law = &mid.law;
+    let mut sets = [RowSet::Inactive; N_CONTACTS];
+    // At the depth-of-cut limit the bit body rides on the rock: a unilateral contact
+    // `[0, +inf)` on the same row, so the friction bound below is beta times the whole
+    // contact force.
+    sets[ROW_WEARFLAT] = RowSet::Interval {
+        lo: 0.0,
+        hi: if body {
+            f64::INFINITY
+        } else {
+            h * law.wob_contact_bound
+        },
+    };
+    sets[ROW_BIT_TORQUE] = RowSet::Coupled {
+        normal: ROW_WEARFLAT,
+        beta: law.beta,
+        lo_offset: 0.0,
+        hi_offset: h * law.tob_cutting_bound,
+    };
+    if !d.model.locked {
+        let c = mid.z_mid[CONTRACTION];
+        if c <= 0.0 {
+            sets[ROW_STOP_OPEN] = RowSet::Interval {
+                lo: 0.0,
+                hi: f64::INFINITY,
+            };
+        }
+        if c >= p.regulator.stroke {
+            sets[ROW_STOP_CLOSED] = RowSet::Interval {
+                lo: 0.0,
+                hi: f64::INFINITY,
+            };
+        }
+    }
+    if d.friction_upper > 0.0 {
+        sets[ROW_STAB_UPPER] = RowSet::Disc {
+            radius: h * d.friction_upper,
+        };
+        sets[ROW_STAB_UPPER + 1] = RowSet::DiscSecond;
+    }
+    if d.friction_lower > 0.0 {
+        sets[ROW_STAB_LOWER] = RowSet::Disc {
+            radius: h * d.friction_lower,
+        };
+        sets[ROW_STAB_LOWER + 1] = RowSet::DiscSecond;
+    }
+    sets
+}
+
+/// The last step's impulses scaled to a step of length `h`: the solver's warm start.
+#[inline]
+fn warm_start(s: &SimState, h: f64) -> [f64; N_CONTACTS] {
+    let mut lambda = s.impulses;
+    if s.last_step > 0.0 && s.last_step != h {
+        // After a tiny (e.g. subnormal) step the scale overflows: start cold instead.
+        let scale = h / s.last_step;
+        if scale.is_finite() && scale <= 1e12 {
+            lambda.iter_mut().for_each(|l| *l *= scale);
+        } else {
+            lambda = [0.0; N_CONTACTS];
+        }
+    }
+    lambda
+}
+
+/// Solves the step's impulses.
+pub(super) fn solve(
+    d: &Derived,
+    p: &Params,
+    s: &SimState,
+    mid: &Midpoint,
+    free: &FreeMotion,
+    h: f64,
+) -> Solved {
+    let m = &d.model;
+    let law = &mid.law;
+    let v_free = free.v_free;
+    let phi_mid = mid.z_mid[BIT_ANGLE];
+    // The blade's travel over the step sets the secant slope of the body contact: first
+    // the free motion's, then (where the solved motion would still carry the next
+    // midpoint past the limit) the solved motion's, a few times at most.
+    // Predicted motion: free, with the wear-flat force at its bound.
+    let v_pred = v_free + d.mass_inv_w.column(ROW_WEARFLAT) * (h * law.wob_contact_bound);
+    let mut reach = h * v_pred[BIT_ANGLE];
+    let mut forced = false;
+    let mut attempts = 0;
+    loop {
+        let body = body_contact(
+            &s.surface,
+            p.bit.doc_limit,
+            mid.depth_of_cut,
+            phi_mid,
+            v_pred[BIT_AXIAL],
+            reach,
+            h,
+            forced,
+        );
+        let sets = row_sets(d, p, mid, body.is_some(), h);
+        let limited_solver;
+        let (directions, mass_inv_w, solver) = if let Some(body) = body {
+            let mut w = m.directions;
+            w[(BIT_ANGLE, ROW_WEARFLAT)] = body.slope;
+            let mass_inv_w = m.mass_inv * w;
+            limited_solver = ProxSolver::new(w.transpose() * mass_inv_w);
+            (w, mass_inv_w, &limited_solver)
+        } else {
+            (m.directions, d.mass_inv_w, &d.solver)
+        };
+        let b_vec = directions.transpose() * v_free;
+        let mut b: [f64; N_CONTACTS] = b_vec.into();
+        if let Some(body) = body {
+            b[ROW_WEARFLAT] += body.closing_rate;
+        }
+        let mut lambda = warm_start(s, h);
+        let report = solver.solve(
+            &b,
+            &sets,
+            &mut lambda,
+            p.solver.tolerance,
+            p.solver.max_iterations as u32,
+        );
+        let lambda_vec = SMatrix::<f64, N_CONTACTS, 1>::from(lambda);
+        let mut v_end = v_free + mass_inv_w * lambda_vec;
+
+        // Sticking rows hold their relative velocity at exactly zero (the law's equality
+        // branch); the solve leaves round-off there, which would turn a stuck bit's angle.
+        // Only a converged solve has identified the sticking rows.
+        let inside = |row: usize| {
+            let (lo, hi) = sets[row].bounds(&lambda).expect("a scalar row");
+            lambda[row] > lo && lambda[row] < hi
+        };
+        let stuck = inside(ROW_BIT_TORQUE);
+        if report.converged {
+            if stuck {
+                v_end[BIT_ANGLE] = 0.0;
+            }
+            if inside(ROW_WEARFLAT) {
+                // Gap rate zero: `U_b' = S' Phi_b'` (just `U_b' = 0` below the limit).
+                v_end[BIT_AXIAL] = match body {
+                    Some(body) => body.slope * v_end[BIT_ANGLE] + body.closing_rate,
+                    None => 0.0,
+                };
+            }
+            if lambda[ROW_STOP_OPEN] > 0.0 || lambda[ROW_STOP_CLOSED] > 0.0 {
+                v_end[CONTRACTION] = 0.0;
+            }
+        }
+        attempts += 1;
+        let travel = h * v_end[BIT_ANGLE];
+        let next_depth = mid.depth_of_cut + h * v_end[BIT_AXIAL]
+            - (s.surface.rock_ahead(phi_mid + travel) - mid.rock_ahead);
+        if attempts < BODY_CONTACT_ATTEMPTS
+            && next_depth > p.bit.doc_limit * (1.0 + BODY_CONTACT_SLACK)
+        {
+            forced = true;
+            reach = reach.max(travel);
+            continue;
+        }
+        return Solved {
+            body,
+            stuck,
+            lambda,
+            report,
+            v_end,
+        };
+    }
+}

@@ -1,0 +1,77 @@
+//! Phase 1 of the step: positions to the midpoint, the inputs there, and the bit-rock law
+//! from the depth of cut the rock surface gives.
+
+use crate::model::bit_rock::{bounded_bit_rock_law, BitRockLaw};
+use crate::model::formation::RockUnderBit;
+use crate::model::string::{BIT_ANGLE, BIT_AXIAL};
+use crate::model::Params;
+use crate::sim::build::Derived;
+use crate::sim::SimState;
+use nalgebra::Vector3;
+
+/// The step's start and midpoint.
+#[derive(Debug, Clone, Copy)]
+pub(super) struct Midpoint {
+    /// Time at the step's start, s.
+    pub(super) t: f64,
+    /// Time at the midpoint, s.
+    pub(super) t_mid: f64,
+    /// Hookload at the midpoint, N.
+    pub(super) hookload: f64,
+    /// Top-drive speed at the midpoint, rad/s.
+    pub(super) topdrive_speed: f64,
+    /// Positions at the start.
+    pub(super) z: Vector3<f64>,
+    /// Velocities at the start.
+    pub(super) v: Vector3<f64>,
+    /// Positions at the midpoint `z + h/2 v`.
+    pub(super) z_mid: Vector3<f64>,
+    /// Top-drive angle at the midpoint, rad.
+    pub(super) phi_td_mid: f64,
+    /// Top-drive angle at the end, rad.
+    pub(super) phi_td_end: f64,
+    /// The rock under the bit tip at the midpoint.
+    pub(super) rock: RockUnderBit,
+    /// Depth of the uncut rock ahead of the blade at the midpoint, m.
+    pub(super) rock_ahead: f64,
+    /// Depth of cut per blade at the midpoint, m.
+    pub(super) depth_of_cut: f64,
+    /// The bit-rock law there.
+    pub(super) law: BitRockLaw,
+}
+
+impl Midpoint {
+    /// The midpoint of a step of length `h` from the state `s`.
+    #[inline]
+    pub(super) fn new(d: &Derived, p: &Params, s: &SimState, h: f64) -> Self {
+        let t = s.time;
+        let t_mid = t + 0.5 * h;
+        let hookload = s.hookload.at(t_mid);
+        let topdrive_speed = s.topdrive_speed.at(t_mid);
+        let z = Vector3::from(s.position);
+        let v = Vector3::from(s.velocity);
+        let z_mid = z + v * (0.5 * h);
+        // Exact for inputs linear over the step: the midpoint rule on each half.
+        let phi_td_mid = s.topdrive_angle + 0.5 * h * s.topdrive_speed.at(t + 0.25 * h);
+        let phi_td_end = s.topdrive_angle + h * topdrive_speed;
+        let rock = d.formation.under_bit(z_mid[BIT_AXIAL]);
+        let rock_ahead = s.surface.rock_ahead(z_mid[BIT_ANGLE]);
+        let depth_of_cut = z_mid[BIT_AXIAL] - rock_ahead;
+        let law = bounded_bit_rock_law(&p.bit, &rock, depth_of_cut);
+        Midpoint {
+            t,
+            t_mid,
+            hookload,
+            topdrive_speed,
+            z,
+            v,
+            z_mid,
+            phi_td_mid,
+            phi_td_end,
+            rock,
+            rock_ahead,
+            depth_of_cut,
+            law,
+        }
+    }
+}

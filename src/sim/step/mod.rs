@@ -1,0 +1,46 @@
+//! One Moreau-Jean midpoint step of length `h` from `(z, v)` (`docs/model.md` 7), one phase
+//! per file, in this order:
+//! 1. [`midpoint`]: positions to the midpoint `z_M = z + h/2 v`, the inputs there, the depth
+//!    of cut from the rock surface and the bit-rock law;
+//! 2. [`free_motion`]: the smooth forces on the bodies at `(t_M, z_M, v)` and the free
+//!    velocity `v_free = v + h M^-1 Q` (where forces of further bodies would join);
+//! 3. [`contact`]: all set-valued impulses together on velocity level; at the depth-of-cut
+//!    limit the wear-flat row is the bit body's unilateral contact (exact gap rate,
+//!    `body_contact`), re-solved at most a few times until its reach covers the solved travel;
+//! 4. [`commit`]: `v' = v_free + M^-1 W Lambda`, `z' = z_M + h/2 v'`, the energy ledger, the
+//!    measures and the outputs, checked finite before anything is kept; then the blade's sweep
+//!    from the old to the new position cuts the rock surface;
+//! 5. [`events`]: stick, slip, lift-off, touch-down, layer entry and solver-cap events, and
+//!    the solver's counters.
+
+mod commit;
+mod contact;
+mod events;
+mod free_motion;
+mod midpoint;
+
+use super::Simulation;
+use crate::error::Error;
+
+impl Simulation {
+    /// One Moreau-Jean midpoint step of length `h`. On a non-finite result the state is
+    /// left as it was before the step.
+    pub fn step_by(&mut self, h: f64) -> Result<(), Error> {
+        let (d, p) = (&self.derived, &self.params);
+        let mid = midpoint::Midpoint::new(d, p, &self.state, h);
+        let free = free_motion::FreeMotion::new(&d.model, &mid, h);
+        let solved = contact::solve(d, p, &self.state, &mid, &free, h);
+        let end = commit::StepEnd::new(d, p, &self.state, &mid, &free, &solved, h)?;
+        let before = self.state.outputs;
+        end.commit(&mut self.state, &mid, &solved, h);
+        events::record(
+            &mut self.events,
+            &mut self.stats,
+            &before,
+            &self.state.outputs,
+            &solved.report,
+            self.state.time,
+        );
+        Ok(())
+    }
+}
