@@ -8,11 +8,16 @@
 //! has already been overwritten with the fresh cut, so its value before that cut is kept
 //! beside it: reading in the cell the blade is in then interpolates the uncut rock exactly.
 //! Memory is the node array, whatever the simulated duration.
+//!
+//! The surface also keeps a lower bound of every depth it holds ([`Surface::floor`]): rock
+//! is only ever removed, so a bound stays valid, and each full pass of the blade over the
+//! sector raises it to the least depth the pass saw. The time step uses it to prove in a few
+//! operations that the bit cannot reach the depth-of-cut limit in a step.
 
 use serde::{Deserialize, Serialize};
 
 /// The rock surface under one blade sector.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Serialize, Deserialize)]
 pub struct Surface {
     /// Angular width of one cell, rad.
     cell: f64,
@@ -22,6 +27,46 @@ pub struct Surface {
     front_node: i64,
     /// That node's depth before it was overwritten, m.
     front_uncut: f64,
+    /// A lower bound of every depth held (nodes and `front_uncut`), m; `-inf` when unknown
+    /// (not saved: rebuilt by the blade's next full pass).
+    #[serde(skip, default = "unknown_floor")]
+    floor: f64,
+    /// The least depth seen by the blade's current pass (before or after its cut), m.
+    #[serde(skip, default = "unknown_floor")]
+    pass_least: f64,
+    /// Absolute node whose visit completes the current pass (`i64::MIN`: none begun).
+    #[serde(skip, default = "no_pass")]
+    pass_end: i64,
+}
+
+fn unknown_floor() -> f64 {
+    f64::NEG_INFINITY
+}
+
+fn no_pass() -> i64 {
+    i64::MIN
+}
+
+/// Equal rock: the derived lower bound and the pass bookkeeping do not count.
+impl PartialEq for Surface {
+    fn eq(&self, other: &Self) -> bool {
+        self.cell == other.cell
+            && self.depth == other.depth
+            && self.front_node == other.front_node
+            && self.front_uncut == other.front_uncut
+    }
+}
+
+/// `floor(x)` as an integer, without a libm call (exact for `|x| < 2^53`; NaN gives 0, as
+/// `x.floor() as i64` does).
+#[inline]
+fn floor_index(x: f64) -> i64 {
+    let m = x as i64;
+    if (m as f64) > x {
+        m - 1
+    } else {
+        m
+    }
 }
 
 impl Surface {
@@ -41,12 +86,29 @@ impl Surface {
             depth[node] = u_b - depth_of_cut * (1.0 - ahead_fraction);
         }
         let behind = phi_b - front_node as f64 * cell;
-        Surface {
+        let mut surface = Surface {
             cell,
             depth,
             front_node,
             front_uncut: u_b - depth_of_cut - depth_of_cut * behind / sector,
-        }
+            floor: unknown_floor(),
+            pass_least: unknown_floor(),
+            pass_end: no_pass(),
+        };
+        surface.refresh_floor();
+        surface
+    }
+
+    /// Sets [`Surface::floor`] to the least depth held (after a restore, say).
+    pub fn refresh_floor(&mut self) {
+        self.floor = self.depth.iter().fold(self.front_uncut, |m, &x| m.min(x));
+    }
+
+    /// A lower bound of the rock depth anywhere on the surface, m: no value
+    /// [`Surface::rock_ahead`] returns is less.
+    #[inline]
+    pub fn floor(&self) -> f64 {
+        self.floor
     }
 
     /// Angular width of one cell, rad (checked when a saved state is restored).
@@ -64,18 +126,24 @@ impl Surface {
         self.depth.capacity() * std::mem::size_of::<f64>()
     }
 
+    /// The node of absolute index `absolute` (a mask when the count is a power of two).
     #[inline]
     fn node(&self, absolute: i64) -> usize {
-        absolute.rem_euclid(self.depth.len() as i64) as usize
+        let n = self.depth.len();
+        if n.is_power_of_two() {
+            // Two's complement: the low bits are the Euclidean remainder, negatives included.
+            (absolute as usize) & (n - 1)
+        } else {
+            absolute.rem_euclid(n as i64) as usize
+        }
     }
 
     /// Depth of the uncut rock just ahead of a blade at absolute angle `phi`, m.
     #[inline]
     pub fn rock_ahead(&self, phi: f64) -> f64 {
         let x = phi / self.cell;
-        let m = x.floor();
-        let frac = x - m;
-        let m = m as i64;
+        let m = floor_index(x);
+        let frac = x - m as f64;
         let left = if m == self.front_node {
             self.front_uncut
         } else {
@@ -90,7 +158,7 @@ impl Surface {
     /// of the depth of cut is `d' = U_b' - slope Phi_b'`.
     #[inline]
     pub fn slope_ahead(&self, phi: f64) -> f64 {
-        let m = (phi / self.cell).floor() as i64;
+        let m = floor_index(phi / self.cell);
         let left = if m == self.front_node {
             self.front_uncut
         } else {
@@ -109,8 +177,8 @@ impl Surface {
         let end = phi + travel;
         let change = self.rock_ahead(end) - start;
         let (mut least, mut rise) = (change / travel, -change);
-        let first = (phi / self.cell).floor() as i64 + 1;
-        let last = ((end / self.cell).floor() as i64).min(first + self.depth.len() as i64);
+        let first = floor_index(phi / self.cell) + 1;
+        let last = floor_index(end / self.cell).min(first + self.depth.len() as i64);
         for m in first..=last {
             let x = m as f64 * self.cell - phi;
             if x > 0.0 && x <= travel {
@@ -128,8 +196,8 @@ impl Surface {
         if phi1 <= phi0 {
             return;
         }
-        let first = (phi0 / self.cell).floor() as i64 + 1;
-        let last = (phi1 / self.cell).floor() as i64;
+        let first = floor_index(phi0 / self.cell) + 1;
+        let last = floor_index(phi1 / self.cell);
         if last < first {
             return;
         }
@@ -146,6 +214,14 @@ impl Surface {
             }
             if u > before {
                 self.depth[j] = u;
+            }
+            // The depth before the cut is the lesser (and may become `front_uncut`). Once
+            // a pass has visited every node, its least depth bounds them all.
+            self.pass_least = self.pass_least.min(before);
+            if m >= self.pass_end {
+                self.floor = self.floor.max(self.pass_least);
+                self.pass_least = f64::INFINITY;
+                self.pass_end = m + self.depth.len() as i64;
             }
         }
     }
@@ -211,6 +287,58 @@ mod tests {
         assert_eq!(s, before);
         s.sweep(0.0, -0.01, 0.5, -0.01); // forward, but above the rock
         assert_eq!(s.depth, before.depth);
+    }
+
+    /// The least depth held, `front_uncut` included (what [`Surface::floor`] must bound).
+    fn least(s: &Surface) -> f64 {
+        s.depth.iter().fold(s.front_uncut, |m, &x| m.min(x))
+    }
+
+    #[test]
+    fn the_floor_bounds_every_depth_and_follows_the_rock_down() {
+        // Forward and backward, cutting and lifting, on a deterministic pseudo-random walk.
+        let mut s = Surface::stationary(97, SECTOR, 0.0, 0.0, 1e-3);
+        assert_eq!(s.floor(), least(&s));
+        let (mut phi, mut u, mut seed) = (0.0f64, 0.0f64, 12345u64);
+        let mut random = || {
+            seed = seed
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            (seed >> 11) as f64 / (1u64 << 53) as f64
+        };
+        for _ in 0..20_000 {
+            let (phi1, u1) = (phi + 0.02 * (random() - 0.2), u + 2e-4 * (random() - 0.3));
+            s.sweep(phi, u, phi1, u1);
+            (phi, u) = (phi1, u1);
+            assert!(s.floor() <= least(&s), "{} > {}", s.floor(), least(&s));
+        }
+        // The walk drilled down tens of millimetres; the floor came along, within a few
+        // passes' depth of the least rock.
+        assert!(u > 0.5 && s.floor() > least(&s) - 0.05, "{u} {}", s.floor());
+    }
+
+    #[test]
+    fn a_restored_surface_has_no_floor_until_refreshed() {
+        let s = Surface::stationary(64, SECTOR, 0.3, 0.1, 1e-3);
+        let json = serde_json::to_string(&s).unwrap();
+        let mut back: Surface = serde_json::from_str(&json).unwrap();
+        assert_eq!(back, s);
+        assert_eq!(back.floor(), f64::NEG_INFINITY);
+        back.refresh_floor();
+        assert_eq!(back.floor(), least(&s));
+    }
+
+    #[test]
+    fn the_node_mask_is_the_euclidean_remainder() {
+        for cells in [16usize, 17, 4096, 4097] {
+            let s = Surface::stationary(cells, SECTOR, 0.0, 0.0, 0.0);
+            for m in [-1_000_003i64, -4097, -4096, -1, 0, 1, 4095, 4096, 9_999_999] {
+                assert_eq!(s.node(m), m.rem_euclid(cells as i64) as usize);
+            }
+        }
+        for x in [-2.5, -2.0, -0.0, 0.0, 0.3, 7.0, 1e15 + 0.5, -1e15 - 0.5] {
+            assert_eq!(floor_index(x), x.floor() as i64, "{x}");
+        }
     }
 
     #[test]

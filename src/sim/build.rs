@@ -181,7 +181,7 @@ impl Simulation {
     /// Rebuilds a simulation from parameters and a saved state (FMU state, deserialization).
     /// A state with a non-finite number, or a time so large that a step no longer
     /// advances it, is refused.
-    pub fn from_parts(params: Params, state: SimState) -> Result<Self, Error> {
+    pub fn from_parts(params: Params, mut state: SimState) -> Result<Self, Error> {
         let derived = Derived::new(&params)?;
         if !state.is_finite() {
             return Err(Error::NonFinite {
@@ -207,6 +207,9 @@ impl Simulation {
                 ),
             });
         }
+        // The surface's depth bound is not saved; without it every step takes the exact
+        // test of the body contact.
+        state.surface.refresh_floor();
         Ok(Simulation {
             params,
             derived,

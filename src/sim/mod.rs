@@ -58,6 +58,10 @@ impl Simulation {
     /// Replaces the changing state (an FMU state restore); the parameters stay.
     pub fn set_state(&mut self, state: &SimState) {
         self.state.clone_from(state);
+        if self.state.surface.floor() == f64::NEG_INFINITY {
+            // A deserialized state: its surface's depth bound was not saved.
+            self.state.surface.refresh_floor();
+        }
     }
     /// The mechanical model.
     pub fn model(&self) -> &StringModel {

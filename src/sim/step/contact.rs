@@ -120,6 +120,15 @@ pub(super) fn solve(
     let law = &mid.law;
     let v_free = free.v_free;
     let phi_mid = mid.z_mid[BIT_ANGLE];
+    // Far from the limit, a cheap bound proves that the bit body cannot touch this step:
+    // the rock ahead rises at most to the surface's floor, so the predicted depth of cut
+    // of `body_contact` stays short of `d_max` (the same test, with the rise bounded; its
+    // answer is the same, none).
+    let rise_bound = mid.rock_ahead - s.surface.floor();
+    let predicted_axial =
+        v_free[BIT_AXIAL] + d.mass_inv_w[(BIT_AXIAL, ROW_WEARFLAT)] * (h * law.wob_contact_bound);
+    let far = mid.depth_of_cut < p.bit.doc_limit
+        && mid.depth_of_cut + h * predicted_axial + rise_bound < p.bit.doc_limit;
     // The blade's travel over the step sets the secant slope of the body contact: first
     // the free motion's, then (where the solved motion would still carry the next
     // midpoint past the limit) the solved motion's, a few times at most.
@@ -129,16 +138,20 @@ pub(super) fn solve(
     let mut forced = false;
     let mut attempts = 0;
     loop {
-        let body = body_contact(
-            &s.surface,
-            p.bit.doc_limit,
-            mid.depth_of_cut,
-            phi_mid,
-            v_pred[BIT_AXIAL],
-            reach,
-            h,
-            forced,
-        );
+        let body = if far && !forced {
+            None
+        } else {
+            body_contact(
+                &s.surface,
+                p.bit.doc_limit,
+                mid.depth_of_cut,
+                phi_mid,
+                v_pred[BIT_AXIAL],
+                reach,
+                h,
+                forced,
+            )
+        };
         let sets = row_sets(d, p, mid, body.is_some(), h);
         let limited_solver;
         let (directions, mass_inv_w, solver) = if let Some(body) = body {
@@ -191,11 +204,14 @@ pub(super) fn solve(
         }
         attempts += 1;
         let travel = h * v_end[BIT_ANGLE];
-        let next_depth = mid.depth_of_cut + h * v_end[BIT_AXIAL]
-            - (s.surface.rock_ahead(phi_mid + travel) - mid.rock_ahead);
-        if attempts < BODY_CONTACT_ATTEMPTS
-            && next_depth > p.bit.doc_limit * (1.0 + BODY_CONTACT_SLACK)
-        {
+        let allowed = p.bit.doc_limit * (1.0 + BODY_CONTACT_SLACK);
+        let advance = mid.depth_of_cut + h * v_end[BIT_AXIAL];
+        // The next midpoint's depth of cut, unless bounded below the limit by the floor.
+        let past_limit = || {
+            advance + rise_bound > allowed
+                && advance - (s.surface.rock_ahead(phi_mid + travel) - mid.rock_ahead) > allowed
+        };
+        if attempts < BODY_CONTACT_ATTEMPTS && past_limit() {
             forced = true;
             reach = reach.max(travel);
             continue;
