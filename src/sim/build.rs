@@ -31,6 +31,9 @@ pub(super) struct Derived {
     pub(super) friction_lower: f64,
     /// Buoyed weight of the whole string `W_a + W_b`, N.
     pub(super) weight: f64,
+    /// Whether the step may solve small contact problems directly (else always by the
+    /// prox solve; see [`Simulation::set_direct_solve`]).
+    pub(super) direct_solve: bool,
 }
 
 pub(super) fn check_signal(name: &str, s: &InputSignal) -> Result<(), Error> {
@@ -63,6 +66,7 @@ impl Derived {
             friction_upper,
             friction_lower,
             weight,
+            direct_solve: true,
         })
     }
 }

@@ -63,6 +63,13 @@ impl Simulation {
             self.state.surface.refresh_floor();
         }
     }
+    /// Whether the step solves small contact problems (the bit's rows and a regulator stop,
+    /// below the depth-of-cut limit, no stabilizer friction) directly by their active set
+    /// (the default) or always by the prox solve. Both give the same results to round-off;
+    /// the switch is there to compare them.
+    pub fn set_direct_solve(&mut self, direct: bool) {
+        self.derived.direct_solve = direct;
+    }
     /// The mechanical model.
     pub fn model(&self) -> &StringModel {
         &self.derived.model

@@ -1,11 +1,14 @@
 //! Numerics that know nothing of drilling: the admissible sets and their projections, and
-//! the projected Gauss-Seidel solve (with its exact active-set polish) used by the
+//! the projected Gauss-Seidel solve (with its exact active-set polish) and the direct
+//! active-set solve of small problems, used by the
 //! Moreau-Jean time step in [`crate::sim`].
 
 mod dense;
+mod direct;
 mod polish;
 pub mod prox;
 pub mod sets;
 
+pub use direct::DIRECT_MAX_ROWS;
 pub use prox::{ProxSolver, SolveReport};
 pub use sets::{project_disc, project_interval, RowSet};

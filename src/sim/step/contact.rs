@@ -137,6 +137,15 @@ pub(super) fn solve(
     let mut reach = h * v_pred[BIT_ANGLE];
     let mut forced = false;
     let mut attempts = 0;
+    let direct_applies = d.direct_solve && d.friction_upper == 0.0 && d.friction_lower == 0.0;
+    // The rows' relative velocities at the end of the last step (an exact zero where a row
+    // stuck): the direct solve's first guess of the active set.
+    let mut previous_rates = [0.0; N_CONTACTS];
+    if direct_applies {
+        for (i, rate) in previous_rates.iter_mut().enumerate().take(ROW_STAB_UPPER) {
+            *rate = (0..3).map(|k| m.directions[(k, i)] * mid.v[k]).sum();
+        }
+    }
     loop {
         let body = if far && !forced {
             None
@@ -169,13 +178,22 @@ pub(super) fn solve(
             b[ROW_WEARFLAT] += body.closing_rate;
         }
         let mut lambda = warm_start(s, h);
-        let report = solver.solve(
-            &b,
-            &sets,
-            &mut lambda,
-            p.solver.tolerance,
-            p.solver.max_iterations as u32,
-        );
+        // Below the limit and without stabilizer friction at most the bit's two rows and a
+        // regulator stop are live: solved directly, the prox solve only where that fails.
+        let direct = if body.is_none() && direct_applies {
+            solver.solve_direct(&b, &sets, &mut lambda, p.solver.tolerance, &previous_rates)
+        } else {
+            None
+        };
+        let report = direct.unwrap_or_else(|| {
+            solver.solve(
+                &b,
+                &sets,
+                &mut lambda,
+                p.solver.tolerance,
+                p.solver.max_iterations as u32,
+            )
+        });
         let lambda_vec = SMatrix::<f64, N_CONTACTS, 1>::from(lambda);
         let mut v_end = v_free + mass_inv_w * lambda_vec;
 
@@ -223,5 +241,67 @@ pub(super) fn solve(
             report,
             v_end,
         };
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::inputs::InputSignal;
+    use crate::sim::Simulation;
+
+    /// The contact problems of real steps (stationary drilling, stick-slip, stops, lift-off),
+    /// recorded as the step forms them, solved by the direct solve and by the prox solve.
+    #[test]
+    fn the_direct_solve_agrees_with_the_prox_solve_on_recorded_steps() {
+        let rpm = |x: f64| x * std::f64::consts::PI / 30.0;
+        let (mut compared, mut stuck, mut stops) = (0, 0, 0);
+        for (regulator, hookload, speed) in [
+            (false, 420e3, 50.0),
+            (true, 420e3, 40.0),
+            (true, 380e3, 80.0),
+        ] {
+            let mut p = Params::default();
+            p.regulator.enabled = regulator;
+            let speed = InputSignal::Table(vec![(0.0, rpm(80.0)), (1.0, rpm(speed))]);
+            let mut sim = Simulation::new(p, InputSignal::constant(hookload), speed).unwrap();
+            let h = sim.params.solver.step;
+            for _ in 0..60_000 {
+                let (d, p, s) = (&sim.derived, &sim.params, &sim.state);
+                let mid = Midpoint::new(d, p, s, h);
+                let free = FreeMotion::new(&d.model, &mid, h);
+                let sets = row_sets(d, p, &mid, false, h);
+                let b: [f64; N_CONTACTS] = (d.model.directions.transpose() * free.v_free).into();
+                let rates: [f64; N_CONTACTS] = (d.model.directions.transpose() * mid.v).into();
+                let mut direct = [0.0; N_CONTACTS];
+                if d.solver
+                    .solve_direct(&b, &sets, &mut direct, p.solver.tolerance, &rates)
+                    .is_some()
+                {
+                    let mut prox = warm_start(s, h);
+                    let report = d.solver.solve(&b, &sets, &mut prox, 1e-15, 10_000);
+                    assert!(report.converged);
+                    let size = prox.iter().fold(1e-300f64, |m, l| m.max(l.abs()));
+                    for i in 0..N_CONTACTS {
+                        assert!(
+                            (direct[i] - prox[i]).abs() <= 1e-9 * size,
+                            "t = {}: row {i}: direct {direct:?} vs prox {prox:?}",
+                            s.time
+                        );
+                    }
+                    let inside = |x: &[f64; N_CONTACTS]| {
+                        let (lo, hi) = sets[ROW_BIT_TORQUE].bounds(x).unwrap();
+                        x[ROW_BIT_TORQUE] > lo && x[ROW_BIT_TORQUE] < hi
+                    };
+                    assert_eq!(inside(&direct), inside(&prox), "t = {}", s.time);
+                    compared += 1;
+                    stuck += inside(&direct) as u32;
+                    stops += (direct[ROW_STOP_OPEN] + direct[ROW_STOP_CLOSED] > 0.0) as u32;
+                }
+                sim.step().unwrap();
+            }
+        }
+        eprintln!("{compared} steps compared, {stuck} stuck, {stops} on a stop");
+        assert!(compared > 170_000 && stuck > 5_000 && stops > 10_000);
     }
 }
