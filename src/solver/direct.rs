@@ -39,18 +39,238 @@ impl Side {
     }
 }
 
-/// The live rows of a problem.
+/// No row (a bound row's normal when it has none).
+const NONE: usize = usize::MAX;
+
+/// The live rows of a problem, gathered once per solve: their indices, bounds and the
+/// part of `b` and `G` they see.
 struct Live {
-    rows: [usize; DIRECT_MAX_ROWS],
     count: usize,
+    /// Row index of each live row.
+    rows: [usize; DIRECT_MAX_ROWS],
+    /// Constant parts of the bounds (an interval's bounds, a coupled row's offsets).
+    lo: [f64; DIRECT_MAX_ROWS],
+    hi: [f64; DIRECT_MAX_ROWS],
+    /// A coupled row's bound per unit normal impulse (0 for an interval).
+    beta: [f64; DIRECT_MAX_ROWS],
+    /// A coupled row's normal row, as a live position (`NONE` for an interval).
+    normal: [usize; DIRECT_MAX_ROWS],
+    b: [f64; DIRECT_MAX_ROWS],
+    g: [[f64; DIRECT_MAX_ROWS]; DIRECT_MAX_ROWS],
+}
+
+impl Live {
+    /// The live rows of `sets`, if a direct solve applies to them.
+    fn gather<const N: usize>(
+        sets: &[RowSet; N],
+        b: &[f64; N],
+        g: &nalgebra::SMatrix<f64, N, N>,
+    ) -> Option<Live> {
+        let mut live = Live {
+            count: 0,
+            rows: [0; DIRECT_MAX_ROWS],
+            lo: [0.0; DIRECT_MAX_ROWS],
+            hi: [0.0; DIRECT_MAX_ROWS],
+            beta: [0.0; DIRECT_MAX_ROWS],
+            normal: [NONE; DIRECT_MAX_ROWS],
+            b: [0.0; DIRECT_MAX_ROWS],
+            g: [[0.0; DIRECT_MAX_ROWS]; DIRECT_MAX_ROWS],
+        };
+        let mut normals = [NONE; DIRECT_MAX_ROWS];
+        for (i, set) in sets.iter().enumerate() {
+            let p = live.count;
+            match *set {
+                RowSet::Inactive => continue,
+                RowSet::Interval { lo, hi } if p < DIRECT_MAX_ROWS => {
+                    live.lo[p] = lo;
+                    live.hi[p] = hi;
+                }
+                RowSet::Coupled {
+                    normal,
+                    beta,
+                    lo_offset,
+                    hi_offset,
+                } if p < DIRECT_MAX_ROWS => {
+                    if !matches!(sets.get(normal), Some(RowSet::Interval { .. })) {
+                        return None;
+                    }
+                    live.lo[p] = lo_offset;
+                    live.hi[p] = hi_offset;
+                    live.beta[p] = beta;
+                    normals[p] = normal;
+                }
+                _ => return None,
+            }
+            live.rows[p] = i;
+            live.b[p] = b[i];
+            live.count += 1;
+        }
+        let k = live.count;
+        for p in 0..k {
+            if normals[p] != NONE {
+                live.normal[p] = live.rows[..k].iter().position(|&r| r == normals[p])?;
+            }
+            for q in 0..k {
+                live.g[p][q] = g[(live.rows[p], live.rows[q])];
+            }
+        }
+        Some(live)
+    }
+
+    /// The bounds of live row `p` at the live impulses `x`.
+    #[inline]
+    fn bounds(&self, p: usize, x: &[f64; DIRECT_MAX_ROWS]) -> (f64, f64) {
+        match self.normal[p] {
+            NONE => (self.lo[p], self.hi[p]),
+            n => {
+                let bound = self.beta[p] * x[n];
+                (self.lo[p] - bound, self.hi[p] + bound)
+            }
+        }
+    }
+
+    /// The impulses of one active set: bound rows on their bounds (a coupled row's moving
+    /// with its normal impulse), free rows from `gamma_i = 0`, by elimination on the free
+    /// rows. `None` for an infinite bound or a singular system.
+    fn candidate(&self, sides: &[Side; DIRECT_MAX_ROWS]) -> Option<[f64; DIRECT_MAX_ROWS]> {
+        let k = self.count;
+        // Bound rows: x_p = constant_p + slope_p x_normal(p), the slope only where the
+        // normal row is free (else folded into the constant).
+        let mut constant = [0.0; DIRECT_MAX_ROWS];
+        let mut slope = [0.0; DIRECT_MAX_ROWS];
+        let mut depends = [NONE; DIRECT_MAX_ROWS];
+        for p in 0..k {
+            let upper = match sides[p] {
+                Side::Free => continue,
+                Side::Hi => true,
+                Side::Lo => false,
+            };
+            constant[p] = if upper { self.hi[p] } else { self.lo[p] };
+            if !constant[p].is_finite() {
+                return None;
+            }
+            if self.normal[p] != NONE {
+                slope[p] = if upper { self.beta[p] } else { -self.beta[p] };
+                depends[p] = self.normal[p];
+            }
+        }
+        for p in 0..k {
+            let n = depends[p];
+            if n != NONE && sides[n] != Side::Free {
+                constant[p] += slope[p] * constant[n];
+                depends[p] = NONE;
+            }
+        }
+        // The free rows' equations sum_q G_pq x_q = -b_p, bound rows substituted; the
+        // unknowns are numbered in live order.
+        let mut unknown = [NONE; DIRECT_MAX_ROWS];
+        let mut free = [0usize; DIRECT_MAX_ROWS];
+        let mut nf = 0;
+        for p in 0..k {
+            if sides[p] == Side::Free {
+                unknown[p] = nf;
+                free[nf] = p;
+                nf += 1;
+            }
+        }
+        let mut a = [[0.0; DIRECT_MAX_ROWS]; DIRECT_MAX_ROWS];
+        let mut rhs = [0.0; DIRECT_MAX_ROWS];
+        for (e, &p) in free[..nf].iter().enumerate() {
+            let g = &self.g[p];
+            let mut r = -self.b[p];
+            for q in 0..k {
+                match unknown[q] {
+                    NONE => {
+                        r -= g[q] * constant[q];
+                        if depends[q] != NONE {
+                            a[e][unknown[depends[q]]] += g[q] * slope[q];
+                        }
+                    }
+                    u => a[e][u] += g[q],
+                }
+            }
+            rhs[e] = r;
+        }
+        if !solve_small(&mut a, &mut rhs, nf) {
+            return None;
+        }
+        let mut x = [0.0; DIRECT_MAX_ROWS];
+        for (e, &p) in free[..nf].iter().enumerate() {
+            x[p] = rhs[e];
+        }
+        for p in 0..k {
+            if sides[p] != Side::Free {
+                x[p] = match depends[p] {
+                    NONE => constant[p],
+                    n => constant[p] + slope[p] * x[n],
+                };
+            }
+        }
+        x[..k].iter().all(|v| v.is_finite()).then_some(x)
+    }
+
+    /// Whether `x` satisfies every live row's law to `tol` of its largest impulse: a free
+    /// row within its bounds, a row on its lower bound not approaching (`gamma >= 0`), on
+    /// its upper bound not separating (`gamma <= 0`); the prox residual's measure
+    /// (`|gamma| / G_ii`). A row whose bounds coincide holds whatever its velocity.
+    fn satisfies_laws(
+        &self,
+        sides: &[Side; DIRECT_MAX_ROWS],
+        x: &[f64; DIRECT_MAX_ROWS],
+        tol: f64,
+    ) -> bool {
+        let k = self.count;
+        let size = x[..k].iter().fold(0.0f64, |m, v| m.max(v.abs()));
+        let near = tol * size;
+        for p in 0..k {
+            let (lo, hi) = self.bounds(p, x);
+            let holds = match sides[p] {
+                Side::Free => x[p] >= lo - near && x[p] <= hi + near,
+                _ if lo == hi => true,
+                side => {
+                    let mut gamma = self.b[p];
+                    for q in 0..k {
+                        gamma += self.g[p][q] * x[q];
+                    }
+                    let slack = near * self.g[p][p];
+                    if side == Side::Lo {
+                        gamma >= -slack
+                    } else {
+                        gamma <= slack
+                    }
+                }
+            };
+            if !holds {
+                return false;
+            }
+        }
+        true
+    }
+
+    /// Puts every impulse within `tol` (of the largest) of a bound exactly on it, in row
+    /// order, as [`ProxSolver::solve`] does (a coupled row's bounds at its normal's final
+    /// impulse), so that "strictly inside" reads the same after either solve.
+    fn snap_to_bounds(&self, x: &mut [f64; DIRECT_MAX_ROWS], tol: f64) {
+        let k = self.count;
+        let near = tol * x[..k].iter().fold(0.0f64, |m, v| m.max(v.abs()));
+        for p in 0..k {
+            let (lo, hi) = self.bounds(p, x);
+            if (x[p] - hi).abs() <= near {
+                x[p] = hi;
+            } else if (x[p] - lo).abs() <= near {
+                x[p] = lo;
+            }
+        }
+    }
 }
 
 impl<const N: usize> ProxSolver<N> {
     /// Solves `gamma = b + G lambda` with every row's law exactly, for problems of at most
     /// [`DIRECT_MAX_ROWS`] live interval or coupled rows (a coupled row's normal row an
     /// interval). `previous_rates` are the rows' relative velocities at the end of the
-    /// last step: a negative one points to the upper bound, a positive one to the lower, an
-    /// exact zero (a sticking row) to a free row. Tolerances as [`ProxSolver::solve`]'s
+    /// last step: a negative one points to the upper bound (to a free row where there is
+    /// none: a unilateral contact closing), a positive one to the lower, an exact zero (a
+    /// sticking row) to a free row. Tolerances as [`ProxSolver::solve`]'s
     /// polish: the law holds to `max(tol, 1e-11)` of the largest impulse, and impulses
     /// that close to a bound are put on it.
     ///
@@ -65,13 +285,15 @@ impl<const N: usize> ProxSolver<N> {
         previous_rates: &[f64; N],
     ) -> Option<SolveReport> {
         let tol = tol.max(POLISH_TOLERANCE);
-        let live = live_rows(sets)?;
+        let live = Live::gather(sets, b, &self.g)?;
         let k = live.count;
         let mut guess = 0;
         let mut weight = 1;
-        for &i in &live.rows[..k] {
-            let rate = previous_rates[i];
-            let side = if rate < 0.0 {
+        for p in 0..k {
+            let rate = previous_rates[live.rows[p]];
+            // Approaching a unilateral contact (no upper bound): it will hold, free.
+            let unbounded = live.normal[p] == NONE && live.hi[p] == f64::INFINITY;
+            let side = if rate < 0.0 && !unbounded {
                 Side::Hi
             } else if rate > 0.0 {
                 Side::Lo
@@ -95,10 +317,13 @@ impl<const N: usize> ProxSolver<N> {
                 *side = Side::from_digit(c % 3);
                 c /= 3;
             }
-            if let Some(candidate) = self.active_set_candidate(b, sets, &live, &sides) {
-                if self.satisfies_laws(b, sets, &live, &sides, &candidate, tol) {
-                    *lambda = candidate;
-                    self.snap_to_bounds(sets, lambda, tol);
+            if let Some(mut x) = live.candidate(&sides) {
+                if live.satisfies_laws(&sides, &x, tol) {
+                    live.snap_to_bounds(&mut x, tol);
+                    *lambda = [0.0; N];
+                    for p in 0..k {
+                        lambda[live.rows[p]] = x[p];
+                    }
                     return Some(SolveReport {
                         sweeps: 0,
                         converged: true,
@@ -108,180 +333,6 @@ impl<const N: usize> ProxSolver<N> {
         }
         None
     }
-
-    /// The impulses of one active set: bound rows on their bounds (a coupled row's moving
-    /// with its normal impulse), free rows from `gamma_i = 0`, by elimination on the free
-    /// rows. `None` for an infinite bound or a singular system.
-    fn active_set_candidate(
-        &self,
-        b: &[f64; N],
-        sets: &[RowSet; N],
-        live: &Live,
-        sides: &[Side; DIRECT_MAX_ROWS],
-    ) -> Option<[f64; N]> {
-        let k = live.count;
-        let rows = &live.rows[..k];
-        // Bound rows: lambda_j = constant_j + slope_j lambda_normal(j); slope only where
-        // the normal row is free (else folded into the constant in a second pass).
-        let mut constant = [0.0; DIRECT_MAX_ROWS];
-        let mut slope = [0.0; DIRECT_MAX_ROWS];
-        let mut normal_of = [usize::MAX; DIRECT_MAX_ROWS];
-        let position = |row: usize| rows.iter().position(|&r| r == row);
-        for (p, &i) in rows.iter().enumerate() {
-            if sides[p] == Side::Free {
-                continue;
-            }
-            let hi = sides[p] == Side::Hi;
-            match sets[i] {
-                RowSet::Interval { lo, hi: upper } => {
-                    constant[p] = if hi { upper } else { lo };
-                }
-                RowSet::Coupled {
-                    normal,
-                    beta,
-                    lo_offset,
-                    hi_offset,
-                } => {
-                    constant[p] = if hi { hi_offset } else { lo_offset };
-                    slope[p] = if hi { beta } else { -beta };
-                    normal_of[p] = position(normal)?;
-                }
-                _ => return None,
-            }
-            if !constant[p].is_finite() {
-                return None;
-            }
-        }
-        // A coupled row on a bound whose normal row is on a bound too: a constant.
-        for p in 0..k {
-            let n = normal_of[p];
-            if n != usize::MAX && sides[n] != Side::Free {
-                constant[p] += slope[p] * constant[n];
-                slope[p] = 0.0;
-                normal_of[p] = usize::MAX;
-            }
-        }
-        // The free rows' equations sum_j G_ij lambda_j = -b_i, bound rows substituted.
-        let mut free = [0usize; DIRECT_MAX_ROWS];
-        let mut nf = 0;
-        for p in 0..k {
-            if sides[p] == Side::Free {
-                free[nf] = p;
-                nf += 1;
-            }
-        }
-        let mut a = [[0.0; DIRECT_MAX_ROWS]; DIRECT_MAX_ROWS];
-        let mut rhs = [0.0; DIRECT_MAX_ROWS];
-        for (e, &pi) in free[..nf].iter().enumerate() {
-            let i = rows[pi];
-            rhs[e] = -b[i];
-            for (u, &pj) in free[..nf].iter().enumerate() {
-                a[e][u] = self.g[(i, rows[pj])];
-            }
-            for p in 0..k {
-                if sides[p] == Side::Free {
-                    continue;
-                }
-                let gij = self.g[(i, rows[p])];
-                rhs[e] -= gij * constant[p];
-                if normal_of[p] != usize::MAX {
-                    let u = free[..nf].iter().position(|&q| q == normal_of[p])?;
-                    a[e][u] += gij * slope[p];
-                }
-            }
-        }
-        if !solve_small(&mut a, &mut rhs, nf) {
-            return None;
-        }
-        let mut x = [0.0; N];
-        for (e, &p) in free[..nf].iter().enumerate() {
-            x[rows[p]] = rhs[e];
-        }
-        for p in 0..k {
-            if sides[p] != Side::Free {
-                let n = normal_of[p];
-                x[rows[p]] = if n == usize::MAX {
-                    constant[p]
-                } else {
-                    constant[p] + slope[p] * x[rows[n]]
-                };
-            }
-        }
-        x.iter().all(|v| v.is_finite()).then_some(x)
-    }
-
-    /// Whether `x` satisfies every live row's law to `tol` of its largest impulse: a free
-    /// row within its bounds, a row on its lower bound not approaching (`gamma >= 0`), on
-    /// its upper bound not separating (`gamma <= 0`); the prox residual's measure
-    /// (`|gamma| / G_ii`). A row whose bounds coincide holds whatever its velocity.
-    fn satisfies_laws(
-        &self,
-        b: &[f64; N],
-        sets: &[RowSet; N],
-        live: &Live,
-        sides: &[Side; DIRECT_MAX_ROWS],
-        x: &[f64; N],
-        tol: f64,
-    ) -> bool {
-        let rows = &live.rows[..live.count];
-        let size = rows.iter().fold(0.0f64, |m, &i| m.max(x[i].abs()));
-        let near = tol * size;
-        for (p, &i) in rows.iter().enumerate() {
-            let (lo, hi) = sets[i].bounds(x).expect("a scalar row");
-            match sides[p] {
-                Side::Free => {
-                    if !(x[i] >= lo - near && x[i] <= hi + near) {
-                        return false;
-                    }
-                }
-                side => {
-                    if lo == hi {
-                        continue;
-                    }
-                    let mut gamma = b[i];
-                    for &j in rows {
-                        gamma += self.g[(i, j)] * x[j];
-                    }
-                    let slack = near * self.g[(i, i)];
-                    let holds = match side {
-                        Side::Lo => gamma >= -slack,
-                        _ => gamma <= slack,
-                    };
-                    if !holds {
-                        return false;
-                    }
-                }
-            }
-        }
-        true
-    }
-}
-
-/// The live rows of `sets`, if a direct solve applies to them.
-fn live_rows<const N: usize>(sets: &[RowSet; N]) -> Option<Live> {
-    let mut live = Live {
-        rows: [0; DIRECT_MAX_ROWS],
-        count: 0,
-    };
-    for (i, set) in sets.iter().enumerate() {
-        match *set {
-            RowSet::Inactive => {}
-            RowSet::Interval { .. } | RowSet::Coupled { .. } => {
-                if live.count == DIRECT_MAX_ROWS {
-                    return None;
-                }
-                if let RowSet::Coupled { normal, .. } = *set {
-                    if !matches!(sets.get(normal), Some(RowSet::Interval { .. })) {
-                        return None;
-                    }
-                }
-                live.rows[live.count] = i;
-                live.count += 1;
-            }
-            RowSet::Disc { .. } | RowSet::DiscSecond => return None,
-        }
-    }
-    Some(live)
 }
 
 /// Solves the leading `n x n` block of `a x = rhs` in place (Gaussian elimination with
