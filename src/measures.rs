@@ -38,7 +38,7 @@ impl StepRecord {
     /// True when every number is finite.
     #[inline]
     pub fn is_finite(&self) -> bool {
-        [
+        crate::outputs::all_finite([
             self.dt,
             self.drilled,
             self.wob_cutting,
@@ -49,9 +49,7 @@ impl StepRecord {
             self.bit_speed,
             self.topdrive_speed,
             self.applied_weight,
-        ]
-        .iter()
-        .all(|x| x.is_finite())
+        ])
     }
 }
 

@@ -69,7 +69,7 @@ impl Outputs {
     /// True when every number is finite.
     #[inline]
     pub fn is_finite(&self) -> bool {
-        [
+        all_finite([
             self.bit_depth,
             self.bit_rop,
             self.bit_speed,
@@ -93,10 +93,15 @@ impl Outputs {
             self.energy_input,
             self.energy_dissipated,
             self.energy_stored,
-        ]
-        .iter()
-        .all(|x| x.is_finite())
+        ])
     }
+}
+
+/// True when every number is finite, without a branch per number: `x * 0` is 0 for a finite
+/// `x` and NaN for an infinite or NaN one, and NaN survives the sum.
+#[inline]
+pub fn all_finite<const N: usize>(values: [f64; N]) -> bool {
+    values.iter().fold(0.0, |probe, x| probe + x * 0.0) == 0.0
 }
 
 /// What kind of event.

@@ -64,15 +64,20 @@ impl StepEnd {
         let contact_slide = dz[BIT_AXIAL] - body_slope * dz[BIT_ANGLE];
         e.wearflat += wob_contact * contact_slide + tob_friction * dz[BIT_ANGLE];
         // The stops' and stabilizers' columns are the constant ones (only the wear-flat
-        // column turns at the limit).
-        let rel = m.directions.transpose() * dz;
-        e.stops -= (lambda[ROW_STOP_OPEN] * rel[ROW_STOP_OPEN]
-            + lambda[ROW_STOP_CLOSED] * rel[ROW_STOP_CLOSED])
-            / h;
-        e.stabilizers -= (ROW_STAB_UPPER..N_CONTACTS)
-            .map(|i| lambda[i] * rel[i])
-            .sum::<f64>()
-            / h;
+        // column turns at the limit); each row's relative displacement `W_i^T dz` only where
+        // its impulse acts (the same sums: an idle row adds an exact zero).
+        let rel = |i: usize| (0..3).map(|k| m.directions[(k, i)] * dz[k]).sum::<f64>();
+        if lambda[ROW_STOP_OPEN] != 0.0 || lambda[ROW_STOP_CLOSED] != 0.0 {
+            e.stops -= (lambda[ROW_STOP_OPEN] * rel(ROW_STOP_OPEN)
+                + lambda[ROW_STOP_CLOSED] * rel(ROW_STOP_CLOSED))
+                / h;
+        }
+        if d.friction_upper > 0.0 || d.friction_lower > 0.0 {
+            e.stabilizers -= (ROW_STAB_UPPER..N_CONTACTS)
+                .map(|i| lambda[i] * rel(i))
+                .sum::<f64>()
+                / h;
+        }
         e.stored = m.kinetic_energy(&v_end) + m.elastic_energy(&z_end, mid.phi_td_end);
 
         let record = StepRecord {
