@@ -1,4 +1,4 @@
-//! Criterion benchmark of the internal step over a long window of the stick-slip limit
+//! The headline benchmark: the internal step over a long window of the stick-slip limit
 //! cycle: a grown cycle (BM and DR at the defaults, 420 kN and 80 rpm; DR at 40 rpm, where
 //! it sticks longest) advanced by 10 s of simulated time per iteration, so that one measurement mixes
 //! stuck, slipping and recovering steps in the cycle's own proportions (the one-step

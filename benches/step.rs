@@ -1,5 +1,7 @@
-//! Criterion benchmarks: one internal step of BM and DR (stationary drilling and
-//! stick-slip), and a whole simulated minute of the default scenario.
+//! Criterion benchmarks: one internal step of BM and DR over a fixed 0.1 s after 30 s
+//! (whatever phase of the motion that is: the "stick-slip" window may be all stuck),
+//! and a whole simulated minute of the default scenario. The headline step cost is the
+//! limit-cycle bench (`benches/limit_cycle.rs`), which averages over 10 s of the grown cycle.
 
 use criterion::{black_box, criterion_group, criterion_main, BatchSize, Criterion};
 use drillsim::scenario::Scenario;
