@@ -110,12 +110,17 @@ impl StepEnd {
             off_bottom: law.off_bottom,
             doc_limited,
         };
-        let stabilizers = [
-            lambda[ROW_STAB_UPPER] / h,
-            lambda[ROW_STAB_UPPER + 1] / h,
-            lambda[ROW_STAB_LOWER] / h,
-            lambda[ROW_STAB_LOWER + 1] / h,
-        ];
+        // In a vertical well the stabilizers carry nothing: no divisions for them.
+        let stabilizers = if d.friction_upper > 0.0 || d.friction_lower > 0.0 {
+            [
+                lambda[ROW_STAB_UPPER] / h,
+                lambda[ROW_STAB_UPPER + 1] / h,
+                lambda[ROW_STAB_LOWER] / h,
+                lambda[ROW_STAB_LOWER + 1] / h,
+            ]
+        } else {
+            [0.0; 4]
+        };
         let outputs = build_outputs(
             m,
             p,
