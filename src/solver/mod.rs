@@ -3,6 +3,7 @@
 //! active-set solve of small problems, used by the
 //! Moreau-Jean time step in [`crate::sim`].
 
+mod active_set;
 mod dense;
 mod direct;
 mod polish;

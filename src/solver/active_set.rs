@@ -1,0 +1,276 @@
+//! The pieces of the direct solve (`direct`): a problem's live rows gathered once, the
+//! impulses of one active set by elimination on its free rows, the complementarity check of
+//! a candidate, and the snap onto bounds.
+
+use super::direct::{Side, DIRECT_MAX_ROWS};
+use super::sets::RowSet;
+
+/// No row (a bound row's normal when it has none).
+pub(super) const NONE: usize = usize::MAX;
+
+/// The live rows of a problem, gathered once per solve: their indices, bounds and the
+/// part of `b` and `G` they see.
+pub(super) struct Live {
+    pub(super) count: usize,
+    /// Row index of each live row.
+    pub(super) rows: [usize; DIRECT_MAX_ROWS],
+    /// Constant parts of the bounds (an interval's bounds, a coupled row's offsets).
+    pub(super) lo: [f64; DIRECT_MAX_ROWS],
+    pub(super) hi: [f64; DIRECT_MAX_ROWS],
+    /// A coupled row's bound per unit normal impulse (0 for an interval).
+    pub(super) beta: [f64; DIRECT_MAX_ROWS],
+    /// A coupled row's normal row, as a live position (`NONE` for an interval).
+    pub(super) normal: [usize; DIRECT_MAX_ROWS],
+    b: [f64; DIRECT_MAX_ROWS],
+    g: [[f64; DIRECT_MAX_ROWS]; DIRECT_MAX_ROWS],
+}
+
+impl Live {
+    /// The live rows of `sets`, if a direct solve applies to them.
+    pub(super) fn gather<const N: usize>(
+        sets: &[RowSet; N],
+        b: &[f64; N],
+        g: &nalgebra::SMatrix<f64, N, N>,
+    ) -> Option<Live> {
+        let mut live = Live {
+            count: 0,
+            rows: [0; DIRECT_MAX_ROWS],
+            lo: [0.0; DIRECT_MAX_ROWS],
+            hi: [0.0; DIRECT_MAX_ROWS],
+            beta: [0.0; DIRECT_MAX_ROWS],
+            normal: [NONE; DIRECT_MAX_ROWS],
+            b: [0.0; DIRECT_MAX_ROWS],
+            g: [[0.0; DIRECT_MAX_ROWS]; DIRECT_MAX_ROWS],
+        };
+        let mut normals = [NONE; DIRECT_MAX_ROWS];
+        for (i, set) in sets.iter().enumerate() {
+            let p = live.count;
+            match *set {
+                RowSet::Inactive => continue,
+                RowSet::Interval { lo, hi } if p < DIRECT_MAX_ROWS => {
+                    live.lo[p] = lo;
+                    live.hi[p] = hi;
+                }
+                RowSet::Coupled {
+                    normal,
+                    beta,
+                    lo_offset,
+                    hi_offset,
+                } if p < DIRECT_MAX_ROWS => {
+                    if !matches!(sets.get(normal), Some(RowSet::Interval { .. })) {
+                        return None;
+                    }
+                    live.lo[p] = lo_offset;
+                    live.hi[p] = hi_offset;
+                    live.beta[p] = beta;
+                    normals[p] = normal;
+                }
+                _ => return None,
+            }
+            live.rows[p] = i;
+            live.b[p] = b[i];
+            live.count += 1;
+        }
+        let k = live.count;
+        for p in 0..k {
+            if normals[p] != NONE {
+                live.normal[p] = live.rows[..k].iter().position(|&r| r == normals[p])?;
+            }
+            for q in 0..k {
+                live.g[p][q] = g[(live.rows[p], live.rows[q])];
+            }
+        }
+        Some(live)
+    }
+
+    /// The bounds of live row `p` at the live impulses `x`.
+    #[inline]
+    pub(super) fn bounds(&self, p: usize, x: &[f64; DIRECT_MAX_ROWS]) -> (f64, f64) {
+        match self.normal[p] {
+            NONE => (self.lo[p], self.hi[p]),
+            n => {
+                let bound = self.beta[p] * x[n];
+                (self.lo[p] - bound, self.hi[p] + bound)
+            }
+        }
+    }
+
+    /// The impulses of one active set: bound rows on their bounds (a coupled row's moving
+    /// with its normal impulse), free rows from `gamma_i = 0`, by elimination on the free
+    /// rows. `None` for an infinite bound or a singular system.
+    pub(super) fn candidate(
+        &self,
+        sides: &[Side; DIRECT_MAX_ROWS],
+    ) -> Option<[f64; DIRECT_MAX_ROWS]> {
+        let k = self.count;
+        // Bound rows: x_p = constant_p + slope_p x_normal(p), the slope only where the
+        // normal row is free (else folded into the constant).
+        let mut constant = [0.0; DIRECT_MAX_ROWS];
+        let mut slope = [0.0; DIRECT_MAX_ROWS];
+        let mut depends = [NONE; DIRECT_MAX_ROWS];
+        for p in 0..k {
+            let upper = match sides[p] {
+                Side::Free => continue,
+                Side::Hi => true,
+                Side::Lo => false,
+            };
+            constant[p] = if upper { self.hi[p] } else { self.lo[p] };
+            if !constant[p].is_finite() {
+                return None;
+            }
+            if self.normal[p] != NONE {
+                slope[p] = if upper { self.beta[p] } else { -self.beta[p] };
+                depends[p] = self.normal[p];
+            }
+        }
+        for p in 0..k {
+            let n = depends[p];
+            if n != NONE && sides[n] != Side::Free {
+                constant[p] += slope[p] * constant[n];
+                depends[p] = NONE;
+            }
+        }
+        // The free rows' equations sum_q G_pq x_q = -b_p, bound rows substituted; the
+        // unknowns are numbered in live order.
+        let mut unknown = [NONE; DIRECT_MAX_ROWS];
+        let mut free = [0usize; DIRECT_MAX_ROWS];
+        let mut nf = 0;
+        for p in 0..k {
+            if sides[p] == Side::Free {
+                unknown[p] = nf;
+                free[nf] = p;
+                nf += 1;
+            }
+        }
+        let mut a = [[0.0; DIRECT_MAX_ROWS]; DIRECT_MAX_ROWS];
+        let mut rhs = [0.0; DIRECT_MAX_ROWS];
+        for (e, &p) in free[..nf].iter().enumerate() {
+            let g = &self.g[p];
+            let mut r = -self.b[p];
+            for q in 0..k {
+                match unknown[q] {
+                    NONE => {
+                        r -= g[q] * constant[q];
+                        if depends[q] != NONE {
+                            a[e][unknown[depends[q]]] += g[q] * slope[q];
+                        }
+                    }
+                    u => a[e][u] += g[q],
+                }
+            }
+            rhs[e] = r;
+        }
+        if !solve_small(&mut a, &mut rhs, nf) {
+            return None;
+        }
+        let mut x = [0.0; DIRECT_MAX_ROWS];
+        for (e, &p) in free[..nf].iter().enumerate() {
+            x[p] = rhs[e];
+        }
+        for p in 0..k {
+            if sides[p] != Side::Free {
+                x[p] = match depends[p] {
+                    NONE => constant[p],
+                    n => constant[p] + slope[p] * x[n],
+                };
+            }
+        }
+        x[..k].iter().all(|v| v.is_finite()).then_some(x)
+    }
+
+    /// Whether `x` satisfies every live row's law to `tol` of its largest impulse: a free
+    /// row within its bounds, a row on its lower bound not approaching (`gamma >= 0`), on
+    /// its upper bound not separating (`gamma <= 0`); the prox residual's measure
+    /// (`|gamma| / G_ii`). A row whose bounds coincide holds whatever its velocity.
+    // Indexed loops: the sums keep the order of the prox solve's (row by row from `b`).
+    #[allow(clippy::needless_range_loop)]
+    pub(super) fn satisfies_laws(
+        &self,
+        sides: &[Side; DIRECT_MAX_ROWS],
+        x: &[f64; DIRECT_MAX_ROWS],
+        tol: f64,
+    ) -> bool {
+        let k = self.count;
+        let size = x[..k].iter().fold(0.0f64, |m, v| m.max(v.abs()));
+        let near = tol * size;
+        for p in 0..k {
+            let (lo, hi) = self.bounds(p, x);
+            let holds = match sides[p] {
+                Side::Free => x[p] >= lo - near && x[p] <= hi + near,
+                _ if lo == hi => true,
+                side => {
+                    let mut gamma = self.b[p];
+                    for q in 0..k {
+                        gamma += self.g[p][q] * x[q];
+                    }
+                    let slack = near * self.g[p][p];
+                    if side == Side::Lo {
+                        gamma >= -slack
+                    } else {
+                        gamma <= slack
+                    }
+                }
+            };
+            if !holds {
+                return false;
+            }
+        }
+        true
+    }
+
+    /// Puts every impulse within `tol` (of the largest) of a bound exactly on it, in row
+    /// order, as [`ProxSolver::solve`] does (a coupled row's bounds at its normal's final
+    /// impulse), so that "strictly inside" reads the same after either solve.
+    pub(super) fn snap_to_bounds(&self, x: &mut [f64; DIRECT_MAX_ROWS], tol: f64) {
+        let k = self.count;
+        let near = tol * x[..k].iter().fold(0.0f64, |m, v| m.max(v.abs()));
+        for p in 0..k {
+            let (lo, hi) = self.bounds(p, x);
+            if (x[p] - hi).abs() <= near {
+                x[p] = hi;
+            } else if (x[p] - lo).abs() <= near {
+                x[p] = lo;
+            }
+        }
+    }
+}
+
+/// Solves the leading `n x n` block of `a x = rhs` in place (Gaussian elimination with
+/// partial pivoting); false if singular.
+#[allow(clippy::needless_range_loop)]
+fn solve_small(
+    a: &mut [[f64; DIRECT_MAX_ROWS]; DIRECT_MAX_ROWS],
+    rhs: &mut [f64; DIRECT_MAX_ROWS],
+    n: usize,
+) -> bool {
+    for col in 0..n {
+        let mut pivot = col;
+        for row in col + 1..n {
+            if a[row][col].abs() > a[pivot][col].abs() {
+                pivot = row;
+            }
+        }
+        if a[pivot][col] == 0.0 || !a[pivot][col].is_finite() {
+            return false;
+        }
+        a.swap(col, pivot);
+        rhs.swap(col, pivot);
+        for row in col + 1..n {
+            let f = a[row][col] / a[col][col];
+            if f != 0.0 {
+                for c in col..n {
+                    a[row][c] -= f * a[col][c];
+                }
+                rhs[row] -= f * rhs[col];
+            }
+        }
+    }
+    for col in (0..n).rev() {
+        let mut x = rhs[col];
+        for c in col + 1..n {
+            x -= a[col][c] * rhs[c];
+        }
+        rhs[col] = x / a[col][col];
+    }
+    true
+}
