@@ -26,13 +26,9 @@ pub(super) struct Live {
 }
 
 impl Live {
-    /// The live rows of `sets`, if a direct solve applies to them.
-    pub(super) fn gather<const N: usize>(
-        sets: &[RowSet; N],
-        b: &[f64; N],
-        g: &nalgebra::SMatrix<f64, N, N>,
-    ) -> Option<Live> {
-        let mut live = Live {
+    /// No rows.
+    pub(super) fn new() -> Live {
+        Live {
             count: 0,
             rows: [0; DIRECT_MAX_ROWS],
             lo: [0.0; DIRECT_MAX_ROWS],
@@ -41,7 +37,18 @@ impl Live {
             normal: [NONE; DIRECT_MAX_ROWS],
             b: [0.0; DIRECT_MAX_ROWS],
             g: [[0.0; DIRECT_MAX_ROWS]; DIRECT_MAX_ROWS],
-        };
+        }
+    }
+
+    /// Gathers the live rows of `sets` in place (the struct is a few hundred bytes: no
+    /// copy out); false if a direct solve does not apply to them.
+    pub(super) fn gather<const N: usize>(
+        &mut self,
+        sets: &[RowSet; N],
+        b: &[f64; N],
+        g: &nalgebra::SMatrix<f64, N, N>,
+    ) -> bool {
+        let live = self;
         let mut normals = [NONE; DIRECT_MAX_ROWS];
         for (i, set) in sets.iter().enumerate() {
             let p = live.count;
@@ -58,14 +65,14 @@ impl Live {
                     hi_offset,
                 } if p < DIRECT_MAX_ROWS => {
                     if !matches!(sets.get(normal), Some(RowSet::Interval { .. })) {
-                        return None;
+                        return false;
                     }
                     live.lo[p] = lo_offset;
                     live.hi[p] = hi_offset;
                     live.beta[p] = beta;
                     normals[p] = normal;
                 }
-                _ => return None,
+                _ => return false,
             }
             live.rows[p] = i;
             live.b[p] = b[i];
@@ -74,13 +81,16 @@ impl Live {
         let k = live.count;
         for p in 0..k {
             if normals[p] != NONE {
-                live.normal[p] = live.rows[..k].iter().position(|&r| r == normals[p])?;
+                match live.rows[..k].iter().position(|&r| r == normals[p]) {
+                    Some(n) => live.normal[p] = n,
+                    None => return false,
+                }
             }
             for q in 0..k {
                 live.g[p][q] = g[(live.rows[p], live.rows[q])];
             }
         }
-        Some(live)
+        true
     }
 
     /// The bounds of live row `p` at the live impulses `x`.

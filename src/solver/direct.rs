@@ -61,7 +61,10 @@ impl<const N: usize> ProxSolver<N> {
         previous_rates: &[f64; N],
     ) -> Option<SolveReport> {
         let tol = tol.max(POLISH_TOLERANCE);
-        let live = Live::gather(sets, b, &self.g)?;
+        let mut live = Live::new();
+        if !live.gather(sets, b, &self.g) {
+            return None;
+        }
         let k = live.count;
         let mut guess = 0;
         let mut weight = 1;
