@@ -1,0 +1,46 @@
+//! Phase 2 of the step: the smooth forces on the bodies at the midpoint and the free
+//! velocity they give without any set-valued force. With a pipe chain its top node carries
+//! the hookload and its last element pulls and turns the collars: `link` adds that to the
+//! core's generalized force before the free velocity is formed.
+
+use super::midpoint::Midpoint;
+use crate::model::string::{SmoothForces, StringModel};
+use crate::sim::chain::Link;
+use nalgebra::Vector3;
+
+/// The smooth forces and the free motion of one step.
+#[derive(Debug, Clone, Copy)]
+pub(super) struct FreeMotion {
+    /// Smooth generalized forces at the midpoint.
+    pub(super) forces: SmoothForces,
+    /// Free velocity `v + h M^-1 Q`.
+    pub(super) v_free: Vector3<f64>,
+    /// The hookload on the core's upper body, N: all of it without a chain, none with one.
+    pub(super) core_hookload: f64,
+    /// The chain's midpoint forces on the collars and the top drive.
+    pub(super) link: Link,
+}
+
+impl FreeMotion {
+    /// The free motion of a step of length `h` through the midpoint `mid`, with the pipe
+    /// chain's forces `link`.
+    #[inline]
+    pub(super) fn new(m: &StringModel, mid: &Midpoint, link: &Link, h: f64) -> Self {
+        let core_hookload = link.core_hookload(mid.hookload);
+        let forces = m.smooth_forces(
+            &mid.z_mid,
+            &mid.v,
+            mid.phi_td_mid,
+            core_hookload,
+            mid.law.wob_cutting,
+        );
+        let forces = link.load_core(m, forces);
+        let v_free = mid.v + m.mass_inv * (forces.generalized * h);
+        FreeMotion {
+            forces,
+            v_free,
+            core_hookload,
+            link: *link,
+        }
+    }
+}
