@@ -1,6 +1,6 @@
 //! `string.elements = 1` is the lumped model bit for bit (`docs/model.md` 12): whole runs
 //! (BM and DR, stick-slip and bit bounce) hash to the same bits as the lumped model's code
-//! before the distributed pipe existed (commit 7e1738b, the same function run there), and
+//! before the distributed pipe existed (commit 2f75ce1, the same function run there), and
 //! the pipe's geometry leaves them untouched.
 //!
 //! The expected digests are that independent run's results; a change of the step that
@@ -82,12 +82,17 @@ fn digest(mut p: Params, regulator: bool, d_a: f64) -> u64 {
     h
 }
 
-/// The lumped model's digests at 7e1738b.
+/// The lumped model's digests at 2f75ce1, the step of issue 11 without the pipe chain. (At
+/// 7e1738b, before that step's direct solve changed the stick-slip runs' round-off, they
+/// were 0xbb52ec98d3c1f08e, 0x34c23cb569583d81, 0x0fb0a609897b4406 and 0x7125342216335e2d:
+/// the BM bounce run is the same bits, the others differ by round-off, 4e-16 of each
+/// output's range in the BM and 2e-13 in the DR over the first seconds, the direct solve
+/// against the prox solve's tolerance.)
 const LUMPED: [(&str, bool, f64, u64); 4] = [
-    ("bm_stick_slip", false, 1.2e6, 0xbb52ec98d3c1f08e),
-    ("dr_stick_slip", true, 1.2e6, 0x34c23cb569583d81),
+    ("bm_stick_slip", false, 1.2e6, 0x9a26bb1a9344d898),
+    ("dr_stick_slip", true, 1.2e6, 0x7972186b49c71343),
     ("bm_bounce", false, 1e5, 0x0fb0a609897b4406),
-    ("dr_bounce", true, 1e5, 0x7125342216335e2d),
+    ("dr_bounce", true, 1e5, 0x41f2a1e7eacdd385),
 ];
 
 #[test]

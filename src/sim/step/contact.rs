@@ -269,7 +269,7 @@ mod tests {
             for _ in 0..60_000 {
                 let (d, p, s) = (&sim.derived, &sim.params, &sim.state);
                 let mid = Midpoint::new(d, p, s, h);
-                let free = FreeMotion::new(&d.model, &mid, h);
+                let free = FreeMotion::new(&d.model, &mid, &crate::sim::chain::Link::default(), h);
                 let sets = row_sets(d, p, &mid, false, h);
                 let b: [f64; N_CONTACTS] = (d.model.directions.transpose() * free.v_free).into();
                 let rates: [f64; N_CONTACTS] = (d.model.directions.transpose() * mid.v).into();
