@@ -14,6 +14,7 @@ use super::error::{bad, SlaveError, SlaveResult};
 use super::{Mode, Slave};
 use crate::model::Formation;
 use crate::outputs::{EventKind, EventLog, Outputs};
+use crate::sim::Simulation;
 
 /// What a communication step did.
 #[derive(Debug, Clone, Copy)]
@@ -185,58 +186,10 @@ impl Slave {
                 sim.time()
             )));
         }
-        let mut located = None;
-        let mut earlier: Option<(f64, f64)> = None;
-        // Internal steps as `Simulation::advance_to` takes them (so that results are the
-        // same), one at a time so that the loop can stop at an event.
-        let result = loop {
-            if sim.time() >= target {
-                break Ok(());
-            }
-            if sim.time() + step == sim.time() {
-                break Err(crate::Error::InvalidInput {
-                    name: "time".into(),
-                    value: sim.time(),
-                    reason: "too large for solver.step to advance it".into(),
-                });
-            }
-            // Only an early-return step needs the outputs before the internal step.
-            let (t0, before) = (
-                sim.time(),
-                if early {
-                    *sim.outputs()
-                } else {
-                    Outputs::default()
-                },
-            );
-            let previous_step = sim.state().last_step;
-            let seen = sim.events().events().len();
-            let r = if target - sim.time() <= step * (1.0 + 1e-9) {
-                sim.advance_to(target)
-            } else {
-                sim.step()
-            };
-            if r.is_err() {
-                break r;
-            }
-            if early {
-                let new = &sim.events().events()[seen..];
-                if let Some(e) = new.iter().find(|e| stops_early(e.kind)) {
-                    let t1 = sim.time();
-                    let model = Model {
-                        formation: sim.formation(),
-                        doc_limit: sim.params().bit.doc_limit,
-                        previous_step,
-                    };
-                    let at = locate(e.kind, earlier, t0, &before, t1, sim.outputs(), &model);
-                    located = Some((e.kind, start + at));
-                    break Ok(());
-                }
-                earlier = Some((t0, before.bit_speed));
-            }
-        };
+        let result = advance_to_event(sim, target, early);
         match result {
-            Ok(()) => {
+            Ok(located) => {
+                let located = located.map(|(kind, at)| (kind, start + at));
                 for slot in &mut self.inputs {
                     slot.derivative_set = false;
                 }
@@ -257,6 +210,62 @@ impl Slave {
                     source,
                 })
             }
+        }
+    }
+}
+
+/// Advances `sim` to simulated time `target` in internal steps as
+/// [`Simulation::advance_to`] takes them (so that results are the same), one at a time;
+/// with `early`, stops after the first internal step with a stopping event
+/// ([`stops_early`]) and returns it with its time located inside that step (simulated
+/// time, s).
+pub fn advance_to_event(
+    sim: &mut Simulation,
+    target: f64,
+    early: bool,
+) -> Result<Option<(EventKind, f64)>, crate::Error> {
+    let step = sim.params().solver.step;
+    let mut earlier: Option<(f64, f64)> = None;
+    loop {
+        if sim.time() >= target {
+            return Ok(None);
+        }
+        if sim.time() + step == sim.time() {
+            return Err(crate::Error::InvalidInput {
+                name: "time".into(),
+                value: sim.time(),
+                reason: "too large for solver.step to advance it".into(),
+            });
+        }
+        // Only an early-return step needs the outputs before the internal step.
+        let (t0, before) = (
+            sim.time(),
+            if early {
+                *sim.outputs()
+            } else {
+                Outputs::default()
+            },
+        );
+        let previous_step = sim.state().last_step;
+        let seen = sim.events().events().len();
+        if target - sim.time() <= step * (1.0 + 1e-9) {
+            sim.advance_to(target)?;
+        } else {
+            sim.step()?;
+        }
+        if early {
+            let new = &sim.events().events()[seen..];
+            if let Some(e) = new.iter().find(|e| stops_early(e.kind)) {
+                let t1 = sim.time();
+                let model = Model {
+                    formation: sim.formation(),
+                    doc_limit: sim.params().bit.doc_limit,
+                    previous_step,
+                };
+                let at = locate(e.kind, earlier, t0, &before, t1, sim.outputs(), &model);
+                return Ok(Some((e.kind, at)));
+            }
+            earlier = Some((t0, before.bit_speed));
         }
     }
 }
