@@ -150,10 +150,10 @@ fn local_errors(scenario: Scenario, step: f64) -> Vec<(EventKind, f64, f64)> {
         while fine.time() < end + 2.0 * step {
             fine.clear_events();
             match advance_to_event(&mut fine, end + 2.0 * step, true).unwrap() {
-                Some((k, at)) if k == kind => {
-                    if best.map_or(true, |b| (at - end).abs() < (b - end).abs()) {
-                        best = Some(at);
-                    }
+                Some((k, at))
+                    if k == kind && best.is_none_or(|b| (at - end).abs() < (b - end).abs()) =>
+                {
+                    best = Some(at)
                 }
                 _ => {}
             }
@@ -216,6 +216,39 @@ fn measure_event_location() {
                 "| {step:e} | `{}` | {n} | {lm:.1e} | {lx:.1e} | {em:.1e} | {ex:.1e} |",
                 kind.name()
             );
+        }
+    }
+}
+
+/// At the default internal step (1e-3 s), over the events of twenty simulated seconds of each
+/// scenario, the median error of the located time is below the median error of the step's
+/// end, for every kind of event but reaching the depth-of-cut limit through the bit body,
+/// which is at the step's end by construction (the body's velocity-level law closes the gap
+/// over the step), and so located there: for that kind the median is the step end's. Each
+/// kind is seen at least ten times, so that no single event decides.
+#[test]
+fn located_events_beat_the_step_end_at_the_default_step() {
+    let step = Slave::new().params().solver.step;
+    assert_eq!(step, 1e-3, "the default internal step");
+    let runs: Vec<_> = scenarios()
+        .into_iter()
+        .map(|(_, mut scenario)| {
+            scenario.duration = 20.0;
+            local_errors(scenario, step)
+        })
+        .collect();
+    let table = pooled(&runs);
+    assert_eq!(table.len(), KINDS.len(), "every kind seen: {table:?}");
+    for (kind, n, located, _, end, _) in table {
+        println!(
+            "{}: {n} events, located median {located:.2e} s, step end {end:.2e} s",
+            kind.name()
+        );
+        assert!(n >= 10, "{kind:?}: {n} events");
+        if kind == EventKind::DocLimitReached {
+            assert!(located <= end, "{kind:?}: located {located} s, end {end} s");
+        } else {
+            assert!(located < end, "{kind:?}: located {located} s, end {end} s");
         }
     }
 }

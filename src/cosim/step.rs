@@ -6,9 +6,11 @@
 //! first internal step in which the bit sticks, slips, lifts off, touches down, reaches or
 //! leaves the depth-of-cut limit, or enters a layer; the event is also located inside that
 //! internal step, by linear interpolation to the zero crossing of its indicator: the bit
-//! speed for stick and slip, the depth of cut for lift-off and touch-down, the depth of cut
-//! less `bit.doc_limit` for the limit, the bit tip's depth less the depth of the layer
-//! boundary it crossed for a layer entry.
+//! speed for stick and slip (a stick: its deceleration in the step before), the depth of
+//! cut between the midpoints for lift-off and touch-down, the depth of cut less
+//! `bit.doc_limit` for the limit (reached through the bit body: the step's end), the bit
+//! tip's depth less the depth of the layer boundary it crossed for a layer entry
+//! (tests/event_location.rs measures each against a finer run).
 
 use super::error::{bad, SlaveError, SlaveResult};
 use super::{Mode, Slave};
@@ -26,7 +28,9 @@ pub struct Stepped<'a> {
     pub events: &'a EventLog,
     /// The step returned early, at the event [`Stepped::located`].
     pub early_return: bool,
-    /// With an early return: the event and its time located inside the internal step.
+    /// With an early return: the event and its time located inside the internal step (a
+    /// lift-off, touch-down, limit or layer entry: or in the half step before it, where its
+    /// indicator, evaluated at the steps' midpoints, crossed).
     pub located: Option<(EventKind, f64)>,
 }
 
@@ -81,13 +85,18 @@ struct Model<'a> {
 /// the step's ends would always place a stick there; the bit's deceleration before the
 /// step, extrapolated to zero speed, locates it inside the step instead.
 ///
-/// The depth-of-cut limit and the layer are decided at each step's midpoint, so these
-/// events lie between the midpoint of the step before and this step's: the depth of cut
-/// (a midpoint value) is interpolated between the two midpoints; the tip's depth (an
-/// end-of-step value) between the step's ends, extrapolated back to the midpoint before
-/// where the tip crossed in the second half of the step before. The tip at the step's end
-/// lies in the layer entered (moving down it is past the midpoint, moving up short of
-/// it), whose boundary on the side it came from is the one crossed.
+/// The contact, the depth-of-cut limit and the layer are decided at each step's
+/// midpoint, so these events lie between the midpoint of the step before and this step's:
+/// the depth of cut (a midpoint value) is interpolated between the two midpoints (to 0 for
+/// lift-off and touch-down, to the limit for the limit); the tip's depth (an end-of-step
+/// value) between the step's ends, extrapolated back to the midpoint before where the tip
+/// crossed in the second half of the step before. The tip at the step's end lies in the
+/// layer entered (moving down it is past the midpoint, moving up short of it), whose
+/// boundary on the side it came from is the one crossed.
+///
+/// A limit reached while the midpoint's depth of cut is still short of it was reached
+/// through the bit body, whose velocity-level law closes the gap over the step: at the
+/// step's end, by construction.
 fn locate(
     kind: EventKind,
     earlier: Option<(f64, f64)>,
@@ -107,8 +116,10 @@ fn locate(
         },
         EventKind::Slip => crossing(t0, before.bit_speed, t1, after.bit_speed),
         EventKind::LiftOff | EventKind::TouchDown => {
-            crossing(t0, before.depth_of_cut, t1, after.depth_of_cut)
+            let (m0, m1) = (t0 - 0.5 * model.previous_step, 0.5 * (t0 + t1));
+            line_crossing(m0, m0, before.depth_of_cut, m1, after.depth_of_cut)
         }
+        EventKind::DocLimitReached if after.depth_of_cut < model.doc_limit => t1,
         EventKind::DocLimitReached | EventKind::DocLimitLeft => {
             let (m0, m1) = (t0 - 0.5 * model.previous_step, 0.5 * (t0 + t1));
             let (a, b) = (before.depth_of_cut, after.depth_of_cut);
