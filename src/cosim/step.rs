@@ -8,7 +8,7 @@
 //! internal step, by linear interpolation to the zero crossing of its indicator: the bit
 //! speed for stick and slip (a stick: its deceleration in the step before), the depth of
 //! cut between the midpoints for lift-off and touch-down, the depth of cut less
-//! `bit.doc_limit` for the limit (reached through the bit body: the step's end), the bit
+//! `bit.doc_limit` for the limit (through the bit body: the step's end or start), the bit
 //! tip's depth less the depth of the layer boundary it crossed for a layer entry
 //! (tests/event_location.rs measures each against a finer run).
 
@@ -96,7 +96,10 @@ struct Model<'a> {
 ///
 /// A limit reached while the midpoint's depth of cut is still short of it was reached
 /// through the bit body, whose velocity-level law closes the gap over the step: at the
-/// step's end, by construction.
+/// step's end, by construction. Likewise a limit left while the midpoint before was short
+/// of it had been held by the body, which put the bit on the limit at the step's start:
+/// the last time known on it, where the leaving is located (interpolating the two
+/// midpoints, both short of the limit, would say nothing).
 fn locate(
     kind: EventKind,
     earlier: Option<(f64, f64)>,
@@ -120,6 +123,7 @@ fn locate(
             line_crossing(m0, m0, before.depth_of_cut, m1, after.depth_of_cut)
         }
         EventKind::DocLimitReached if after.depth_of_cut < model.doc_limit => t1,
+        EventKind::DocLimitLeft if before.depth_of_cut < model.doc_limit => t0,
         EventKind::DocLimitReached | EventKind::DocLimitLeft => {
             let (m0, m1) = (t0 - 0.5 * model.previous_step, 0.5 * (t0 + t1));
             let (a, b) = (before.depth_of_cut, after.depth_of_cut);
