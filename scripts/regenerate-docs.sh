@@ -7,6 +7,7 @@
 #   deviated-*           docs/studies/deviated-{defaults,tuned}
 #   interbedded-*        docs/studies/interbedded-{defaults,flat,tuned}
 #   regimes-*            docs/maps/regimes-{defaults,tuned}
+#   distributed          docs/studies/distributed (N = 1 against 20 pipe elements)
 #   work-precision       docs/performance.md (its generated part) and docs/performance/
 #
 # The commands are those docs/analysis.md lists. Not regenerated here: the README's
@@ -24,6 +25,7 @@ ALL=(variables
   deviated-defaults deviated-tuned
   interbedded-defaults interbedded-flat interbedded-tuned
   regimes-defaults regimes-tuned
+  distributed
   work-precision)
 TUNED=docs/tuned-regulator.json
 HEAVY=docs/maps/heavy-torsional-damping.json
@@ -42,6 +44,7 @@ command_of() {
     interbedded-tuned) echo "study interbedded --scenario $TUNED --out docs/studies/interbedded-tuned" ;;
     regimes-defaults) echo "study regimes --out docs/maps/regimes-defaults" ;;
     regimes-tuned) echo "study regimes --scenario $TUNED --out docs/maps/regimes-tuned" ;;
+    distributed) echo "study distributed --out docs/studies/distributed" ;;
     work-precision) echo "study work-precision --out docs" ;;
     *) return 1 ;;
   esac
