@@ -262,7 +262,10 @@ impl ChainModel {
         p.string.d_ta = self.collar_torsional_damping;
         p.string.c_p = 0.0;
         let mut model = StringModel::new(&p)?;
+        // Both weights from the whole string: with the collars' mass alone, a steep well's
+        // lost weight `B_f g M_ds (1 - cos Theta)` would come off the bit body too early.
         model.weight_upper = self.collar_weight;
+        model.weight_lower = super::well::axial_weights(params).1;
         Ok(model)
     }
 

@@ -98,7 +98,9 @@ impl Derived {
         let mass_inv_w = model.mass_inv * w;
         let solver = ProxSolver::new(w.transpose() * mass_inv_w);
         let (friction_upper, friction_lower) = stabilizer_friction_bounds(params);
-        let weight = model.weight_upper + model.weight_lower;
+        // The whole string's weight (the chain's core holds only the collars' share).
+        let lumped = chain.as_ref().map_or(&model, |c| &c.lumped);
+        let weight = lumped.weight_upper + lumped.weight_lower;
         Ok(Derived {
             model,
             chain,
