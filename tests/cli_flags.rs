@@ -227,3 +227,62 @@ fn an_input_file_is_read_as_its_interpolation_says() {
     write(dir.join("bad.csv"), "hookload\n4e5\n");
     refused(&dir, &["simulate", "--input-file", "bad.csv"], &["`time`"]);
 }
+
+#[test]
+fn the_order_of_set_flags_does_not_matter() {
+    // 500 elements need a step below the 1e-3 s default: in either order the pair runs,
+    // alone the elements are refused under their own flag, naming the field.
+    let dir = scratch("set-order");
+    let pair = ["string.elements=500", "solver.step=1e-4"];
+    for order in [[pair[0], pair[1]], [pair[1], pair[0]]] {
+        let args = [
+            "simulate",
+            "--out",
+            "o",
+            "--duration",
+            "0.01",
+            "--output-interval",
+            "0.01",
+            "--set",
+            order[0],
+            "--set",
+            order[1],
+        ];
+        let r = drillsim(&dir, &args);
+        assert!(r.ok, "{order:?} was refused: {}", r.stderr);
+    }
+    refused(
+        &dir,
+        &[
+            "simulate",
+            "--duration",
+            "0.01",
+            "--set",
+            "string.elements=500",
+        ],
+        &[
+            "flag `--set string.elements=500`",
+            "parameters.string.elements",
+            "solver.step",
+        ],
+    );
+    // A duration shorter than the scenario's output interval, fixed by the later flag.
+    let r = drillsim(
+        &dir,
+        &[
+            "simulate",
+            "--out",
+            "p",
+            "--duration",
+            "0.005",
+            "--output-interval",
+            "0.005",
+        ],
+    );
+    assert!(r.ok, "{}", r.stderr);
+    refused(
+        &dir,
+        &["simulate", "--output-interval", "2", "--duration", "1"],
+        &["flag `--output-interval 2`", "must not exceed duration"],
+    );
+}

@@ -56,6 +56,36 @@ pub struct SimulateArgs {
     pub allow_large: bool,
 }
 
+/// The last flag that set the scenario field `field` (`parameters.` and the name for a
+/// parameter); `--duration` answers for the fields checked against the duration.
+fn flag_for(args: &SimulateArgs, field: &str) -> Option<String> {
+    let named = args.set.iter().rev().find(|spec| {
+        let name = spec
+            .split_once('=')
+            .map_or(spec.as_str(), |(n, _)| n)
+            .trim();
+        field == name
+            || field.strip_prefix("parameters.").is_some_and(|f| {
+                f == name
+                    || f.starts_with(&format!("{name}["))
+                    || f.starts_with(&format!("{name}."))
+            })
+    });
+    if let Some(spec) = named {
+        return Some(format!("--set {spec}"));
+    }
+    let interval = args
+        .output_interval
+        .map(|h| format!("--output-interval {h}"));
+    let duration = args.duration.map(|d| format!("--duration {d}"));
+    match field {
+        "duration" => duration,
+        "output_interval" => interval.or(duration),
+        "window" => duration,
+        _ => None,
+    }
+}
+
 fn flag_err(flag: &str, e: Error) -> Error {
     match e {
         Error::Scenario { message, .. } => Error::Flag {
@@ -72,8 +102,10 @@ fn set_value(text: &str) -> Value {
 }
 
 /// The scenario of the flags: the file or the default, then `--set`, `--duration`,
-/// `--output-interval`, the limits, then `--input-file`. An error names the flag (a
-/// scenario file's own mistakes name its field).
+/// `--output-interval`, checked together (so that the flags' order does not matter, e.g.
+/// for `string.elements` against `solver.step`), then the limits, then `--input-file`. An
+/// error names the flag that set the failing field, and the field (a scenario file's own
+/// mistakes name its field).
 pub fn scenario_of(args: &SimulateArgs) -> Result<Scenario, Error> {
     let mut sc = match &args.scenario {
         Some(path) => Scenario::from_file(path)?,
@@ -86,19 +118,24 @@ pub fn scenario_of(args: &SimulateArgs) -> Result<Scenario, Error> {
             message: "must be name=value".into(),
         })?;
         sc.set(name.trim(), &set_value(value))
-            .and_then(|_| sc.validate())
             .map_err(|e| flag_err(&flag, e))?;
     }
     if let Some(d) = args.duration {
         sc.duration = d;
-        sc.validate()
-            .map_err(|e| flag_err(&format!("--duration {d}"), e))?;
     }
     if let Some(h) = args.output_interval {
         sc.output_interval = h;
-        sc.validate()
-            .map_err(|e| flag_err(&format!("--output-interval {h}"), e))?;
     }
+    sc.validate().map_err(|e| match e {
+        Error::Scenario { field, message } => match flag_for(args, &field) {
+            Some(flag) => Error::Flag {
+                flag,
+                message: format!("`{field}` {message}"),
+            },
+            None => Error::Scenario { field, message },
+        },
+        other => other,
+    })?;
     limits::check_run(&sc, args.allow_large)?;
     if let Some(path) = &args.input_file {
         input_file::apply(path, args.input_interpolation, &mut sc)?;
