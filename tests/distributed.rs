@@ -5,7 +5,7 @@
 
 mod common;
 use common::*;
-use drillsim::model::pipe::{ChainModel, PipeProperties};
+use drillsim::model::pipe::{check_explicit_step, ChainModel, PipeProperties};
 use drillsim::Params;
 use nalgebra::{DMatrix, DVector, SymmetricEigen};
 
@@ -213,19 +213,22 @@ fn a_step_beyond_the_explicit_limit_is_refused_naming_the_elements() {
     let mut p = Params::default();
     p.string.elements = 50;
     p.solver.step = 1e-3;
-    p.validate().expect("N = 50 runs at 1 ms");
+    p.validate().unwrap();
+    check_explicit_step(&p).expect("N = 50 runs at 1 ms");
     let max = ChainModel::new(&p).unwrap().unwrap().max_step();
     // The bound is conservative but not far off: h w_max, with the Gershgorin bound, is
     // about 2 sqrt(k / m) for the axial chain.
     assert!(max > 2e-3 && max < 0.01, "largest step at N = 50: {max}");
     p.string.elements = 1000;
-    let err = p.validate().unwrap_err().to_string();
+    // A valid parameter set (the linearization takes it), but not a simulation's.
+    p.validate().unwrap();
+    let err = check_explicit_step(&p).unwrap_err().to_string();
     assert!(
         err.contains("string.elements") && err.contains("solver.step"),
         "{err}"
     );
     p.solver.step = 1e-4;
-    p.validate().expect("N = 1000 runs at 0.1 ms");
+    check_explicit_step(&p).expect("N = 1000 runs at 0.1 ms");
     p.string.elements = 1001;
     assert!(p
         .validate()

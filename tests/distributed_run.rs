@@ -275,7 +275,17 @@ fn a_saved_state_of_another_chain_is_refused() {
         .unwrap_err()
         .to_string();
     assert!(err.contains("string.elements"), "{err}");
-    let mut crafted = state;
+    let mut crafted = state.clone();
     crafted.chain.axial_position.push(0.0);
-    assert!(Simulation::from_parts(p, crafted).is_err());
+    assert!(Simulation::from_parts(p.clone(), crafted.clone()).is_err());
+    // Restoring into a running simulation refuses it too, and keeps the state it had.
+    let before = sim.state().clone();
+    let err = sim.set_state(&crafted).unwrap_err().to_string();
+    assert!(err.contains("string.elements"), "{err}");
+    assert_eq!(sim.state(), &before);
+    let mut lumped = constant(params(true), 420e3, rpm(80.0));
+    assert!(lumped.set_state(&state).is_err());
+    sim.set_state(&state).unwrap();
+    sim.advance_to(0.2).unwrap();
+    assert_eq!(sim.state(), copy.state());
 }

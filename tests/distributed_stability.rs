@@ -109,3 +109,26 @@ fn fifty_elements_keep_the_lumped_stick_slip_mode() {
     let change = (fifty.value - twenty.value).norm() / fifty.value.norm();
     assert!(change < 5e-3, "N = 20 vs 50: {change}");
 }
+
+#[test]
+fn the_linearization_takes_any_n_the_simulation_needs_a_fine_step() {
+    // 500 elements need about 2e-4 s for the explicit step; the linearization takes no
+    // time steps and so no step limit, at the 1e-3 s default.
+    let mut p = Params::default();
+    p.string.elements = 500;
+    assert_eq!(p.solver.step, 1e-3);
+    let lin = linearize(&p, 420e3, rpm(80.0)).unwrap().unwrap();
+    assert_eq!(lin.system.dof(), 2 + 500 + 499);
+    let speed = drillsim::InputSignal::constant(rpm(80.0));
+    let hookload = drillsim::InputSignal::constant(420e3);
+    let err = drillsim::Simulation::new(p.clone(), hookload.clone(), speed.clone())
+        .unwrap_err()
+        .to_string();
+    assert!(
+        err.contains("string.elements") && err.contains("solver.step"),
+        "{err}"
+    );
+    let chain = ChainModel::new(&p).unwrap().unwrap();
+    p.solver.step = chain.max_step();
+    assert!(drillsim::Simulation::new(p, hookload, speed).is_ok());
+}

@@ -284,7 +284,7 @@ fn small_disturbances_grow_or_decay_at_the_predicted_rate_and_frequency() {
         let mut state = sim.state().clone();
         state.velocity[0] += c.kick.0;
         state.velocity[1] += c.kick.1;
-        sim.set_state(&state);
+        sim.set_state(&state).unwrap();
         let (mut t, mut y) = (Vec::new(), Vec::new());
         while sim.time() < c.window.1 {
             sim.step().unwrap();

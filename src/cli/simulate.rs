@@ -9,6 +9,7 @@ use super::output::{self, write_f64, Staged};
 use super::summary::summary_json;
 use crate::driver::{run_with, RunReport};
 use crate::error::{io_err, Error};
+use crate::model::pipe::check_explicit_step;
 use crate::scenario::Scenario;
 use crate::sim::Simulation;
 use crate::variables::{self, Access, InputId, Variable};
@@ -134,6 +135,29 @@ pub fn scenario_of(args: &SimulateArgs) -> Result<Scenario, Error> {
             },
             None => Error::Scenario { field, message },
         },
+        other => other,
+    })?;
+    // The explicit chain's step limit, a simulation's check, here so that it names the flag.
+    check_explicit_step(&sc.params).map_err(|e| match e {
+        Error::InvalidParameter {
+            name,
+            value,
+            reason,
+        } => {
+            let field = format!("parameters.{name}");
+            let flag = flag_for(args, &field).or_else(|| flag_for(args, "parameters.solver.step"));
+            match flag {
+                Some(flag) => Error::Flag {
+                    flag,
+                    message: format!("`{field}` {value}: {reason}"),
+                },
+                None => Error::InvalidParameter {
+                    name,
+                    value,
+                    reason,
+                },
+            }
+        }
         other => other,
     })?;
     limits::check_run(&sc, args.allow_large)?;

@@ -177,8 +177,12 @@ fn corrupt(msg: impl std::fmt::Display) -> SlaveError {
 fn copy_sim(to: &mut Option<Simulation>, from: &Option<Simulation>) {
     match (to, from) {
         (Some(mine), Some(theirs)) if mine.params() == theirs.params() => {
-            mine.set_state(theirs.state());
-            mine.clear_events();
+            match mine.set_state(theirs.state()) {
+                Ok(()) => mine.clear_events(),
+                // Not reached (the same parameters make the same chain); a whole copy is
+                // right anyway.
+                Err(_) => mine.clone_from(theirs),
+            }
         }
         (mine, theirs) => mine.clone_from(theirs),
     }

@@ -33,6 +33,15 @@ pub const MAX_ELEMENTS: i32 = 1000;
 /// frequency `w` with a velocity damping rate `c`).
 pub const STABILITY_SAFETY: f64 = 0.8;
 
+/// Refuses a `solver.step` beyond the explicit chain's stability limit (nothing for
+/// `string.elements = 1`): a simulation's check, not a parameter relation.
+pub fn check_explicit_step(params: &Params) -> Result<(), Error> {
+    match ChainModel::new(params)? {
+        Some(chain) => chain.check_step(params.solver.step),
+        None => Ok(()),
+    }
+}
+
 /// The pipe's totals from its geometry and the string's steel.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct PipeProperties {
@@ -111,8 +120,9 @@ pub struct ChainModel {
 
 impl ChainModel {
     /// The chain of `params` (`None` for `string.elements = 1`, the lumped model). Refuses
-    /// a pipe heavier than `string.M_a` or stiffer in inertia than `string.I_a` allows,
-    /// and a `solver.step` beyond the explicit stability limit.
+    /// a pipe heavier than `string.M_a` or stiffer in inertia than `string.I_a` allows.
+    /// The explicit step's limit is a separate check, [`ChainModel::check_step`], made
+    /// where a simulation is built: the linearization takes no time steps.
     pub fn new(params: &Params) -> Result<Option<Self>, Error> {
         let s = &params.string;
         if s.elements <= 1 {
@@ -179,7 +189,6 @@ impl ChainModel {
             collar_axial_damping: per_mass(s.d_a, collar_mass),
             collar_torsional_damping: per_inertia(s.d_ta, collar_inertia),
         };
-        chain.check_step(params.solver.step)?;
         Ok(Some(chain))
     }
 
@@ -233,7 +242,8 @@ impl ChainModel {
         root(wa, ca).min(root(wt, ct))
     }
 
-    fn check_step(&self, step: f64) -> Result<(), Error> {
+    /// Refuses a `step` beyond [`ChainModel::max_step`]; the error names `string.elements`.
+    pub fn check_step(&self, step: f64) -> Result<(), Error> {
         let max = self.max_step();
         if step <= max {
             return Ok(());

@@ -29,8 +29,9 @@ impl Params {
                 "must be below pipe.outer_diameter",
             ));
         }
-        // The distributed string's own checks (the collars' remaining mass and inertia,
-        // the explicit stability limit of the step).
+        // The distributed string's own checks: the collars' remaining mass and inertia.
+        // The explicit step's limit is the simulation's check (`pipe::check_explicit_step`):
+        // the linearization takes no time steps.
         ChainModel::new(self)?;
         Ok(())
     }

@@ -110,14 +110,38 @@ pub(crate) struct Chain {
 
 impl Chain {
     /// The chain of `params` with the core model it hangs on, or `None` for `N = 1`.
+    /// Refuses a `solver.step` beyond the explicit chain's stability limit.
     pub fn new(params: &Params) -> Result<Option<(Chain, StringModel)>, crate::error::Error> {
         let Some(model) = ChainModel::new(params)? else {
             return Ok(None);
         };
+        model.check_step(params.solver.step)?;
         let core = model.core_model(params)?;
         let lumped = StringModel::new(params)?;
         Ok(Some((Chain { model, lumped }, core)))
     }
+}
+
+/// Refuses a chain state whose lengths do not fit the chain of `params` (a saved state of
+/// another `string.elements`, or crafted): the step indexes the arrays by `N`.
+pub(crate) fn check_fits(
+    chain: Option<&Chain>,
+    params: &Params,
+    state: &ChainState,
+) -> Result<(), crate::error::Error> {
+    let elements = chain.map_or(0, |c| c.model.elements);
+    if state.fits(elements) {
+        return Ok(());
+    }
+    Err(crate::error::Error::InvalidParameter {
+        name: "string.elements".into(),
+        value: params.string.elements as f64,
+        reason: format!(
+            "does not match the saved pipe chain of {} axial and {} torsional nodes",
+            state.axial_position.len(),
+            state.angle.len()
+        ),
+    })
 }
 
 /// What the chain does to the core over one step, from the midpoint.

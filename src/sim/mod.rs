@@ -237,18 +237,7 @@ impl Simulation {
                 ),
             });
         }
-        let elements = derived.chain.as_ref().map_or(0, |c| c.model.elements);
-        if !state.chain.fits(elements) {
-            return Err(Error::InvalidParameter {
-                name: "string.elements".into(),
-                value: params.string.elements as f64,
-                reason: format!(
-                    "does not match the saved pipe chain of {} axial and {} torsional nodes",
-                    state.chain.axial_position.len(),
-                    state.chain.angle.len()
-                ),
-            });
-        }
+        chain::check_fits(derived.chain.as_ref(), &params, &state.chain)?;
         Ok(Simulation {
             params,
             derived,
@@ -313,9 +302,12 @@ impl Simulation {
     pub fn state(&self) -> &SimState {
         &self.state
     }
-    /// Replaces the changing state (an FMU state restore); the parameters stay.
-    pub fn set_state(&mut self, state: &SimState) {
+    /// Replaces the changing state (an FMU state restore); the parameters stay. Refuses a
+    /// state whose pipe chain does not fit `string.elements`.
+    pub fn set_state(&mut self, state: &SimState) -> Result<(), Error> {
+        chain::check_fits(self.derived.chain.as_ref(), &self.params, &state.chain)?;
         self.state.clone_from(state);
+        Ok(())
     }
     /// The lumped mechanical model (`string.elements = 1`; for more elements the lumped
     /// model the chain refines: its weights are the whole string's).

@@ -102,6 +102,8 @@ pub fn expand(base: &Scenario, varies: &[Vary]) -> Result<Vec<Case>, Error> {
     }
     for c in &cases {
         c.scenario.validate()?;
+        // Each case is a simulation: the explicit chain's step limit too.
+        crate::model::pipe::check_explicit_step(&c.scenario.params)?;
     }
     Ok(cases)
 }
