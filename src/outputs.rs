@@ -65,7 +65,7 @@ pub struct Outputs {
     /// `energy.stored`: kinetic plus elastic energy, J.
     pub energy_stored: f64,
     /// `surface.tension`, `pipe.*`: the pipe's top force, twist and velocities.
-    pub pipe: crate::sim::PipeOutputs,
+    pub pipe: PipeOutputs,
 }
 
 impl Outputs {
@@ -218,5 +218,42 @@ impl EventLog {
     pub fn clear(&mut self) {
         self.len = 0;
         self.dropped = 0;
+    }
+}
+
+/// The pipe outputs (`docs/variables.md`): `pipe.*` and `surface.tension`.
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
+pub struct PipeOutputs {
+    /// `surface.tension`: axial force in the top element, N (`N = 1`: the hookload).
+    pub tension: f64,
+    /// `pipe.twist`: `Phi_td - Phi_a`, rad.
+    pub twist: f64,
+    /// `pipe.speed_top`: angular velocity at the top (the top drive), rad/s.
+    pub speed_top: f64,
+    /// `pipe.speed_middle`: angular velocity at mid-length, rad/s.
+    pub speed_middle: f64,
+    /// `pipe.speed_bottom`: angular velocity at the bottom (the collars), rad/s.
+    pub speed_bottom: f64,
+    /// `pipe.velocity_top`: axial velocity at the top, m/s.
+    pub velocity_top: f64,
+    /// `pipe.velocity_middle`: axial velocity at mid-length, m/s.
+    pub velocity_middle: f64,
+    /// `pipe.velocity_bottom`: axial velocity at the bottom (the collars), m/s.
+    pub velocity_bottom: f64,
+}
+
+impl PipeOutputs {
+    /// The numbers, for finiteness checks.
+    pub fn values(&self) -> [f64; 8] {
+        [
+            self.tension,
+            self.twist,
+            self.speed_top,
+            self.speed_middle,
+            self.speed_bottom,
+            self.velocity_top,
+            self.velocity_middle,
+            self.velocity_bottom,
+        ]
     }
 }

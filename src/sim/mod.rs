@@ -34,9 +34,10 @@ mod body_contact;
 mod chain;
 mod state;
 
+pub use crate::outputs::PipeOutputs;
 use body_contact::{body_contact, BODY_CONTACT_ATTEMPTS, BODY_CONTACT_SLACK};
 use chain::Chain;
-pub use chain::{ChainState, PipeOutputs};
+pub use chain::ChainState;
 pub use state::SimState;
 
 /// Constants derived from the parameters once.
