@@ -1,6 +1,6 @@
 //! The distributed pipe's part of the time step (`docs/model.md` 12): its state, its
 //! stationary start, its explicit Stormer-Verlet update inside the Moreau-Jean step, its
-//! pull on the upper collars, its energy and the pipe outputs.
+//! pull on the upper collars and the pipe outputs (its energy: `chain_energy`).
 //!
 //! The chain's forces are smooth, so the Moreau-Jean step treats them as it treats every
 //! smooth force: positions to the midpoint, forces at `(z_mid, v)`, velocities
@@ -18,7 +18,6 @@
 //! For `string.elements = 1` there is no chain: every function here returns the lumped
 //! model's values computed by the lumped model's expressions (bit-identical runs).
 
-use crate::energy::EnergyLedger;
 use crate::model::pipe::ChainModel;
 use crate::model::stationary::Stationary;
 use crate::model::string::{SmoothForces, StringModel, BIT_ANGLE, BIT_AXIAL, CONTRACTION};
@@ -26,6 +25,8 @@ use crate::model::Params;
 use crate::outputs::PipeOutputs;
 use nalgebra::Vector3;
 use serde::{Deserialize, Serialize};
+
+pub(crate) use super::chain_energy::{account, stored_energy};
 
 /// The chain's changing state (empty for `N = 1`).
 #[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
@@ -117,7 +118,7 @@ pub(crate) struct Link {
     /// Torque of the last element on the collars, N m.
     torque_bottom: f64,
     /// Torque of the first element on the top drive, N m.
-    torque_top: f64,
+    pub(super) torque_top: f64,
 }
 
 impl Link {
@@ -149,7 +150,7 @@ impl Link {
 }
 
 #[inline]
-fn collar_axial(z: &Vector3<f64>) -> f64 {
+pub(super) fn collar_axial(z: &Vector3<f64>) -> f64 {
     z[BIT_AXIAL] + z[CONTRACTION]
 }
 
@@ -225,71 +226,6 @@ pub(crate) fn step(
         torque_bottom: above,
         torque_top,
     }
-}
-
-/// Kinetic energy of the chain's nodes and elastic energy of its elements (the first to
-/// the top drive, the last to the collars at `z`), J.
-pub(crate) fn stored_energy(
-    c: &ChainModel,
-    s: &ChainState,
-    m: &StringModel,
-    z: &Vector3<f64>,
-    phi_td: f64,
-) -> f64 {
-    let n = c.elements;
-    let mut kinetic = 0.0;
-    for j in 0..n {
-        kinetic += c.node_mass[j] * s.axial_velocity[j].powi(2);
-    }
-    for j in 0..n - 1 {
-        kinetic += c.node_inertia[j] * s.angular_velocity[j].powi(2);
-    }
-    let mut stretch2 = (collar_axial(z) - s.axial_position[n - 1]).powi(2);
-    for j in 1..n {
-        stretch2 += (s.axial_position[j] - s.axial_position[j - 1]).powi(2);
-    }
-    let mut twist2 = (phi_td - s.angle[0]).powi(2) + (s.angle[n - 2] - m.upper_angle(z)).powi(2);
-    for j in 1..n - 1 {
-        twist2 += (s.angle[j - 1] - s.angle[j]).powi(2);
-    }
-    0.5 * (kinetic + c.axial_stiffness * stretch2 + c.torsional_stiffness * twist2)
-}
-
-/// The chain's share of the step's energy ledger: the top drive's work through the first
-/// element, the weights' and the hookload's work on the nodes, the nodes' dampers, and
-/// the chain's stored energy at the end added to `e.stored`.
-#[allow(clippy::too_many_arguments)]
-pub(crate) fn account(
-    chain: Option<&Chain>,
-    link: &Link,
-    now: &ChainState,
-    next: &ChainState,
-    m: &StringModel,
-    e: &mut EnergyLedger,
-    topdrive_turn: f64,
-    hookload: f64,
-    z_end: &Vector3<f64>,
-    phi_td_end: f64,
-) {
-    let Some(chain) = chain else {
-        return;
-    };
-    let c = &chain.model;
-    e.topdrive += link.torque_top * topdrive_turn;
-    let mut gravity = -hookload * (next.axial_position[0] - now.axial_position[0]);
-    let mut damping = 0.0;
-    for j in 0..c.elements {
-        let dx = next.axial_position[j] - now.axial_position[j];
-        gravity += c.node_weight[j] * dx;
-        damping += c.node_axial_damping[j] * now.axial_velocity[j] * dx;
-    }
-    for j in 0..c.elements - 1 {
-        let dth = next.angle[j] - now.angle[j];
-        damping += c.node_torsional_damping[j] * now.angular_velocity[j] * dth;
-    }
-    e.gravity += gravity;
-    e.damping += damping;
-    e.stored += stored_energy(c, next, m, z_end, phi_td_end);
 }
 
 /// The stationary chain for the lumped stationary state `st` (`docs/model.md` 6): rigid

@@ -32,6 +32,7 @@ use nalgebra::{SMatrix, Vector3};
 
 mod body_contact;
 mod chain;
+mod chain_energy;
 mod state;
 
 pub use crate::outputs::PipeOutputs;

@@ -2,6 +2,7 @@
 //! many independent runs on all cores, averages from a settled state only, tables,
 //! figures and a report written by the code at the time of the run.
 
+pub mod cycle;
 pub mod deviated;
 pub mod distributed;
 pub mod interbedded;

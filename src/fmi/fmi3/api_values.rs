@@ -1,17 +1,16 @@
 //! The exported FMI 3.0 get and set functions of the types this FMU has: Float64 (Real
 //! variables and the independent variable `time`), Int32 (Integer), Int64 (the
-//! Enumeration), Boolean and String. Each is the slave's generic get/set of the table.
+//! Enumeration) and Boolean (String: `api_strings`). Each is the slave's generic get/set of
+//! the table.
 
 #![allow(non_snake_case, unsafe_code, clippy::too_many_arguments)]
 
-use super::super::text;
 use super::*;
 use crate::cosim::values::Scalar;
 use crate::variables::{self, VarType};
-use std::ffi::CString;
 
 /// Checks that `nValues` matches `nValueReferences` (every variable here is a scalar).
-fn scalars(inst: &mut Instance3, func: &str, nvr: usize, nvalues: usize) -> FmiResult {
+pub(super) fn scalars(inst: &mut Instance3, func: &str, nvr: usize, nvalues: usize) -> FmiResult {
     if nvr == nvalues {
         Ok(())
     } else {
@@ -241,48 +240,6 @@ pub unsafe extern "C" fn fmi3GetBoolean(
     )
 }
 
-/// Reads String parameters; the strings stay valid until the next `fmi3GetString`.
-///
-/// # Safety
-/// FMI calling rules: the arrays hold their counts.
-#[no_mangle]
-pub unsafe extern "C" fn fmi3GetString(
-    instance: fmi3Instance,
-    valueReferences: *const fmi3ValueReference,
-    nValueReferences: usize,
-    values: *mut fmi3String,
-    nValues: usize,
-) -> fmi3Status {
-    const F: &str = "fmi3GetString";
-    guard(instance, F, mask3::GET, |inst| {
-        scalars(inst, F, nValueReferences, nValues)?;
-        let vrs = slice(
-            inst,
-            F,
-            "valueReferences",
-            valueReferences,
-            nValueReferences,
-        )?;
-        let out = slice_mut(inst, F, "values", values, nValueReferences)?;
-        let mut strings = std::mem::take(&mut inst.strings);
-        strings.clear();
-        for vr in vrs {
-            match inst.slave.get_string(*vr) {
-                Ok(s) => strings.push(CString::new(s).unwrap_or_default()),
-                Err(e) => {
-                    inst.strings = strings;
-                    return inst.fail(format_args!("{F}: {e}"));
-                }
-            }
-        }
-        for (o, s) in out.iter_mut().zip(&strings) {
-            *o = s.as_ptr();
-        }
-        inst.strings = strings;
-        Ok(())
-    })
-}
-
 /// Sets Float64 parameters (before initialization ends) and inputs.
 ///
 /// # Safety
@@ -369,33 +326,4 @@ pub unsafe extern "C" fn fmi3SetBoolean(
         values,
         nValues,
     )
-}
-
-/// Sets String parameters (before initialization ends).
-///
-/// # Safety
-/// FMI calling rules: the arrays hold their counts.
-#[no_mangle]
-pub unsafe extern "C" fn fmi3SetString(
-    instance: fmi3Instance,
-    valueReferences: *const fmi3ValueReference,
-    nValueReferences: usize,
-    values: *const fmi3String,
-    nValues: usize,
-) -> fmi3Status {
-    const F: &str = "fmi3SetString";
-    guard(instance, F, mask3::SET, |inst| {
-        scalars(inst, F, nValueReferences, nValues)?;
-        let vrs = slice(
-            inst,
-            F,
-            "valueReferences",
-            valueReferences,
-            nValueReferences,
-        )?;
-        let values = slice(inst, F, "values", values, nValueReferences)?;
-        let texts: Vec<Option<&str>> = values.iter().map(|s| text(*s)).collect();
-        let r = inst.slave.set_strings(vrs, &texts);
-        inst.check(F, r)
-    })
 }

@@ -22,6 +22,7 @@
 mod api_lifecycle;
 mod api_state;
 mod api_step;
+mod api_strings;
 mod api_values;
 pub mod instance;
 pub mod types;
@@ -33,6 +34,7 @@ pub mod xml;
 pub use api_lifecycle::*;
 pub use api_state::*;
 pub use api_step::*;
+pub use api_strings::*;
 pub use api_values::*;
 pub use unsupported::*;
 pub use unsupported_me::*;

@@ -1,0 +1,73 @@
+//! The distributed pipe's energy (`docs/model.md` 12 and 7): its stored energy and its
+//! share of a step's energy ledger, so that the balance closes with the chain as without.
+
+use super::chain::{collar_axial, Chain, ChainState, Link};
+use crate::energy::EnergyLedger;
+use crate::model::pipe::ChainModel;
+use crate::model::string::StringModel;
+use nalgebra::Vector3;
+
+/// Kinetic energy of the chain's nodes and elastic energy of its elements (the first to
+/// the top drive, the last to the collars at `z`), J.
+pub(crate) fn stored_energy(
+    c: &ChainModel,
+    s: &ChainState,
+    m: &StringModel,
+    z: &Vector3<f64>,
+    phi_td: f64,
+) -> f64 {
+    let n = c.elements;
+    let mut kinetic = 0.0;
+    for j in 0..n {
+        kinetic += c.node_mass[j] * s.axial_velocity[j].powi(2);
+    }
+    for j in 0..n - 1 {
+        kinetic += c.node_inertia[j] * s.angular_velocity[j].powi(2);
+    }
+    let mut stretch2 = (collar_axial(z) - s.axial_position[n - 1]).powi(2);
+    for j in 1..n {
+        stretch2 += (s.axial_position[j] - s.axial_position[j - 1]).powi(2);
+    }
+    let mut twist2 = (phi_td - s.angle[0]).powi(2) + (s.angle[n - 2] - m.upper_angle(z)).powi(2);
+    for j in 1..n - 1 {
+        twist2 += (s.angle[j - 1] - s.angle[j]).powi(2);
+    }
+    0.5 * (kinetic + c.axial_stiffness * stretch2 + c.torsional_stiffness * twist2)
+}
+
+/// The chain's share of the step's energy ledger: the top drive's work through the first
+/// element, the weights' and the hookload's work on the nodes, the nodes' dampers, and
+/// the chain's stored energy at the end added to `e.stored`.
+#[allow(clippy::too_many_arguments)]
+pub(crate) fn account(
+    chain: Option<&Chain>,
+    link: &Link,
+    now: &ChainState,
+    next: &ChainState,
+    m: &StringModel,
+    e: &mut EnergyLedger,
+    topdrive_turn: f64,
+    hookload: f64,
+    z_end: &Vector3<f64>,
+    phi_td_end: f64,
+) {
+    let Some(chain) = chain else {
+        return;
+    };
+    let c = &chain.model;
+    e.topdrive += link.torque_top * topdrive_turn;
+    let mut gravity = -hookload * (next.axial_position[0] - now.axial_position[0]);
+    let mut damping = 0.0;
+    for j in 0..c.elements {
+        let dx = next.axial_position[j] - now.axial_position[j];
+        gravity += c.node_weight[j] * dx;
+        damping += c.node_axial_damping[j] * now.axial_velocity[j] * dx;
+    }
+    for j in 0..c.elements - 1 {
+        let dth = next.angle[j] - now.angle[j];
+        damping += c.node_torsional_damping[j] * now.angular_velocity[j] * dth;
+    }
+    e.gravity += gravity;
+    e.damping += damping;
+    e.stored += stored_energy(c, next, m, z_end, phi_td_end);
+}
