@@ -3,14 +3,18 @@
 //! and of the upper collars at its lower end, the core model the chain hangs on, and the
 //! explicit step's stability limit.
 //!
-//! Every lumped parameter keeps its meaning at every `N`: `string.C_p` is the whole pipe's
-//! torsional stiffness (an element has `N C_p`), `E A / L` its axial stiffness (an element
-//! has `N E A / L`), `string.M_a` and `string.I_a` the upper assembly's mass and
-//! Rayleigh-equivalent inertia. For `N >= 2` the pipe's own mass `m_p` and inertia `I_p`
-//! leave the rigid upper body, which keeps the upper collars: `M_a - m_p` and
-//! `I_a - I_p / 3`, plus the lower half of the last element. Weight and the dampers `D_a`,
-//! `D_ta` are spread over the upper assembly in proportion to mass and inertia (viscous,
-//! per unit length), so a rigid motion feels exactly the lumped totals.
+//! `string.C_p` sets the pipe's torsional stiffness at every `N` (an element has `N C_p`);
+//! `pipe.*` set its mass, inertia and axial stiffness `E A / L` (an element has
+//! `N E A / L`); `string.M_a` and `string.I_a`, the upper assembly's mass and
+//! Rayleigh-equivalent inertia, must contain the pipe (checked). `N = 1` and large `N` are
+//! the same string when these describe the same pipe (the defaults do). For `N >= 2` the
+//! pipe's own mass `m_p` and inertia `I_p` leave the rigid upper body, which keeps the upper
+//! collars: `M_a - m_p` and `I_a - I_p / 3`, plus the lower half of the last element. The
+//! upper weight and the viscous dampers `D_a`, `D_ta` are spread over the upper assembly in
+//! proportion to mass and inertia (not per unit length, which would need the collars'
+//! length, unknown to the lumped model), so a rigid motion feels exactly the lumped totals
+//! and the damping, mass-proportional, does not couple the undamped modes. The bit body
+//! keeps the lumped `W_b`.
 //!
 //! Topology, torsion: the top-drive angle (prescribed), `N` springs `N C_p` through the
 //! pipe nodes `1..N-1` (inertia `I_p / N` each) down to the collars' angle `Phi_a`. Axially:
