@@ -25,6 +25,7 @@ fn main() {
                 .with_src(root.join("src/fmi/fmi3/types.rs"))
                 .with_src(root.join("src/fmi/fmi3/api_lifecycle.rs"))
                 .with_src(root.join("src/fmi/fmi3/api_values.rs"))
+                .with_src(root.join("src/fmi/fmi3/api_strings.rs"))
                 .with_src(root.join("src/fmi/fmi3/api_state.rs"))
                 .with_src(root.join("src/fmi/fmi3/api_step.rs"))
                 .with_src(root.join("src/fmi/fmi3/unsupported.rs"))

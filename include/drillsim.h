@@ -451,16 +451,6 @@ fmi3Status fmi3GetBoolean(fmi3Instance instance,
                           fmi3Boolean *values,
                           size_t nValues);
 
-// Reads String parameters; the strings stay valid until the next `fmi3GetString`.
-//
-// # Safety
-// FMI calling rules: the arrays hold their counts.
-fmi3Status fmi3GetString(fmi3Instance instance,
-                         const fmi3ValueReference *valueReferences,
-                         size_t nValueReferences,
-                         fmi3String *values,
-                         size_t nValues);
-
 // Sets Float64 parameters (before initialization ends) and inputs.
 //
 // # Safety
@@ -500,6 +490,16 @@ fmi3Status fmi3SetBoolean(fmi3Instance instance,
                           size_t nValueReferences,
                           const fmi3Boolean *values,
                           size_t nValues);
+
+// Reads String parameters; the strings stay valid until the next `fmi3GetString`.
+//
+// # Safety
+// FMI calling rules: the arrays hold their counts.
+fmi3Status fmi3GetString(fmi3Instance instance,
+                         const fmi3ValueReference *valueReferences,
+                         size_t nValueReferences,
+                         fmi3String *values,
+                         size_t nValues);
 
 // Sets String parameters (before initialization ends).
 //
@@ -1004,8 +1004,8 @@ fmi3Status fmi3SetBinary(fmi3Instance instance,
 
 /* From the variable table (src/variables): the model descriptions' GUID (FMI 2.0)
  * and instantiation token (FMI 3.0), and the value reference of every variable. */
-#define DRILLSIM_GUID "{a7c500cf-5279-a0ad-f8ab-74ba52af9802}"
-#define DRILLSIM_INSTANTIATION_TOKEN "{bdb2296b-cd81-bf4f-1b76-094c1896f942}"
+#define DRILLSIM_GUID "{4c0b5a93-9522-442c-1eab-3632b7bfddd9}"
+#define DRILLSIM_INSTANTIATION_TOKEN "{3270bbb1-15c7-1abe-5646-58e9ae423265}"
 #define DRILLSIM_VR_TIME 999u
 #define DRILLSIM_VR_HOOKLOAD 0u
 #define DRILLSIM_VR_TOPDRIVE_SPEED 1u

@@ -2,7 +2,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="DrillString"
-  guid="{a7c500cf-5279-a0ad-f8ab-74ba52af9802}"
+  guid="{4c0b5a93-9522-442c-1eab-3632b7bfddd9}"
   description="Lumped axial-torsional drill-string dynamics: benchmark (BM) and downhole-regulator (DR) models"
   author="The drillsim authors"
   version="0.1.0"
@@ -389,7 +389,7 @@
       <Boolean/>
     </ScalarVariable>
     <!-- 74 -->
-    <ScalarVariable name="surface.tension" valueReference="227" description="Axial force in the top pipe element (N = 1: the hookload)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="surface.tension" valueReference="227" description="Axial force in the top pipe element, below the top node that carries the hookload: the hookload less that node&apos;s weight, damping and inertia load (N = 1: the hookload)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- 75 -->

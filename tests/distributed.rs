@@ -83,8 +83,25 @@ fn the_chain_keeps_the_lumped_totals() {
         assert!(rel(d_a, p.string.d_a) < 1e-14, "D_a at N = {n}");
         let d_ta: f64 = c.node_torsional_damping.iter().sum::<f64>() + c.collar_torsional_damping;
         assert!(rel(d_ta, p.string.d_ta) < 1e-14, "D_ta at N = {n}");
-        // Series springs: N elements of N C_p are C_p, of N E A / L are E A / L.
-        assert!(rel(c.torsional_stiffness / n as f64, p.string.c_p) < 1e-15);
+        // An axial element is E A / L_e from the geometry, L_e = L / N.
+        let (area, polar) = tube(p.pipe.outer_diameter, p.pipe.inner_diameter);
+        let element = p.pipe.length / n as f64;
+        let k = p.pipe.youngs_modulus * area / element;
+        assert!(rel(c.axial_stiffness, k) < 1e-12, "E A / L_e at N = {n}");
+        // A torsional element is G J / L_e, to the 0.1 % that C_p is G J / L.
+        let kt = SHEAR_MODULUS * polar / element;
+        assert!(
+            rel(c.torsional_stiffness, kt) < 1e-3,
+            "G J / L_e at N = {n}"
+        );
+        // The assembled chain, clamped at the top drive, is C_p at its tip: the tip's
+        // static compliance (K^-1 at the tip) is 1 / C_p, N springs in series.
+        let (stiffness, _) = c.torsional_matrices(1.0);
+        let compliance = stiffness.try_inverse().unwrap()[(n as usize - 1, n as usize - 1)];
+        assert!(
+            rel(compliance * p.string.c_p, 1.0) < 1e-10,
+            "series at N = {n}"
+        );
     }
 }
 

@@ -12,6 +12,9 @@ use fmi_driver::{instantiate, seal, Env};
 const VR_ELEMENTS: fmi2ValueReference = 138;
 /// surface.torque, surface.tension, pipe.speed_middle, pipe.velocity_top, bit.speed.
 const VR_OUT: [fmi2ValueReference; 5] = [212, 227, 230, 232, 202];
+/// hookload (input), bit.rop.
+const VR_HOOKLOAD: fmi2ValueReference = 0;
+const VR_ROP: fmi2ValueReference = 201;
 
 /// An instance of a 20-element string past initialization.
 unsafe fn running(env: Option<&Env>) -> fmi2Component {
@@ -72,9 +75,38 @@ fn a_serialized_chain_continues_bit_for_bit() {
         let got = outputs(r);
         fmi2FreeInstance(r);
         assert_eq!(got.map(f64::to_bits), expected.map(f64::to_bits));
-        // The pipe moves: its middle turns at neither the top drive's nor zero speed
-        // exactly, and the top element's tension is not the hookload.
-        assert!(got[2] != 0.0 && got[1] != 420e3, "{got:?}");
+        assert!(got[2] != 0.0, "{got:?}");
+    }
+}
+
+#[test]
+fn surface_tension_is_the_top_elements_in_the_stationary_state() {
+    // Constant inputs from the stationary start: the top node moves at the rate of
+    // penetration V, so the top element carries the hookload less the top node's buoyed
+    // weight and damping, `H_0 - (W_a - D_a V) m_0 / M_a` with `m_0 = m_p / 2N` of the
+    // pipe's mass from its geometry (docs/model.md 12).
+    let p = drillsim::Params::default();
+    let n = 20.0;
+    let od = p.pipe.outer_diameter;
+    let id = p.pipe.inner_diameter;
+    let area = std::f64::consts::FRAC_PI_4 * (od * od - id * id);
+    let pipe_mass = p.pipe.mass_factor * p.string.steel_density * area * p.pipe.length;
+    let share = pipe_mass / (2.0 * n) / p.string.m_a;
+    let w_a = p.buoyancy() * drillsim::model::params::GRAVITY * p.string.m_a;
+    unsafe {
+        let c = running(None);
+        assert_eq!(fmi2DoStep(c, 0.0, 1.0, fmi2True), fmi2OK);
+        let (mut hookload, mut rop) = (0.0, 0.0);
+        assert_eq!(fmi2GetReal(c, &VR_HOOKLOAD, 1, &mut hookload), fmi2OK);
+        assert_eq!(fmi2GetReal(c, &VR_ROP, 1, &mut rop), fmi2OK);
+        let tension = outputs(c)[1];
+        fmi2FreeInstance(c);
+        let expected = hookload - (w_a - p.string.d_a * rop) * share;
+        assert!(rop > 0.0);
+        assert!(
+            ((tension - expected) / (hookload - expected)).abs() < 1e-6,
+            "surface.tension {tension} vs {expected} (hookload {hookload})"
+        );
     }
 }
 

@@ -243,7 +243,7 @@ pub static VARIABLES: &[Variable] = &[
     output("stabilizer.lower_axial", 224, Access::RealOut(|o| o.stabilizer_lower_axial), "N", "kN", "Axial friction force on the lower stabilizer"),
     output("stabilizer.lower_tangential", 225, Access::RealOut(|o| o.stabilizer_lower_tangential), "N", "kN", "Tangential friction force on the lower stabilizer"),
     output("bit.doc_limited", 226, Access::BoolOut(|o| o.doc_limited), "", "", "Depth of cut at the limit bit.doc_limit (the bit body rides on the rock)"),
-    output("surface.tension", 227, Access::RealOut(|o| o.pipe.tension), "N", "kN", "Axial force in the top pipe element (N = 1: the hookload)"),
+    output("surface.tension", 227, Access::RealOut(|o| o.pipe.tension), "N", "kN", "Axial force in the top pipe element, below the top node that carries the hookload: the hookload less that node's weight, damping and inertia load (N = 1: the hookload)"),
     output("pipe.twist", 228, Access::RealOut(|o| o.pipe.twist), "rad", "deg", "Twist of the pipe Phi_td - Phi_a (top drive over the upper collars)"),
     output("pipe.speed_top", 229, Access::RealOut(|o| o.pipe.speed_top), "rad/s", "rpm", "Angular velocity at the top of the pipe (the top drive)"),
     output("pipe.speed_middle", 230, Access::RealOut(|o| o.pipe.speed_middle), "rad/s", "rpm", "Angular velocity at mid-length of the pipe (N = 1: mean of top and bottom)"),
