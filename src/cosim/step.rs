@@ -6,14 +6,17 @@
 //! first internal step in which the bit sticks, slips, lifts off, touches down, reaches or
 //! leaves the depth-of-cut limit, or enters a layer; the event is also located inside that
 //! internal step, by linear interpolation to the zero crossing of its indicator: the bit
-//! speed for stick and slip, the depth of cut for lift-off and touch-down, the depth of cut
-//! less `bit.doc_limit` for the limit, the bit tip's depth less the depth of the layer
-//! boundary it crossed for a layer entry.
+//! speed for stick and slip (a stick: its deceleration in the step before), the depth of
+//! cut between the midpoints for lift-off and touch-down, the depth of cut less
+//! `bit.doc_limit` for the limit (through the bit body: the step's end or start), the bit
+//! tip's depth less the depth of the layer boundary it crossed for a layer entry
+//! (tests/event_location.rs measures each against a finer run).
 
 use super::error::{bad, SlaveError, SlaveResult};
 use super::{Mode, Slave};
 use crate::model::Formation;
 use crate::outputs::{EventKind, EventLog, Outputs};
+use crate::sim::Simulation;
 
 /// What a communication step did.
 #[derive(Debug, Clone, Copy)]
@@ -25,7 +28,9 @@ pub struct Stepped<'a> {
     pub events: &'a EventLog,
     /// The step returned early, at the event [`Stepped::located`].
     pub early_return: bool,
-    /// With an early return: the event and its time located inside the internal step.
+    /// With an early return: the event and its time located inside the internal step (a
+    /// lift-off, touch-down, limit or layer entry: or in the half step before it, where its
+    /// indicator, evaluated at the steps' midpoints, crossed).
     pub located: Option<(EventKind, f64)>,
 }
 
@@ -80,13 +85,21 @@ struct Model<'a> {
 /// the step's ends would always place a stick there; the bit's deceleration before the
 /// step, extrapolated to zero speed, locates it inside the step instead.
 ///
-/// The depth-of-cut limit and the layer are decided at each step's midpoint, so these
-/// events lie between the midpoint of the step before and this step's: the depth of cut
-/// (a midpoint value) is interpolated between the two midpoints; the tip's depth (an
-/// end-of-step value) between the step's ends, extrapolated back to the midpoint before
-/// where the tip crossed in the second half of the step before. The tip at the step's end
-/// lies in the layer entered (moving down it is past the midpoint, moving up short of
-/// it), whose boundary on the side it came from is the one crossed.
+/// The contact, the depth-of-cut limit and the layer are decided at each step's
+/// midpoint, so these events lie between the midpoint of the step before and this step's:
+/// the depth of cut (a midpoint value) is interpolated between the two midpoints (to 0 for
+/// lift-off and touch-down, to the limit for the limit); the tip's depth (an end-of-step
+/// value) between the step's ends, extrapolated back to the midpoint before where the tip
+/// crossed in the second half of the step before. The tip at the step's end lies in the
+/// layer entered (moving down it is past the midpoint, moving up short of it), whose
+/// boundary on the side it came from is the one crossed.
+///
+/// A limit reached while the midpoint's depth of cut is still short of it was reached
+/// through the bit body, whose velocity-level law closes the gap over the step: at the
+/// step's end, by construction. Likewise a limit left while the midpoint before was short
+/// of it had been held by the body, which put the bit on the limit at the step's start:
+/// the last time known on it, where the leaving is located (interpolating the two
+/// midpoints, both short of the limit, would say nothing).
 fn locate(
     kind: EventKind,
     earlier: Option<(f64, f64)>,
@@ -106,8 +119,11 @@ fn locate(
         },
         EventKind::Slip => crossing(t0, before.bit_speed, t1, after.bit_speed),
         EventKind::LiftOff | EventKind::TouchDown => {
-            crossing(t0, before.depth_of_cut, t1, after.depth_of_cut)
+            let (m0, m1) = (t0 - 0.5 * model.previous_step, 0.5 * (t0 + t1));
+            line_crossing(m0, m0, before.depth_of_cut, m1, after.depth_of_cut)
         }
+        EventKind::DocLimitReached if after.depth_of_cut < model.doc_limit => t1,
+        EventKind::DocLimitLeft if before.depth_of_cut < model.doc_limit => t0,
         EventKind::DocLimitReached | EventKind::DocLimitLeft => {
             let (m0, m1) = (t0 - 0.5 * model.previous_step, 0.5 * (t0 + t1));
             let (a, b) = (before.depth_of_cut, after.depth_of_cut);
@@ -185,58 +201,10 @@ impl Slave {
                 sim.time()
             )));
         }
-        let mut located = None;
-        let mut earlier: Option<(f64, f64)> = None;
-        // Internal steps as `Simulation::advance_to` takes them (so that results are the
-        // same), one at a time so that the loop can stop at an event.
-        let result = loop {
-            if sim.time() >= target {
-                break Ok(());
-            }
-            if sim.time() + step == sim.time() {
-                break Err(crate::Error::InvalidInput {
-                    name: "time".into(),
-                    value: sim.time(),
-                    reason: "too large for solver.step to advance it".into(),
-                });
-            }
-            // Only an early-return step needs the outputs before the internal step.
-            let (t0, before) = (
-                sim.time(),
-                if early {
-                    *sim.outputs()
-                } else {
-                    Outputs::default()
-                },
-            );
-            let previous_step = sim.state().last_step;
-            let seen = sim.events().events().len();
-            let r = if target - sim.time() <= step * (1.0 + 1e-9) {
-                sim.advance_to(target)
-            } else {
-                sim.step()
-            };
-            if r.is_err() {
-                break r;
-            }
-            if early {
-                let new = &sim.events().events()[seen..];
-                if let Some(e) = new.iter().find(|e| stops_early(e.kind)) {
-                    let t1 = sim.time();
-                    let model = Model {
-                        formation: sim.formation(),
-                        doc_limit: sim.params().bit.doc_limit,
-                        previous_step,
-                    };
-                    let at = locate(e.kind, earlier, t0, &before, t1, sim.outputs(), &model);
-                    located = Some((e.kind, start + at));
-                    break Ok(());
-                }
-                earlier = Some((t0, before.bit_speed));
-            }
-        };
+        let result = advance_to_event(sim, target, early);
         match result {
-            Ok(()) => {
+            Ok(located) => {
+                let located = located.map(|(kind, at)| (kind, start + at));
                 for slot in &mut self.inputs {
                     slot.derivative_set = false;
                 }
@@ -257,6 +225,62 @@ impl Slave {
                     source,
                 })
             }
+        }
+    }
+}
+
+/// Advances `sim` to simulated time `target` in internal steps as
+/// [`Simulation::advance_to`] takes them (so that results are the same), one at a time;
+/// with `early`, stops after the first internal step with a stopping event
+/// ([`stops_early`]) and returns it with its time located inside that step (simulated
+/// time, s).
+pub fn advance_to_event(
+    sim: &mut Simulation,
+    target: f64,
+    early: bool,
+) -> Result<Option<(EventKind, f64)>, crate::Error> {
+    let step = sim.params().solver.step;
+    let mut earlier: Option<(f64, f64)> = None;
+    loop {
+        if sim.time() >= target {
+            return Ok(None);
+        }
+        if sim.time() + step == sim.time() {
+            return Err(crate::Error::InvalidInput {
+                name: "time".into(),
+                value: sim.time(),
+                reason: "too large for solver.step to advance it".into(),
+            });
+        }
+        // Only an early-return step needs the outputs before the internal step.
+        let (t0, before) = (
+            sim.time(),
+            if early {
+                *sim.outputs()
+            } else {
+                Outputs::default()
+            },
+        );
+        let previous_step = sim.state().last_step;
+        let seen = sim.events().events().len();
+        if target - sim.time() <= step * (1.0 + 1e-9) {
+            sim.advance_to(target)?;
+        } else {
+            sim.step()?;
+        }
+        if early {
+            let new = &sim.events().events()[seen..];
+            if let Some(e) = new.iter().find(|e| stops_early(e.kind)) {
+                let t1 = sim.time();
+                let model = Model {
+                    formation: sim.formation(),
+                    doc_limit: sim.params().bit.doc_limit,
+                    previous_step,
+                };
+                let at = locate(e.kind, earlier, t0, &before, t1, sim.outputs(), &model);
+                return Ok(Some((e.kind, at)));
+            }
+            earlier = Some((t0, before.bit_speed));
         }
     }
 }
