@@ -5,7 +5,7 @@
 
 mod common;
 use common::*;
-use drillsim::model::pipe::{ChainModel, PipeProperties};
+use drillsim::model::pipe::{check_explicit_step, ChainModel, PipeProperties};
 use drillsim::Params;
 use nalgebra::{DMatrix, DVector, SymmetricEigen};
 
@@ -83,8 +83,25 @@ fn the_chain_keeps_the_lumped_totals() {
         assert!(rel(d_a, p.string.d_a) < 1e-14, "D_a at N = {n}");
         let d_ta: f64 = c.node_torsional_damping.iter().sum::<f64>() + c.collar_torsional_damping;
         assert!(rel(d_ta, p.string.d_ta) < 1e-14, "D_ta at N = {n}");
-        // Series springs: N elements of N C_p are C_p, of N E A / L are E A / L.
-        assert!(rel(c.torsional_stiffness / n as f64, p.string.c_p) < 1e-15);
+        // An axial element is E A / L_e from the geometry, L_e = L / N.
+        let (area, polar) = tube(p.pipe.outer_diameter, p.pipe.inner_diameter);
+        let element = p.pipe.length / n as f64;
+        let k = p.pipe.youngs_modulus * area / element;
+        assert!(rel(c.axial_stiffness, k) < 1e-12, "E A / L_e at N = {n}");
+        // A torsional element is G J / L_e, to the 0.1 % that C_p is G J / L.
+        let kt = SHEAR_MODULUS * polar / element;
+        assert!(
+            rel(c.torsional_stiffness, kt) < 1e-3,
+            "G J / L_e at N = {n}"
+        );
+        // The assembled chain, clamped at the top drive, is C_p at its tip: the tip's
+        // static compliance (K^-1 at the tip) is 1 / C_p, N springs in series.
+        let (stiffness, _) = c.torsional_matrices(1.0);
+        let compliance = stiffness.try_inverse().unwrap()[(n as usize - 1, n as usize - 1)];
+        assert!(
+            rel(compliance * p.string.c_p, 1.0) < 1e-10,
+            "series at N = {n}"
+        );
     }
 }
 
@@ -213,19 +230,22 @@ fn a_step_beyond_the_explicit_limit_is_refused_naming_the_elements() {
     let mut p = Params::default();
     p.string.elements = 50;
     p.solver.step = 1e-3;
-    p.validate().expect("N = 50 runs at 1 ms");
+    p.validate().unwrap();
+    check_explicit_step(&p).expect("N = 50 runs at 1 ms");
     let max = ChainModel::new(&p).unwrap().unwrap().max_step();
     // The bound is conservative but not far off: h w_max, with the Gershgorin bound, is
     // about 2 sqrt(k / m) for the axial chain.
     assert!(max > 2e-3 && max < 0.01, "largest step at N = 50: {max}");
     p.string.elements = 1000;
-    let err = p.validate().unwrap_err().to_string();
+    // A valid parameter set (the linearization takes it), but not a simulation's.
+    p.validate().unwrap();
+    let err = check_explicit_step(&p).unwrap_err().to_string();
     assert!(
         err.contains("string.elements") && err.contains("solver.step"),
         "{err}"
     );
     p.solver.step = 1e-4;
-    p.validate().expect("N = 1000 runs at 0.1 ms");
+    check_explicit_step(&p).expect("N = 1000 runs at 0.1 ms");
     p.string.elements = 1001;
     assert!(p
         .validate()

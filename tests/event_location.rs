@@ -139,7 +139,7 @@ fn local_errors(scenario: Scenario, step: f64) -> Vec<(EventKind, f64, f64)> {
         let end = sim.time();
         // Replay from the last return to two steps before the event step's end.
         let mut replay = sim.clone();
-        replay.set_state(&from);
+        replay.set_state(&from).unwrap();
         while replay.time() + 2.5 * step < end {
             replay.step().unwrap();
         }

@@ -3,14 +3,18 @@
 //! and of the upper collars at its lower end, the core model the chain hangs on, and the
 //! explicit step's stability limit.
 //!
-//! Every lumped parameter keeps its meaning at every `N`: `string.C_p` is the whole pipe's
-//! torsional stiffness (an element has `N C_p`), `E A / L` its axial stiffness (an element
-//! has `N E A / L`), `string.M_a` and `string.I_a` the upper assembly's mass and
-//! Rayleigh-equivalent inertia. For `N >= 2` the pipe's own mass `m_p` and inertia `I_p`
-//! leave the rigid upper body, which keeps the upper collars: `M_a - m_p` and
-//! `I_a - I_p / 3`, plus the lower half of the last element. Weight and the dampers `D_a`,
-//! `D_ta` are spread over the upper assembly in proportion to mass and inertia (viscous,
-//! per unit length), so a rigid motion feels exactly the lumped totals.
+//! `string.C_p` sets the pipe's torsional stiffness at every `N` (an element has `N C_p`);
+//! `pipe.*` set its mass, inertia and axial stiffness `E A / L` (an element has
+//! `N E A / L`); `string.M_a` and `string.I_a`, the upper assembly's mass and
+//! Rayleigh-equivalent inertia, must contain the pipe (checked). `N = 1` and large `N` are
+//! the same string when these describe the same pipe (the defaults do). For `N >= 2` the
+//! pipe's own mass `m_p` and inertia `I_p` leave the rigid upper body, which keeps the upper
+//! collars: `M_a - m_p` and `I_a - I_p / 3`, plus the lower half of the last element. The
+//! upper weight and the viscous dampers `D_a`, `D_ta` are spread over the upper assembly in
+//! proportion to mass and inertia (not per unit length, which would need the collars'
+//! length, unknown to the lumped model), so a rigid motion feels exactly the lumped totals
+//! and the damping, mass-proportional, does not couple the undamped modes. The bit body
+//! keeps the lumped `W_b`.
 //!
 //! Topology, torsion: the top-drive angle (prescribed), `N` springs `N C_p` through the
 //! pipe nodes `1..N-1` (inertia `I_p / N` each) down to the collars' angle `Phi_a`. Axially:
@@ -32,6 +36,15 @@ pub const MAX_ELEMENTS: i32 = 1000;
 /// stay below `4 SAFETY^2` (exactly `4` is the Stormer-Verlet limit of a mode of
 /// frequency `w` with a velocity damping rate `c`).
 pub const STABILITY_SAFETY: f64 = 0.8;
+
+/// Refuses a `solver.step` beyond the explicit chain's stability limit (nothing for
+/// `string.elements = 1`): a simulation's check, not a parameter relation.
+pub fn check_explicit_step(params: &Params) -> Result<(), Error> {
+    match ChainModel::new(params)? {
+        Some(chain) => chain.check_step(params.solver.step),
+        None => Ok(()),
+    }
+}
 
 /// The pipe's totals from its geometry and the string's steel.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -111,8 +124,9 @@ pub struct ChainModel {
 
 impl ChainModel {
     /// The chain of `params` (`None` for `string.elements = 1`, the lumped model). Refuses
-    /// a pipe heavier than `string.M_a` or stiffer in inertia than `string.I_a` allows,
-    /// and a `solver.step` beyond the explicit stability limit.
+    /// a pipe heavier than `string.M_a` or stiffer in inertia than `string.I_a` allows.
+    /// The explicit step's limit is a separate check, [`ChainModel::check_step`], made
+    /// where a simulation is built: the linearization takes no time steps.
     pub fn new(params: &Params) -> Result<Option<Self>, Error> {
         let s = &params.string;
         if s.elements <= 1 {
@@ -179,7 +193,6 @@ impl ChainModel {
             collar_axial_damping: per_mass(s.d_a, collar_mass),
             collar_torsional_damping: per_inertia(s.d_ta, collar_inertia),
         };
-        chain.check_step(params.solver.step)?;
         Ok(Some(chain))
     }
 
@@ -233,7 +246,8 @@ impl ChainModel {
         root(wa, ca).min(root(wt, ct))
     }
 
-    fn check_step(&self, step: f64) -> Result<(), Error> {
+    /// Refuses a `step` beyond [`ChainModel::max_step`]; the error names `string.elements`.
+    pub fn check_step(&self, step: f64) -> Result<(), Error> {
         let max = self.max_step();
         if step <= max {
             return Ok(());
@@ -262,7 +276,10 @@ impl ChainModel {
         p.string.d_ta = self.collar_torsional_damping;
         p.string.c_p = 0.0;
         let mut model = StringModel::new(&p)?;
+        // Both weights from the whole string: with the collars' mass alone, a steep well's
+        // lost weight `B_f g M_ds (1 - cos Theta)` would come off the bit body too early.
         model.weight_upper = self.collar_weight;
+        model.weight_lower = super::well::axial_weights(params).1;
         Ok(model)
     }
 

@@ -65,7 +65,9 @@ impl Derived {
         let mass_inv_w = model.mass_inv * w;
         let solver = ProxSolver::new(w.transpose() * mass_inv_w);
         let (friction_upper, friction_lower) = stabilizer_friction_bounds(params);
-        let weight = model.weight_upper + model.weight_lower;
+        // The whole string's weight (the chain's core holds only the collars' share).
+        let lumped = chain.as_ref().map_or(&model, |c| &c.lumped);
+        let weight = lumped.weight_upper + lumped.weight_lower;
         Ok(Derived {
             model,
             chain,
@@ -235,18 +237,7 @@ impl Simulation {
                 ),
             });
         }
-        let elements = derived.chain.as_ref().map_or(0, |c| c.model.elements);
-        if !state.chain.fits(elements) {
-            return Err(Error::InvalidParameter {
-                name: "string.elements".into(),
-                value: params.string.elements as f64,
-                reason: format!(
-                    "does not match the saved pipe chain of {} axial and {} torsional nodes",
-                    state.chain.axial_position.len(),
-                    state.chain.angle.len()
-                ),
-            });
-        }
+        super::chain::check_fits(derived.chain.as_ref(), &params, &state.chain)?;
         // The surface's depth bound is not saved; without it every step takes the exact
         // test of the body contact.
         state.surface.refresh_floor();

@@ -20,12 +20,14 @@ use crate::outputs::{EventLog, Outputs};
 mod body_contact;
 mod build;
 mod chain;
+mod chain_energy;
 mod report;
 mod state;
 mod step;
 
+pub use crate::outputs::PipeOutputs;
 use build::{check_signal, Derived};
-pub use chain::{ChainState, PipeOutputs};
+pub use chain::ChainState;
 pub use state::SimState;
 
 /// Counters of the prox solver's work, for diagnostics and benchmarks.
@@ -61,13 +63,16 @@ impl Simulation {
     pub fn state(&self) -> &SimState {
         &self.state
     }
-    /// Replaces the changing state (an FMU state restore); the parameters stay.
-    pub fn set_state(&mut self, state: &SimState) {
+    /// Replaces the changing state (an FMU state restore); the parameters stay. Refuses a
+    /// state whose pipe chain does not fit `string.elements`.
+    pub fn set_state(&mut self, state: &SimState) -> Result<(), Error> {
+        chain::check_fits(self.derived.chain.as_ref(), &self.params, &state.chain)?;
         self.state.clone_from(state);
         if self.state.surface.floor() == f64::NEG_INFINITY {
             // A deserialized state: its surface's depth bound was not saved.
             self.state.surface.refresh_floor();
         }
+        Ok(())
     }
     /// Whether the step solves small contact problems (the bit's rows and a regulator stop,
     /// below the depth-of-cut limit, no stabilizer friction) directly by their active set
