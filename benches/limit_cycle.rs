@@ -15,9 +15,17 @@ const WINDOW: f64 = 10.0;
 /// for about 60 s, the DR's for about 90 s).
 const WARM_UP: f64 = 90.0;
 
-fn grown_cycle(regulator: bool, rpm: f64) -> drillsim::Simulation {
+/// The internal step the cost is compared at across commits, s: 1e-4, the default before
+/// this crate's default became 1e-3 (a coarser step crosses more surface cells per step, so
+/// a step's cost depends on it); `limit cycle at the default step` measures that one too.
+const COMPARED_STEP: f64 = 1e-4;
+
+fn grown_cycle(regulator: bool, rpm: f64, step: Option<f64>) -> drillsim::Simulation {
     let mut sc = Scenario::default();
     sc.params.regulator.enabled = regulator;
+    if let Some(step) = step {
+        sc.params.solver.step = step;
+    }
     sc.topdrive_speed = InputSignal::constant(rpm * std::f64::consts::PI / 30.0);
     let mut s = sc.build().unwrap();
     s.advance_to(WARM_UP).unwrap();
@@ -25,14 +33,23 @@ fn grown_cycle(regulator: bool, rpm: f64) -> drillsim::Simulation {
 }
 
 fn limit_cycle(c: &mut Criterion) {
-    let mut g = c.benchmark_group("limit cycle 10 s");
+    for (group, step) in [
+        ("limit cycle 10 s", Some(COMPARED_STEP)),
+        ("limit cycle at the default step", None),
+    ] {
+        cycle_group(c, group, step);
+    }
+}
+
+fn cycle_group(c: &mut Criterion, group: &str, step: Option<f64>) {
+    let mut g = c.benchmark_group(group);
     g.sample_size(10);
     for (name, regulator, rpm) in [
         ("BM 80 rpm", false, 80.0),
         ("DR 80 rpm", true, 80.0),
         ("DR 40 rpm", true, 40.0),
     ] {
-        let base = grown_cycle(regulator, rpm);
+        let base = grown_cycle(regulator, rpm, step);
         let steps = (WINDOW / base.params().solver.step).round() as u64;
         // The stick fraction of the measured window, so the numbers can be read against it.
         let mut probe = base.clone();
