@@ -7,7 +7,7 @@
 //! instance unchanged.
 
 use super::logger::Logger;
-use super::state::Registry;
+use super::registry::Registry;
 use super::types::*;
 use crate::cosim::{Mode, Slave, SlaveError};
 use std::ffi::CString;

@@ -30,6 +30,7 @@ pub mod instance;
 pub mod logger;
 pub mod package;
 pub(crate) mod quiet;
+pub(crate) mod registry;
 pub mod state;
 pub mod types;
 pub mod xml;

@@ -11,8 +11,7 @@
 //! stick-slip modes). Where the path cannot be followed (two roots collide on the way) the
 //! kinetic-energy split decides instead.
 
-use super::spectrum::polish;
-use super::system::{LinearSystem, Motion};
+use super::system::{polish, LinearSystem, Motion};
 use nalgebra::{Complex, DMatrix};
 
 /// Which mechanism a mode belongs to.

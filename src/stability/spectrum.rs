@@ -17,7 +17,7 @@
 //! direction of `K`.
 
 use super::mode::{classify, Mode};
-use super::system::LinearSystem;
+use super::system::{polish, LinearSystem};
 use nalgebra::{Complex, DMatrix};
 
 /// The discretization of the generator.
@@ -215,34 +215,6 @@ pub fn generator(system: &LinearSystem, intervals: usize) -> Result<DMatrix<f64>
         }
     }
     Ok(g)
-}
-
-/// Newton's method on `det Delta = 0`: `lambda -= 1 / tr(Delta^-1 Delta')`.
-pub(crate) fn polish(system: &LinearSystem, start: Complex<f64>) -> Option<Complex<f64>> {
-    let mut lambda = start;
-    let mut last = f64::INFINITY;
-    for _ in 0..40 {
-        let delta = system.characteristic(lambda);
-        // An exactly singular matrix (a zero pivot) means lambda is a root to round-off.
-        let Some(inv) = delta.lu().try_inverse() else {
-            return Some(lambda);
-        };
-        let trace = (inv * system.characteristic_derivative(lambda)).trace();
-        if trace.norm() == 0.0 || !trace.is_finite() {
-            return None;
-        }
-        let step = Complex::new(1.0, 0.0) / trace;
-        lambda -= step;
-        if !lambda.is_finite() || (lambda - start).norm() > 0.1 * start.norm() + 1.0 {
-            return None;
-        }
-        last = step.norm();
-        if last <= 1e-13 * lambda.norm().max(1.0) {
-            return Some(lambda);
-        }
-    }
-    // Round-off can keep the last steps from shrinking further: accept a tiny one.
-    (last <= 1e-9 * lambda.norm().max(1.0)).then_some(lambda)
 }
 
 /// Up to `count` rightmost characteristic roots (one per conjugate pair, distinct),

@@ -5,7 +5,7 @@
 //! (`eventModeUsed`): the slave itself knows no FMI states.
 
 use super::super::logger::{Category, Logger};
-use super::super::state::Registry;
+use super::super::registry::Registry;
 use super::types::*;
 use crate::cosim::{Mode, Slave, SlaveError};
 use std::ffi::CString;
