@@ -3,6 +3,7 @@
 //! and the rebuild from a saved state.
 
 use super::chain::{self, Chain};
+use super::chain_energy;
 use super::report::{build_outputs, BitReport};
 use super::{SimState, Simulation, SolverStats};
 use crate::energy::EnergyLedger;
@@ -133,7 +134,8 @@ impl Simulation {
         );
         let mut stored = m.kinetic_energy(&velocity) + m.elastic_energy(&position, topdrive_angle);
         if let Some(c) = chain {
-            stored += chain::stored_energy(&c.model, &chain_state, m, &position, topdrive_angle);
+            stored +=
+                chain_energy::stored_energy(&c.model, &chain_state, m, &position, topdrive_angle);
         }
         let mut impulses = [0.0; N_CONTACTS];
         impulses[ROW_WEARFLAT] = st.wob_contact * params.solver.step;

@@ -1,6 +1,6 @@
 //! The distributed pipe's part of the time step (`docs/model.md` 12): its state, its
 //! stationary start, its explicit Stormer-Verlet update inside the Moreau-Jean step, its
-//! pull on the upper collars and the pipe outputs (its energy: `chain_energy`).
+//! pull on the upper collars and the pipe outputs (its energy is in `chain_energy`, which reads this file).
 //!
 //! The chain's forces are smooth, so the Moreau-Jean step treats them as it treats every
 //! smooth force: positions to the midpoint, forces at `(z_mid, v)`, velocities
@@ -25,8 +25,6 @@ use crate::model::Params;
 use crate::outputs::PipeOutputs;
 use nalgebra::Vector3;
 use serde::{Deserialize, Serialize};
-
-pub(crate) use super::chain_energy::{account, stored_energy};
 
 /// The chain's changing state (empty for `N = 1`).
 #[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]

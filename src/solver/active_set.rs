@@ -2,8 +2,38 @@
 //! impulses of one active set by elimination on its free rows, the complementarity check of
 //! a candidate, and the snap onto bounds.
 
-use super::direct::{Side, DIRECT_MAX_ROWS};
 use super::sets::RowSet;
+
+/// Live rows a direct solve takes at most (3^4 active sets).
+pub const DIRECT_MAX_ROWS: usize = 4;
+
+/// Where a row's impulse is held in an active set.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub(super) enum Side {
+    /// On its lower bound.
+    Lo,
+    /// On its upper bound.
+    Hi,
+    /// Strictly inside: its relative velocity is zero.
+    Free,
+}
+
+impl Side {
+    pub(super) fn from_digit(d: usize) -> Side {
+        match d {
+            0 => Side::Free,
+            1 => Side::Hi,
+            _ => Side::Lo,
+        }
+    }
+    pub(super) fn digit(self) -> usize {
+        match self {
+            Side::Free => 0,
+            Side::Hi => 1,
+            Side::Lo => 2,
+        }
+    }
+}
 
 /// No row (a bound row's normal when it has none).
 pub(super) const NONE: usize = usize::MAX;

@@ -5,40 +5,9 @@
 //! follow in a fixed order. For a handful of rows this replaces the Gauss-Seidel sweeps
 //! and the polish with one small solve; with discs or more rows it does not apply.
 
-use super::active_set::{Live, NONE};
+use super::active_set::{Live, Side, DIRECT_MAX_ROWS, NONE};
 use super::prox::{ProxSolver, SolveReport, POLISH_TOLERANCE};
 use super::sets::RowSet;
-
-/// Live rows a direct solve takes at most (3^4 active sets).
-pub const DIRECT_MAX_ROWS: usize = 4;
-
-/// Where a row's impulse is held in an active set.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub(super) enum Side {
-    /// On its lower bound.
-    Lo,
-    /// On its upper bound.
-    Hi,
-    /// Strictly inside: its relative velocity is zero.
-    Free,
-}
-
-impl Side {
-    fn from_digit(d: usize) -> Side {
-        match d {
-            0 => Side::Free,
-            1 => Side::Hi,
-            _ => Side::Lo,
-        }
-    }
-    fn digit(self) -> usize {
-        match self {
-            Side::Free => 0,
-            Side::Hi => 1,
-            Side::Lo => 2,
-        }
-    }
-}
 
 impl<const N: usize> ProxSolver<N> {
     /// Solves `gamma = b + G lambda` with every row's law exactly, for problems of at most

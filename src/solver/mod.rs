@@ -10,6 +10,6 @@ mod polish;
 pub mod prox;
 pub mod sets;
 
-pub use direct::DIRECT_MAX_ROWS;
+pub use active_set::DIRECT_MAX_ROWS;
 pub use prox::{ProxSolver, SolveReport};
 pub use sets::{project_disc, project_interval, RowSet};

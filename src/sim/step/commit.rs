@@ -12,7 +12,8 @@ use crate::model::string::*;
 use crate::model::Params;
 use crate::outputs::Outputs;
 use crate::sim::build::Derived;
-use crate::sim::chain::{self, ChainState};
+use crate::sim::chain::ChainState;
+use crate::sim::chain_energy;
 use crate::sim::report::{build_outputs, BitReport};
 use crate::sim::SimState;
 use nalgebra::Vector3;
@@ -85,7 +86,7 @@ impl StepEnd {
         e.stored = m.kinetic_energy(&v_end) + m.elastic_energy(&z_end, mid.phi_td_end);
         let chain = d.chain.as_ref();
         let turn = mid.phi_td_end - s.topdrive_angle;
-        chain::account(
+        chain_energy::account(
             chain,
             &free.link,
             &s.chain,
