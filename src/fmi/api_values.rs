@@ -4,7 +4,6 @@
 
 use super::*;
 use crate::cosim::values::Scalar;
-use std::ffi::CString;
 
 /// Shared body of `fmi2GetReal`, `fmi2GetInteger` and `fmi2GetBoolean`: the slave's
 /// generic get for the table type `S`, converted to the C type `T`.
@@ -81,22 +80,12 @@ pub unsafe extern "C" fn fmi2GetString(
         let vrs = slice(inst, "fmi2GetString", "vr", vr, nvr)?;
         let out = slice_mut(inst, "fmi2GetString", "value", value, nvr)?;
         let mut strings = std::mem::take(&mut inst.strings);
-        strings.clear();
-        for vr in vrs {
-            match inst.slave.get_string(*vr) {
-                // Set strings never hold NUL (they came from C strings).
-                Ok(s) => strings.push(CString::new(s).unwrap_or_default()),
-                Err(e) => {
-                    inst.strings = strings;
-                    return inst.refuse("fmi2GetString", e);
-                }
-            }
-        }
-        for (o, s) in out.iter_mut().zip(&strings) {
-            *o = s.as_ptr();
-        }
+        let r = super::fill_strings(&inst.slave, vrs, &mut strings, out);
         inst.strings = strings;
-        Ok(())
+        match r {
+            Ok(()) => Ok(()),
+            Err(e) => inst.refuse("fmi2GetString", e),
+        }
     })
 }
 

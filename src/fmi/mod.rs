@@ -87,6 +87,27 @@ unsafe fn instance<'a>(c: fmi2Component) -> Option<&'a mut Instance> {
     inst.is_live().then_some(inst)
 }
 
+/// The String values of `vrs` into `strings` (cleared first, kept by the instance so the
+/// pointers stay valid until its next get) and their C pointers into `out`: the one body of
+/// `fmi2GetString` and `fmi3GetString`. Set strings never hold NUL (they came from C
+/// strings).
+pub(crate) fn fill_strings(
+    slave: &crate::cosim::Slave,
+    vrs: &[u32],
+    strings: &mut Vec<std::ffi::CString>,
+    out: &mut [*const c_char],
+) -> Result<(), crate::cosim::SlaveError> {
+    strings.clear();
+    for vr in vrs {
+        let s = slave.get_string(*vr)?;
+        strings.push(std::ffi::CString::new(s).unwrap_or_default());
+    }
+    for (o, s) in out.iter_mut().zip(strings.iter()) {
+        *o = s.as_ptr();
+    }
+    Ok(())
+}
+
 pub(crate) fn panic_text(p: &(dyn std::any::Any + Send)) -> &str {
     p.downcast_ref::<&str>()
         .copied()

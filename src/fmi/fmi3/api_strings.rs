@@ -6,7 +6,6 @@
 use super::super::text;
 use super::api_values::scalars;
 use super::*;
-use std::ffi::CString;
 
 /// Reads String parameters; the strings stay valid until the next `fmi3GetString`.
 ///
@@ -32,21 +31,12 @@ pub unsafe extern "C" fn fmi3GetString(
         )?;
         let out = slice_mut(inst, F, "values", values, nValueReferences)?;
         let mut strings = std::mem::take(&mut inst.strings);
-        strings.clear();
-        for vr in vrs {
-            match inst.slave.get_string(*vr) {
-                Ok(s) => strings.push(CString::new(s).unwrap_or_default()),
-                Err(e) => {
-                    inst.strings = strings;
-                    return inst.fail(format_args!("{F}: {e}"));
-                }
-            }
-        }
-        for (o, s) in out.iter_mut().zip(&strings) {
-            *o = s.as_ptr();
-        }
+        let r = super::super::fill_strings(&inst.slave, vrs, &mut strings, out);
         inst.strings = strings;
-        Ok(())
+        match r {
+            Ok(()) => Ok(()),
+            Err(e) => inst.fail(format_args!("{F}: {e}")),
+        }
     })
 }
 
