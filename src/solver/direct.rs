@@ -30,6 +30,27 @@ impl<const N: usize> ProxSolver<N> {
         previous_rates: &[f64; N],
     ) -> Option<SolveReport> {
         let tol = tol.max(POLISH_TOLERANCE);
+        // Nearly every step: the guess holds, on rows whose layout is known.
+        if self.solve_first_guess(b, sets, lambda, tol, previous_rates) {
+            return Some(SolveReport {
+                sweeps: 0,
+                converged: true,
+            });
+        }
+        self.solve_enumerated(b, sets, lambda, tol, previous_rates)
+    }
+
+    /// The direct solve without its shortcut for the common layout: every active set, the
+    /// guess first (the general solve the shortcut stands for, kept callable to test it).
+    pub(crate) fn solve_enumerated(
+        &self,
+        b: &[f64; N],
+        sets: &[RowSet; N],
+        lambda: &mut [f64; N],
+        tol: f64,
+        previous_rates: &[f64; N],
+    ) -> Option<SolveReport> {
+        let tol = tol.max(POLISH_TOLERANCE);
         let mut live = Live::new();
         if !live.gather(sets, b, &self.g) {
             return None;

@@ -6,10 +6,12 @@
 mod active_set;
 mod dense;
 mod direct;
+mod first_guess;
 mod polish;
 pub mod prox;
 pub mod sets;
 
 pub use active_set::DIRECT_MAX_ROWS;
+pub use first_guess::Layout;
 pub use prox::{ProxSolver, SolveReport};
 pub use sets::{project_disc, project_interval, RowSet};

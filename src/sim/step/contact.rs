@@ -12,7 +12,7 @@ use crate::sim::body_contact::{body_contact, BodyContact};
 use crate::sim::body_contact::{BODY_CONTACT_ATTEMPTS, BODY_CONTACT_SLACK};
 use crate::sim::build::Derived;
 use crate::sim::SimState;
-use crate::solver::{ProxSolver, RowSet, SolveReport};
+use crate::solver::{Layout, ProxSolver, RowSet, SolveReport};
 use nalgebra::{SMatrix, Vector3};
 
 /// The solved impulses of one step and the velocity they give.
@@ -107,6 +107,72 @@ fn warm_start(s: &SimState, h: f64) -> [f64; N_CONTACTS] {
     lambda
 }
 
+/// Rows 0-1 of the direct solve's known layout: the wear flat, the bit torque coupled on
+/// it, and the regulator stop that is live (if one is).
+const BIT_ROWS: [usize; 2] = [ROW_WEARFLAT, ROW_BIT_TORQUE];
+
+/// `(W^T v)_i`, as `directions.transpose() * v` forms it (the same sum in the same order).
+#[inline(always)]
+fn row_rate(directions: &ContactDirections, i: usize, v: &Vector3<f64>) -> f64 {
+    directions[(0, i)] * v[0] + directions[(1, i)] * v[1] + directions[(2, i)] * v[2]
+}
+
+/// The end-of-last-step relative velocity of row `i` (an exact zero where it stuck): the
+/// direct solve's first guess of its side.
+#[inline(always)]
+fn previous_rate(directions: &ContactDirections, i: usize, mid: &Midpoint) -> f64 {
+    (0..3).map(|k| directions[(k, i)] * mid.v[k]).sum()
+}
+
+/// Below the depth-of-cut limit without stabilizer friction, the bit's two rows and at
+/// most one regulator stop are live and `G` is the model's: the direct solve's first guess
+/// on that known layout, without forming the row sets (the same impulses, bit for bit,
+/// as `solve_direct` on `row_sets`). False (lambda untouched) where both stops are live or
+/// the guess fails: then the general solve decides.
+#[inline]
+fn solve_first_guess(
+    d: &Derived,
+    p: &Params,
+    mid: &Midpoint,
+    v_free: &Vector3<f64>,
+    h: f64,
+    lambda: &mut [f64; N_CONTACTS],
+) -> bool {
+    let m = &d.model;
+    let law = &mid.law;
+    let stop = if m.locked {
+        None
+    } else {
+        let c = mid.z_mid[CONTRACTION];
+        match (c <= 0.0, c >= p.regulator.stroke) {
+            (true, true) => return false,
+            (true, false) => Some(ROW_STOP_OPEN),
+            (false, true) => Some(ROW_STOP_CLOSED),
+            (false, false) => None,
+        }
+    };
+    let (lo, hi) = (
+        [0.0; 2],
+        [h * law.wob_contact_bound, h * law.tob_cutting_bound],
+    );
+    let b = |i| row_rate(&m.directions, i, v_free);
+    let rate = |i| previous_rate(&m.directions, i, mid);
+    let tol = p.solver.tolerance;
+    match stop {
+        None => Layout::new(&d.solver, BIT_ROWS, lo, hi, law.beta, BIT_ROWS.map(b))
+            .solve_first_guess(lambda, tol, &BIT_ROWS.map(rate)),
+        Some(stop) => {
+            let rows = [ROW_WEARFLAT, ROW_BIT_TORQUE, stop];
+            let (lo, hi) = ([0.0; 3], [hi[0], hi[1], f64::INFINITY]);
+            Layout::new(&d.solver, rows, lo, hi, law.beta, rows.map(b)).solve_first_guess(
+                lambda,
+                tol,
+                &rows.map(rate),
+            )
+        }
+    }
+}
+
 /// Solves the step's impulses.
 pub(super) fn solve(
     d: &Derived,
@@ -138,14 +204,6 @@ pub(super) fn solve(
     let mut forced = false;
     let mut attempts = 0;
     let direct_applies = d.direct_solve && d.friction_upper == 0.0 && d.friction_lower == 0.0;
-    // The rows' relative velocities at the end of the last step (an exact zero where a row
-    // stuck): the direct solve's first guess of the active set.
-    let mut previous_rates = [0.0; N_CONTACTS];
-    if direct_applies {
-        for (i, rate) in previous_rates.iter_mut().enumerate().take(ROW_STAB_UPPER) {
-            *rate = (0..3).map(|k| m.directions[(k, i)] * mid.v[k]).sum();
-        }
-    }
     loop {
         let body = if far && !forced {
             None
@@ -161,55 +219,80 @@ pub(super) fn solve(
                 forced,
             )
         };
-        let sets = row_sets(d, p, mid, body.is_some(), h);
-        let limited_solver;
-        let (directions, mass_inv_w, solver) = if let Some(body) = body {
-            let mut w = m.directions;
-            w[(BIT_ANGLE, ROW_WEARFLAT)] = body.slope;
-            let mass_inv_w = m.mass_inv * w;
-            limited_solver = ProxSolver::new(w.transpose() * mass_inv_w);
-            (w, mass_inv_w, &limited_solver)
+        let limited;
+        let mut lambda = [0.0; N_CONTACTS];
+        let direct_shortcut = body.is_none()
+            && direct_applies
+            && solve_first_guess(d, p, mid, &v_free, h, &mut lambda);
+        let (mass_inv_w, report) = if direct_shortcut {
+            let report = SolveReport {
+                sweeps: 0,
+                converged: true,
+            };
+            (&d.mass_inv_w, report)
         } else {
-            (m.directions, d.mass_inv_w, &d.solver)
+            let sets = row_sets(d, p, mid, body.is_some(), h);
+            let (directions, mass_inv_w, solver) = if let Some(body) = body {
+                let mut w = m.directions;
+                w[(BIT_ANGLE, ROW_WEARFLAT)] = body.slope;
+                let mass_inv_w = m.mass_inv * w;
+                limited = (w, mass_inv_w, ProxSolver::new(w.transpose() * mass_inv_w));
+                (&limited.0, &limited.1, &limited.2)
+            } else {
+                (&m.directions, &d.mass_inv_w, &d.solver)
+            };
+            let b_vec = directions.transpose() * v_free;
+            let mut b: [f64; N_CONTACTS] = b_vec.into();
+            if let Some(body) = body {
+                b[ROW_WEARFLAT] += body.closing_rate;
+            }
+            lambda = warm_start(s, h);
+            // Below the limit and without stabilizer friction at most the bit's two rows
+            // and a regulator stop are live: solved directly, the prox solve only where
+            // that fails.
+            let direct = if body.is_none() && direct_applies {
+                // The rows' relative velocities at the end of the last step: the direct
+                // solve's first guess of the active set.
+                let mut previous_rates = [0.0; N_CONTACTS];
+                for (i, rate) in previous_rates.iter_mut().enumerate().take(ROW_STAB_UPPER) {
+                    *rate = previous_rate(&m.directions, i, mid);
+                }
+                solver.solve_direct(&b, &sets, &mut lambda, p.solver.tolerance, &previous_rates)
+            } else {
+                None
+            };
+            let report = direct.unwrap_or_else(|| {
+                solver.solve(
+                    &b,
+                    &sets,
+                    &mut lambda,
+                    p.solver.tolerance,
+                    p.solver.max_iterations as u32,
+                )
+            });
+            (mass_inv_w, report)
         };
-        let b_vec = directions.transpose() * v_free;
-        let mut b: [f64; N_CONTACTS] = b_vec.into();
-        if let Some(body) = body {
-            b[ROW_WEARFLAT] += body.closing_rate;
-        }
-        let mut lambda = warm_start(s, h);
-        // Below the limit and without stabilizer friction at most the bit's two rows and a
-        // regulator stop are live: solved directly, the prox solve only where that fails.
-        let direct = if body.is_none() && direct_applies {
-            solver.solve_direct(&b, &sets, &mut lambda, p.solver.tolerance, &previous_rates)
-        } else {
-            None
-        };
-        let report = direct.unwrap_or_else(|| {
-            solver.solve(
-                &b,
-                &sets,
-                &mut lambda,
-                p.solver.tolerance,
-                p.solver.max_iterations as u32,
-            )
-        });
         let lambda_vec = SMatrix::<f64, N_CONTACTS, 1>::from(lambda);
         let mut v_end = v_free + mass_inv_w * lambda_vec;
 
         // Sticking rows hold their relative velocity at exactly zero (the law's equality
         // branch); the solve leaves round-off there, which would turn a stuck bit's angle.
-        // Only a converged solve has identified the sticking rows.
-        let inside = |row: usize| {
-            let (lo, hi) = sets[row].bounds(&lambda).expect("a scalar row");
-            lambda[row] > lo && lambda[row] < hi
+        // Only a converged solve has identified the sticking rows. The bounds are
+        // `row_sets`' (the torque's `RowSet::bounds`, the same operations).
+        let wearflat_hi = if body.is_some() {
+            f64::INFINITY
+        } else {
+            h * law.wob_contact_bound
         };
-        let stuck = inside(ROW_BIT_TORQUE);
+        let torque_bound = law.beta * lambda[ROW_WEARFLAT];
+        let torque = lambda[ROW_BIT_TORQUE];
+        let stuck =
+            torque > 0.0 - torque_bound && torque < h * law.tob_cutting_bound + torque_bound;
         if report.converged {
             if stuck {
                 v_end[BIT_ANGLE] = 0.0;
             }
-            if inside(ROW_WEARFLAT) {
+            if lambda[ROW_WEARFLAT] > 0.0 && lambda[ROW_WEARFLAT] < wearflat_hi {
                 // Gap rate zero: `U_b' = S' Phi_b'` (just `U_b' = 0` below the limit).
                 v_end[BIT_AXIAL] = match body {
                     Some(body) => body.slope * v_end[BIT_ANGLE] + body.closing_rate,
@@ -251,11 +334,13 @@ mod tests {
     use crate::sim::Simulation;
 
     /// The contact problems of real steps (stationary drilling, stick-slip, stops, lift-off),
-    /// recorded as the step forms them, solved by the direct solve and by the prox solve.
+    /// recorded as the step forms them, solved by the direct solve and by the prox solve;
+    /// and the step's shortcut (the first guess on the known layout, no row sets) against
+    /// the general direct solve on the row sets, bit for bit.
     #[test]
     fn the_direct_solve_agrees_with_the_prox_solve_on_recorded_steps() {
         let rpm = |x: f64| x * std::f64::consts::PI / 30.0;
-        let (mut compared, mut stuck, mut stops) = (0, 0, 0);
+        let (mut compared, mut stuck, mut stops, mut shortcuts) = (0, 0, 0, 0);
         for (regulator, hookload, speed) in [
             (false, 420e3, 50.0),
             (true, 420e3, 40.0),
@@ -272,7 +357,31 @@ mod tests {
                 let free = FreeMotion::new(&d.model, &mid, &crate::sim::chain::Link::default(), h);
                 let sets = row_sets(d, p, &mid, false, h);
                 let b: [f64; N_CONTACTS] = (d.model.directions.transpose() * free.v_free).into();
-                let rates: [f64; N_CONTACTS] = (d.model.directions.transpose() * mid.v).into();
+                let mut rates = [0.0; N_CONTACTS];
+                for (i, rate) in rates.iter_mut().enumerate().take(ROW_STAB_UPPER) {
+                    *rate = previous_rate(&d.model.directions, i, &mid);
+                }
+                let mut shortcut = [f64::NAN; N_CONTACTS];
+                if solve_first_guess(d, p, &mid, &free.v_free, h, &mut shortcut) {
+                    let mut enumerated = [f64::NAN; N_CONTACTS];
+                    let general = d.solver.solve_enumerated(
+                        &b,
+                        &sets,
+                        &mut enumerated,
+                        p.solver.tolerance,
+                        &rates,
+                    );
+                    assert!(general.is_some(), "t = {}", s.time);
+                    assert_eq!(
+                        shortcut.map(f64::to_bits),
+                        enumerated.map(f64::to_bits),
+                        "t = {}: {shortcut:?} vs {enumerated:?}",
+                        s.time
+                    );
+                    shortcuts += 1;
+                } else {
+                    assert!(shortcut.iter().all(|x| x.is_nan()), "t = {}", s.time);
+                }
                 let mut direct = [0.0; N_CONTACTS];
                 if d.solver
                     .solve_direct(&b, &sets, &mut direct, p.solver.tolerance, &rates)
@@ -301,7 +410,9 @@ mod tests {
                 sim.step().unwrap();
             }
         }
-        eprintln!("{compared} steps compared, {stuck} stuck, {stops} on a stop");
+        eprintln!("{compared} steps compared, {stuck} stuck, {stops} on a stop, {shortcuts} by the shortcut");
         assert!(compared > 170_000 && stuck > 5_000 && stops > 10_000);
+        // The last step's rates point to the right active set nearly always.
+        assert!(shortcuts > compared * 98 / 100, "{shortcuts} of {compared}");
     }
 }

@@ -1,0 +1,523 @@
+//! The direct solve's first guess for the problem the time step forms nearly every step:
+//! an interval row, a row coupled on it (friction on a contact), and at most one more
+//! interval row (a unilateral stop), every other row inactive. The guessed active set's
+//! impulses, its law check and its snap onto the bounds are the same floating-point
+//! operations, in the same order, as the general direct solve's (`active_set::Live`), on
+//! two or three rows known at compile time: no rows to gather, no codes to decode, no
+//! dependence to look up. Where the guess fails, the general solve runs as before, so the
+//! result is the general solve's, bit for bit.
+
+use super::active_set::Side;
+use super::prox::{ProxSolver, POLISH_TOLERANCE};
+use super::sets::RowSet;
+
+/// The live rows of a problem in this layout: position 0 the interval row, 1 the row
+/// coupled on it, 2 (if `K = 3`) the other interval row. A caller that knows its problem
+/// has this layout builds it directly ([`Layout::new`]), without forming the row sets.
+pub struct Layout<const K: usize> {
+    /// Row index of each live row (increasing).
+    rows: [usize; K],
+    /// Constant parts of the bounds (interval bounds; the coupled row's offsets).
+    lo: [f64; K],
+    hi: [f64; K],
+    /// The coupled row's bound per unit impulse of row 0.
+    beta: f64,
+    b: [f64; K],
+    g: [[f64; K]; K],
+}
+
+/// The live rows of `sets` in this layout with two or three rows, or `None`.
+enum Found {
+    Two(Layout<2>),
+    Three(Layout<3>),
+    None,
+}
+
+/// Reads the layout off `sets`: the first live row an interval, the second coupled on it,
+/// at most a third, an interval.
+fn find<const N: usize>(solver: &ProxSolver<N>, sets: &[RowSet; N], b: &[f64; N]) -> Found {
+    let mut rows = [0usize; 3];
+    let mut k = 0;
+    for (i, set) in sets.iter().enumerate() {
+        if !matches!(set, RowSet::Inactive) {
+            if k == 3 {
+                return Found::None;
+            }
+            rows[k] = i;
+            k += 1;
+        }
+    }
+    let (lo0, hi0) = match sets.get(rows[0]) {
+        Some(&RowSet::Interval { lo, hi }) if k >= 2 => (lo, hi),
+        _ => return Found::None,
+    };
+    let (beta, lo1, hi1) = match sets[rows[1]] {
+        RowSet::Coupled {
+            normal,
+            beta,
+            lo_offset,
+            hi_offset,
+        } if normal == rows[0] => (beta, lo_offset, hi_offset),
+        _ => return Found::None,
+    };
+    if k == 2 {
+        let rows = [rows[0], rows[1]];
+        return Found::Two(Layout::new(
+            solver,
+            rows,
+            [lo0, lo1],
+            [hi0, hi1],
+            beta,
+            rows.map(|r| b[r]),
+        ));
+    }
+    match sets[rows[2]] {
+        RowSet::Interval { lo, hi } => Found::Three(Layout::new(
+            solver,
+            rows,
+            [lo0, lo1, lo],
+            [hi0, hi1, hi],
+            beta,
+            rows.map(|r| b[r]),
+        )),
+        _ => Found::None,
+    }
+}
+
+impl<const K: usize> Layout<K> {
+    /// The problem on `rows` (increasing; the rest inactive) of `solver`'s `G`: row
+    /// `rows[0]` the interval `[lo[0], hi[0]]`, row `rows[1]` coupled on it
+    /// (`lo[1] - beta Lambda_0 <= Lambda_1 <= hi[1] + beta Lambda_0`), row `rows[2]` (if
+    /// `K = 3`) the interval `[lo[2], hi[2]]`; `b` their part of `gamma = b + G lambda`.
+    pub fn new<const N: usize>(
+        solver: &ProxSolver<N>,
+        rows: [usize; K],
+        lo: [f64; K],
+        hi: [f64; K],
+        beta: f64,
+        b: [f64; K],
+    ) -> Self {
+        let g = &solver.g;
+        Layout {
+            rows,
+            lo,
+            hi,
+            beta,
+            b,
+            g: rows.map(|r| rows.map(|q| g[(r, q)])),
+        }
+    }
+
+    /// [`ProxSolver::solve_direct`]'s first guess alone: `previous_rates` the live rows'
+    /// relative velocities at the end of the last step, `tol` as there. True if the
+    /// guessed active set satisfies every law: then `lambda` holds what `solve_direct`
+    /// gives, bit for bit (every other row zero). False (lambda untouched) if not: then
+    /// the general solve decides.
+    #[inline]
+    pub fn solve_first_guess<const N: usize>(
+        &self,
+        lambda: &mut [f64; N],
+        tol: f64,
+        previous_rates: &[f64; K],
+    ) -> bool {
+        self.solve(lambda, tol.max(POLISH_TOLERANCE), previous_rates)
+    }
+
+    /// The bounds of live row `p` at the live impulses `x` (`Live::bounds`).
+    #[inline(always)]
+    fn bounds(&self, p: usize, x: &[f64; K]) -> (f64, f64) {
+        if p == 1 {
+            let bound = self.beta * x[0];
+            (self.lo[1] - bound, self.hi[1] + bound)
+        } else {
+            (self.lo[p], self.hi[p])
+        }
+    }
+
+    /// The active set the previous rates point to (as `ProxSolver::solve_direct` guesses).
+    #[inline(always)]
+    fn guess(&self, previous_rates: &[f64; K]) -> [Side; K] {
+        let mut sides = [Side::Free; K];
+        for p in 0..K {
+            let rate = previous_rates[p];
+            let unbounded = p != 1 && self.hi[p] == f64::INFINITY;
+            sides[p] = if rate < 0.0 && !unbounded {
+                Side::Hi
+            } else if rate > 0.0 {
+                Side::Lo
+            } else {
+                Side::Free
+            };
+        }
+        sides
+    }
+
+    /// `Live::candidate` on this layout.
+    #[inline(always)]
+    fn candidate(&self, sides: &[Side; K]) -> Option<[f64; K]> {
+        let mut constant = [0.0; K];
+        for p in 0..K {
+            let upper = match sides[p] {
+                Side::Free => continue,
+                Side::Hi => true,
+                Side::Lo => false,
+            };
+            constant[p] = if upper { self.hi[p] } else { self.lo[p] };
+            if !constant[p].is_finite() {
+                return None;
+            }
+        }
+        // The coupled row on a bound moves with row 0: its slope where row 0 is free,
+        // else folded into its constant.
+        let mut slope = 0.0;
+        let mut depends = false;
+        if sides[1] != Side::Free {
+            slope = if sides[1] == Side::Hi {
+                self.beta
+            } else {
+                -self.beta
+            };
+            if sides[0] != Side::Free {
+                constant[1] += slope * constant[0];
+            } else {
+                depends = true;
+            }
+        }
+        const NONE: usize = usize::MAX;
+        let mut unknown = [NONE; K];
+        let mut free = [0usize; K];
+        let mut nf = 0;
+        for p in 0..K {
+            if sides[p] == Side::Free {
+                unknown[p] = nf;
+                free[nf] = p;
+                nf += 1;
+            }
+        }
+        let mut a = [[0.0; K]; K];
+        let mut rhs = [0.0; K];
+        for e in 0..nf {
+            let p = free[e];
+            let g = &self.g[p];
+            let mut r = -self.b[p];
+            for q in 0..K {
+                match unknown[q] {
+                    NONE => {
+                        r -= g[q] * constant[q];
+                        if q == 1 && depends {
+                            a[e][unknown[0]] += g[q] * slope;
+                        }
+                    }
+                    u => a[e][u] += g[q],
+                }
+            }
+            rhs[e] = r;
+        }
+        if !solve_leading(&mut a, &mut rhs, nf) {
+            return None;
+        }
+        let mut x = [0.0; K];
+        for e in 0..nf {
+            x[free[e]] = rhs[e];
+        }
+        for p in 0..K {
+            if sides[p] != Side::Free {
+                x[p] = if p == 1 && depends {
+                    constant[p] + slope * x[0]
+                } else {
+                    constant[p]
+                };
+            }
+        }
+        x.iter().all(|v| v.is_finite()).then_some(x)
+    }
+
+    /// `Live::satisfies_laws` on this layout.
+    // Indexed loops: the sums keep the general solve's order.
+    #[allow(clippy::needless_range_loop)]
+    #[inline(always)]
+    fn satisfies_laws(&self, sides: &[Side; K], x: &[f64; K], tol: f64) -> bool {
+        let size = x.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+        let near = tol * size;
+        for p in 0..K {
+            let (lo, hi) = self.bounds(p, x);
+            let holds = match sides[p] {
+                Side::Free => x[p] >= lo - near && x[p] <= hi + near,
+                _ if lo == hi => true,
+                side => {
+                    let mut gamma = self.b[p];
+                    for q in 0..K {
+                        gamma += self.g[p][q] * x[q];
+                    }
+                    let slack = near * self.g[p][p];
+                    if side == Side::Lo {
+                        gamma >= -slack
+                    } else {
+                        gamma <= slack
+                    }
+                }
+            };
+            if !holds {
+                return false;
+            }
+        }
+        true
+    }
+
+    /// `Live::snap_to_bounds` on this layout.
+    #[inline(always)]
+    fn snap_to_bounds(&self, x: &mut [f64; K], tol: f64) {
+        let near = tol * x.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+        for p in 0..K {
+            let (lo, hi) = self.bounds(p, x);
+            if (x[p] - hi).abs() <= near {
+                x[p] = hi;
+            } else if (x[p] - lo).abs() <= near {
+                x[p] = lo;
+            }
+        }
+    }
+
+    /// The guessed active set's impulses into `lambda` (every other row zero) if they
+    /// satisfy every law; false (lambda untouched) if not.
+    #[inline(always)]
+    fn solve<const N: usize>(
+        &self,
+        lambda: &mut [f64; N],
+        tol: f64,
+        previous_rates: &[f64; K],
+    ) -> bool {
+        let sides = self.guess(previous_rates);
+        let Some(mut x) = self.candidate(&sides) else {
+            return false;
+        };
+        if !self.satisfies_laws(&sides, &x, tol) {
+            return false;
+        }
+        self.snap_to_bounds(&mut x, tol);
+        *lambda = [0.0; N];
+        for p in 0..K {
+            lambda[self.rows[p]] = x[p];
+        }
+        true
+    }
+}
+
+impl<const N: usize> ProxSolver<N> {
+    /// The first guess of [`ProxSolver::solve_direct`] alone, where the problem has the
+    /// layout of this file; true if it held (then `lambda` is what the general direct
+    /// solve gives), false (lambda untouched) if the layout differs or the guess fails.
+    pub(super) fn solve_first_guess(
+        &self,
+        b: &[f64; N],
+        sets: &[RowSet; N],
+        lambda: &mut [f64; N],
+        tol: f64,
+        previous_rates: &[f64; N],
+    ) -> bool {
+        match find(self, sets, b) {
+            Found::Two(layout) => {
+                layout.solve(lambda, tol, &layout.rows.map(|r| previous_rates[r]))
+            }
+            Found::Three(layout) => {
+                layout.solve(lambda, tol, &layout.rows.map(|r| previous_rates[r]))
+            }
+            Found::None => false,
+        }
+    }
+}
+
+/// `active_set::solve_small` on `[[f64; K]; K]`: the leading `n x n` block of `a x = rhs`
+/// in place by Gaussian elimination with partial pivoting; false if singular.
+#[allow(clippy::needless_range_loop)]
+#[inline(always)]
+fn solve_leading<const K: usize>(a: &mut [[f64; K]; K], rhs: &mut [f64; K], n: usize) -> bool {
+    for col in 0..n {
+        let mut pivot = col;
+        for row in col + 1..n {
+            if a[row][col].abs() > a[pivot][col].abs() {
+                pivot = row;
+            }
+        }
+        if a[pivot][col] == 0.0 || !a[pivot][col].is_finite() {
+            return false;
+        }
+        a.swap(col, pivot);
+        rhs.swap(col, pivot);
+        for row in col + 1..n {
+            let f = a[row][col] / a[col][col];
+            if f != 0.0 {
+                for c in col..n {
+                    a[row][c] -= f * a[col][c];
+                }
+                rhs[row] -= f * rhs[col];
+            }
+        }
+    }
+    for col in (0..n).rev() {
+        let mut x = rhs[col];
+        for c in col + 1..n {
+            x -= a[col][c] * rhs[c];
+        }
+        rhs[col] = x / a[col][col];
+    }
+    true
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use nalgebra::SMatrix;
+
+    /// A deterministic pseudo-random stream in [0, 1).
+    struct Stream(u64);
+    impl Stream {
+        fn next(&mut self) -> f64 {
+            self.0 = self
+                .0
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            (self.0 >> 11) as f64 / (1u64 << 53) as f64
+        }
+    }
+
+    /// The shortcut against the general direct solve it stands for, on random problems in
+    /// its layout (rows anywhere among eight, bounds that coincide, unbounded stops, all
+    /// three previous rates' signs): wherever it holds, the same impulses bit for bit; and
+    /// it holds on most of them.
+    #[test]
+    fn the_first_guess_is_the_enumerated_solve_bit_for_bit() {
+        let mut rnd = Stream(11);
+        let (mut held, mut total) = (0, 0);
+        for case in 0..20_000 {
+            let a = SMatrix::<f64, 8, 8>::from_fn(|_, _| rnd.next() - 0.5);
+            let g = a * a.transpose() + SMatrix::<f64, 8, 8>::identity() * (0.05 + rnd.next());
+            let solver = ProxSolver::new(g);
+            let b = [0; 8].map(|_| 4.0 * (rnd.next() - 0.5));
+            let rows = match case % 4 {
+                0 => vec![0, 1],
+                1 => vec![0, 1, 2],
+                2 => vec![0, 1, 3],
+                _ => vec![2, 5, 7],
+            };
+            let mut sets = [RowSet::Inactive; 8];
+            sets[rows[0]] = RowSet::Interval {
+                lo: 0.0,
+                hi: if case % 9 == 0 { 0.0 } else { 2.0 * rnd.next() },
+            };
+            sets[rows[1]] = RowSet::Coupled {
+                normal: rows[0],
+                beta: 0.5 * rnd.next(),
+                lo_offset: 0.0,
+                hi_offset: if case % 5 == 0 { 0.0 } else { rnd.next() },
+            };
+            if let Some(&row) = rows.get(2) {
+                sets[row] = RowSet::Interval {
+                    lo: 0.0,
+                    hi: if case % 3 == 0 {
+                        rnd.next()
+                    } else {
+                        f64::INFINITY
+                    },
+                };
+            }
+            let mut rates = [0; 8].map(|_| match (rnd.next() * 3.0) as u32 {
+                0 => -1.0,
+                1 => 0.0,
+                _ => 1.0,
+            });
+            let tol = 1e-13f64.max(POLISH_TOLERANCE);
+            if case % 2 == 0 {
+                // As a step's rates mostly are: pointing to the side each row ends on.
+                let mut x = [0.0; 8];
+                if solver
+                    .solve_enumerated(&b, &sets, &mut x, tol, &rates)
+                    .is_some()
+                {
+                    for &r in &rows {
+                        let (lo, hi) = sets[r].bounds(&x).unwrap();
+                        rates[r] = if x[r] == hi {
+                            -1.0
+                        } else if x[r] == lo {
+                            1.0
+                        } else {
+                            0.0
+                        };
+                    }
+                }
+            }
+            let mut enumerated = [f64::NAN; 8];
+            let general = solver.solve_enumerated(&b, &sets, &mut enumerated, tol, &rates);
+            let mut shortcut = [f64::NAN; 8];
+            total += 1;
+            if solver.solve_first_guess(&b, &sets, &mut shortcut, tol, &rates) {
+                held += 1;
+                assert!(general.is_some(), "case {case}");
+                assert_eq!(
+                    shortcut.map(f64::to_bits),
+                    enumerated.map(f64::to_bits),
+                    "case {case}: {shortcut:?} vs {enumerated:?}"
+                );
+                // And through the public entry, from the caller's own live rows.
+                let k = rows.len();
+                let (lo, hi): (Vec<f64>, Vec<f64>) = rows
+                    .iter()
+                    .map(|&r| match sets[r] {
+                        RowSet::Interval { lo, hi } => (lo, hi),
+                        RowSet::Coupled {
+                            lo_offset,
+                            hi_offset,
+                            ..
+                        } => (lo_offset, hi_offset),
+                        _ => unreachable!(),
+                    })
+                    .unzip();
+                let RowSet::Coupled { beta, .. } = sets[rows[1]] else {
+                    unreachable!()
+                };
+                let mut direct = [f64::NAN; 8];
+                let holds = if k == 2 {
+                    let rows = [rows[0], rows[1]];
+                    Layout::new(
+                        &solver,
+                        rows,
+                        [lo[0], lo[1]],
+                        [hi[0], hi[1]],
+                        beta,
+                        rows.map(|r| b[r]),
+                    )
+                    .solve_first_guess(
+                        &mut direct,
+                        1e-13,
+                        &rows.map(|r| rates[r]),
+                    )
+                } else {
+                    let rows = [rows[0], rows[1], rows[2]];
+                    Layout::new(
+                        &solver,
+                        rows,
+                        [lo[0], lo[1], lo[2]],
+                        [hi[0], hi[1], hi[2]],
+                        beta,
+                        rows.map(|r| b[r]),
+                    )
+                    .solve_first_guess(
+                        &mut direct,
+                        1e-13,
+                        &rows.map(|r| rates[r]),
+                    )
+                };
+                assert!(holds, "case {case}");
+                assert_eq!(direct.map(f64::to_bits), enumerated.map(f64::to_bits));
+            } else {
+                assert!(
+                    shortcut.iter().all(|x| x.is_nan()),
+                    "case {case}: lambda touched"
+                );
+            }
+        }
+        // Half the rates point to the solution's sides, the rest are random.
+        eprintln!("first guess held on {held} of {total}");
+        assert!(held > total * 4 / 10, "{held} of {total}");
+    }
+}
