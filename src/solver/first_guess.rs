@@ -89,6 +89,7 @@ impl<const K: usize> Layout<K> {
     /// `rows[0]` the interval `[lo[0], hi[0]]`, row `rows[1]` coupled on it
     /// (`lo[1] - beta Lambda_0 <= Lambda_1 <= hi[1] + beta Lambda_0`), row `rows[2]` (if
     /// `K = 3`) the interval `[lo[2], hi[2]]`; `b` their part of `gamma = b + G lambda`.
+    #[inline(always)]
     pub fn new<const N: usize>(
         solver: &ProxSolver<N>,
         rows: [usize; K],
@@ -97,14 +98,19 @@ impl<const K: usize> Layout<K> {
         beta: f64,
         b: [f64; K],
     ) -> Self {
-        let g = &solver.g;
+        let mut g = [[0.0; K]; K];
+        for p in 0..K {
+            for q in 0..K {
+                g[p][q] = solver.g[(rows[p], rows[q])];
+            }
+        }
         Layout {
             rows,
             lo,
             hi,
             beta,
             b,
-            g: rows.map(|r| rows.map(|q| g[(r, q)])),
+            g,
         }
     }
 
@@ -113,7 +119,7 @@ impl<const K: usize> Layout<K> {
     /// guessed active set satisfies every law: then `lambda` holds what `solve_direct`
     /// gives, bit for bit (every other row zero). False (lambda untouched) if not: then
     /// the general solve decides.
-    #[inline]
+    #[inline(always)]
     pub fn solve_first_guess<const N: usize>(
         &self,
         lambda: &mut [f64; N],
