@@ -371,5 +371,4 @@ fn solve_leading<const K: usize>(a: &mut [[f64; K]; K], rhs: &mut [f64; K], n: u
 }
 
 #[cfg(test)]
-#[path = "first_guess_tests.rs"]
 mod tests;

@@ -173,6 +173,33 @@ fn solve_first_guess(
     }
 }
 
+/// `v_free + mass_inv_w * lambda` where only the rows before the stabilizers' carry
+/// impulse (the first guess's): the same value, bit for bit, from half the products. The
+/// full product adds the other rows' `0 * column` terms, which leave a nonzero partial
+/// sum exactly as it is; only a sum that is zero may take another sign from them, so
+/// there the full product decides.
+#[inline]
+fn end_velocity(
+    v_free: &Vector3<f64>,
+    mass_inv_w: &SMatrix<f64, 3, N_CONTACTS>,
+    lambda: &[f64; N_CONTACTS],
+) -> Vector3<f64> {
+    let mut v = *v_free;
+    for k in 0..3 {
+        // nalgebra's order: the first column's term, then each next one added to it.
+        let mut sum = mass_inv_w[(k, 0)] * lambda[0];
+        for (j, l) in lambda.iter().enumerate().take(ROW_STAB_UPPER).skip(1) {
+            sum += mass_inv_w[(k, j)] * l;
+        }
+        v[k] = if sum != 0.0 {
+            v_free[k] + sum
+        } else {
+            (v_free + mass_inv_w * SMatrix::<f64, N_CONTACTS, 1>::from(*lambda))[k]
+        };
+    }
+    v
+}
+
 /// Solves the step's impulses.
 pub(super) fn solve(
     d: &Derived,
@@ -272,8 +299,11 @@ pub(super) fn solve(
             });
             (mass_inv_w, report)
         };
-        let lambda_vec = SMatrix::<f64, N_CONTACTS, 1>::from(lambda);
-        let mut v_end = v_free + mass_inv_w * lambda_vec;
+        let mut v_end = if direct_shortcut {
+            end_velocity(&v_free, mass_inv_w, &lambda)
+        } else {
+            v_free + mass_inv_w * SMatrix::<f64, N_CONTACTS, 1>::from(lambda)
+        };
 
         // Sticking rows hold their relative velocity at exactly zero (the law's equality
         // branch); the solve leaves round-off there, which would turn a stuck bit's angle.
@@ -328,91 +358,4 @@ pub(super) fn solve(
 }
 
 #[cfg(test)]
-mod tests {
-    use super::*;
-    use crate::inputs::InputSignal;
-    use crate::sim::Simulation;
-
-    /// The contact problems of real steps (stationary drilling, stick-slip, stops, lift-off),
-    /// recorded as the step forms them, solved by the direct solve and by the prox solve;
-    /// and the step's shortcut (the first guess on the known layout, no row sets) against
-    /// the general direct solve on the row sets, bit for bit.
-    #[test]
-    fn the_direct_solve_agrees_with_the_prox_solve_on_recorded_steps() {
-        let rpm = |x: f64| x * std::f64::consts::PI / 30.0;
-        let (mut compared, mut stuck, mut stops, mut shortcuts) = (0, 0, 0, 0);
-        for (regulator, hookload, speed) in [
-            (false, 420e3, 50.0),
-            (true, 420e3, 40.0),
-            (true, 380e3, 80.0),
-        ] {
-            let mut p = Params::default();
-            p.regulator.enabled = regulator;
-            let speed = InputSignal::Table(vec![(0.0, rpm(80.0)), (1.0, rpm(speed))]);
-            let mut sim = Simulation::new(p, InputSignal::constant(hookload), speed).unwrap();
-            let h = sim.params.solver.step;
-            for _ in 0..60_000 {
-                let (d, p, s) = (&sim.derived, &sim.params, &sim.state);
-                let mid = Midpoint::new(d, p, s, h);
-                let free = FreeMotion::new(&d.model, &mid, &crate::sim::chain::Link::default(), h);
-                let sets = row_sets(d, p, &mid, false, h);
-                let b: [f64; N_CONTACTS] = (d.model.directions.transpose() * free.v_free).into();
-                let mut rates = [0.0; N_CONTACTS];
-                for (i, rate) in rates.iter_mut().enumerate().take(ROW_STAB_UPPER) {
-                    *rate = previous_rate(&d.model.directions, i, &mid);
-                }
-                let mut shortcut = [f64::NAN; N_CONTACTS];
-                if solve_first_guess(d, p, &mid, &free.v_free, h, &mut shortcut) {
-                    let mut enumerated = [f64::NAN; N_CONTACTS];
-                    let general = d.solver.solve_enumerated(
-                        &b,
-                        &sets,
-                        &mut enumerated,
-                        p.solver.tolerance,
-                        &rates,
-                    );
-                    assert!(general.is_some(), "t = {}", s.time);
-                    assert_eq!(
-                        shortcut.map(f64::to_bits),
-                        enumerated.map(f64::to_bits),
-                        "t = {}: {shortcut:?} vs {enumerated:?}",
-                        s.time
-                    );
-                    shortcuts += 1;
-                } else {
-                    assert!(shortcut.iter().all(|x| x.is_nan()), "t = {}", s.time);
-                }
-                let mut direct = [0.0; N_CONTACTS];
-                if d.solver
-                    .solve_direct(&b, &sets, &mut direct, p.solver.tolerance, &rates)
-                    .is_some()
-                {
-                    let mut prox = warm_start(s, h);
-                    let report = d.solver.solve(&b, &sets, &mut prox, 1e-15, 10_000);
-                    assert!(report.converged);
-                    let size = prox.iter().fold(1e-300f64, |m, l| m.max(l.abs()));
-                    for i in 0..N_CONTACTS {
-                        assert!(
-                            (direct[i] - prox[i]).abs() <= 1e-9 * size,
-                            "t = {}: row {i}: direct {direct:?} vs prox {prox:?}",
-                            s.time
-                        );
-                    }
-                    let inside = |x: &[f64; N_CONTACTS]| {
-                        let (lo, hi) = sets[ROW_BIT_TORQUE].bounds(x).unwrap();
-                        x[ROW_BIT_TORQUE] > lo && x[ROW_BIT_TORQUE] < hi
-                    };
-                    assert_eq!(inside(&direct), inside(&prox), "t = {}", s.time);
-                    compared += 1;
-                    stuck += inside(&direct) as u32;
-                    stops += (direct[ROW_STOP_OPEN] + direct[ROW_STOP_CLOSED] > 0.0) as u32;
-                }
-                sim.step().unwrap();
-            }
-        }
-        eprintln!("{compared} steps compared, {stuck} stuck, {stops} on a stop, {shortcuts} by the shortcut");
-        assert!(compared > 170_000 && stuck > 5_000 && stops > 10_000);
-        // The last step's rates point to the right active set nearly always.
-        assert!(shortcuts > compared * 98 / 100, "{shortcuts} of {compared}");
-    }
-}
+mod tests;
