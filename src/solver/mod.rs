@@ -1,7 +1,7 @@
 //! Numerics that know nothing of drilling: the admissible sets and their projections, and
 //! the projected Gauss-Seidel solve (with its exact active-set polish) and the direct
-//! active-set solve of small problems, used by the
-//! Moreau-Jean time step in [`crate::sim`].
+//! active-set solve of small problems (with its first guess on a known layout of rows,
+//! the common case), used by the Moreau-Jean time step in [`crate::sim`].
 
 mod active_set;
 mod dense;
