@@ -179,13 +179,91 @@ impl Surface {
         let (mut least, mut rise) = (change / travel, -change);
         let first = floor_index(phi / self.cell) + 1;
         let last = floor_index(end / self.cell).min(first + self.depth.len() as i64);
+        // A node's offset `m cell - phi` never decreases with `m` (rounding is monotone), so
+        // the nodes within `0 < x <= travel` are one run; in reach of simulated angles it is
+        // `first..=last` less at most one node at either end (checked: else the plain loop).
+        let offset = |m: i64| m as f64 * self.cell - phi;
+        let lo = if offset(first) > 0.0 {
+            first
+        } else {
+            first + 1
+        };
+        let hi = if offset(last) <= travel {
+            last
+        } else {
+            last - 1
+        };
+        if lo > hi {
+            return (least, rise);
+        }
+        let run = offset(lo) > 0.0
+            && offset(hi) <= travel
+            && lo.unsigned_abs().max(hi.unsigned_abs()) < EXACT_NODE_READ
+            && !least.is_nan()
+            && !rise.is_nan();
+        if run {
+            return self.secants_over_run(lo, hi, phi, start, (least, rise));
+        }
         for m in first..=last {
-            let x = m as f64 * self.cell - phi;
+            let x = offset(m);
             if x > 0.0 && x <= travel {
                 let change = self.rock_ahead(m as f64 * self.cell) - start;
                 least = least.min(change / x);
                 rise = rise.max(-change);
             }
+        }
+        (least, rise)
+    }
+
+    /// [`Surface::reach_ahead`]'s fold over the nodes `lo..=hi` (all within its stretch, of
+    /// indices below [`EXACT_NODE_READ`]), from `start = S(phi)` and the answers so far (not
+    /// NaN): the same arithmetic node by node, without a `rock_ahead` call a node.
+    #[inline]
+    fn secants_over_run(
+        &self,
+        lo: i64,
+        hi: i64,
+        phi: f64,
+        start: f64,
+        (mut least, mut rise): (f64, f64),
+    ) -> (f64, f64) {
+        // `rock_ahead(m cell)` reads in cell `m` or, where `(m cell) / cell` rounds below `m`,
+        // in cell `m - 1` (never further below `EXACT_NODE_READ`); the depths around node `m`
+        // roll along, one load a node.
+        let cells = self.depth.len();
+        let mut next_node = self.node(lo + 1);
+        let mut here = self.depth[self.node(lo)];
+        // The left end of the cell before node `m`, as `rock_ahead` reads it.
+        let mut left_below = if lo - 1 == self.front_node {
+            self.front_uncut
+        } else {
+            self.depth[self.node(lo - 1)]
+        };
+        let front = self.front_node - lo;
+        let mut index = lo as f64;
+        for k in 0..=(hi - lo) {
+            let above = self.depth[next_node];
+            next_node = if next_node + 1 == cells {
+                0
+            } else {
+                next_node + 1
+            };
+            let left_here = if k == front { self.front_uncut } else { here };
+            let at = index * self.cell;
+            let x = at / self.cell;
+            let (left, right, base) = if x < index {
+                (left_below, here, index - 1.0)
+            } else {
+                (left_here, above, index)
+            };
+            let change = left + (x - base) * (right - left) - start;
+            // `f64::min` and `max` as selects: the same value, neither side being NaN (a NaN
+            // secant is skipped by both).
+            let secant = change / (at - phi);
+            least = if secant < least { secant } else { least };
+            rise = if -change > rise { -change } else { rise };
+            (here, left_below) = (above, left_here);
+            index += 1.0;
         }
         (least, rise)
     }
@@ -202,154 +280,121 @@ impl Surface {
             return;
         }
         // More than one sector in one step: only the last pass over each node counts.
-        let first = first.max(last - self.depth.len() as i64 + 1);
-        let slope = (u1 - u0) / (phi1 - phi0);
-        for m in first..=last {
-            let u = u0 + (m as f64 * self.cell - phi0) * slope;
-            let j = self.node(m);
-            let before = self.depth[j];
-            if m == last {
-                self.front_node = m;
-                self.front_uncut = before;
+        let cells = self.depth.len() as i64;
+        let first = first.max(last - cells + 1);
+        let blade = Blade {
+            cell: self.cell,
+            phi0,
+            u0,
+            slope: (u1 - u0) / (phi1 - phi0),
+        };
+        // Each node is crossed once: the last one's depth before the cut is the current one.
+        self.front_node = last;
+        self.front_uncut = self.depth[self.node(last)];
+        // The depth before the cut is the lesser. Once a pass has visited every node, its
+        // least depth bounds them all; the visit that completes it comes at most once here.
+        let completing = first.max(self.pass_end);
+        if completing <= last {
+            let least = self.cut(first, completing, &blade, self.pass_least);
+            self.floor = self.floor.max(least);
+            self.pass_end = completing + cells;
+            self.pass_least = f64::INFINITY;
+            if completing < last {
+                self.pass_least = self.cut(completing + 1, last, &blade, f64::INFINITY);
             }
-            if u > before {
-                self.depth[j] = u;
-            }
-            // The depth before the cut is the lesser (and may become `front_uncut`). Once
-            // a pass has visited every node, its least depth bounds them all.
-            self.pass_least = self.pass_least.min(before);
-            if m >= self.pass_end {
-                self.floor = self.floor.max(self.pass_least);
-                self.pass_least = f64::INFINITY;
-                self.pass_end = m + self.depth.len() as i64;
-            }
+        } else {
+            self.pass_least = self.cut(first, last, &blade, self.pass_least);
         }
     }
+
+    /// Cuts the nodes of absolute indices `first..=last` (at most one full sector) and
+    /// returns `least` lowered to the least depth they held before the cut.
+    #[inline]
+    fn cut(&mut self, first: i64, last: i64, blade: &Blade, least: f64) -> f64 {
+        let start = self.node(first);
+        let count = (last - first + 1) as usize;
+        let (wrapped, ahead) = self.depth.split_at_mut(start);
+        let in_ahead = count.min(ahead.len());
+        let index = first as f64;
+        let (ahead, wrapped) = (&mut ahead[..in_ahead], &mut wrapped[..count - in_ahead]);
+        let least = cut_nodes(ahead, index, blade, least);
+        if wrapped.is_empty() {
+            return least;
+        }
+        cut_nodes(wrapped, index + in_ahead as f64, blade, least)
+    }
+}
+
+/// Node indices below which `(m cell) / cell` lies within a quarter cell of `m`, whatever
+/// the cell: the node reads of [`Surface::reach_ahead`] are exact (2^50, some 4e11 rad at
+/// 4096 cells per quarter turn).
+const EXACT_NODE_READ: u64 = 1 << 50;
+
+/// The blade's depth along one sweep, linear in its angle.
+struct Blade {
+    /// Angular width of one cell, rad.
+    cell: f64,
+    /// Angle at the start of the sweep, rad.
+    phi0: f64,
+    /// Depth at the start of the sweep, m.
+    u0: f64,
+    /// Depth per angle, m/rad.
+    slope: f64,
+}
+
+impl Blade {
+    /// The blade's depth at node `index` (an integer), m.
+    #[inline(always)]
+    fn depth_at(&self, index: f64) -> f64 {
+        self.u0 + (index * self.cell - self.phi0) * self.slope
+    }
+}
+
+/// `x.min(least)` for a `least` that is not NaN (one instruction, not `f64::min`'s NaN
+/// test): a NaN `x` is skipped, as by `f64::min`.
+#[inline(always)]
+fn lesser(x: f64, least: f64) -> f64 {
+    if x < least {
+        x
+    } else {
+        least
+    }
+}
+
+/// Cuts consecutive `nodes` (the first of absolute index `index`) and lowers `least` to
+/// the least depth they held before the cut. The least is taken in four interleaved lanes,
+/// which vectorizes; it is the same value in any order (NaN is skipped either way; of a
+/// `+0`/`-0` tie either may come out, as of `f64::min` itself, and the floor it makes only
+/// enters comparisons).
+#[inline(always)]
+fn cut_nodes(nodes: &mut [f64], mut index: f64, blade: &Blade, least: f64) -> f64 {
+    const LANES: usize = 4;
+    let mut chunks = nodes.chunks_exact_mut(LANES);
+    let mut least = least;
+    if chunks.len() > 0 {
+        let mut lanes = [f64::INFINITY; LANES];
+        for chunk in &mut chunks {
+            for k in 0..LANES {
+                let before = chunk[k];
+                let u = blade.depth_at(index + k as f64);
+                chunk[k] = if u > before { u } else { before };
+                lanes[k] = lesser(before, lanes[k]);
+            }
+            index += LANES as f64;
+        }
+        least = lanes.iter().fold(least, |least, &lane| lesser(lane, least));
+    }
+    for node in chunks.into_remainder() {
+        let before = *node;
+        let u = blade.depth_at(index);
+        *node = if u > before { u } else { before };
+        least = lesser(before, least);
+        index += 1.0;
+    }
+    least
 }
 
 #[cfg(test)]
-mod tests {
-    use super::*;
-    const SECTOR: f64 = std::f64::consts::FRAC_PI_2;
-
-    #[test]
-    fn a_stationary_helix_reads_its_depth_of_cut_exactly_anywhere() {
-        for phi in [0.0, 0.3, 1.234_567, 7.0, -2.5] {
-            let s = Surface::stationary(1000, SECTOR, phi, 0.7, 2e-3);
-            assert!((0.7 - s.rock_ahead(phi) - 2e-3).abs() < 1e-15, "at {phi}");
-        }
-    }
-
-    #[test]
-    fn sweeping_a_linear_motion_keeps_the_helix_exact() {
-        // Blade and depth linear in time: d stays V * sector / Omega at every read.
-        let (omega, v) = (8.0, 0.01);
-        let d = v * SECTOR / omega;
-        let mut s = Surface::stationary(777, SECTOR, 0.0, 0.0, d);
-        let h = 1.3e-4;
-        for k in 0..20_000 {
-            let (t0, t1) = (k as f64 * h, (k + 1) as f64 * h);
-            s.sweep(omega * t0, v * t0, omega * t1, v * t1);
-            let tm = t1 + 0.5 * h;
-            let got = v * tm - s.rock_ahead(omega * tm);
-            assert!(
-                (got - d).abs() < 1e-12 * d.max(1.0),
-                "step {k}: {got} vs {d}"
-            );
-        }
-    }
-
-    #[test]
-    fn the_slope_ahead_is_the_derivative_of_the_rock_ahead() {
-        let mut s = Surface::stationary(512, SECTOR, 0.3, 0.0, 2e-3);
-        // A stationary helix deepens ahead at d per sector.
-        assert!((s.slope_ahead(0.3) - 2e-3 / SECTOR).abs() < 1e-12);
-        // An irregular cut, then central differences inside one cell.
-        s.sweep(0.3, 0.0, 1.1, 4e-3);
-        s.sweep(1.1, 4e-3, 2.0, -1e-3);
-        for phi in [2.05, 2.6, 3.3] {
-            let cell = SECTOR / 512.0;
-            let x = (phi / cell).floor() * cell + 0.5 * cell;
-            let e = 1e-3 * cell;
-            let fd = (s.rock_ahead(x + e) - s.rock_ahead(x - e)) / (2.0 * e);
-            assert!(
-                (s.slope_ahead(x) - fd).abs() < 1e-9 * fd.abs().max(1.0),
-                "{phi}"
-            );
-        }
-    }
-
-    #[test]
-    fn backward_rotation_and_lift_off_cut_nothing() {
-        let mut s = Surface::stationary(64, SECTOR, 0.0, 0.0, 1e-3);
-        let before = s.clone();
-        s.sweep(0.5, 0.0, 0.1, 0.0); // backward
-        assert_eq!(s, before);
-        s.sweep(0.0, -0.01, 0.5, -0.01); // forward, but above the rock
-        assert_eq!(s.depth, before.depth);
-    }
-
-    /// The least depth held, `front_uncut` included (what [`Surface::floor`] must bound).
-    fn least(s: &Surface) -> f64 {
-        s.depth.iter().fold(s.front_uncut, |m, &x| m.min(x))
-    }
-
-    #[test]
-    fn the_floor_bounds_every_depth_and_follows_the_rock_down() {
-        // Forward and backward, cutting and lifting, on a deterministic pseudo-random walk.
-        let mut s = Surface::stationary(97, SECTOR, 0.0, 0.0, 1e-3);
-        assert_eq!(s.floor(), least(&s));
-        let (mut phi, mut u, mut seed) = (0.0f64, 0.0f64, 12345u64);
-        let mut random = || {
-            seed = seed
-                .wrapping_mul(6364136223846793005)
-                .wrapping_add(1442695040888963407);
-            (seed >> 11) as f64 / (1u64 << 53) as f64
-        };
-        for _ in 0..20_000 {
-            let (phi1, u1) = (phi + 0.02 * (random() - 0.2), u + 2e-4 * (random() - 0.3));
-            s.sweep(phi, u, phi1, u1);
-            (phi, u) = (phi1, u1);
-            assert!(s.floor() <= least(&s), "{} > {}", s.floor(), least(&s));
-        }
-        // The walk drilled down tens of millimetres; the floor came along, within a few
-        // passes' depth of the least rock.
-        assert!(u > 0.5 && s.floor() > least(&s) - 0.05, "{u} {}", s.floor());
-    }
-
-    #[test]
-    fn a_restored_surface_has_no_floor_until_refreshed() {
-        let s = Surface::stationary(64, SECTOR, 0.3, 0.1, 1e-3);
-        let json = serde_json::to_string(&s).unwrap();
-        let mut back: Surface = serde_json::from_str(&json).unwrap();
-        assert_eq!(back, s);
-        assert_eq!(back.floor(), f64::NEG_INFINITY);
-        back.refresh_floor();
-        assert_eq!(back.floor(), least(&s));
-    }
-
-    #[test]
-    fn the_node_mask_is_the_euclidean_remainder() {
-        for cells in [16usize, 17, 4096, 4097] {
-            let s = Surface::stationary(cells, SECTOR, 0.0, 0.0, 0.0);
-            for m in [-1_000_003i64, -4097, -4096, -1, 0, 1, 4095, 4096, 9_999_999] {
-                assert_eq!(s.node(m), m.rem_euclid(cells as i64) as usize);
-            }
-        }
-        for x in [-2.5, -2.0, -0.0, 0.0, 0.3, 7.0, 1e15 + 0.5, -1e15 - 0.5] {
-            assert_eq!(floor_index(x), x.floor() as i64, "{x}");
-        }
-    }
-
-    #[test]
-    fn a_blade_turning_many_sectors_in_one_sweep_leaves_its_last_pass() {
-        let mut s = Surface::stationary(16, SECTOR, 0.0, 0.0, 0.0);
-        s.sweep(0.0, 0.0, 10.0 * SECTOR, 1.0);
-        // Every node was last crossed during the final sector: depths above 0.9.
-        assert!(
-            s.depth.iter().all(|&x| x > 0.9 && x <= 1.0),
-            "{:?}",
-            s.depth
-        );
-    }
-}
+mod reference;
+#[cfg(test)]
+mod tests;
