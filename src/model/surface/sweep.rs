@@ -1,0 +1,141 @@
+//! [`Surface::sweep`]: the blade's cut over the nodes it crosses in a step, as contiguous
+//! slices of the node array (split at its end), and the floor's pass bookkeeping once a sweep.
+
+use super::{floor_index, Surface};
+
+impl Surface {
+    /// Moves the blade from `(phi0, u0)` to `(phi1, u1)`, both linear in between, cutting
+    /// the rock it sweeps forward below. Backward motion cuts nothing.
+    pub fn sweep(&mut self, phi0: f64, u0: f64, phi1: f64, u1: f64) {
+        if phi1 <= phi0 {
+            return;
+        }
+        let first = floor_index(phi0 / self.cell) + 1;
+        let last = floor_index(phi1 / self.cell);
+        if last < first {
+            return;
+        }
+        // More than one sector in one step: only the last pass over each node counts.
+        let first = first.max(last - self.depth.len() as i64 + 1);
+        let blade = Blade {
+            cell: self.cell,
+            phi0,
+            u0,
+            slope: (u1 - u0) / (phi1 - phi0),
+        };
+        // Each node is crossed once: the last one's depth before the cut is the current one.
+        // The depth before the cut is the lesser. Once a pass has visited every node, its
+        // least depth bounds them all; the visit that completes it comes at most once here.
+        self.front_node = last;
+        let completing = first.max(self.pass_end);
+        let start = self.node(first);
+        let count = (last - first + 1) as usize;
+        if completing > last && count <= self.depth.len() - start {
+            // The common sweep: inside the current pass and short of the array's end.
+            let nodes = &mut self.depth[start..start + count];
+            self.front_uncut = nodes[count - 1];
+            self.pass_least = cut_nodes(nodes, first as f64, &blade, self.pass_least);
+        } else {
+            self.front_uncut = self.depth[self.node(last)];
+            self.sweep_across(first, last, completing, &blade);
+        }
+    }
+
+    /// The rest of [`Surface::sweep`]: nodes `first..=last` across the array's end or the
+    /// visit `completing` the current pass (a few sweeps a pass).
+    #[inline(never)]
+    fn sweep_across(&mut self, first: i64, last: i64, completing: i64, blade: &Blade) {
+        if completing <= last {
+            let least = self.cut(first, completing, blade, self.pass_least);
+            self.floor = self.floor.max(least);
+            self.pass_end = completing + self.depth.len() as i64;
+            self.pass_least = f64::INFINITY;
+            if completing < last {
+                self.pass_least = self.cut(completing + 1, last, blade, f64::INFINITY);
+            }
+        } else {
+            self.pass_least = self.cut(first, last, blade, self.pass_least);
+        }
+    }
+
+    /// Cuts the nodes of absolute indices `first..=last` (at most one full sector) and
+    /// returns `least` lowered to the least depth they held before the cut.
+    #[inline]
+    fn cut(&mut self, first: i64, last: i64, blade: &Blade, least: f64) -> f64 {
+        let start = self.node(first);
+        let count = (last - first + 1) as usize;
+        let (wrapped, ahead) = self.depth.split_at_mut(start);
+        let in_ahead = count.min(ahead.len());
+        let index = first as f64;
+        let (ahead, wrapped) = (&mut ahead[..in_ahead], &mut wrapped[..count - in_ahead]);
+        let least = cut_nodes(ahead, index, blade, least);
+        if wrapped.is_empty() {
+            return least;
+        }
+        cut_nodes(wrapped, index + in_ahead as f64, blade, least)
+    }
+}
+
+/// The blade's depth along one sweep, linear in its angle.
+struct Blade {
+    /// Angular width of one cell, rad.
+    cell: f64,
+    /// Angle at the start of the sweep, rad.
+    phi0: f64,
+    /// Depth at the start of the sweep, m.
+    u0: f64,
+    /// Depth per angle, m/rad.
+    slope: f64,
+}
+
+impl Blade {
+    /// The blade's depth at node `index` (an integer), m.
+    #[inline(always)]
+    fn depth_at(&self, index: f64) -> f64 {
+        self.u0 + (index * self.cell - self.phi0) * self.slope
+    }
+}
+
+/// `x.min(least)` for a `least` that is not NaN (one instruction, not `f64::min`'s NaN
+/// test): a NaN `x` is skipped, as by `f64::min`.
+#[inline(always)]
+fn lesser(x: f64, least: f64) -> f64 {
+    if x < least {
+        x
+    } else {
+        least
+    }
+}
+
+/// Cuts consecutive `nodes` (the first of absolute index `index`) and lowers `least` to
+/// the least depth they held before the cut. The least is taken in four interleaved lanes,
+/// which vectorizes; it is the same value in any order (NaN is skipped either way; of a
+/// `+0`/`-0` tie either may come out, as of `f64::min` itself, and the floor it makes only
+/// enters comparisons).
+#[inline(always)]
+fn cut_nodes(nodes: &mut [f64], mut index: f64, blade: &Blade, least: f64) -> f64 {
+    const LANES: usize = 4;
+    let mut chunks = nodes.chunks_exact_mut(LANES);
+    let mut least = least;
+    if chunks.len() > 0 {
+        let mut lanes = [f64::INFINITY; LANES];
+        for chunk in &mut chunks {
+            for k in 0..LANES {
+                let before = chunk[k];
+                let u = blade.depth_at(index + k as f64);
+                chunk[k] = if u > before { u } else { before };
+                lanes[k] = lesser(before, lanes[k]);
+            }
+            index += LANES as f64;
+        }
+        least = lanes.iter().fold(least, |least, &lane| lesser(lane, least));
+    }
+    for node in chunks.into_remainder() {
+        let before = *node;
+        let u = blade.depth_at(index);
+        *node = if u > before { u } else { before };
+        least = lesser(before, least);
+        index += 1.0;
+    }
+    least
+}
