@@ -73,6 +73,27 @@ fn floor_index(x: f64) -> i64 {
     }
 }
 
+/// `x.min(least)` for a `least` that is not NaN (one instruction, not `f64::min`'s NaN
+/// test): a NaN `x` is skipped, as by `f64::min`.
+#[inline(always)]
+fn lesser(x: f64, least: f64) -> f64 {
+    if x < least {
+        x
+    } else {
+        least
+    }
+}
+
+/// `x.max(most)` for a `most` that is not NaN: a NaN `x` is skipped, as by `f64::max`.
+#[inline(always)]
+fn greater(x: f64, most: f64) -> f64 {
+    if x > most {
+        x
+    } else {
+        most
+    }
+}
+
 impl Surface {
     /// A surface of `cells` nodes over a sector of `sector` rad, initialised to the
     /// stationary helix of a bit at angle `phi_b` and depth `u_b` that cuts `depth_of_cut`

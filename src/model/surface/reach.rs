@@ -1,7 +1,7 @@
 //! [`Surface::reach_ahead`]: the least secant slope and the largest rise of the rock over
 //! the blade's reach in a step, read over the nodes of the stretch in one run.
 
-use super::{floor_index, Surface};
+use super::{floor_index, greater, lesser, Surface};
 
 /// Node indices below which `(m cell) / cell` lies within a quarter cell of `m`, whatever
 /// the cell: the node reads of [`Surface::reach_ahead`] are exact (2^50, some 4e11 rad at
@@ -69,44 +69,86 @@ impl Surface {
         start: f64,
         (mut least, mut rise): (f64, f64),
     ) -> (f64, f64) {
-        // `rock_ahead(m cell)` reads in cell `m` or, where `(m cell) / cell` rounds below `m`,
-        // in cell `m - 1` (never further below `EXACT_NODE_READ`); the depths around node `m`
-        // roll along, one load a node.
-        let cells = self.depth.len();
-        let mut next_node = self.node(lo + 1);
-        let mut here = self.depth[self.node(lo)];
-        // The left end of the cell before node `m`, as `rock_ahead` reads it.
+        let run = Run {
+            cell: self.cell,
+            phi,
+            start,
+        };
+        // The left end of the cell before node `lo`, as `rock_ahead` reads it.
         let mut left_below = if lo - 1 == self.front_node {
             self.front_uncut
         } else {
             self.depth[self.node(lo - 1)]
         };
-        let front = self.front_node - lo;
+        let count = (hi - lo) as usize + 1;
+        let first = self.node(lo);
         let mut index = lo as f64;
-        for k in 0..=(hi - lo) {
+        if !(lo..=hi).contains(&self.front_node) && count < self.depth.len() - first {
+            // The common run: the nodes `lo..=hi + 1` in one slice, none of them the front.
+            for pair in self.depth[first..=first + count].windows(2) {
+                let (here, above) = (pair[0], pair[1]);
+                let (secant, change) = run.at(index, left_below, here, here, above);
+                least = lesser(secant, least);
+                rise = greater(-change, rise);
+                left_below = here;
+                index += 1.0;
+            }
+            return (least, rise);
+        }
+        // Across the array's end or over the front (after backward turning): the depths
+        // around node `m` roll along.
+        let cells = self.depth.len();
+        let mut next_node = self.node(lo + 1);
+        let mut here = self.depth[first];
+        for m in lo..=hi {
             let above = self.depth[next_node];
             next_node = if next_node + 1 == cells {
                 0
             } else {
                 next_node + 1
             };
-            let left_here = if k == front { self.front_uncut } else { here };
-            let at = index * self.cell;
-            let x = at / self.cell;
-            let (left, right, base) = if x < index {
-                (left_below, here, index - 1.0)
+            let left_here = if m == self.front_node {
+                self.front_uncut
             } else {
-                (left_here, above, index)
+                here
             };
-            let change = left + (x - base) * (right - left) - start;
-            // `f64::min` and `max` as selects: the same value, neither side being NaN (a NaN
-            // secant is skipped by both).
-            let secant = change / (at - phi);
-            least = if secant < least { secant } else { least };
-            rise = if -change > rise { -change } else { rise };
+            let (secant, change) = run.at(index, left_below, left_here, here, above);
+            least = lesser(secant, least);
+            rise = greater(-change, rise);
             (here, left_below) = (above, left_here);
             index += 1.0;
         }
         (least, rise)
+    }
+}
+
+/// The fixed terms of one [`Surface::reach_ahead`] fold.
+struct Run {
+    /// Angular width of one cell, rad.
+    cell: f64,
+    /// The blade's angle, rad.
+    phi: f64,
+    /// The rock's depth there, `S(phi)`, m.
+    start: f64,
+}
+
+impl Run {
+    /// At node `index` (an integer below [`EXACT_NODE_READ`]): the secant from the blade and
+    /// the change `S(index cell) - S(phi)` (m), the rock read exactly as `rock_ahead(index
+    /// cell)` reads it, from the depths around the node: `left_below` and `left_here`, the
+    /// left ends of the cells before and after it as `rock_ahead` takes them (`front_uncut`
+    /// at the front), `here` and `above` the node's and the next one's depths. `(index cell)
+    /// / cell` lies in cell `index` or, rounded below `index`, in cell `index - 1`.
+    #[inline(always)]
+    fn at(&self, index: f64, left_below: f64, left_here: f64, here: f64, above: f64) -> (f64, f64) {
+        let at = index * self.cell;
+        let x = at / self.cell;
+        let (left, right, base) = if x < index {
+            (left_below, here, index - 1.0)
+        } else {
+            (left_here, above, index)
+        };
+        let change = left + (x - base) * (right - left) - self.start;
+        (change / (at - self.phi), change)
     }
 }

@@ -1,7 +1,7 @@
 //! [`Surface::sweep`]: the blade's cut over the nodes it crosses in a step, as contiguous
 //! slices of the node array (split at its end), and the floor's pass bookkeeping once a sweep.
 
-use super::{floor_index, Surface};
+use super::{floor_index, lesser, Surface};
 
 impl Surface {
     /// Moves the blade from `(phi0, u0)` to `(phi1, u1)`, both linear in between, cutting
@@ -93,17 +93,6 @@ impl Blade {
     #[inline(always)]
     fn depth_at(&self, index: f64) -> f64 {
         self.u0 + (index * self.cell - self.phi0) * self.slope
-    }
-}
-
-/// `x.min(least)` for a `least` that is not NaN (one instruction, not `f64::min`'s NaN
-/// test): a NaN `x` is skipped, as by `f64::min`.
-#[inline(always)]
-fn lesser(x: f64, least: f64) -> f64 {
-    if x < least {
-        x
-    } else {
-        least
     }
 }
 
