@@ -41,6 +41,10 @@ pub struct Surface {
     /// Absolute node whose visit completes the current pass (`i64::MIN`: none begun).
     #[serde(skip, default = "no_pass")]
     pass_end: i64,
+    /// The angle the last sweep ended at, rad, and `floor_index` of it in cells: the next
+    /// sweep starts there (NaN: none).
+    #[serde(skip, default = "no_sweep")]
+    swept_to: (f64, i64),
 }
 
 fn unknown_floor() -> f64 {
@@ -51,7 +55,12 @@ fn no_pass() -> i64 {
     i64::MIN
 }
 
-/// Equal rock: the derived lower bound and the pass bookkeeping do not count.
+fn no_sweep() -> (f64, i64) {
+    (f64::NAN, 0)
+}
+
+/// Equal rock: the derived lower bound, the pass bookkeeping and the last sweep's end do
+/// not count.
 impl PartialEq for Surface {
     fn eq(&self, other: &Self) -> bool {
         self.cell == other.cell
@@ -119,6 +128,7 @@ impl Surface {
             floor: unknown_floor(),
             pass_least: unknown_floor(),
             pass_end: no_pass(),
+            swept_to: no_sweep(),
         };
         surface.refresh_floor();
         surface
@@ -155,7 +165,9 @@ impl Surface {
     #[inline]
     fn node(&self, absolute: i64) -> usize {
         let n = self.depth.len();
-        if n.is_power_of_two() {
+        // (`n & (n - 1) == 0`, not `is_power_of_two`: that is a popcount, without the
+        // instruction on the portable x86-64 target.)
+        if n != 0 && n & (n - 1) == 0 {
             // Two's complement: the low bits are the Euclidean remainder, negatives included.
             (absolute as usize) & (n - 1)
         } else {
@@ -169,13 +181,26 @@ impl Surface {
         let x = phi / self.cell;
         let m = floor_index(x);
         let frac = x - m as f64;
+        let (node, next) = self.node_and_next(m);
         let left = if m == self.front_node {
             self.front_uncut
         } else {
-            self.depth[self.node(m)]
+            self.depth[node]
         };
-        let right = self.depth[self.node(m + 1)];
+        let right = self.depth[next];
         left + frac * (right - left)
+    }
+
+    /// The nodes of absolute indices `absolute` and `absolute + 1`.
+    #[inline]
+    fn node_and_next(&self, absolute: i64) -> (usize, usize) {
+        let node = self.node(absolute);
+        let next = if node + 1 == self.depth.len() {
+            0
+        } else {
+            node + 1
+        };
+        (node, next)
     }
 
     /// Slope `dS/dpsi` of the uncut rock just ahead of a blade at absolute angle `phi`, m/rad:
@@ -184,12 +209,13 @@ impl Surface {
     #[inline]
     pub fn slope_ahead(&self, phi: f64) -> f64 {
         let m = floor_index(phi / self.cell);
+        let (node, next) = self.node_and_next(m);
         let left = if m == self.front_node {
             self.front_uncut
         } else {
-            self.depth[self.node(m)]
+            self.depth[node]
         };
-        (self.depth[self.node(m + 1)] - left) / self.cell
+        (self.depth[next] - left) / self.cell
     }
 }
 

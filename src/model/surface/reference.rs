@@ -1,7 +1,8 @@
 //! The surface's plain per-node algorithms, as they were before the sweep and the reach
-//! were rewritten over contiguous slices (test only): one `rock_ahead` per node read, one
-//! node index and all the pass bookkeeping per node cut. The tests run them beside the fast
-//! ones on random motions and require the same bits.
+//! were rewritten over contiguous slices (test only): `rock_ahead` and `slope_ahead` with
+//! two independent node indices, one `rock_ahead` per node the reach reads, one node index
+//! and all the pass bookkeeping per node cut. The tests run them beside the fast ones on
+//! random motions and require the same bits.
 
 use super::{floor_index, Surface};
 
@@ -17,6 +18,17 @@ pub(super) fn rock_ahead(s: &Surface, phi: f64) -> f64 {
     };
     let right = s.depth[s.node(m + 1)];
     left + frac * (right - left)
+}
+
+/// Slope of the uncut rock just ahead of a blade at absolute angle `phi`, m/rad.
+pub(super) fn slope_ahead(s: &Surface, phi: f64) -> f64 {
+    let m = floor_index(phi / s.cell);
+    let left = if m == s.front_node {
+        s.front_uncut
+    } else {
+        s.depth[s.node(m)]
+    };
+    (s.depth[s.node(m + 1)] - left) / s.cell
 }
 
 /// The least secant slope and largest rise over `0 < x <= travel` ahead of `phi`.

@@ -10,8 +10,16 @@ impl Surface {
         if phi1 <= phi0 {
             return;
         }
-        let first = floor_index(phi0 / self.cell) + 1;
+        // A step's sweep starts where the last one ended: its cell is known.
+        let (swept_to, swept_index) = self.swept_to;
+        let start_index = if phi0 == swept_to {
+            swept_index
+        } else {
+            floor_index(phi0 / self.cell)
+        };
+        let first = start_index + 1;
         let last = floor_index(phi1 / self.cell);
+        self.swept_to = (phi1, last);
         if last < first {
             return;
         }
@@ -37,24 +45,24 @@ impl Surface {
             self.pass_least = cut_nodes(nodes, first as f64, &blade, self.pass_least);
         } else {
             self.front_uncut = self.depth[self.node(last)];
-            self.sweep_across(first, last, completing, &blade);
+            self.sweep_across(first, last, completing, blade);
         }
     }
 
     /// The rest of [`Surface::sweep`]: nodes `first..=last` across the array's end or the
     /// visit `completing` the current pass (a few sweeps a pass).
     #[inline(never)]
-    fn sweep_across(&mut self, first: i64, last: i64, completing: i64, blade: &Blade) {
+    fn sweep_across(&mut self, first: i64, last: i64, completing: i64, blade: Blade) {
         if completing <= last {
-            let least = self.cut(first, completing, blade, self.pass_least);
+            let least = self.cut(first, completing, &blade, self.pass_least);
             self.floor = self.floor.max(least);
             self.pass_end = completing + self.depth.len() as i64;
             self.pass_least = f64::INFINITY;
             if completing < last {
-                self.pass_least = self.cut(completing + 1, last, blade, f64::INFINITY);
+                self.pass_least = self.cut(completing + 1, last, &blade, f64::INFINITY);
             }
         } else {
-            self.pass_least = self.cut(first, last, blade, self.pass_least);
+            self.pass_least = self.cut(first, last, &blade, self.pass_least);
         }
     }
 
@@ -77,6 +85,7 @@ impl Surface {
 }
 
 /// The blade's depth along one sweep, linear in its angle.
+#[derive(Clone, Copy)]
 struct Blade {
     /// Angular width of one cell, rad.
     cell: f64,

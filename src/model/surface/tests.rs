@@ -164,7 +164,8 @@ fn first_difference(a: &Surface, b: &Surface) -> Option<String> {
 /// The fast sweep and reach against the per-node reference on random motions: forward and
 /// backward, cutting and lifting, steps of a fraction of a cell to several sectors, at
 /// node counts with and without a mask, from a restored surface and with exact `+0`/`-0`
-/// depths to tie. Every node, `front_uncut`, the floor and every reach answer: same bits.
+/// depths to tie. Every node, `front_uncut`, the floor, every reach answer and the rock and
+/// its slope read ahead: same bits.
 #[test]
 fn the_sweep_and_the_reach_equal_the_per_node_reference_bit_for_bit() {
     let mut seed = 2026u64;
@@ -227,6 +228,10 @@ fn the_sweep_and_the_reach_equal_the_per_node_reference_bit_for_bit() {
                     panic!("{cells} cells, run {run}, step {step}: {difference}");
                 }
                 (phi, u) = (phi1, u1);
+                if step % 97 == 0 {
+                    // Now and then the next sweep starts elsewhere (a restored state, say).
+                    phi += cell * (uniform(&mut seed) - 0.5);
+                }
                 for _ in 0..2 {
                     let at = phi + (uniform(&mut seed) - 0.7) * 30.0 * cell;
                     let travel = span * uniform(&mut seed) + f64::MIN_POSITIVE;
@@ -245,6 +250,10 @@ fn the_sweep_and_the_reach_equal_the_per_node_reference_bit_for_bit() {
                 assert_eq!(
                     fast.rock_ahead(at).to_bits(),
                     reference::rock_ahead(&slow, at).to_bits()
+                );
+                assert_eq!(
+                    fast.slope_ahead(at).to_bits(),
+                    reference::slope_ahead(&slow, at).to_bits()
                 );
             }
         }
