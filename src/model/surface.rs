@@ -41,8 +41,9 @@ pub struct Surface {
     /// Absolute node whose visit completes the current pass (`i64::MIN`: none begun).
     #[serde(skip, default = "no_pass")]
     pass_end: i64,
-    /// The angle the last sweep ended at, rad, and `floor_index` of it in cells: the next
-    /// sweep starts there (NaN: none).
+    /// The angle the last sweep ended at, rad, and `floor_index` of it in cells (NaN: none):
+    /// the next sweep starts there. A memo of a function of the angle alone, so right
+    /// whatever state is restored around it.
     #[serde(skip, default = "no_sweep")]
     swept_to: (f64, i64),
 }
