@@ -98,7 +98,8 @@ struct Blade {
 }
 
 impl Blade {
-    /// The blade's depth at node `index` (an integer), m.
+    /// The blade's depth at node `index` (an integer), m: `u0 + (m cell - phi0) slope`, the
+    /// per-node reference's arithmetic.
     #[inline(always)]
     fn depth_at(&self, index: f64) -> f64 {
         self.u0 + (index * self.cell - self.phi0) * self.slope
@@ -106,7 +107,8 @@ impl Blade {
 }
 
 /// Cuts consecutive `nodes` (the first of absolute index `index`) and lowers `least` to
-/// the least depth they held before the cut. The least is taken in four interleaved lanes,
+/// the least depth they held before the cut. The index counts up in `f64`, equal to each
+/// node's `m as f64` (integers below 2^53, as `floor_index` assumes). The least is taken in four interleaved lanes,
 /// which vectorizes; it is the same value in any order (NaN is skipped either way; of a
 /// `+0`/`-0` tie either may come out, as of `f64::min` itself, and the floor it makes only
 /// enters comparisons).
