@@ -34,25 +34,6 @@ pub struct StepRecord {
     pub doc_limited: bool,
 }
 
-impl StepRecord {
-    /// True when every number is finite.
-    #[inline]
-    pub fn is_finite(&self) -> bool {
-        crate::outputs::all_finite([
-            self.dt,
-            self.drilled,
-            self.wob_cutting,
-            self.wob_contact,
-            self.tob_cutting,
-            self.tob_friction,
-            self.bit_work,
-            self.bit_speed,
-            self.topdrive_speed,
-            self.applied_weight,
-        ])
-    }
-}
-
 /// Integrals over a window.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct Measures {
@@ -143,6 +124,27 @@ fn ratio(a: f64, b: f64) -> f64 {
 }
 
 impl Measures {
+    /// True when every integral (and extreme) is finite.
+    #[inline]
+    pub fn is_finite(&self) -> bool {
+        crate::outputs::all_finite([
+            self.time,
+            self.drilled,
+            self.wob_cutting,
+            self.wob_contact,
+            self.tob_cutting,
+            self.tob_friction,
+            self.bit_work,
+            self.topdrive_speed,
+            self.applied_weight,
+            self.stuck_time,
+            self.off_bottom_time,
+            self.doc_limited_time,
+            self.min_speed,
+            self.max_speed,
+        ])
+    }
+
     /// Adds one step.
     #[inline]
     pub fn add(&mut self, r: &StepRecord) {

@@ -104,7 +104,23 @@ impl Outputs {
 /// `x` and NaN for an infinite or NaN one, and NaN survives the sum.
 #[inline]
 pub fn all_finite<const N: usize>(values: [f64; N]) -> bool {
-    values.iter().fold(0.0, |probe, x| probe + x * 0.0) == 0.0
+    all_finite_in(&values)
+}
+
+/// [`all_finite`] of a slice. Two probes, one for the even and one for the odd entries:
+/// independent sums that one SSE2 instruction forms together.
+#[inline]
+pub fn all_finite_in(values: &[f64]) -> bool {
+    let mut probe = [0.0f64; 2];
+    let mut pairs = values.chunks_exact(2);
+    for pair in &mut pairs {
+        probe[0] += pair[0] * 0.0;
+        probe[1] += pair[1] * 0.0;
+    }
+    for x in pairs.remainder() {
+        probe[0] += x * 0.0;
+    }
+    probe[0] + probe[1] == 0.0
 }
 
 /// What kind of event.

@@ -4,7 +4,7 @@
 
 use super::chain::{self, Chain};
 use super::chain_energy;
-use super::report::{build_outputs, BitReport};
+use super::report::{build_outputs, BitReport, Flags};
 use super::{SimState, Simulation, SolverStats};
 use crate::energy::EnergyLedger;
 use crate::error::Error;
@@ -172,7 +172,7 @@ impl Simulation {
             (topdrive_angle, omega0),
             h0,
             &bit,
-            &rock,
+            (rock.layer, rock.boundary_radius),
             stabilizers,
             &running,
             &energy,
@@ -197,6 +197,8 @@ impl Simulation {
             params,
             derived,
             chain_next: state.chain.clone(),
+            report: None,
+            flags: Flags::of_outputs(&state.outputs),
             state,
             events: EventLog::default(),
             stats: SolverStats::default(),
@@ -247,6 +249,8 @@ impl Simulation {
             params,
             derived,
             chain_next: state.chain.clone(),
+            report: None,
+            flags: Flags::of_outputs(&state.outputs),
             state,
             events: EventLog::default(),
             stats: SolverStats::default(),

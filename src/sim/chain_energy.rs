@@ -35,21 +35,18 @@ pub(crate) fn stored_energy(
     0.5 * (kinetic + c.axial_stiffness * stretch2 + c.torsional_stiffness * twist2)
 }
 
-/// The chain's share of the step's energy ledger: the top drive's work through the first
-/// element, the weights' and the hookload's work on the nodes, the nodes' dampers, and
-/// the chain's stored energy at the end added to `e.stored`.
-#[allow(clippy::too_many_arguments)]
-pub(crate) fn account(
+/// The chain's share of the step's work in the energy ledger: the top drive's work through
+/// the first element, the weights' and the hookload's work on the nodes and the nodes'
+/// dampers. Its stored energy ([`stored_energy`]) is a function of the state, added to
+/// `e.stored` where the outputs are formed.
+pub(crate) fn account_work(
     chain: Option<&Chain>,
     link: &Link,
     now: &ChainState,
     next: &ChainState,
-    m: &StringModel,
     e: &mut EnergyLedger,
     topdrive_turn: f64,
     hookload: f64,
-    z_end: &Vector3<f64>,
-    phi_td_end: f64,
 ) {
     let Some(chain) = chain else {
         return;
@@ -69,5 +66,4 @@ pub(crate) fn account(
     }
     e.gravity += gravity;
     e.damping += damping;
-    e.stored += stored_energy(c, next, m, z_end, phi_td_end);
 }

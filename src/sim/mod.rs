@@ -28,6 +28,7 @@ mod step;
 pub use crate::outputs::PipeOutputs;
 use build::{check_signal, Derived};
 pub use chain::ChainState;
+use report::{Flags, StepReport};
 pub use state::SimState;
 
 /// Counters of the prox solver's work, for diagnostics and benchmarks.
@@ -52,6 +53,12 @@ pub struct Simulation {
     /// Scratch for the pipe chain's next state (`string.elements >= 2`), swapped in when a
     /// step commits: a step allocates nothing.
     chain_next: ChainState,
+    /// The report of the last internal step while its outputs are not yet formed (they
+    /// are when a public step or advance ends).
+    report: Option<StepReport>,
+    /// The flags after the last step (or of the initial or restored outputs), for the
+    /// next step's events.
+    flags: Flags,
 }
 
 impl Simulation {
@@ -68,6 +75,8 @@ impl Simulation {
     pub fn set_state(&mut self, state: &SimState) -> Result<(), Error> {
         chain::check_fits(self.derived.chain.as_ref(), &self.params, &state.chain)?;
         self.state.clone_from(state);
+        self.report = None;
+        self.flags = Flags::of_outputs(&state.outputs);
         if self.state.surface.floor() == f64::NEG_INFINITY {
             // A deserialized state: its surface's depth bound was not saved.
             self.state.surface.refresh_floor();
@@ -192,8 +201,15 @@ impl Simulation {
     }
 
     /// Advances to time `target` with the internal step, the last one shortened (or
-    /// stretched by at most a part in 1e9) to land exactly on `target`.
+    /// stretched by at most a part in 1e9) to land exactly on `target`; the outputs are
+    /// formed once, at the end (or after the last good step, on an error).
     pub fn advance_to(&mut self, target: f64) -> Result<(), Error> {
+        let stepped = self.internal_steps_to(target);
+        let formed = self.refresh_outputs();
+        stepped.and(formed)
+    }
+
+    fn internal_steps_to(&mut self, target: f64) -> Result<(), Error> {
         if !target.is_finite() || target < self.state.time {
             return Err(Error::BackwardTime {
                 now: self.state.time,
@@ -212,10 +228,10 @@ impl Simulation {
             }
             let remaining = target - self.state.time;
             if remaining <= h * (1.0 + 1e-9) {
-                self.step_by(remaining)?;
+                self.internal_step(remaining)?;
                 self.state.time = target;
             } else {
-                self.step_by(h)?;
+                self.internal_step(h)?;
             }
         }
         Ok(())

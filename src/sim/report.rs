@@ -1,11 +1,13 @@
 //! The one place that turns a simulation's state into its [`Outputs`]: after the stationary
-//! start and after every step.
+//! start, and when a step or an advance ends (not after every internal step: a step keeps
+//! only its [`StepReport`], the few numbers the outputs need beyond the state).
 
 use super::chain::{self, Chain, ChainState};
+use super::Simulation;
 use crate::energy::EnergyLedger;
+use crate::error::Error;
 use crate::measures::Measures;
-use crate::model::formation::RockUnderBit;
-use crate::model::string::{StringModel, BIT_ANGLE, BIT_AXIAL, CONTRACTION};
+use crate::model::string::*;
 use crate::model::Params;
 use crate::outputs::Outputs;
 use nalgebra::Vector3;
@@ -33,9 +35,122 @@ pub(super) struct BitReport {
     pub(super) doc_limited: bool,
 }
 
+/// What the last step leaves for its outputs beyond the state: the bit's forces and flags,
+/// the rock under the bit and the inputs, as the step computed them.
+#[derive(Debug, Clone, Copy)]
+pub(super) struct StepReport {
+    /// The bit's forces and flags over the step.
+    pub(super) bit: BitReport,
+    /// Layer index at the bit tip at the step's midpoint.
+    pub(super) layer: i32,
+    /// Radius (over `a`) inside which the blade is in the tip's layer, at the midpoint.
+    pub(super) boundary_radius: f64,
+    /// Hookload at the step's midpoint, N.
+    pub(super) hookload: f64,
+    /// The step's end `t + h`, s, where the top-drive speed output is read (before an
+    /// advance snaps the time onto its target).
+    pub(super) t_end: f64,
+}
+
+/// The flags the events compare from one step to the next.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(super) struct Flags {
+    /// Torsionally stuck.
+    pub(super) stuck: bool,
+    /// Above the rock.
+    pub(super) off_bottom: bool,
+    /// At the depth-of-cut limit.
+    pub(super) doc_limited: bool,
+    /// Layer index at the bit tip.
+    pub(super) layer: i32,
+}
+
+impl Flags {
+    /// The flags of a step's report.
+    #[inline]
+    pub(super) fn of_step(r: &StepReport) -> Self {
+        Flags {
+            stuck: r.bit.stuck,
+            off_bottom: r.bit.off_bottom,
+            doc_limited: r.bit.doc_limited,
+            layer: r.layer,
+        }
+    }
+
+    /// The flags of a set of outputs (the stationary start's, a restored state's).
+    pub(super) fn of_outputs(o: &Outputs) -> Self {
+        Flags {
+            stuck: o.stuck,
+            off_bottom: o.off_bottom,
+            doc_limited: o.doc_limited,
+            layer: o.layer,
+        }
+    }
+}
+
+impl Simulation {
+    /// Brings the state's outputs and stored energy up to the last step, if one was taken
+    /// since they were formed (its report is then pending): the same formulas on the same
+    /// numbers as if they had been formed in the step. An error,
+    /// and the outputs left as they were, if an output comes out non-finite (an overflow
+    /// of a finite state, e.g. a division by a tiny drilled depth).
+    pub(super) fn refresh_outputs(&mut self) -> Result<(), Error> {
+        let Some(r) = self.report.take() else {
+            return Ok(());
+        };
+        let (d, p, s) = (&self.derived, &self.params, &mut self.state);
+        let m = &d.model;
+        let chain = d.chain.as_ref();
+        let z = Vector3::from(s.position);
+        let v = Vector3::from(s.velocity);
+        let phi_td = s.topdrive_angle;
+        let mut stored = m.kinetic_energy(&v) + m.elastic_energy(&z, phi_td);
+        if let Some(c) = chain {
+            stored += super::chain_energy::stored_energy(&c.model, &s.chain, m, &z, phi_td);
+        }
+        let energy = crate::energy::EnergyLedger { stored, ..s.energy };
+        // In a vertical well the stabilizers carry nothing: no divisions for them.
+        let (lambda, h) = (&s.impulses, s.last_step);
+        let stabilizers = if d.friction_upper > 0.0 || d.friction_lower > 0.0 {
+            [
+                lambda[ROW_STAB_UPPER] / h,
+                lambda[ROW_STAB_UPPER + 1] / h,
+                lambda[ROW_STAB_LOWER] / h,
+                lambda[ROW_STAB_LOWER + 1] / h,
+            ]
+        } else {
+            [0.0; 4]
+        };
+        let omega_td = s.topdrive_speed.at(r.t_end);
+        let outputs = build_outputs(
+            m,
+            p,
+            (chain, &s.chain),
+            &z,
+            &v,
+            (phi_td, omega_td),
+            r.hookload,
+            &r.bit,
+            (r.layer, r.boundary_radius),
+            stabilizers,
+            &s.running,
+            &energy,
+        );
+        if !outputs.is_finite() {
+            return Err(Error::NonFinite {
+                time: s.time,
+                what: "output after a step (overflowed)",
+            });
+        }
+        s.energy = energy;
+        s.outputs = outputs;
+        Ok(())
+    }
+}
+
 /// The outputs at position `z`, velocity `v`, the pipe chain's state (if any), the top
 /// drive's angle and speed `(phi_td, omega_td)` and the hookload, with the bit's
-/// forces `bit`, the rock `rock` under it, the stabilizers' friction forces (upper axial,
+/// forces `bit`, the layer at the tip and its boundary radius, the stabilizers' friction forces (upper axial,
 /// upper tangential, lower axial, lower tangential, N) and the running measures and energy.
 #[allow(clippy::too_many_arguments)]
 #[inline]
@@ -48,7 +163,7 @@ pub(super) fn build_outputs(
     (phi_td, omega_td): (f64, f64),
     hookload: f64,
     bit: &BitReport,
-    rock: &RockUnderBit,
+    (layer, boundary_radius): (i32, f64),
     stabilizers: [f64; 4],
     running: &Measures,
     energy: &EnergyLedger,
@@ -80,8 +195,8 @@ pub(super) fn build_outputs(
         doc_limited: bit.doc_limited,
         surface_torque,
         contraction: z[CONTRACTION],
-        layer: rock.layer,
-        boundary_radius: rock.boundary_radius,
+        layer,
+        boundary_radius,
         stabilizer_upper_axial: stabilizers[0],
         stabilizer_upper_tangential: stabilizers[1],
         stabilizer_lower_axial: stabilizers[2],

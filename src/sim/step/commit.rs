@@ -1,6 +1,8 @@
 //! Phase 4 of the step: the end of the step (`z' = z_M + h/2 v'`), each force's work in the
-//! energy ledger, the step's record for the measures and the outputs, all checked finite
-//! before anything is kept; then the commit, where the blade's sweep cuts the rock.
+//! energy ledger, the step's record for the measures and its report for the outputs, all
+//! checked finite before anything is kept; then the commit, where the blade's sweep cuts
+//! the rock. The outputs themselves (and the stored energy, a function of the end state)
+//! are formed from the kept state only when a step or an advance ends (`sim/report.rs`).
 
 use super::contact::Solved;
 use super::free_motion::FreeMotion;
@@ -9,12 +11,11 @@ use crate::energy::EnergyLedger;
 use crate::error::Error;
 use crate::measures::{Measures, StepRecord};
 use crate::model::string::*;
-use crate::model::Params;
-use crate::outputs::Outputs;
+use crate::outputs::{all_finite, all_finite_in};
 use crate::sim::build::Derived;
 use crate::sim::chain::ChainState;
 use crate::sim::chain_energy;
-use crate::sim::report::{build_outputs, BitReport};
+use crate::sim::report::{BitReport, StepReport};
 use crate::sim::SimState;
 use nalgebra::Vector3;
 
@@ -25,7 +26,7 @@ pub(super) struct StepEnd {
     energy: EnergyLedger,
     running: Measures,
     record: StepRecord,
-    outputs: Outputs,
+    pub(super) report: StepReport,
 }
 
 impl StepEnd {
@@ -35,7 +36,6 @@ impl StepEnd {
     #[inline]
     pub(super) fn new(
         d: &Derived,
-        p: &Params,
         s: &SimState,
         chain_next: &ChainState,
         mid: &Midpoint,
@@ -83,21 +83,21 @@ impl StepEnd {
                 .sum::<f64>()
                 / h;
         }
-        e.stored = m.kinetic_energy(&v_end) + m.elastic_energy(&z_end, mid.phi_td_end);
+        // `e.stored` (a function of the end state, not an integral) is formed with the
+        // outputs; the chain's share of the ledger's integrals is added here.
         let chain = d.chain.as_ref();
-        let turn = mid.phi_td_end - s.topdrive_angle;
-        chain_energy::account(
-            chain,
-            &free.link,
-            &s.chain,
-            chain_next,
-            m,
-            &mut e,
-            turn,
-            mid.hookload,
-            &z_end,
-            mid.phi_td_end,
-        );
+        if chain.is_some() {
+            let turn = mid.phi_td_end - s.topdrive_angle;
+            chain_energy::account_work(
+                chain,
+                &free.link,
+                &s.chain,
+                chain_next,
+                &mut e,
+                turn,
+                mid.hookload,
+            );
+        }
 
         let record = StepRecord {
             dt: h,
@@ -129,34 +129,47 @@ impl StepEnd {
             off_bottom: law.off_bottom,
             doc_limited,
         };
-        // In a vertical well the stabilizers carry nothing: no divisions for them.
-        let stabilizers = if d.friction_upper > 0.0 || d.friction_lower > 0.0 {
-            [
-                lambda[ROW_STAB_UPPER] / h,
-                lambda[ROW_STAB_UPPER + 1] / h,
-                lambda[ROW_STAB_LOWER] / h,
-                lambda[ROW_STAB_LOWER + 1] / h,
-            ]
-        } else {
-            [0.0; 4]
+        let report = StepReport {
+            bit,
+            layer: mid.rock.layer,
+            boundary_radius: mid.rock.boundary_radius,
+            hookload: mid.hookload,
+            t_end: mid.t + h,
         };
-        let omega_end = s.topdrive_speed.at(mid.t + h);
-        let outputs = build_outputs(
-            m,
-            p,
-            (chain, chain_next),
-            &z_end,
-            &v_end,
-            (mid.phi_td_end, omega_end),
+        // Nothing is committed unless the step's state is finite: a failing step loses
+        // nothing. The end velocity stands for the impulses (`v' = v_free + M^-1 W Lambda`
+        // mixes every impulse into every velocity, so a non-finite one shows there), the
+        // ledger's and the measures' integrals for the step's increments, the bit's forces
+        // for the outputs' inputs, and the chain's nodes for the chain.
+        let e_work = [
+            e.topdrive,
+            e.gravity,
+            e.damping,
+            e.cutting,
+            e.wearflat,
+            e.stops,
+            e.stabilizers,
+        ];
+        let step = [
+            z_end[0],
+            z_end[1],
+            z_end[2],
+            v_end[0],
+            v_end[1],
+            v_end[2],
+            mid.phi_td_end,
+            mid.depth_of_cut,
+            law.wob_cutting,
+            wob_contact,
+            tob,
+            tob_cutting,
+            tob_friction,
+            mid.rock.boundary_radius,
             mid.hookload,
-            &bit,
-            &mid.rock,
-            stabilizers,
-            &running,
-            &e,
-        );
-        // Nothing is committed unless every output is finite: a failing step loses nothing.
-        if !outputs.is_finite() || !record.is_finite() {
+        ];
+        if !(all_finite(step) && all_finite(e_work) && running.is_finite())
+            || (chain.is_some() && !chain_finite(chain_next))
+        {
             return Err(Error::NonFinite {
                 time: mid.t,
                 what: "state or output of a step (overflowed)",
@@ -167,7 +180,7 @@ impl StepEnd {
             energy: e,
             running,
             record,
-            outputs,
+            report,
         })
     }
 
@@ -194,7 +207,6 @@ impl StepEnd {
         if let Some(w) = &mut s.window {
             w.add(mid.t_mid, &self.record, mid.rock.layer, mid.rock.period);
         }
-        s.outputs = self.outputs;
         s.time = mid.t + h;
         s.position = z_end.into();
         s.velocity = solved.v_end.into();
@@ -203,4 +215,13 @@ impl StepEnd {
         s.last_step = h;
         std::mem::swap(&mut s.chain, chain_next);
     }
+}
+
+/// True when every node of the chain is finite.
+#[inline]
+fn chain_finite(c: &ChainState) -> bool {
+    all_finite_in(&c.axial_position)
+        && all_finite_in(&c.axial_velocity)
+        && all_finite_in(&c.angle)
+        && all_finite_in(&c.angular_velocity)
 }

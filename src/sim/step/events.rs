@@ -1,19 +1,19 @@
 //! Phase 5 of the step: the events the step brought (stick, slip, lift-off, touch-down,
-//! depth-of-cut limit reached and left, layer entry, a solve at its sweep cap), read from the outputs before and after it, and
-//! the solver's counters.
+//! depth-of-cut limit reached and left, layer entry, a solve at its sweep cap), read from
+//! the flags before and after it, and the solver's counters.
 
-use crate::outputs::{Event, EventKind, EventLog, Outputs};
+use crate::outputs::{Event, EventKind, EventLog};
+use crate::sim::report::Flags;
 use crate::sim::SolverStats;
 use crate::solver::SolveReport;
 
-/// Records the events between the outputs `before` and `after` of a step that ended at
-/// `t_end`, and counts its solve.
+/// Records the events between the flags `before` and `after` a step that ended at `t_end`,
+/// and counts its solve.
 #[inline]
 pub(super) fn record(
     events: &mut EventLog,
     stats: &mut SolverStats,
-    before: &Outputs,
-    after: &Outputs,
+    (before, after): (&Flags, &Flags),
     report: &SolveReport,
     t_end: f64,
 ) {

@@ -11,10 +11,13 @@
 //!    limit the wear-flat row is the bit body's unilateral contact (exact gap rate,
 //!    `body_contact`), re-solved at most a few times until its reach covers the solved travel;
 //! 4. [`commit`]: `v' = v_free + M^-1 W Lambda`, `z' = z_M + h/2 v'`, the energy ledger, the
-//!    measures and the outputs, checked finite before anything is kept; then the blade's sweep
-//!    from the old to the new position cuts the rock surface;
+//!    measures and the step's report for the outputs, checked finite before anything is
+//!    kept; then the blade's sweep from the old to the new position cuts the rock surface;
 //! 5. [`events`]: stick, slip, lift-off, touch-down, layer entry and solver-cap events, and
 //!    the solver's counters.
+//!
+//! The outputs are formed from the kept state and the last step's report when a public
+//! step or advance ends (`sim/report.rs`), not after every internal step.
 
 mod commit;
 mod contact;
@@ -22,13 +25,22 @@ mod events;
 mod free_motion;
 mod midpoint;
 
+use super::report::Flags;
 use super::{chain, Simulation};
 use crate::error::Error;
 
 impl Simulation {
-    /// One Moreau-Jean midpoint step of length `h`. On a non-finite result the state is
-    /// left as it was before the step.
+    /// One Moreau-Jean midpoint step of length `h`, then the outputs. On a non-finite
+    /// result the state is left as it was before the step.
     pub fn step_by(&mut self, h: f64) -> Result<(), Error> {
+        self.internal_step(h)?;
+        self.refresh_outputs()
+    }
+
+    /// One step of length `h` without forming the outputs (the state's outputs stay those
+    /// of an earlier step until [`Simulation::refresh_outputs`]).
+    #[inline]
+    pub(super) fn internal_step(&mut self, h: f64) -> Result<(), Error> {
         let (d, p) = (&self.derived, &self.params);
         let mid = midpoint::Midpoint::new(d, p, &self.state, h);
         let next = &mut self.chain_next;
@@ -45,17 +57,18 @@ impl Simulation {
         );
         let free = free_motion::FreeMotion::new(m, &mid, &link, h);
         let solved = contact::solve(d, p, &self.state, &mid, &free, h);
-        let end = commit::StepEnd::new(d, p, &self.state, next, &mid, &free, &solved, h)?;
-        let before = self.state.outputs;
+        let end = commit::StepEnd::new(d, &self.state, next, &mid, &free, &solved, h)?;
+        let flags = Flags::of_step(&end.report);
+        self.report = Some(end.report);
         end.commit(&mut self.state, next, &mid, &solved, h);
         events::record(
             &mut self.events,
             &mut self.stats,
-            &before,
-            &self.state.outputs,
+            (&self.flags, &flags),
             &solved.report,
             self.state.time,
         );
+        self.flags = flags;
         Ok(())
     }
 }
