@@ -179,9 +179,10 @@ impl Layered {
         // the cap only bites where depths have lost their precision (a tip or top so far
         // out that a layer is below one ulp), and then the current layer counts as the tip's.
         let mut budget = MAX_LAYERS_UNDER_BIT as usize + 2 * self.layers.len() + 2;
+        let mut hi = g(self.segment(p, k).0);
         loop {
-            let (top, bottom) = self.segment(p, k);
-            let (lo, hi) = (g(bottom), g(top));
+            let bottom = self.segment(p, k).1;
+            let lo = g(bottom);
             budget -= 1;
             let at_tip = bottom > tip || budget == 0;
             if hi > lo || at_tip {
@@ -199,6 +200,11 @@ impl Layered {
                 k = 0;
                 p += 1;
             }
+            // The next segment's top is this one's bottom, the very same number (its
+            // `base + offsets[k]` in the same repetition; across repetitions the next
+            // base plus `offsets[0] = 0`, a positive base being unchanged by `+ 0`), so
+            // its radius is the one just found.
+            hi = lo;
         }
     }
 
