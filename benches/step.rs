@@ -1,5 +1,6 @@
-//! Criterion benchmarks: one internal step of BM and DR over a fixed 0.1 s after 30 s
-//! (whatever phase of the motion that is: the "stick-slip" window may be all stuck),
+//! Criterion benchmarks: one internal step of BM and DR over a fixed 1000 steps after 30 s
+//! (whatever phase of the motion that is: the "stick-slip" window may be all stuck; the
+//! outputs formed once, at the end),
 //! and a whole simulated minute of the default scenario. The headline step cost is the
 //! limit-cycle bench (`benches/limit_cycle.rs`), which averages over 10 s of the grown cycle.
 
@@ -32,9 +33,10 @@ fn step(c: &mut Criterion) {
             b.iter_batched_ref(
                 || base.clone(),
                 |s| {
-                    for _ in 0..1000 {
-                        s.step().unwrap();
-                    }
+                    // 1000 internal steps, the outputs formed once at the end (as an
+                    // importer's communication step forms them).
+                    let t = s.time() + 1000.0 * s.params().solver.step;
+                    s.advance_to(t).unwrap();
                     black_box(s.outputs().bit_rop)
                 },
                 BatchSize::LargeInput,

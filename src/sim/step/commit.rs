@@ -7,9 +7,8 @@
 use super::contact::Solved;
 use super::free_motion::FreeMotion;
 use super::midpoint::Midpoint;
-use crate::energy::EnergyLedger;
 use crate::error::Error;
-use crate::measures::{Measures, StepRecord};
+use crate::measures::StepRecord;
 use crate::model::string::*;
 use crate::outputs::{all_finite, all_finite_in};
 use crate::sim::build::Derived;
@@ -17,204 +16,174 @@ use crate::sim::chain::ChainState;
 use crate::sim::chain_energy;
 use crate::sim::report::{BitReport, StepReport};
 use crate::sim::SimState;
-use nalgebra::Vector3;
 
-/// Everything a step changes, computed but not yet kept.
-#[derive(Debug, Clone, Copy)]
-pub(super) struct StepEnd {
-    z_end: Vector3<f64>,
-    energy: EnergyLedger,
-    running: Measures,
-    record: StepRecord,
-    pub(super) report: StepReport,
-}
+/// Ends a step of length `h` (`chain_next`: the pipe chain's end state, already stepped):
+/// forms everything the step changes, checks it finite, and only then keeps it (the
+/// blade's sweep cuts the rock, the state moves to the end, the chain's end state is
+/// swapped in); returns the step's report for the outputs. On an error nothing is kept.
+#[allow(clippy::too_many_arguments)]
+#[inline]
+pub(super) fn end_step(
+    d: &Derived,
+    s: &mut SimState,
+    chain_next: &mut ChainState,
+    mid: &Midpoint,
+    free: &FreeMotion,
+    solved: &Solved,
+    h: f64,
+) -> Result<StepReport, Error> {
+    let m = &d.model;
+    let law = &mid.law;
+    let (v, v_end, lambda) = (mid.v, solved.v_end, &solved.lambda);
+    let body_slope = solved.body_slope();
+    let z_end = mid.z_mid + v_end * (0.5 * h);
+    let (wearflat, torque) = (lambda[ROW_WEARFLAT], lambda[ROW_BIT_TORQUE]);
+    // At the limit: past it at the midpoint, or brought onto it by the body this step.
+    let doc_limited = law.doc_limited || (solved.body.is_some() && wearflat > 0.0);
 
-impl StepEnd {
-    /// The end of a step of length `h` (`chain_next`: the pipe chain's end state, already
-    /// stepped); an error if any number came out non-finite.
-    #[allow(clippy::too_many_arguments)]
-    #[inline]
-    pub(super) fn new(
-        d: &Derived,
-        s: &SimState,
-        chain_next: &ChainState,
-        mid: &Midpoint,
-        free: &FreeMotion,
-        solved: &Solved,
-        h: f64,
-    ) -> Result<Self, Error> {
-        let m = &d.model;
-        let law = &mid.law;
-        let (v, v_end, lambda) = (mid.v, solved.v_end, &solved.lambda);
-        let body_slope = solved.body_slope();
-        let z_end = mid.z_mid + v_end * (0.5 * h);
-        let (wearflat, torque) = (lambda[ROW_WEARFLAT], lambda[ROW_BIT_TORQUE]);
-        // At the limit: past it at the midpoint, or brought onto it by the body this step.
-        let doc_limited = law.doc_limited || (solved.body.is_some() && wearflat > 0.0);
-
-        // Energy: each force's work over the step's displacement dz = h (v + v') / 2.
-        let dz = (v + v_end) * (0.5 * h);
-        let wob_contact = wearflat / h;
-        let tob = torque / h;
-        let friction_bound = law.beta * wob_contact;
-        let tob_friction = tob.clamp(-friction_bound, friction_bound);
-        let tob_cutting = tob - tob_friction;
-        let mut e = s.energy;
-        e.topdrive += free.forces.pipe_torque * (mid.phi_td_end - s.topdrive_angle);
-        e.gravity += m.gravity_work(&dz, free.core_hookload);
-        e.damping += m.damping_work(&v, &dz);
-        e.cutting += law.wob_cutting * dz[BIT_AXIAL] + tob_cutting * dz[BIT_ANGLE];
-        // The contact's generalized force is `wob_contact (-1, S')`; at the limit its torque
-        // part `S' wob_contact` is the rock surface's normal reaction, not friction.
-        let contact_slide = dz[BIT_AXIAL] - body_slope * dz[BIT_ANGLE];
-        e.wearflat += wob_contact * contact_slide + tob_friction * dz[BIT_ANGLE];
-        // The stops' and stabilizers' columns are the constant ones (only the wear-flat
-        // column turns at the limit); each row's relative displacement `W_i^T dz` only where
-        // its impulse acts (the same sums: an idle row adds an exact zero).
-        let rel = |i: usize| (0..3).map(|k| m.directions[(k, i)] * dz[k]).sum::<f64>();
-        if lambda[ROW_STOP_OPEN] != 0.0 || lambda[ROW_STOP_CLOSED] != 0.0 {
-            e.stops -= (lambda[ROW_STOP_OPEN] * rel(ROW_STOP_OPEN)
-                + lambda[ROW_STOP_CLOSED] * rel(ROW_STOP_CLOSED))
-                / h;
-        }
-        if d.friction_upper > 0.0 || d.friction_lower > 0.0 {
-            e.stabilizers -= (ROW_STAB_UPPER..N_CONTACTS)
-                .map(|i| lambda[i] * rel(i))
-                .sum::<f64>()
-                / h;
-        }
-        // `e.stored` (a function of the end state, not an integral) is formed with the
-        // outputs; the chain's share of the ledger's integrals is added here.
-        let chain = d.chain.as_ref();
-        if chain.is_some() {
-            let turn = mid.phi_td_end - s.topdrive_angle;
-            chain_energy::account_work(
-                chain,
-                &free.link,
-                &s.chain,
-                chain_next,
-                &mut e,
-                turn,
-                mid.hookload,
-            );
-        }
-
-        let record = StepRecord {
-            dt: h,
-            drilled: dz[BIT_AXIAL],
-            wob_cutting: law.wob_cutting,
-            wob_contact,
-            tob_cutting,
-            tob_friction,
-            bit_work: (law.wob_cutting + wob_contact) * dz[BIT_AXIAL]
-                - wob_contact * body_slope * dz[BIT_ANGLE]
-                + tob * dz[BIT_ANGLE],
-            bit_speed: v_end[BIT_ANGLE],
-            topdrive_speed: mid.topdrive_speed,
-            applied_weight: d.weight - mid.hookload,
-            stuck: solved.stuck,
-            off_bottom: law.off_bottom,
-            doc_limited,
-        };
-        let mut running = s.running;
-        running.add(&record);
-        let bit = BitReport {
-            depth_of_cut: mid.depth_of_cut,
-            wob_cutting: law.wob_cutting,
-            wob_contact,
-            tob,
-            tob_cutting,
-            tob_friction,
-            stuck: solved.stuck,
-            off_bottom: law.off_bottom,
-            doc_limited,
-        };
-        let report = StepReport {
-            bit,
-            layer: mid.rock.layer,
-            boundary_radius: mid.rock.boundary_radius,
-            hookload: mid.hookload,
-            t_end: mid.t + h,
-        };
-        // Nothing is committed unless the step's state is finite: a failing step loses
-        // nothing. The end velocity stands for the impulses (`v' = v_free + M^-1 W Lambda`
-        // mixes every impulse into every velocity, so a non-finite one shows there), the
-        // ledger's and the measures' integrals for the step's increments, the bit's forces
-        // for the outputs' inputs, and the chain's nodes for the chain.
-        let e_work = [
-            e.topdrive,
-            e.gravity,
-            e.damping,
-            e.cutting,
-            e.wearflat,
-            e.stops,
-            e.stabilizers,
-        ];
-        let step = [
-            z_end[0],
-            z_end[1],
-            z_end[2],
-            v_end[0],
-            v_end[1],
-            v_end[2],
-            mid.phi_td_end,
-            mid.depth_of_cut,
-            law.wob_cutting,
-            wob_contact,
-            tob,
-            tob_cutting,
-            tob_friction,
-            mid.rock.boundary_radius,
+    // Energy: each force's work over the step's displacement dz = h (v + v') / 2.
+    let dz = (v + v_end) * (0.5 * h);
+    let wob_contact = wearflat / h;
+    let tob = torque / h;
+    let friction_bound = law.beta * wob_contact;
+    let tob_friction = tob.clamp(-friction_bound, friction_bound);
+    let tob_cutting = tob - tob_friction;
+    let mut e = s.energy;
+    e.topdrive += free.forces.pipe_torque * (mid.phi_td_end - s.topdrive_angle);
+    e.gravity += m.gravity_work(&dz, free.core_hookload);
+    e.damping += m.damping_work(&v, &dz);
+    e.cutting += law.wob_cutting * dz[BIT_AXIAL] + tob_cutting * dz[BIT_ANGLE];
+    // The contact's generalized force is `wob_contact (-1, S')`; at the limit its torque
+    // part `S' wob_contact` is the rock surface's normal reaction, not friction.
+    let contact_slide = dz[BIT_AXIAL] - body_slope * dz[BIT_ANGLE];
+    e.wearflat += wob_contact * contact_slide + tob_friction * dz[BIT_ANGLE];
+    // The stops' and stabilizers' columns are the constant ones (only the wear-flat
+    // column turns at the limit); each row's relative displacement `W_i^T dz` only where
+    // its impulse acts (the same sums: an idle row adds an exact zero).
+    let rel = |i: usize| (0..3).map(|k| m.directions[(k, i)] * dz[k]).sum::<f64>();
+    if lambda[ROW_STOP_OPEN] != 0.0 || lambda[ROW_STOP_CLOSED] != 0.0 {
+        e.stops -= (lambda[ROW_STOP_OPEN] * rel(ROW_STOP_OPEN)
+            + lambda[ROW_STOP_CLOSED] * rel(ROW_STOP_CLOSED))
+            / h;
+    }
+    if d.friction_upper > 0.0 || d.friction_lower > 0.0 {
+        e.stabilizers -= (ROW_STAB_UPPER..N_CONTACTS)
+            .map(|i| lambda[i] * rel(i))
+            .sum::<f64>()
+            / h;
+    }
+    // `e.stored` (a function of the end state, not an integral) is formed with the
+    // outputs; the chain's share of the ledger's integrals is added here.
+    let chain = d.chain.as_ref();
+    if chain.is_some() {
+        let turn = mid.phi_td_end - s.topdrive_angle;
+        chain_energy::account_work(
+            chain,
+            &free.link,
+            &s.chain,
+            chain_next,
+            &mut e,
+            turn,
             mid.hookload,
-        ];
-        if !(all_finite(step) && all_finite(e_work) && running.is_finite())
-            || (chain.is_some() && !chain_finite(chain_next))
-        {
-            return Err(Error::NonFinite {
-                time: mid.t,
-                what: "state or output of a step (overflowed)",
-            });
-        }
-        Ok(StepEnd {
-            z_end,
-            energy: e,
-            running,
-            record,
-            report,
-        })
+        );
     }
 
-    /// Keeps the step: the blade's sweep cuts the rock, and the state moves to the end (the
-    /// pipe chain's end state swapped in from `chain_next`).
-    #[inline]
-    pub(super) fn commit(
-        self,
-        s: &mut SimState,
-        chain_next: &mut ChainState,
-        mid: &Midpoint,
-        solved: &Solved,
-        h: f64,
-    ) {
-        let (z, z_end) = (mid.z, self.z_end);
-        s.surface.sweep(
-            z[BIT_ANGLE],
-            z[BIT_AXIAL],
-            z_end[BIT_ANGLE],
-            z_end[BIT_AXIAL],
-        );
-        s.energy = self.energy;
-        s.running = self.running;
-        if let Some(w) = &mut s.window {
-            w.add(mid.t_mid, &self.record, mid.rock.layer, mid.rock.period);
-        }
-        s.time = mid.t + h;
-        s.position = z_end.into();
-        s.velocity = solved.v_end.into();
-        s.topdrive_angle = mid.phi_td_end;
-        s.impulses = solved.lambda;
-        s.last_step = h;
-        std::mem::swap(&mut s.chain, chain_next);
+    let record = StepRecord {
+        dt: h,
+        drilled: dz[BIT_AXIAL],
+        wob_cutting: law.wob_cutting,
+        wob_contact,
+        tob_cutting,
+        tob_friction,
+        bit_work: (law.wob_cutting + wob_contact) * dz[BIT_AXIAL]
+            - wob_contact * body_slope * dz[BIT_ANGLE]
+            + tob * dz[BIT_ANGLE],
+        bit_speed: v_end[BIT_ANGLE],
+        topdrive_speed: mid.topdrive_speed,
+        applied_weight: d.weight - mid.hookload,
+        stuck: solved.stuck,
+        off_bottom: law.off_bottom,
+        doc_limited,
+    };
+    let mut running = s.running;
+    running.add(&record);
+    let bit = BitReport {
+        depth_of_cut: mid.depth_of_cut,
+        wob_cutting: law.wob_cutting,
+        wob_contact,
+        tob,
+        tob_cutting,
+        tob_friction,
+        stuck: solved.stuck,
+        off_bottom: law.off_bottom,
+        doc_limited,
+    };
+    let report = StepReport {
+        bit,
+        layer: mid.rock.layer,
+        boundary_radius: mid.rock.boundary_radius,
+        hookload: mid.hookload,
+        t_end: mid.t + h,
+    };
+    // Nothing is committed unless the step's state is finite: a failing step loses
+    // nothing. The end velocity stands for the impulses (`v' = v_free + M^-1 W Lambda`
+    // mixes every impulse into every velocity, so a non-finite one shows there), the
+    // ledger's and the measures' integrals for the step's increments, the bit's forces
+    // for the outputs' inputs, and the chain's nodes for the chain.
+    let e_work = [
+        e.topdrive,
+        e.gravity,
+        e.damping,
+        e.cutting,
+        e.wearflat,
+        e.stops,
+        e.stabilizers,
+    ];
+    let step = [
+        z_end[0],
+        z_end[1],
+        z_end[2],
+        v_end[0],
+        v_end[1],
+        v_end[2],
+        mid.phi_td_end,
+        mid.depth_of_cut,
+        law.wob_cutting,
+        wob_contact,
+        tob,
+        tob_cutting,
+        tob_friction,
+        mid.rock.boundary_radius,
+        mid.hookload,
+    ];
+    if !(all_finite(step) && all_finite(e_work) && running.is_finite())
+        || (chain.is_some() && !chain_finite(chain_next))
+    {
+        return Err(Error::NonFinite {
+            time: mid.t,
+            what: "state or output of a step (overflowed)",
+        });
     }
+    let z = mid.z;
+    s.surface.sweep(
+        z[BIT_ANGLE],
+        z[BIT_AXIAL],
+        z_end[BIT_ANGLE],
+        z_end[BIT_AXIAL],
+    );
+    s.energy = e;
+    s.running = running;
+    if let Some(w) = &mut s.window {
+        w.add(mid.t_mid, &record, mid.rock.layer, mid.rock.period);
+    }
+    s.time = mid.t + h;
+    s.position = z_end.into();
+    s.velocity = v_end.into();
+    s.topdrive_angle = mid.phi_td_end;
+    s.impulses = solved.lambda;
+    s.last_step = h;
+    std::mem::swap(&mut s.chain, chain_next);
+    Ok(report)
 }
 
 /// True when every node of the chain is finite.

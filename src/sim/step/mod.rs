@@ -57,10 +57,9 @@ impl Simulation {
         );
         let free = free_motion::FreeMotion::new(m, &mid, &link, h);
         let solved = contact::solve(d, p, &self.state, &mid, &free, h);
-        let end = commit::StepEnd::new(d, &self.state, next, &mid, &free, &solved, h)?;
-        let flags = Flags::of_step(&end.report);
-        self.report = Some(end.report);
-        end.commit(&mut self.state, next, &mid, &solved, h);
+        let report = commit::end_step(d, &mut self.state, next, &mid, &free, &solved, h)?;
+        let flags = Flags::of_step(&report);
+        self.report = Some(report);
         events::record(
             &mut self.events,
             &mut self.stats,
