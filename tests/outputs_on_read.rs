@@ -172,3 +172,46 @@ fn outputs_that_overflow_from_a_finite_state_are_an_error_and_never_read() {
         }
     }
 }
+
+#[test]
+fn a_window_opened_at_the_start_equals_one_that_adds_every_step() {
+    // A window opened on a fresh simulation follows the running measures until a step
+    // leaves it or changes layer; one restored into the state adds every step itself.
+    // Layered, so that the layer slots change and whole repetitions complete.
+    let mut p = params(true);
+    p.formation = LAYERS.to_string();
+    for (start, end) in [(0.0, 30.0), (0.0, 0.5), (0.0, f64::INFINITY)] {
+        let mut shared = Simulation::new(
+            p.clone(),
+            InputSignal::constant(420e3),
+            InputSignal::constant(rpm(80.0)),
+        )
+        .unwrap();
+        let mut own = shared.clone();
+        shared.set_window(start, end);
+        let mut state = own.state().clone();
+        let layers = own.formation().layer_count();
+        state.window = Some(drillsim::measures::WindowMeasures::new(start, end, layers));
+        own.set_state(&state).unwrap();
+        let mut t = 0.0;
+        while t < 12.0 {
+            t += 0.37;
+            shared.advance_to(t).unwrap();
+            own.advance_to(t).unwrap();
+            assert_eq!(
+                shared.window(),
+                own.window(),
+                "window [{start}, {end}] at {t} s"
+            );
+            assert_eq!(shared.summary(), own.summary());
+        }
+        let w = own.window().unwrap();
+        assert!(
+            w.layer_summaries(p.bit.radius).len() >= 2,
+            "the bit must change layer"
+        );
+        if end > 12.0 {
+            assert!(w.periods > 0, "whole repetitions must complete");
+        }
+    }
+}

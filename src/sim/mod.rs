@@ -10,7 +10,7 @@
 use crate::energy::EnergyLedger;
 use crate::error::Error;
 use crate::inputs::InputSignal;
-use crate::measures::{Summary, WindowMeasures};
+use crate::measures::{Measures, Summary, WindowMeasures};
 use crate::model::formation::Formation;
 use crate::model::stationary::{stationary, Stationary};
 use crate::model::string::*;
@@ -163,11 +163,14 @@ impl Simulation {
 
     /// Averages the measures over `[start, end]` from now on (steps whose midpoint lies in it).
     pub fn set_window(&mut self, start: f64, end: f64) {
-        self.state.window = Some(WindowMeasures::new(
-            start,
-            end,
-            self.derived.formation.layer_count(),
-        ));
+        let layers = self.derived.formation.layer_count();
+        // On a simulation that has not stepped, the window's total follows the running
+        // measures while its steps are theirs (settled whenever the outputs are formed).
+        self.state.window = Some(if self.state.running == Measures::default() {
+            WindowMeasures::from_the_start(start, end, layers)
+        } else {
+            WindowMeasures::new(start, end, layers)
+        });
     }
     /// The window's measures, per layer and over whole repetitions included.
     pub fn window(&self) -> Option<&WindowMeasures> {

@@ -99,6 +99,9 @@ impl Simulation {
             return Ok(());
         };
         let (d, p, s) = (&self.derived, &self.params, &mut self.state);
+        if let Some(w) = &mut s.window {
+            w.settle(&s.running);
+        }
         let m = &d.model;
         let chain = d.chain.as_ref();
         let z = Vector3::from(s.position);

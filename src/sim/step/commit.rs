@@ -171,11 +171,12 @@ pub(super) fn end_step(
         z_end[BIT_ANGLE],
         z_end[BIT_AXIAL],
     );
+    if let Some(w) = &mut s.window {
+        let (layer, period) = (mid.rock.layer, mid.rock.period);
+        w.add_beside(mid.t_mid, &record, layer, period, &s.running);
+    }
     s.energy = e;
     s.running = running;
-    if let Some(w) = &mut s.window {
-        w.add(mid.t_mid, &record, mid.rock.layer, mid.rock.period);
-    }
     s.time = mid.t + h;
     s.position = z_end.into();
     s.velocity = v_end.into();
