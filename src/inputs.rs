@@ -61,19 +61,34 @@ impl InputSignal {
                 }
             }
             InputSignal::Table(points) => {
-                let k = points.partition_point(|p| p.0 <= t);
-                if points.is_empty() {
-                    f64::NAN
-                } else if k == 0 {
-                    points[0].1
-                } else if k == points.len() {
-                    points[k - 1].1
-                } else {
-                    let (t0, v0) = points[k - 1];
-                    let (t1, v1) = points[k];
-                    v0 + (v1 - v0) * (t - t0) / (t1 - t0)
-                }
+                row_value(points, points.partition_point(|p| p.0 <= t), t)
             }
+        }
+    }
+
+    /// [`InputSignal::at`] with a hint for a table: `row`, kept by the caller between
+    /// calls, is the last lookup's row count `k` (the rows at or before its time), and is
+    /// updated. It is taken where it (or the next row) still answers, checked with the very
+    /// comparisons that define `k`: for a table sorted by time (see
+    /// [`InputSignal::is_sorted`]; only such a table may be given a hint) exactly one `k`
+    /// passes, the one the binary search finds, so the value is the same bits. A wrong
+    /// hint costs the binary search. Steps move forward by less than a row mostly, so the
+    /// lookup is O(1) where a long table (an input file's) takes ~13 halvings.
+    #[inline]
+    pub fn at_hinted(&self, t: f64, row: &mut usize) -> f64 {
+        match self {
+            InputSignal::Table(points) => table_at_hinted(points, t, row),
+            _ => self.at(t),
+        }
+    }
+
+    /// True for a constant with slope and for a table whose times do not decrease (every
+    /// table a scenario, an input file or [`InputSignal::held`] makes): the signals whose
+    /// lookup may take a hint ([`InputSignal::at_hinted`]).
+    pub fn is_sorted(&self) -> bool {
+        match self {
+            InputSignal::Linear { .. } => true,
+            InputSignal::Table(points) => points.windows(2).all(|w| w[0].0 <= w[1].0),
         }
     }
 
@@ -87,6 +102,64 @@ impl InputSignal {
                 !points.is_empty() && points.iter().all(|p| p.0.is_finite() && p.1.is_finite())
             }
         }
+    }
+}
+
+/// A lookup hint for one signal, kept beside it by its user (not part of the signal, so
+/// neither saved nor compared): none for a constant (nothing to look up) and for a table
+/// not sorted by time, which always takes the binary search.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
+pub struct RowHint(Option<usize>);
+
+impl RowHint {
+    /// A fresh hint for `signal`.
+    pub fn for_signal(signal: &InputSignal) -> Self {
+        let table = matches!(signal, InputSignal::Table(_));
+        RowHint((table && signal.is_sorted()).then_some(0))
+    }
+}
+
+impl InputSignal {
+    /// [`InputSignal::at`], from `hint` where it may take one (the same bits either way).
+    #[inline]
+    pub fn at_with(&self, t: f64, hint: &mut RowHint) -> f64 {
+        match (self, &mut hint.0) {
+            (InputSignal::Table(points), Some(row)) => table_at_hinted(points, t, row),
+            _ => self.at(t),
+        }
+    }
+}
+
+/// [`InputSignal::at_hinted`] of a table.
+#[inline]
+fn table_at_hinted(points: &[(f64, f64)], t: f64, row: &mut usize) -> f64 {
+    let n = points.len();
+    let answers =
+        |k: usize| k <= n && (k == 0 || points[k - 1].0 <= t) && (k == n || !(points[k].0 <= t));
+    let k = if answers(*row) {
+        *row
+    } else if answers(*row + 1) {
+        *row + 1
+    } else {
+        points.partition_point(|p| p.0 <= t)
+    };
+    *row = k;
+    row_value(points, k, t)
+}
+
+/// The value of a table at time `t` with `k` rows at or before it (NaN for an empty table).
+#[inline]
+fn row_value(points: &[(f64, f64)], k: usize, t: f64) -> f64 {
+    if points.is_empty() {
+        f64::NAN
+    } else if k == 0 {
+        points[0].1
+    } else if k == points.len() {
+        points[k - 1].1
+    } else {
+        let (t0, v0) = points[k - 1];
+        let (t1, v1) = points[k];
+        v0 + (v1 - v0) * (t - t0) / (t1 - t0)
     }
 }
 
@@ -112,6 +185,26 @@ mod tests {
             assert_eq!(held.at(t), hold, "held at {t}");
             assert!((linear.at(t) - lin).abs() < 1e-12, "linear at {t}");
         }
+    }
+
+    #[test]
+    fn a_hinted_lookup_equals_the_binary_search_bit_for_bit() {
+        // A held table (repeated times), a linear one, times forward in small and large
+        // strides, backward, before the first row, after the last, and a stale hint.
+        let rows: Vec<(f64, f64)> = (0..50).map(|i| (0.1 * i as f64, (i * i) as f64)).collect();
+        for signal in [InputSignal::held(&rows), InputSignal::Table(rows.clone())] {
+            assert!(signal.is_sorted());
+            let mut row = 0;
+            let mut times: Vec<f64> = (0..2000).map(|i| -0.3 + 3e-3 * i as f64).collect();
+            times.extend([5.5, 4.9, 0.2, 0.1, 0.1, -1.0, 3.0, 3.0 + 1e-17, 2.0]);
+            for t in times {
+                let (hinted, searched) = (signal.at_hinted(t, &mut row), signal.at(t));
+                assert_eq!(hinted.to_bits(), searched.to_bits(), "at {t}");
+            }
+            row = 1_000;
+            assert_eq!(signal.at_hinted(1.05, &mut row), signal.at(1.05));
+        }
+        assert!(!InputSignal::Table(vec![(1.0, 0.0), (0.0, 1.0)]).is_sorted());
     }
 
     #[test]

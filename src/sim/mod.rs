@@ -9,7 +9,7 @@
 
 use crate::energy::EnergyLedger;
 use crate::error::Error;
-use crate::inputs::InputSignal;
+use crate::inputs::{InputSignal, RowHint};
 use crate::measures::{Measures, Summary, WindowMeasures};
 use crate::model::formation::Formation;
 use crate::model::stationary::{stationary, Stationary};
@@ -30,6 +30,14 @@ use build::{check_signal, Derived};
 pub use chain::ChainState;
 use report::{Flags, StepReport};
 pub use state::SimState;
+
+/// Fresh lookup hints for the state's hookload and top-drive speed.
+fn input_hints(s: &SimState) -> [RowHint; 2] {
+    [
+        RowHint::for_signal(&s.hookload),
+        RowHint::for_signal(&s.topdrive_speed),
+    ]
+}
 
 /// Counters of the prox solver's work, for diagnostics and benchmarks.
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
@@ -59,6 +67,8 @@ pub struct Simulation {
     /// The flags after the last step (or of the initial or restored outputs), for the
     /// next step's events.
     flags: Flags,
+    /// Lookup hints of the hookload and the top-drive speed (renewed with the signals).
+    input_hints: [RowHint; 2],
 }
 
 impl Simulation {
@@ -77,6 +87,7 @@ impl Simulation {
         self.state.clone_from(state);
         self.report = None;
         self.flags = Flags::of_outputs(&state.outputs);
+        self.input_hints = input_hints(&self.state);
         if self.state.surface.floor() == f64::NEG_INFINITY {
             // A deserialized state: its surface's depth bound was not saved.
             self.state.surface.refresh_floor();
@@ -143,12 +154,14 @@ impl Simulation {
     /// Replaces the hookload signal.
     pub fn set_hookload(&mut self, s: InputSignal) -> Result<(), Error> {
         check_signal("hookload", &s)?;
+        self.input_hints[0] = RowHint::for_signal(&s);
         self.state.hookload = s;
         Ok(())
     }
     /// Replaces the top-drive speed signal.
     pub fn set_topdrive_speed(&mut self, s: InputSignal) -> Result<(), Error> {
         check_signal("topdrive.speed", &s)?;
+        self.input_hints[1] = RowHint::for_signal(&s);
         self.state.topdrive_speed = s;
         Ok(())
     }

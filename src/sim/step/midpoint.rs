@@ -1,6 +1,7 @@
 //! Phase 1 of the step: positions to the midpoint, the inputs there, and the bit-rock law
 //! from the depth of cut the rock surface gives.
 
+use crate::inputs::RowHint;
 use crate::model::bit_rock::{bounded_bit_rock_law, BitRockLaw};
 use crate::model::formation::RockUnderBit;
 use crate::model::string::{BIT_ANGLE, BIT_AXIAL};
@@ -41,18 +42,34 @@ pub(super) struct Midpoint {
 }
 
 impl Midpoint {
-    /// The midpoint of a step of length `h` from the state `s`.
-    #[inline]
+    /// The midpoint of a step of length `h` from the state `s` (its inputs looked up
+    /// without hints: the same values).
+    #[cfg(test)]
     pub(super) fn new(d: &Derived, p: &Params, s: &SimState, h: f64) -> Self {
+        Self::with_hints(d, p, s, &mut [RowHint::default(); 2], h)
+    }
+
+    /// The midpoint of a step of length `h` from the state `s`, its inputs looked up from
+    /// the hints of the hookload and the top-drive speed.
+    #[inline]
+    pub(super) fn with_hints(
+        d: &Derived,
+        p: &Params,
+        s: &SimState,
+        [hookload_row, speed_row]: &mut [RowHint; 2],
+        h: f64,
+    ) -> Self {
         let t = s.time;
         let t_mid = t + 0.5 * h;
-        let hookload = s.hookload.at(t_mid);
-        let topdrive_speed = s.topdrive_speed.at(t_mid);
+        let hookload = s.hookload.at_with(t_mid, hookload_row);
+        // The quarter point first: the hint moves forward.
+        let speed_quarter = s.topdrive_speed.at_with(t + 0.25 * h, speed_row);
+        let topdrive_speed = s.topdrive_speed.at_with(t_mid, speed_row);
         let z = Vector3::from(s.position);
         let v = Vector3::from(s.velocity);
         let z_mid = z + v * (0.5 * h);
         // Exact for inputs linear over the step: the midpoint rule on each half.
-        let phi_td_mid = s.topdrive_angle + 0.5 * h * s.topdrive_speed.at(t + 0.25 * h);
+        let phi_td_mid = s.topdrive_angle + 0.5 * h * speed_quarter;
         let phi_td_end = s.topdrive_angle + h * topdrive_speed;
         let rock = d.formation.under_bit(z_mid[BIT_AXIAL]);
         let rock_ahead = s.surface.rock_ahead(z_mid[BIT_ANGLE]);
