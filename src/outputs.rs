@@ -1,4 +1,5 @@
-//! What a simulation reports after each step (the FMI outputs of `docs/variables.md`), and the
+//! What a simulation reports after each step (the FMI outputs of `docs/variables.md`, formed
+//! when a step or an advance ends, not after every internal step), and the
 //! events (stick, slip, lift-off, touch-down, depth-of-cut limit reached and left, layer
 //! entry) that happened since last asked.
 

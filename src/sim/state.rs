@@ -31,13 +31,13 @@ pub struct SimState {
     pub hookload: InputSignal,
     /// Top-drive speed signal.
     pub topdrive_speed: InputSignal,
-    /// Energy ledger.
+    /// Energy ledger (its stored energy formed with the outputs).
     pub energy: EnergyLedger,
     /// Measures since initialization.
     pub running: Measures,
     /// Measures over the chosen window.
     pub window: Option<WindowMeasures>,
-    /// Outputs after the last step.
+    /// Outputs after the last step (formed when a step or an advance ends).
     pub outputs: Outputs,
     /// The distributed pipe's nodes (empty for `string.elements = 1`).
     pub chain: ChainState,
