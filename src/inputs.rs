@@ -134,14 +134,17 @@ impl InputSignal {
 #[inline]
 fn table_at_hinted(points: &[(f64, f64)], t: f64, row: &mut usize) -> f64 {
     let n = points.len();
-    let answers =
-        |k: usize| k <= n && (k == 0 || points[k - 1].0 <= t) && (k == n || !(points[k].0 <= t));
+    // The binary search's own predicate (a NaN time is at or before no row).
+    let at_or_before = |p: &(f64, f64)| p.0 <= t;
+    let answers = |k: usize| {
+        k <= n && (k == 0 || at_or_before(&points[k - 1])) && (k == n || !at_or_before(&points[k]))
+    };
     let k = if answers(*row) {
         *row
     } else if answers(*row + 1) {
         *row + 1
     } else {
-        points.partition_point(|p| p.0 <= t)
+        points.partition_point(at_or_before)
     };
     *row = k;
     row_value(points, k, t)
