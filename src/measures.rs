@@ -34,25 +34,6 @@ pub struct StepRecord {
     pub doc_limited: bool,
 }
 
-impl StepRecord {
-    /// True when every number is finite.
-    #[inline]
-    pub fn is_finite(&self) -> bool {
-        crate::outputs::all_finite([
-            self.dt,
-            self.drilled,
-            self.wob_cutting,
-            self.wob_contact,
-            self.tob_cutting,
-            self.tob_friction,
-            self.bit_work,
-            self.bit_speed,
-            self.topdrive_speed,
-            self.applied_weight,
-        ])
-    }
-}
-
 /// Integrals over a window.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct Measures {
@@ -143,6 +124,27 @@ fn ratio(a: f64, b: f64) -> f64 {
 }
 
 impl Measures {
+    /// True when every integral (and extreme) is finite.
+    #[inline]
+    pub fn is_finite(&self) -> bool {
+        crate::outputs::all_finite([
+            self.time,
+            self.drilled,
+            self.wob_cutting,
+            self.wob_contact,
+            self.tob_cutting,
+            self.tob_friction,
+            self.bit_work,
+            self.topdrive_speed,
+            self.applied_weight,
+            self.stuck_time,
+            self.off_bottom_time,
+            self.doc_limited_time,
+            self.min_speed,
+            self.max_speed,
+        ])
+    }
+
     /// Adds one step.
     #[inline]
     pub fn add(&mut self, r: &StepRecord) {
@@ -257,108 +259,5 @@ impl Measures {
     }
 }
 
-/// The measures over a time window: in total, per layer of the formation's description
-/// (slot 0 above the top, slot `k + 1` for layer `k`), and over whole repetitions of a
-/// repeating layer sequence only (`docs/model.md` 8: whole layer pairs), the first partial
-/// repetition and the last unfinished one left out. Fixed size whatever the duration.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-pub struct WindowMeasures {
-    /// Window start, s.
-    pub start: f64,
-    /// Window end, s.
-    pub end: f64,
-    /// Over the whole window.
-    pub total: Measures,
-    /// Per layer slot.
-    pub per_layer: Vec<Measures>,
-    /// Over the whole repetitions completed so far.
-    pub whole_periods: Measures,
-    /// Number of whole repetitions in `whole_periods`.
-    pub periods: u32,
-    /// Per layer slot, over the same whole repetitions as `whole_periods`.
-    pub whole_period_layers: Vec<Measures>,
-    current_period: Measures,
-    current_period_layers: Vec<Measures>,
-    seen_period: Option<i64>,
-    tracking: bool,
-}
-
-impl WindowMeasures {
-    /// An empty window over `[start, end]` for a formation of `layers` layers.
-    pub fn new(start: f64, end: f64, layers: usize) -> Self {
-        WindowMeasures {
-            start,
-            end,
-            total: Measures::default(),
-            per_layer: vec![Measures::default(); layers + 1],
-            whole_periods: Measures::default(),
-            periods: 0,
-            whole_period_layers: vec![Measures::default(); layers + 1],
-            current_period: Measures::default(),
-            current_period_layers: vec![Measures::default(); layers + 1],
-            seen_period: None,
-            tracking: false,
-        }
-    }
-
-    /// The measures of every layer slot the bit drilled in, as `(layer index, measures)`
-    /// with -1 above the formation's top; `bit_radius` for the MSE.
-    pub fn layer_summaries(&self, bit_radius: f64) -> Vec<(i32, Summary)> {
-        self.per_layer
-            .iter()
-            .enumerate()
-            .filter(|(_, m)| m.duration() > 0.0)
-            .map(|(slot, m)| (slot as i32 - 1, m.summary(bit_radius)))
-            .collect()
-    }
-
-    /// Like [`WindowMeasures::layer_summaries`], over the whole repetitions only: the same
-    /// stretch of time as `whole_periods`, so that the layers' drilled depths and durations
-    /// add up to its own.
-    pub fn whole_period_layer_summaries(&self, bit_radius: f64) -> Vec<(i32, Summary)> {
-        self.whole_period_layers
-            .iter()
-            .enumerate()
-            .filter(|(_, m)| m.duration() > 0.0)
-            .map(|(slot, m)| (slot as i32 - 1, m.summary(bit_radius)))
-            .collect()
-    }
-
-    /// Adds a step whose midpoint is at `t`, drilled in layer `layer` of repetition `period`.
-    #[inline]
-    pub fn add(&mut self, t: f64, r: &StepRecord, layer: i32, period: i64) {
-        if t < self.start || t > self.end {
-            return;
-        }
-        self.total.add(r);
-        let slot = (layer + 1).clamp(0, self.per_layer.len() as i32 - 1) as usize;
-        self.per_layer[slot].add(r);
-        match self.seen_period {
-            None => self.seen_period = Some(period),
-            Some(p) if period > p => {
-                if self.tracking {
-                    self.whole_periods.merge(&self.current_period);
-                    for (whole, current) in self
-                        .whole_period_layers
-                        .iter_mut()
-                        .zip(&self.current_period_layers)
-                    {
-                        whole.merge(current);
-                    }
-                    self.periods += 1;
-                }
-                self.tracking = true;
-                self.current_period = Measures::default();
-                self.current_period_layers
-                    .iter_mut()
-                    .for_each(|m| *m = Measures::default());
-                self.seen_period = Some(period);
-            }
-            Some(_) => {}
-        }
-        if self.tracking {
-            self.current_period.add(r);
-            self.current_period_layers[slot].add(r);
-        }
-    }
-}
+mod window;
+pub use window::WindowMeasures;

@@ -9,8 +9,8 @@
 
 use crate::energy::EnergyLedger;
 use crate::error::Error;
-use crate::inputs::InputSignal;
-use crate::measures::{Summary, WindowMeasures};
+use crate::inputs::{InputSignal, RowHint};
+use crate::measures::{Measures, Summary, WindowMeasures};
 use crate::model::formation::Formation;
 use crate::model::stationary::{stationary, Stationary};
 use crate::model::string::*;
@@ -28,7 +28,16 @@ mod step;
 pub use crate::outputs::PipeOutputs;
 use build::{check_signal, Derived};
 pub use chain::ChainState;
+use report::{Flags, StepReport};
 pub use state::SimState;
+
+/// Fresh lookup hints for the state's hookload and top-drive speed.
+fn input_hints(s: &SimState) -> [RowHint; 2] {
+    [
+        RowHint::for_signal(&s.hookload),
+        RowHint::for_signal(&s.topdrive_speed),
+    ]
+}
 
 /// Counters of the prox solver's work, for diagnostics and benchmarks.
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
@@ -52,6 +61,14 @@ pub struct Simulation {
     /// Scratch for the pipe chain's next state (`string.elements >= 2`), swapped in when a
     /// step commits: a step allocates nothing.
     chain_next: ChainState,
+    /// The report of the last internal step while its outputs are not yet formed (they
+    /// are when a public step or advance ends).
+    report: Option<StepReport>,
+    /// The flags after the last step (or of the initial or restored outputs), for the
+    /// next step's events.
+    flags: Flags,
+    /// Lookup hints of the hookload and the top-drive speed (renewed with the signals).
+    input_hints: [RowHint; 2],
 }
 
 impl Simulation {
@@ -68,6 +85,9 @@ impl Simulation {
     pub fn set_state(&mut self, state: &SimState) -> Result<(), Error> {
         chain::check_fits(self.derived.chain.as_ref(), &self.params, &state.chain)?;
         self.state.clone_from(state);
+        self.report = None;
+        self.flags = Flags::of_outputs(&state.outputs);
+        self.input_hints = input_hints(&self.state);
         if self.state.surface.floor() == f64::NEG_INFINITY {
             // A deserialized state: its surface's depth bound was not saved.
             self.state.surface.refresh_floor();
@@ -134,12 +154,14 @@ impl Simulation {
     /// Replaces the hookload signal.
     pub fn set_hookload(&mut self, s: InputSignal) -> Result<(), Error> {
         check_signal("hookload", &s)?;
+        self.input_hints[0] = RowHint::for_signal(&s);
         self.state.hookload = s;
         Ok(())
     }
     /// Replaces the top-drive speed signal.
     pub fn set_topdrive_speed(&mut self, s: InputSignal) -> Result<(), Error> {
         check_signal("topdrive.speed", &s)?;
+        self.input_hints[1] = RowHint::for_signal(&s);
         self.state.topdrive_speed = s;
         Ok(())
     }
@@ -154,11 +176,14 @@ impl Simulation {
 
     /// Averages the measures over `[start, end]` from now on (steps whose midpoint lies in it).
     pub fn set_window(&mut self, start: f64, end: f64) {
-        self.state.window = Some(WindowMeasures::new(
-            start,
-            end,
-            self.derived.formation.layer_count(),
-        ));
+        let layers = self.derived.formation.layer_count();
+        // On a simulation that has not stepped, the window's total follows the running
+        // measures while its steps are theirs (settled whenever the outputs are formed).
+        self.state.window = Some(if self.state.running == Measures::default() {
+            WindowMeasures::from_the_start(start, end, layers)
+        } else {
+            WindowMeasures::new(start, end, layers)
+        });
     }
     /// The window's measures, per layer and over whole repetitions included.
     pub fn window(&self) -> Option<&WindowMeasures> {
@@ -192,8 +217,15 @@ impl Simulation {
     }
 
     /// Advances to time `target` with the internal step, the last one shortened (or
-    /// stretched by at most a part in 1e9) to land exactly on `target`.
+    /// stretched by at most a part in 1e9) to land exactly on `target`; the outputs are
+    /// formed once, at the end (or after the last good step, on an error).
     pub fn advance_to(&mut self, target: f64) -> Result<(), Error> {
+        let stepped = self.internal_steps_to(target);
+        let formed = self.refresh_outputs();
+        stepped.and(formed)
+    }
+
+    fn internal_steps_to(&mut self, target: f64) -> Result<(), Error> {
         if !target.is_finite() || target < self.state.time {
             return Err(Error::BackwardTime {
                 now: self.state.time,
@@ -212,10 +244,10 @@ impl Simulation {
             }
             let remaining = target - self.state.time;
             if remaining <= h * (1.0 + 1e-9) {
-                self.step_by(remaining)?;
+                self.internal_step(remaining)?;
                 self.state.time = target;
             } else {
-                self.step_by(h)?;
+                self.internal_step(h)?;
             }
         }
         Ok(())
