@@ -14,6 +14,12 @@
 //! `(cycle - bare) / bare` of the medians; docs/performance.md reports it. The clock is the
 //! CPU time of the benchmark's thread (`cpu_time::ThreadTime`, as the work-precision study
 //! uses): on the shared machine, time spent waiting for a core is not counted.
+//!
+//! With `DRILLSIM_RIG_COST=<run>,<step>,<cycles>` in the environment (`run` one of `bare`,
+//! `slave`, `fmi2`), the binary runs no benchmark: it takes `cycles` cycles of that run
+//! once, from [`START`], inside [`measured_cycles`], for callgrind to count
+//! (`scripts/measure-cost.sh` collects only inside that function and splits off the
+//! internal steps, `Simulation::step_by`).
 
 use cpu_time::ThreadTime as Instant;
 use criterion::{black_box, criterion_group, criterion_main, Criterion};
@@ -190,5 +196,74 @@ fn rig_cycle(c: &mut Criterion) {
     g.finish();
 }
 
+/// One of the three runs, at [`START`].
+enum Rig {
+    /// The internal steps alone.
+    Bare(Simulation),
+    /// Through the slave.
+    Slave(Slave),
+    /// Through the exported C functions.
+    Fmi2(fmi2Component),
+}
+
+/// `cycles` cycles of `rig` from time `t` (`per_cycle` internal steps each); the time
+/// reached. What callgrind counts: the setup before it is not.
+#[inline(never)]
+fn measured_cycles(rig: &mut Rig, cycles: usize, per_cycle: usize, mut t: f64) -> f64 {
+    let mut out = [0.0; 10];
+    for _ in 0..cycles {
+        t = match rig {
+            Rig::Bare(sim) => {
+                for _ in 0..per_cycle {
+                    sim.step().unwrap();
+                }
+                t + CYCLE
+            }
+            Rig::Slave(s) => slave_cycle(s, t, &mut out),
+            // SAFETY: the instance is live and in step mode.
+            Rig::Fmi2(c) => unsafe { fmi2_cycle(*c, t, &mut out) },
+        };
+    }
+    black_box(out);
+    t
+}
+
+/// The cost run of `DRILLSIM_RIG_COST` (see the header).
+fn cost_run(spec: &str) {
+    let parts: Vec<&str> = spec.split(',').map(str::trim).collect();
+    let [run, step, cycles] = parts[..] else {
+        panic!("DRILLSIM_RIG_COST={spec}: expected <bare|slave|fmi2>,<step>,<cycles>");
+    };
+    let step: f64 = step.parse().expect("DRILLSIM_RIG_COST: the step, s");
+    let cycles: usize = cycles.parse().expect("DRILLSIM_RIG_COST: the cycle count");
+    let per_cycle = (CYCLE / step).round() as usize;
+    let (mut rig, t) = match run {
+        "bare" | "slave" => {
+            let s = slave(step);
+            let t = s.time();
+            if run == "bare" {
+                (Rig::Bare(s.simulation().unwrap().clone()), t)
+            } else {
+                (Rig::Slave(s), t)
+            }
+        }
+        "fmi2" => {
+            let (c, _state, t) = fmi2_instance(step);
+            (Rig::Fmi2(c), t)
+        }
+        other => panic!("DRILLSIM_RIG_COST: unknown run `{other}` (bare, slave or fmi2)"),
+    };
+    let end = measured_cycles(&mut rig, cycles, per_cycle, t);
+    println!("{run}: {cycles} cycles of 1 ms from {t} s to {end} s, step {step:e} s");
+}
+
 criterion_group!(benches, rig_cycle);
-criterion_main!(benches);
+
+fn main() {
+    if let Ok(spec) = std::env::var("DRILLSIM_RIG_COST") {
+        cost_run(&spec);
+        return;
+    }
+    benches();
+    Criterion::default().configure_from_args().final_summary();
+}
