@@ -201,7 +201,13 @@ impl Slave {
                 sim.time()
             )));
         }
-        let result = advance_to_event(sim, target, early);
+        // Without early return, the internal steps are `advance_to`'s own (which
+        // `advance_to_event` takes too): no per-step bookkeeping.
+        let result = if early {
+            advance_to_event(sim, target, true)
+        } else {
+            sim.advance_to(target).map(|()| None)
+        };
         match result {
             Ok(located) => {
                 let located = located.map(|(kind, at)| (kind, start + at));

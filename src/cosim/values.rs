@@ -9,69 +9,137 @@
 use super::error::{bad, SlaveError, SlaveResult};
 use super::{Mode, Slave};
 use crate::outputs::Outputs;
-use crate::variables::{self, Access, VarType, Variable};
+use crate::variables::{self, real_slot, Access, RealSlot, VarType, Variable, VARIABLES};
 
 /// A value type of the get/set functions: Real (`f64`), Integer (`i32`), Boolean (`bool`).
+/// Each takes a value reference and finds its variable itself: Real through the
+/// compiler-built [`RealSlot`]s (a rig reads and writes Reals every cycle), the others
+/// through the table's row.
 pub trait Scalar: Copy + std::fmt::Display {
     /// The table type it reads and writes.
     const TYPE: VarType;
-    /// Reads variable `v` (`outputs` gives the outputs; present whenever `v` is one).
-    fn read(slave: &Slave, v: &Variable, outputs: Option<&Outputs>) -> Self;
-    /// Checks a value for `v` before anything is written.
-    fn check(v: &Variable, x: Self) -> SlaveResult {
-        let _ = (v, x);
-        Ok(())
-    }
+    /// Reads the variable behind `vr` (`outputs` gives the outputs; present whenever the
+    /// variable is one); refused if no variable of this type has `vr`.
+    fn read(slave: &Slave, vr: u32, outputs: Option<&Outputs>) -> SlaveResult<Self>;
+    /// Checks, before anything is written, that `x` may be written to `vr` now: a
+    /// variable of this type, settable in the slave's mode, and a valid value.
+    fn check(slave: &Slave, vr: u32, x: Self) -> SlaveResult;
     /// Writes a checked value.
-    fn write(slave: &mut Slave, v: &Variable, x: Self) -> SlaveResult;
+    fn write(slave: &mut Slave, vr: u32, x: Self) -> SlaveResult;
 }
 
 impl Scalar for f64 {
     const TYPE: VarType = VarType::Real;
-    fn read(slave: &Slave, v: &Variable, outputs: Option<&Outputs>) -> f64 {
-        match v.access {
-            Access::RealParam(get, _) => get(&slave.params),
-            Access::Input(id, _) => slave.inputs[id as usize].signal().at(slave.sim_time()),
-            Access::RealOut(f) => f(outputs.expect(OUTPUTS_READY)),
-            _ => unreachable!("a Real variable"),
+    /// An output in a compare and a call (what a rig reads every cycle); the rest out of
+    /// line.
+    #[inline]
+    fn read(slave: &Slave, vr: u32, outputs: Option<&Outputs>) -> SlaveResult<f64> {
+        let slot = real_slot(vr);
+        if let (RealSlot::Output { get, .. }, Some(outputs)) = (slot, outputs) {
+            return Ok(get(outputs));
+        }
+        read_real(slave, slot, vr, outputs)
+    }
+    /// The rules of [`check_real`], with the common case (a valid value for an input or
+    /// a parameter that is settable now) decided from the slot alone.
+    #[inline]
+    fn check(slave: &Slave, vr: u32, x: f64) -> SlaveResult {
+        let fine = match real_slot(vr) {
+            RealSlot::Input { row, .. } => {
+                matches!(
+                    slave.mode,
+                    Mode::Instantiated | Mode::Initialization | Mode::Stepping
+                ) && x.is_finite()
+                    && VARIABLES[row as usize].range.contains(x)
+            }
+            RealSlot::Param { .. } => {
+                matches!(slave.mode, Mode::Instantiated | Mode::Initialization) && x.is_finite()
+            }
+            RealSlot::Output { .. } | RealSlot::NotReal => false,
+        };
+        if fine {
+            Ok(())
+        } else {
+            check_real(slave, vr, x)
         }
     }
-    fn check(v: &Variable, x: f64) -> SlaveResult {
-        if !x.is_finite() {
-            return Err(bad(format!("`{}` = {x}: must be finite", v.name)));
-        }
-        // Inputs are checked now (their range is part of the interface); parameters when
-        // initialization ends, with the relations between them.
-        if matches!(v.access, Access::Input(..)) && !v.range.contains(x) {
-            return Err(bad(format!("`{}` = {x}: {}", v.name, v.range.rule())));
-        }
-        Ok(())
-    }
-    fn write(slave: &mut Slave, v: &Variable, x: f64) -> SlaveResult {
-        match v.access {
-            Access::RealParam(_, set) => set(&mut slave.params, x),
-            Access::Input(id, _) => {
+    #[inline]
+    fn write(slave: &mut Slave, vr: u32, x: f64) -> SlaveResult {
+        match real_slot(vr) {
+            RealSlot::Param { row } => match VARIABLES[row as usize].access {
+                Access::RealParam(_, set) => set(&mut slave.params, x),
+                _ => unreachable!("a Real parameter's row"),
+            },
+            RealSlot::Input { id, .. } => {
                 let now = slave.sim_time();
                 slave.inputs[id as usize].set_value(now, x);
                 slave.apply_input(id)?;
             }
-            _ => unreachable!("checked settable"),
+            RealSlot::Output { .. } | RealSlot::NotReal => unreachable!("checked settable"),
         }
         Ok(())
+    }
+}
+
+/// A Real read through `slot` (the slot of `vr`).
+#[inline(never)]
+fn read_real(
+    slave: &Slave,
+    slot: RealSlot,
+    vr: u32,
+    outputs: Option<&Outputs>,
+) -> SlaveResult<f64> {
+    match slot {
+        RealSlot::Output { get, .. } => Ok(get(outputs.expect(OUTPUTS_READY))),
+        RealSlot::Input { id, .. } => Ok(slave.inputs[id as usize].signal().at(slave.sim_time())),
+        RealSlot::Param { row } => match VARIABLES[row as usize].access {
+            Access::RealParam(get, _) => Ok(get(&slave.params)),
+            _ => unreachable!("a Real parameter's row"),
+        },
+        RealSlot::NotReal => Err(refusal(vr, VarType::Real)),
+    }
+}
+
+/// The full check of a Real set, with the reason of a refusal: a Real variable,
+/// settable now ([`Slave::check_settable`]), finite, and for an input inside its range
+/// (parameters are checked when initialization ends, with the relations between them).
+#[cold]
+fn check_real(slave: &Slave, vr: u32, x: f64) -> SlaveResult {
+    let v = lookup(vr, VarType::Real)?;
+    slave.check_settable(v)?;
+    if !x.is_finite() {
+        return Err(bad(format!("`{}` = {x}: must be finite", v.name)));
+    }
+    // Inputs are checked now (their range is part of the interface).
+    if matches!(v.access, Access::Input(..)) && !v.range.contains(x) {
+        return Err(bad(format!("`{}` = {x}: {}", v.name, v.range.rule())));
+    }
+    Ok(())
+}
+
+/// Why no variable of type `ty` has `vr`: [`lookup`]'s refusal.
+#[cold]
+fn refusal(vr: u32, ty: VarType) -> SlaveError {
+    match lookup(vr, ty) {
+        Err(e) => e,
+        Ok(v) => unreachable!("`{}` is of type {ty:?}", v.name),
     }
 }
 
 impl Scalar for i32 {
     const TYPE: VarType = VarType::Integer;
-    fn read(slave: &Slave, v: &Variable, outputs: Option<&Outputs>) -> i32 {
-        match v.access {
-            Access::IntParam(get, _) => get(&slave.params),
-            Access::IntOut(f) => f(outputs.expect(OUTPUTS_READY)),
+    fn read(slave: &Slave, vr: u32, outputs: Option<&Outputs>) -> SlaveResult<i32> {
+        match lookup(vr, Self::TYPE)?.access {
+            Access::IntParam(get, _) => Ok(get(&slave.params)),
+            Access::IntOut(f) => Ok(f(outputs.expect(OUTPUTS_READY))),
             _ => unreachable!("an Integer variable"),
         }
     }
-    fn write(slave: &mut Slave, v: &Variable, x: i32) -> SlaveResult {
-        if let Access::IntParam(_, set) = v.access {
+    fn check(slave: &Slave, vr: u32, _: i32) -> SlaveResult {
+        slave.check_settable(lookup(vr, Self::TYPE)?)
+    }
+    fn write(slave: &mut Slave, vr: u32, x: i32) -> SlaveResult {
+        if let Access::IntParam(_, set) = lookup(vr, Self::TYPE)?.access {
             set(&mut slave.params, x);
         }
         Ok(())
@@ -80,15 +148,18 @@ impl Scalar for i32 {
 
 impl Scalar for bool {
     const TYPE: VarType = VarType::Boolean;
-    fn read(slave: &Slave, v: &Variable, outputs: Option<&Outputs>) -> bool {
-        match v.access {
-            Access::BoolParam(get, _) => get(&slave.params),
-            Access::BoolOut(f) => f(outputs.expect(OUTPUTS_READY)),
+    fn read(slave: &Slave, vr: u32, outputs: Option<&Outputs>) -> SlaveResult<bool> {
+        match lookup(vr, Self::TYPE)?.access {
+            Access::BoolParam(get, _) => Ok(get(&slave.params)),
+            Access::BoolOut(f) => Ok(f(outputs.expect(OUTPUTS_READY))),
             _ => unreachable!("a Boolean variable"),
         }
     }
-    fn write(slave: &mut Slave, v: &Variable, x: bool) -> SlaveResult {
-        if let Access::BoolParam(_, set) = v.access {
+    fn check(slave: &Slave, vr: u32, _: bool) -> SlaveResult {
+        slave.check_settable(lookup(vr, Self::TYPE)?)
+    }
+    fn write(slave: &mut Slave, vr: u32, x: bool) -> SlaveResult {
+        if let Access::BoolParam(_, set) = lookup(vr, Self::TYPE)?.access {
             set(&mut slave.params, x);
         }
         Ok(())
@@ -166,8 +237,7 @@ impl Slave {
         let slave = &*self;
         let outputs = slave.current_outputs();
         for (i, &vr) in vrs.iter().enumerate() {
-            let v = lookup(vr, T::TYPE)?;
-            put(i, T::read(slave, v, outputs));
+            put(i, T::read(slave, vr, outputs)?);
         }
         Ok(())
     }
@@ -198,13 +268,10 @@ impl Slave {
     /// Sets `vrs[i]` to `value(i)`: all or nothing.
     pub fn set<T: Scalar>(&mut self, vrs: &[u32], value: impl Fn(usize) -> T) -> SlaveResult {
         for (i, &vr) in vrs.iter().enumerate() {
-            let v = lookup(vr, T::TYPE)?;
-            self.check_settable(v)?;
-            T::check(v, value(i))?;
+            T::check(self, vr, value(i))?;
         }
         for (i, &vr) in vrs.iter().enumerate() {
-            let v = lookup(vr, T::TYPE)?;
-            T::write(self, v, value(i))?;
+            T::write(self, vr, value(i))?;
         }
         self.invalidate_preview();
         Ok(())

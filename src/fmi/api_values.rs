@@ -13,7 +13,7 @@ unsafe fn get<S: Scalar, T>(
     vr: *const fmi2ValueReference,
     nvr: usize,
     value: *mut T,
-    convert: fn(S) -> T,
+    convert: impl Fn(S) -> T,
 ) -> fmi2Status {
     guard(c, func, mask::GET, |inst| {
         let vrs = slice(inst, func, "vr", vr, nvr)?;
@@ -96,7 +96,7 @@ unsafe fn set<S: Scalar, T: Copy>(
     vr: *const fmi2ValueReference,
     nvr: usize,
     value: *const T,
-    convert: fn(T) -> S,
+    convert: impl Fn(T) -> S,
 ) -> fmi2Status {
     guard(c, func, mask::SET, |inst| {
         let vrs = slice(inst, func, "vr", vr, nvr)?;

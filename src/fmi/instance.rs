@@ -149,11 +149,14 @@ impl Instance {
     }
 
     /// Logs a refused slave call as `func: why` and returns `Err(fmi2Error)`.
+    #[cold]
+    #[inline(never)]
     pub fn refuse<T>(&mut self, func: &str, e: SlaveError) -> FmiResult<T> {
         self.fail(format_args!("{func}: {e}"))
     }
 
     /// The slave's result as the adapter's.
+    #[inline]
     pub fn check<T>(&mut self, func: &str, r: Result<T, SlaveError>) -> FmiResult<T> {
         match r {
             Ok(x) => Ok(x),
@@ -162,11 +165,20 @@ impl Instance {
     }
 
     /// Checks that `func` may be called in the current state.
+    #[inline]
     pub fn check_state(&mut self, func: &str, allowed: u32) -> FmiResult {
-        let m = self.machine();
-        if m.bit() & allowed != 0 {
-            return Ok(());
+        if self.machine().bit() & allowed != 0 {
+            Ok(())
+        } else {
+            self.wrong_state(func)
         }
+    }
+
+    /// The refusal of [`Instance::check_state`].
+    #[cold]
+    #[inline(never)]
+    fn wrong_state(&mut self, func: &str) -> FmiResult {
+        let m = self.machine();
         self.fail(format_args!("{func}: not allowed in state {}", m.name()))
     }
 

@@ -150,6 +150,7 @@ impl Logger {
     }
 
     /// Whether messages of category `c` reach the logger (`logAll` includes the others).
+    #[inline]
     pub fn enabled(&self, c: Category) -> bool {
         !matches!(self.sink, Sink::None)
             && (self.enabled[c as usize] || self.enabled[Category::All as usize])
@@ -157,10 +158,16 @@ impl Logger {
 
     /// Logs the events of `slave`'s last step in `logEvents` (if on), with the status OK
     /// (0 in FMI 2.0 and 3.0 alike), and how many the step could not record.
+    #[inline]
     pub fn log_events(&mut self, slave: &crate::cosim::Slave) {
-        if !self.enabled(Category::Events) {
-            return;
+        if self.enabled(Category::Events) {
+            self.send_events(slave);
         }
+    }
+
+    /// The events of [`Logger::log_events`].
+    #[inline(never)]
+    fn send_events(&mut self, slave: &crate::cosim::Slave) {
         let Some(events) = slave.events() else {
             return;
         };
@@ -186,11 +193,18 @@ impl Logger {
         }
     }
 
-    /// Sends one message if its category is on.
+    /// Sends one message if its category is on (decided here, inlined into every call
+    /// site: a call traced in `logAll` costs a few instructions while that is off).
+    #[inline]
     pub fn log(&mut self, status: c_int, c: Category, args: std::fmt::Arguments) {
-        if !self.enabled(c) {
-            return;
+        if self.enabled(c) {
+            self.send(status, c, args);
         }
+    }
+
+    /// Formats and sends one message.
+    #[inline(never)]
+    fn send(&mut self, status: c_int, c: Category, args: std::fmt::Arguments) {
         self.buf.clear();
         let mut w = Capped {
             buf: &mut self.buf,

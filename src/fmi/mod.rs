@@ -147,17 +147,22 @@ fn guard_traced(
     match r {
         Ok(Ok(())) => fmi2OK,
         Ok(Err(status)) => status,
-        Err(p) => {
-            let _ = catch_unwind(AssertUnwindSafe(|| {
-                inst.slave.mode = crate::cosim::Mode::Error;
-                let _ = inst.fail::<()>(format_args!(
-                    "{func}: internal error ({}); the instance is now in the error state",
-                    panic_text(p.as_ref())
-                ));
-            }));
-            fmi2Error
-        }
+        Err(p) => panicked(inst, func, p),
     }
+}
+
+/// After a panic inside `func`: the instance to the error state, the panic logged.
+#[cold]
+#[inline(never)]
+fn panicked(inst: &mut Instance, func: &str, p: Box<dyn std::any::Any + Send>) -> fmi2Status {
+    let _ = catch_unwind(AssertUnwindSafe(|| {
+        inst.slave.mode = crate::cosim::Mode::Error;
+        let _ = inst.fail::<()>(format_args!(
+            "{func}: internal error ({}); the instance is now in the error state",
+            panic_text(p.as_ref())
+        ));
+    }));
+    fmi2Error
 }
 
 /// `p[..n]`, or an error if `p` is NULL and `n > 0`.
@@ -173,7 +178,7 @@ unsafe fn slice<'a, T>(
 ) -> FmiResult<&'a [T]> {
     match raw_slice(p, n) {
         Some(s) => Ok(s),
-        None => inst.fail(format_args!("{func}: {arg} is NULL with {n} values")),
+        None => null_argument(inst, func, arg, n),
     }
 }
 
@@ -190,8 +195,16 @@ unsafe fn slice_mut<'a, T>(
 ) -> FmiResult<&'a mut [T]> {
     match raw_slice_mut(p, n) {
         Some(s) => Ok(s),
-        None => inst.fail(format_args!("{func}: {arg} is NULL with {n} values")),
+        None => null_argument(inst, func, arg, n),
     }
+}
+
+/// The refusal of a NULL array argument `arg` of `func` with `n` values (kept out of
+/// line: the checks of every call stay a compare and a branch).
+#[cold]
+#[inline(never)]
+fn null_argument<R>(inst: &mut Instance, func: &str, arg: &str, n: usize) -> FmiResult<R> {
+    inst.fail(format_args!("{func}: {arg} is NULL with {n} values"))
 }
 
 /// `p[..n]`; None if `p` is NULL and `n > 0` (NULL with `n == 0` is the empty slice).

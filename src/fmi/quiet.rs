@@ -25,6 +25,7 @@ fn install() {
 }
 
 /// Runs `f`, catching a panic without printing it.
+#[inline]
 pub(crate) fn catch<R>(f: impl FnOnce() -> R) -> std::thread::Result<R> {
     install();
     INSIDE.with(|d| d.set(d.get() + 1));

@@ -132,12 +132,14 @@ impl Simulation {
     }
 
     /// Replaces the hookload signal.
+    #[inline]
     pub fn set_hookload(&mut self, s: InputSignal) -> Result<(), Error> {
         check_signal("hookload", &s)?;
         self.state.hookload = s;
         Ok(())
     }
     /// Replaces the top-drive speed signal.
+    #[inline]
     pub fn set_topdrive_speed(&mut self, s: InputSignal) -> Result<(), Error> {
         check_signal("topdrive.speed", &s)?;
         self.state.topdrive_speed = s;

@@ -9,6 +9,7 @@
 //! The model does not know this table: the table knows the model's parameter fields.
 
 pub mod docs;
+mod index;
 mod range;
 mod table;
 mod units;
@@ -17,6 +18,7 @@ use crate::error::Error;
 use crate::model::Params;
 use crate::outputs::Outputs;
 
+pub use index::{by_vr, real_slot, RealSlot};
 pub use range::{Bound, Range};
 pub use table::{BIT_PROFILES, DEFAULT_HOOKLOAD, DEFAULT_TOPDRIVE_SPEED, VARIABLES};
 pub use units::{Unit, UNITS};
@@ -239,54 +241,6 @@ pub fn by_name(name: &str) -> Option<&'static Variable> {
     VARIABLES.iter().find(|v| v.name == name)
 }
 
-/// Marks a value reference that no variable has in [`VR_INDEX`].
-const NO_VARIABLE: u16 = u16::MAX;
-
-/// One more than the largest value reference of the table: the length of [`VR_INDEX`].
-const VR_SLOTS: usize = {
-    let mut max = 0;
-    let mut i = 0;
-    while i < VARIABLES.len() {
-        if VARIABLES[i].vr > max {
-            max = VARIABLES[i].vr;
-        }
-        i += 1;
-    }
-    max as usize + 1
-};
-
-/// Row of [`VARIABLES`] by value reference ([`NO_VARIABLE`] where none), built by the
-/// compiler from the table: a get or set of an FMU looks its references up here in a
-/// few instructions instead of searching the table. Two rows with one value reference
-/// fail the build.
-static VR_INDEX: [u16; VR_SLOTS] = {
-    assert!(
-        VARIABLES.len() < NO_VARIABLE as usize,
-        "too many variables for the index"
-    );
-    let mut index = [NO_VARIABLE; VR_SLOTS];
-    let mut i = 0;
-    while i < VARIABLES.len() {
-        let vr = VARIABLES[i].vr as usize;
-        assert!(
-            index[vr] == NO_VARIABLE,
-            "two variables share a value reference"
-        );
-        index[vr] = i as u16;
-        i += 1;
-    }
-    index
-};
-
-/// The variable with this value reference.
-#[inline]
-pub fn by_vr(vr: u32) -> Option<&'static Variable> {
-    match VR_INDEX.get(vr as usize) {
-        Some(&row) if row != NO_VARIABLE => Some(&VARIABLES[row as usize]),
-        _ => None,
-    }
-}
-
 /// The outputs, in table order (the CSV columns).
 pub fn outputs() -> impl Iterator<Item = &'static Variable> {
     VARIABLES
@@ -332,29 +286,6 @@ mod tests {
         for (i, a) in VARIABLES.iter().enumerate() {
             for b in &VARIABLES[i + 1..] {
                 assert!(a.vr != b.vr && a.name != b.name, "{} / {}", a.name, b.name);
-            }
-        }
-    }
-
-    /// The index gives back every row of the table by its own value reference, and
-    /// nothing for a reference no row has (checked against a search of the table).
-    #[test]
-    fn value_reference_index_matches_the_table() {
-        for v in VARIABLES {
-            let found = by_vr(v.vr).expect("every row is indexed");
-            assert!(std::ptr::eq(found, v), "{} found as {}", v.name, found.name);
-        }
-        let beyond = VARIABLES.iter().map(|v| v.vr).max().unwrap() + 1;
-        for vr in (0..beyond + 100).chain([u32::MAX - 1, u32::MAX, 999, 1 << 16]) {
-            let searched = VARIABLES.iter().find(|v| v.vr == vr);
-            match (by_vr(vr), searched) {
-                (Some(a), Some(b)) => assert!(std::ptr::eq(a, b), "vr {vr}"),
-                (None, None) => {}
-                (a, b) => panic!(
-                    "vr {vr}: index {:?}, table {:?}",
-                    a.map(|v| v.name),
-                    b.map(|v| v.name)
-                ),
             }
         }
     }

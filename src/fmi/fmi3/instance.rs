@@ -139,16 +139,36 @@ impl Instance3 {
     }
 
     /// The slave's result as the adapter's, a refusal logged as `func: why`.
+    #[inline]
     pub fn check<T>(&mut self, func: &str, r: Result<T, SlaveError>) -> FmiResult<T> {
-        r.or_else(|e| self.fail(format_args!("{func}: {e}")))
+        match r {
+            Ok(x) => Ok(x),
+            Err(e) => self.refuse(func, e),
+        }
+    }
+
+    /// Logs a refused slave call as `func: why` and returns `Err(fmi3Error)`.
+    #[cold]
+    #[inline(never)]
+    fn refuse<T>(&mut self, func: &str, e: SlaveError) -> FmiResult<T> {
+        self.fail(format_args!("{func}: {e}"))
     }
 
     /// Checks that `func` may be called in the current state.
+    #[inline]
     pub fn check_state(&mut self, func: &str, allowed: u32) -> FmiResult {
-        let m = self.machine();
-        if m.bit() & allowed != 0 {
-            return Ok(());
+        if self.machine().bit() & allowed != 0 {
+            Ok(())
+        } else {
+            self.wrong_state(func)
         }
+    }
+
+    /// The refusal of [`Instance3::check_state`].
+    #[cold]
+    #[inline(never)]
+    fn wrong_state(&mut self, func: &str) -> FmiResult {
+        let m = self.machine();
         self.fail(format_args!("{func}: not allowed in state {}", m.name()))
     }
 

@@ -80,17 +80,30 @@ fn guard(
     match r {
         Ok(Ok(())) => fmi3OK,
         Ok(Err(status)) => status,
-        Err(p) => {
-            let _ = quiet::catch(|| {
-                inst.slave.mode = crate::cosim::Mode::Error;
-                let _ = inst.fail::<()>(format_args!(
-                    "{func}: internal error ({}); the instance is now in the error state",
-                    super::panic_text(p.as_ref())
-                ));
-            });
-            fmi3Error
-        }
+        Err(p) => panicked(inst, func, p),
     }
+}
+
+/// After a panic inside `func`: the instance to the error state, the panic logged.
+#[cold]
+#[inline(never)]
+fn panicked(inst: &mut Instance3, func: &str, p: Box<dyn std::any::Any + Send>) -> fmi3Status {
+    let _ = quiet::catch(|| {
+        inst.slave.mode = crate::cosim::Mode::Error;
+        let _ = inst.fail::<()>(format_args!(
+            "{func}: internal error ({}); the instance is now in the error state",
+            super::panic_text(p.as_ref())
+        ));
+    });
+    fmi3Error
+}
+
+/// The refusal of a NULL array argument `arg` of `func` with `n` values (kept out of
+/// line: the checks of every call stay a compare and a branch).
+#[cold]
+#[inline(never)]
+fn null_argument<R>(inst: &mut Instance3, func: &str, arg: &str, n: usize) -> FmiResult<R> {
+    inst.fail(format_args!("{func}: {arg} is NULL with {n} values"))
 }
 
 /// `p[..n]`, or an error if `p` is NULL and `n > 0`.
@@ -106,7 +119,7 @@ unsafe fn slice<'a, T>(
 ) -> FmiResult<&'a [T]> {
     match super::raw_slice(p, n) {
         Some(s) => Ok(s),
-        None => inst.fail(format_args!("{func}: {arg} is NULL with {n} values")),
+        None => null_argument(inst, func, arg, n),
     }
 }
 
@@ -123,7 +136,7 @@ unsafe fn slice_mut<'a, T>(
 ) -> FmiResult<&'a mut [T]> {
     match super::raw_slice_mut(p, n) {
         Some(s) => Ok(s),
-        None => inst.fail(format_args!("{func}: {arg} is NULL with {n} values")),
+        None => null_argument(inst, func, arg, n),
     }
 }
 
