@@ -2,6 +2,7 @@
 //! packaging, plots) live beside it, one file each, with the pieces they share (safe
 //! output files, run-size limits, input files, the summary).
 
+pub mod csv_writer;
 pub mod fmu;
 pub mod input_file;
 pub mod limits;

@@ -1,11 +1,13 @@
 //! `drillsim simulate`: one scenario (a file, the built-in default, or either with flags
-//! on top), run through the library's driver, written as `timeseries.csv`,
+//! on top), run through the library's driver, written as `timeseries.csv` (formatted
+//! and written on a second thread as the run goes: `csv_writer`),
 //! `timeseries.units.json` and `summary.json`, all three replaced only when the run
 //! succeeded.
 
+use super::csv_writer::{Row, RowWriter};
 use super::input_file::{self, InputInterpolation};
 use super::limits;
-use super::output::{self, write_f64, Staged};
+use super::output::{self, Staged};
 use super::summary::summary_json;
 use crate::driver::{run_with, RunReport};
 use crate::error::{io_err, Error};
@@ -185,11 +187,12 @@ impl Column {
             Column::Input(_, v) | Column::Output(v) => v,
         }
     }
-    fn value(&self, sim: &Simulation, t: f64) -> f64 {
+    /// The column's value in a row.
+    #[inline]
+    pub fn value(&self, row: &Row) -> f64 {
         match *self {
-            Column::Input(InputId::Hookload, _) => sim.hookload().at(t),
-            Column::Input(InputId::TopdriveSpeed, _) => sim.topdrive_speed().at(t),
-            Column::Output(v) => variables::output_value(v, sim.outputs()),
+            Column::Input(id, _) => row.inputs[id as usize],
+            Column::Output(v) => variables::output_value(v, &row.outputs),
         }
     }
 }
@@ -272,19 +275,10 @@ pub fn run_to_dir(scenario: &Scenario, out: &Path, columns: &[Column]) -> Result
             .join(",");
         writeln!(w, "{header}").map_err(|e| io_err(out, e))?;
     }
-    let csv_path = csv.target().to_path_buf();
-    let report = run_with(scenario, |t, sim| {
-        let w = csv.writer();
-        let row = (|| {
-            write_f64(w, t)?;
-            for c in columns {
-                w.write_all(b",")?;
-                write_f64(w, c.value(sim, t))?;
-            }
-            w.write_all(b"\n")
-        })();
-        row.map_err(|e| io_err(&csv_path, e))
-    })?;
+    // The rows are formatted and written on a second thread (csv_writer).
+    let mut rows = RowWriter::start(csv, columns)?;
+    let report = run_with(scenario, |t, sim| rows.push(row_of(t, sim)))?;
+    let csv = rows.finish()?;
     let unit_map: serde_json::Map<String, Value> =
         std::iter::once(("time".to_string(), "s".into()))
             .chain(
@@ -305,6 +299,16 @@ pub fn run_to_dir(scenario: &Scenario, out: &Path, columns: &[Column]) -> Result
         .map_err(|e| summary.err(e))?;
     output::commit(vec![csv, units, summary])?;
     Ok(report)
+}
+
+/// The numbers of the row at time `t`: the inputs as the model saw them, the outputs.
+#[inline]
+fn row_of(t: f64, sim: &Simulation) -> Row {
+    Row {
+        time: t,
+        inputs: [sim.hookload().at(t), sim.topdrive_speed().at(t)],
+        outputs: *sim.outputs(),
+    }
 }
 
 /// Runs `drillsim simulate`: the report's text for the terminal.
