@@ -140,14 +140,16 @@ unsafe fn set<S: Scalar, T: Copy>(
         if let Some(want) = ty.enums {
             check_enumerations(inst, func, vrs, want)?;
         }
-        let mut converted = Vec::with_capacity(values.len());
+        // Every value converts, or nothing is set; then each is converted again as the
+        // slave takes it (no copy of the values: a set allocates nothing).
         for (&x, &r) in values.iter().zip(vrs) {
-            match (ty.from_c)(x) {
-                Some(y) => converted.push(y),
-                None => return inst.fail(format_args!("{func}: value for {r} out of range")),
+            if (ty.from_c)(x).is_none() {
+                return inst.fail(format_args!("{func}: value for {r} out of range"));
             }
         }
-        let r = inst.slave.set::<S>(vrs, |i| converted[i]);
+        let r = inst
+            .slave
+            .set::<S>(vrs, |i| (ty.from_c)(values[i]).expect("converted above"));
         inst.check(func, r)
     })
 }
