@@ -148,15 +148,18 @@ impl Slave {
 
     /// External time now: start time + simulated time (the start time before
     /// initialization ends).
+    #[inline]
     pub fn time(&self) -> f64 {
         self.start_time + self.sim_time()
     }
 
     /// Simulated time now (0 before initialization ends).
+    #[inline]
     pub fn sim_time(&self) -> f64 {
         self.sim.as_ref().map_or(0.0, |s| s.time())
     }
 
+    #[inline]
     fn expect_mode(&self, allowed: &[Mode]) -> SlaveResult {
         if allowed.contains(&self.mode) {
             Ok(())
@@ -176,6 +179,7 @@ impl Slave {
     }
 
     /// The preview is stale once a parameter or input changes.
+    #[inline]
     pub(crate) fn invalidate_preview(&mut self) {
         self.preview = None;
     }
@@ -188,6 +192,7 @@ impl Slave {
     }
 
     /// Passes input `id`'s line to the running simulation.
+    #[inline]
     fn apply_input(&mut self, id: InputId) -> SlaveResult {
         let signal = inputs::slot(&self.inputs, id).signal();
         let Some(sim) = &mut self.sim else {

@@ -1,0 +1,100 @@
+#!/usr/bin/env bash
+# Instruction counts (callgrind, Ir) of the two interface costs of issue 11, for
+# docs/performance.md's section "Rig cycle and default scenario":
+#
+#   rig cycle         benches/rig_cycle.rs's 1 ms cycle (set hookload and top-drive speed,
+#                     doStep 1 ms, get 10 Real outputs) from 30 s of the DR's limit cycle,
+#                     counted only inside the cycles (its cost mode, DRILLSIM_RIG_COST):
+#                     per cycle, the internal steps (Simulation::step_by, inclusive) and
+#                     the rest, bare (the steps alone), through the slave and through the
+#                     exported fmi2* functions, at solver.step 1e-3 s and 1e-4 s;
+#   default scenario  `drillsim simulate` (60 s of DR, a row every 0.01 s, CSV written),
+#                     per thread: the main thread (its total, the stepping inside
+#                     Simulation::advance_to, the rest) and the thread that formats and
+#                     writes timeseries.csv.
+#
+# Instruction counts are reproducible to a fraction of a percent on a shared machine,
+# where wall times are not. The binaries are release builds with line tables, in their own
+# target folder (first run: a few minutes).
+#
+# Usage: bash scripts/measure-cost.sh [CYCLES]   (default 2000 cycles per run)
+#   TARGET_DIR   the build folder (default target/measure-cost)
+#   KEEP         a folder to keep the callgrind files in (default: a temporary one)
+# Run from anywhere; needs valgrind.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+CYCLES=${1:-2000}
+TARGET=${TARGET_DIR:-target/measure-cost}
+command -v valgrind >/dev/null || { echo "measure-cost: needs valgrind" >&2; exit 1; }
+if [[ -n "${KEEP:-}" ]]; then
+    mkdir -p "$KEEP"
+    OUT=$(cd "$KEEP" && pwd)
+else
+    OUT=$(mktemp -d)
+    trap 'rm -rf "$OUT"' EXIT
+fi
+
+export CARGO_PROFILE_RELEASE_DEBUG=line-tables-only CARGO_PROFILE_BENCH_DEBUG=line-tables-only
+cargo build --release --quiet --target-dir "$TARGET" --bin drillsim
+BENCH=$(cargo bench --no-run --bench rig_cycle --target-dir "$TARGET" 2>&1 |
+    grep -o '[^ (]*/deps/rig_cycle-[0-9a-f]*' | tail -1)
+[[ -x "$BENCH" ]] || { echo "measure-cost: no rig_cycle bench binary" >&2; exit 1; }
+
+# The total Ir of a callgrind file.
+total() { awk '/^summary:/ {print $2; exit}' "$1"; }
+# The inclusive Ir of the first function whose name ends in $2 (the function's own
+# entry, `name [binary]`), 0 if it never ran. Run from / : inside the repository
+# callgrind_annotate shortens the source paths and splits a function's entries.
+inclusive() {
+    (cd / && callgrind_annotate --auto=no --inclusive=yes "$1" 2>/dev/null) |
+        awk -v name="$2 [" '!found && index($0, name) {gsub(",", "", $1); print $1; found=1}
+                            END {if (!found) print 0}'
+}
+pct() { awk -v a="$1" -v b="$2" 'BEGIN {printf "%.1f", 100 * a / b}'; }
+
+commit=$(git rev-parse --short HEAD 2>/dev/null || echo "unknown")
+git diff --quiet HEAD -- src benches 2>/dev/null || commit="$commit (with changes)"
+echo "commit $commit, $CYCLES cycles per run"
+echo
+echo "Rig cycle (Ir per cycle):"
+echo
+echo "| solver.step | run | cycle | internal steps | beyond them |"
+echo "| --- | --- | --- | --- | --- |"
+for step in 1e-3 1e-4; do
+    for run in bare slave fmi2; do
+        file="$OUT/rig.$run.$step.out"
+        DRILLSIM_RIG_COST="$run,$step,$CYCLES" valgrind --tool=callgrind \
+            --toggle-collect='*measured_cycles*' --callgrind-out-file="$file" \
+            "$BENCH" >/dev/null 2>"$file.log"
+        all=$(total "$file")
+        steps=$(inclusive "$file" "::step_by")
+        rest=$((all - steps))
+        echo "| $step | $run | $((all / CYCLES)) | $((steps / CYCLES)) | $((rest / CYCLES)) ($(pct "$rest" "$steps") %) |"
+    done
+done
+
+echo
+echo "Default scenario (drillsim simulate):"
+echo
+file="$OUT/simulate.out"
+valgrind --tool=callgrind --separate-threads=yes --callgrind-out-file="$file" \
+    "$TARGET/release/drillsim" simulate --out "$OUT/simulate" >/dev/null 2>"$file.log"
+csv="$OUT/simulate/timeseries.csv"
+rows=$(($(wc -l <"$csv") - 1))
+values=$((rows * $(head -1 "$csv" | tr ',' '\n' | wc -l)))
+main="$file-01"
+main_all=$(total "$main")
+stepping=$(inclusive "$main" "Simulation::advance_to")
+writer=0
+for f in "$file"-0[2-9]; do
+    [[ -e "$f" ]] && writer=$((writer + $(total "$f")))
+done
+# The default scenario: 60 s at the default solver.step (1e-3 s).
+steps=${STEPS:-60000}
+echo "| part | Ir | per step ($steps) | per CSV value ($values in $rows rows) |"
+echo "| --- | --- | --- | --- |"
+echo "| whole process | $((main_all + writer)) | $(((main_all + writer) / steps)) | |"
+echo "| main thread | $main_all | $((main_all / steps)) | |"
+echo "| of it, stepping (advance_to) | $stepping | $((stepping / steps)) | |"
+echo "| of it, the rest (build, rows handed over, summary, files) | $((main_all - stepping)) | | $(((main_all - stepping) / values)) |"
+echo "| CSV thread (formatting and writing) | $writer | | $((writer / values)) |"
