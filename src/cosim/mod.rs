@@ -9,7 +9,8 @@
 //!   drilling state at t = 0); built once and reused until a parameter or input changes;
 //! - exit initialization, which builds the [`Simulation`];
 //! - `do_step`, which returns the events of the step to the caller ([`step`]);
-//! - one generic get/set driven by the variable table ([`values`]);
+//! - one generic get/set driven by the variable table ([`values`]), per value type
+//!   ([`scalar`]);
 //! - snapshots for FMU states ([`snapshot`]).
 //!
 //! Every call either does all it was asked or nothing: arguments are checked first, then
@@ -19,6 +20,7 @@
 pub mod crc;
 pub mod error;
 pub mod inputs;
+pub mod scalar;
 pub mod snapshot;
 pub mod step;
 pub mod values;

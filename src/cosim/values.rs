@@ -9,165 +9,9 @@
 use super::error::{bad, SlaveError, SlaveResult};
 use super::{Mode, Slave};
 use crate::outputs::Outputs;
-use crate::variables::{self, real_slot, Access, RealSlot, VarType, Variable, VARIABLES};
+use crate::variables::{self, Access, VarType, Variable};
 
-/// A value type of the get/set functions: Real (`f64`), Integer (`i32`), Boolean (`bool`).
-/// Each takes a value reference and finds its variable itself: Real through the
-/// compiler-built [`RealSlot`]s (a rig reads and writes Reals every cycle), the others
-/// through the table's row.
-pub trait Scalar: Copy + std::fmt::Display {
-    /// The table type it reads and writes.
-    const TYPE: VarType;
-    /// Reads the variable behind `vr` (`outputs` gives the outputs; present whenever the
-    /// variable is one); refused if no variable of this type has `vr`.
-    fn read(slave: &Slave, vr: u32, outputs: Option<&Outputs>) -> SlaveResult<Self>;
-    /// Checks, before anything is written, that `x` may be written to `vr` now: a
-    /// variable of this type, settable in the slave's mode, and a valid value.
-    fn check(slave: &Slave, vr: u32, x: Self) -> SlaveResult;
-    /// Writes a checked value.
-    fn write(slave: &mut Slave, vr: u32, x: Self) -> SlaveResult;
-}
-
-impl Scalar for f64 {
-    const TYPE: VarType = VarType::Real;
-    /// An output in a compare and a call (what a rig reads every cycle); the rest out of
-    /// line.
-    #[inline]
-    fn read(slave: &Slave, vr: u32, outputs: Option<&Outputs>) -> SlaveResult<f64> {
-        let slot = real_slot(vr);
-        if let (RealSlot::Output { get, .. }, Some(outputs)) = (slot, outputs) {
-            return Ok(get(outputs));
-        }
-        read_real(slave, slot, vr, outputs)
-    }
-    /// The rules of [`check_real`], with the common case (a valid value for an input or
-    /// a parameter that is settable now) decided from the slot alone.
-    #[inline]
-    fn check(slave: &Slave, vr: u32, x: f64) -> SlaveResult {
-        let fine = match real_slot(vr) {
-            RealSlot::Input { row, .. } => {
-                matches!(
-                    slave.mode,
-                    Mode::Instantiated | Mode::Initialization | Mode::Stepping
-                ) && x.is_finite()
-                    && VARIABLES[row as usize].range.contains(x)
-            }
-            RealSlot::Param { .. } => {
-                matches!(slave.mode, Mode::Instantiated | Mode::Initialization) && x.is_finite()
-            }
-            RealSlot::Output { .. } | RealSlot::NotReal => false,
-        };
-        if fine {
-            Ok(())
-        } else {
-            check_real(slave, vr, x)
-        }
-    }
-    #[inline]
-    fn write(slave: &mut Slave, vr: u32, x: f64) -> SlaveResult {
-        match real_slot(vr) {
-            RealSlot::Param { row } => match VARIABLES[row as usize].access {
-                Access::RealParam(_, set) => set(&mut slave.params, x),
-                _ => unreachable!("a Real parameter's row"),
-            },
-            RealSlot::Input { id, .. } => {
-                let now = slave.sim_time();
-                slave.inputs[id as usize].set_value(now, x);
-                slave.apply_input(id)?;
-            }
-            RealSlot::Output { .. } | RealSlot::NotReal => unreachable!("checked settable"),
-        }
-        Ok(())
-    }
-}
-
-/// A Real read through `slot` (the slot of `vr`).
-#[inline(never)]
-fn read_real(
-    slave: &Slave,
-    slot: RealSlot,
-    vr: u32,
-    outputs: Option<&Outputs>,
-) -> SlaveResult<f64> {
-    match slot {
-        RealSlot::Output { get, .. } => Ok(get(outputs.expect(OUTPUTS_READY))),
-        RealSlot::Input { id, .. } => Ok(slave.inputs[id as usize].signal().at(slave.sim_time())),
-        RealSlot::Param { row } => match VARIABLES[row as usize].access {
-            Access::RealParam(get, _) => Ok(get(&slave.params)),
-            _ => unreachable!("a Real parameter's row"),
-        },
-        RealSlot::NotReal => Err(refusal(vr, VarType::Real)),
-    }
-}
-
-/// The full check of a Real set, with the reason of a refusal: a Real variable,
-/// settable now ([`Slave::check_settable`]), finite, and for an input inside its range
-/// (parameters are checked when initialization ends, with the relations between them).
-#[cold]
-fn check_real(slave: &Slave, vr: u32, x: f64) -> SlaveResult {
-    let v = lookup(vr, VarType::Real)?;
-    slave.check_settable(v)?;
-    if !x.is_finite() {
-        return Err(bad(format!("`{}` = {x}: must be finite", v.name)));
-    }
-    // Inputs are checked now (their range is part of the interface).
-    if matches!(v.access, Access::Input(..)) && !v.range.contains(x) {
-        return Err(bad(format!("`{}` = {x}: {}", v.name, v.range.rule())));
-    }
-    Ok(())
-}
-
-/// Why no variable of type `ty` has `vr`: [`lookup`]'s refusal.
-#[cold]
-fn refusal(vr: u32, ty: VarType) -> SlaveError {
-    match lookup(vr, ty) {
-        Err(e) => e,
-        Ok(v) => unreachable!("`{}` is of type {ty:?}", v.name),
-    }
-}
-
-impl Scalar for i32 {
-    const TYPE: VarType = VarType::Integer;
-    fn read(slave: &Slave, vr: u32, outputs: Option<&Outputs>) -> SlaveResult<i32> {
-        match lookup(vr, Self::TYPE)?.access {
-            Access::IntParam(get, _) => Ok(get(&slave.params)),
-            Access::IntOut(f) => Ok(f(outputs.expect(OUTPUTS_READY))),
-            _ => unreachable!("an Integer variable"),
-        }
-    }
-    fn check(slave: &Slave, vr: u32, _: i32) -> SlaveResult {
-        slave.check_settable(lookup(vr, Self::TYPE)?)
-    }
-    fn write(slave: &mut Slave, vr: u32, x: i32) -> SlaveResult {
-        if let Access::IntParam(_, set) = lookup(vr, Self::TYPE)?.access {
-            set(&mut slave.params, x);
-        }
-        Ok(())
-    }
-}
-
-impl Scalar for bool {
-    const TYPE: VarType = VarType::Boolean;
-    fn read(slave: &Slave, vr: u32, outputs: Option<&Outputs>) -> SlaveResult<bool> {
-        match lookup(vr, Self::TYPE)?.access {
-            Access::BoolParam(get, _) => Ok(get(&slave.params)),
-            Access::BoolOut(f) => Ok(f(outputs.expect(OUTPUTS_READY))),
-            _ => unreachable!("a Boolean variable"),
-        }
-    }
-    fn check(slave: &Slave, vr: u32, _: bool) -> SlaveResult {
-        slave.check_settable(lookup(vr, Self::TYPE)?)
-    }
-    fn write(slave: &mut Slave, vr: u32, x: bool) -> SlaveResult {
-        if let Access::BoolParam(_, set) = lookup(vr, Self::TYPE)?.access {
-            set(&mut slave.params, x);
-        }
-        Ok(())
-    }
-}
-
-/// [`Slave::get`] hands the outputs to every read of an output.
-const OUTPUTS_READY: &str = "get prepares the outputs before reading an output";
+pub use super::scalar::Scalar;
 
 /// The variable behind `vr` (the table's value-reference index), if it is of type `ty`.
 pub fn lookup(vr: u32, ty: VarType) -> SlaveResult<&'static Variable> {
@@ -192,7 +36,7 @@ fn is_output(v: &Variable) -> bool {
 
 impl Slave {
     /// Whether `v` may be set now.
-    fn check_settable(&self, v: &Variable) -> SlaveResult {
+    pub(super) fn check_settable(&self, v: &Variable) -> SlaveResult {
         if is_output(v) {
             return Err(SlaveError::NotSettable {
                 name: v.name,
