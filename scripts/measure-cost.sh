@@ -18,7 +18,9 @@
 # target folder (first run: a few minutes).
 #
 # Usage: bash scripts/measure-cost.sh [CYCLES]   (default 2000 cycles per run)
-#   TARGET_DIR   the build folder (default target/measure-cost)
+#   TARGET_DIR   the build folder (default target/measure-cost); this checkout's own: a
+#                folder shared with another copy of the sources can keep that copy's
+#                build as up to date (cargo did so here, silently)
 #   KEEP         a folder to keep the callgrind files in (default: a temporary one)
 # Run from anywhere; needs valgrind.
 set -euo pipefail
