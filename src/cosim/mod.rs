@@ -9,7 +9,8 @@
 //!   drilling state at t = 0); built once and reused until a parameter or input changes;
 //! - exit initialization, which builds the [`Simulation`];
 //! - `do_step`, which returns the events of the step to the caller ([`step`]);
-//! - one generic get/set driven by the variable table ([`values`]);
+//! - one generic get/set driven by the variable table ([`values`]), per value type
+//!   ([`scalar`]);
 //! - snapshots for FMU states ([`snapshot`]).
 //!
 //! Every call either does all it was asked or nothing: arguments are checked first, then
@@ -19,6 +20,7 @@
 pub mod crc;
 pub mod error;
 pub mod inputs;
+pub mod scalar;
 pub mod snapshot;
 pub mod step;
 pub mod values;
@@ -148,15 +150,18 @@ impl Slave {
 
     /// External time now: start time + simulated time (the start time before
     /// initialization ends).
+    #[inline]
     pub fn time(&self) -> f64 {
         self.start_time + self.sim_time()
     }
 
     /// Simulated time now (0 before initialization ends).
+    #[inline]
     pub fn sim_time(&self) -> f64 {
         self.sim.as_ref().map_or(0.0, |s| s.time())
     }
 
+    #[inline]
     fn expect_mode(&self, allowed: &[Mode]) -> SlaveResult {
         if allowed.contains(&self.mode) {
             Ok(())
@@ -176,6 +181,7 @@ impl Slave {
     }
 
     /// The preview is stale once a parameter or input changes.
+    #[inline]
     pub(crate) fn invalidate_preview(&mut self) {
         self.preview = None;
     }
@@ -188,6 +194,7 @@ impl Slave {
     }
 
     /// Passes input `id`'s line to the running simulation.
+    #[inline]
     fn apply_input(&mut self, id: InputId) -> SlaveResult {
         let signal = inputs::slot(&self.inputs, id).signal();
         let Some(sim) = &mut self.sim else {

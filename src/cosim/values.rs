@@ -11,92 +11,7 @@ use super::{Mode, Slave};
 use crate::outputs::Outputs;
 use crate::variables::{self, Access, VarType, Variable};
 
-/// A value type of the get/set functions: Real (`f64`), Integer (`i32`), Boolean (`bool`).
-pub trait Scalar: Copy + std::fmt::Display {
-    /// The table type it reads and writes.
-    const TYPE: VarType;
-    /// Reads variable `v` (`outputs` gives the outputs; present whenever `v` is one).
-    fn read(slave: &Slave, v: &Variable, outputs: Option<&Outputs>) -> Self;
-    /// Checks a value for `v` before anything is written.
-    fn check(v: &Variable, x: Self) -> SlaveResult {
-        let _ = (v, x);
-        Ok(())
-    }
-    /// Writes a checked value.
-    fn write(slave: &mut Slave, v: &Variable, x: Self) -> SlaveResult;
-}
-
-impl Scalar for f64 {
-    const TYPE: VarType = VarType::Real;
-    fn read(slave: &Slave, v: &Variable, outputs: Option<&Outputs>) -> f64 {
-        match v.access {
-            Access::RealParam(get, _) => get(&slave.params),
-            Access::Input(id, _) => slave.inputs[id as usize].signal().at(slave.sim_time()),
-            Access::RealOut(f) => f(outputs.expect(OUTPUTS_READY)),
-            _ => unreachable!("a Real variable"),
-        }
-    }
-    fn check(v: &Variable, x: f64) -> SlaveResult {
-        if !x.is_finite() {
-            return Err(bad(format!("`{}` = {x}: must be finite", v.name)));
-        }
-        // Inputs are checked now (their range is part of the interface); parameters when
-        // initialization ends, with the relations between them.
-        if matches!(v.access, Access::Input(..)) && !v.range.contains(x) {
-            return Err(bad(format!("`{}` = {x}: {}", v.name, v.range.rule())));
-        }
-        Ok(())
-    }
-    fn write(slave: &mut Slave, v: &Variable, x: f64) -> SlaveResult {
-        match v.access {
-            Access::RealParam(_, set) => set(&mut slave.params, x),
-            Access::Input(id, _) => {
-                let now = slave.sim_time();
-                slave.inputs[id as usize].set_value(now, x);
-                slave.apply_input(id)?;
-            }
-            _ => unreachable!("checked settable"),
-        }
-        Ok(())
-    }
-}
-
-impl Scalar for i32 {
-    const TYPE: VarType = VarType::Integer;
-    fn read(slave: &Slave, v: &Variable, outputs: Option<&Outputs>) -> i32 {
-        match v.access {
-            Access::IntParam(get, _) => get(&slave.params),
-            Access::IntOut(f) => f(outputs.expect(OUTPUTS_READY)),
-            _ => unreachable!("an Integer variable"),
-        }
-    }
-    fn write(slave: &mut Slave, v: &Variable, x: i32) -> SlaveResult {
-        if let Access::IntParam(_, set) = v.access {
-            set(&mut slave.params, x);
-        }
-        Ok(())
-    }
-}
-
-impl Scalar for bool {
-    const TYPE: VarType = VarType::Boolean;
-    fn read(slave: &Slave, v: &Variable, outputs: Option<&Outputs>) -> bool {
-        match v.access {
-            Access::BoolParam(get, _) => get(&slave.params),
-            Access::BoolOut(f) => f(outputs.expect(OUTPUTS_READY)),
-            _ => unreachable!("a Boolean variable"),
-        }
-    }
-    fn write(slave: &mut Slave, v: &Variable, x: bool) -> SlaveResult {
-        if let Access::BoolParam(_, set) = v.access {
-            set(&mut slave.params, x);
-        }
-        Ok(())
-    }
-}
-
-/// [`Slave::get`] hands the outputs to every read of an output.
-const OUTPUTS_READY: &str = "get prepares the outputs before reading an output";
+pub use super::scalar::Scalar;
 
 /// The variable behind `vr` (the table's value-reference index), if it is of type `ty`.
 pub fn lookup(vr: u32, ty: VarType) -> SlaveResult<&'static Variable> {
@@ -121,7 +36,7 @@ fn is_output(v: &Variable) -> bool {
 
 impl Slave {
     /// Whether `v` may be set now.
-    fn check_settable(&self, v: &Variable) -> SlaveResult {
+    pub(super) fn check_settable(&self, v: &Variable) -> SlaveResult {
         if is_output(v) {
             return Err(SlaveError::NotSettable {
                 name: v.name,
@@ -166,8 +81,7 @@ impl Slave {
         let slave = &*self;
         let outputs = slave.current_outputs();
         for (i, &vr) in vrs.iter().enumerate() {
-            let v = lookup(vr, T::TYPE)?;
-            put(i, T::read(slave, v, outputs));
+            put(i, T::read(slave, vr, outputs)?);
         }
         Ok(())
     }
@@ -198,13 +112,10 @@ impl Slave {
     /// Sets `vrs[i]` to `value(i)`: all or nothing.
     pub fn set<T: Scalar>(&mut self, vrs: &[u32], value: impl Fn(usize) -> T) -> SlaveResult {
         for (i, &vr) in vrs.iter().enumerate() {
-            let v = lookup(vr, T::TYPE)?;
-            self.check_settable(v)?;
-            T::check(v, value(i))?;
+            T::check(self, vr, value(i))?;
         }
         for (i, &vr) in vrs.iter().enumerate() {
-            let v = lookup(vr, T::TYPE)?;
-            T::write(self, v, value(i))?;
+            T::write(self, vr, value(i))?;
         }
         self.invalidate_preview();
         Ok(())

@@ -152,6 +152,7 @@ impl Simulation {
     }
 
     /// Replaces the hookload signal.
+    #[inline]
     pub fn set_hookload(&mut self, s: InputSignal) -> Result<(), Error> {
         check_signal("hookload", &s)?;
         self.input_hints[0] = RowHint::for_signal(&s);
@@ -159,6 +160,7 @@ impl Simulation {
         Ok(())
     }
     /// Replaces the top-drive speed signal.
+    #[inline]
     pub fn set_topdrive_speed(&mut self, s: InputSignal) -> Result<(), Error> {
         check_signal("topdrive.speed", &s)?;
         self.input_hints[1] = RowHint::for_signal(&s);
