@@ -6,7 +6,8 @@
 use super::plot::{line_chart, Series};
 use super::settle::{settle, Settled};
 use super::{
-    count_above, count_rising, io, is_bounce, markdown_table, run_cases, write_csv_with_units,
+    count_above, count_rising, io, is_bounce, markdown_table, run_cases_longest_first,
+    write_csv_with_units,
 };
 use crate::error::Error;
 use crate::scenario::Scenario;
@@ -55,11 +56,19 @@ pub fn run(base: &Scenario, out: &Path, serial: bool) -> Result<String, Error> {
             }
         }
     }
-    let results: Vec<Settled> = run_cases(&cases, serial, "deviated", |c| {
-        settle(&c.scenario(base), 30.0, 60.0, 960.0, f64::INFINITY)
-    })
-    .into_iter()
-    .collect::<Result<_, _>>()?;
+    // Inclined runs first: the stabilizers' friction takes the prox solve, a step several
+    // times dearer (200 s at 370 kN: 0.59 s DR, 0.23 s BM at 45 deg, 0.08 s vertical).
+    let step_cost = |c: &Case| match (c.inclination > 0.0, c.regulator) {
+        (true, true) => 7.0,
+        (true, false) => 3.0,
+        (false, _) => 1.0,
+    };
+    let results: Vec<Settled> =
+        run_cases_longest_first(&cases, serial, "deviated", step_cost, |c| {
+            settle(&c.scenario(base), 30.0, 60.0, 960.0, f64::INFINITY)
+        })
+        .into_iter()
+        .collect::<Result<_, _>>()?;
     let wall = start.elapsed().as_secs_f64();
     let applied = |c: &Case| {
         let sim = c.scenario(base).build().expect("validated");

@@ -8,7 +8,7 @@
 use super::cycle::{cycle, Cycle};
 use super::interbedded::formation;
 use super::settle::{settle, Settled};
-use super::{csv, io, markdown_table, run_cases};
+use super::{csv, io, markdown_table, run_cases, run_cases_longest_first};
 use crate::error::Error;
 use crate::model::pipe::ChainModel;
 use crate::scenario::Scenario;
@@ -126,15 +126,22 @@ pub fn run(base: &Scenario, out: &Path, serial: bool) -> Result<String, Error> {
             }
         }
     }
-    let results: Vec<Settled> = run_cases(&cases, serial, "distributed", |c| {
-        match c.family {
-            // Whole soft/hard layer pairs: 2, doubled once to 4, within 1500 s.
-            Family::Interbedded(_) => settle(&c.scenario(base), 5.0, 2.0, 4.0, 1500.0),
-            _ => settle(&c.scenario(base), 20.0, 30.0, 60.0, f64::INFINITY),
-        }
-    })
-    .into_iter()
-    .collect::<Result<_, _>>()?;
+    // Interbedded runs first, thick layers first: whole layer pairs take a time in
+    // proportion to the layers' thickness, the longest runs of the study.
+    let layer_time = |c: &Case| match c.family {
+        Family::Interbedded(ratio) => f64::from(ratio),
+        _ => 0.0,
+    };
+    let results: Vec<Settled> =
+        run_cases_longest_first(&cases, serial, "distributed", layer_time, |c| {
+            match c.family {
+                // Whole soft/hard layer pairs: 2, doubled once to 4, within 1500 s.
+                Family::Interbedded(_) => settle(&c.scenario(base), 5.0, 2.0, 4.0, 1500.0),
+                _ => settle(&c.scenario(base), 20.0, 30.0, 60.0, f64::INFINITY),
+            }
+        })
+        .into_iter()
+        .collect::<Result<_, _>>()?;
     // Stick-slip cycles: BM, vertical, 420 kN at 50 and 80 rpm.
     let cycle_cases: Vec<(f64, i32)> = [50.0, 80.0]
         .into_iter()

@@ -7,7 +7,9 @@
 
 use super::plot::{layered_time_series, line_chart, Series};
 use super::settle::{settle, Settled};
-use super::{count_above, io, is_bounce, markdown_table, run_cases, write_csv_with_units};
+use super::{
+    count_above, io, is_bounce, markdown_table, run_cases_longest_first, write_csv_with_units,
+};
 use crate::error::Error;
 use crate::measures::Summary;
 use crate::scenario::Scenario;
@@ -106,11 +108,14 @@ pub fn run(base: &Scenario, out: &Path, serial: bool) -> Result<String, Error> {
         }
     }
     // Whole layer pairs only: 2, 4, then 8 pairs until doubling changes the averages < 1 %.
-    let results: Vec<Settled> = run_cases(&cases, serial, "interbedded", |c| {
-        settle(&c.scenario(base), 5.0, 2.0, 8.0, 40_000.0)
-    })
-    .into_iter()
-    .collect::<Result<_, _>>()?;
+    // Thick layers first: a layer pair takes a time in proportion to its thickness.
+    let pair_time = |c: &Case| f64::from(c.ratio);
+    let results: Vec<Settled> =
+        run_cases_longest_first(&cases, serial, "interbedded", pair_time, |c| {
+            settle(&c.scenario(base), 5.0, 2.0, 8.0, 40_000.0)
+        })
+        .into_iter()
+        .collect::<Result<_, _>>()?;
     let wall = start.elapsed().as_secs_f64();
     let of_layer =
         |r: &Settled, k: i32, f: &dyn Fn(&Summary) -> f64| layer(r, k).map_or(f64::NAN, f);

@@ -14,14 +14,30 @@ pub mod work_precision;
 
 pub(crate) use crate::error::io_err as io;
 use crate::error::Error;
-use rayon::prelude::*;
 
 /// Runs `f` on every case, in parallel on all cores unless `serial`, with a progress bar on
-/// a terminal; results keep the cases' order.
+/// a terminal; results keep the cases' order. The cases start in their order (see
+/// [`run_cases_longest_first`]).
 pub fn run_cases<C: Sync, R: Send>(
     cases: &[C],
     serial: bool,
     label: &str,
+    f: impl Fn(&C) -> Result<R, Error> + Sync,
+) -> Vec<Result<R, Error>> {
+    run_cases_longest_first(cases, serial, label, |_| 0.0, f)
+}
+
+/// [`run_cases`] with the cases started from one queue in decreasing `cost` (an estimate
+/// of a case's CPU time in any unit; equal costs keep the cases' order): every core takes
+/// the next case as it becomes free, so a long case starts early instead of last, and the
+/// cores end together to within about one short case. (Rayon's halving of the list gave
+/// one core 59 % of the distributed study's CPU time in one run.) Results keep the cases'
+/// order and do not depend on the order of the runs: every case is a run of its own.
+pub fn run_cases_longest_first<C: Sync, R: Send>(
+    cases: &[C],
+    serial: bool,
+    label: &str,
+    cost: impl Fn(&C) -> f64,
     f: impl Fn(&C) -> Result<R, Error> + Sync,
 ) -> Vec<Result<R, Error>> {
     let bar = indicatif::ProgressBar::new(cases.len() as u64);
@@ -41,10 +57,36 @@ pub fn run_cases<C: Sync, R: Send>(
     let out = if serial {
         cases.iter().map(one).collect()
     } else {
-        cases.par_iter().map(one).collect()
+        let costs: Vec<f64> = cases.iter().map(cost).collect();
+        let mut order: Vec<usize> = (0..cases.len()).collect();
+        order.sort_by(|&a, &b| costs[b].total_cmp(&costs[a]));
+        queue(&order, |i| one(&cases[i]))
     };
     bar.finish_and_clear();
     out
+}
+
+/// Runs `job(i)` for every `i` of `order` on all of rayon's threads, each taking the next
+/// index of `order` when it is free; the results by index `0..order.len()`.
+fn queue<R: Send>(order: &[usize], job: impl Fn(usize) -> R + Sync) -> Vec<R> {
+    use std::sync::atomic::{AtomicUsize, Ordering};
+    use std::sync::Mutex;
+    let next = AtomicUsize::new(0);
+    let done: Mutex<Vec<(usize, R)>> = Mutex::new(Vec::with_capacity(order.len()));
+    rayon::scope(|s| {
+        for _ in 0..rayon::current_num_threads().min(order.len()) {
+            s.spawn(|_| {
+                let mut mine = Vec::new();
+                while let Some(&i) = order.get(next.fetch_add(1, Ordering::Relaxed)) {
+                    mine.push((i, job(i)));
+                }
+                done.lock().expect("no job panicked").extend(mine);
+            });
+        }
+    });
+    let mut done = done.into_inner().expect("no job panicked");
+    done.sort_by_key(|&(i, _)| i);
+    done.into_iter().map(|(_, r)| r).collect()
 }
 
 /// Relative change `|a - b| / max(|a|, |b|)`, 0 when both are 0.
@@ -154,5 +196,46 @@ pub fn base_description(base: &crate::scenario::Scenario) -> String {
         "the defaults".to_string()
     } else {
         format!("the defaults except {}", changed.join(", "))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use std::sync::Mutex;
+
+    #[test]
+    fn longest_first_runs_every_case_once_and_keeps_the_cases_order() {
+        let cases: Vec<u32> = (0..200).collect();
+        let started = Mutex::new(Vec::new());
+        // Costs that reverse the order, with ties: the runs start out of order.
+        let out = run_cases_longest_first(
+            &cases,
+            false,
+            "test",
+            |&c| f64::from(c / 3),
+            |&c| {
+                started.lock().unwrap().push(c);
+                Ok(3 * c + 1)
+            },
+        );
+        let out: Vec<u32> = out.into_iter().map(Result::unwrap).collect();
+        assert_eq!(out, cases.iter().map(|c| 3 * c + 1).collect::<Vec<_>>());
+        let mut started = started.into_inner().unwrap();
+        // The first run to start is one of the first the cores took: among the dearest.
+        let cores = rayon::current_num_threads() as u32;
+        assert!(
+            started[0] + 3 * cores >= 200,
+            "a cheap case started first: {}",
+            started[0]
+        );
+        started.sort();
+        assert_eq!(started, cases);
+        let serial =
+            run_cases_longest_first(&cases, true, "test", |&c| f64::from(c), |&c| Ok(3 * c + 1));
+        assert_eq!(
+            serial.into_iter().map(Result::unwrap).collect::<Vec<_>>(),
+            out
+        );
     }
 }
