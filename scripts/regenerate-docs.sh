@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Regenerates every report in docs/ that shows results of the model, with the release
-# binary, one after the other, and prints one line per report with its wall time:
+# binary, one after the other, and prints one line per report with its wall time, its CPU
+# time (all threads) and the load average after it:
 #
 #   variables            docs/variables.md, the model descriptions and the C header
 #   stability-*          docs/maps/stability-{defaults,heavy-damping,tuned} (linear maps)
@@ -74,13 +75,16 @@ for name in "${names[@]}"; do
   read -r -a args <<<"$(command_of "$name")"
   start=$(date +%s.%N)
   status=0
-  "$BIN" "${args[@]}" </dev/null >"$LOGS/$name.log" 2>&1 || status=$?
+  # The report's CPU time (user + system, all threads) beside its wall time: on a shared
+  # machine the wall time alone does not say whether the report used its cores.
+  cpu=$( { TIMEFORMAT='%U %S'; time "$BIN" "${args[@]}" </dev/null >"$LOGS/$name.log" 2>&1; } 2>&1) || status=$?
   wall=$(since "$start")
+  cpu=$(awk -v t="$cpu" 'BEGIN { split(t, a, " "); printf "%.1f", a[1] + a[2] }')
   if [ "$status" -ne 0 ]; then
     printf '%-24s FAILED (exit %d) after %s s: drillsim %s\n' "$name" "$status" "$wall" "${args[*]}" >&2
     tail -n 20 "$LOGS/$name.log" >&2
     exit "$status"
   fi
-  printf '%-24s %8s s   load %s\n' "$name" "$wall" "$(load)"
+  printf '%-24s %8s s wall %8s s CPU   load %s\n' "$name" "$wall" "$cpu" "$(load)"
 done
 printf '%-24s %8s s\n' "total" "$(since "$total_start")"
