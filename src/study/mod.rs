@@ -66,6 +66,37 @@ pub fn run_cases_longest_first<C: Sync, R: Send>(
     out
 }
 
+/// [`run_cases`] that runs each distinct case once: a case whose `key` equals an earlier
+/// case's (the same scenario) takes that run's result. Results keep the cases' order.
+pub fn run_distinct_cases<C: Sync, K: PartialEq, R: Send + Clone>(
+    cases: &[C],
+    serial: bool,
+    label: &str,
+    key: impl Fn(&C) -> K,
+    f: impl Fn(&C) -> Result<R, Error> + Sync,
+) -> Vec<Result<R, Error>> {
+    let keys: Vec<K> = cases.iter().map(key).collect();
+    // For every case, the first case with its key (itself when it is the first).
+    let first: Vec<usize> = (0..keys.len())
+        .map(|i| keys[..i].iter().position(|k| *k == keys[i]).unwrap_or(i))
+        .collect();
+    let distinct: Vec<&C> = (0..cases.len())
+        .filter(|&i| first[i] == i)
+        .map(|i| &cases[i])
+        .collect();
+    let results = run_cases(&distinct, serial, label, |c| f(c));
+    // Position of each distinct case among the distinct ones.
+    let mut slot = vec![0; cases.len()];
+    let mut n = 0;
+    for i in 0..cases.len() {
+        if first[i] == i {
+            slot[i] = n;
+            n += 1;
+        }
+    }
+    first.iter().map(|&j| results[slot[j]].clone()).collect()
+}
+
 /// Runs `job(i)` for every `i` of `order` on all of rayon's threads, each taking the next
 /// index of `order` when it is free; the results by index `0..order.len()`.
 fn queue<R: Send>(order: &[usize], job: impl Fn(usize) -> R + Sync) -> Vec<R> {
@@ -237,5 +268,27 @@ mod tests {
             serial.into_iter().map(Result::unwrap).collect::<Vec<_>>(),
             out
         );
+    }
+
+    #[test]
+    fn distinct_cases_run_once_and_every_case_gets_its_result() {
+        let cases: Vec<u32> = (0..60).collect();
+        let runs = Mutex::new(Vec::new());
+        // Cases with the same remainder mod 7 are the same run.
+        let out = run_distinct_cases(
+            &cases,
+            false,
+            "test",
+            |&c| c % 7,
+            |&c| {
+                runs.lock().unwrap().push(c);
+                Ok(10 * (c % 7))
+            },
+        );
+        let out: Vec<u32> = out.into_iter().map(Result::unwrap).collect();
+        assert_eq!(out, cases.iter().map(|c| 10 * (c % 7)).collect::<Vec<_>>());
+        let mut runs = runs.into_inner().unwrap();
+        runs.sort();
+        assert_eq!(runs, (0..7).collect::<Vec<_>>());
     }
 }

@@ -9,7 +9,7 @@ use crate::scenario::Scenario;
 use crate::stability::heatmap::{heatmap, Grid, Heatmap, Mark, Scale};
 use crate::stability::table::{cell, write_table};
 use crate::study::plot::{line_chart, Series};
-use crate::study::{io, run_cases};
+use crate::study::{io, run_distinct_cases};
 use std::path::Path;
 
 /// The tool settings swept at the nominal load: FMI name, display label, display unit
@@ -107,7 +107,15 @@ pub fn run_tools(
             });
         }
     }
-    let tool_results = run_cases(&tool_cases, serial, "tool settings", |c| c.settle(base));
+    // The default preload, spring rate and lead are each the base DR, as is the preload x
+    // damper pair at the default preload and the damper's first value: run once.
+    let tool_results = run_distinct_cases(
+        &tool_cases,
+        serial,
+        "tool settings",
+        |c| c.scenario(base),
+        |c| c.settle(base),
+    );
     let tool_wall = clock_tool.elapsed().as_secs_f64();
     let bm = tool_results[0].as_ref().map_err(Clone::clone)?.summary;
     let mut tool_rows = Vec::new();
