@@ -118,10 +118,12 @@ fn row_rate(directions: &ContactDirections, i: usize, v: &Vector3<f64>) -> f64 {
 }
 
 /// The end-of-last-step relative velocity of row `i` (an exact zero where it stuck): the
-/// direct solve's first guess of its side.
+/// direct solve's first guess of its side. The iterator sum this replaced started from
+/// `-0.0`, the exact identity of `+`: the same value, bit for bit, written out (the
+/// iterator's `map` did not inline).
 #[inline(always)]
 fn previous_rate(directions: &ContactDirections, i: usize, mid: &Midpoint) -> f64 {
-    (0..3).map(|k| directions[(k, i)] * mid.v[k]).sum()
+    row_rate(directions, i, &mid.v)
 }
 
 /// Below the depth-of-cut limit without stabilizer friction, the bit's two rows and at
@@ -155,20 +157,19 @@ fn solve_first_guess(
         [0.0; 2],
         [h * law.wob_contact_bound, h * law.tob_cutting_bound],
     );
+    // Arrays written out, not `array::map` (which did not inline: a call per array).
     let b = |i| row_rate(&m.directions, i, v_free);
     let rate = |i| previous_rate(&m.directions, i, mid);
+    let [wf, bt] = BIT_ROWS;
     let tol = p.solver.tolerance;
     match stop {
-        None => Layout::new(&d.solver, BIT_ROWS, lo, hi, law.beta, BIT_ROWS.map(b))
-            .solve_first_guess(lambda, tol, &BIT_ROWS.map(rate)),
+        None => Layout::new(&d.solver, BIT_ROWS, lo, hi, law.beta, [b(wf), b(bt)])
+            .solve_first_guess(lambda, tol, &[rate(wf), rate(bt)]),
         Some(stop) => {
-            let rows = [ROW_WEARFLAT, ROW_BIT_TORQUE, stop];
+            let rows = [wf, bt, stop];
             let (lo, hi) = ([0.0; 3], [hi[0], hi[1], f64::INFINITY]);
-            Layout::new(&d.solver, rows, lo, hi, law.beta, rows.map(b)).solve_first_guess(
-                lambda,
-                tol,
-                &rows.map(rate),
-            )
+            Layout::new(&d.solver, rows, lo, hi, law.beta, [b(wf), b(bt), b(stop)])
+                .solve_first_guess(lambda, tol, &[rate(wf), rate(bt), rate(stop)])
         }
     }
 }
