@@ -201,7 +201,9 @@ fn end_velocity(
     v
 }
 
-/// Solves the step's impulses.
+/// Solves the step's impulses. Inlined into the step: `Solved` is then built in place,
+/// not copied out.
+#[inline(always)]
 pub(super) fn solve(
     d: &Derived,
     p: &Params,
