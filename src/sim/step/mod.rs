@@ -45,16 +45,21 @@ impl Simulation {
         let mid = midpoint::Midpoint::with_hints(d, p, &self.state, &mut self.input_hints, h);
         let next = &mut self.chain_next;
         let (now, m) = (&self.state.chain, &d.model);
-        let link = chain::step(
-            d.chain.as_ref(),
-            now,
-            next,
-            m,
-            h,
-            &mid.z_mid,
-            mid.phi_td_mid,
-            mid.hookload,
-        );
+        // A lumped string (`string.elements = 1`) has no chain: no call at all (an
+        // out-of-line call that only returns still saves and restores registers).
+        let link = match d.chain.as_ref() {
+            None => chain::Link::default(),
+            chain => chain::step(
+                chain,
+                now,
+                next,
+                m,
+                h,
+                &mid.z_mid,
+                mid.phi_td_mid,
+                mid.hookload,
+            ),
+        };
         let free = free_motion::FreeMotion::new(m, &mid, &link, h);
         let solved = contact::solve(d, p, &self.state, &mid, &free, h);
         let report = commit::end_step(d, &mut self.state, next, &mid, &free, &solved, h)?;
