@@ -105,8 +105,10 @@ pub(super) fn end_step(
         off_bottom: law.off_bottom,
         doc_limited,
     };
-    let mut running = s.running;
-    running.add(&record);
+    // The running measures are added to in place (one copy, to restore on an error and
+    // for the window, which follows them as they were before this step).
+    let running_before = s.running;
+    s.running.add(&record);
     let bit = BitReport {
         depth_of_cut: mid.depth_of_cut,
         wob_cutting: law.wob_cutting,
@@ -156,9 +158,10 @@ pub(super) fn end_step(
         mid.rock.boundary_radius,
         mid.hookload,
     ];
-    if !(all_finite(step) && all_finite(e_work) && running.is_finite())
+    if !(all_finite(step) && all_finite(e_work) && s.running.is_finite())
         || (chain.is_some() && !chain_finite(chain_next))
     {
+        s.running = running_before;
         return Err(Error::NonFinite {
             time: mid.t,
             what: "state or output of a step (overflowed)",
@@ -173,10 +176,9 @@ pub(super) fn end_step(
     );
     if let Some(w) = &mut s.window {
         let (layer, period) = (mid.rock.layer, mid.rock.period);
-        w.add_beside(mid.t_mid, &record, layer, period, &s.running);
+        w.add_beside(mid.t_mid, &record, layer, period, &running_before);
     }
     s.energy = e;
-    s.running = running;
     s.time = mid.t + h;
     s.position = z_end.into();
     s.velocity = v_end.into();
