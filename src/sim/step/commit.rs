@@ -48,7 +48,9 @@ pub(super) fn end_step(
     let friction_bound = law.beta * wob_contact;
     let tob_friction = tob.clamp(-friction_bound, friction_bound);
     let tob_cutting = tob - tob_friction;
-    let mut e = s.energy;
+    // The ledger is added to in place, one copy kept to restore on an error.
+    let energy_before = s.energy;
+    let e = &mut s.energy;
     e.topdrive += free.forces.pipe_torque * (mid.phi_td_end - s.topdrive_angle);
     e.gravity += m.gravity_work(&dz, free.core_hookload);
     e.damping += m.damping_work(&v, &dz);
@@ -82,7 +84,7 @@ pub(super) fn end_step(
             &free.link,
             &s.chain,
             chain_next,
-            &mut e,
+            e,
             turn,
             mid.hookload,
         );
@@ -162,6 +164,7 @@ pub(super) fn end_step(
         || (chain.is_some() && !chain_finite(chain_next))
     {
         s.running = running_before;
+        s.energy = energy_before;
         return Err(Error::NonFinite {
             time: mid.t,
             what: "state or output of a step (overflowed)",
@@ -178,7 +181,6 @@ pub(super) fn end_step(
         let (layer, period) = (mid.rock.layer, mid.rock.period);
         w.add_beside(mid.t_mid, &record, layer, period, &running_before);
     }
-    s.energy = e;
     s.time = mid.t + h;
     s.position = z_end.into();
     s.velocity = v_end.into();
