@@ -1,7 +1,10 @@
 #!/usr/bin/env bash
-# Instruction counts (callgrind, Ir) of the two interface costs of issue 11, for
-# docs/performance.md's section "Rig cycle and default scenario":
+# Instruction counts (callgrind, Ir) of the step and of the two interface costs of issue 11,
+# for docs/performance.md's sections "Step cost" and "Rig cycle and default scenario":
 #
+#   step              examples/cycle_cost.rs: one internal step over the limit-cycle
+#                     bench's window (10 s after 90 s), BM 80 rpm, DR 80 rpm, DR 40 rpm,
+#                     at solver.step 1e-4 s and 1e-3 s;
 #   rig cycle         benches/rig_cycle.rs's 1 ms cycle (set hookload and top-drive speed,
 #                     doStep 1 ms, get 10 Real outputs) from 30 s of the DR's limit cycle,
 #                     counted only inside the cycles (its cost mode, DRILLSIM_RIG_COST):
@@ -37,7 +40,7 @@ else
 fi
 
 export CARGO_PROFILE_RELEASE_DEBUG=line-tables-only CARGO_PROFILE_BENCH_DEBUG=line-tables-only
-cargo build --release --quiet --target-dir "$TARGET" --bin drillsim
+cargo build --release --quiet --target-dir "$TARGET" --bin drillsim --example cycle_cost
 BENCH=$(cargo bench --no-run --bench rig_cycle --target-dir "$TARGET" 2>&1 |
     grep -o '[^ (]*/deps/rig_cycle-[0-9a-f]*' | tail -1)
 [[ -x "$BENCH" ]] || { echo "measure-cost: no rig_cycle bench binary" >&2; exit 1; }
@@ -57,6 +60,24 @@ pct() { awk -v a="$1" -v b="$2" 'BEGIN {printf "%.1f", 100 * a / b}'; }
 commit=$(git rev-parse --short HEAD 2>/dev/null || echo "unknown")
 git diff --quiet HEAD -- src benches 2>/dev/null || commit="$commit (with changes)"
 echo "commit $commit, $CYCLES cycles per run"
+echo
+echo "Step over the limit cycle (Ir per internal step):"
+echo
+echo "| solver.step | BM 80 rpm | DR 80 rpm | DR 40 rpm |"
+echo "| --- | --- | --- | --- |"
+for step in 1e-4 1e-3; do
+    row="| $step |"
+    for case in "0 80" "1 80" "1 40"; do
+        file="$OUT/cycle.${case// /.}.$step.out"
+        # shellcheck disable=SC2086 # the case is two words on purpose
+        steps=$(valgrind --tool=callgrind --collect-atstart=no \
+            --toggle-collect='*measured_window*' --callgrind-out-file="$file" \
+            "$TARGET/release/examples/cycle_cost" $case "$step" 2>"$file.log" |
+            awk '{print $2}')
+        row="$row $(($(total "$file") / steps)) |"
+    done
+    echo "$row"
+done
 echo
 echo "Rig cycle (Ir per cycle):"
 echo
