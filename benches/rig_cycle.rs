@@ -19,10 +19,10 @@
 //! `slave`, `fmi2`), the binary runs no benchmark: it takes `cycles` cycles of that run
 //! once, from [`START`], inside [`measured_cycles`], for callgrind to count
 //! (`scripts/measure-cost.sh` collects only inside that function and splits off the
-//! internal steps, `Simulation::step_by`).
+//! internal steps, `Simulation::internal_step`).
 
 use cpu_time::ThreadTime as Instant;
-use criterion::{black_box, criterion_group, criterion_main, Criterion};
+use criterion::{black_box, criterion_group, Criterion};
 use drillsim::cosim::Slave;
 use drillsim::fmi::types::*;
 use drillsim::fmi::*;
@@ -149,8 +149,12 @@ fn rig_cycle(c: &mut Criterion) {
             b.iter_custom(|iters| {
                 let mut s = sim.clone();
                 let clock = Instant::now();
-                for _ in 0..iters as usize * per_cycle {
-                    s.step().unwrap();
+                // The internal steps of `iters` cycles, the outputs formed once a cycle as
+                // the slave forms them.
+                let mut t = s.time();
+                for _ in 0..iters {
+                    t += CYCLE;
+                    s.advance_to(t).unwrap();
                 }
                 black_box(s.outputs().bit_rop);
                 clock.elapsed()
@@ -206,17 +210,16 @@ enum Rig {
     Fmi2(fmi2Component),
 }
 
-/// `cycles` cycles of `rig` from time `t` (`per_cycle` internal steps each); the time
+/// `cycles` cycles of `rig` from time `t`; the time
 /// reached. What callgrind counts: the setup before it is not.
 #[inline(never)]
-fn measured_cycles(rig: &mut Rig, cycles: usize, per_cycle: usize, mut t: f64) -> f64 {
+fn measured_cycles(rig: &mut Rig, cycles: usize, mut t: f64) -> f64 {
     let mut out = [0.0; 10];
     for _ in 0..cycles {
         t = match rig {
+            // The same internal steps as the slave's, the outputs formed once at the end.
             Rig::Bare(sim) => {
-                for _ in 0..per_cycle {
-                    sim.step().unwrap();
-                }
+                sim.advance_to(t + CYCLE).unwrap();
                 t + CYCLE
             }
             Rig::Slave(s) => slave_cycle(s, t, &mut out),
@@ -236,7 +239,6 @@ fn cost_run(spec: &str) {
     };
     let step: f64 = step.parse().expect("DRILLSIM_RIG_COST: the step, s");
     let cycles: usize = cycles.parse().expect("DRILLSIM_RIG_COST: the cycle count");
-    let per_cycle = (CYCLE / step).round() as usize;
     let (mut rig, t) = match run {
         "bare" | "slave" => {
             let s = slave(step);
@@ -253,7 +255,7 @@ fn cost_run(spec: &str) {
         }
         other => panic!("DRILLSIM_RIG_COST: unknown run `{other}` (bare, slave or fmi2)"),
     };
-    let end = measured_cycles(&mut rig, cycles, per_cycle, t);
+    let end = measured_cycles(&mut rig, cycles, t);
     println!("{run}: {cycles} cycles of 1 ms from {t} s to {end} s, step {step:e} s");
 }
 

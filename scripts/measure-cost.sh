@@ -8,7 +8,7 @@
 #   rig cycle         benches/rig_cycle.rs's 1 ms cycle (set hookload and top-drive speed,
 #                     doStep 1 ms, get 10 Real outputs) from 30 s of the DR's limit cycle,
 #                     counted only inside the cycles (its cost mode, DRILLSIM_RIG_COST):
-#                     per cycle, the internal steps (Simulation::step_by, inclusive) and
+#                     per cycle, the internal steps (Simulation::internal_step, inclusive) and
 #                     the rest, bare (the steps alone), through the slave and through the
 #                     exported fmi2* functions, at solver.step 1e-3 s and 1e-4 s;
 #   default scenario  `drillsim simulate` (60 s of DR, a row every 0.01 s, CSV written),
@@ -90,7 +90,7 @@ for step in 1e-3 1e-4; do
             --toggle-collect='*measured_cycles*' --callgrind-out-file="$file" \
             "$BENCH" >/dev/null 2>"$file.log"
         all=$(total "$file")
-        steps=$(inclusive "$file" "::step_by")
+        steps=$(inclusive "$file" "::internal_step")
         rest=$((all - steps))
         echo "| $step | $run | $((all / CYCLES)) | $((steps / CYCLES)) | $((rest / CYCLES)) ($(pct "$rest" "$steps") %) |"
     done
