@@ -200,7 +200,7 @@ impl Live {
             }
             rhs[e] = r;
         }
-        if !solve_small(&mut a, &mut rhs, nf) {
+        if !solve_leading(&mut a, &mut rhs, nf) {
             return None;
         }
         let mut x = [0.0; DIRECT_MAX_ROWS];
@@ -276,11 +276,14 @@ impl Live {
 }
 
 /// Solves the leading `n x n` block of `a x = rhs` in place (Gaussian elimination with
-/// partial pivoting); false if singular.
+/// partial pivoting); false if singular. One body for the general direct solve's
+/// `DIRECT_MAX_ROWS` and the first guess's 2 or 3 rows (inlined: the first guess is the
+/// step's hot path).
 #[allow(clippy::needless_range_loop)]
-fn solve_small(
-    a: &mut [[f64; DIRECT_MAX_ROWS]; DIRECT_MAX_ROWS],
-    rhs: &mut [f64; DIRECT_MAX_ROWS],
+#[inline(always)]
+pub(super) fn solve_leading<const K: usize>(
+    a: &mut [[f64; K]; K],
+    rhs: &mut [f64; K],
     n: usize,
 ) -> bool {
     for col in 0..n {

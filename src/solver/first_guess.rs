@@ -7,7 +7,7 @@
 //! dependence to look up. Where the guess fails, the general solve runs as before, so the
 //! result is the general solve's, bit for bit.
 
-use super::active_set::Side;
+use super::active_set::{solve_leading, Side};
 use super::prox::{ProxSolver, POLISH_TOLERANCE};
 use super::sets::RowSet;
 
@@ -331,43 +331,6 @@ impl<const N: usize> ProxSolver<N> {
             Found::None => false,
         }
     }
-}
-
-/// `active_set::solve_small` on `[[f64; K]; K]`: the leading `n x n` block of `a x = rhs`
-/// in place by Gaussian elimination with partial pivoting; false if singular.
-#[allow(clippy::needless_range_loop)]
-#[inline(always)]
-fn solve_leading<const K: usize>(a: &mut [[f64; K]; K], rhs: &mut [f64; K], n: usize) -> bool {
-    for col in 0..n {
-        let mut pivot = col;
-        for row in col + 1..n {
-            if a[row][col].abs() > a[pivot][col].abs() {
-                pivot = row;
-            }
-        }
-        if a[pivot][col] == 0.0 || !a[pivot][col].is_finite() {
-            return false;
-        }
-        a.swap(col, pivot);
-        rhs.swap(col, pivot);
-        for row in col + 1..n {
-            let f = a[row][col] / a[col][col];
-            if f != 0.0 {
-                for c in col..n {
-                    a[row][c] -= f * a[col][c];
-                }
-                rhs[row] -= f * rhs[col];
-            }
-        }
-    }
-    for col in (0..n).rev() {
-        let mut x = rhs[col];
-        for c in col + 1..n {
-            x -= a[col][c] * rhs[c];
-        }
-        rhs[col] = x / a[col][col];
-    }
-    true
 }
 
 #[cfg(test)]
