@@ -193,17 +193,7 @@ impl Simulation {
             outputs,
             chain: chain_state,
         };
-        let sim = Simulation {
-            params,
-            derived,
-            chain_next: state.chain.clone(),
-            report: None,
-            flags: Flags::of_outputs(&state.outputs),
-            input_hints: super::input_hints(&state),
-            state,
-            events: EventLog::default(),
-            stats: SolverStats::default(),
-        };
+        let sim = Simulation::assemble(params, derived, state);
         if !sim.state.is_finite() {
             return Err(Error::NonFinite {
                 time: 0.0,
@@ -246,7 +236,14 @@ impl Simulation {
         // The surface's depth bound is not saved; without it every step takes the exact
         // test of the body contact.
         state.surface.refresh_floor();
-        Ok(Simulation {
+        Ok(Simulation::assemble(params, derived, state))
+    }
+
+    /// A simulation at `state`: the scratch and the bookkeeping derived from it (the next
+    /// chain's buffer, the event flags, the input tables' hints), no events or solver
+    /// statistics yet. One place for both constructors.
+    fn assemble(params: Params, derived: Derived, state: SimState) -> Simulation {
+        Simulation {
             params,
             derived,
             chain_next: state.chain.clone(),
@@ -256,6 +253,6 @@ impl Simulation {
             state,
             events: EventLog::default(),
             stats: SolverStats::default(),
-        })
+        }
     }
 }

@@ -218,59 +218,90 @@ impl Live {
         x[..k].iter().all(|v| v.is_finite()).then_some(x)
     }
 
-    /// Whether `x` satisfies every live row's law to `tol` of its largest impulse: a free
-    /// row within its bounds, a row on its lower bound not approaching (`gamma >= 0`), on
-    /// its upper bound not separating (`gamma <= 0`); the prox residual's measure
-    /// (`|gamma| / G_ii`). A row whose bounds coincide holds whatever its velocity.
-    // Indexed loops: the sums keep the order of the prox solve's (row by row from `b`).
-    #[allow(clippy::needless_range_loop)]
+    /// Whether `x` satisfies every live row's law ([`laws_hold`] on the live rows).
     pub(super) fn satisfies_laws(
         &self,
         sides: &[Side; DIRECT_MAX_ROWS],
         x: &[f64; DIRECT_MAX_ROWS],
         tol: f64,
     ) -> bool {
-        let k = self.count;
-        let size = x[..k].iter().fold(0.0f64, |m, v| m.max(v.abs()));
-        let near = tol * size;
-        for p in 0..k {
-            let (lo, hi) = self.bounds(p, x);
-            let holds = match sides[p] {
-                Side::Free => x[p] >= lo - near && x[p] <= hi + near,
-                _ if lo == hi => true,
-                side => {
-                    let mut gamma = self.b[p];
-                    for q in 0..k {
-                        gamma += self.g[p][q] * x[q];
-                    }
-                    let slack = near * self.g[p][p];
-                    if side == Side::Lo {
-                        gamma >= -slack
-                    } else {
-                        gamma <= slack
-                    }
-                }
-            };
-            if !holds {
-                return false;
-            }
-        }
-        true
+        let bounds = |p, x: &[f64; DIRECT_MAX_ROWS]| self.bounds(p, x);
+        laws_hold(&self.b, &self.g, bounds, sides, x, self.count, tol)
     }
 
-    /// Puts every impulse within `tol` (of the largest) of a bound exactly on it, in row
-    /// order, as [`ProxSolver::solve`] does (a coupled row's bounds at its normal's final
-    /// impulse), so that "strictly inside" reads the same after either solve.
+    /// Puts impulses near a bound on it ([`snap_onto_bounds`] on the live rows).
     pub(super) fn snap_to_bounds(&self, x: &mut [f64; DIRECT_MAX_ROWS], tol: f64) {
-        let k = self.count;
-        let near = tol * x[..k].iter().fold(0.0f64, |m, v| m.max(v.abs()));
-        for p in 0..k {
-            let (lo, hi) = self.bounds(p, x);
-            if (x[p] - hi).abs() <= near {
-                x[p] = hi;
-            } else if (x[p] - lo).abs() <= near {
-                x[p] = lo;
+        let bounds = |p, x: &[f64; DIRECT_MAX_ROWS]| self.bounds(p, x);
+        snap_onto_bounds(bounds, x, self.count, tol);
+    }
+}
+
+/// Whether the impulses `x` of the leading `n` rows satisfy every row's law to `tol` of the
+/// largest: a free row within its bounds, a row on its lower bound not approaching
+/// (`gamma >= 0`), on its upper bound not separating (`gamma <= 0`); the prox residual's
+/// measure (`|gamma| / G_ii`). A row whose bounds coincide holds whatever its velocity.
+/// `bounds(p, x)` are row `p`'s bounds at `x`. One body for the general direct solve
+/// ([`Live`], `n` its count) and the first guess's fixed layouts (`n = K`; inlined: the
+/// step's hot path).
+// Indexed loops: the sums keep the order of the prox solve's (row by row from `b`).
+#[allow(clippy::needless_range_loop)]
+#[inline(always)]
+pub(super) fn laws_hold<const K: usize>(
+    b: &[f64; K],
+    g: &[[f64; K]; K],
+    bounds: impl Fn(usize, &[f64; K]) -> (f64, f64),
+    sides: &[Side; K],
+    x: &[f64; K],
+    n: usize,
+    tol: f64,
+) -> bool {
+    let size = x[..n].iter().fold(0.0f64, |m, v| m.max(v.abs()));
+    let near = tol * size;
+    for p in 0..n {
+        let (lo, hi) = bounds(p, x);
+        let holds = match sides[p] {
+            Side::Free => x[p] >= lo - near && x[p] <= hi + near,
+            _ if lo == hi => true,
+            side => {
+                let mut gamma = b[p];
+                for q in 0..n {
+                    gamma += g[p][q] * x[q];
+                }
+                let slack = near * g[p][p];
+                if side == Side::Lo {
+                    gamma >= -slack
+                } else {
+                    gamma <= slack
+                }
             }
+        };
+        if !holds {
+            return false;
+        }
+    }
+    true
+}
+
+/// Puts every impulse of the leading `n` rows within `tol` (of the largest) of a bound
+/// exactly on it, in row order, as [`ProxSolver::solve`] does (a coupled row's bounds at
+/// its normal's final impulse), so that "strictly inside" reads the same after either
+/// solve. One body for [`Live`] and the first guess, as [`laws_hold`].
+///
+/// [`ProxSolver::solve`]: super::prox::ProxSolver::solve
+#[inline(always)]
+pub(super) fn snap_onto_bounds<const K: usize>(
+    bounds: impl Fn(usize, &[f64; K]) -> (f64, f64),
+    x: &mut [f64; K],
+    n: usize,
+    tol: f64,
+) {
+    let near = tol * x[..n].iter().fold(0.0f64, |m, v| m.max(v.abs()));
+    for p in 0..n {
+        let (lo, hi) = bounds(p, x);
+        if (x[p] - hi).abs() <= near {
+            x[p] = hi;
+        } else if (x[p] - lo).abs() <= near {
+            x[p] = lo;
         }
     }
 }

@@ -7,7 +7,7 @@
 //! dependence to look up. Where the guess fails, the general solve runs as before, so the
 //! result is the general solve's, bit for bit.
 
-use super::active_set::{solve_leading, Side};
+use super::active_set::{laws_hold, snap_onto_bounds, solve_leading, Side};
 use super::prox::{ProxSolver, POLISH_TOLERANCE};
 use super::sets::RowSet;
 
@@ -238,50 +238,16 @@ impl<const K: usize> Layout<K> {
         x.iter().all(|v| v.is_finite()).then_some(x)
     }
 
-    /// `Live::satisfies_laws` on this layout.
-    // Indexed loops: the sums keep the general solve's order.
-    #[allow(clippy::needless_range_loop)]
+    /// [`laws_hold`] on this layout.
     #[inline(always)]
     fn satisfies_laws(&self, sides: &[Side; K], x: &[f64; K], tol: f64) -> bool {
-        let size = x.iter().fold(0.0f64, |m, v| m.max(v.abs()));
-        let near = tol * size;
-        for p in 0..K {
-            let (lo, hi) = self.bounds(p, x);
-            let holds = match sides[p] {
-                Side::Free => x[p] >= lo - near && x[p] <= hi + near,
-                _ if lo == hi => true,
-                side => {
-                    let mut gamma = self.b[p];
-                    for q in 0..K {
-                        gamma += self.g[p][q] * x[q];
-                    }
-                    let slack = near * self.g[p][p];
-                    if side == Side::Lo {
-                        gamma >= -slack
-                    } else {
-                        gamma <= slack
-                    }
-                }
-            };
-            if !holds {
-                return false;
-            }
-        }
-        true
+        laws_hold(&self.b, &self.g, |p, x| self.bounds(p, x), sides, x, K, tol)
     }
 
-    /// `Live::snap_to_bounds` on this layout.
+    /// [`snap_onto_bounds`] on this layout.
     #[inline(always)]
     fn snap_to_bounds(&self, x: &mut [f64; K], tol: f64) {
-        let near = tol * x.iter().fold(0.0f64, |m, v| m.max(v.abs()));
-        for p in 0..K {
-            let (lo, hi) = self.bounds(p, x);
-            if (x[p] - hi).abs() <= near {
-                x[p] = hi;
-            } else if (x[p] - lo).abs() <= near {
-                x[p] = lo;
-            }
-        }
+        snap_onto_bounds(|p, x| self.bounds(p, x), x, K, tol);
     }
 
     /// The guessed active set's impulses into `lambda` (every other row zero) if they
