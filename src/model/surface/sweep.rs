@@ -35,18 +35,20 @@ impl Surface {
         // The depth before the cut is the lesser. Once a pass has visited every node, its
         // least depth bounds them all; the visit that completes it comes at most once here.
         self.front_node = last;
-        let completing = first.max(self.pass_end);
         let start = self.node(first);
         let count = (last - first + 1) as usize;
-        if completing > last && count <= self.depth.len() - start {
-            // The common sweep: inside the current pass and short of the array's end.
-            let nodes = &mut self.depth[start..start + count];
-            self.front_uncut = nodes[count - 1];
-            self.pass_least = cut_nodes(nodes, first as f64, &blade, self.pass_least);
-        } else {
-            self.front_uncut = self.depth[self.node(last)];
-            self.sweep_across(first, last, completing, blade);
+        // (`first <= last`: the visit completing the pass, `first.max(pass_end)`, is past
+        // `last` exactly when `pass_end` is.)
+        if self.pass_end > last {
+            if let Some(nodes) = self.depth.get_mut(start..start + count) {
+                // The common sweep: inside the current pass and short of the array's end.
+                self.front_uncut = nodes[count - 1];
+                self.pass_least = cut_nodes(nodes, first as f64, &blade, self.pass_least);
+                return;
+            }
         }
+        self.front_uncut = self.depth[self.node(last)];
+        self.sweep_across(first, last, first.max(self.pass_end), blade);
     }
 
     /// The rest of [`Surface::sweep`]: nodes `first..=last` across the array's end or the
@@ -108,29 +110,35 @@ impl Blade {
 
 /// Cuts consecutive `nodes` (the first of absolute index `index`) and lowers `least` to
 /// the least depth they held before the cut. The index counts up in `f64`, equal to each
-/// node's `m as f64` (integers below 2^53, as `floor_index` assumes). The least is taken in four interleaved lanes,
-/// which vectorizes; it is the same value in any order (NaN is skipped either way; of a
-/// `+0`/`-0` tie either may come out, as of `f64::min` itself, and the floor it makes only
-/// enters comparisons).
+/// node's `m as f64` (integers below 2^53, as `floor_index` assumes), in four lanes of
+/// their own over long runs. The least is taken in four interleaved lanes there, which
+/// vectorizes; it is the same value in any order (NaN is skipped either way; of a `+0`/`-0`
+/// tie either may come out, as of `f64::min` itself, and the floor it makes only enters
+/// comparisons). Runs of fewer than two chunks go node by node: the lanes' setup and fold
+/// cost more than they save there (a step at 1e-4 s crosses a few nodes).
 #[inline(always)]
 fn cut_nodes(nodes: &mut [f64], mut index: f64, blade: &Blade, least: f64) -> f64 {
     const LANES: usize = 4;
-    let mut chunks = nodes.chunks_exact_mut(LANES);
     let mut least = least;
-    if chunks.len() > 0 {
+    let mut rest = nodes;
+    if rest.len() >= 2 * LANES {
+        let mut chunks = rest.chunks_exact_mut(LANES);
         let mut lanes = [f64::INFINITY; LANES];
+        let mut indices = [index, index + 1.0, index + 2.0, index + 3.0];
         for chunk in &mut chunks {
             for k in 0..LANES {
                 let before = chunk[k];
-                let u = blade.depth_at(index + k as f64);
+                let u = blade.depth_at(indices[k]);
                 chunk[k] = if u > before { u } else { before };
                 lanes[k] = lesser(before, lanes[k]);
+                indices[k] += LANES as f64;
             }
-            index += LANES as f64;
         }
         least = lanes.iter().fold(least, |least, &lane| lesser(lane, least));
+        index = indices[0];
+        rest = chunks.into_remainder();
     }
-    for node in chunks.into_remainder() {
+    for node in rest {
         let before = *node;
         let u = blade.depth_at(index);
         *node = if u > before { u } else { before };
