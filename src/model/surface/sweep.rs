@@ -5,7 +5,10 @@ use super::{floor_index, lesser, Surface};
 
 impl Surface {
     /// Moves the blade from `(phi0, u0)` to `(phi1, u1)`, both linear in between, cutting
-    /// the rock it sweeps forward below. Backward motion cuts nothing.
+    /// the rock it sweeps forward below. Backward motion cuts nothing. Inlined into the
+    /// step: a call there costs more than the sweep's own setup (the caller's live
+    /// floating-point values saved around it), its rare paths stay out of line.
+    #[inline]
     pub fn sweep(&mut self, phi0: f64, u0: f64, phi1: f64, u1: f64) {
         if phi1 <= phi0 {
             return;
