@@ -11,8 +11,10 @@
 //!
 //! The surface also keeps a lower bound of every depth it holds ([`Surface::floor`]): rock
 //! is only ever removed, so a bound stays valid, and each full pass of the blade over the
-//! sector raises it to the least depth the pass saw. The time step uses it to prove in a few
-//! operations that the bit cannot reach the depth-of-cut limit in a step.
+//! sector raises it to the least depth the pass left (after its cuts: the rock ahead of the
+//! blade is one pass old, not two, so the bound sits about one pass's cut closer to the rock
+//! the bit reads). The time step uses it to prove in a few operations that the bit cannot
+//! reach the depth-of-cut limit in a step.
 //!
 //! The blade's cut is in `surface/sweep.rs`, the reach of the bit body's contact in
 //! `surface/reach.rs`; both work over contiguous runs of nodes, and test-only per-node
@@ -35,7 +37,7 @@ pub struct Surface {
     /// (not saved: rebuilt by the blade's next full pass).
     #[serde(skip, default = "unknown_floor")]
     floor: f64,
-    /// The least depth seen by the blade's current pass (before or after its cut), m.
+    /// The least depth the blade's current pass has left (after its cuts), m.
     #[serde(skip, default = "unknown_floor")]
     pass_least: f64,
     /// Absolute node whose visit completes the current pass (`i64::MIN`: none begun).

@@ -62,6 +62,8 @@ pub(super) fn sweep(s: &mut Surface, phi0: f64, u0: f64, phi1: f64, u1: f64) {
     }
     let first = first.max(last - s.depth.len() as i64 + 1);
     let slope = (u1 - u0) / (phi1 - phi0);
+    // The front's depth before its cut (no node is cut twice in a sweep).
+    let front_before = s.depth[s.node(last)];
     for m in first..=last {
         let u = u0 + (m as f64 * s.cell - phi0) * slope;
         let j = s.node(m);
@@ -73,9 +75,9 @@ pub(super) fn sweep(s: &mut Surface, phi0: f64, u0: f64, phi1: f64, u1: f64) {
         if u > before {
             s.depth[j] = u;
         }
-        s.pass_least = s.pass_least.min(before);
+        s.pass_least = s.pass_least.min(s.depth[j]);
         if m >= s.pass_end {
-            s.floor = s.floor.max(s.pass_least);
+            s.floor = s.floor.max(s.pass_least.min(front_before));
             s.pass_least = f64::INFINITY;
             s.pass_end = m + s.depth.len() as i64;
         }

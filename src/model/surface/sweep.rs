@@ -35,8 +35,8 @@ impl Surface {
             slope: (u1 - u0) / (phi1 - phi0),
         };
         // Each node is crossed once: the last one's depth before the cut is the current one.
-        // The depth before the cut is the lesser. Once a pass has visited every node, its
-        // least depth bounds them all; the visit that completes it comes at most once here.
+        // Once a pass has visited every node, the least depth it left bounds them all (rock
+        // is only removed); the visit that completes it comes at most once here.
         self.front_node = last;
         let start = self.node(first);
         let count = (last - first + 1) as usize;
@@ -60,7 +60,9 @@ impl Surface {
     fn sweep_across(&mut self, first: i64, last: i64, completing: i64, blade: Blade) {
         if completing <= last {
             let least = self.cut(first, completing, &blade, self.pass_least);
-            self.floor = self.floor.max(least);
+            // The pass's least bounds every depth it left, and each later depth before a
+            // cut; the front's depth before this sweep's cut (`front_uncut`) is of neither.
+            self.floor = self.floor.max(lesser(self.front_uncut, least));
             self.pass_end = completing + self.depth.len() as i64;
             self.pass_least = f64::INFINITY;
             if completing < last {
@@ -72,7 +74,7 @@ impl Surface {
     }
 
     /// Cuts the nodes of absolute indices `first..=last` (at most one full sector) and
-    /// returns `least` lowered to the least depth they held before the cut.
+    /// returns `least` lowered to the least depth they hold after the cut.
     #[inline]
     fn cut(&mut self, first: i64, last: i64, blade: &Blade, least: f64) -> f64 {
         let start = self.node(first);
@@ -112,7 +114,7 @@ impl Blade {
 }
 
 /// Cuts consecutive `nodes` (the first of absolute index `index`) and lowers `least` to
-/// the least depth they held before the cut. The index counts up in `f64`, equal to each
+/// the least depth they hold after the cut. The index counts up in `f64`, equal to each
 /// node's `m as f64` (integers below 2^53, as `floor_index` assumes), in four lanes of
 /// their own over long runs. The least is taken in four interleaved lanes there, which
 /// vectorizes; it is the same value in any order (NaN is skipped either way; of a `+0`/`-0`
@@ -132,8 +134,9 @@ fn cut_nodes(nodes: &mut [f64], mut index: f64, blade: &Blade, least: f64) -> f6
             for k in 0..LANES {
                 let before = chunk[k];
                 let u = blade.depth_at(indices[k]);
-                chunk[k] = if u > before { u } else { before };
-                lanes[k] = lesser(before, lanes[k]);
+                let after = if u > before { u } else { before };
+                chunk[k] = after;
+                lanes[k] = lesser(after, lanes[k]);
                 indices[k] += LANES as f64;
             }
         }
@@ -144,8 +147,9 @@ fn cut_nodes(nodes: &mut [f64], mut index: f64, blade: &Blade, least: f64) -> f6
     for node in rest {
         let before = *node;
         let u = blade.depth_at(index);
-        *node = if u > before { u } else { before };
-        least = lesser(before, least);
+        let after = if u > before { u } else { before };
+        *node = after;
+        least = lesser(after, least);
         index += 1.0;
     }
     least

@@ -90,6 +90,30 @@ fn the_floor_bounds_every_depth_and_follows_the_rock_down() {
 }
 
 #[test]
+fn on_a_helix_the_floor_stays_within_one_pass_of_the_rock_ahead() {
+    // Each pass's bound is the least depth it left: the rock ahead of the blade is one pass
+    // old, so between two pass ends the rock read ahead sinks at most one pass's cut `d`
+    // (and a cell's share of it, the pass ending on a node) below the floor; a bound from
+    // the depths before the cuts lags a second pass, 1-2 d.
+    let (omega, v, cells) = (8.0, 0.01, 777);
+    let d = v * SECTOR / omega;
+    let mut s = Surface::stationary(cells, SECTOR, 0.0, 0.0, d);
+    let h = 1.3e-4;
+    let mut widest: f64 = 0.0;
+    for k in 0..20_000 {
+        let (t0, t1) = (k as f64 * h, (k + 1) as f64 * h);
+        s.sweep(omega * t0, v * t0, omega * t1, v * t1);
+        let tm = t1 + 0.5 * h;
+        let gap = s.rock_ahead(omega * tm) - s.floor();
+        let one_pass = d * (1.0 + 2.0 / cells as f64);
+        assert!(gap >= 0.0 && gap <= one_pass, "step {k}: {gap} vs {d}");
+        widest = widest.max(gap);
+    }
+    // And the bound is that close, not closer: it follows the rock pass by pass.
+    assert!(widest > 0.9 * d, "{widest} vs {d}");
+}
+
+#[test]
 fn a_restored_surface_has_no_floor_until_refreshed() {
     let s = Surface::stationary(64, SECTOR, 0.3, 0.1, 1e-3);
     let json = serde_json::to_string(&s).unwrap();
