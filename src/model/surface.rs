@@ -184,26 +184,24 @@ impl Surface {
         let x = phi / self.cell;
         let m = floor_index(x);
         let frac = x - m as f64;
-        let (node, next) = self.node_and_next(m);
+        let (at_node, right) = self.cell_ends(m);
         let left = if m == self.front_node {
             self.front_uncut
         } else {
-            self.depth[node]
+            at_node
         };
-        let right = self.depth[next];
         left + frac * (right - left)
     }
 
-    /// The nodes of absolute indices `absolute` and `absolute + 1`.
+    /// The depths at the nodes of absolute indices `absolute` and `absolute + 1`: the two
+    /// as one slice of the array (one bounds check, no wrap test) but at its end.
     #[inline]
-    fn node_and_next(&self, absolute: i64) -> (usize, usize) {
+    fn cell_ends(&self, absolute: i64) -> (f64, f64) {
         let node = self.node(absolute);
-        let next = if node + 1 == self.depth.len() {
-            0
-        } else {
-            node + 1
-        };
-        (node, next)
+        match self.depth.get(node..node + 2) {
+            Some(pair) => (pair[0], pair[1]),
+            None => (self.depth[node], self.depth[0]),
+        }
     }
 
     /// Slope `dS/dpsi` of the uncut rock just ahead of a blade at absolute angle `phi`, m/rad:
@@ -212,13 +210,13 @@ impl Surface {
     #[inline]
     pub fn slope_ahead(&self, phi: f64) -> f64 {
         let m = floor_index(phi / self.cell);
-        let (node, next) = self.node_and_next(m);
+        let (at_node, right) = self.cell_ends(m);
         let left = if m == self.front_node {
             self.front_uncut
         } else {
-            self.depth[node]
+            at_node
         };
-        (self.depth[next] - left) / self.cell
+        (right - left) / self.cell
     }
 }
 
