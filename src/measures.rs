@@ -127,7 +127,13 @@ impl Measures {
     /// True when every integral (and extreme) is finite.
     #[inline]
     pub fn is_finite(&self) -> bool {
-        crate::outputs::all_finite([
+        crate::outputs::all_finite(self.integrals())
+    }
+
+    /// Every integral and extreme, for finiteness checks.
+    #[inline]
+    pub fn integrals(&self) -> [f64; 14] {
+        [
             self.time,
             self.drilled,
             self.wob_cutting,
@@ -142,7 +148,7 @@ impl Measures {
             self.doc_limited_time,
             self.min_speed,
             self.max_speed,
-        ])
+        ]
     }
 
     /// Adds one step.

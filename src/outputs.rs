@@ -108,20 +108,39 @@ pub fn all_finite<const N: usize>(values: [f64; N]) -> bool {
     all_finite_in(&values)
 }
 
-/// [`all_finite`] of a slice. Two probes, one for the even and one for the odd entries:
-/// independent sums that one SSE2 instruction forms together.
+/// [`all_finite`] of a slice.
 #[inline]
 pub fn all_finite_in(values: &[f64]) -> bool {
-    let mut probe = [0.0f64; 2];
-    let mut pairs = values.chunks_exact(2);
-    for pair in &mut pairs {
-        probe[0] += pair[0] * 0.0;
-        probe[1] += pair[1] * 0.0;
+    FiniteProbe::default().add(values).is_finite()
+}
+
+/// The sum of `x * 0` over values added in any number of slices (0 while every one is
+/// finite), in two probes, one for the even and one for the odd entries of each slice:
+/// independent sums that one SSE2 instruction forms together.
+#[derive(Debug, Clone, Copy, Default)]
+pub struct FiniteProbe([f64; 2]);
+
+impl FiniteProbe {
+    /// Adds the values of a slice.
+    #[inline]
+    pub fn add(mut self, values: &[f64]) -> Self {
+        let probe = &mut self.0;
+        let mut pairs = values.chunks_exact(2);
+        for pair in &mut pairs {
+            probe[0] += pair[0] * 0.0;
+            probe[1] += pair[1] * 0.0;
+        }
+        for x in pairs.remainder() {
+            probe[0] += x * 0.0;
+        }
+        self
     }
-    for x in pairs.remainder() {
-        probe[0] += x * 0.0;
+
+    /// True when every value added was finite.
+    #[inline]
+    pub fn is_finite(self) -> bool {
+        self.0[0] + self.0[1] == 0.0
     }
-    probe[0] + probe[1] == 0.0
 }
 
 /// What kind of event.

@@ -10,7 +10,7 @@ use super::midpoint::Midpoint;
 use crate::error::Error;
 use crate::measures::StepRecord;
 use crate::model::string::*;
-use crate::outputs::{all_finite, all_finite_in};
+use crate::outputs::{all_finite_in, FiniteProbe};
 use crate::sim::build::Derived;
 use crate::sim::chain::ChainState;
 use crate::sim::chain_energy;
@@ -48,9 +48,9 @@ pub(super) fn end_step(
     let friction_bound = law.beta * wob_contact;
     let tob_friction = tob.clamp(-friction_bound, friction_bound);
     let tob_cutting = tob - tob_friction;
-    // The ledger is added to in place, one copy kept to restore on an error.
-    let energy_before = s.energy;
-    let e = &mut s.energy;
+    // The ledger's and the measures' new integrals are formed in locals and kept only
+    // once the step is finite: an error has nothing to restore.
+    let mut e = s.energy;
     e.topdrive += free.forces.pipe_torque * (mid.phi_td_end - s.topdrive_angle);
     e.gravity += m.gravity_work(&dz, free.core_hookload);
     e.damping += m.damping_work(&v, &dz);
@@ -84,7 +84,7 @@ pub(super) fn end_step(
             &free.link,
             &s.chain,
             chain_next,
-            e,
+            &mut e,
             turn,
             mid.hookload,
         );
@@ -107,10 +107,8 @@ pub(super) fn end_step(
         off_bottom: law.off_bottom,
         doc_limited,
     };
-    // The running measures are added to in place (one copy, to restore on an error and
-    // for the window, which follows them as they were before this step).
-    let running_before = s.running;
-    s.running.add(&record);
+    let mut running = s.running;
+    running.add(&record);
     let bit = BitReport {
         depth_of_cut: mid.depth_of_cut,
         wob_cutting: law.wob_cutting,
@@ -129,12 +127,23 @@ pub(super) fn end_step(
         hookload: mid.hookload,
         t_end: mid.t + h,
     };
-    // Nothing is committed unless the step's state is finite: a failing step loses
-    // nothing. The end velocity stands for the impulses (`v' = v_free + M^-1 W Lambda`
-    // mixes every impulse into every velocity, so a non-finite one shows there), the
-    // ledger's and the measures' integrals for the step's increments, the bit's forces
-    // for the outputs' inputs, and the chain's nodes for the chain.
-    let e_work = [
+    // Nothing is kept unless the step's state, the ledger's and the measures' integrals
+    // and the report are finite. One probe over the few numbers that cover all of them:
+    // an integral `I + x dt` (or `I + a + b`) is finite only if each term is, a finite
+    // product only if both factors are, and `a - b` with a finite `b` only if `a` is
+    // (`x` infinite gives an infinity, or a NaN for a zero factor; a NaN stays NaN). So
+    // the end positions `z' = z_M + h/2 v'` cover the end velocities; the top drive's
+    // work, its end angle; the measures' integrals, the bit's forces (the torque through
+    // `T_c = T - T_f`, `T_f` finite; a NaN `T` gives a NaN `T_f`) and the hookload
+    // (through the applied weight). The end velocity stands for the impulses
+    // (`v' = v_free + M^-1 W Lambda` mixes every impulse into every velocity), the
+    // chain's nodes for the chain.
+    let kept = [
+        z_end[0],
+        z_end[1],
+        z_end[2],
+        mid.depth_of_cut,
+        mid.rock.boundary_radius,
         e.topdrive,
         e.gravity,
         e.damping,
@@ -143,28 +152,8 @@ pub(super) fn end_step(
         e.stops,
         e.stabilizers,
     ];
-    let step = [
-        z_end[0],
-        z_end[1],
-        z_end[2],
-        v_end[0],
-        v_end[1],
-        v_end[2],
-        mid.phi_td_end,
-        mid.depth_of_cut,
-        law.wob_cutting,
-        wob_contact,
-        tob,
-        tob_cutting,
-        tob_friction,
-        mid.rock.boundary_radius,
-        mid.hookload,
-    ];
-    if !(all_finite(step) && all_finite(e_work) && s.running.is_finite())
-        || (chain.is_some() && !chain_finite(chain_next))
-    {
-        s.running = running_before;
-        s.energy = energy_before;
+    let probe = FiniteProbe::default().add(&kept).add(&running.integrals());
+    if !probe.is_finite() || (chain.is_some() && !chain_finite(chain_next)) {
         return Err(Error::NonFinite {
             time: mid.t,
             what: "state or output of a step (overflowed)",
@@ -177,17 +166,23 @@ pub(super) fn end_step(
         z_end[BIT_ANGLE],
         z_end[BIT_AXIAL],
     );
+    // The window follows the running measures as they were before this step.
     if let Some(w) = &mut s.window {
         let (layer, period) = (mid.rock.layer, mid.rock.period);
-        w.add_beside(mid.t_mid, &record, layer, period, &running_before);
+        w.add_beside(mid.t_mid, &record, layer, period, &s.running);
     }
+    s.energy = e;
+    s.running = running;
     s.time = mid.t + h;
     s.position = z_end.into();
     s.velocity = v_end.into();
     s.topdrive_angle = mid.phi_td_end;
     s.impulses = solved.lambda;
     s.last_step = h;
-    std::mem::swap(&mut s.chain, chain_next);
+    // A lumped string's chain states are both empty: nothing to swap.
+    if chain.is_some() {
+        std::mem::swap(&mut s.chain, chain_next);
+    }
     Ok(report)
 }
 
