@@ -133,6 +133,28 @@ impl Measures {
     /// Every integral and extreme, for finiteness checks.
     #[inline]
     pub fn integrals(&self) -> [f64; 14] {
+        let [a, b, c, d, e, f, g, h, i, j, k, l] = self.sums();
+        [
+            a,
+            b,
+            c,
+            d,
+            e,
+            f,
+            g,
+            h,
+            i,
+            j,
+            k,
+            l,
+            self.min_speed,
+            self.max_speed,
+        ]
+    }
+
+    /// The integrals (without the extremes).
+    #[inline]
+    pub fn sums(&self) -> [f64; 12] {
         [
             self.time,
             self.drilled,
@@ -146,8 +168,6 @@ impl Measures {
             self.stuck_time,
             self.off_bottom_time,
             self.doc_limited_time,
-            self.min_speed,
-            self.max_speed,
         ]
     }
 
@@ -175,8 +195,15 @@ impl Measures {
         if self.time == r.dt {
             (self.min_speed, self.max_speed) = (r.bit_speed, r.bit_speed);
         } else {
-            self.min_speed = self.min_speed.min(r.bit_speed);
-            self.max_speed = self.max_speed.max(r.bit_speed);
+            // Written out in place of `f64::min` and `max`: the same result for the finite
+            // extremes kept here (a NaN speed leaves them, as `min` and `max` do, and ties
+            // keep the old one, as their x86 form does), without their NaN fix-ups.
+            if r.bit_speed < self.min_speed {
+                self.min_speed = r.bit_speed;
+            }
+            if r.bit_speed > self.max_speed {
+                self.max_speed = r.bit_speed;
+            }
         }
     }
 

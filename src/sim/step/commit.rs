@@ -1,7 +1,7 @@
 //! Phase 4 of the step: the end of the step (`z' = z_M + h/2 v'`), each force's work in the
 //! energy ledger, the step's record for the measures and its report for the outputs, all
-//! checked finite before anything is kept; then the commit, where the blade's sweep cuts
-//! the rock. The outputs themselves (and the stored energy, a function of the end state)
+//! checked finite before anything is kept; then the commit, and last the blade's sweep that
+//! cuts the rock. The outputs themselves (and the stored energy, a function of the end state)
 //! are formed from the kept state only when a step or an advance ends (`sim/report.rs`).
 
 use super::contact::Solved;
@@ -16,11 +16,13 @@ use crate::sim::chain::ChainState;
 use crate::sim::chain_energy;
 use crate::sim::report::{BitReport, StepReport};
 use crate::sim::SimState;
+use nalgebra::Vector3;
 
 /// Ends a step of length `h` (`chain_next`: the pipe chain's end state, already stepped):
 /// forms everything the step changes, checks it finite, and only then keeps it (the
-/// blade's sweep cuts the rock, the state moves to the end, the chain's end state is
-/// swapped in); returns the step's report for the outputs. On an error nothing is kept.
+/// state moves to the end, the chain's end state is swapped in); returns the step's
+/// report for the outputs. On an error nothing is kept. The rock is cut after it
+/// ([`cut_rock`]).
 #[allow(clippy::too_many_arguments)]
 #[inline]
 pub(super) fn end_step(
@@ -77,17 +79,21 @@ pub(super) fn end_step(
     // `e.stored` (a function of the end state, not an integral) is formed with the
     // outputs; the chain's share of the ledger's integrals is added here.
     let chain = d.chain.as_ref();
-    if chain.is_some() {
+    let has_chain = chain.is_some();
+    if has_chain {
         let turn = mid.phi_td_end - s.topdrive_angle;
+        // On a copy: the ledger's local is then never borrowed, and stays in registers.
+        let mut with_chain = e;
         chain_energy::account_work(
             chain,
             &free.link,
             &s.chain,
             chain_next,
-            &mut e,
+            &mut with_chain,
             turn,
             mid.hookload,
         );
+        e = with_chain;
     }
 
     let record = StepRecord {
@@ -135,7 +141,8 @@ pub(super) fn end_step(
     // the end positions `z' = z_M + h/2 v'` cover the end velocities; the top drive's
     // work, its end angle; the measures' integrals, the bit's forces (the torque through
     // `T_c = T - T_f`, `T_f` finite; a NaN `T` gives a NaN `T_f`) and the hookload
-    // (through the applied weight). The end velocity stands for the impulses
+    // (through the applied weight); the end velocity, the bit speed's extremes (the kept
+    // ones are finite, as the whole state is). The end velocity stands for the impulses
     // (`v' = v_free + M^-1 W Lambda` mixes every impulse into every velocity), the
     // chain's nodes for the chain.
     let kept = [
@@ -152,20 +159,13 @@ pub(super) fn end_step(
         e.stops,
         e.stabilizers,
     ];
-    let probe = FiniteProbe::default().add(&kept).add(&running.integrals());
-    if !probe.is_finite() || (chain.is_some() && !chain_finite(chain_next)) {
+    let probe = FiniteProbe::default().add(&kept).add(&running.sums());
+    if !probe.is_finite() || (has_chain && !chain_finite(chain_next)) {
         return Err(Error::NonFinite {
             time: mid.t,
             what: "state or output of a step (overflowed)",
         });
     }
-    let z = mid.z;
-    s.surface.sweep(
-        z[BIT_ANGLE],
-        z[BIT_AXIAL],
-        z_end[BIT_ANGLE],
-        z_end[BIT_AXIAL],
-    );
     // The window follows the running measures as they were before this step.
     if let Some(w) = &mut s.window {
         let (layer, period) = (mid.rock.layer, mid.rock.period);
@@ -180,10 +180,24 @@ pub(super) fn end_step(
     s.impulses = solved.lambda;
     s.last_step = h;
     // A lumped string's chain states are both empty: nothing to swap.
-    if chain.is_some() {
+    if has_chain {
         std::mem::swap(&mut s.chain, chain_next);
     }
     Ok(report)
+}
+
+/// The commit's last part, once everything else of the step is kept: the blade's sweep from
+/// the step's start `z` to the kept end position cuts the rock surface. Last, because it is
+/// an out-of-line call: nothing of the step is then live across it.
+#[inline]
+pub(super) fn cut_rock(s: &mut SimState, z: &Vector3<f64>) {
+    let z_end = s.position;
+    s.surface.sweep(
+        z[BIT_ANGLE],
+        z[BIT_AXIAL],
+        z_end[BIT_ANGLE],
+        z_end[BIT_AXIAL],
+    );
 }
 
 /// True when every node of the chain is finite.

@@ -12,9 +12,11 @@
 //!    `body_contact`), re-solved at most a few times until its reach covers the solved travel;
 //! 4. [`commit`]: `v' = v_free + M^-1 W Lambda`, `z' = z_M + h/2 v'`, the energy ledger, the
 //!    measures and the step's report for the outputs, checked finite before anything is
-//!    kept; then the blade's sweep from the old to the new position cuts the rock surface;
+//!    kept;
 //! 5. [`events`]: stick, slip, lift-off, touch-down, layer entry and solver-cap events, and
-//!    the solver's counters.
+//!    the solver's counters;
+//! 6. [`commit`]'s last part: the blade's sweep from the old to the new position cuts the
+//!    rock surface (last: an out-of-line call, with nothing of the step live across it).
 //!
 //! The outputs are formed from the kept state and the last step's report when a public
 //! step or advance ends (`sim/report.rs`), not after every internal step.
@@ -73,6 +75,7 @@ impl Simulation {
             self.state.time,
         );
         self.flags = flags;
+        commit::cut_rock(&mut self.state, &mid.z);
         Ok(())
     }
 }
