@@ -127,7 +127,35 @@ impl Measures {
     /// True when every integral (and extreme) is finite.
     #[inline]
     pub fn is_finite(&self) -> bool {
-        crate::outputs::all_finite([
+        crate::outputs::all_finite(self.integrals())
+    }
+
+    /// Every integral and extreme, for finiteness checks.
+    #[inline]
+    pub fn integrals(&self) -> [f64; 14] {
+        let [a, b, c, d, e, f, g, h, i, j, k, l] = self.sums();
+        [
+            a,
+            b,
+            c,
+            d,
+            e,
+            f,
+            g,
+            h,
+            i,
+            j,
+            k,
+            l,
+            self.min_speed,
+            self.max_speed,
+        ]
+    }
+
+    /// The integrals (without the extremes).
+    #[inline]
+    pub fn sums(&self) -> [f64; 12] {
+        [
             self.time,
             self.drilled,
             self.wob_cutting,
@@ -140,9 +168,7 @@ impl Measures {
             self.stuck_time,
             self.off_bottom_time,
             self.doc_limited_time,
-            self.min_speed,
-            self.max_speed,
-        ])
+        ]
     }
 
     /// Adds one step.
@@ -169,8 +195,15 @@ impl Measures {
         if self.time == r.dt {
             (self.min_speed, self.max_speed) = (r.bit_speed, r.bit_speed);
         } else {
-            self.min_speed = self.min_speed.min(r.bit_speed);
-            self.max_speed = self.max_speed.max(r.bit_speed);
+            // Written out in place of `f64::min` and `max`: the same result for the finite
+            // extremes kept here (a NaN speed leaves them, as `min` and `max` do, and ties
+            // keep the old one, as their x86 form does), without their NaN fix-ups.
+            if r.bit_speed < self.min_speed {
+                self.min_speed = r.bit_speed;
+            }
+            if r.bit_speed > self.max_speed {
+                self.max_speed = r.bit_speed;
+            }
         }
     }
 

@@ -1,7 +1,7 @@
 //! Phase 4 of the step: the end of the step (`z' = z_M + h/2 v'`), each force's work in the
 //! energy ledger, the step's record for the measures and its report for the outputs, all
-//! checked finite before anything is kept; then the commit, where the blade's sweep cuts
-//! the rock. The outputs themselves (and the stored energy, a function of the end state)
+//! checked finite before anything is kept; then the commit, and last the blade's sweep that
+//! cuts the rock. The outputs themselves (and the stored energy, a function of the end state)
 //! are formed from the kept state only when a step or an advance ends (`sim/report.rs`).
 
 use super::contact::Solved;
@@ -10,17 +10,19 @@ use super::midpoint::Midpoint;
 use crate::error::Error;
 use crate::measures::StepRecord;
 use crate::model::string::*;
-use crate::outputs::{all_finite, all_finite_in};
+use crate::outputs::{all_finite_in, FiniteProbe};
 use crate::sim::build::Derived;
 use crate::sim::chain::ChainState;
 use crate::sim::chain_energy;
 use crate::sim::report::{BitReport, StepReport};
 use crate::sim::SimState;
+use nalgebra::Vector3;
 
 /// Ends a step of length `h` (`chain_next`: the pipe chain's end state, already stepped):
 /// forms everything the step changes, checks it finite, and only then keeps it (the
-/// blade's sweep cuts the rock, the state moves to the end, the chain's end state is
-/// swapped in); returns the step's report for the outputs. On an error nothing is kept.
+/// state moves to the end, the chain's end state is swapped in); returns the step's
+/// report for the outputs. On an error nothing is kept. The rock is cut after it
+/// ([`cut_rock`]).
 #[allow(clippy::too_many_arguments)]
 #[inline]
 pub(super) fn end_step(
@@ -48,9 +50,9 @@ pub(super) fn end_step(
     let friction_bound = law.beta * wob_contact;
     let tob_friction = tob.clamp(-friction_bound, friction_bound);
     let tob_cutting = tob - tob_friction;
-    // The ledger is added to in place, one copy kept to restore on an error.
-    let energy_before = s.energy;
-    let e = &mut s.energy;
+    // The ledger's and the measures' new integrals are formed in locals and kept only
+    // once the step is finite: an error has nothing to restore.
+    let mut e = s.energy;
     e.topdrive += free.forces.pipe_torque * (mid.phi_td_end - s.topdrive_angle);
     e.gravity += m.gravity_work(&dz, free.core_hookload);
     e.damping += m.damping_work(&v, &dz);
@@ -77,17 +79,21 @@ pub(super) fn end_step(
     // `e.stored` (a function of the end state, not an integral) is formed with the
     // outputs; the chain's share of the ledger's integrals is added here.
     let chain = d.chain.as_ref();
-    if chain.is_some() {
+    let has_chain = chain.is_some();
+    if has_chain {
         let turn = mid.phi_td_end - s.topdrive_angle;
+        // On a copy: the ledger's local is then never borrowed, and stays in registers.
+        let mut with_chain = e;
         chain_energy::account_work(
             chain,
             &free.link,
             &s.chain,
             chain_next,
-            e,
+            &mut with_chain,
             turn,
             mid.hookload,
         );
+        e = with_chain;
     }
 
     let record = StepRecord {
@@ -107,10 +113,8 @@ pub(super) fn end_step(
         off_bottom: law.off_bottom,
         doc_limited,
     };
-    // The running measures are added to in place (one copy, to restore on an error and
-    // for the window, which follows them as they were before this step).
-    let running_before = s.running;
-    s.running.add(&record);
+    let mut running = s.running;
+    running.add(&record);
     let bit = BitReport {
         depth_of_cut: mid.depth_of_cut,
         wob_cutting: law.wob_cutting,
@@ -129,12 +133,24 @@ pub(super) fn end_step(
         hookload: mid.hookload,
         t_end: mid.t + h,
     };
-    // Nothing is committed unless the step's state is finite: a failing step loses
-    // nothing. The end velocity stands for the impulses (`v' = v_free + M^-1 W Lambda`
-    // mixes every impulse into every velocity, so a non-finite one shows there), the
-    // ledger's and the measures' integrals for the step's increments, the bit's forces
-    // for the outputs' inputs, and the chain's nodes for the chain.
-    let e_work = [
+    // Nothing is kept unless the step's state, the ledger's and the measures' integrals
+    // and the report are finite. One probe over the few numbers that cover all of them:
+    // an integral `I + x dt` (or `I + a + b`) is finite only if each term is, a finite
+    // product only if both factors are, and `a - b` with a finite `b` only if `a` is
+    // (`x` infinite gives an infinity, or a NaN for a zero factor; a NaN stays NaN). So
+    // the end positions `z' = z_M + h/2 v'` cover the end velocities; the top drive's
+    // work, its end angle; the measures' integrals, the bit's forces (the torque through
+    // `T_c = T - T_f`, `T_f` finite; a NaN `T` gives a NaN `T_f`) and the hookload
+    // (through the applied weight); the end velocity, the bit speed's extremes (the kept
+    // ones are finite, as the whole state is). The end velocity stands for the impulses
+    // (`v' = v_free + M^-1 W Lambda` mixes every impulse into every velocity), the
+    // chain's nodes for the chain.
+    let kept = [
+        z_end[0],
+        z_end[1],
+        z_end[2],
+        mid.depth_of_cut,
+        mid.rock.boundary_radius,
         e.topdrive,
         e.gravity,
         e.damping,
@@ -143,52 +159,45 @@ pub(super) fn end_step(
         e.stops,
         e.stabilizers,
     ];
-    let step = [
-        z_end[0],
-        z_end[1],
-        z_end[2],
-        v_end[0],
-        v_end[1],
-        v_end[2],
-        mid.phi_td_end,
-        mid.depth_of_cut,
-        law.wob_cutting,
-        wob_contact,
-        tob,
-        tob_cutting,
-        tob_friction,
-        mid.rock.boundary_radius,
-        mid.hookload,
-    ];
-    if !(all_finite(step) && all_finite(e_work) && s.running.is_finite())
-        || (chain.is_some() && !chain_finite(chain_next))
-    {
-        s.running = running_before;
-        s.energy = energy_before;
+    let probe = FiniteProbe::default().add(&kept).add(&running.sums());
+    if !probe.is_finite() || (has_chain && !chain_finite(chain_next)) {
         return Err(Error::NonFinite {
             time: mid.t,
             what: "state or output of a step (overflowed)",
         });
     }
-    let z = mid.z;
-    s.surface.sweep(
-        z[BIT_ANGLE],
-        z[BIT_AXIAL],
-        z_end[BIT_ANGLE],
-        z_end[BIT_AXIAL],
-    );
+    // The window follows the running measures as they were before this step.
     if let Some(w) = &mut s.window {
         let (layer, period) = (mid.rock.layer, mid.rock.period);
-        w.add_beside(mid.t_mid, &record, layer, period, &running_before);
+        w.add_beside(mid.t_mid, &record, layer, period, &s.running);
     }
+    s.energy = e;
+    s.running = running;
     s.time = mid.t + h;
     s.position = z_end.into();
     s.velocity = v_end.into();
     s.topdrive_angle = mid.phi_td_end;
     s.impulses = solved.lambda;
     s.last_step = h;
-    std::mem::swap(&mut s.chain, chain_next);
+    // A lumped string's chain states are both empty: nothing to swap.
+    if has_chain {
+        std::mem::swap(&mut s.chain, chain_next);
+    }
     Ok(report)
+}
+
+/// The commit's last part, once everything else of the step is kept: the blade's sweep from
+/// the step's start `z` to the kept end position cuts the rock surface. Last, because it is
+/// an out-of-line call: nothing of the step is then live across it.
+#[inline]
+pub(super) fn cut_rock(s: &mut SimState, z: &Vector3<f64>) {
+    let z_end = s.position;
+    s.surface.sweep(
+        z[BIT_ANGLE],
+        z[BIT_AXIAL],
+        z_end[BIT_ANGLE],
+        z_end[BIT_AXIAL],
+    );
 }
 
 /// True when every node of the chain is finite.
