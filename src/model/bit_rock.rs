@@ -35,10 +35,7 @@ pub struct BitRockLaw {
 /// `bit.doc_limit` per blade (the law the time step uses).
 #[inline]
 pub fn bounded_bit_rock_law(bit: &BitParams, rock: &RockUnderBit, d: f64) -> BitRockLaw {
-    let mut law = bit_rock_law(bit, rock, d.min(bit.doc_limit));
-    law.depth_of_cut = d;
-    law.doc_limited = d >= bit.doc_limit;
-    law
+    RockLaw::new(&BitFactors::new(bit), rock).bounded(d)
 }
 
 /// Evaluates Detournay's unbounded laws (linear in `d > 0`, no depth-of-cut limit) for
@@ -48,27 +45,98 @@ pub fn bounded_bit_rock_law(bit: &BitParams, rock: &RockUnderBit, d: f64) -> Bit
 /// the cutting threshold is then a state of rest, as in `docs/model.md` 6's `V = 0` case.
 #[inline]
 pub fn bit_rock_law(bit: &BitParams, rock: &RockUnderBit, d: f64) -> BitRockLaw {
-    let n = bit.blades as f64;
-    let a = bit.radius;
-    let off_bottom = d < 0.0;
-    let cut = d.max(0.0);
-    let wob_contact_bound = if off_bottom {
-        0.0
-    } else {
-        n * a * bit.wearflat * rock.sigma_axial
-    };
-    let beta = if rock.sigma_axial > 0.0 {
-        0.5 * a * bit.xi * rock.mu_sigma_torque / rock.sigma_axial
-    } else {
-        0.0
-    };
-    BitRockLaw {
-        depth_of_cut: d,
-        wob_cutting: n * a * bit.zeta * rock.epsilon_axial * cut,
-        tob_cutting_bound: 0.5 * n * a * a * rock.epsilon_torque * cut,
-        wob_contact_bound,
-        beta,
-        off_bottom,
-        doc_limited: false,
+    RockLaw::new(&BitFactors::new(bit), rock).unbounded(d)
+}
+
+/// The bit's factors of the laws, formed once from the parameters: each is the leading
+/// product of a law's expression, in the order that expression multiplies (left to right),
+/// so a law formed from them is the same bits as the whole expression.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct BitFactors {
+    /// `n a zeta`, m: the axial cutting force per unit `epsilon d`.
+    cutting_axial: f64,
+    /// `n a^2 / 2`, m^2: the cutting torque per unit `epsilon d`.
+    cutting_torque: f64,
+    /// `n a l`, m^2: the wear-flat contact bound per unit `sigma`.
+    contact: f64,
+    /// `a xi / 2`, m: the friction torque per unit contact force and unit `mu`.
+    friction: f64,
+    /// The depth-of-cut limit `d_max`, m.
+    doc_limit: f64,
+}
+
+impl BitFactors {
+    /// The factors of the bit `bit`.
+    pub fn new(bit: &BitParams) -> Self {
+        let n = bit.blades as f64;
+        let a = bit.radius;
+        BitFactors {
+            cutting_axial: n * a * bit.zeta,
+            cutting_torque: 0.5 * n * a * a,
+            contact: n * a * bit.wearflat,
+            friction: 0.5 * a * bit.xi,
+            doc_limit: bit.doc_limit,
+        }
+    }
+}
+
+/// The laws' coefficients in one rock under the bit: what stays of them for a given depth
+/// of cut is a product and a comparison or two. Constant in homogeneous rock, so the
+/// step forms them once there (the division of `beta` included).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct RockLaw {
+    /// `n a zeta sum(eps)`, N/m: the axial cutting force per unit depth of cut.
+    wob_per_cut: f64,
+    /// `n a^2 sum(eps rho^2) / 2`, N: the cutting torque per unit depth of cut.
+    tob_per_cut: f64,
+    /// `n a l sum(sigma)`, N: the wear-flat contact bound on bottom.
+    contact_bound: f64,
+    /// `beta = Tbar_f / Wbar_f`, m.
+    beta: f64,
+    /// The depth-of-cut limit `d_max`, m.
+    doc_limit: f64,
+}
+
+impl RockLaw {
+    /// The coefficients of the bit `bit` in the rock `rock`.
+    #[inline]
+    pub fn new(bit: &BitFactors, rock: &RockUnderBit) -> Self {
+        RockLaw {
+            wob_per_cut: bit.cutting_axial * rock.epsilon_axial,
+            tob_per_cut: bit.cutting_torque * rock.epsilon_torque,
+            contact_bound: bit.contact * rock.sigma_axial,
+            beta: if rock.sigma_axial > 0.0 {
+                bit.friction * rock.mu_sigma_torque / rock.sigma_axial
+            } else {
+                0.0
+            },
+            doc_limit: bit.doc_limit,
+        }
+    }
+
+    /// The laws at depth of cut `d`, cutting at most `d_max` per blade (the law the time
+    /// step uses).
+    #[inline]
+    pub fn bounded(&self, d: f64) -> BitRockLaw {
+        let mut law = self.unbounded(d.min(self.doc_limit));
+        law.depth_of_cut = d;
+        law.doc_limited = d >= self.doc_limit;
+        law
+    }
+
+    /// The unbounded laws at depth of cut `d` (see [`bit_rock_law`]).
+    #[inline]
+    pub fn unbounded(&self, d: f64) -> BitRockLaw {
+        let off_bottom = d < 0.0;
+        let cut = d.max(0.0);
+        BitRockLaw {
+            depth_of_cut: d,
+            wob_cutting: self.wob_per_cut * cut,
+            tob_cutting_bound: self.tob_per_cut * cut,
+            wob_contact_bound: if off_bottom { 0.0 } else { self.contact_bound },
+            beta: self.beta,
+            off_bottom,
+            doc_limited: false,
+        }
     }
 }

@@ -10,7 +10,8 @@ use crate::energy::EnergyLedger;
 use crate::error::Error;
 use crate::inputs::InputSignal;
 use crate::measures::Measures;
-use crate::model::formation::Formation;
+use crate::model::bit_rock::{BitFactors, RockLaw};
+use crate::model::formation::{Formation, RockUnderBit};
 use crate::model::stationary::stationary;
 use crate::model::string::*;
 use crate::model::surface::Surface;
@@ -29,6 +30,11 @@ pub(super) struct Derived {
     /// The pipe chain (`string.elements >= 2`).
     pub(super) chain: Option<Chain>,
     pub(super) formation: Formation,
+    /// The bit's factors of the bit-rock laws.
+    pub(super) bit: BitFactors,
+    /// In homogeneous rock, the rock under the bit and the laws' coefficients there,
+    /// formed once (the same values the step's lookup and [`RockLaw::new`] give).
+    pub(super) homogeneous: Option<(RockUnderBit, RockLaw)>,
     pub(super) solver: ProxSolver<N_CONTACTS>,
     pub(super) mass_inv_w: SMatrix<f64, 3, N_CONTACTS>,
     /// Bound of the upper stabilizer's friction force, N (0 in a vertical well).
@@ -62,6 +68,14 @@ impl Derived {
             None => (None, StringModel::new(params)?),
         };
         let formation = Formation::from_params(params)?;
+        let bit = BitFactors::new(&params.bit);
+        let homogeneous = match &formation {
+            Formation::Homogeneous(_) => {
+                let rock = formation.under_bit(0.0);
+                Some((rock, RockLaw::new(&bit, &rock)))
+            }
+            Formation::Layered(_) => None,
+        };
         let w = model.directions;
         let mass_inv_w = model.mass_inv * w;
         let solver = ProxSolver::new(w.transpose() * mass_inv_w);
@@ -73,6 +87,8 @@ impl Derived {
             model,
             chain,
             formation,
+            bit,
+            homogeneous,
             solver,
             mass_inv_w,
             friction_upper,

@@ -2,9 +2,10 @@
 //! from the depth of cut the rock surface gives.
 
 use crate::inputs::RowHint;
-use crate::model::bit_rock::{bounded_bit_rock_law, BitRockLaw};
+use crate::model::bit_rock::{BitRockLaw, RockLaw};
 use crate::model::formation::RockUnderBit;
 use crate::model::string::{BIT_ANGLE, BIT_AXIAL};
+#[cfg(test)]
 use crate::model::Params;
 use crate::sim::build::Derived;
 use crate::sim::SimState;
@@ -43,10 +44,10 @@ pub(super) struct Midpoint {
 
 impl Midpoint {
     /// The midpoint of a step of length `h` from the state `s` (its inputs looked up
-    /// without hints: the same values).
+    /// without hints: the same values). The parameters' part of it is in `d`.
     #[cfg(test)]
-    pub(super) fn new(d: &Derived, p: &Params, s: &SimState, h: f64) -> Self {
-        Self::with_hints(d, p, s, &mut [RowHint::default(); 2], h)
+    pub(super) fn new(d: &Derived, _: &Params, s: &SimState, h: f64) -> Self {
+        Self::with_hints(d, s, &mut [RowHint::default(); 2], h)
     }
 
     /// The midpoint of a step of length `h` from the state `s`, its inputs looked up from
@@ -54,7 +55,6 @@ impl Midpoint {
     #[inline]
     pub(super) fn with_hints(
         d: &Derived,
-        p: &Params,
         s: &SimState,
         [hookload_row, speed_row]: &mut [RowHint; 2],
         h: f64,
@@ -71,10 +71,17 @@ impl Midpoint {
         // Exact for inputs linear over the step: the midpoint rule on each half.
         let phi_td_mid = s.topdrive_angle + 0.5 * h * speed_quarter;
         let phi_td_end = s.topdrive_angle + h * topdrive_speed;
-        let rock = d.formation.under_bit(z_mid[BIT_AXIAL]);
+        // Homogeneous rock: the lookup's answer and the laws' coefficients formed once.
+        let (rock, rock_law) = match &d.homogeneous {
+            Some(constant) => *constant,
+            None => {
+                let rock = d.formation.under_bit(z_mid[BIT_AXIAL]);
+                (rock, RockLaw::new(&d.bit, &rock))
+            }
+        };
         let rock_ahead = s.surface.rock_ahead(z_mid[BIT_ANGLE]);
         let depth_of_cut = z_mid[BIT_AXIAL] - rock_ahead;
-        let law = bounded_bit_rock_law(&p.bit, &rock, depth_of_cut);
+        let law = rock_law.bounded(depth_of_cut);
         Midpoint {
             t,
             t_mid,

@@ -42,7 +42,7 @@ impl Simulation {
     #[inline]
     pub(super) fn internal_step(&mut self, h: f64) -> Result<(), Error> {
         let (d, p) = (&self.derived, &self.params);
-        let mid = midpoint::Midpoint::with_hints(d, p, &self.state, &mut self.input_hints, h);
+        let mid = midpoint::Midpoint::with_hints(d, &self.state, &mut self.input_hints, h);
         let next = &mut self.chain_next;
         let (now, m) = (&self.state.chain, &d.model);
         // A lumped string (`string.elements = 1`) has no chain: no call at all (an
