@@ -10,7 +10,7 @@ use nalgebra::Vector3;
 
 /// The smooth forces and the free motion of one step.
 #[derive(Debug, Clone, Copy)]
-pub(super) struct FreeMotion {
+pub(super) struct FreeMotion<'a> {
     /// Smooth generalized forces at the midpoint.
     pub(super) forces: SmoothForces,
     /// Free velocity `v + h M^-1 Q`.
@@ -18,14 +18,14 @@ pub(super) struct FreeMotion {
     /// The hookload on the core's upper body, N: all of it without a chain, none with one.
     pub(super) core_hookload: f64,
     /// The chain's midpoint forces on the collars and the top drive.
-    pub(super) link: Link,
+    pub(super) link: &'a Link,
 }
 
-impl FreeMotion {
+impl<'a> FreeMotion<'a> {
     /// The free motion of a step of length `h` through the midpoint `mid`, with the pipe
     /// chain's forces `link`.
     #[inline]
-    pub(super) fn new(m: &StringModel, mid: &Midpoint, link: &Link, h: f64) -> Self {
+    pub(super) fn new(m: &StringModel, mid: &Midpoint, link: &'a Link, h: f64) -> Self {
         let core_hookload = link.core_hookload(mid.hookload);
         let forces = m.smooth_forces(
             &mid.z_mid,
@@ -40,7 +40,7 @@ impl FreeMotion {
             forces,
             v_free,
             core_hookload,
-            link: *link,
+            link,
         }
     }
 }

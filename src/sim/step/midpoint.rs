@@ -3,7 +3,6 @@
 
 use crate::inputs::RowHint;
 use crate::model::bit_rock::{BitRockLaw, RockLaw};
-use crate::model::formation::RockUnderBit;
 use crate::model::string::{BIT_ANGLE, BIT_AXIAL};
 #[cfg(test)]
 use crate::model::Params;
@@ -32,14 +31,25 @@ pub(super) struct Midpoint {
     pub(super) phi_td_mid: f64,
     /// Top-drive angle at the end, rad.
     pub(super) phi_td_end: f64,
-    /// The rock under the bit tip at the midpoint.
-    pub(super) rock: RockUnderBit,
+    /// Where the bit tip is in the formation at the midpoint.
+    pub(super) rock: RockPlace,
     /// Depth of the uncut rock ahead of the blade at the midpoint, m.
     pub(super) rock_ahead: f64,
     /// Depth of cut per blade at the midpoint, m.
     pub(super) depth_of_cut: f64,
     /// The bit-rock law there.
     pub(super) law: BitRockLaw,
+}
+
+/// The part of [`RockUnderBit`](crate::model::formation::RockUnderBit) the step keeps past the law: where the tip is.
+#[derive(Debug, Clone, Copy)]
+pub(super) struct RockPlace {
+    /// Index of the layer at the bit tip (see [`RockUnderBit::layer`](crate::model::formation::RockUnderBit::layer)).
+    pub(super) layer: i32,
+    /// Radius (over `a`) inside which the blade lies in the tip's layer.
+    pub(super) boundary_radius: f64,
+    /// Repetition of the layer sequence the tip is in.
+    pub(super) period: i64,
 }
 
 impl Midpoint {
@@ -71,12 +81,15 @@ impl Midpoint {
         // Exact for inputs linear over the step: the midpoint rule on each half.
         let phi_td_mid = s.topdrive_angle + 0.5 * h * speed_quarter;
         let phi_td_end = s.topdrive_angle + h * topdrive_speed;
-        // Homogeneous rock: the lookup's answer and the laws' coefficients formed once.
+        // Homogeneous rock: the lookup's answer and the laws' coefficients formed once
+        // (read in place, not copied).
+        let looked_up;
         let (rock, rock_law) = match &d.homogeneous {
-            Some(constant) => *constant,
+            Some((rock, law)) => (rock, law),
             None => {
                 let rock = d.formation.under_bit(z_mid[BIT_AXIAL]);
-                (rock, RockLaw::new(&d.bit, &rock))
+                looked_up = (rock, RockLaw::new(&d.bit, &rock));
+                (&looked_up.0, &looked_up.1)
             }
         };
         let rock_ahead = s.surface.rock_ahead(z_mid[BIT_ANGLE]);
@@ -92,7 +105,11 @@ impl Midpoint {
             z_mid,
             phi_td_mid,
             phi_td_end,
-            rock,
+            rock: RockPlace {
+                layer: rock.layer,
+                boundary_radius: rock.boundary_radius,
+                period: rock.period,
+            },
             rock_ahead,
             depth_of_cut,
             law,

@@ -67,7 +67,8 @@ fn the_direct_solve_agrees_with_the_prox_solve_on_recorded_steps() {
         for _ in 0..60_000 {
             let (d, p, s) = (&sim.derived, &sim.params, &sim.state);
             let mid = Midpoint::new(d, p, s, h);
-            let free = FreeMotion::new(&d.model, &mid, &crate::sim::chain::Link::default(), h);
+            let link = crate::sim::chain::Link::default();
+            let free = FreeMotion::new(&d.model, &mid, &link, h);
             let sets = row_sets(d, p, &mid, false, h);
             let b: [f64; N_CONTACTS] = (d.model.directions.transpose() * free.v_free).into();
             let mut rates = [0.0; N_CONTACTS];
