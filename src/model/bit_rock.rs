@@ -118,7 +118,15 @@ impl RockLaw {
     /// step uses).
     #[inline]
     pub fn bounded(&self, d: f64) -> BitRockLaw {
-        let mut law = self.unbounded(d.min(self.doc_limit));
+        // `d.min(d_max)` written as the select `minsd` makes: `d_max` is validated (not
+        // NaN), and a NaN `d` gives `d_max` either way, so the same value without `min`'s
+        // NaN fix-up.
+        let capped = if d < self.doc_limit {
+            d
+        } else {
+            self.doc_limit
+        };
+        let mut law = self.unbounded(capped);
         law.depth_of_cut = d;
         law.doc_limited = d >= self.doc_limit;
         law
@@ -128,7 +136,9 @@ impl RockLaw {
     #[inline]
     pub fn unbounded(&self, d: f64) -> BitRockLaw {
         let off_bottom = d < 0.0;
-        let cut = d.max(0.0);
+        // `d.max(0.0)` as a select: a NaN `d` gives 0 either way, and `d = -0` gives +0
+        // (as `maxsd` with 0 as its source does for `max`).
+        let cut = if d > 0.0 { d } else { 0.0 };
         BitRockLaw {
             depth_of_cut: d,
             wob_cutting: self.wob_per_cut * cut,
@@ -137,6 +147,56 @@ impl RockLaw {
             beta: self.beta,
             off_bottom,
             doc_limited: false,
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::model::formation::Rock;
+    use crate::model::Params;
+
+    /// The laws with `min` and `max` as first written: the reference for the selects.
+    fn with_min_max(law: &RockLaw, d: f64) -> [f64; 3] {
+        let cut = d.min(law.doc_limit).max(0.0);
+        [law.wob_per_cut * cut, law.tob_per_cut * cut, cut]
+    }
+
+    #[test]
+    fn the_selects_cap_and_clip_as_min_and_max_do_bit_for_bit() {
+        let p = Params::default();
+        let rock = RockUnderBit::homogeneous(
+            Rock {
+                epsilon: 130e6,
+                sigma: 60e6,
+                mu: 0.6,
+            },
+            0,
+        );
+        let law = RockLaw::new(&BitFactors::new(&p.bit), &rock);
+        let d_max = law.doc_limit;
+        for d in [
+            f64::NAN,
+            -0.0,
+            0.0,
+            -1e-3,
+            1e-300,
+            0.5 * d_max,
+            d_max,
+            d_max * (1.0 + f64::EPSILON),
+            2.0 * d_max,
+            f64::INFINITY,
+            f64::NEG_INFINITY,
+        ] {
+            let got = law.bounded(d);
+            let [wob, tob, cut] = with_min_max(&law, d);
+            assert_eq!(got.wob_cutting.to_bits(), wob.to_bits(), "wob at {d}");
+            assert_eq!(got.tob_cutting_bound.to_bits(), tob.to_bits(), "tob at {d}");
+            let unbounded = law.unbounded(d);
+            let clipped = if d.is_nan() { 0.0 } else { d.max(0.0) };
+            assert_eq!(unbounded.wob_cutting, law.wob_per_cut * clipped, "at {d}");
+            assert!(cut >= 0.0 && cut <= d_max);
         }
     }
 }
