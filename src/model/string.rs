@@ -44,6 +44,22 @@ pub struct SmoothForces {
     pub generalized: Vector3<f64>,
     /// Pipe torque `C_p (Phi_td - Phi_a)`, N m.
     pub pipe_torque: f64,
+    /// The dampers' forces at the step's velocity, for [`StringModel::damping_work`].
+    pub damping: DampingForces,
+}
+
+/// The dampers' forces (each a damping coefficient times its body's velocity), formed
+/// once for the smooth forces and read again for the work they dissipate.
+#[derive(Debug, Clone, Copy)]
+pub struct DampingForces {
+    /// `D_a U'`, N.
+    pub upper_axial: f64,
+    /// `D_ta Phi_a'`, N m.
+    pub upper_angular: f64,
+    /// `D_tb Phi_b'`, N m.
+    pub bit_angular: f64,
+    /// `D c'`, N (0 with the regulator locked).
+    pub contraction: f64,
 }
 
 /// Velocities of the physical bodies from the generalized velocities.
@@ -193,38 +209,45 @@ impl StringModel {
         let b = self.body_velocities(v);
         let upper_axial_load = self.weight_upper - hookload;
         let pipe_torque = self.c_p * (phi_td - self.upper_angle(z));
+        let mut damping = DampingForces {
+            upper_axial: self.d_a * b.upper_axial,
+            upper_angular: self.d_ta * b.upper_angular,
+            bit_angular: self.d_tb * b.bit_angular,
+            contraction: 0.0,
+        };
         // Forces on U and on Phi_a, mapped with dU = dU_b + dc, dPhi_a = dPhi_b + k dc.
-        let on_upper = upper_axial_load - self.d_a * b.upper_axial;
-        let on_upper_angle = pipe_torque - self.d_ta * b.upper_angular;
+        let on_upper = upper_axial_load - damping.upper_axial;
+        let on_upper_angle = pipe_torque - damping.upper_angular;
         let on_bit = self.weight_lower - wob_cutting;
-        let on_bit_angle = -self.d_tb * b.bit_angular;
-        let on_contraction = -(self.spring_preload + self.spring_k * z[CONTRACTION])
-            - self.damper * b.contraction_rate;
-        let mut generalized = Vector3::new(
-            on_upper + on_bit,
-            on_upper_angle + on_bit_angle,
-            on_upper + self.kappa * on_upper_angle + on_contraction,
-        );
-        if self.locked {
-            generalized[CONTRACTION] = 0.0;
-        }
+        // `-D_tb Phi_b'` as the negated product: `(-x) y` and `-(x y)` are the same bits.
+        let on_bit_angle = -damping.bit_angular;
+        // The locked regulator's coordinate has no force at all (not even formed).
+        let on_c = if self.locked {
+            0.0
+        } else {
+            damping.contraction = self.damper * b.contraction_rate;
+            let on_contraction =
+                -(self.spring_preload + self.spring_k * z[CONTRACTION]) - damping.contraction;
+            on_upper + self.kappa * on_upper_angle + on_contraction
+        };
+        let generalized = Vector3::new(on_upper + on_bit, on_upper_angle + on_bit_angle, on_c);
         SmoothForces {
             generalized,
             pipe_torque,
+            damping,
         }
     }
 
-    /// Power dissipated by all dampers at velocity `v`, to be multiplied by a displacement:
-    /// returns the damping force vector so that `F . dz` is the dissipated work.
+    /// Work dissipated by all dampers with forces `f` (of [`StringModel::smooth_forces`])
+    /// over the displacement `dz`: `F . dz` in the bodies' coordinates, J.
     #[inline]
-    pub fn damping_work(&self, v_force: &Vector3<f64>, dz: &Vector3<f64>) -> f64 {
-        let f = self.body_velocities(v_force);
+    pub fn damping_work(&self, f: &DampingForces, dz: &Vector3<f64>) -> f64 {
         let d = self.body_velocities(dz);
-        let mut work = self.d_a * f.upper_axial * d.upper_axial
-            + self.d_ta * f.upper_angular * d.upper_angular
-            + self.d_tb * f.bit_angular * d.bit_angular;
+        let mut work = f.upper_axial * d.upper_axial
+            + f.upper_angular * d.upper_angular
+            + f.bit_angular * d.bit_angular;
         if !self.locked {
-            work += self.damper * f.contraction_rate * d.contraction_rate;
+            work += f.contraction * d.contraction_rate;
         }
         work
     }

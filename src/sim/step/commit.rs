@@ -53,7 +53,7 @@ pub(super) fn end_step(
     let e = &mut s.energy;
     e.topdrive += free.forces.pipe_torque * (mid.phi_td_end - s.topdrive_angle);
     e.gravity += m.gravity_work(&dz, free.core_hookload);
-    e.damping += m.damping_work(&v, &dz);
+    e.damping += m.damping_work(&free.forces.damping, &dz);
     e.cutting += law.wob_cutting * dz[BIT_AXIAL] + tob_cutting * dz[BIT_ANGLE];
     // The contact's generalized force is `wob_contact (-1, S')`; at the limit its torque
     // part `S' wob_contact` is the rock surface's normal reaction, not friction.
