@@ -81,7 +81,7 @@ pub(super) fn end_step(
         let turn = mid.phi_td_end - s.topdrive_angle;
         chain_energy::account_work(
             chain,
-            &free.link,
+            free.link,
             &s.chain,
             chain_next,
             e,
