@@ -55,7 +55,7 @@ pub(super) fn end_step(
     let mut e = s.energy;
     e.topdrive += free.forces.pipe_torque * (mid.phi_td_end - s.topdrive_angle);
     e.gravity += m.gravity_work(&dz, free.core_hookload);
-    e.damping += m.damping_work(&v, &dz);
+    e.damping += m.damping_work(&free.forces.damping, &dz);
     e.cutting += law.wob_cutting * dz[BIT_AXIAL] + tob_cutting * dz[BIT_ANGLE];
     // The contact's generalized force is `wob_contact (-1, S')`; at the limit its torque
     // part `S' wob_contact` is the rock surface's normal reaction, not friction.
@@ -86,7 +86,7 @@ pub(super) fn end_step(
         let mut with_chain = e;
         chain_energy::account_work(
             chain,
-            &free.link,
+            free.link,
             &s.chain,
             chain_next,
             &mut with_chain,

@@ -2,9 +2,9 @@
 //! from the depth of cut the rock surface gives.
 
 use crate::inputs::RowHint;
-use crate::model::bit_rock::{bounded_bit_rock_law, BitRockLaw};
-use crate::model::formation::RockUnderBit;
+use crate::model::bit_rock::{BitRockLaw, RockLaw};
 use crate::model::string::{BIT_ANGLE, BIT_AXIAL};
+#[cfg(test)]
 use crate::model::Params;
 use crate::sim::build::Derived;
 use crate::sim::SimState;
@@ -31,8 +31,8 @@ pub(super) struct Midpoint {
     pub(super) phi_td_mid: f64,
     /// Top-drive angle at the end, rad.
     pub(super) phi_td_end: f64,
-    /// The rock under the bit tip at the midpoint.
-    pub(super) rock: RockUnderBit,
+    /// Where the bit tip is in the formation at the midpoint.
+    pub(super) rock: RockPlace,
     /// Depth of the uncut rock ahead of the blade at the midpoint, m.
     pub(super) rock_ahead: f64,
     /// Depth of cut per blade at the midpoint, m.
@@ -41,12 +41,23 @@ pub(super) struct Midpoint {
     pub(super) law: BitRockLaw,
 }
 
+/// The part of [`RockUnderBit`](crate::model::formation::RockUnderBit) the step keeps past the law: where the tip is.
+#[derive(Debug, Clone, Copy)]
+pub(super) struct RockPlace {
+    /// Index of the layer at the bit tip (see [`RockUnderBit::layer`](crate::model::formation::RockUnderBit::layer)).
+    pub(super) layer: i32,
+    /// Radius (over `a`) inside which the blade lies in the tip's layer.
+    pub(super) boundary_radius: f64,
+    /// Repetition of the layer sequence the tip is in.
+    pub(super) period: i64,
+}
+
 impl Midpoint {
     /// The midpoint of a step of length `h` from the state `s` (its inputs looked up
-    /// without hints: the same values).
+    /// without hints: the same values). The parameters' part of it is in `d`.
     #[cfg(test)]
-    pub(super) fn new(d: &Derived, p: &Params, s: &SimState, h: f64) -> Self {
-        Self::with_hints(d, p, s, &mut [RowHint::default(); 2], h)
+    pub(super) fn new(d: &Derived, _: &Params, s: &SimState, h: f64) -> Self {
+        Self::with_hints(d, s, &mut [RowHint::default(); 2], h)
     }
 
     /// The midpoint of a step of length `h` from the state `s`, its inputs looked up from
@@ -54,7 +65,6 @@ impl Midpoint {
     #[inline]
     pub(super) fn with_hints(
         d: &Derived,
-        p: &Params,
         s: &SimState,
         [hookload_row, speed_row]: &mut [RowHint; 2],
         h: f64,
@@ -71,10 +81,20 @@ impl Midpoint {
         // Exact for inputs linear over the step: the midpoint rule on each half.
         let phi_td_mid = s.topdrive_angle + 0.5 * h * speed_quarter;
         let phi_td_end = s.topdrive_angle + h * topdrive_speed;
-        let rock = d.formation.under_bit(z_mid[BIT_AXIAL]);
+        // Homogeneous rock: the lookup's answer and the laws' coefficients formed once
+        // (read in place, not copied).
+        let looked_up;
+        let (rock, rock_law) = match &d.homogeneous {
+            Some((rock, law)) => (rock, law),
+            None => {
+                let rock = d.formation.under_bit(z_mid[BIT_AXIAL]);
+                looked_up = (rock, RockLaw::new(&d.bit, &rock));
+                (&looked_up.0, &looked_up.1)
+            }
+        };
         let rock_ahead = s.surface.rock_ahead(z_mid[BIT_ANGLE]);
         let depth_of_cut = z_mid[BIT_AXIAL] - rock_ahead;
-        let law = bounded_bit_rock_law(&p.bit, &rock, depth_of_cut);
+        let law = rock_law.bounded(depth_of_cut);
         Midpoint {
             t,
             t_mid,
@@ -85,7 +105,11 @@ impl Midpoint {
             z_mid,
             phi_td_mid,
             phi_td_end,
-            rock,
+            rock: RockPlace {
+                layer: rock.layer,
+                boundary_radius: rock.boundary_radius,
+                period: rock.period,
+            },
             rock_ahead,
             depth_of_cut,
             law,
