@@ -196,13 +196,15 @@ impl Slave {
     /// Passes input `id`'s line to the running simulation.
     #[inline]
     fn apply_input(&mut self, id: InputId) -> SlaveResult {
-        let signal = inputs::slot(&self.inputs, id).signal();
+        let inputs::InputSlot {
+            value, slope, from, ..
+        } = *inputs::slot(&self.inputs, id);
         let Some(sim) = &mut self.sim else {
             return Ok(());
         };
         match id {
-            InputId::Hookload => sim.set_hookload(signal)?,
-            InputId::TopdriveSpeed => sim.set_topdrive_speed(signal)?,
+            InputId::Hookload => sim.set_hookload_line(value, slope, from)?,
+            InputId::TopdriveSpeed => sim.set_topdrive_speed_line(value, slope, from)?,
         }
         Ok(())
     }

@@ -173,8 +173,11 @@ impl Slave {
         // The importer's time and ours may differ by the rounding of their sums: a part in
         // 1e9 of the simulated time, plus a few units in the last place of the time itself
         // (which dominate for a large start time, such as epoch seconds).
-        let tolerance = 1e-9 * (now - start).abs().max(1.0) + 4.0 * ulp(t.abs().max(now.abs()));
-        if (t - now).abs() > tolerance {
+        // (An importer that keeps the time as the FMU does passes it exactly: no tolerance.)
+        if t != now
+            && (t - now).abs()
+                > 1e-9 * (now - start).abs().max(1.0) + 4.0 * ulp(t.abs().max(now.abs()))
+        {
             return Err(bad(format!(
                 "currentCommunicationPoint = {t} s is not the FMU's time {now} s"
             )));

@@ -154,18 +154,68 @@ impl Simulation {
     /// Replaces the hookload signal.
     #[inline]
     pub fn set_hookload(&mut self, s: InputSignal) -> Result<(), Error> {
-        check_signal("hookload", &s)?;
-        self.input_hints[0] = RowHint::for_signal(&s);
-        self.state.hookload = s;
-        Ok(())
+        self.set_input(0, "hookload", s)
     }
     /// Replaces the top-drive speed signal.
     #[inline]
     pub fn set_topdrive_speed(&mut self, s: InputSignal) -> Result<(), Error> {
-        check_signal("topdrive.speed", &s)?;
-        self.input_hints[1] = RowHint::for_signal(&s);
-        self.state.topdrive_speed = s;
+        self.set_input(1, "topdrive.speed", s)
+    }
+    /// Sets the hookload to the line `value + slope (t - from)`, N (what a co-simulation
+    /// slave sets at every communication point): [`Simulation::set_hookload`] with an
+    /// [`InputSignal::Linear`], written in place over a line.
+    #[inline]
+    pub fn set_hookload_line(&mut self, value: f64, slope: f64, from: f64) -> Result<(), Error> {
+        self.set_line(0, "hookload", (value, slope, from))
+    }
+    /// Sets the top-drive speed to the line `value + slope (t - from)`, rad/s:
+    /// [`Simulation::set_topdrive_speed`] with an [`InputSignal::Linear`].
+    #[inline]
+    pub fn set_topdrive_speed_line(
+        &mut self,
+        value: f64,
+        slope: f64,
+        from: f64,
+    ) -> Result<(), Error> {
+        self.set_line(1, "topdrive.speed", (value, slope, from))
+    }
+    /// Replaces input `which` (0 hookload, 1 top-drive speed, named `name` in an error).
+    fn set_input(&mut self, which: usize, name: &str, s: InputSignal) -> Result<(), Error> {
+        check_signal(name, &s)?;
+        self.input_hints[which] = RowHint::for_signal(&s);
+        *self.input_mut(which) = s;
         Ok(())
+    }
+    /// [`Simulation::set_input`] with a line. Over a line, a finite one is written in
+    /// place: no signal built and dropped, and the hint stays a line's (none) — the
+    /// general way costs calls that a rig's every cycle would pay.
+    #[inline]
+    fn set_line(
+        &mut self,
+        which: usize,
+        name: &str,
+        (value, slope, from): (f64, f64, f64),
+    ) -> Result<(), Error> {
+        let finite = value.is_finite() && slope.is_finite() && from.is_finite();
+        match self.input_mut(which) {
+            InputSignal::Linear {
+                value: v,
+                slope: s,
+                from: f,
+            } if finite => {
+                (*v, *s, *f) = (value, slope, from);
+                Ok(())
+            }
+            _ => self.set_input(which, name, InputSignal::Linear { value, slope, from }),
+        }
+    }
+    /// Input `which`'s signal (0 hookload, 1 top-drive speed).
+    #[inline]
+    fn input_mut(&mut self, which: usize) -> &mut InputSignal {
+        match which {
+            0 => &mut self.state.hookload,
+            _ => &mut self.state.topdrive_speed,
+        }
     }
     /// The current hookload signal.
     pub fn hookload(&self) -> &InputSignal {
@@ -235,9 +285,13 @@ impl Simulation {
             });
         }
         let h = self.params.solver.step;
+        // The time's resolution coarsens as it grows (2^40 s): a step that cannot move the
+        // time is refused. A step `h` at least the spacing of doubles at the larger of
+        // |now| and |target| moves every time between them (the spacing only shrinks
+        // toward 0), so it is checked once here, and otherwise before every step.
+        let moves_all = h >= spacing(self.state.time.abs().max(target.abs()));
         while self.state.time < target {
-            // Checked on every step: the time's resolution coarsens as it grows (2^40 s).
-            if self.state.time + h == self.state.time {
+            if !moves_all && self.state.time + h == self.state.time {
                 return Err(Error::InvalidInput {
                     name: "time".into(),
                     value: self.state.time,
@@ -259,4 +313,10 @@ impl Simulation {
     pub fn step(&mut self) -> Result<(), Error> {
         self.step_by(self.params.solver.step)
     }
+}
+
+/// The distance from `x >= 0` to the next larger double.
+#[inline]
+fn spacing(x: f64) -> f64 {
+    f64::from_bits(x.to_bits() + 1) - x
 }

@@ -95,10 +95,18 @@ impl Simulation {
     /// and the outputs left as they were, if an output comes out non-finite (an overflow
     /// of a finite state, e.g. a division by a tiny drilled depth).
     pub(super) fn refresh_outputs(&mut self) -> Result<(), Error> {
-        let Some(r) = self.report.take() else {
+        let Simulation {
+            derived: d,
+            params: p,
+            state: s,
+            report,
+            ..
+        } = self;
+        // Read in place and dropped at the end: a copy of the report costs more than
+        // the few fields read.
+        let Some(r) = report.as_ref() else {
             return Ok(());
         };
-        let (d, p, s) = (&self.derived, &self.params, &mut self.state);
         if let Some(w) = &mut s.window {
             w.settle(&s.running);
         }
@@ -139,13 +147,15 @@ impl Simulation {
             &s.running,
             &energy,
         );
+        *report = None;
         if !outputs.is_finite() {
             return Err(Error::NonFinite {
                 time: s.time,
                 what: "output after a step (overflowed)",
             });
         }
-        s.energy = energy;
+        // Only the stored energy is new in the ledger.
+        s.energy.stored = stored;
         s.outputs = outputs;
         Ok(())
     }
@@ -156,7 +166,7 @@ impl Simulation {
 /// forces `bit`, the layer at the tip and its boundary radius, the stabilizers' friction forces (upper axial,
 /// upper tangential, lower axial, lower tangential, N) and the running measures and energy.
 #[allow(clippy::too_many_arguments)]
-#[inline]
+#[inline(always)]
 pub(super) fn build_outputs(
     model: &StringModel,
     params: &Params,
