@@ -193,8 +193,9 @@ impl Slave {
         Ok(*self.current_outputs().expect("prepared above"))
     }
 
-    /// Passes input `id`'s line to the running simulation.
-    #[inline]
+    /// Passes input `id`'s line to the running simulation (inlined into the set: out of
+    /// line its prologue and result cost as much as the write).
+    #[inline(always)]
     fn apply_input(&mut self, id: InputId) -> SlaveResult {
         let inputs::InputSlot {
             value, slope, from, ..

@@ -9,7 +9,7 @@ use super::error::{bad, SlaveError, SlaveResult};
 use super::values::lookup;
 use super::{Mode, Slave};
 use crate::outputs::Outputs;
-use crate::variables::{real_slot, Access, RealSlot, VarType, VARIABLES};
+use crate::variables::{real_output, real_slot, Access, RealSlot, VarType, VARIABLES};
 
 /// A value type of the get/set functions: Real (`f64`), Integer (`i32`), Boolean (`bool`).
 /// Each takes a value reference and finds its variable itself: Real through the
@@ -30,15 +30,14 @@ pub trait Scalar: Copy + std::fmt::Display {
 
 impl Scalar for f64 {
     const TYPE: VarType = VarType::Real;
-    /// An output in a compare and a call (what a rig reads every cycle); the rest out of
-    /// line.
+    /// An output through its getter alone ([`real_output`]: a load, a test and a call;
+    /// what a rig reads every cycle); the rest out of line.
     #[inline]
     fn read(slave: &Slave, vr: u32, outputs: Option<&Outputs>) -> SlaveResult<f64> {
-        let slot = real_slot(vr);
-        if let (RealSlot::Output { get, .. }, Some(outputs)) = (slot, outputs) {
+        if let (Some(get), Some(outputs)) = (real_output(vr), outputs) {
             return Ok(get(outputs));
         }
-        read_real(slave, slot, vr, outputs)
+        read_real(slave, real_slot(vr), vr, outputs)
     }
     /// The rules of [`check_real`], with the common case (a valid value for an input or
     /// a parameter that is settable now) decided from the slot alone.

@@ -116,7 +116,9 @@ pub(crate) fn panic_text(p: &(dyn std::any::Any + Send)) -> &str {
 }
 
 /// Runs `f` on the instance behind `c` if `func` is allowed in its state, tracing the
-/// call in `logAll`.
+/// call in `logAll`. Inlined into every exported function (as [`guard_traced`]): a shared
+/// out-of-line copy costs a rig's every call its prologue and an indirect call of `f`.
+#[inline(always)]
 fn guard(
     c: fmi2Component,
     func: &'static str,
@@ -128,6 +130,7 @@ fn guard(
 }
 
 /// [`guard`] with the call's own trace line (one per call).
+#[inline(always)]
 fn guard_traced(
     c: fmi2Component,
     func: &'static str,

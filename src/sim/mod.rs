@@ -272,9 +272,15 @@ impl Simulation {
     /// stretched by at most a part in 1e9) to land exactly on `target`; the outputs are
     /// formed once, at the end (or after the last good step, on an error).
     pub fn advance_to(&mut self, target: f64) -> Result<(), Error> {
-        let stepped = self.internal_steps_to(target);
-        let formed = self.refresh_outputs();
-        stepped.and(formed)
+        // The outputs are formed after a failed step too (up to the last good one); the
+        // step's error wins. (A match, not `Result::and`: no drop of an Ok to call.)
+        match self.internal_steps_to(target) {
+            Ok(()) => self.refresh_outputs(),
+            Err(e) => {
+                let _ = self.refresh_outputs();
+                Err(e)
+            }
+        }
     }
 
     fn internal_steps_to(&mut self, target: f64) -> Result<(), Error> {

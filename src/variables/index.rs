@@ -2,8 +2,8 @@
 //! value reference ([`by_vr`]), and for the Real get and set that a rig's cycle calls
 //! every millisecond, each reference's Real access in one small slot ([`real_slot`]), so
 //! that reading or writing a value costs a bounds check, a load and a branch instead of
-//! a row lookup and a match on the row's access. Two rows with one value reference fail
-//! the build.
+//! a row lookup and a match on the row's access (and for a Real output its getter
+//! alone, [`real_output`]). Two rows with one value reference fail the build.
 
 use super::{Access, InputId, Variable, VARIABLES};
 use crate::outputs::Outputs;
@@ -119,6 +119,34 @@ pub fn real_slot(vr: u32) -> RealSlot {
     }
 }
 
+/// How a Real output is read from the outputs.
+pub type OutputGetter = fn(&Outputs) -> f64;
+
+/// The getter of every Real output by value reference (None for any other reference):
+/// what a rig's get of an output reads, 8 bytes a reference (the function pointer's niche
+/// is the None), so the read is a load and a test before the call, without the slot's tag.
+static OUTPUT_GETTERS: [Option<OutputGetter>; VR_SLOTS] = {
+    let mut getters: [Option<OutputGetter>; VR_SLOTS] = [None; VR_SLOTS];
+    let mut i = 0;
+    while i < VARIABLES.len() {
+        if let Access::RealOut(get) = VARIABLES[i].access {
+            getters[VARIABLES[i].vr as usize] = Some(get);
+        }
+        i += 1;
+    }
+    getters
+};
+
+/// The getter of the Real output with value reference `vr`, if it is one (the same as its
+/// [`RealSlot::Output`]'s).
+#[inline]
+pub fn real_output(vr: u32) -> Option<OutputGetter> {
+    match OUTPUT_GETTERS.get(vr as usize) {
+        Some(getter) => *getter,
+        None => None,
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -186,7 +214,14 @@ mod tests {
                     assert_eq!(id, i, "{}", v.name)
                 }
                 (Access::RealOut(get), RealSlot::Output { get: g, .. }) => {
-                    assert_eq!(get(&outputs).to_bits(), g(&outputs).to_bits(), "{}", v.name)
+                    assert_eq!(get(&outputs).to_bits(), g(&outputs).to_bits(), "{}", v.name);
+                    let fast = real_output(v.vr).expect("an output's getter");
+                    assert_eq!(
+                        get(&outputs).to_bits(),
+                        fast(&outputs).to_bits(),
+                        "{}",
+                        v.name
+                    )
                 }
                 (_, RealSlot::NotReal) => {
                     assert_ne!(v.var_type(), VarType::Real, "{}", v.name);
@@ -202,6 +237,9 @@ mod tests {
             if by_vr(vr).is_none() {
                 assert!(matches!(real_slot(vr), RealSlot::NotReal), "vr {vr}");
             }
+            // Exactly the Real outputs have a getter.
+            let is_output = matches!(real_slot(vr), RealSlot::Output { .. });
+            assert_eq!(real_output(vr).is_some(), is_output, "vr {vr}");
         }
     }
 }
