@@ -165,7 +165,8 @@ impl Slave {
         };
         sim.clear_events();
         let now = start + sim.time();
-        if !t.is_finite() || !h.is_finite() || h <= 0.0 {
+        // `t` finite, `h` finite and positive (NaN fails every compare), in three compares.
+        if !(t.abs() < f64::INFINITY && h > 0.0 && h < f64::INFINITY) {
             return Err(bad(format!(
                 "currentCommunicationPoint = {t} and communicationStepSize = {h} must be finite, the step size positive (not negative, not zero)"
             )));
