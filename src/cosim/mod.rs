@@ -193,16 +193,19 @@ impl Slave {
         Ok(*self.current_outputs().expect("prepared above"))
     }
 
-    /// Passes input `id`'s line to the running simulation.
-    #[inline]
+    /// Passes input `id`'s line to the running simulation (inlined into the set: out of
+    /// line its prologue and result cost as much as the write).
+    #[inline(always)]
     fn apply_input(&mut self, id: InputId) -> SlaveResult {
-        let signal = inputs::slot(&self.inputs, id).signal();
+        let inputs::InputSlot {
+            value, slope, from, ..
+        } = *inputs::slot(&self.inputs, id);
         let Some(sim) = &mut self.sim else {
             return Ok(());
         };
         match id {
-            InputId::Hookload => sim.set_hookload(signal)?,
-            InputId::TopdriveSpeed => sim.set_topdrive_speed(signal)?,
+            InputId::Hookload => sim.set_hookload_line(value, slope, from)?,
+            InputId::TopdriveSpeed => sim.set_topdrive_speed_line(value, slope, from)?,
         }
         Ok(())
     }
