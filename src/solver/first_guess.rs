@@ -260,10 +260,29 @@ impl<const K: usize> Layout<K> {
         previous_rates: &[f64; K],
     ) -> bool {
         let sides = self.guess(previous_rates);
-        let Some(mut x) = self.candidate(&sides) else {
+        // Which rows are free decides the elimination's whole shape; with it known at
+        // compile time the general body below unrolls to straight-line code (no unknowns
+        // to number, no rows to pick): the same operations, in the same order.
+        let free = (0..K).fold(0u8, |m, p| m | ((sides[p] == Side::Free) as u8) << p);
+        match free {
+            0b000 => self.solve_on(&fixed_sides::<K, 0b000>(&sides), lambda, tol),
+            0b001 => self.solve_on(&fixed_sides::<K, 0b001>(&sides), lambda, tol),
+            0b010 => self.solve_on(&fixed_sides::<K, 0b010>(&sides), lambda, tol),
+            0b011 => self.solve_on(&fixed_sides::<K, 0b011>(&sides), lambda, tol),
+            0b100 => self.solve_on(&fixed_sides::<K, 0b100>(&sides), lambda, tol),
+            0b101 => self.solve_on(&fixed_sides::<K, 0b101>(&sides), lambda, tol),
+            0b110 => self.solve_on(&fixed_sides::<K, 0b110>(&sides), lambda, tol),
+            _ => self.solve_on(&fixed_sides::<K, 0b111>(&sides), lambda, tol),
+        }
+    }
+
+    /// [`Layout::solve`] on the active set `sides`.
+    #[inline(always)]
+    fn solve_on<const N: usize>(&self, sides: &[Side; K], lambda: &mut [f64; N], tol: f64) -> bool {
+        let Some(mut x) = self.candidate(sides) else {
             return false;
         };
-        if !self.satisfies_laws(&sides, &x, tol) {
+        if !self.satisfies_laws(sides, &x, tol) {
             return false;
         }
         self.snap_to_bounds(&mut x, tol);
@@ -273,6 +292,24 @@ impl<const K: usize> Layout<K> {
         }
         true
     }
+}
+
+/// `sides` rebuilt from `FREE`, the mask of its free rows (bit `p` for row `p`), and the
+/// bound `sides` gives each other row: `sides` itself, with which rows are free now a
+/// compile-time constant.
+#[inline(always)]
+fn fixed_sides<const K: usize, const FREE: u8>(sides: &[Side; K]) -> [Side; K] {
+    let mut fixed = [Side::Free; K];
+    for p in 0..K {
+        fixed[p] = if FREE >> p & 1 == 1 {
+            Side::Free
+        } else if sides[p] == Side::Hi {
+            Side::Hi
+        } else {
+            Side::Lo
+        };
+    }
+    fixed
 }
 
 impl<const N: usize> ProxSolver<N> {
