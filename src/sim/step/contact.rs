@@ -2,7 +2,9 @@
 //! 7): the row sets of the laws, the warm start, the solve, and the exact zeros of sticking
 //! rows. At the depth-of-cut limit the wear-flat row becomes the bit body's unilateral
 //! contact with its turned column (`body_contact`), re-solved at most a few times until its
-//! reach covers the solved travel.
+//! reach covers the solved travel. Nearly every step takes the known layout's path
+//! (`contact/known_layout.rs`): the general path's first attempt written out for the
+//! bit's rows and one stop.
 
 use super::free_motion::FreeMotion;
 use super::midpoint::Midpoint;
@@ -13,6 +15,7 @@ use crate::sim::body_contact::{BODY_CONTACT_ATTEMPTS, BODY_CONTACT_SLACK};
 use crate::sim::build::Derived;
 use crate::sim::SimState;
 use crate::solver::{Layout, ProxSolver, RowSet, SolveReport};
+use known_layout::{end_velocity, previous_rate};
 use nalgebra::{SMatrix, Vector3};
 
 /// The solved impulses of one step and the velocity they give.
@@ -107,98 +110,81 @@ fn warm_start(s: &SimState, h: f64) -> [f64; N_CONTACTS] {
     lambda
 }
 
-/// Rows 0-1 of the direct solve's known layout: the wear flat, the bit torque coupled on
-/// it, and the regulator stop that is live (if one is).
-const BIT_ROWS: [usize; 2] = [ROW_WEARFLAT, ROW_BIT_TORQUE];
-
-/// `(W^T v)_i`, as `directions.transpose() * v` forms it (the same sum in the same order).
-#[inline(always)]
-fn row_rate(directions: &ContactDirections, i: usize, v: &Vector3<f64>) -> f64 {
-    directions[(0, i)] * v[0] + directions[(1, i)] * v[1] + directions[(2, i)] * v[2]
+/// Which rows a converged solve holds on the law's equality branch, from the impulses
+/// and the bounds of `row_sets` (the torque's `RowSet::bounds`, the same operations).
+#[derive(Debug, Clone, Copy)]
+struct HeldRows {
+    /// The bit torque's row sticks (strictly inside its interval).
+    stuck: bool,
+    /// The wear flat's row is strictly inside its interval: its gap rate is zero.
+    gap_held: bool,
+    /// A regulator stop carries impulse: the contraction rate is zero.
+    on_stop: bool,
 }
 
-/// The end-of-last-step relative velocity of row `i` (an exact zero where it stuck): the
-/// direct solve's first guess of its side. The iterator sum this replaced started from
-/// `-0.0`, the exact identity of `+`: the same value, bit for bit, written out (the
-/// iterator's `map` did not inline).
+/// [`HeldRows`] of the impulses `lambda` of a step of length `h` (with the bit body's
+/// contact `body` at the limit).
 #[inline(always)]
-fn previous_rate(directions: &ContactDirections, i: usize, mid: &Midpoint) -> f64 {
-    row_rate(directions, i, &mid.v)
+fn held_rows(
+    law: &crate::model::bit_rock::BitRockLaw,
+    body: Option<BodyContact>,
+    lambda: &[f64; N_CONTACTS],
+    h: f64,
+) -> HeldRows {
+    let wearflat_hi = if body.is_some() {
+        f64::INFINITY
+    } else {
+        h * law.wob_contact_bound
+    };
+    let torque_bound = law.beta * lambda[ROW_WEARFLAT];
+    let torque = lambda[ROW_BIT_TORQUE];
+    HeldRows {
+        stuck: torque > 0.0 - torque_bound && torque < h * law.tob_cutting_bound + torque_bound,
+        gap_held: lambda[ROW_WEARFLAT] > 0.0 && lambda[ROW_WEARFLAT] < wearflat_hi,
+        on_stop: lambda[ROW_STOP_OPEN] > 0.0 || lambda[ROW_STOP_CLOSED] > 0.0,
+    }
 }
 
-/// Below the depth-of-cut limit without stabilizer friction, the bit's two rows and at
-/// most one regulator stop are live and `G` is the model's: the direct solve's first guess
-/// on that known layout, without forming the row sets (the same impulses, bit for bit,
-/// as `solve_direct` on `row_sets`). False (lambda untouched) where both stops are live or
-/// the guess fails: then the general solve decides.
-#[inline]
-fn solve_first_guess(
+/// Whether the solved velocity `v_end` would carry the next midpoint's depth of cut past
+/// the limit, unless the floor (`rise_bound`, the rock ahead's largest rise) bounds it
+/// below: then the body contact is solved for (again).
+#[inline(always)]
+fn past_limit(
+    p: &Params,
+    s: &SimState,
+    mid: &Midpoint,
+    rise_bound: f64,
+    v_end: &Vector3<f64>,
+    h: f64,
+) -> bool {
+    let travel = h * v_end[BIT_ANGLE];
+    let allowed = p.bit.doc_limit * (1.0 + BODY_CONTACT_SLACK);
+    let advance = mid.depth_of_cut + h * v_end[BIT_AXIAL];
+    advance + rise_bound > allowed
+        && advance - (s.surface.rock_ahead(mid.z_mid[BIT_ANGLE] + travel) - mid.rock_ahead)
+            > allowed
+}
+
+/// Whether the bit body cannot touch in this step (far from the limit), and the bound
+/// of the rock ahead's rise that proves it. A cheap bound: the rock ahead rises at most
+/// to the surface's floor, so the predicted depth of cut of `body_contact` stays short of
+/// `d_max` (the same test, with the rise bounded; its answer is the same, none).
+#[inline(always)]
+fn far_from_limit(
     d: &Derived,
     p: &Params,
+    s: &SimState,
     mid: &Midpoint,
     v_free: &Vector3<f64>,
     h: f64,
-    lambda: &mut [f64; N_CONTACTS],
-) -> bool {
-    let m = &d.model;
+) -> (bool, f64) {
     let law = &mid.law;
-    let stop = if m.locked {
-        None
-    } else {
-        let c = mid.z_mid[CONTRACTION];
-        match (c <= 0.0, c >= p.regulator.stroke) {
-            (true, true) => return false,
-            (true, false) => Some(ROW_STOP_OPEN),
-            (false, true) => Some(ROW_STOP_CLOSED),
-            (false, false) => None,
-        }
-    };
-    let (lo, hi) = (
-        [0.0; 2],
-        [h * law.wob_contact_bound, h * law.tob_cutting_bound],
-    );
-    // Arrays written out, not `array::map` (which did not inline: a call per array).
-    let b = |i| row_rate(&m.directions, i, v_free);
-    let rate = |i| previous_rate(&m.directions, i, mid);
-    let [wf, bt] = BIT_ROWS;
-    let tol = p.solver.tolerance;
-    match stop {
-        None => Layout::new(&d.solver, BIT_ROWS, lo, hi, law.beta, [b(wf), b(bt)])
-            .solve_first_guess(lambda, tol, &[rate(wf), rate(bt)]),
-        Some(stop) => {
-            let rows = [wf, bt, stop];
-            let (lo, hi) = ([0.0; 3], [hi[0], hi[1], f64::INFINITY]);
-            Layout::new(&d.solver, rows, lo, hi, law.beta, [b(wf), b(bt), b(stop)])
-                .solve_first_guess(lambda, tol, &[rate(wf), rate(bt), rate(stop)])
-        }
-    }
-}
-
-/// `v_free + mass_inv_w * lambda` where only the rows before the stabilizers' carry
-/// impulse (the first guess's): the same value, bit for bit, from half the products. The
-/// full product adds the other rows' `0 * column` terms, which leave a nonzero partial
-/// sum exactly as it is; only a sum that is zero may take another sign from them, so
-/// there the full product decides.
-#[inline]
-fn end_velocity(
-    v_free: &Vector3<f64>,
-    mass_inv_w: &SMatrix<f64, 3, N_CONTACTS>,
-    lambda: &[f64; N_CONTACTS],
-) -> Vector3<f64> {
-    let mut v = *v_free;
-    for k in 0..3 {
-        // nalgebra's order: the first column's term, then each next one added to it.
-        let mut sum = mass_inv_w[(k, 0)] * lambda[0];
-        for (j, l) in lambda.iter().enumerate().take(ROW_STAB_UPPER).skip(1) {
-            sum += mass_inv_w[(k, j)] * l;
-        }
-        v[k] = if sum != 0.0 {
-            v_free[k] + sum
-        } else {
-            (v_free + mass_inv_w * SMatrix::<f64, N_CONTACTS, 1>::from(*lambda))[k]
-        };
-    }
-    v
+    let rise_bound = mid.rock_ahead - s.surface.floor();
+    let predicted_axial =
+        v_free[BIT_AXIAL] + d.mass_inv_w[(BIT_AXIAL, ROW_WEARFLAT)] * (h * law.wob_contact_bound);
+    let far = mid.depth_of_cut < p.bit.doc_limit
+        && mid.depth_of_cut + h * predicted_axial + rise_bound < p.bit.doc_limit;
+    (far, rise_bound)
 }
 
 /// Solves the step's impulses. Inlined into the step: `Solved` is then built in place,
@@ -212,19 +198,44 @@ pub(super) fn solve(
     free: &FreeMotion,
     h: f64,
 ) -> Solved {
+    let v_free = free.v_free;
+    let (far, rise_bound) = far_from_limit(d, p, s, mid, &v_free, h);
+    // Nearly every step: the general path's first attempt on the known layout, written
+    // out (the general path's setup for the body contact not formed).
+    if far && d.direct_solve && d.friction_upper == 0.0 && d.friction_lower == 0.0 {
+        if let Some(solved) = known_layout::solve(d, p, mid, &v_free, h) {
+            if !past_limit(p, s, mid, rise_bound, &solved.v_end, h) {
+                return solved;
+            }
+            let travel = h * solved.v_end[BIT_ANGLE];
+            return solve_general(d, p, s, mid, free, h, far, rise_bound, Some(travel));
+        }
+    }
+    solve_general(d, p, s, mid, free, h, far, rise_bound, None)
+}
+
+/// The step's impulses by the general path: the body contact where it may act, the row
+/// sets, the direct solve (its first guess on the known layout first) and the prox solve
+/// where that fails. `far` and `rise_bound` as [`solve`] forms them; `after` the solved
+/// travel of a first attempt without the body contact that would carry the next
+/// midpoint past the limit (the next attempt then forces the body contact), or `None`.
+#[allow(clippy::too_many_arguments)]
+#[inline(always)]
+fn solve_general(
+    d: &Derived,
+    p: &Params,
+    s: &SimState,
+    mid: &Midpoint,
+    free: &FreeMotion,
+    h: f64,
+    far: bool,
+    rise_bound: f64,
+    after: Option<f64>,
+) -> Solved {
     let m = &d.model;
     let law = &mid.law;
     let v_free = free.v_free;
     let phi_mid = mid.z_mid[BIT_ANGLE];
-    // Far from the limit, a cheap bound proves that the bit body cannot touch this step:
-    // the rock ahead rises at most to the surface's floor, so the predicted depth of cut
-    // of `body_contact` stays short of `d_max` (the same test, with the rise bounded; its
-    // answer is the same, none).
-    let rise_bound = mid.rock_ahead - s.surface.floor();
-    let predicted_axial =
-        v_free[BIT_AXIAL] + d.mass_inv_w[(BIT_AXIAL, ROW_WEARFLAT)] * (h * law.wob_contact_bound);
-    let far = mid.depth_of_cut < p.bit.doc_limit
-        && mid.depth_of_cut + h * predicted_axial + rise_bound < p.bit.doc_limit;
     // The blade's travel over the step sets the secant slope of the body contact: first
     // the free motion's, then (where the solved motion would still carry the next
     // midpoint past the limit) the solved motion's, a few times at most.
@@ -233,6 +244,11 @@ pub(super) fn solve(
     let mut reach = h * v_pred[BIT_ANGLE];
     let mut forced = false;
     let mut attempts = 0;
+    if let Some(travel) = after {
+        forced = true;
+        reach = reach.max(travel);
+        attempts = 1;
+    }
     let direct_applies = d.direct_solve && d.friction_upper == 0.0 && d.friction_lower == 0.0;
     loop {
         let body = if far && !forced {
@@ -251,10 +267,12 @@ pub(super) fn solve(
         };
         let limited;
         let mut lambda = [0.0; N_CONTACTS];
-        let direct_shortcut = body.is_none()
-            && direct_applies
-            && solve_first_guess(d, p, mid, &v_free, h, &mut lambda);
-        let (mass_inv_w, report) = if direct_shortcut {
+        let shortcut = if body.is_none() && direct_applies {
+            known_layout::first_guess(d, p, mid, &v_free, h, &mut lambda)
+        } else {
+            None
+        };
+        let (mass_inv_w, report) = if shortcut.is_some() {
             let report = SolveReport {
                 sweeps: 0,
                 converged: true,
@@ -302,57 +320,39 @@ pub(super) fn solve(
             });
             (mass_inv_w, report)
         };
-        let mut v_end = if direct_shortcut {
-            end_velocity(&v_free, mass_inv_w, &lambda)
-        } else {
-            v_free + mass_inv_w * SMatrix::<f64, N_CONTACTS, 1>::from(lambda)
+        let mut v_end = match shortcut {
+            Some(live) => end_velocity(&v_free, mass_inv_w, &lambda, live),
+            None => v_free + mass_inv_w * SMatrix::<f64, N_CONTACTS, 1>::from(lambda),
         };
 
         // Sticking rows hold their relative velocity at exactly zero (the law's equality
         // branch); the solve leaves round-off there, which would turn a stuck bit's angle.
-        // Only a converged solve has identified the sticking rows. The bounds are
-        // `row_sets`' (the torque's `RowSet::bounds`, the same operations).
-        let wearflat_hi = if body.is_some() {
-            f64::INFINITY
-        } else {
-            h * law.wob_contact_bound
-        };
-        let torque_bound = law.beta * lambda[ROW_WEARFLAT];
-        let torque = lambda[ROW_BIT_TORQUE];
-        let stuck =
-            torque > 0.0 - torque_bound && torque < h * law.tob_cutting_bound + torque_bound;
+        // Only a converged solve has identified the sticking rows.
+        let held = held_rows(law, body, &lambda, h);
         if report.converged {
-            if stuck {
+            if held.stuck {
                 v_end[BIT_ANGLE] = 0.0;
             }
-            if lambda[ROW_WEARFLAT] > 0.0 && lambda[ROW_WEARFLAT] < wearflat_hi {
+            if held.gap_held {
                 // Gap rate zero: `U_b' = S' Phi_b'` (just `U_b' = 0` below the limit).
                 v_end[BIT_AXIAL] = match body {
                     Some(body) => body.slope * v_end[BIT_ANGLE] + body.closing_rate,
                     None => 0.0,
                 };
             }
-            if lambda[ROW_STOP_OPEN] > 0.0 || lambda[ROW_STOP_CLOSED] > 0.0 {
+            if held.on_stop {
                 v_end[CONTRACTION] = 0.0;
             }
         }
         attempts += 1;
-        let travel = h * v_end[BIT_ANGLE];
-        let allowed = p.bit.doc_limit * (1.0 + BODY_CONTACT_SLACK);
-        let advance = mid.depth_of_cut + h * v_end[BIT_AXIAL];
-        // The next midpoint's depth of cut, unless bounded below the limit by the floor.
-        let past_limit = || {
-            advance + rise_bound > allowed
-                && advance - (s.surface.rock_ahead(phi_mid + travel) - mid.rock_ahead) > allowed
-        };
-        if attempts < BODY_CONTACT_ATTEMPTS && past_limit() {
+        if attempts < BODY_CONTACT_ATTEMPTS && past_limit(p, s, mid, rise_bound, &v_end, h) {
             forced = true;
-            reach = reach.max(travel);
+            reach = reach.max(h * v_end[BIT_ANGLE]);
             continue;
         }
         return Solved {
             body,
-            stuck,
+            stuck: held.stuck,
             lambda,
             report,
             v_end,
@@ -360,5 +360,6 @@ pub(super) fn solve(
     }
 }
 
+mod known_layout;
 #[cfg(test)]
 mod tests;

@@ -1,13 +1,16 @@
 //! Tests of the contact phase (`contact`): the direct solve against the prox solve on
 //! recorded steps, and the first guess's shortcuts against the general path, bit for bit.
 
+use super::known_layout::{solve_first_guess, LiveRows};
 use super::*;
 use crate::inputs::InputSignal;
 use crate::sim::Simulation;
 
 /// The first guess's end velocity against the full product, bit for bit, where zeros
-/// decide signs: exact zeros (of both signs) in the impulses, the columns and the free
-/// velocity, a zero row (the BM's locked regulator), cancelling terms.
+/// decide signs: exact zeros (of both signs) in the live rows' impulses, the columns and
+/// the free velocity, a zero row (the BM's locked regulator), cancelling terms; the other
+/// rows' impulses `+0.0`, as the first guess leaves them, with no stop live, the open or
+/// the closed one.
 #[test]
 fn the_end_velocity_is_the_full_product_bit_for_bit() {
     let mut seed = 3u64;
@@ -25,25 +28,39 @@ fn the_end_velocity_is_the_full_product_bit_for_bit() {
             _ => 4.0 * u - 2.5,
         }
     };
-    for case in 0..200_000 {
+    let mut fallbacks = 0;
+    for case in 0..300_000 {
         let v_free = Vector3::from_fn(|_, _| next());
         let mut m = SMatrix::<f64, 3, N_CONTACTS>::from_fn(|_, _| next());
         if case % 3 == 0 {
             m.row_mut(CONTRACTION)
                 .fill(if case % 2 == 0 { 0.0 } else { -0.0 });
         }
+        let live = LiveRows {
+            stop: [None, Some(ROW_STOP_OPEN), Some(ROW_STOP_CLOSED)][case % 3],
+        };
         let mut lambda = [0.0; N_CONTACTS];
-        for l in lambda.iter_mut().take(ROW_STAB_UPPER) {
-            *l = next();
+        for row in [ROW_WEARFLAT, ROW_BIT_TORQUE].into_iter().chain(live.stop) {
+            lambda[row] = next();
         }
         let full = v_free + m * SMatrix::<f64, N_CONTACTS, 1>::from(lambda);
-        let fast = end_velocity(&v_free, &m, &lambda);
+        let fast = end_velocity(&v_free, &m, &lambda, live);
         assert_eq!(
             fast.map(f64::to_bits),
             full.map(f64::to_bits),
             "case {case}: {fast:?} vs {full:?}"
         );
+        fallbacks += (0..3)
+            .filter(|&k| {
+                let live_sum = m[(k, 0)] * lambda[0]
+                    + m[(k, 1)] * lambda[1]
+                    + live.stop.map_or(0.0, |r| m[(k, r)] * lambda[r]);
+                live_sum == 0.0
+            })
+            .count();
     }
+    // The full sum decided often (zero sums, of either sign).
+    assert!(fallbacks > 50_000, "{fallbacks}");
 }
 
 /// The contact problems of real steps (stationary drilling, stick-slip, stops, lift-off),
@@ -129,4 +146,65 @@ fn the_direct_solve_agrees_with_the_prox_solve_on_recorded_steps() {
     assert!(compared > 170_000 && stuck > 5_000 && stops > 10_000);
     // The last step's rates point to the right active set nearly always.
     assert!(shortcuts > compared * 98 / 100, "{shortcuts} of {compared}");
+}
+
+/// The whole contact phase against its general path alone (`solve_general`, the first
+/// attempt: the loop as it was before the known layout's path), bit for bit, on the steps
+/// of runs that stick, slip, sit on either stop, lift off, bounce and ride the bit body
+/// at the depth-of-cut limit (a light hookload, a light preload), at two step sizes.
+#[test]
+fn the_known_layout_path_is_the_general_path_bit_for_bit() {
+    let rpm = |x: f64| x * std::f64::consts::PI / 30.0;
+    let (mut compared, mut known, mut re_solved, mut bodies) = (0, 0, 0, 0);
+    for (regulator, hookload, speed, preload, step, steps) in [
+        (true, 420e3, 80.0, None, 1e-3, 40_000),
+        (false, 420e3, 50.0, None, 1e-3, 20_000),
+        (true, 420e3, 40.0, None, 1e-3, 40_000),
+        (true, 370e3, 80.0, None, 1e-3, 40_000),
+        (true, 420e3, 80.0, Some(100e3), 1e-3, 40_000),
+        (true, 380e3, 80.0, None, 1e-4, 100_000),
+    ] {
+        let mut p = Params::default();
+        p.regulator.enabled = regulator;
+        p.solver.step = step;
+        if let Some(preload) = preload {
+            p.regulator.f_pre = preload;
+        }
+        let speed = InputSignal::Table(vec![(0.0, rpm(80.0)), (1.0, rpm(speed))]);
+        let mut sim = Simulation::new(p, InputSignal::constant(hookload), speed).unwrap();
+        let h = sim.params.solver.step;
+        for _ in 0..steps {
+            let (d, p, s) = (&sim.derived, &sim.params, &sim.state);
+            let mid = Midpoint::new(d, p, s, h);
+            let free = FreeMotion::new(&d.model, &mid, &crate::sim::chain::Link::default(), h);
+            let (far, rise_bound) = far_from_limit(d, p, s, &mid, &free.v_free, h);
+            let solved = solve(d, p, s, &mid, &free, h);
+            let general = solve_general(d, p, s, &mid, &free, h, far, rise_bound, None);
+            let bits = |x: &Solved| {
+                let body = x
+                    .body
+                    .map(|b| (b.slope.to_bits(), b.closing_rate.to_bits()));
+                (
+                    body,
+                    x.stuck,
+                    x.lambda.map(f64::to_bits),
+                    x.report,
+                    x.v_end.map(f64::to_bits),
+                )
+            };
+            assert_eq!(bits(&solved), bits(&general), "t = {}", s.time);
+            compared += 1;
+            let mut lambda = [0.0; N_CONTACTS];
+            if far && known_layout::first_guess(d, p, &mid, &free.v_free, h, &mut lambda).is_some()
+            {
+                known += 1;
+                re_solved += solved.body.is_some() as u32;
+            }
+            bodies += solved.body.is_some() as u32;
+            sim.step().unwrap();
+        }
+        eprintln!("{regulator} {hookload} {preload:?} {step}: {compared} {known} {bodies}");
+    }
+    eprintln!("{compared} steps, {known} on the known layout ({re_solved} re-solved with the body), {bodies} with the body contact");
+    assert!(known > compared / 3 && bodies > 1_000, "{known} {bodies}");
 }

@@ -1,0 +1,178 @@
+//! The contact phase on the layout nearly every step has (`contact`): below the
+//! depth-of-cut limit and without stabilizer friction, the bit's two rows and at most one
+//! regulator stop are live and `G` is the model's. The direct solve's first guess on those
+//! rows, without forming the row sets, and the end velocity from the live rows' impulses
+//! alone: the same floating-point operations, in the same order, as the general path on
+//! the row sets (`contact::solve_general`), which runs wherever this declines.
+
+use super::*;
+
+/// Rows 0-1 of the direct solve's known layout: the wear flat, the bit torque coupled on
+/// it, and the regulator stop that is live (if one is).
+const BIT_ROWS: [usize; 2] = [ROW_WEARFLAT, ROW_BIT_TORQUE];
+
+/// The rows the first guess solved on: the bit's two, and the live regulator stop (if
+/// one is). Every other row's impulse is `+0.0`.
+#[derive(Debug, Clone, Copy)]
+pub(super) struct LiveRows {
+    /// The live stop's row (`ROW_STOP_OPEN` or `ROW_STOP_CLOSED`), if one is.
+    pub(super) stop: Option<usize>,
+}
+
+/// `(W^T v)_i`, as `directions.transpose() * v` forms it (the same sum in the same order).
+#[inline(always)]
+fn row_rate(directions: &ContactDirections, i: usize, v: &Vector3<f64>) -> f64 {
+    directions[(0, i)] * v[0] + directions[(1, i)] * v[1] + directions[(2, i)] * v[2]
+}
+
+/// The end-of-last-step relative velocity of row `i` (an exact zero where it stuck): the
+/// direct solve's first guess of its side. The iterator sum this replaced started from
+/// `-0.0`, the exact identity of `+`: the same value, bit for bit, written out (the
+/// iterator's `map` did not inline).
+#[inline(always)]
+pub(super) fn previous_rate(directions: &ContactDirections, i: usize, mid: &Midpoint) -> f64 {
+    row_rate(directions, i, &mid.v)
+}
+
+/// The direct solve's first guess on the known layout into `lambda` (the same impulses,
+/// bit for bit, as `solve_direct` on `row_sets`), and the rows it solved on. `None`
+/// (lambda untouched) where both stops are live or the guess fails: then the general
+/// solve decides. For a step below the limit without stabilizer friction.
+#[inline(always)]
+pub(super) fn first_guess(
+    d: &Derived,
+    p: &Params,
+    mid: &Midpoint,
+    v_free: &Vector3<f64>,
+    h: f64,
+    lambda: &mut [f64; N_CONTACTS],
+) -> Option<LiveRows> {
+    let m = &d.model;
+    let law = &mid.law;
+    let stop = if m.locked {
+        None
+    } else {
+        let c = mid.z_mid[CONTRACTION];
+        match (c <= 0.0, c >= p.regulator.stroke) {
+            (true, true) => return None,
+            (true, false) => Some(ROW_STOP_OPEN),
+            (false, true) => Some(ROW_STOP_CLOSED),
+            (false, false) => None,
+        }
+    };
+    let (lo, hi) = (
+        [0.0; 2],
+        [h * law.wob_contact_bound, h * law.tob_cutting_bound],
+    );
+    // Arrays written out, not `array::map` (which did not inline: a call per array).
+    let b = |i| row_rate(&m.directions, i, v_free);
+    let rate = |i| previous_rate(&m.directions, i, mid);
+    let [wf, bt] = BIT_ROWS;
+    let tol = p.solver.tolerance;
+    let held = match stop {
+        None => Layout::new(&d.solver, BIT_ROWS, lo, hi, law.beta, [b(wf), b(bt)])
+            .solve_first_guess(lambda, tol, &[rate(wf), rate(bt)]),
+        Some(stop) => {
+            let rows = [wf, bt, stop];
+            let (lo, hi) = ([0.0; 3], [hi[0], hi[1], f64::INFINITY]);
+            Layout::new(&d.solver, rows, lo, hi, law.beta, [b(wf), b(bt), b(stop)])
+                .solve_first_guess(lambda, tol, &[rate(wf), rate(bt), rate(stop)])
+        }
+    };
+    held.then_some(LiveRows { stop })
+}
+
+/// [`first_guess`], true if it held.
+#[cfg(test)]
+pub(super) fn solve_first_guess(
+    d: &Derived,
+    p: &Params,
+    mid: &Midpoint,
+    v_free: &Vector3<f64>,
+    h: f64,
+    lambda: &mut [f64; N_CONTACTS],
+) -> bool {
+    first_guess(d, p, mid, v_free, h, lambda).is_some()
+}
+
+/// Component `k` of `v_free + mass_inv_w * lambda` where only the rows `live` carry
+/// impulse (every other row `+0.0`, as the first guess leaves them): the same value, bit
+/// for bit, from the live rows' products alone. The full product adds the other rows'
+/// `column * 0` terms (zeros: the columns are finite), which leave a nonzero partial sum
+/// exactly as it is and a zero one a zero; so where the live rows' sum is not zero it is
+/// the full one, and where it is zero (its sign may differ) the full sum decides.
+#[inline(always)]
+fn end_rate(
+    v_free: &Vector3<f64>,
+    mass_inv_w: &SMatrix<f64, 3, N_CONTACTS>,
+    lambda: &[f64; N_CONTACTS],
+    live: LiveRows,
+    k: usize,
+) -> f64 {
+    // nalgebra's order: the first column's term, then each next one added to it.
+    let mut sum = mass_inv_w[(k, ROW_WEARFLAT)] * lambda[ROW_WEARFLAT];
+    sum += mass_inv_w[(k, ROW_BIT_TORQUE)] * lambda[ROW_BIT_TORQUE];
+    if let Some(stop) = live.stop {
+        sum += mass_inv_w[(k, stop)] * lambda[stop];
+    }
+    if sum != 0.0 {
+        return v_free[k] + sum;
+    }
+    let mut sum = mass_inv_w[(k, 0)] * lambda[0];
+    for (j, l) in lambda.iter().enumerate().skip(1) {
+        sum += mass_inv_w[(k, j)] * l;
+    }
+    v_free[k] + sum
+}
+
+/// `v_free + mass_inv_w * lambda`, bit for bit, where only the rows `live` carry impulse
+/// ([`end_rate`] of each component).
+#[inline(always)]
+pub(super) fn end_velocity(
+    v_free: &Vector3<f64>,
+    mass_inv_w: &SMatrix<f64, 3, N_CONTACTS>,
+    lambda: &[f64; N_CONTACTS],
+    live: LiveRows,
+) -> Vector3<f64> {
+    Vector3::new(
+        end_rate(v_free, mass_inv_w, lambda, live, 0),
+        end_rate(v_free, mass_inv_w, lambda, live, 1),
+        end_rate(v_free, mass_inv_w, lambda, live, 2),
+    )
+}
+
+/// The general path's first attempt (`solve_general`) where the bit body cannot touch
+/// (`far`), without stabilizer friction, and the first guess holds: the same `Solved`,
+/// bit for bit, unless the solved motion would carry the next midpoint past the limit
+/// (the caller checks, and the general path's next attempt takes over). `None` where the
+/// guess fails. A component of the end velocity a sticking row holds at zero is not
+/// formed.
+#[inline(always)]
+pub(super) fn solve(
+    d: &Derived,
+    p: &Params,
+    mid: &Midpoint,
+    v_free: &Vector3<f64>,
+    h: f64,
+) -> Option<Solved> {
+    let mut lambda = [0.0; N_CONTACTS];
+    let live = first_guess(d, p, mid, v_free, h, &mut lambda)?;
+    let law = &mid.law;
+    let held = held_rows(law, None, &lambda, h);
+    let rate = |k| end_rate(v_free, &d.mass_inv_w, &lambda, live, k);
+    let v_end = Vector3::new(
+        if held.gap_held { 0.0 } else { rate(BIT_AXIAL) },
+        if held.stuck { 0.0 } else { rate(BIT_ANGLE) },
+        if held.on_stop { 0.0 } else { rate(CONTRACTION) },
+    );
+    Some(Solved {
+        body: None,
+        stuck: held.stuck,
+        lambda,
+        report: SolveReport {
+            sweeps: 0,
+            converged: true,
+        },
+        v_end,
+    })
+}
