@@ -221,6 +221,7 @@ impl Surface {
 }
 
 mod reach;
+mod rise;
 mod sweep;
 
 #[cfg(test)]

@@ -165,10 +165,12 @@ fn past_limit(
             > allowed
 }
 
-/// Whether the bit body cannot touch in this step (far from the limit), and the bound
-/// of the rock ahead's rise that proves it. A cheap bound: the rock ahead rises at most
-/// to the surface's floor, so the predicted depth of cut of `body_contact` stays short of
-/// `d_max` (the same test, with the rise bounded; its answer is the same, none).
+/// Whether the bit body cannot touch in this step (far from the limit), and the floor's
+/// bound of the rock ahead's rise (anywhere ahead). The predicted depth of cut of
+/// `body_contact`'s first attempt, its rise bounded, stays short of `d_max`: its answer
+/// is the same, none. First the floor's bound (the rock ahead rises at most to the
+/// surface's floor), then, where that is too loose, the bound over the predicted reach
+/// (`Surface::rise_bound`: the least depth of the few nodes around it).
 #[inline(always)]
 fn far_from_limit(
     d: &Derived,
@@ -180,10 +182,23 @@ fn far_from_limit(
 ) -> (bool, f64) {
     let law = &mid.law;
     let rise_bound = mid.rock_ahead - s.surface.floor();
+    let wearflat_bound = h * law.wob_contact_bound;
     let predicted_axial =
-        v_free[BIT_AXIAL] + d.mass_inv_w[(BIT_AXIAL, ROW_WEARFLAT)] * (h * law.wob_contact_bound);
-    let far = mid.depth_of_cut < p.bit.doc_limit
-        && mid.depth_of_cut + h * predicted_axial + rise_bound < p.bit.doc_limit;
+        v_free[BIT_AXIAL] + d.mass_inv_w[(BIT_AXIAL, ROW_WEARFLAT)] * wearflat_bound;
+    let short = mid.depth_of_cut < p.bit.doc_limit;
+    let far = short && mid.depth_of_cut + h * predicted_axial + rise_bound < p.bit.doc_limit;
+    if far || !short {
+        return (far, rise_bound);
+    }
+    // `solve_general`'s reach (`h v_pred`, the predicted motion's blade travel); over no
+    // forward travel `body_contact` takes no rise.
+    let reach = h * (v_free[BIT_ANGLE] + d.mass_inv_w[(BIT_ANGLE, ROW_WEARFLAT)] * wearflat_bound);
+    let reach_rise = if reach > 0.0 {
+        s.surface.rise_bound(mid.z_mid[BIT_ANGLE], reach)
+    } else {
+        0.0
+    };
+    let far = mid.depth_of_cut + h * predicted_axial + reach_rise < p.bit.doc_limit;
     (far, rise_bound)
 }
 

@@ -155,7 +155,7 @@ fn the_direct_solve_agrees_with_the_prox_solve_on_recorded_steps() {
 #[test]
 fn the_known_layout_path_is_the_general_path_bit_for_bit() {
     let rpm = |x: f64| x * std::f64::consts::PI / 30.0;
-    let (mut compared, mut known, mut re_solved, mut bodies) = (0, 0, 0, 0);
+    let (mut compared, mut known, mut re_solved, mut bodies, mut by_reach) = (0, 0, 0, 0, 0);
     for (regulator, hookload, speed, preload, step, steps) in [
         (true, 420e3, 80.0, None, 1e-3, 40_000),
         (false, 420e3, 50.0, None, 1e-3, 20_000),
@@ -178,6 +178,24 @@ fn the_known_layout_path_is_the_general_path_bit_for_bit() {
             let mid = Midpoint::new(d, p, s, h);
             let free = FreeMotion::new(&d.model, &mid, &crate::sim::chain::Link::default(), h);
             let (far, rise_bound) = far_from_limit(d, p, s, &mid, &free.v_free, h);
+            // `far` proves what `body_contact`'s first attempt answers: none.
+            let law = &mid.law;
+            let v_pred =
+                free.v_free + d.mass_inv_w.column(ROW_WEARFLAT) * (h * law.wob_contact_bound);
+            let first = body_contact(
+                &s.surface,
+                p.bit.doc_limit,
+                mid.depth_of_cut,
+                mid.z_mid[BIT_ANGLE],
+                v_pred[BIT_AXIAL],
+                h * v_pred[BIT_ANGLE],
+                h,
+                false,
+            );
+            assert!(!far || first.is_none(), "t = {}", s.time);
+            let floor_far = mid.depth_of_cut < p.bit.doc_limit
+                && mid.depth_of_cut + h * v_pred[BIT_AXIAL] + rise_bound < p.bit.doc_limit;
+            by_reach += (far && !floor_far) as u32;
             let solved = solve(d, p, s, &mid, &free, h);
             let general = solve_general(d, p, s, &mid, &free, h, far, rise_bound, None);
             let bits = |x: &Solved| {
@@ -203,8 +221,13 @@ fn the_known_layout_path_is_the_general_path_bit_for_bit() {
             bodies += solved.body.is_some() as u32;
             sim.step().unwrap();
         }
-        eprintln!("{regulator} {hookload} {preload:?} {step}: {compared} {known} {bodies}");
     }
-    eprintln!("{compared} steps, {known} on the known layout ({re_solved} re-solved with the body), {bodies} with the body contact");
-    assert!(known > compared / 3 && bodies > 1_000, "{known} {bodies}");
+    eprintln!(
+        "{compared} steps, {known} on the known layout ({re_solved} re-solved with the body), \
+         {by_reach} far by the reach's bound (not the floor's), {bodies} with the body contact"
+    );
+    assert!(
+        known > compared * 9 / 10 && by_reach > compared / 4 && bodies > 1_000,
+        "{known} {by_reach} {bodies}"
+    );
 }
