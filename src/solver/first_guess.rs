@@ -168,10 +168,9 @@ impl<const K: usize> Layout<K> {
                 Side::Hi => true,
                 Side::Lo => false,
             };
+            // An infinite bound (`Live::candidate` declines it here) leaves this row's
+            // impulse non-finite below, so the final check declines it all the same.
             constant[p] = if upper { self.hi[p] } else { self.lo[p] };
-            if !constant[p].is_finite() {
-                return None;
-            }
         }
         // The coupled row on a bound moves with row 0: its slope where row 0 is free,
         // else folded into its constant.
