@@ -207,13 +207,16 @@ fn summary(model: &str, points: &[MapPoint]) -> String {
     )
 }
 
+/// One model's stability map: its name ("BM" or "DR"), its parameters and its points.
+pub type ModelMap = (&'static str, crate::model::Params, Vec<MapPoint>);
+
 /// The maps of the BM and the DR (the base parameters with the regulator locked, then
-/// unlocked) over `spec`'s grid: `(model, its parameters, its points)`.
+/// unlocked) over `spec`'s grid.
 pub fn both_models(
     base: &crate::model::Params,
     spec: &MapSpec,
     serial: bool,
-) -> Result<Vec<(&'static str, crate::model::Params, Vec<MapPoint>)>, Error> {
+) -> Result<Vec<ModelMap>, Error> {
     let mut maps = Vec::new();
     for (model, enabled) in [("BM", false), ("DR", true)] {
         let mut p = base.clone();

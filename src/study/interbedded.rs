@@ -190,7 +190,9 @@ pub fn run(base: &Scenario, out: &Path, serial: bool) -> Result<String, Error> {
     let cut = |r: &Settled| r.summary.cutting_force_ratio;
     let con = |r: &Settled| r.summary.contact_force_ratio;
     let soft = |r: &Settled| time_share(r, 0);
-    let measures: [(&str, &dyn Fn(&Settled) -> f64, &str); 5] = [
+    // (file stem, the measure of a settled run, axis label)
+    type Measure<'a> = (&'a str, &'a dyn Fn(&Settled) -> f64, &'a str);
+    let measures: [Measure; 5] = [
         ("interbedded_rop", &rop, "average ROP (m/h)"),
         ("interbedded_efficiency", &eff, "drilling efficiency (-)"),
         ("interbedded_cutting_ratio", &cut, "cutting force ratio (-)"),
