@@ -101,22 +101,43 @@ impl Outputs {
     }
 }
 
-/// True when every number is finite, without a branch per number: `x * 0` is 0 for a finite
-/// `x` and NaN for an infinite or NaN one, and NaN survives the sum.
+/// True when every number is finite, without a branch per number.
 #[inline]
 pub fn all_finite<const N: usize>(values: [f64; N]) -> bool {
     all_finite_in(&values)
 }
 
-/// [`all_finite`] of a slice.
+/// [`all_finite`] of a slice: the quick sum first ([`FiniteProbe`]), the exact test only
+/// where it does not prove them finite.
 #[inline]
 pub fn all_finite_in(values: &[f64]) -> bool {
-    FiniteProbe::default().add(values).is_finite()
+    FiniteProbe::default().add(values).proves_finite() || exactly_finite(values)
 }
 
-/// The sum of `x * 0` over values added in any number of slices (0 while every one is
-/// finite), in two probes, one for the even and one for the odd entries of each slice:
-/// independent sums that one SSE2 instruction forms together.
+/// The exact test: the sum of `x * 0` (0 for a finite `x`, NaN for an infinite or NaN one;
+/// a NaN survives the sum, and no term can overflow) is 0 exactly when every value is
+/// finite. Even and odd entries in two sums: one SSE2 instruction forms both.
+#[inline]
+pub fn exactly_finite(values: &[f64]) -> bool {
+    let mut probe = [0.0_f64; 2];
+    let mut pairs = values.chunks_exact(2);
+    for pair in &mut pairs {
+        probe[0] += pair[0] * 0.0;
+        probe[1] += pair[1] * 0.0;
+    }
+    for x in pairs.remainder() {
+        probe[0] += x * 0.0;
+    }
+    probe[0] + probe[1] == 0.0
+}
+
+/// The plain sum of values added in any number of slices, in two sums, one for the even and
+/// one for the odd entries of each slice (independent sums that one SSE2 instruction forms
+/// together). A finite sum proves every value finite: once a partial sum meets an infinity
+/// or a NaN it stays infinite or NaN (`inf + x` is `inf` or NaN, NaN stays NaN). A sum that
+/// is not finite may also be an overflow of finite values: [`exactly_finite`] then decides,
+/// so that the quick test and the exact one always agree and the exact one runs only on
+/// the rare step that is not finite (or carries numbers near `f64::MAX`).
 #[derive(Debug, Clone, Copy, Default)]
 pub struct FiniteProbe([f64; 2]);
 
@@ -127,19 +148,21 @@ impl FiniteProbe {
         let probe = &mut self.0;
         let mut pairs = values.chunks_exact(2);
         for pair in &mut pairs {
-            probe[0] += pair[0] * 0.0;
-            probe[1] += pair[1] * 0.0;
+            probe[0] += pair[0];
+            probe[1] += pair[1];
         }
         for x in pairs.remainder() {
-            probe[0] += x * 0.0;
+            probe[0] += x;
         }
         self
     }
 
-    /// True when every value added was finite.
+    /// True when the sum is finite, which proves every value added finite (false says
+    /// nothing for sure: see [`exactly_finite`]).
     #[inline]
-    pub fn is_finite(self) -> bool {
-        self.0[0] + self.0[1] == 0.0
+    pub fn proves_finite(self) -> bool {
+        let sum = self.0[0] + self.0[1];
+        sum - sum == 0.0
     }
 }
 
@@ -295,5 +318,40 @@ impl PipeOutputs {
             self.velocity_middle,
             self.velocity_bottom,
         ]
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The quick sum and the exact test agree on every kind of value, the finite ones whose
+    /// sum overflows included: those are finite, and must not read as an overflow.
+    #[test]
+    fn quick_and_exact_finiteness_agree() {
+        let big = f64::MAX;
+        let cases: [(&[f64], bool); 8] = [
+            (&[1.0, -2.0, 3.5], true),
+            (&[big, big, big, big], true),
+            (&[big, -big, big], true),
+            (&[1.0, f64::INFINITY, 2.0], false),
+            (&[f64::INFINITY, f64::NEG_INFINITY], false),
+            (&[0.0, f64::NAN], false),
+            (&[big, big, f64::NAN], false),
+            (&[0.0; 0], true),
+        ];
+        for (values, finite) in cases {
+            assert_eq!(all_finite_in(values), finite, "{values:?}");
+            assert_eq!(exactly_finite(values), finite, "{values:?}");
+            let agrees = values.iter().all(|x| x.is_finite()) == finite;
+            assert!(agrees, "{values:?}");
+            // A sum that proves them finite never lies.
+            if FiniteProbe::default().add(values).proves_finite() {
+                assert!(finite, "{values:?}");
+            }
+        }
+        // Split over slices as the step's check adds them.
+        let probe = FiniteProbe::default().add(&[big, 1.0]).add(&[big]);
+        assert!(!probe.proves_finite() && exactly_finite(&[big, 1.0, big]));
     }
 }

@@ -10,7 +10,7 @@ use super::midpoint::Midpoint;
 use crate::error::Error;
 use crate::measures::StepRecord;
 use crate::model::string::*;
-use crate::outputs::{all_finite_in, FiniteProbe};
+use crate::outputs::{all_finite_in, exactly_finite, FiniteProbe};
 use crate::sim::build::Derived;
 use crate::sim::chain::ChainState;
 use crate::sim::chain_energy;
@@ -159,8 +159,12 @@ pub(super) fn end_step(
         e.stops,
         e.stabilizers,
     ];
-    let probe = FiniteProbe::default().add(&kept).add(&running.sums());
-    if !probe.is_finite() || (has_chain && !chain_finite(chain_next)) {
+    // The quick sum proves them finite on every ordinary step; only a step it does not
+    // prove finite pays for the exact test (the same answer as the exact test alone).
+    let sums = running.sums();
+    let finite = FiniteProbe::default().add(&kept).add(&sums).proves_finite()
+        || (exactly_finite(&kept) && exactly_finite(&sums));
+    if !finite || (has_chain && !chain_finite(chain_next)) {
         return Err(Error::NonFinite {
             time: mid.t,
             what: "state or output of a step (overflowed)",
