@@ -35,14 +35,19 @@ pub(super) struct BitReport {
     pub(super) doc_limited: bool,
 }
 
-/// What the last step leaves for its outputs beyond the state: the bit's forces and flags,
-/// the rock under the bit and the inputs, as the step computed them.
+/// What the last step leaves for its outputs beyond the state and its [`Flags`]: the few
+/// numbers the kept state cannot give back. The bit's contact force and torque are the
+/// kept impulses over the kept step (`W_f = Lambda_f / h`, `T = Lambda_T / h`: the same
+/// divisions the step makes), and the torque's friction part is `T` clamped to the
+/// friction bound: formed when the outputs are, not stored by every step.
 #[derive(Debug, Clone, Copy)]
 pub(super) struct StepReport {
-    /// The bit's forces and flags over the step.
-    pub(super) bit: BitReport,
-    /// Layer index at the bit tip at the step's midpoint.
-    pub(super) layer: i32,
+    /// Depth of cut per blade at the step's midpoint, m.
+    pub(super) depth_of_cut: f64,
+    /// Axial cutting force `W_c`, N.
+    pub(super) wob_cutting: f64,
+    /// The friction torque's bound `beta W_f`, N m: `T_f = clamp(T, -beta W_f, beta W_f)`.
+    pub(super) friction_bound: f64,
     /// Radius (over `a`) inside which the blade is in the tip's layer, at the midpoint.
     pub(super) boundary_radius: f64,
     /// Hookload at the step's midpoint, N.
@@ -66,17 +71,6 @@ pub(super) struct Flags {
 }
 
 impl Flags {
-    /// The flags of a step's report.
-    #[inline]
-    pub(super) fn of_step(r: &StepReport) -> Self {
-        Flags {
-            stuck: r.bit.stuck,
-            off_bottom: r.bit.off_bottom,
-            doc_limited: r.bit.doc_limited,
-            layer: r.layer,
-        }
-    }
-
     /// The flags of a set of outputs (the stationary start's, a restored state's).
     pub(super) fn of_outputs(o: &Outputs) -> Self {
         Flags {
@@ -100,6 +94,7 @@ impl Simulation {
             params: p,
             state: s,
             report,
+            flags,
             ..
         } = self;
         // Read in place and dropped at the end: a copy of the report costs more than
@@ -132,6 +127,19 @@ impl Simulation {
         } else {
             [0.0; 4]
         };
+        let (wob_contact, tob) = (lambda[ROW_WEARFLAT] / h, lambda[ROW_BIT_TORQUE] / h);
+        let tob_friction = tob.clamp(-r.friction_bound, r.friction_bound);
+        let bit = BitReport {
+            depth_of_cut: r.depth_of_cut,
+            wob_cutting: r.wob_cutting,
+            wob_contact,
+            tob,
+            tob_cutting: tob - tob_friction,
+            tob_friction,
+            stuck: flags.stuck,
+            off_bottom: flags.off_bottom,
+            doc_limited: flags.doc_limited,
+        };
         let omega_td = s.topdrive_speed.at(r.t_end);
         let outputs = build_outputs(
             m,
@@ -141,8 +149,8 @@ impl Simulation {
             &v,
             (phi_td, omega_td),
             r.hookload,
-            &r.bit,
-            (r.layer, r.boundary_radius),
+            &bit,
+            (flags.layer, r.boundary_radius),
             stabilizers,
             &s.running,
             &energy,

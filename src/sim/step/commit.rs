@@ -14,14 +14,14 @@ use crate::outputs::{all_finite_in, exactly_finite, FiniteProbe};
 use crate::sim::build::Derived;
 use crate::sim::chain::ChainState;
 use crate::sim::chain_energy;
-use crate::sim::report::{BitReport, StepReport};
+use crate::sim::report::{Flags, StepReport};
 use crate::sim::SimState;
 use nalgebra::Vector3;
 
 /// Ends a step of length `h` (`chain_next`: the pipe chain's end state, already stepped):
 /// forms everything the step changes, checks it finite, and only then keeps it (the
 /// state moves to the end, the chain's end state is swapped in); returns the step's
-/// report for the outputs. On an error nothing is kept. The rock is cut after it
+/// report for the outputs and its flags for the events. On an error nothing is kept. The rock is cut after it
 /// ([`cut_rock`]).
 #[allow(clippy::too_many_arguments)]
 #[inline]
@@ -33,7 +33,7 @@ pub(super) fn end_step(
     free: &FreeMotion,
     solved: &Solved,
     h: f64,
-) -> Result<StepReport, Error> {
+) -> Result<(StepReport, Flags), Error> {
     let m = &d.model;
     let law = &mid.law;
     let (v, v_end, lambda) = (mid.v, solved.v_end, &solved.lambda);
@@ -115,23 +115,19 @@ pub(super) fn end_step(
     };
     let mut running = s.running;
     running.add(&record);
-    let bit = BitReport {
+    let report = StepReport {
         depth_of_cut: mid.depth_of_cut,
         wob_cutting: law.wob_cutting,
-        wob_contact,
-        tob,
-        tob_cutting,
-        tob_friction,
-        stuck: solved.stuck,
-        off_bottom: law.off_bottom,
-        doc_limited,
-    };
-    let report = StepReport {
-        bit,
-        layer: mid.rock.layer,
+        friction_bound,
         boundary_radius: mid.rock.boundary_radius,
         hookload: mid.hookload,
         t_end: mid.t + h,
+    };
+    let flags = Flags {
+        stuck: solved.stuck,
+        off_bottom: law.off_bottom,
+        doc_limited,
+        layer: mid.rock.layer,
     };
     // Nothing is kept unless the step's state, the ledger's and the measures' integrals
     // and the report are finite. One probe over the few numbers that cover all of them:
@@ -187,7 +183,7 @@ pub(super) fn end_step(
     if has_chain {
         std::mem::swap(&mut s.chain, chain_next);
     }
-    Ok(report)
+    Ok((report, flags))
 }
 
 /// The commit's last part, once everything else of the step is kept: the blade's sweep from

@@ -27,7 +27,6 @@ mod events;
 mod free_motion;
 mod midpoint;
 
-use super::report::Flags;
 use super::{chain, Simulation};
 use crate::error::Error;
 
@@ -64,8 +63,7 @@ impl Simulation {
         };
         let free = free_motion::FreeMotion::new(m, &mid, &link, h);
         let solved = contact::solve(d, p, &self.state, &mid, &free, h);
-        let report = commit::end_step(d, &mut self.state, next, &mid, &free, &solved, h)?;
-        let flags = Flags::of_step(&report);
+        let (report, flags) = commit::end_step(d, &mut self.state, next, &mid, &free, &solved, h)?;
         self.report = Some(report);
         events::record(
             &mut self.events,
