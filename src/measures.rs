@@ -152,7 +152,8 @@ impl Measures {
         ]
     }
 
-    /// The integrals (without the extremes).
+    /// The integrals (without the extremes), in an order that pairs them as they lie in
+    /// memory (for the step's finiteness probe).
     #[inline]
     pub fn sums(&self) -> [f64; 12] {
         [
@@ -164,9 +165,9 @@ impl Measures {
             self.tob_friction,
             self.bit_work,
             self.topdrive_speed,
-            self.applied_weight,
             self.stuck_time,
             self.off_bottom_time,
+            self.applied_weight,
             self.doc_limited_time,
         ]
     }

@@ -141,19 +141,20 @@ pub(super) fn end_step(
     // ones are finite, as the whole state is). The end velocity stands for the impulses
     // (`v' = v_free + M^-1 W Lambda` mixes every impulse into every velocity), the
     // chain's nodes for the chain.
+    // (In an order that pairs them as the registers hold them: fewer shuffles.)
     let kept = [
-        z_end[0],
-        z_end[1],
-        z_end[2],
-        mid.depth_of_cut,
-        mid.rock.boundary_radius,
         e.topdrive,
         e.gravity,
         e.damping,
         e.cutting,
-        e.wearflat,
         e.stops,
         e.stabilizers,
+        z_end[0],
+        z_end[1],
+        e.wearflat,
+        z_end[2],
+        mid.depth_of_cut,
+        mid.rock.boundary_radius,
     ];
     // The quick sum proves them finite on every ordinary step; only a step it does not
     // prove finite pays for the exact test (the same answer as the exact test alone).
