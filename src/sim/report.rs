@@ -57,6 +57,21 @@ pub(super) struct StepReport {
     pub(super) t_end: f64,
 }
 
+/// The friction part `T_f` of the torque on bit `tob`: `tob` clamped to `[-bound, bound]`
+/// (`bound = beta W_f >= 0`). Two plain selects, the same result as `f64::clamp` wherever
+/// that does not panic (`-bound <= bound`), without its check: a NaN or negative bound
+/// (only from a non-finite step, which the step's finiteness check then refuses through
+/// `W_f`) gives a value here, not a panic.
+#[inline]
+pub(crate) fn friction_torque(tob: f64, bound: f64) -> f64 {
+    let above_floor = if tob < -bound { -bound } else { tob };
+    if above_floor > bound {
+        bound
+    } else {
+        above_floor
+    }
+}
+
 /// The flags the events compare from one step to the next.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub(super) struct Flags {
@@ -128,7 +143,7 @@ impl Simulation {
             [0.0; 4]
         };
         let (wob_contact, tob) = (lambda[ROW_WEARFLAT] / h, lambda[ROW_BIT_TORQUE] / h);
-        let tob_friction = tob.clamp(-r.friction_bound, r.friction_bound);
+        let tob_friction = friction_torque(tob, r.friction_bound);
         let bit = BitReport {
             depth_of_cut: r.depth_of_cut,
             wob_cutting: r.wob_cutting,
@@ -229,5 +244,37 @@ pub(super) fn build_outputs(
         energy_dissipated: energy.dissipated(),
         energy_stored: energy.stored,
         pipe,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::friction_torque;
+
+    /// The selects give `f64::clamp`'s bits wherever clamp is defined (a bound >= 0, signed
+    /// zeros and infinities included), and a value, not a panic, for a NaN bound.
+    #[test]
+    fn friction_torque_is_clamp_bit_for_bit() {
+        let values = [
+            -f64::INFINITY,
+            -1e300,
+            -3.5,
+            -1e-300,
+            -0.0,
+            0.0,
+            1e-300,
+            2.0,
+            3.5,
+            1e300,
+            f64::INFINITY,
+            f64::NAN,
+        ];
+        for &bound in &values[4..11] {
+            for &tob in &values {
+                let (got, want) = (friction_torque(tob, bound), tob.clamp(-bound, bound));
+                assert_eq!(got.to_bits(), want.to_bits(), "tob {tob}, bound {bound}");
+            }
+        }
+        let _ = friction_torque(1.0, f64::NAN);
     }
 }

@@ -14,7 +14,7 @@ use crate::outputs::{all_finite_in, exactly_finite, FiniteProbe};
 use crate::sim::build::Derived;
 use crate::sim::chain::ChainState;
 use crate::sim::chain_energy;
-use crate::sim::report::{Flags, StepReport};
+use crate::sim::report::{friction_torque, Flags, StepReport};
 use crate::sim::SimState;
 use nalgebra::Vector3;
 
@@ -48,7 +48,7 @@ pub(super) fn end_step(
     let wob_contact = wearflat / h;
     let tob = torque / h;
     let friction_bound = law.beta * wob_contact;
-    let tob_friction = tob.clamp(-friction_bound, friction_bound);
+    let tob_friction = friction_torque(tob, friction_bound);
     let tob_cutting = tob - tob_friction;
     // The ledger's and the measures' new integrals are formed in locals and kept only
     // once the step is finite: an error has nothing to restore.
