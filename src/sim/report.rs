@@ -35,14 +35,19 @@ pub(super) struct BitReport {
     pub(super) doc_limited: bool,
 }
 
-/// What the last step leaves for its outputs beyond the state: the bit's forces and flags,
-/// the rock under the bit and the inputs, as the step computed them.
+/// What the last step leaves for its outputs beyond the state and its [`Flags`]: the few
+/// numbers the kept state cannot give back. The bit's contact force and torque are the
+/// kept impulses over the kept step (`W_f = Lambda_f / h`, `T = Lambda_T / h`: the same
+/// divisions the step makes), and the torque's friction part is `T` clamped to the
+/// friction bound: formed when the outputs are, not stored by every step.
 #[derive(Debug, Clone, Copy)]
 pub(super) struct StepReport {
-    /// The bit's forces and flags over the step.
-    pub(super) bit: BitReport,
-    /// Layer index at the bit tip at the step's midpoint.
-    pub(super) layer: i32,
+    /// Depth of cut per blade at the step's midpoint, m.
+    pub(super) depth_of_cut: f64,
+    /// Axial cutting force `W_c`, N.
+    pub(super) wob_cutting: f64,
+    /// The friction torque's bound `beta W_f`, N m: `T_f = clamp(T, -beta W_f, beta W_f)`.
+    pub(super) friction_bound: f64,
     /// Radius (over `a`) inside which the blade is in the tip's layer, at the midpoint.
     pub(super) boundary_radius: f64,
     /// Hookload at the step's midpoint, N.
@@ -50,6 +55,21 @@ pub(super) struct StepReport {
     /// The step's end `t + h`, s, where the top-drive speed output is read (before an
     /// advance snaps the time onto its target).
     pub(super) t_end: f64,
+}
+
+/// The friction part `T_f` of the torque on bit `tob`: `tob` clamped to `[-bound, bound]`
+/// (`bound = beta W_f >= 0`). Two plain selects, the same result as `f64::clamp` wherever
+/// that does not panic (`-bound <= bound`), without its check: a NaN or negative bound
+/// (only from a non-finite step, which the step's finiteness check then refuses through
+/// `W_f`) gives a value here, not a panic.
+#[inline]
+pub(crate) fn friction_torque(tob: f64, bound: f64) -> f64 {
+    let above_floor = if tob < -bound { -bound } else { tob };
+    if above_floor > bound {
+        bound
+    } else {
+        above_floor
+    }
 }
 
 /// The flags the events compare from one step to the next.
@@ -66,17 +86,6 @@ pub(super) struct Flags {
 }
 
 impl Flags {
-    /// The flags of a step's report.
-    #[inline]
-    pub(super) fn of_step(r: &StepReport) -> Self {
-        Flags {
-            stuck: r.bit.stuck,
-            off_bottom: r.bit.off_bottom,
-            doc_limited: r.bit.doc_limited,
-            layer: r.layer,
-        }
-    }
-
     /// The flags of a set of outputs (the stationary start's, a restored state's).
     pub(super) fn of_outputs(o: &Outputs) -> Self {
         Flags {
@@ -100,6 +109,7 @@ impl Simulation {
             params: p,
             state: s,
             report,
+            flags,
             ..
         } = self;
         // Read in place and dropped at the end: a copy of the report costs more than
@@ -132,6 +142,19 @@ impl Simulation {
         } else {
             [0.0; 4]
         };
+        let (wob_contact, tob) = (lambda[ROW_WEARFLAT] / h, lambda[ROW_BIT_TORQUE] / h);
+        let tob_friction = friction_torque(tob, r.friction_bound);
+        let bit = BitReport {
+            depth_of_cut: r.depth_of_cut,
+            wob_cutting: r.wob_cutting,
+            wob_contact,
+            tob,
+            tob_cutting: tob - tob_friction,
+            tob_friction,
+            stuck: flags.stuck,
+            off_bottom: flags.off_bottom,
+            doc_limited: flags.doc_limited,
+        };
         let omega_td = s.topdrive_speed.at(r.t_end);
         let outputs = build_outputs(
             m,
@@ -141,8 +164,8 @@ impl Simulation {
             &v,
             (phi_td, omega_td),
             r.hookload,
-            &r.bit,
-            (r.layer, r.boundary_radius),
+            &bit,
+            (flags.layer, r.boundary_radius),
             stabilizers,
             &s.running,
             &energy,
@@ -221,5 +244,37 @@ pub(super) fn build_outputs(
         energy_dissipated: energy.dissipated(),
         energy_stored: energy.stored,
         pipe,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::friction_torque;
+
+    /// The selects give `f64::clamp`'s bits wherever clamp is defined (a bound >= 0, signed
+    /// zeros and infinities included), and a value, not a panic, for a NaN bound.
+    #[test]
+    fn friction_torque_is_clamp_bit_for_bit() {
+        let values = [
+            -f64::INFINITY,
+            -1e300,
+            -3.5,
+            -1e-300,
+            -0.0,
+            0.0,
+            1e-300,
+            2.0,
+            3.5,
+            1e300,
+            f64::INFINITY,
+            f64::NAN,
+        ];
+        for &bound in &values[4..11] {
+            for &tob in &values {
+                let (got, want) = (friction_torque(tob, bound), tob.clamp(-bound, bound));
+                assert_eq!(got.to_bits(), want.to_bits(), "tob {tob}, bound {bound}");
+            }
+        }
+        let _ = friction_torque(1.0, f64::NAN);
     }
 }

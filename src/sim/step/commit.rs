@@ -10,18 +10,18 @@ use super::midpoint::Midpoint;
 use crate::error::Error;
 use crate::measures::StepRecord;
 use crate::model::string::*;
-use crate::outputs::{all_finite_in, FiniteProbe};
+use crate::outputs::{all_finite_in, exactly_finite, FiniteProbe};
 use crate::sim::build::Derived;
 use crate::sim::chain::ChainState;
 use crate::sim::chain_energy;
-use crate::sim::report::{BitReport, StepReport};
+use crate::sim::report::{friction_torque, Flags, StepReport};
 use crate::sim::SimState;
 use nalgebra::Vector3;
 
 /// Ends a step of length `h` (`chain_next`: the pipe chain's end state, already stepped):
 /// forms everything the step changes, checks it finite, and only then keeps it (the
 /// state moves to the end, the chain's end state is swapped in); returns the step's
-/// report for the outputs. On an error nothing is kept. The rock is cut after it
+/// report for the outputs and its flags for the events. On an error nothing is kept. The rock is cut after it
 /// ([`cut_rock`]).
 #[allow(clippy::too_many_arguments)]
 #[inline]
@@ -33,7 +33,7 @@ pub(super) fn end_step(
     free: &FreeMotion,
     solved: &Solved,
     h: f64,
-) -> Result<StepReport, Error> {
+) -> Result<(StepReport, Flags), Error> {
     let m = &d.model;
     let law = &mid.law;
     let (v, v_end, lambda) = (mid.v, solved.v_end, &solved.lambda);
@@ -48,7 +48,7 @@ pub(super) fn end_step(
     let wob_contact = wearflat / h;
     let tob = torque / h;
     let friction_bound = law.beta * wob_contact;
-    let tob_friction = tob.clamp(-friction_bound, friction_bound);
+    let tob_friction = friction_torque(tob, friction_bound);
     let tob_cutting = tob - tob_friction;
     // The ledger's and the measures' new integrals are formed in locals and kept only
     // once the step is finite: an error has nothing to restore.
@@ -115,23 +115,19 @@ pub(super) fn end_step(
     };
     let mut running = s.running;
     running.add(&record);
-    let bit = BitReport {
+    let report = StepReport {
         depth_of_cut: mid.depth_of_cut,
         wob_cutting: law.wob_cutting,
-        wob_contact,
-        tob,
-        tob_cutting,
-        tob_friction,
-        stuck: solved.stuck,
-        off_bottom: law.off_bottom,
-        doc_limited,
-    };
-    let report = StepReport {
-        bit,
-        layer: mid.rock.layer,
+        friction_bound,
         boundary_radius: mid.rock.boundary_radius,
         hookload: mid.hookload,
         t_end: mid.t + h,
+    };
+    let flags = Flags {
+        stuck: solved.stuck,
+        off_bottom: law.off_bottom,
+        doc_limited,
+        layer: mid.rock.layer,
     };
     // Nothing is kept unless the step's state, the ledger's and the measures' integrals
     // and the report are finite. One probe over the few numbers that cover all of them:
@@ -145,22 +141,27 @@ pub(super) fn end_step(
     // ones are finite, as the whole state is). The end velocity stands for the impulses
     // (`v' = v_free + M^-1 W Lambda` mixes every impulse into every velocity), the
     // chain's nodes for the chain.
+    // (In an order that pairs them as the registers hold them: fewer shuffles.)
     let kept = [
-        z_end[0],
-        z_end[1],
-        z_end[2],
-        mid.depth_of_cut,
-        mid.rock.boundary_radius,
         e.topdrive,
         e.gravity,
         e.damping,
         e.cutting,
-        e.wearflat,
         e.stops,
         e.stabilizers,
+        z_end[0],
+        z_end[1],
+        e.wearflat,
+        z_end[2],
+        mid.depth_of_cut,
+        mid.rock.boundary_radius,
     ];
-    let probe = FiniteProbe::default().add(&kept).add(&running.sums());
-    if !probe.is_finite() || (has_chain && !chain_finite(chain_next)) {
+    // The quick sum proves them finite on every ordinary step; only a step it does not
+    // prove finite pays for the exact test (the same answer as the exact test alone).
+    let sums = running.sums();
+    let finite = FiniteProbe::default().add(&kept).add(&sums).proves_finite()
+        || (exactly_finite(&kept) && exactly_finite(&sums));
+    if !finite || (has_chain && !chain_finite(chain_next)) {
         return Err(Error::NonFinite {
             time: mid.t,
             what: "state or output of a step (overflowed)",
@@ -183,7 +184,7 @@ pub(super) fn end_step(
     if has_chain {
         std::mem::swap(&mut s.chain, chain_next);
     }
-    Ok(report)
+    Ok((report, flags))
 }
 
 /// The commit's last part, once everything else of the step is kept: the blade's sweep from
