@@ -46,6 +46,8 @@ pub(super) struct Derived {
     /// Whether the step may solve small contact problems directly (else always by the
     /// prox solve; see [`Simulation::set_direct_solve`]).
     pub(super) direct_solve: bool,
+    /// Which contact rows' directions are the model's signed unit vectors.
+    pub(super) unit_rows: super::unit_rows::UnitRows,
 }
 
 pub(super) fn check_signal(name: &str, s: &InputSignal) -> Result<(), Error> {
@@ -95,6 +97,7 @@ impl Derived {
             friction_lower,
             weight,
             direct_solve: true,
+            unit_rows: super::unit_rows::UnitRows::of(&w, &mass_inv_w),
         })
     }
 

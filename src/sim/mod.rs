@@ -24,6 +24,7 @@ mod chain_energy;
 mod report;
 mod state;
 mod step;
+mod unit_rows;
 
 pub use crate::outputs::PipeOutputs;
 use build::{check_signal, Derived};

@@ -318,7 +318,7 @@ fn solve_general(
                 // solve's first guess of the active set.
                 let mut previous_rates = [0.0; N_CONTACTS];
                 for (i, rate) in previous_rates.iter_mut().enumerate().take(ROW_STAB_UPPER) {
-                    *rate = previous_rate(&m.directions, i, mid);
+                    *rate = previous_rate(d, i, mid);
                 }
                 solver.solve_direct(&b, &sets, &mut lambda, p.solver.tolerance, &previous_rates)
             } else {
@@ -336,7 +336,13 @@ fn solve_general(
             (mass_inv_w, report)
         };
         let mut v_end = match shortcut {
-            Some(live) => end_velocity(&v_free, mass_inv_w, &lambda, live),
+            Some(live) => end_velocity(
+                &v_free,
+                mass_inv_w,
+                &lambda,
+                live,
+                &d.unit_rows.plus_zero_change,
+            ),
             None => v_free + mass_inv_w * SMatrix::<f64, N_CONTACTS, 1>::from(lambda),
         };
 

@@ -26,12 +26,24 @@ fn row_rate(directions: &ContactDirections, i: usize, v: &Vector3<f64>) -> f64 {
 }
 
 /// The end-of-last-step relative velocity of row `i` (an exact zero where it stuck): the
-/// direct solve's first guess of its side. The iterator sum this replaced started from
-/// `-0.0`, the exact identity of `+`: the same value, bit for bit, written out (the
-/// iterator's `map` did not inline).
+/// direct solve's first guess of its side. Where `W`'s column is a signed unit vector
+/// ([`crate::sim::unit_rows::UnitRows`], checked at build time) it is that one component of `v`, signed, else
+/// the product `(W^T v)_i`. The guess only compares a rate with zero (`< 0`, `> 0`), and
+/// the two are equal in value: `v` is finite (the state is: every kept step's end
+/// velocity passed the commit's probe, the stationary start and a restored state are
+/// checked), so the product's other terms `+0 * v_k` are zeros, which leave `-1 * v_U =
+/// -v_U` as it is, or turn a zero into a zero of another sign, which neither comparison
+/// sees.
 #[inline(always)]
-pub(super) fn previous_rate(directions: &ContactDirections, i: usize, mid: &Midpoint) -> f64 {
-    row_rate(directions, i, &mid.v)
+pub(super) fn previous_rate(d: &Derived, i: usize, mid: &Midpoint) -> f64 {
+    let (unit, v) = (d.unit_rows, &mid.v);
+    match i {
+        ROW_WEARFLAT if unit.bit => -v[BIT_AXIAL],
+        ROW_BIT_TORQUE if unit.bit => -v[BIT_ANGLE],
+        ROW_STOP_OPEN if unit.stops => v[CONTRACTION],
+        ROW_STOP_CLOSED if unit.stops => -v[CONTRACTION],
+        _ => row_rate(&d.model.directions, i, v),
+    }
 }
 
 /// The direct solve's first guess on the known layout into `lambda` (the same impulses,
@@ -66,7 +78,7 @@ pub(super) fn first_guess(
     );
     // Arrays written out, not `array::map` (which did not inline: a call per array).
     let b = |i| row_rate(&m.directions, i, v_free);
-    let rate = |i| previous_rate(&m.directions, i, mid);
+    let rate = |i| previous_rate(d, i, mid);
     let [wf, bt] = BIT_ROWS;
     let tol = p.solver.tolerance;
     let held = match stop {
@@ -100,13 +112,16 @@ pub(super) fn solve_first_guess(
 /// for bit, from the live rows' products alone. The full product adds the other rows'
 /// `column * 0` terms (zeros: the columns are finite), which leave a nonzero partial sum
 /// exactly as it is and a zero one a zero; so where the live rows' sum is not zero it is
-/// the full one, and where it is zero (its sign may differ) the full sum decides.
+/// the full one, and where it is zero (its sign may differ) the full sum is a zero too:
+/// `+0.0` where `plus_zero` says so (some other row's term is `+0.0`), else the full sum
+/// decides.
 #[inline(always)]
 fn end_rate(
     v_free: &Vector3<f64>,
     mass_inv_w: &SMatrix<f64, 3, N_CONTACTS>,
     lambda: &[f64; N_CONTACTS],
     live: LiveRows,
+    plus_zero: &[bool; 3],
     k: usize,
 ) -> f64 {
     // nalgebra's order: the first column's term, then each next one added to it.
@@ -118,6 +133,9 @@ fn end_rate(
     if sum != 0.0 {
         return v_free[k] + sum;
     }
+    if plus_zero[k] {
+        return v_free[k] + 0.0;
+    }
     let mut sum = mass_inv_w[(k, 0)] * lambda[0];
     for (j, l) in lambda.iter().enumerate().skip(1) {
         sum += mass_inv_w[(k, j)] * l;
@@ -126,18 +144,20 @@ fn end_rate(
 }
 
 /// `v_free + mass_inv_w * lambda`, bit for bit, where only the rows `live` carry impulse
-/// ([`end_rate`] of each component).
+/// ([`end_rate`] of each component; `plus_zero` as
+/// [`crate::sim::unit_rows::UnitRows::plus_zero_change`] says of `mass_inv_w`).
 #[inline(always)]
 pub(super) fn end_velocity(
     v_free: &Vector3<f64>,
     mass_inv_w: &SMatrix<f64, 3, N_CONTACTS>,
     lambda: &[f64; N_CONTACTS],
     live: LiveRows,
+    plus_zero: &[bool; 3],
 ) -> Vector3<f64> {
     Vector3::new(
-        end_rate(v_free, mass_inv_w, lambda, live, 0),
-        end_rate(v_free, mass_inv_w, lambda, live, 1),
-        end_rate(v_free, mass_inv_w, lambda, live, 2),
+        end_rate(v_free, mass_inv_w, lambda, live, plus_zero, 0),
+        end_rate(v_free, mass_inv_w, lambda, live, plus_zero, 1),
+        end_rate(v_free, mass_inv_w, lambda, live, plus_zero, 2),
     )
 }
 
@@ -159,7 +179,8 @@ pub(super) fn solve(
     let live = first_guess(d, p, mid, v_free, h, &mut lambda)?;
     let law = &mid.law;
     let held = held_rows(law, None, &lambda, h);
-    let rate = |k| end_rate(v_free, &d.mass_inv_w, &lambda, live, k);
+    let plus_zero = &d.unit_rows.plus_zero_change;
+    let rate = |k| end_rate(v_free, &d.mass_inv_w, &lambda, live, plus_zero, k);
     let v_end = Vector3::new(
         if held.gap_held { 0.0 } else { rate(BIT_AXIAL) },
         if held.stuck { 0.0 } else { rate(BIT_ANGLE) },

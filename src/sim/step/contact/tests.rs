@@ -4,6 +4,7 @@
 use super::known_layout::{solve_first_guess, LiveRows};
 use super::*;
 use crate::inputs::InputSignal;
+use crate::sim::unit_rows::UnitRows;
 use crate::sim::Simulation;
 
 /// The first guess's end velocity against the full product, bit for bit, where zeros
@@ -44,7 +45,8 @@ fn the_end_velocity_is_the_full_product_bit_for_bit() {
             lambda[row] = next();
         }
         let full = v_free + m * SMatrix::<f64, N_CONTACTS, 1>::from(lambda);
-        let fast = end_velocity(&v_free, &m, &lambda, live);
+        let plus_zero = UnitRows::of(&ContactDirections::zeros(), &m).plus_zero_change;
+        let fast = end_velocity(&v_free, &m, &lambda, live, &plus_zero);
         assert_eq!(
             fast.map(f64::to_bits),
             full.map(f64::to_bits),
@@ -90,7 +92,9 @@ fn the_direct_solve_agrees_with_the_prox_solve_on_recorded_steps() {
             let b: [f64; N_CONTACTS] = (d.model.directions.transpose() * free.v_free).into();
             let mut rates = [0.0; N_CONTACTS];
             for (i, rate) in rates.iter_mut().enumerate().take(ROW_STAB_UPPER) {
-                *rate = previous_rate(&d.model.directions, i, &mid);
+                *rate = previous_rate(d, i, &mid);
+                // The guess only compares it with zero: the product's value is enough.
+                assert_eq!(*rate, (d.model.directions.transpose() * mid.v)[i]);
             }
             let mut shortcut = [f64::NAN; N_CONTACTS];
             if solve_first_guess(d, p, &mid, &free.v_free, h, &mut shortcut) {
@@ -177,7 +181,8 @@ fn the_known_layout_path_is_the_general_path_bit_for_bit() {
         for _ in 0..steps {
             let (d, p, s) = (&sim.derived, &sim.params, &sim.state);
             let mid = Midpoint::new(d, p, s, h);
-            let free = FreeMotion::new(&d.model, &mid, &crate::sim::chain::Link::default(), h);
+            let link = crate::sim::chain::Link::default();
+            let free = FreeMotion::new(&d.model, &mid, &link, h);
             let (far, rise_bound) = far_from_limit(d, p, s, &mid, &free.v_free, h);
             // `far` proves what `body_contact`'s first attempt answers: none.
             let law = &mid.law;
