@@ -27,13 +27,13 @@ fn row_rate(directions: &ContactDirections, i: usize, v: &Vector3<f64>) -> f64 {
 
 /// The end-of-last-step relative velocity of row `i` (an exact zero where it stuck): the
 /// direct solve's first guess of its side. Where `W`'s column is a signed unit vector
-/// ([`crate::sim::unit_rows::UnitRows`], checked at build time) it is that one component of `v`, signed, else
-/// the product `(W^T v)_i`. The guess only compares a rate with zero (`< 0`, `> 0`), and
-/// the two are equal in value: `v` is finite (the state is: every kept step's end
-/// velocity passed the commit's probe, the stationary start and a restored state are
-/// checked), so the product's other terms `+0 * v_k` are zeros, which leave `-1 * v_U =
-/// -v_U` as it is, or turn a zero into a zero of another sign, which neither comparison
-/// sees.
+/// ([`crate::sim::unit_rows::UnitRows`], checked at build time) it is that one component
+/// of `v`, signed, else the product `(W^T v)_i`. The guess only compares a rate with zero
+/// (`< 0`, `> 0`), and the two are equal in value: `v` is finite (the state is: every
+/// kept step's end velocity passed the commit's probe, the stationary start and a
+/// deserialized state are checked), so the product's other terms `+0 * v_k` are zeros,
+/// which leave `-1 * v_U = -v_U` as it is, or turn a zero into a zero of another sign,
+/// which neither comparison sees.
 #[inline(always)]
 pub(super) fn previous_rate(d: &Derived, i: usize, mid: &Midpoint) -> f64 {
     let (unit, v) = (d.unit_rows, &mid.v);
