@@ -123,9 +123,28 @@ impl InputSignal {
     /// [`InputSignal::at`], from `hint` where it may take one (the same bits either way).
     #[inline]
     pub fn at_with(&self, t: f64, hint: &mut RowHint) -> f64 {
+        // The signal's kind first: a line (what the default scenario and an importer set)
+        // never reads the hint.
         match (self, &mut hint.0) {
+            (InputSignal::Linear { .. }, _) => self.at(t),
             (InputSignal::Table(points), Some(row)) => table_at_hinted(points, t, row),
-            _ => self.at(t),
+            (InputSignal::Table(_), None) => self.at(t),
+        }
+    }
+}
+
+impl InputSignal {
+    /// [`InputSignal::at_with`] at `t0`, then at `t1` (the same bits, the same hint
+    /// updates): a constant is tested once and answers both.
+    #[inline]
+    pub fn at_two_with(&self, [t0, t1]: [f64; 2], hint: &mut RowHint) -> [f64; 2] {
+        match (self, &mut hint.0) {
+            (InputSignal::Linear { value, slope, .. }, _) if *slope == 0.0 => [*value; 2],
+            (InputSignal::Table(points), Some(row)) => [
+                table_at_hinted(points, t0, row),
+                table_at_hinted(points, t1, row),
+            ],
+            _ => [self.at(t0), self.at(t1)],
         }
     }
 }
@@ -208,6 +227,33 @@ mod tests {
             assert_eq!(signal.at_hinted(1.05, &mut row), signal.at(1.05));
         }
         assert!(!InputSignal::Table(vec![(1.0, 0.0), (0.0, 1.0)]).is_sorted());
+    }
+
+    #[test]
+    fn two_lookups_at_once_equal_two_in_turn_bit_for_bit() {
+        let rows: Vec<(f64, f64)> = (0..20).map(|i| (0.1 * i as f64, (i * i) as f64)).collect();
+        let signals = [
+            InputSignal::constant(3.5),
+            InputSignal::Linear {
+                value: 2.0,
+                slope: -0.3,
+                from: 0.7,
+            },
+            InputSignal::held(&rows),
+            InputSignal::Table(rows.clone()),
+            InputSignal::Table(vec![(1.0, 0.0), (0.0, 1.0)]),
+        ];
+        for signal in signals {
+            let (mut one, mut two) = (RowHint::for_signal(&signal), RowHint::for_signal(&signal));
+            for i in 0..300 {
+                let t = -0.2 + 8e-3 * i as f64;
+                let times = [t + 1e-3, t + 2e-3];
+                let pair = signal.at_two_with(times, &mut two);
+                let apart = times.map(|t| signal.at_with(t, &mut one));
+                assert_eq!(pair.map(f64::to_bits), apart.map(f64::to_bits), "at {t}");
+                assert_eq!(one, two);
+            }
+        }
     }
 
     #[test]

@@ -169,8 +169,10 @@ impl Surface {
     fn node(&self, absolute: i64) -> usize {
         let n = self.depth.len();
         // (`n & (n - 1) == 0`, not `is_power_of_two`: that is a popcount, without the
-        // instruction on the portable x86-64 target.)
-        if n != 0 && n & (n - 1) == 0 {
+        // instruction on the portable x86-64 target. No test of `n == 0`: an empty array
+        // (never built, refused on restore) has no node either way, and its lookup panics
+        // in the caller's indexing as `rem_euclid(0)` would.)
+        if n & n.wrapping_sub(1) == 0 {
             // Two's complement: the low bits are the Euclidean remainder, negatives included.
             (absolute as usize) & (n - 1)
         } else {

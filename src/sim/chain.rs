@@ -119,6 +119,15 @@ pub(crate) struct Link {
     pub(super) torque_top: f64,
 }
 
+/// The link of a lumped string (`N = 1`): no chain, nothing on the collars. A static, so
+/// the step's free motion refers to it without forming one.
+pub(crate) static NO_CHAIN: Link = Link {
+    active: false,
+    tension_bottom: 0.0,
+    torque_bottom: 0.0,
+    torque_top: 0.0,
+};
+
 impl Link {
     /// The hookload the core's own upper body carries: all of it for `N = 1`, none when
     /// the chain's top node carries it.

@@ -5,7 +5,7 @@
 
 use super::midpoint::Midpoint;
 use crate::model::string::{SmoothForces, StringModel};
-use crate::sim::chain::Link;
+use crate::sim::chain::{Link, NO_CHAIN};
 use nalgebra::Vector3;
 
 /// The smooth forces and the free motion of one step.
@@ -41,6 +41,27 @@ impl<'a> FreeMotion<'a> {
             v_free,
             core_hookload,
             link,
+        }
+    }
+
+    /// [`FreeMotion::new`] for a lumped string (`N = 1`, [`NO_CHAIN`]): the same values,
+    /// without testing the link (all the hookload on the upper body, no force added).
+    #[inline]
+    pub(super) fn lumped(m: &StringModel, mid: &Midpoint, h: f64) -> FreeMotion<'static> {
+        let core_hookload = mid.hookload;
+        let forces = m.smooth_forces(
+            &mid.z_mid,
+            &mid.v,
+            mid.phi_td_mid,
+            core_hookload,
+            mid.law.wob_cutting,
+        );
+        let v_free = mid.v + m.mass_inv * (forces.generalized * h);
+        FreeMotion {
+            forces,
+            v_free,
+            core_hookload,
+            link: &NO_CHAIN,
         }
     }
 }

@@ -73,8 +73,9 @@ impl Midpoint {
         let t_mid = t + 0.5 * h;
         let hookload = s.hookload.at_with(t_mid, hookload_row);
         // The quarter point first: the hint moves forward.
-        let speed_quarter = s.topdrive_speed.at_with(t + 0.25 * h, speed_row);
-        let topdrive_speed = s.topdrive_speed.at_with(t_mid, speed_row);
+        let [speed_quarter, topdrive_speed] = s
+            .topdrive_speed
+            .at_two_with([t + 0.25 * h, t_mid], speed_row);
         let z = Vector3::from(s.position);
         let v = Vector3::from(s.velocity);
         let z_mid = z + v * (0.5 * h);

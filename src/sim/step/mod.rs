@@ -49,20 +49,23 @@ impl Simulation {
         let (now, m) = (&self.state.chain, &d.model);
         // A lumped string (`string.elements = 1`) has no chain: no call at all (an
         // out-of-line call that only returns still saves and restores registers).
-        let link = match d.chain.as_ref() {
-            None => chain::Link::default(),
-            chain => chain::step(
-                chain,
-                now,
-                next,
-                m,
-                h,
-                &mid.z_mid,
-                mid.phi_td_mid,
-                mid.hookload,
-            ),
+        let link;
+        let free = match d.chain.as_ref() {
+            None => free_motion::FreeMotion::lumped(m, &mid, h),
+            chain => {
+                link = chain::step(
+                    chain,
+                    now,
+                    next,
+                    m,
+                    h,
+                    &mid.z_mid,
+                    mid.phi_td_mid,
+                    mid.hookload,
+                );
+                free_motion::FreeMotion::new(m, &mid, &link, h)
+            }
         };
-        let free = free_motion::FreeMotion::new(m, &mid, &link, h);
         let solved = contact::solve(d, p, &self.state, &mid, &free, h);
         let report = commit::end_step(d, &mut self.state, next, &mid, &free, &solved, h)?;
         let flags = Flags::of_step(&report);

@@ -177,7 +177,7 @@ fn the_known_layout_path_is_the_general_path_bit_for_bit() {
         for _ in 0..steps {
             let (d, p, s) = (&sim.derived, &sim.params, &sim.state);
             let mid = Midpoint::new(d, p, s, h);
-            let free = FreeMotion::new(&d.model, &mid, &crate::sim::chain::Link::default(), h);
+            let free = FreeMotion::new(&d.model, &mid, &crate::sim::chain::NO_CHAIN, h);
             let (far, rise_bound) = far_from_limit(d, p, s, &mid, &free.v_free, h);
             // `far` proves what `body_contact`'s first attempt answers: none.
             let law = &mid.law;
