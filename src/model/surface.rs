@@ -196,13 +196,14 @@ impl Surface {
     }
 
     /// The depths at the nodes of absolute indices `absolute` and `absolute + 1`: the two
-    /// as one slice of the array (one bounds check, no wrap test) but at its end.
+    /// from the array's tail at the first (a length test, no wrap test) but at its end.
+    /// (The tail, not `get(node..node + 2)`: that range also tests `node + 2` for overflow.)
     #[inline]
     fn cell_ends(&self, absolute: i64) -> (f64, f64) {
         let node = self.node(absolute);
-        match self.depth.get(node..node + 2) {
-            Some(pair) => (pair[0], pair[1]),
-            None => (self.depth[node], self.depth[0]),
+        match &self.depth[node..] {
+            [here, next, ..] => (*here, *next),
+            _ => (self.depth[node], self.depth[0]),
         }
     }
 
