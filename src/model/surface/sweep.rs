@@ -43,7 +43,9 @@ impl Surface {
         // (`first <= last`: the visit completing the pass, `first.max(pass_end)`, is past
         // `last` exactly when `pass_end` is.)
         if self.pass_end > last {
-            if let Some(nodes) = self.depth.get_mut(start..start + count) {
+            // (From the tail at `start < n`: `get_mut(start..start + count)` also tests the
+            // sum for overflow.)
+            if let Some(nodes) = self.depth[start..].get_mut(..count) {
                 // The common sweep: inside the current pass and short of the array's end.
                 self.front_uncut = nodes[count - 1];
                 self.pass_least = cut_nodes(nodes, first as f64, &blade, self.pass_least);
