@@ -169,8 +169,10 @@ impl Surface {
     fn node(&self, absolute: i64) -> usize {
         let n = self.depth.len();
         // (`n & (n - 1) == 0`, not `is_power_of_two`: that is a popcount, without the
-        // instruction on the portable x86-64 target.)
-        if n != 0 && n & (n - 1) == 0 {
+        // instruction on the portable x86-64 target. No test of `n == 0`: an empty array
+        // (never built, refused on restore) has no node either way, and its lookup panics
+        // in the caller's indexing as `rem_euclid(0)` would.)
+        if n & n.wrapping_sub(1) == 0 {
             // Two's complement: the low bits are the Euclidean remainder, negatives included.
             (absolute as usize) & (n - 1)
         } else {
@@ -194,13 +196,14 @@ impl Surface {
     }
 
     /// The depths at the nodes of absolute indices `absolute` and `absolute + 1`: the two
-    /// as one slice of the array (one bounds check, no wrap test) but at its end.
+    /// from the array's tail at the first (a length test, no wrap test) but at its end.
+    /// (The tail, not `get(node..node + 2)`: that range also tests `node + 2` for overflow.)
     #[inline]
     fn cell_ends(&self, absolute: i64) -> (f64, f64) {
         let node = self.node(absolute);
-        match self.depth.get(node..node + 2) {
-            Some(pair) => (pair[0], pair[1]),
-            None => (self.depth[node], self.depth[0]),
+        match &self.depth[node..] {
+            [here, next, ..] => (*here, *next),
+            _ => (self.depth[node], self.depth[0]),
         }
     }
 
