@@ -60,10 +60,30 @@ pub(super) fn sweep(s: &mut Surface, phi0: f64, u0: f64, phi1: f64, u1: f64) {
     if last < first {
         return;
     }
-    let first = first.max(last - s.depth.len() as i64 + 1);
+    let whole_sector = last - s.depth.len() as i64 + 1;
     let slope = (u1 - u0) / (phi1 - phi0);
     // The front's depth before its cut (no node is cut twice in a sweep).
     let front_before = s.depth[s.node(last)];
+    if first < whole_sector {
+        // More than one sector: each node cut once by its last pass, then the pass ends
+        // at the front, the least of all the nodes left (and the front's depth before its
+        // cut) the floor.
+        let mut least = f64::INFINITY;
+        for m in whole_sector..=last {
+            let u = u0 + (m as f64 * s.cell - phi0) * slope;
+            let j = s.node(m);
+            if u > s.depth[j] {
+                s.depth[j] = u;
+            }
+            least = least.min(s.depth[j]);
+        }
+        s.front_node = last;
+        s.front_uncut = front_before;
+        s.floor = s.floor.max(least.min(front_before));
+        s.pass_least = f64::INFINITY;
+        s.pass_end = last + s.depth.len() as i64;
+        return;
+    }
     for m in first..=last {
         let u = u0 + (m as f64 * s.cell - phi0) * slope;
         let j = s.node(m);

@@ -26,14 +26,19 @@ impl Surface {
         if last < first {
             return;
         }
-        // More than one sector in one step: only the last pass over each node counts.
-        let first = first.max(last - self.depth.len() as i64 + 1);
         let blade = Blade {
             cell: self.cell,
             phi0,
             u0,
             slope: (u1 - u0) / (phi1 - phi0),
         };
+        // More than one sector in one step (a long step at a high speed): only the last
+        // pass over each node counts.
+        let whole_sector = last - self.depth.len() as i64 + 1;
+        if first < whole_sector {
+            self.sweep_past_a_sector(whole_sector, last, blade);
+            return;
+        }
         // Each node is crossed once: the last one's depth before the cut is the current one.
         // Once a pass has visited every node, the least depth it left bounds them all (rock
         // is only removed); the visit that completes it comes at most once here.
@@ -54,6 +59,23 @@ impl Surface {
         }
         self.front_uncut = self.depth[self.node(last)];
         self.sweep_across(first, last, first.max(self.pass_end), blade);
+    }
+
+    /// A sweep over more than one sector: `first..=last` is every node of the array once,
+    /// cut by its last pass. The pass bookkeeping cannot go on across it (the nodes the
+    /// step passed twice were not visited in the current pass's order, so the pass's least
+    /// would miss some), so the pass ends here: every node was just cut, and the least depth
+    /// they were left at, with the front's depth before its cut (which the rock ahead
+    /// reads), bounds every depth; the next pass starts after `last`.
+    #[cold]
+    #[inline(never)]
+    fn sweep_past_a_sector(&mut self, first: i64, last: i64, blade: Blade) {
+        self.front_node = last;
+        self.front_uncut = self.depth[self.node(last)];
+        let least = self.cut(first, last, &blade, f64::INFINITY);
+        self.floor = self.floor.max(lesser(self.front_uncut, least));
+        self.pass_end = last + self.depth.len() as i64;
+        self.pass_least = f64::INFINITY;
     }
 
     /// The rest of [`Surface::sweep`]: nodes `first..=last` across the array's end or the

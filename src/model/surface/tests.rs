@@ -90,6 +90,39 @@ fn the_floor_bounds_every_depth_and_follows_the_rock_down() {
 }
 
 #[test]
+fn the_floor_stays_a_bound_when_a_step_turns_more_than_a_sector() {
+    // A long step at a high speed can turn the blade past a whole sector: such sweeps
+    // among ordinary ones, cutting deeper and shallower at random, forward and back.
+    let mut s = Surface::stationary(97, SECTOR, 0.0, 0.0, 1e-3);
+    let (mut phi, mut u, mut seed) = (0.0f64, 0.0f64, 987654321u64);
+    let mut random = || {
+        seed = seed
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
+        (seed >> 11) as f64 / (1u64 << 53) as f64
+    };
+    let mut long_sweeps = 0;
+    for _ in 0..20_000 {
+        let turn = if random() < 0.1 {
+            long_sweeps += 1;
+            SECTOR * (1.0 + 2.0 * random())
+        } else {
+            SECTOR * (0.3 * random() - 0.05)
+        };
+        let (phi1, u1) = (phi + turn, u + 3e-3 * (random() - 0.4));
+        s.sweep(phi, u, phi1, u1);
+        (phi, u) = (phi1, u1);
+        assert!(s.floor() <= least(&s), "{} > {}", s.floor(), least(&s));
+    }
+    // It still follows the rock down.
+    assert!(
+        long_sweeps > 1000 && s.floor() > least(&s) - 0.05,
+        "{}",
+        s.floor()
+    );
+}
+
+#[test]
 fn on_a_helix_the_floor_stays_within_one_pass_of_the_rock_ahead() {
     // Each pass's bound is the least depth it left: the rock ahead of the blade is one pass
     // old, so between two pass ends the rock read ahead sinks at most one pass's cut `d`
