@@ -111,7 +111,7 @@ pub fn all_finite<const N: usize>(values: [f64; N]) -> bool {
 /// where it does not prove them finite.
 #[inline]
 pub fn all_finite_in(values: &[f64]) -> bool {
-    FiniteProbe::default().add(values).proves_finite() || exactly_finite(values)
+    FiniteProbe::default().plus(values).proves_finite() || exactly_finite(values)
 }
 
 /// The exact test: the sum of `x * 0` (0 for a finite `x`, NaN for an infinite or NaN one;
@@ -142,9 +142,9 @@ pub fn exactly_finite(values: &[f64]) -> bool {
 pub struct FiniteProbe([f64; 2]);
 
 impl FiniteProbe {
-    /// Adds the values of a slice.
+    /// The probe with the values of a slice added.
     #[inline]
-    pub fn add(mut self, values: &[f64]) -> Self {
+    pub fn plus(mut self, values: &[f64]) -> Self {
         let probe = &mut self.0;
         let mut pairs = values.chunks_exact(2);
         for pair in &mut pairs {
@@ -161,8 +161,7 @@ impl FiniteProbe {
     /// nothing for sure: see [`exactly_finite`]).
     #[inline]
     pub fn proves_finite(self) -> bool {
-        let sum = self.0[0] + self.0[1];
-        sum - sum == 0.0
+        (self.0[0] + self.0[1]).is_finite()
     }
 }
 
@@ -346,12 +345,12 @@ mod tests {
             let agrees = values.iter().all(|x| x.is_finite()) == finite;
             assert!(agrees, "{values:?}");
             // A sum that proves them finite never lies.
-            if FiniteProbe::default().add(values).proves_finite() {
+            if FiniteProbe::default().plus(values).proves_finite() {
                 assert!(finite, "{values:?}");
             }
         }
         // Split over slices as the step's check adds them.
-        let probe = FiniteProbe::default().add(&[big, 1.0]).add(&[big]);
+        let probe = FiniteProbe::default().plus(&[big, 1.0]).plus(&[big]);
         assert!(!probe.proves_finite() && exactly_finite(&[big, 1.0, big]));
     }
 }

@@ -2,7 +2,9 @@
 //! for the exact active-set solves.
 
 /// Solves `a x = rhs` in place (`rhs` becomes `x`) by Gaussian elimination with partial
-/// pivoting; false if `a` is singular. On the stack: nothing allocated.
+/// pivoting; false if `a` is singular. On the stack: nothing allocated. (Indexed loops: a
+/// row update reads another row of the same array.)
+#[allow(clippy::needless_range_loop)]
 pub(super) fn solve_dense<const N: usize>(a: &mut [[f64; N]; N], rhs: &mut [f64; N]) -> bool {
     for col in 0..N {
         let pivot = (col..N)

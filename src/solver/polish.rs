@@ -69,7 +69,8 @@ impl<const N: usize> ProxSolver<N> {
     /// its rim). Solved for the correction from `guess`, with a tiny proximal term on the
     /// equality rows: sticking rows can outnumber the degrees of freedom (a stuck bit and
     /// two stuck stabilizers), and then the correction nearest the Gauss-Seidel iterate is
-    /// the one wanted.
+    /// the one wanted. (Indexed loops: the rows are built from `G`'s entries by index.)
+    #[allow(clippy::needless_range_loop)]
     fn solve_active_set(
         &self,
         b: &[f64; N],

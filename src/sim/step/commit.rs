@@ -159,7 +159,10 @@ pub(super) fn end_step(
     // The quick sum proves them finite on every ordinary step; only a step it does not
     // prove finite pays for the exact test (the same answer as the exact test alone).
     let sums = running.sums();
-    let finite = FiniteProbe::default().add(&kept).add(&sums).proves_finite()
+    let finite = FiniteProbe::default()
+        .plus(&kept)
+        .plus(&sums)
+        .proves_finite()
         || (exactly_finite(&kept) && exactly_finite(&sums));
     if !finite || (has_chain && !chain_finite(chain_next)) {
         return Err(Error::NonFinite {
