@@ -32,5 +32,8 @@ fn main() {
     let mut s = sc.build().expect("the default scenario builds");
     s.advance_to(90.0).expect("the cycle grows");
     let rop = measured_window(&mut s, 100.0);
-    println!("steps {} (bit ROP at the window's end {rop}, m/s)", (10.0 / step).round());
+    println!(
+        "steps {} (bit ROP at the window's end {rop}, m/s)",
+        (10.0 / step).round()
+    );
 }

@@ -27,14 +27,28 @@ impl<'a> FreeMotion<'a> {
     #[inline]
     pub(super) fn new(m: &StringModel, mid: &Midpoint, link: &'a Link, h: f64) -> Self {
         let core_hookload = link.core_hookload(mid.hookload);
-        let forces = m.smooth_forces(
-            &mid.z_mid,
-            &mid.v,
-            mid.phi_td_mid,
-            core_hookload,
-            mid.law.wob_cutting,
-        );
-        let forces = link.load_core(m, forces);
+        let forces = link.load_core(m, core_forces(m, mid, core_hookload));
+        Self::of_forces(m, mid, forces, core_hookload, link, h)
+    }
+
+    /// [`FreeMotion::new`] for a lumped string (`N = 1`, [`NO_CHAIN`]): the same values,
+    /// without testing the link (all the hookload on the upper body, no force added).
+    #[inline]
+    pub(super) fn lumped(m: &StringModel, mid: &Midpoint, h: f64) -> FreeMotion<'static> {
+        let forces = core_forces(m, mid, mid.hookload);
+        FreeMotion::of_forces(m, mid, forces, mid.hookload, &NO_CHAIN, h)
+    }
+
+    /// The free velocity `v + h M^-1 Q` of the smooth forces, with what it was formed from.
+    #[inline(always)]
+    fn of_forces(
+        m: &StringModel,
+        mid: &Midpoint,
+        forces: SmoothForces,
+        core_hookload: f64,
+        link: &'a Link,
+        h: f64,
+    ) -> Self {
         let v_free = mid.v + m.mass_inv * (forces.generalized * h);
         FreeMotion {
             forces,
@@ -43,25 +57,16 @@ impl<'a> FreeMotion<'a> {
             link,
         }
     }
+}
 
-    /// [`FreeMotion::new`] for a lumped string (`N = 1`, [`NO_CHAIN`]): the same values,
-    /// without testing the link (all the hookload on the upper body, no force added).
-    #[inline]
-    pub(super) fn lumped(m: &StringModel, mid: &Midpoint, h: f64) -> FreeMotion<'static> {
-        let core_hookload = mid.hookload;
-        let forces = m.smooth_forces(
-            &mid.z_mid,
-            &mid.v,
-            mid.phi_td_mid,
-            core_hookload,
-            mid.law.wob_cutting,
-        );
-        let v_free = mid.v + m.mass_inv * (forces.generalized * h);
-        FreeMotion {
-            forces,
-            v_free,
-            core_hookload,
-            link: &NO_CHAIN,
-        }
-    }
+/// The core's smooth forces at the midpoint with `core_hookload` on its upper body.
+#[inline(always)]
+fn core_forces(m: &StringModel, mid: &Midpoint, core_hookload: f64) -> SmoothForces {
+    m.smooth_forces(
+        &mid.z_mid,
+        &mid.v,
+        mid.phi_td_mid,
+        core_hookload,
+        mid.law.wob_cutting,
+    )
 }
