@@ -72,12 +72,7 @@ fn the_floor_bounds_every_depth_and_follows_the_rock_down() {
     let mut s = Surface::stationary(97, SECTOR, 0.0, 0.0, 1e-3);
     assert_eq!(s.floor(), least(&s));
     let (mut phi, mut u, mut seed) = (0.0f64, 0.0f64, 12345u64);
-    let mut random = || {
-        seed = seed
-            .wrapping_mul(6364136223846793005)
-            .wrapping_add(1442695040888963407);
-        (seed >> 11) as f64 / (1u64 << 53) as f64
-    };
+    let mut random = || uniform(&mut seed);
     for _ in 0..20_000 {
         let (phi1, u1) = (phi + 0.02 * (random() - 0.2), u + 2e-4 * (random() - 0.3));
         s.sweep(phi, u, phi1, u1);
@@ -95,12 +90,7 @@ fn the_floor_stays_a_bound_when_a_step_turns_more_than_a_sector() {
     // among ordinary ones, cutting deeper and shallower at random, forward and back.
     let mut s = Surface::stationary(97, SECTOR, 0.0, 0.0, 1e-3);
     let (mut phi, mut u, mut seed) = (0.0f64, 0.0f64, 987654321u64);
-    let mut random = || {
-        seed = seed
-            .wrapping_mul(6364136223846793005)
-            .wrapping_add(1442695040888963407);
-        (seed >> 11) as f64 / (1u64 << 53) as f64
-    };
+    let mut random = || uniform(&mut seed);
     let mut long_sweeps = 0;
     for _ in 0..20_000 {
         let turn = if random() < 0.1 {
