@@ -177,12 +177,9 @@ fn corrupt(msg: impl std::fmt::Display) -> SlaveError {
 fn copy_sim(to: &mut Option<Simulation>, from: &Option<Simulation>) {
     match (to, from) {
         (Some(mine), Some(theirs)) if mine.params() == theirs.params() => {
-            match mine.set_state(theirs.state()) {
-                Ok(()) => mine.clear_events(),
-                // Not reached (the same parameters make the same chain); a whole copy is
-                // right anyway.
-                Err(_) => mine.clone_from(theirs),
-            }
+            // The same parameters: the same chain and surface, and `theirs` is finite.
+            mine.restore_state(theirs.state());
+            mine.clear_events();
         }
         (mine, theirs) => mine.clone_from(theirs),
     }

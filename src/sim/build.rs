@@ -227,31 +227,7 @@ impl Simulation {
     /// advances it, is refused.
     pub fn from_parts(params: Params, mut state: SimState) -> Result<Self, Error> {
         let derived = Derived::new(&params)?;
-        if !state.is_finite() {
-            return Err(Error::NonFinite {
-                time: state.time,
-                what: "number in the saved state",
-            });
-        }
-        if state.time < 0.0 || state.time + params.solver.step == state.time {
-            return Err(Error::InvalidInput {
-                name: "state time".into(),
-                value: state.time,
-                reason: "must be non-negative and small enough for solver.step to advance it"
-                    .into(),
-            });
-        }
-        if state.surface.cells() != params.solver.surface_cells as usize {
-            return Err(Error::InvalidParameter {
-                name: "solver.surface_cells".into(),
-                value: params.solver.surface_cells as f64,
-                reason: format!(
-                    "does not match the saved surface of {} cells",
-                    state.surface.cells()
-                ),
-            });
-        }
-        super::chain::check_fits(derived.chain.as_ref(), &params, &state.chain)?;
+        check_state(&params, &derived, &state)?;
         // The surface's depth bound is not saved; without it every step takes the exact
         // test of the body contact.
         state.surface.refresh_floor();
@@ -274,4 +250,39 @@ impl Simulation {
             stats: SolverStats::default(),
         }
     }
+}
+
+/// Whether `state` can run under `params` (and their `derived` part): every number finite
+/// (a measure window may stay open, its end `+inf`), a time that a step still advances,
+/// the surface's cells and the pipe chain's nodes as the parameters say. For a state that
+/// comes from outside (a deserialized FMU state, [`Simulation::set_state`]).
+pub(super) fn check_state(
+    params: &Params,
+    derived: &Derived,
+    state: &SimState,
+) -> Result<(), Error> {
+    if !state.is_finite() {
+        return Err(Error::NonFinite {
+            time: state.time,
+            what: "number in the saved state",
+        });
+    }
+    if state.time < 0.0 || state.time + params.solver.step == state.time {
+        return Err(Error::InvalidInput {
+            name: "state time".into(),
+            value: state.time,
+            reason: "must be non-negative and small enough for solver.step to advance it".into(),
+        });
+    }
+    if state.surface.cells() != params.solver.surface_cells as usize {
+        return Err(Error::InvalidParameter {
+            name: "solver.surface_cells".into(),
+            value: params.solver.surface_cells as f64,
+            reason: format!(
+                "does not match the saved surface of {} cells",
+                state.surface.cells()
+            ),
+        });
+    }
+    super::chain::check_fits(derived.chain.as_ref(), params, &state.chain)
 }

@@ -81,10 +81,21 @@ impl Simulation {
     pub fn state(&self) -> &SimState {
         &self.state
     }
-    /// Replaces the changing state (an FMU state restore); the parameters stay. Refuses a
-    /// state whose pipe chain does not fit `string.elements`.
+    /// Replaces the changing state; the parameters stay. Refuses (and keeps its own state)
+    /// a state that cannot run under them: a non-finite number (a measure window's end may
+    /// be `+inf`), a time a step no longer advances, a surface of another
+    /// `solver.surface_cells`, a pipe chain that does not fit `string.elements`.
     pub fn set_state(&mut self, state: &SimState) -> Result<(), Error> {
-        chain::check_fits(self.derived.chain.as_ref(), &self.params, &state.chain)?;
+        build::check_state(&self.params, &self.derived, state)?;
+        self.restore_state(state);
+        Ok(())
+    }
+
+    /// [`Simulation::set_state`] without its checks, for a state taken from a simulation of
+    /// the same parameters (an FMU state restore: every state a simulation holds passed
+    /// them, or was made by its steps, each checked finite), where a walk over every number
+    /// would cost more than the restore.
+    pub(crate) fn restore_state(&mut self, state: &SimState) {
         self.state.clone_from(state);
         self.report = None;
         self.flags = Flags::of_outputs(&state.outputs);
@@ -93,7 +104,6 @@ impl Simulation {
             // A deserialized state: its surface's depth bound was not saved.
             self.state.surface.refresh_floor();
         }
-        Ok(())
     }
     /// Whether the step solves small contact problems (the bit's rows and a regulator stop,
     /// below the depth-of-cut limit, no stabilizer friction) directly by their active set

@@ -44,11 +44,28 @@ pub struct SimState {
 }
 
 impl SimState {
-    /// True when every number of the state is finite (the measures' integrals included).
+    /// True when every number of the state is finite (the measures' integrals included),
+    /// but for a measure window's end, which may be `+inf` (a window left open: the
+    /// studies measure from a start to whenever the run stops).
     pub fn is_finite(&self) -> bool {
         // The serialized form lists every number (CBOR keeps NaN apart from None).
-        ciborium::value::Value::serialized(self).is_ok_and(|v| all_finite(&v))
+        ciborium::value::Value::serialized(self).is_ok_and(|v| state_finite(&v))
     }
+}
+
+/// [`all_finite`] of the serialized state `v`, its window's end allowed to be `+inf`.
+fn state_finite(v: &ciborium::value::Value) -> bool {
+    use ciborium::value::Value;
+    let Value::Map(fields) = v else {
+        return all_finite(v);
+    };
+    fields.iter().all(|(k, v)| match (k.as_text(), v) {
+        (Some("window"), Value::Map(window)) => window.iter().all(|(k, v)| {
+            k.as_text() == Some("end") && v.as_float() == Some(f64::INFINITY)
+                || all_finite(k) && all_finite(v)
+        }),
+        _ => all_finite(k) && all_finite(v),
+    })
 }
 
 fn all_finite(v: &ciborium::value::Value) -> bool {
