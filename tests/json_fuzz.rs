@@ -391,7 +391,7 @@ fn random_scenarios_never_panic_and_every_rejection_names_a_field_of_the_documen
 
 #[test]
 fn random_formations_never_panic_and_every_rejection_names_a_field_of_the_formation() {
-    let mut r = Rng(0xF0_4A7_10);
+    let mut r = Rng(0x0F04_A710);
     let (mut accepted, mut rejected) = (0, 0);
     for _ in 0..4000 {
         let v = if r.chance(0.05) {
@@ -400,8 +400,10 @@ fn random_formations_never_panic_and_every_rejection_names_a_field_of_the_format
             formation(&mut r)
         };
         let t = text(&mut r, &v);
-        let mut p = Params::default();
-        p.formation = t.clone();
+        let p = Params {
+            formation: t.clone(),
+            ..Params::default()
+        };
         let result =
             std::panic::catch_unwind(|| Formation::from_params(&p).map(|f| f.layer_count()))
                 .unwrap_or_else(|_| panic!("Formation::from_params panicked on {t}"));

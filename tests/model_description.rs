@@ -90,7 +90,7 @@ fn ranges_enumerations_and_header_attributes_come_from_the_table() {
         if let Some(b) = v.range.min {
             let text = " min=\"";
             let at = e
-                .find(&text)
+                .find(text)
                 .unwrap_or_else(|| panic!("{}: no min in {e}", v.name));
             let value: f64 = e[at + text.len()..]
                 .split('"')

@@ -32,8 +32,10 @@ fn sim(p: Params) -> Result<Simulation, drillsim::Error> {
 #[test]
 fn a_formation_top_far_above_the_bit_does_not_hang() {
     let r = within(5, || {
-        let mut p = Params::default();
-        p.formation = r#"{"top": -1e20, "repeat": true, "layers": [{"thickness": 1, "epsilon": 1e8, "sigma": 1e8, "mu": 0.5}]}"#.into();
+        let p = Params {
+            formation: r#"{"top": -1e20, "repeat": true, "layers": [{"thickness": 1, "epsilon": 1e8, "sigma": 1e8, "mu": 0.5}]}"#.into(),
+            ..Params::default()
+        };
         sim(p).map(|s| s.outputs().layer)
     });
     let _ = r; // an error or a layer index: either is fine, as long as it returns

@@ -35,7 +35,9 @@ fn non_finite(e: &Error) -> bool {
 #[test]
 fn a_non_finite_number_anywhere_in_the_state_is_refused() {
     let (_, good) = running();
-    let cases: [(&str, fn(&mut SimState)); 6] = [
+    // What the state is spoiled in, and how.
+    type Spoil = (&'static str, fn(&mut SimState));
+    let cases: [Spoil; 6] = [
         ("position", |s| s.position[0] = f64::NAN),
         ("velocity", |s| s.velocity[1] = f64::INFINITY),
         ("top-drive angle", |s| s.topdrive_angle = f64::NEG_INFINITY),

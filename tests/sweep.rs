@@ -60,9 +60,11 @@ fn the_grid_is_every_combination_with_the_last_name_fastest() {
 
 #[test]
 fn parallel_runs_equal_serial_runs_and_the_csv_holds_them() {
-    let mut base = Scenario::default();
-    base.duration = 3.0;
-    base.output_interval = 0.5;
+    let base = Scenario {
+        duration: 3.0,
+        output_interval: 0.5,
+        ..Scenario::default()
+    };
     let varies = [
         Vary::parse("hookload=390e3:440e3:4").unwrap(),
         Vary::parse("regulator.enabled=false,true").unwrap(),
