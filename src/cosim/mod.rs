@@ -180,10 +180,13 @@ impl Slave {
         )
     }
 
-    /// The preview is stale once a parameter or input changes.
+    /// The preview is stale once a parameter or input changes. (Tested first: while
+    /// stepping there is none, and the assignment alone calls the drop of a simulation.)
     #[inline]
     pub(crate) fn invalidate_preview(&mut self) {
-        self.preview = None;
+        if self.preview.is_some() {
+            self.preview = None;
+        }
     }
 
     /// The outputs now: of the simulation, or (before initialization ends) of the one
@@ -191,6 +194,25 @@ impl Slave {
     pub fn outputs(&mut self) -> SlaveResult<Outputs> {
         self.prepare_outputs()?;
         Ok(*self.current_outputs().expect("prepared above"))
+    }
+
+    /// Input `id` set to the checked value `x` (finite, in range) from now on
+    /// ([`InputSlot::set_value`](inputs::InputSlot::set_value)), its line passed to the
+    /// running simulation. The line's three numbers are finite by construction (`x`
+    /// checked, the slope 0 or a checked derivative, the start the simulated time), so it
+    /// goes in as [`Simulation::set_finite_input_line`] takes it: the check a rig's set
+    /// already made is not made again.
+    #[inline(always)]
+    pub(crate) fn write_input(&mut self, id: InputId, x: f64) -> SlaveResult {
+        let Slave { inputs, sim, .. } = self;
+        let slot = &mut inputs[id as usize];
+        let Some(sim) = sim else {
+            slot.set_value(0.0, x);
+            return Ok(());
+        };
+        slot.set_value(sim.time(), x);
+        sim.set_finite_input_line(id, (slot.value, slot.slope, slot.from))?;
+        Ok(())
     }
 
     /// Passes input `id`'s line to the running simulation (inlined into the set: out of

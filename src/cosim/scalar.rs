@@ -9,7 +9,9 @@ use super::error::{bad, SlaveError, SlaveResult};
 use super::values::lookup;
 use super::{Mode, Slave};
 use crate::outputs::Outputs;
-use crate::variables::{real_output, real_slot, Access, RealSlot, VarType, VARIABLES};
+use crate::variables::{
+    input_range_contains, real_output, real_slot, Access, RealSlot, VarType, VARIABLES,
+};
 
 /// A value type of the get/set functions: Real (`f64`), Integer (`i32`), Boolean (`bool`).
 /// Each takes a value reference and finds its variable itself: Real through the
@@ -18,6 +20,9 @@ use crate::variables::{real_output, real_slot, Access, RealSlot, VarType, VARIAB
 pub trait Scalar: Copy + std::fmt::Display {
     /// The table type it reads and writes.
     const TYPE: VarType;
+    /// The getter of the output of this type behind `vr`, if it is one (what a rig reads
+    /// every cycle; None where only [`Scalar::read`] knows the way).
+    fn output_getter(vr: u32) -> Option<fn(&Outputs) -> Self>;
     /// Reads the variable behind `vr` (`outputs` gives the outputs; present whenever the
     /// variable is one); refused if no variable of this type has `vr`.
     fn read(slave: &Slave, vr: u32, outputs: Option<&Outputs>) -> SlaveResult<Self>;
@@ -30,6 +35,10 @@ pub trait Scalar: Copy + std::fmt::Display {
 
 impl Scalar for f64 {
     const TYPE: VarType = VarType::Real;
+    #[inline]
+    fn output_getter(vr: u32) -> Option<fn(&Outputs) -> f64> {
+        real_output(vr)
+    }
     /// An output through its getter alone ([`real_output`]: a load, a test and a call;
     /// what a rig reads every cycle); the rest out of line.
     #[inline]
@@ -44,12 +53,12 @@ impl Scalar for f64 {
     #[inline]
     fn check(slave: &Slave, vr: u32, x: f64) -> SlaveResult {
         let fine = match real_slot(vr) {
-            RealSlot::Input { row, .. } => {
+            RealSlot::Input { id, .. } => {
                 matches!(
                     slave.mode,
                     Mode::Instantiated | Mode::Initialization | Mode::Stepping
                 ) && x.is_finite()
-                    && VARIABLES[row as usize].range.contains(x)
+                    && input_range_contains(id, x)
             }
             RealSlot::Param { .. } => {
                 matches!(slave.mode, Mode::Instantiated | Mode::Initialization) && x.is_finite()
@@ -62,22 +71,28 @@ impl Scalar for f64 {
             check_real(slave, vr, x)
         }
     }
+    /// An input in line (what a rig writes every cycle: [`Slave::write_input`]); a
+    /// parameter out of line.
     #[inline]
     fn write(slave: &mut Slave, vr: u32, x: f64) -> SlaveResult {
         match real_slot(vr) {
-            RealSlot::Param { row } => match VARIABLES[row as usize].access {
-                Access::RealParam(_, set) => set(&mut slave.params, x),
-                _ => unreachable!("a Real parameter's row"),
-            },
-            RealSlot::Input { id, .. } => {
-                let now = slave.sim_time();
-                slave.inputs[id as usize].set_value(now, x);
-                slave.apply_input(id)?;
-            }
-            RealSlot::Output { .. } | RealSlot::NotReal => unreachable!("checked settable"),
+            RealSlot::Input { id, .. } => slave.write_input(id, x),
+            slot => write_param(slave, slot, x),
         }
-        Ok(())
     }
+}
+
+/// Writes a checked value to the Real parameter of `slot`.
+#[inline(never)]
+fn write_param(slave: &mut Slave, slot: RealSlot, x: f64) -> SlaveResult {
+    match slot {
+        RealSlot::Param { row } => match VARIABLES[row as usize].access {
+            Access::RealParam(_, set) => set(&mut slave.params, x),
+            _ => unreachable!("a Real parameter's row"),
+        },
+        _ => unreachable!("checked settable"),
+    }
+    Ok(())
 }
 
 /// A Real read through `slot` (the slot of `vr`).
@@ -127,6 +142,9 @@ fn refusal(vr: u32, ty: VarType) -> SlaveError {
 
 impl Scalar for i32 {
     const TYPE: VarType = VarType::Integer;
+    fn output_getter(_: u32) -> Option<fn(&Outputs) -> i32> {
+        None
+    }
     fn read(slave: &Slave, vr: u32, outputs: Option<&Outputs>) -> SlaveResult<i32> {
         match lookup(vr, Self::TYPE)?.access {
             Access::IntParam(get, _) => Ok(get(&slave.params)),
@@ -147,6 +165,9 @@ impl Scalar for i32 {
 
 impl Scalar for bool {
     const TYPE: VarType = VarType::Boolean;
+    fn output_getter(_: u32) -> Option<fn(&Outputs) -> bool> {
+        None
+    }
     fn read(slave: &Slave, vr: u32, outputs: Option<&Outputs>) -> SlaveResult<bool> {
         match lookup(vr, Self::TYPE)?.access {
             Access::BoolParam(get, _) => Ok(get(&slave.params)),

@@ -158,15 +158,19 @@ impl Slave {
     /// [`Slave::do_step`] that may return early, at the first stopping event
     /// ([`stops_early`]).
     pub fn step_until(&mut self, t: f64, h: f64, early: bool) -> SlaveResult<Stepped<'_>> {
-        self.expect_mode(&[Mode::Stepping])?;
+        if self.mode != Mode::Stepping {
+            self.expect_mode(&[Mode::Stepping])?;
+        }
         let start = self.start_time;
         let Some(sim) = &mut self.sim else {
             return Err(bad("no simulation"));
         };
         sim.clear_events();
         let now = start + sim.time();
-        // `t` finite, `h` finite and positive (NaN fails every compare), in three compares.
-        if !(t.abs() < f64::INFINITY && h > 0.0 && h < f64::INFINITY) {
+        // `t` and `h` finite (`x - x` is 0 for a finite `x`, NaN for an infinite or NaN
+        // one: the sum is 0 only if both are), `h` positive: a few float operations, where
+        // `abs() < INFINITY` compiles to integer tests of the bits.
+        if !((t - t) + (h - h) == 0.0 && h > 0.0) {
             return Err(bad(format!(
                 "currentCommunicationPoint = {t} and communicationStepSize = {h} must be finite, the step size positive (not negative, not zero)"
             )));

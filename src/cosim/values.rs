@@ -80,8 +80,33 @@ impl Slave {
         }
         let slave = &*self;
         let outputs = slave.current_outputs();
-        for (i, &vr) in vrs.iter().enumerate() {
-            put(i, T::read(slave, vr, outputs)?);
+        // A rig reads outputs: while every reference is one, a getter call each, in a
+        // loop that carries nothing for the other kinds or for an error (which would
+        // cost it registers, spilled around every call); the first other reference
+        // hands the rest to the general loop.
+        if let Some(o) = outputs {
+            for (i, &vr) in vrs.iter().enumerate() {
+                match T::output_getter(vr) {
+                    Some(get) => put(i, get(o)),
+                    None => return slave.get_each(vrs, i, put),
+                }
+            }
+            return Ok(());
+        }
+        slave.get_each(vrs, 0, put)
+    }
+
+    /// [`Slave::get`]'s general loop, from `vrs[first]` on.
+    #[inline(never)]
+    fn get_each<T: Scalar>(
+        &self,
+        vrs: &[u32],
+        first: usize,
+        mut put: impl FnMut(usize, T),
+    ) -> SlaveResult {
+        let outputs = self.current_outputs();
+        for (i, &vr) in vrs.iter().enumerate().skip(first) {
+            put(i, T::read(self, vr, outputs)?);
         }
         Ok(())
     }

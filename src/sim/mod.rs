@@ -16,6 +16,7 @@ use crate::model::stationary::{stationary, Stationary};
 use crate::model::string::*;
 use crate::model::Params;
 use crate::outputs::{EventLog, Outputs};
+use crate::variables::InputId;
 
 mod body_contact;
 mod build;
@@ -181,6 +182,9 @@ impl Simulation {
         self.set_line(1, "topdrive.speed", (value, slope, from))
     }
     /// Replaces input `which` (0 hookload, 1 top-drive speed, named `name` in an error).
+    /// Out of line: [`Simulation::set_line`]'s rare way (a line over a table, or a
+    /// non-finite line to refuse), kept out of the rig's every set.
+    #[inline(never)]
     fn set_input(&mut self, which: usize, name: &str, s: InputSignal) -> Result<(), Error> {
         check_signal(name, &s)?;
         self.input_hints[which] = RowHint::for_signal(&s);
@@ -208,6 +212,35 @@ impl Simulation {
                 Ok(())
             }
             _ => self.set_input(which, name, InputSignal::Linear { value, slope, from }),
+        }
+    }
+    /// Input `id` set to the line `value + slope (t - from)` whose numbers the caller
+    /// knows to be finite (the co-simulation slave, which checked them): over a line,
+    /// written in place without checking them again; over a table, the general way
+    /// ([`Simulation::set_input`], which checks).
+    #[inline]
+    pub(crate) fn set_finite_input_line(
+        &mut self,
+        id: InputId,
+        (value, slope, from): (f64, f64, f64),
+    ) -> Result<(), Error> {
+        debug_assert!(value.is_finite() && slope.is_finite() && from.is_finite());
+        let (which, name) = match id {
+            InputId::Hookload => (0, "hookload"),
+            InputId::TopdriveSpeed => (1, "topdrive.speed"),
+        };
+        match self.input_mut(which) {
+            InputSignal::Linear {
+                value: v,
+                slope: s,
+                from: f,
+            } => {
+                (*v, *s, *f) = (value, slope, from);
+                Ok(())
+            }
+            InputSignal::Table(_) => {
+                self.set_input(which, name, InputSignal::Linear { value, slope, from })
+            }
         }
     }
     /// Input `which`'s signal (0 hookload, 1 top-drive speed).

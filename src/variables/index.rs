@@ -5,7 +5,7 @@
 //! a row lookup and a match on the row's access (and for a Real output its getter
 //! alone, [`real_output`]). Two rows with one value reference fail the build.
 
-use super::{Access, InputId, Variable, VARIABLES};
+use super::{Access, InputId, Range, Variable, VARIABLES};
 use crate::outputs::Outputs;
 
 /// Marks a value reference that no variable has in [`VR_INDEX`].
@@ -116,6 +116,32 @@ pub fn real_slot(vr: u32) -> RealSlot {
     match REAL_SLOTS.get(vr as usize) {
         Some(slot) => *slot,
         None => RealSlot::NotReal,
+    }
+}
+
+/// The range of each input, by [`InputId`], read from its row when the crate is built.
+const INPUT_RANGES: [Range; 2] = {
+    let mut ranges = [Range::ANY; 2];
+    let mut i = 0;
+    while i < VARIABLES.len() {
+        if let Access::Input(id, _) = VARIABLES[i].access {
+            ranges[id as usize] = VARIABLES[i].range;
+        }
+        i += 1;
+    }
+    ranges
+};
+
+/// Whether `x` lies in input `id`'s range (its row's [`Range::contains`]). A match on the
+/// input with a constant range in each arm: a rig's set of an input compares against
+/// numbers known when the crate is built, not the row's optional bounds behind the table.
+#[inline]
+pub fn input_range_contains(id: InputId, x: f64) -> bool {
+    const HOOKLOAD: Range = INPUT_RANGES[InputId::Hookload as usize];
+    const TOPDRIVE_SPEED: Range = INPUT_RANGES[InputId::TopdriveSpeed as usize];
+    match id {
+        InputId::Hookload => HOOKLOAD.contains(x),
+        InputId::TopdriveSpeed => TOPDRIVE_SPEED.contains(x),
     }
 }
 
@@ -241,5 +267,33 @@ mod tests {
             let is_output = matches!(real_slot(vr), RealSlot::Output { .. });
             assert_eq!(real_output(vr).is_some(), is_output, "vr {vr}");
         }
+    }
+
+    /// Each input's compile-time range accepts exactly what its row's range does: at its
+    /// bounds, just inside and outside them, at signed zeros, infinities and NaN.
+    #[test]
+    fn input_ranges_are_the_rows_ranges() {
+        let mut inputs = 0;
+        for v in VARIABLES {
+            let Access::Input(id, start) = v.access else {
+                continue;
+            };
+            inputs += 1;
+            let mut probes = vec![start, 0.0, -0.0, 1.0, -1.0, 1e300, -1e300];
+            probes.extend([f64::INFINITY, -f64::INFINITY, f64::NAN]);
+            for b in [v.range.min, v.range.max].into_iter().flatten() {
+                let (below, above) = (b.value.next_down(), b.value.next_up());
+                probes.extend([b.value, below, above]);
+            }
+            for x in probes {
+                assert_eq!(
+                    input_range_contains(id, x),
+                    v.range.contains(x),
+                    "{} at {x}",
+                    v.name
+                );
+            }
+        }
+        assert_eq!(inputs, 2, "both inputs probed");
     }
 }

@@ -18,7 +18,7 @@ use crate::error::Error;
 use crate::model::Params;
 use crate::outputs::Outputs;
 
-pub use index::{by_vr, real_output, real_slot, OutputGetter, RealSlot};
+pub use index::{by_vr, input_range_contains, real_output, real_slot, OutputGetter, RealSlot};
 pub use range::{Bound, Range};
 pub use table::{BIT_PROFILES, DEFAULT_HOOKLOAD, DEFAULT_TOPDRIVE_SPEED, VARIABLES};
 pub use units::{Unit, UNITS};

@@ -69,6 +69,7 @@ impl Range {
     }
 
     /// Whether `x` lies in the range (NaN never does).
+    #[inline]
     pub fn contains(&self, x: f64) -> bool {
         let lo = self
             .min
