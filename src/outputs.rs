@@ -353,4 +353,32 @@ mod tests {
         let probe = FiniteProbe::default().plus(&[big, 1.0]).plus(&[big]);
         assert!(!probe.proves_finite() && exactly_finite(&[big, 1.0, big]));
     }
+
+    /// The outputs are finite exactly when every number is, the pipe's included: one
+    /// infinity or NaN in either part fails them, finite numbers near `f64::MAX` (whose
+    /// quick sum overflows) in both parts pass.
+    #[test]
+    fn outputs_are_finite_exactly_when_every_number_is() {
+        assert!(Outputs::default().is_finite());
+        let mut big = Outputs::default();
+        (big.wob, big.energy_stored) = (f64::MAX, f64::MAX);
+        (big.pipe.tension, big.pipe.velocity_bottom) = (f64::MAX, f64::MAX);
+        assert!(big.is_finite(), "finite numbers whose sum overflows");
+        let outputs: [fn(&mut Outputs) -> &mut f64; 5] = [
+            |o| &mut o.bit_depth,
+            |o| &mut o.energy_stored,
+            |o| &mut o.pipe.tension,
+            |o| &mut o.pipe.speed_middle,
+            |o| &mut o.pipe.velocity_bottom,
+        ];
+        for (k, field) in outputs.iter().enumerate() {
+            for bad in [f64::INFINITY, f64::NEG_INFINITY, f64::NAN] {
+                for start in [Outputs::default(), big] {
+                    let mut o = start;
+                    *field(&mut o) = bad;
+                    assert!(!o.is_finite(), "number {k} = {bad}");
+                }
+            }
+        }
+    }
 }

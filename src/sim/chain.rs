@@ -20,7 +20,9 @@
 
 use crate::model::pipe::ChainModel;
 use crate::model::stationary::Stationary;
-use crate::model::string::{SmoothForces, StringModel, BIT_ANGLE, BIT_AXIAL, CONTRACTION};
+use crate::model::string::{
+    BodyVelocities, SmoothForces, StringModel, BIT_ANGLE, BIT_AXIAL, CONTRACTION,
+};
 use crate::model::Params;
 use crate::outputs::PipeOutputs;
 use nalgebra::Vector3;
@@ -284,8 +286,11 @@ pub(crate) fn stationary(
 }
 
 /// The surface torque and the pipe outputs at the end of a step (`N = 1`: the lumped
-/// pipe spring, the top drive and the upper body).
+/// pipe spring, the top drive and the upper body). In line, the chain's own way out of
+/// line: a lumped string's outputs are a few products, less than the call and the pipe
+/// outputs handed back through memory (formed once per communication step).
 #[allow(clippy::too_many_arguments)]
+#[inline]
 pub(crate) fn outputs(
     chain: Option<&Chain>,
     s: &ChainState,
@@ -312,6 +317,20 @@ pub(crate) fn outputs(
         };
         return (p.string.c_p * twist, out);
     };
+    chained_outputs(chain, s, body, twist, phi_td, topdrive_speed)
+}
+
+/// [`outputs`] of a pipe chain (`N >= 2`): the top element's spring, the nodes at the
+/// ends and at mid-length.
+#[inline(never)]
+fn chained_outputs(
+    chain: &Chain,
+    s: &ChainState,
+    body: BodyVelocities,
+    twist: f64,
+    phi_td: f64,
+    topdrive_speed: f64,
+) -> (f64, PipeOutputs) {
     let c = &chain.model;
     let n = c.elements;
     // Node i (0..=N) at depth i L / N along the pipe; interpolate at mid-length.
