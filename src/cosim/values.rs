@@ -306,4 +306,38 @@ mod tests {
         fresh.get::<f64>(&[201], |_, x| rop = x).unwrap();
         assert!(rop > 0.0, "the stationary ROP of the preview: {rop}");
     }
+
+    /// A set of both inputs while stepping passes each as the line the slot holds (value
+    /// from now on, slope 0), over a line in place and over a table (a restored state's)
+    /// the general way; a refused set (out of range, NaN) changes neither input.
+    #[test]
+    fn setting_inputs_passes_their_lines_over_lines_and_tables() {
+        use crate::inputs::InputSignal;
+        let mut slave = Slave::new();
+        slave.enter_initialization().unwrap();
+        slave.exit_initialization().unwrap();
+        let t = slave.do_step(0.0, 0.01).unwrap().time;
+        let sim = slave.sim.as_mut().unwrap();
+        sim.set_topdrive_speed(InputSignal::Table(vec![(0.0, 1.0), (1.0, 2.0)]))
+            .unwrap();
+        slave.set::<f64>(&[0, 1], |i| [300e3, 5.0][i]).unwrap();
+        let sim = slave.simulation().unwrap();
+        let now = sim.time();
+        for (signal, x) in [(sim.hookload(), 300e3), (sim.topdrive_speed(), 5.0)] {
+            match signal {
+                InputSignal::Linear { value, slope, from } => {
+                    assert_eq!((*value, *slope, *from), (x, 0.0, now))
+                }
+                other => panic!("not a line: {other:?}"),
+            }
+        }
+        for bad in [2e8, f64::NAN] {
+            assert!(slave.set::<f64>(&[1, 0], |i| [4.0, bad][i]).is_err());
+            let sim = slave.simulation().unwrap();
+            assert_eq!(
+                (sim.hookload().at(t), sim.topdrive_speed().at(t)),
+                (300e3, 5.0)
+            );
+        }
+    }
 }

@@ -225,11 +225,7 @@ impl Simulation {
         (value, slope, from): (f64, f64, f64),
     ) -> Result<(), Error> {
         debug_assert!(value.is_finite() && slope.is_finite() && from.is_finite());
-        let (which, name) = match id {
-            InputId::Hookload => (0, "hookload"),
-            InputId::TopdriveSpeed => (1, "topdrive.speed"),
-        };
-        match self.input_mut(which) {
+        match self.input_mut(id as usize) {
             InputSignal::Linear {
                 value: v,
                 slope: s,
@@ -238,9 +234,22 @@ impl Simulation {
                 (*v, *s, *f) = (value, slope, from);
                 Ok(())
             }
-            InputSignal::Table(_) => {
-                self.set_input(which, name, InputSignal::Linear { value, slope, from })
-            }
+            InputSignal::Table(_) => self.replace_by_line(id, (value, slope, from)),
+        }
+    }
+    /// Input `id`'s table replaced by a line, the general way (out of line: a slave's
+    /// inputs are lines, a table only in a restored state that carried one).
+    #[cold]
+    #[inline(never)]
+    fn replace_by_line(
+        &mut self,
+        id: InputId,
+        (value, slope, from): (f64, f64, f64),
+    ) -> Result<(), Error> {
+        let line = InputSignal::Linear { value, slope, from };
+        match id {
+            InputId::Hookload => self.set_hookload(line),
+            InputId::TopdriveSpeed => self.set_topdrive_speed(line),
         }
     }
     /// Input `which`'s signal (0 hookload, 1 top-drive speed).
