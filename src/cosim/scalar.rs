@@ -21,8 +21,10 @@ pub trait Scalar: Copy + std::fmt::Display {
     /// The table type it reads and writes.
     const TYPE: VarType;
     /// The getter of the output of this type behind `vr`, if it is one (what a rig reads
-    /// every cycle; None where only [`Scalar::read`] knows the way).
-    fn output_getter(vr: u32) -> Option<fn(&Outputs) -> Self>;
+    /// every cycle; None, the default, where only [`Scalar::read`] knows the way).
+    fn output_getter(_vr: u32) -> Option<fn(&Outputs) -> Self> {
+        None
+    }
     /// Reads the variable behind `vr` (`outputs` gives the outputs; present whenever the
     /// variable is one); refused if no variable of this type has `vr`.
     fn read(slave: &Slave, vr: u32, outputs: Option<&Outputs>) -> SlaveResult<Self>;
@@ -142,9 +144,6 @@ fn refusal(vr: u32, ty: VarType) -> SlaveError {
 
 impl Scalar for i32 {
     const TYPE: VarType = VarType::Integer;
-    fn output_getter(_: u32) -> Option<fn(&Outputs) -> i32> {
-        None
-    }
     fn read(slave: &Slave, vr: u32, outputs: Option<&Outputs>) -> SlaveResult<i32> {
         match lookup(vr, Self::TYPE)?.access {
             Access::IntParam(get, _) => Ok(get(&slave.params)),
@@ -165,9 +164,6 @@ impl Scalar for i32 {
 
 impl Scalar for bool {
     const TYPE: VarType = VarType::Boolean;
-    fn output_getter(_: u32) -> Option<fn(&Outputs) -> bool> {
-        None
-    }
     fn read(slave: &Slave, vr: u32, outputs: Option<&Outputs>) -> SlaveResult<bool> {
         match lookup(vr, Self::TYPE)?.access {
             Access::BoolParam(get, _) => Ok(get(&slave.params)),
