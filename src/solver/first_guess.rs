@@ -26,6 +26,16 @@ pub struct Layout<const K: usize> {
     g: [[f64; K]; K],
 }
 
+/// Where a first guess that held placed rows 0 and 1 (the interval row and the row
+/// coupled on it).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Placed {
+    /// Both exactly on their upper bounds (`hi[0]`, and `hi[1] + beta hi[0]`).
+    UpperBounds,
+    /// Any other way.
+    Other,
+}
+
 /// The live rows of `sets` in this layout with two or three rows, or `None`.
 enum Found {
     Two(Layout<2>),
@@ -126,7 +136,21 @@ impl<const K: usize> Layout<K> {
         tol: f64,
         previous_rates: &[f64; K],
     ) -> bool {
-        self.solve(lambda, tol.max(POLISH_TOLERANCE), previous_rates)
+        self.solve_placing(lambda, tol.max(POLISH_TOLERANCE), previous_rates)
+            .is_some()
+    }
+
+    /// [`Layout::solve_first_guess`], and where it held, how it placed rows 0 and 1: a
+    /// caller may then skip what that placement decides (rows on their upper bounds are
+    /// not strictly inside).
+    #[inline(always)]
+    pub fn solve_first_guess_placing<const N: usize>(
+        &self,
+        lambda: &mut [f64; N],
+        tol: f64,
+        previous_rates: &[f64; K],
+    ) -> Option<Placed> {
+        self.solve_placing(lambda, tol.max(POLISH_TOLERANCE), previous_rates)
     }
 
     /// The bounds of live row `p` at the live impulses `x` (`Live::bounds`).
@@ -258,7 +282,89 @@ impl<const K: usize> Layout<K> {
         tol: f64,
         previous_rates: &[f64; K],
     ) -> bool {
+        self.solve_placing(lambda, tol, previous_rates).is_some()
+    }
+
+    /// [`Layout::solve`], and how it placed rows 0 and 1 where it held.
+    #[inline(always)]
+    fn solve_placing<const N: usize>(
+        &self,
+        lambda: &mut [f64; N],
+        tol: f64,
+        previous_rates: &[f64; K],
+    ) -> Option<Placed> {
         let sides = self.guess(previous_rates);
+        // Rows 0 and 1 on their upper bounds, row 2 (if any) free: the bit cutting while it
+        // turns, most steps of a limit cycle.
+        let upper = sides[0] == Side::Hi && sides[1] == Side::Hi;
+        if upper && (K == 2 || sides[2] == Side::Free) {
+            return self
+                .solve_on_upper_bounds(lambda, tol)
+                .then_some(Placed::UpperBounds);
+        }
+        self.solve_guessed(lambda, tol, &sides)
+            .then_some(Placed::Other)
+    }
+
+    /// [`Layout::solve_on`] where rows 0 and 1 are on their upper bounds and row 2 (if
+    /// `K = 3`) is free, written out: the same operations as the general body on those
+    /// sides, less the snap of rows 0 and 1, which leaves them as they are. Row 0's
+    /// impulse is its bound `hi[0]` and row 1's is its bound at that impulse, the same sum
+    /// `hi[1] + beta x_0` that `bounds` forms, so `|x_p - hi_p|` is zero: the snap puts
+    /// each on that bound (its own bits) where `near >= 0`, and touches neither where
+    /// `near` is NaN (no comparison with it holds).
+    #[inline(always)]
+    fn solve_on_upper_bounds<const N: usize>(&self, lambda: &mut [f64; N], tol: f64) -> bool {
+        let mut sides = [Side::Hi; K];
+        let mut x = [0.0; K];
+        x[0] = self.hi[0];
+        // `candidate`'s constant of row 1: its offset, the slope times row 0's folded in.
+        x[1] = self.hi[1];
+        x[1] += self.beta * x[0];
+        if K == 3 {
+            sides[2] = Side::Free;
+            // `candidate`'s one free equation, `G_22 x_2 = -b_2 - G_20 x_0 - G_21 x_1`, and
+            // `solve_leading` on it. (Its matrix entry is `0.0 + G_22` there: that differs
+            // from `G_22` only for `-0.0`, declined as zero either way.)
+            let g = &self.g[2];
+            let mut r = -self.b[2];
+            r -= g[0] * x[0];
+            r -= g[1] * x[1];
+            let a = g[2];
+            if a == 0.0 || !a.is_finite() {
+                return false;
+            }
+            x[2] = r / a;
+        }
+        if !x.iter().all(|v| v.is_finite()) || !self.satisfies_laws(&sides, &x, tol) {
+            return false;
+        }
+        if K == 3 {
+            // `snap_onto_bounds` on row 2 alone.
+            let near = tol * x.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+            let (lo, hi) = (self.lo[2], self.hi[2]);
+            if (x[2] - hi).abs() <= near {
+                x[2] = hi;
+            } else if (x[2] - lo).abs() <= near {
+                x[2] = lo;
+            }
+        }
+        *lambda = [0.0; N];
+        for p in 0..K {
+            lambda[self.rows[p]] = x[p];
+        }
+        true
+    }
+
+    /// [`Layout::solve`] on the guessed active set `sides`.
+    #[inline(always)]
+    fn solve_guessed<const N: usize>(
+        &self,
+        lambda: &mut [f64; N],
+        tol: f64,
+        sides: &[Side; K],
+    ) -> bool {
+        let sides = *sides;
         // Which rows are free decides the elimination's whole shape; with it known at
         // compile time the general body below unrolls to straight-line code (no unknowns
         // to number, no rows to pick): the same operations, in the same order.

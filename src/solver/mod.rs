@@ -12,6 +12,6 @@ pub mod prox;
 pub mod sets;
 
 pub use active_set::DIRECT_MAX_ROWS;
-pub use first_guess::Layout;
+pub use first_guess::{Layout, Placed};
 pub use prox::{ProxSolver, SolveReport};
 pub use sets::{project_disc, project_interval, RowSet};

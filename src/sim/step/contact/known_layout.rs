@@ -6,6 +6,7 @@
 //! the row sets (`contact::solve_general`), which runs wherever this declines.
 
 use super::*;
+use crate::solver::Placed;
 
 /// Rows 0-1 of the direct solve's known layout: the wear flat, the bit torque coupled on
 /// it, and the regulator stop that is live (if one is).
@@ -17,6 +18,8 @@ const BIT_ROWS: [usize; 2] = [ROW_WEARFLAT, ROW_BIT_TORQUE];
 pub(super) struct LiveRows {
     /// The live stop's row (`ROW_STOP_OPEN` or `ROW_STOP_CLOSED`), if one is.
     pub(super) stop: Option<usize>,
+    /// Where the guess placed the bit's two rows.
+    pub(super) placed: Placed,
 }
 
 /// `(W^T v)_i`, as `directions.transpose() * v` forms it (the same sum in the same order).
@@ -81,17 +84,17 @@ pub(super) fn first_guess(
     let rate = |i| previous_rate(d, i, mid);
     let [wf, bt] = BIT_ROWS;
     let tol = p.solver.tolerance;
-    let held = match stop {
+    let placed = match stop {
         None => Layout::new(&d.solver, BIT_ROWS, lo, hi, law.beta, [b(wf), b(bt)])
-            .solve_first_guess(lambda, tol, &[rate(wf), rate(bt)]),
+            .solve_first_guess_placing(lambda, tol, &[rate(wf), rate(bt)]),
         Some(stop) => {
             let rows = [wf, bt, stop];
             let (lo, hi) = ([0.0; 3], [hi[0], hi[1], f64::INFINITY]);
             Layout::new(&d.solver, rows, lo, hi, law.beta, [b(wf), b(bt), b(stop)])
-                .solve_first_guess(lambda, tol, &[rate(wf), rate(bt), rate(stop)])
+                .solve_first_guess_placing(lambda, tol, &[rate(wf), rate(bt), rate(stop)])
         }
     };
-    held.then_some(LiveRows { stop })
+    placed.map(|placed| LiveRows { stop, placed })
 }
 
 /// [`first_guess`], true if it held.
@@ -178,7 +181,19 @@ pub(super) fn solve(
     let mut lambda = [0.0; N_CONTACTS];
     let live = first_guess(d, p, mid, v_free, h, &mut lambda)?;
     let law = &mid.law;
-    let held = held_rows(law, None, &lambda, h);
+    let held = match live.placed {
+        // The bit's rows on their upper bounds, as `first_guess` forms them: the wear
+        // flat's impulse is `h wob_contact_bound` itself and the torque's
+        // `h tob_cutting_bound + beta Lambda_f`, `held_rows`' own upper bounds (the same
+        // products and sum), so neither is strictly below it (finite: the guess checked);
+        // only the live stop (every other row `+0.0`) may carry impulse.
+        Placed::UpperBounds => HeldRows {
+            stuck: false,
+            gap_held: false,
+            on_stop: live.stop.is_some_and(|stop| lambda[stop] > 0.0),
+        },
+        Placed::Other => held_rows(law, None, &lambda, h),
+    };
     let plus_zero = &d.unit_rows.plus_zero_change;
     let rate = |k| end_rate(v_free, &d.mass_inv_w, &lambda, live, plus_zero, k);
     let v_end = Vector3::new(

@@ -39,6 +39,7 @@ fn the_end_velocity_is_the_full_product_bit_for_bit() {
         }
         let live = LiveRows {
             stop: [None, Some(ROW_STOP_OPEN), Some(ROW_STOP_CLOSED)][case % 3],
+            placed: crate::solver::Placed::Other,
         };
         let mut lambda = [0.0; N_CONTACTS];
         for row in [ROW_WEARFLAT, ROW_BIT_TORQUE].into_iter().chain(live.stop) {
