@@ -49,6 +49,25 @@ pub(super) fn previous_rate(d: &Derived, i: usize, mid: &Midpoint) -> f64 {
     }
 }
 
+/// No live stop, as [`first_guess_on`]'s `STOP`.
+const NO_STOP: usize = usize::MAX;
+
+/// The regulator stop that is live at the midpoint (`Some(None)` for none), or `None`
+/// where both are (a stroke of zero): then the known layout does not apply.
+#[inline(always)]
+fn live_stop(d: &Derived, p: &Params, mid: &Midpoint) -> Option<Option<usize>> {
+    if d.model.locked {
+        return Some(None);
+    }
+    let c = mid.z_mid[CONTRACTION];
+    match (c <= 0.0, c >= p.regulator.stroke) {
+        (true, true) => None,
+        (true, false) => Some(Some(ROW_STOP_OPEN)),
+        (false, true) => Some(Some(ROW_STOP_CLOSED)),
+        (false, false) => Some(None),
+    }
+}
+
 /// The direct solve's first guess on the known layout into `lambda` (the same impulses,
 /// bit for bit, as `solve_direct` on `row_sets`), and the rows it solved on. `None`
 /// (lambda untouched) where both stops are live or the guess fails: then the general
@@ -62,19 +81,26 @@ pub(super) fn first_guess(
     h: f64,
     lambda: &mut [f64; N_CONTACTS],
 ) -> Option<LiveRows> {
+    match live_stop(d, p, mid)? {
+        None => first_guess_on::<NO_STOP>(d, p, mid, v_free, h, lambda),
+        Some(ROW_STOP_OPEN) => first_guess_on::<ROW_STOP_OPEN>(d, p, mid, v_free, h, lambda),
+        Some(_) => first_guess_on::<ROW_STOP_CLOSED>(d, p, mid, v_free, h, lambda),
+    }
+}
+
+/// [`first_guess`] with the live stop `STOP` (`NO_STOP`: none) known at compile time:
+/// its row's index into `W`, `G`, `lambda` and (in [`end_rate`]) `M^-1 W` a constant.
+#[inline(always)]
+fn first_guess_on<const STOP: usize>(
+    d: &Derived,
+    p: &Params,
+    mid: &Midpoint,
+    v_free: &Vector3<f64>,
+    h: f64,
+    lambda: &mut [f64; N_CONTACTS],
+) -> Option<LiveRows> {
     let m = &d.model;
     let law = &mid.law;
-    let stop = if m.locked {
-        None
-    } else {
-        let c = mid.z_mid[CONTRACTION];
-        match (c <= 0.0, c >= p.regulator.stroke) {
-            (true, true) => return None,
-            (true, false) => Some(ROW_STOP_OPEN),
-            (false, true) => Some(ROW_STOP_CLOSED),
-            (false, false) => None,
-        }
-    };
     let (lo, hi) = (
         [0.0; 2],
         [h * law.wob_contact_bound, h * law.tob_cutting_bound],
@@ -84,15 +110,16 @@ pub(super) fn first_guess(
     let rate = |i| previous_rate(d, i, mid);
     let [wf, bt] = BIT_ROWS;
     let tol = p.solver.tolerance;
-    let placed = match stop {
-        None => Layout::new(&d.solver, BIT_ROWS, lo, hi, law.beta, [b(wf), b(bt)])
-            .solve_first_guess_placing(lambda, tol, &[rate(wf), rate(bt)]),
-        Some(stop) => {
-            let rows = [wf, bt, stop];
-            let (lo, hi) = ([0.0; 3], [hi[0], hi[1], f64::INFINITY]);
-            Layout::new(&d.solver, rows, lo, hi, law.beta, [b(wf), b(bt), b(stop)])
-                .solve_first_guess_placing(lambda, tol, &[rate(wf), rate(bt), rate(stop)])
-        }
+    let (stop, placed) = if STOP == NO_STOP {
+        let placed = Layout::new(&d.solver, BIT_ROWS, lo, hi, law.beta, [b(wf), b(bt)])
+            .solve_first_guess_placing(lambda, tol, &[rate(wf), rate(bt)]);
+        (None, placed)
+    } else {
+        let rows = [wf, bt, STOP];
+        let (lo, hi) = ([0.0; 3], [hi[0], hi[1], f64::INFINITY]);
+        let placed = Layout::new(&d.solver, rows, lo, hi, law.beta, [b(wf), b(bt), b(STOP)])
+            .solve_first_guess_placing(lambda, tol, &[rate(wf), rate(bt), rate(STOP)]);
+        (Some(STOP), placed)
     };
     placed.map(|placed| LiveRows { stop, placed })
 }
@@ -178,8 +205,24 @@ pub(super) fn solve(
     v_free: &Vector3<f64>,
     h: f64,
 ) -> Option<Solved> {
+    match live_stop(d, p, mid)? {
+        None => solve_on::<NO_STOP>(d, p, mid, v_free, h),
+        Some(ROW_STOP_OPEN) => solve_on::<ROW_STOP_OPEN>(d, p, mid, v_free, h),
+        Some(_) => solve_on::<ROW_STOP_CLOSED>(d, p, mid, v_free, h),
+    }
+}
+
+/// [`solve`] with the live stop `STOP` known at compile time ([`first_guess_on`]).
+#[inline(always)]
+fn solve_on<const STOP: usize>(
+    d: &Derived,
+    p: &Params,
+    mid: &Midpoint,
+    v_free: &Vector3<f64>,
+    h: f64,
+) -> Option<Solved> {
     let mut lambda = [0.0; N_CONTACTS];
-    let live = first_guess(d, p, mid, v_free, h, &mut lambda)?;
+    let live = first_guess_on::<STOP>(d, p, mid, v_free, h, &mut lambda)?;
     let law = &mid.law;
     let held = match live.placed {
         // The bit's rows on their upper bounds, as `first_guess` forms them: the wear
