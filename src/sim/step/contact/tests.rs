@@ -1,11 +1,12 @@
 //! Tests of the contact phase (`contact`): the direct solve against the prox solve on
 //! recorded steps, and the first guess's shortcuts against the general path, bit for bit.
 
-use super::known_layout::{solve_first_guess, LiveRows};
+use super::known_layout::{first_guess, solve_first_guess, LiveRows};
 use super::*;
 use crate::inputs::InputSignal;
 use crate::sim::unit_rows::UnitRows;
 use crate::sim::Simulation;
+use crate::solver::Placed;
 
 /// The first guess's end velocity against the full product, bit for bit, where zeros
 /// decide signs: exact zeros (of both signs) in the live rows' impulses, the columns and
@@ -74,6 +75,7 @@ fn the_end_velocity_is_the_full_product_bit_for_bit() {
 fn the_direct_solve_agrees_with_the_prox_solve_on_recorded_steps() {
     let rpm = |x: f64| x * std::f64::consts::PI / 30.0;
     let (mut compared, mut stuck, mut stops, mut shortcuts) = (0, 0, 0, 0);
+    let mut upper = 0;
     for (regulator, hookload, speed) in [
         (false, 420e3, 50.0),
         (true, 420e3, 40.0),
@@ -115,6 +117,17 @@ fn the_direct_solve_agrees_with_the_prox_solve_on_recorded_steps() {
                     s.time
                 );
                 shortcuts += 1;
+                // Where the guess put the bit's rows on their upper bounds, the known
+                // layout reads neither as held (`known_layout::solve`): so does `held_rows`.
+                let mut again = [f64::NAN; N_CONTACTS];
+                let live = first_guess(d, p, &mid, &free.v_free, h, &mut again).unwrap();
+                if live.placed == Placed::UpperBounds {
+                    let held = held_rows(&mid.law, None, &shortcut, h);
+                    assert!(!held.stuck && !held.gap_held, "t = {}", s.time);
+                    let on_stop = live.stop.is_some_and(|stop| shortcut[stop] > 0.0);
+                    assert_eq!(held.on_stop, on_stop, "t = {}", s.time);
+                    upper += 1;
+                }
             } else {
                 assert!(shortcut.iter().all(|x| x.is_nan()), "t = {}", s.time);
             }
@@ -152,6 +165,11 @@ fn the_direct_solve_agrees_with_the_prox_solve_on_recorded_steps() {
     assert!(compared > 170_000 && stuck > 5_000 && stops > 10_000);
     // The last step's rates point to the right active set nearly always.
     assert!(shortcuts > compared * 98 / 100, "{shortcuts} of {compared}");
+    // The bit cutting while it turns: most steps (on a stop or not).
+    assert!(
+        upper > compared / 2,
+        "{upper} of {compared} on the upper bounds"
+    );
 }
 
 /// The whole contact phase against its general path alone (`solve_general`, the first
