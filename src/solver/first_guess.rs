@@ -5,7 +5,8 @@
 //! operations, in the same order, as the general direct solve's (`active_set::Live`), on
 //! two or three rows known at compile time: no rows to gather, no codes to decode, no
 //! dependence to look up. Where the guess fails, the general solve runs as before, so the
-//! result is the general solve's, bit for bit.
+//! result is the general solve's, bit for bit. The guess that puts the bit's two rows on
+//! their upper bounds, most steps', is written out in `first_guess/upper_bounds.rs`.
 
 use super::active_set::{laws_hold, snap_onto_bounds, solve_leading, Side};
 use super::prox::{ProxSolver, POLISH_TOLERANCE};
@@ -24,16 +25,6 @@ pub struct Layout<const K: usize> {
     beta: f64,
     b: [f64; K],
     g: [[f64; K]; K],
-}
-
-/// Where a first guess that held placed rows 0 and 1 (the interval row and the row
-/// coupled on it).
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Placed {
-    /// Both exactly on their upper bounds (`hi[0]`, and `hi[1] + beta hi[0]`).
-    UpperBounds,
-    /// Any other way.
-    Other,
 }
 
 /// The live rows of `sets` in this layout with two or three rows, or `None`.
@@ -306,56 +297,6 @@ impl<const K: usize> Layout<K> {
             .then_some(Placed::Other)
     }
 
-    /// [`Layout::solve_on`] where rows 0 and 1 are on their upper bounds and row 2 (if
-    /// `K = 3`) is free, written out: the same operations as the general body on those
-    /// sides, less the snap of rows 0 and 1, which leaves them as they are. Row 0's
-    /// impulse is its bound `hi[0]` and row 1's is its bound at that impulse, the same sum
-    /// `hi[1] + beta x_0` that `bounds` forms, so `|x_p - hi_p|` is zero: the snap puts
-    /// each on that bound (its own bits) where `near >= 0`, and touches neither where
-    /// `near` is NaN (no comparison with it holds).
-    #[inline(always)]
-    fn solve_on_upper_bounds<const N: usize>(&self, lambda: &mut [f64; N], tol: f64) -> bool {
-        let mut sides = [Side::Hi; K];
-        let mut x = [0.0; K];
-        x[0] = self.hi[0];
-        // `candidate`'s constant of row 1: its offset, the slope times row 0's folded in.
-        x[1] = self.hi[1];
-        x[1] += self.beta * x[0];
-        if K == 3 {
-            sides[2] = Side::Free;
-            // `candidate`'s one free equation, `G_22 x_2 = -b_2 - G_20 x_0 - G_21 x_1`, and
-            // `solve_leading` on it. (Its matrix entry is `0.0 + G_22` there: that differs
-            // from `G_22` only for `-0.0`, declined as zero either way.)
-            let g = &self.g[2];
-            let mut r = -self.b[2];
-            r -= g[0] * x[0];
-            r -= g[1] * x[1];
-            let a = g[2];
-            if a == 0.0 || !a.is_finite() {
-                return false;
-            }
-            x[2] = r / a;
-        }
-        if !x.iter().all(|v| v.is_finite()) || !self.satisfies_laws(&sides, &x, tol) {
-            return false;
-        }
-        if K == 3 {
-            // `snap_onto_bounds` on row 2 alone.
-            let near = tol * x.iter().fold(0.0f64, |m, v| m.max(v.abs()));
-            let (lo, hi) = (self.lo[2], self.hi[2]);
-            if (x[2] - hi).abs() <= near {
-                x[2] = hi;
-            } else if (x[2] - lo).abs() <= near {
-                x[2] = lo;
-            }
-        }
-        *lambda = [0.0; N];
-        for p in 0..K {
-            lambda[self.rows[p]] = x[p];
-        }
-        true
-    }
-
     /// [`Layout::solve`] on the guessed active set `sides`.
     #[inline(always)]
     fn solve_guessed<const N: usize>(
@@ -443,3 +384,6 @@ impl<const N: usize> ProxSolver<N> {
 
 #[cfg(test)]
 mod tests;
+mod upper_bounds;
+
+pub use upper_bounds::Placed;
