@@ -5,7 +5,8 @@
 //! operations, in the same order, as the general direct solve's (`active_set::Live`), on
 //! two or three rows known at compile time: no rows to gather, no codes to decode, no
 //! dependence to look up. Where the guess fails, the general solve runs as before, so the
-//! result is the general solve's, bit for bit.
+//! result is the general solve's, bit for bit. The guess that puts the bit's two rows on
+//! their upper bounds, most steps', is written out in `first_guess/upper_bounds.rs`.
 
 use super::active_set::{laws_hold, snap_onto_bounds, solve_leading, Side};
 use super::prox::{ProxSolver, POLISH_TOLERANCE};
@@ -126,7 +127,21 @@ impl<const K: usize> Layout<K> {
         tol: f64,
         previous_rates: &[f64; K],
     ) -> bool {
-        self.solve(lambda, tol.max(POLISH_TOLERANCE), previous_rates)
+        self.solve_placing(lambda, tol.max(POLISH_TOLERANCE), previous_rates)
+            .is_some()
+    }
+
+    /// [`Layout::solve_first_guess`], and where it held, how it placed rows 0 and 1: a
+    /// caller may then skip what that placement decides (rows on their upper bounds are
+    /// not strictly inside).
+    #[inline(always)]
+    pub fn solve_first_guess_placing<const N: usize>(
+        &self,
+        lambda: &mut [f64; N],
+        tol: f64,
+        previous_rates: &[f64; K],
+    ) -> Option<Placed> {
+        self.solve_placing(lambda, tol.max(POLISH_TOLERANCE), previous_rates)
     }
 
     /// The bounds of live row `p` at the live impulses `x` (`Live::bounds`).
@@ -258,7 +273,39 @@ impl<const K: usize> Layout<K> {
         tol: f64,
         previous_rates: &[f64; K],
     ) -> bool {
+        self.solve_placing(lambda, tol, previous_rates).is_some()
+    }
+
+    /// [`Layout::solve`], and how it placed rows 0 and 1 where it held.
+    #[inline(always)]
+    fn solve_placing<const N: usize>(
+        &self,
+        lambda: &mut [f64; N],
+        tol: f64,
+        previous_rates: &[f64; K],
+    ) -> Option<Placed> {
         let sides = self.guess(previous_rates);
+        // Rows 0 and 1 on their upper bounds, row 2 (if any) free: the bit cutting while it
+        // turns, most steps of a limit cycle.
+        let upper = sides[0] == Side::Hi && sides[1] == Side::Hi;
+        if upper && (K == 2 || sides[2] == Side::Free) {
+            return self
+                .solve_on_upper_bounds(lambda, tol)
+                .then_some(Placed::UpperBounds);
+        }
+        self.solve_guessed(lambda, tol, &sides)
+            .then_some(Placed::Other)
+    }
+
+    /// [`Layout::solve`] on the guessed active set `sides`.
+    #[inline(always)]
+    fn solve_guessed<const N: usize>(
+        &self,
+        lambda: &mut [f64; N],
+        tol: f64,
+        sides: &[Side; K],
+    ) -> bool {
+        let sides = *sides;
         // Which rows are free decides the elimination's whole shape; with it known at
         // compile time the general body below unrolls to straight-line code (no unknowns
         // to number, no rows to pick): the same operations, in the same order.
@@ -337,3 +384,6 @@ impl<const N: usize> ProxSolver<N> {
 
 #[cfg(test)]
 mod tests;
+mod upper_bounds;
+
+pub use upper_bounds::Placed;
