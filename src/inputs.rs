@@ -121,7 +121,9 @@ impl RowHint {
 
 impl InputSignal {
     /// [`InputSignal::at`], from `hint` where it may take one (the same bits either way).
-    #[inline]
+    /// Always inlined: the step's two instances (`sim/step/mod.rs`) both call it, and the
+    /// inliner then left it a call.
+    #[inline(always)]
     pub fn at_with(&self, t: f64, hint: &mut RowHint) -> f64 {
         // The signal's kind first: a line (what the default scenario and an importer set)
         // never reads the hint.
@@ -135,8 +137,9 @@ impl InputSignal {
 
 impl InputSignal {
     /// [`InputSignal::at_with`] at `t0`, then at `t1` (the same bits, the same hint
-    /// updates): a constant is tested once and answers both.
-    #[inline]
+    /// updates): a constant is tested once and answers both. Always inlined (as
+    /// [`InputSignal::at_with`]).
+    #[inline(always)]
     pub fn at_two_with(&self, [t0, t1]: [f64; 2], hint: &mut RowHint) -> [f64; 2] {
         match (self, &mut hint.0) {
             (InputSignal::Linear { value, slope, .. }, _) if *slope == 0.0 => [*value; 2],

@@ -100,7 +100,9 @@ impl WindowMeasures {
 
     /// [`WindowMeasures::add`] beside the running measures `before` (as they were before
     /// this step): while the window follows them, nothing is added to its total and slot.
-    #[inline]
+    /// Always inlined: the step's two instances (`sim/step/mod.rs`) both call it, and
+    /// the inliner then left it a call.
+    #[inline(always)]
     pub fn add_beside(
         &mut self,
         t: f64,
@@ -153,7 +155,8 @@ impl WindowMeasures {
     }
 
     /// Adds a step whose midpoint is at `t`, drilled in layer `layer` of repetition `period`.
-    #[inline]
+    /// Always inlined (as [`WindowMeasures::add_beside`]).
+    #[inline(always)]
     pub fn add(&mut self, t: f64, r: &StepRecord, layer: i32, period: i64) {
         if t < self.start || t > self.end {
             return;

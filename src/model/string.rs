@@ -82,6 +82,9 @@ pub struct BodyVelocities {
 pub struct StringModel {
     /// True for the benchmark model: the regulator is locked at `c = 0`.
     pub locked: bool,
+    /// Locked, with the exact zeros the locked step drops (`sim/step/mod.rs`): `kappa`
+    /// finite and `>= +0`, `M^-1` diagonal, the contraction's row of `W` all `+0.0`.
+    pub exact_lock: bool,
     /// Spline coupling `kappa`, rad/m.
     pub kappa: f64,
     /// Mass matrix in `z` (with the lock applied).
@@ -159,8 +162,10 @@ impl StringModel {
             })?
             .inverse();
         let (weight_upper, weight_lower) = super::well::axial_weights(params);
+        let exact_lock = locked && Self::lock_is_exact(k, &mass_inv, &directions);
         Ok(StringModel {
             locked,
+            exact_lock,
             kappa: k,
             mass,
             mass_inv,
@@ -177,18 +182,63 @@ impl StringModel {
         })
     }
 
+    /// Whether a locked model with the spline coupling `kappa`, `mass_inv` and
+    /// `directions` has the exact zeros the locked step drops: `kappa` finite and `>= +0`
+    /// (so `kappa * (+0.0)` is `+0.0`), `M^-1` diagonal (its off-diagonal entries zeros of
+    /// either sign, its diagonal finite and nonzero) and the contraction's row of `W` all
+    /// `+0.0`. Locking gives all of them (the identity row and column of `M`, the zeroed
+    /// row of `W`); the check keeps the locked step's argument true for any model it runs
+    /// on, and the general step runs wherever it is not.
+    fn lock_is_exact(kappa: f64, mass_inv: &Matrix3<f64>, directions: &ContactDirections) -> bool {
+        let diagonal = (0..3).all(|i| {
+            (0..3).all(|j| {
+                let x = mass_inv[(i, j)];
+                if i == j {
+                    x.is_finite() && x != 0.0
+                } else {
+                    x == 0.0
+                }
+            })
+        });
+        kappa.is_finite()
+            && kappa.is_sign_positive()
+            && diagonal
+            && directions.row(CONTRACTION).iter().all(|w| w.to_bits() == 0)
+    }
+
     /// Upper-body angle `Phi_a = Phi_b + kappa c`.
     #[inline]
     pub fn upper_angle(&self, z: &Vector3<f64>) -> f64 {
-        z[BIT_ANGLE] + self.kappa * z[CONTRACTION]
+        self.upper_angle_of::<false>(z)
+    }
+
+    /// [`StringModel::upper_angle`]; with `AT_ZERO` for a `z` whose contraction is `+0.0`
+    /// and a finite `kappa >= +0` (the locked step's premise,
+    /// [`StringModel::exact_lock`]): then `kappa * c` is `+0.0` and is not formed (the sum keeps its
+    /// `+ 0.0`, which turns a `-0.0` angle into `+0.0` as the product's does).
+    #[inline(always)]
+    pub fn upper_angle_of<const AT_ZERO: bool>(&self, z: &Vector3<f64>) -> f64 {
+        z[BIT_ANGLE]
+            + if AT_ZERO {
+                0.0
+            } else {
+                self.kappa * z[CONTRACTION]
+            }
     }
 
     /// Body velocities from generalized velocities.
     #[inline]
     pub fn body_velocities(&self, v: &Vector3<f64>) -> BodyVelocities {
+        self.body_velocities_of::<false>(v)
+    }
+
+    /// [`StringModel::body_velocities`]; with `AT_ZERO` for a `v` whose contraction rate
+    /// is `+0.0` (as [`StringModel::upper_angle_of`]).
+    #[inline(always)]
+    pub fn body_velocities_of<const AT_ZERO: bool>(&self, v: &Vector3<f64>) -> BodyVelocities {
         BodyVelocities {
             upper_axial: v[BIT_AXIAL] + v[CONTRACTION],
-            upper_angular: v[BIT_ANGLE] + self.kappa * v[CONTRACTION],
+            upper_angular: self.upper_angle_of::<AT_ZERO>(v),
             bit_axial: v[BIT_AXIAL],
             bit_angular: v[BIT_ANGLE],
             contraction_rate: v[CONTRACTION],
@@ -206,9 +256,24 @@ impl StringModel {
         hookload: f64,
         wob_cutting: f64,
     ) -> SmoothForces {
-        let b = self.body_velocities(v);
+        self.smooth_forces_of::<false>(z, v, phi_td, hookload, wob_cutting)
+    }
+
+    /// [`StringModel::smooth_forces`]; with `LOCKED` for the locked regulator at `z` and
+    /// `v` whose contraction and its rate are `+0.0` (the locked step's premise, as
+    /// [`StringModel::upper_angle_of`]).
+    #[inline(always)]
+    pub fn smooth_forces_of<const LOCKED: bool>(
+        &self,
+        z: &Vector3<f64>,
+        v: &Vector3<f64>,
+        phi_td: f64,
+        hookload: f64,
+        wob_cutting: f64,
+    ) -> SmoothForces {
+        let b = self.body_velocities_of::<LOCKED>(v);
         let upper_axial_load = self.weight_upper - hookload;
-        let pipe_torque = self.c_p * (phi_td - self.upper_angle(z));
+        let pipe_torque = self.c_p * (phi_td - self.upper_angle_of::<LOCKED>(z));
         let mut damping = DampingForces {
             upper_axial: self.d_a * b.upper_axial,
             upper_angular: self.d_ta * b.upper_angular,
@@ -222,7 +287,7 @@ impl StringModel {
         // `-D_tb Phi_b'` as the negated product: `(-x) y` and `-(x y)` are the same bits.
         let on_bit_angle = -damping.bit_angular;
         // The locked regulator's coordinate has no force at all (not even formed).
-        let on_c = if self.locked {
+        let on_c = if LOCKED || self.locked {
             0.0
         } else {
             damping.contraction = self.damper * b.contraction_rate;
@@ -242,11 +307,18 @@ impl StringModel {
     /// over the displacement `dz`: `F . dz` in the bodies' coordinates, J.
     #[inline]
     pub fn damping_work(&self, f: &DampingForces, dz: &Vector3<f64>) -> f64 {
-        let d = self.body_velocities(dz);
+        self.damping_work_of::<false>(f, dz)
+    }
+
+    /// [`StringModel::damping_work`]; with `LOCKED` for the locked regulator and a `dz`
+    /// whose contraction is `+0.0` (as [`StringModel::smooth_forces_of`]).
+    #[inline(always)]
+    pub fn damping_work_of<const LOCKED: bool>(&self, f: &DampingForces, dz: &Vector3<f64>) -> f64 {
+        let d = self.body_velocities_of::<LOCKED>(dz);
         let mut work = f.upper_axial * d.upper_axial
             + f.upper_angular * d.upper_angular
             + f.bit_angular * d.bit_angular;
-        if !self.locked {
+        if !LOCKED && !self.locked {
             work += f.contraction * d.contraction_rate;
         }
         work

@@ -180,8 +180,9 @@ impl Surface {
         }
     }
 
-    /// Depth of the uncut rock just ahead of a blade at absolute angle `phi`, m.
-    #[inline]
+    /// Depth of the uncut rock just ahead of a blade at absolute angle `phi`, m. Always
+    /// inlined: the step's two instances (`sim/step/mod.rs`) call it at several places.
+    #[inline(always)]
     pub fn rock_ahead(&self, phi: f64) -> f64 {
         let x = phi / self.cell;
         let m = floor_index(x);

@@ -163,8 +163,11 @@ pub(super) fn collar_axial(z: &Vector3<f64>) -> f64 {
 
 /// The chain's whole step of length `h` into `next` (`now` untouched): positions to the
 /// midpoint, forces there with the collars at `z_mid` and the top drive at `phi_td_mid`,
-/// velocities, positions to the end. Returns the midpoint forces on the collars.
+/// velocities, positions to the end. Returns the midpoint forces on the collars. Always
+/// inlined into the step (its one caller; the inliner, which sees the locked instance's
+/// dead call too, otherwise leaves it a call).
 #[allow(clippy::too_many_arguments)]
+#[inline(always)]
 pub(crate) fn step(
     chain: Option<&Chain>,
     now: &ChainState,

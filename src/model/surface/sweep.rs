@@ -7,8 +7,10 @@ impl Surface {
     /// Moves the blade from `(phi0, u0)` to `(phi1, u1)`, both linear in between, cutting
     /// the rock it sweeps forward below. Backward motion cuts nothing. Inlined into the
     /// step: a call there costs more than the sweep's own setup (the caller's live
-    /// floating-point values saved around it), its rare paths stay out of line.
-    #[inline]
+    /// floating-point values saved around it), its rare paths stay out of line. Always
+    /// inlined: the step's two instances (`sim/step/mod.rs`) both call it, and the inliner
+    /// then left it a call.
+    #[inline(always)]
     pub fn sweep(&mut self, phi0: f64, u0: f64, phi1: f64, u1: f64) {
         if phi1 <= phi0 {
             return;

@@ -23,9 +23,15 @@ use nalgebra::Vector3;
 /// state moves to the end, the chain's end state is swapped in); returns the step's
 /// report for the outputs and its flags for the events. On an error nothing is kept. The rock is cut after it
 /// ([`cut_rock`]).
+///
+/// `LOCKED` (the locked step, `step/mod.rs`): the contraction's end rate is `+0.0` or not
+/// finite (`contact`), so its end position `c_M + h/2 c' = +0.0 + h/2 c'` and its
+/// displacement `h/2 (c + c')` are `+0.0` wherever the step is kept, and are written so;
+/// the probe takes `c'` for `c`'s end position (finite exactly when it is), and the state
+/// keeps its `+0.0` contraction and rate (not stored again).
 #[allow(clippy::too_many_arguments)]
 #[inline]
-pub(super) fn end_step(
+pub(super) fn end_step<const LOCKED: bool>(
     d: &Derived,
     s: &mut SimState,
     chain_next: &mut ChainState,
@@ -38,13 +44,16 @@ pub(super) fn end_step(
     let law = &mid.law;
     let (v, v_end, lambda) = (mid.v, solved.v_end, &solved.lambda);
     let body_slope = solved.body_slope();
-    let z_end = mid.z_mid + v_end * (0.5 * h);
+    let mut z_end = mid.z_mid + v_end * (0.5 * h);
     let (wearflat, torque) = (lambda[ROW_WEARFLAT], lambda[ROW_BIT_TORQUE]);
     // At the limit: past it at the midpoint, or brought onto it by the body this step.
     let doc_limited = law.doc_limited || (solved.body.is_some() && wearflat > 0.0);
 
     // Energy: each force's work over the step's displacement dz = h (v + v') / 2.
-    let dz = (v + v_end) * (0.5 * h);
+    let mut dz = (v + v_end) * (0.5 * h);
+    if LOCKED {
+        (z_end[CONTRACTION], dz[CONTRACTION]) = (0.0, 0.0);
+    }
     let wob_contact = wearflat / h;
     let tob = torque / h;
     let friction_bound = law.beta * wob_contact;
@@ -55,7 +64,7 @@ pub(super) fn end_step(
     let mut e = s.energy;
     e.topdrive += free.forces.pipe_torque * (mid.phi_td_end - s.topdrive_angle);
     e.gravity += m.gravity_work(&dz, free.core_hookload);
-    e.damping += m.damping_work(&free.forces.damping, &dz);
+    e.damping += m.damping_work_of::<LOCKED>(&free.forces.damping, &dz);
     e.cutting += law.wob_cutting * dz[BIT_AXIAL] + tob_cutting * dz[BIT_ANGLE];
     // The contact's generalized force is `wob_contact (-1, S')`; at the limit its torque
     // part `S' wob_contact` is the rock surface's normal reaction, not friction.
@@ -78,7 +87,8 @@ pub(super) fn end_step(
     }
     // `e.stored` (a function of the end state, not an integral) is formed with the
     // outputs; the chain's share of the ledger's integrals is added here.
-    let chain = d.chain.as_ref();
+    // The locked step is for a lumped string (`step/mod.rs`).
+    let chain = if LOCKED { None } else { d.chain.as_ref() };
     let has_chain = chain.is_some();
     if has_chain {
         let turn = mid.phi_td_end - s.topdrive_angle;
@@ -152,7 +162,7 @@ pub(super) fn end_step(
         z_end[0],
         z_end[1],
         e.wearflat,
-        z_end[2],
+        if LOCKED { v_end[2] } else { z_end[2] },
         mid.depth_of_cut,
         mid.rock.boundary_radius,
     ];
@@ -178,8 +188,14 @@ pub(super) fn end_step(
     s.energy = e;
     s.running = running;
     s.time = mid.t + h;
-    s.position = z_end.into();
-    s.velocity = v_end.into();
+    if LOCKED {
+        let (z, v) = (&mut s.position, &mut s.velocity);
+        (z[BIT_AXIAL], z[BIT_ANGLE]) = (z_end[BIT_AXIAL], z_end[BIT_ANGLE]);
+        (v[BIT_AXIAL], v[BIT_ANGLE]) = (v_end[BIT_AXIAL], v_end[BIT_ANGLE]);
+    } else {
+        s.position = z_end.into();
+        s.velocity = v_end.into();
+    }
     s.topdrive_angle = mid.phi_td_end;
     s.impulses = solved.lambda;
     s.last_step = h;
@@ -192,8 +208,9 @@ pub(super) fn end_step(
 
 /// The commit's last part, once everything else of the step is kept: the blade's sweep from
 /// the step's start `z` to the kept end position cuts the rock surface. Last, because it is
-/// an out-of-line call: nothing of the step is then live across it.
-#[inline]
+/// an out-of-line call: nothing of the step is then live across it. Itself always inlined
+/// (as `WindowMeasures::add_beside`).
+#[inline(always)]
 pub(super) fn cut_rock(s: &mut SimState, z: &Vector3<f64>) {
     let z_end = s.position;
     s.surface.sweep(

@@ -42,9 +42,15 @@ impl Solved {
 }
 
 /// The admissible sets of every row for a step of length `h` (with the bit body's contact
-/// at the limit if `body`).
+/// at the limit if `body`; `LOCKED` as [`solve`]).
 #[inline]
-fn row_sets(d: &Derived, p: &Params, mid: &Midpoint, body: bool, h: f64) -> [RowSet; N_CONTACTS] {
+fn row_sets<const LOCKED: bool>(
+    d: &Derived,
+    p: &Params,
+    mid: &Midpoint,
+    body: bool,
+    h: f64,
+) -> [RowSet; N_CONTACTS] {
     let law = &mid.law;
     let mut sets = [RowSet::Inactive; N_CONTACTS];
     // At the depth-of-cut limit the bit body rides on the rock: a unilateral contact
@@ -64,7 +70,7 @@ fn row_sets(d: &Derived, p: &Params, mid: &Midpoint, body: bool, h: f64) -> [Row
         lo_offset: 0.0,
         hi_offset: h * law.tob_cutting_bound,
     };
-    if !d.model.locked {
+    if !LOCKED && !d.model.locked {
         let c = mid.z_mid[CONTRACTION];
         if c <= 0.0 {
             sets[ROW_STOP_OPEN] = RowSet::Interval {
@@ -203,9 +209,10 @@ fn far_from_limit(
 }
 
 /// Solves the step's impulses. Inlined into the step: `Solved` is then built in place,
-/// not copied out.
+/// not copied out. `LOCKED`: the locked step's instance (`step/mod.rs`; the regulator
+/// locked, its rate `+0.0` in `v_free`).
 #[inline(always)]
-pub(super) fn solve(
+pub(super) fn solve<const LOCKED: bool>(
     d: &Derived,
     p: &Params,
     s: &SimState,
@@ -218,15 +225,15 @@ pub(super) fn solve(
     // Nearly every step: the general path's first attempt on the known layout, written
     // out (the general path's setup for the body contact not formed).
     if far && d.direct_solve && d.friction_upper == 0.0 && d.friction_lower == 0.0 {
-        if let Some(solved) = known_layout::solve(d, p, mid, &v_free, h) {
+        if let Some(solved) = known_layout::solve::<LOCKED>(d, p, mid, &v_free, h) {
             if !past_limit(p, s, mid, rise_bound, &solved.v_end, h) {
                 return solved;
             }
             let travel = h * solved.v_end[BIT_ANGLE];
-            return solve_general(d, p, s, mid, free, h, far, rise_bound, Some(travel));
+            return solve_general::<LOCKED>(d, p, s, mid, free, h, far, rise_bound, Some(travel));
         }
     }
-    solve_general(d, p, s, mid, free, h, far, rise_bound, None)
+    solve_general::<LOCKED>(d, p, s, mid, free, h, far, rise_bound, None)
 }
 
 /// The step's impulses by the general path: the body contact where it may act, the row
@@ -236,7 +243,7 @@ pub(super) fn solve(
 /// midpoint past the limit (the next attempt then forces the body contact), or `None`.
 #[allow(clippy::too_many_arguments)]
 #[inline(always)]
-fn solve_general(
+fn solve_general<const LOCKED: bool>(
     d: &Derived,
     p: &Params,
     s: &SimState,
@@ -283,7 +290,7 @@ fn solve_general(
         let limited;
         let mut lambda = [0.0; N_CONTACTS];
         let shortcut = if body.is_none() && direct_applies {
-            known_layout::first_guess(d, p, mid, &v_free, h, &mut lambda)
+            known_layout::first_guess::<LOCKED>(d, p, mid, &v_free, h, &mut lambda)
         } else {
             None
         };
@@ -294,7 +301,7 @@ fn solve_general(
             };
             (&d.mass_inv_w, report)
         } else {
-            let sets = row_sets(d, p, mid, body.is_some(), h);
+            let sets = row_sets::<LOCKED>(d, p, mid, body.is_some(), h);
             let (directions, mass_inv_w, solver) = if let Some(body) = body {
                 let mut w = m.directions;
                 w[(BIT_ANGLE, ROW_WEARFLAT)] = body.slope;

@@ -8,8 +8,8 @@ use crate::sim::SolverStats;
 use crate::solver::SolveReport;
 
 /// Records the events between the flags `before` and `after` a step that ended at `t_end`,
-/// and counts its solve.
-#[inline]
+/// and counts its solve. Always inlined (as `WindowMeasures::add_beside`).
+#[inline(always)]
 pub(super) fn record(
     events: &mut EventLog,
     stats: &mut SolverStats,

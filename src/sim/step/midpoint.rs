@@ -3,7 +3,7 @@
 
 use crate::inputs::RowHint;
 use crate::model::bit_rock::{BitRockLaw, RockLaw};
-use crate::model::string::{BIT_ANGLE, BIT_AXIAL};
+use crate::model::string::{BIT_ANGLE, BIT_AXIAL, CONTRACTION};
 #[cfg(test)]
 use crate::model::Params;
 use crate::sim::build::Derived;
@@ -57,13 +57,15 @@ impl Midpoint {
     /// without hints: the same values). The parameters' part of it is in `d`.
     #[cfg(test)]
     pub(super) fn new(d: &Derived, _: &Params, s: &SimState, h: f64) -> Self {
-        Self::with_hints(d, s, &mut [RowHint::default(); 2], h)
+        Self::with_hints::<false>(d, s, &mut [RowHint::default(); 2], h)
     }
 
     /// The midpoint of a step of length `h` from the state `s`, its inputs looked up from
-    /// the hints of the hookload and the top-drive speed.
+    /// the hints of the hookload and the top-drive speed. With `LOCKED` the state's
+    /// contraction and its rate are `+0.0` (the locked step's premise): written as
+    /// literals, as is the midpoint's `+0.0 + (+0.0) h/2 = +0.0`.
     #[inline]
-    pub(super) fn with_hints(
+    pub(super) fn with_hints<const LOCKED: bool>(
         d: &Derived,
         s: &SimState,
         [hookload_row, speed_row]: &mut [RowHint; 2],
@@ -76,9 +78,14 @@ impl Midpoint {
         let [speed_quarter, topdrive_speed] = s
             .topdrive_speed
             .at_two_with([t + 0.25 * h, t_mid], speed_row);
-        let z = Vector3::from(s.position);
-        let v = Vector3::from(s.velocity);
-        let z_mid = z + v * (0.5 * h);
+        let (mut z, mut v) = (Vector3::from(s.position), Vector3::from(s.velocity));
+        if LOCKED {
+            (z[CONTRACTION], v[CONTRACTION]) = (0.0, 0.0);
+        }
+        let mut z_mid = z + v * (0.5 * h);
+        if LOCKED {
+            z_mid[CONTRACTION] = 0.0;
+        }
         // Exact for inputs linear over the step: the midpoint rule on each half.
         let phi_td_mid = s.topdrive_angle + 0.5 * h * speed_quarter;
         let phi_td_end = s.topdrive_angle + h * topdrive_speed;

@@ -20,9 +20,16 @@ pub(super) struct LiveRows {
 }
 
 /// `(W^T v)_i`, as `directions.transpose() * v` forms it (the same sum in the same order).
+/// `LOCKED` (the locked step: `W`'s contraction row `+0.0`, `v`'s contraction `+0.0`):
+/// the last term is `(+0.0) (+0.0) = +0.0`, added as the literal.
 #[inline(always)]
-fn row_rate(directions: &ContactDirections, i: usize, v: &Vector3<f64>) -> f64 {
-    directions[(0, i)] * v[0] + directions[(1, i)] * v[1] + directions[(2, i)] * v[2]
+fn row_rate<const LOCKED: bool>(directions: &ContactDirections, i: usize, v: &Vector3<f64>) -> f64 {
+    let contraction = if LOCKED {
+        0.0
+    } else {
+        directions[(2, i)] * v[2]
+    };
+    directions[(0, i)] * v[0] + directions[(1, i)] * v[1] + contraction
 }
 
 /// The end-of-last-step relative velocity of row `i` (an exact zero where it stuck): the
@@ -42,16 +49,17 @@ pub(super) fn previous_rate(d: &Derived, i: usize, mid: &Midpoint) -> f64 {
         ROW_BIT_TORQUE if unit.bit => -v[BIT_ANGLE],
         ROW_STOP_OPEN if unit.stops => v[CONTRACTION],
         ROW_STOP_CLOSED if unit.stops => -v[CONTRACTION],
-        _ => row_rate(&d.model.directions, i, v),
+        _ => row_rate::<false>(&d.model.directions, i, v),
     }
 }
 
 /// The direct solve's first guess on the known layout into `lambda` (the same impulses,
 /// bit for bit, as `solve_direct` on `row_sets`), and the rows it solved on. `None`
 /// (lambda untouched) where both stops are live or the guess fails: then the general
-/// solve decides. For a step below the limit without stabilizer friction.
+/// solve decides. For a step below the limit without stabilizer friction (`LOCKED` as
+/// `contact::solve`: no stop is live).
 #[inline(always)]
-pub(super) fn first_guess(
+pub(super) fn first_guess<const LOCKED: bool>(
     d: &Derived,
     p: &Params,
     mid: &Midpoint,
@@ -61,7 +69,7 @@ pub(super) fn first_guess(
 ) -> Option<LiveRows> {
     let m = &d.model;
     let law = &mid.law;
-    let stop = if m.locked {
+    let stop = if LOCKED || m.locked {
         None
     } else {
         let c = mid.z_mid[CONTRACTION];
@@ -77,7 +85,7 @@ pub(super) fn first_guess(
         [h * law.wob_contact_bound, h * law.tob_cutting_bound],
     );
     // Arrays written out, not `array::map` (which did not inline: a call per array).
-    let b = |i| row_rate(&m.directions, i, v_free);
+    let b = |i| row_rate::<LOCKED>(&m.directions, i, v_free);
     let rate = |i| previous_rate(d, i, mid);
     let [wf, bt] = BIT_ROWS;
     let tol = p.solver.tolerance;
@@ -104,7 +112,7 @@ pub(super) fn solve_first_guess(
     h: f64,
     lambda: &mut [f64; N_CONTACTS],
 ) -> bool {
-    first_guess(d, p, mid, v_free, h, lambda).is_some()
+    first_guess::<false>(d, p, mid, v_free, h, lambda).is_some()
 }
 
 /// Component `k` of `v_free + mass_inv_w * lambda` where only the rows `live` carry
@@ -167,8 +175,17 @@ pub(super) fn end_velocity(
 /// (the caller checks, and the general path's next attempt takes over). `None` where the
 /// guess fails. A component of the end velocity a sticking row holds at zero is not
 /// formed.
+///
+/// `LOCKED` (the locked step, `contact::solve`): no stop is live, and the contraction's
+/// row of `M^-1 W` is zero, so its end rate is `v_free_c + (zeros) = +0.0` wherever the
+/// bit's two impulses are finite, and is `+0.0` as the literal. Where one is not, the
+/// step fails in both instances, on the end positions of the bit's coordinates: its
+/// row of `M^-1 W` is `(-m_UU, +-0.0)` on the bit's rows, which carries a non-finite
+/// impulse (times `+-0.0` a NaN) into `U_b'` unless the wear flat is held; a held row's
+/// impulse is strictly inside an interval, so finite, and then a non-finite torque
+/// impulse is not (not stuck), and `Phi_b'` carries it through `-m_PhiPhi`.
 #[inline(always)]
-pub(super) fn solve(
+pub(super) fn solve<const LOCKED: bool>(
     d: &Derived,
     p: &Params,
     mid: &Midpoint,
@@ -176,7 +193,7 @@ pub(super) fn solve(
     h: f64,
 ) -> Option<Solved> {
     let mut lambda = [0.0; N_CONTACTS];
-    let live = first_guess(d, p, mid, v_free, h, &mut lambda)?;
+    let live = first_guess::<LOCKED>(d, p, mid, v_free, h, &mut lambda)?;
     let law = &mid.law;
     let held = held_rows(law, None, &lambda, h);
     let plus_zero = &d.unit_rows.plus_zero_change;
@@ -184,7 +201,11 @@ pub(super) fn solve(
     let v_end = Vector3::new(
         if held.gap_held { 0.0 } else { rate(BIT_AXIAL) },
         if held.stuck { 0.0 } else { rate(BIT_ANGLE) },
-        if held.on_stop { 0.0 } else { rate(CONTRACTION) },
+        if LOCKED || held.on_stop {
+            0.0
+        } else {
+            rate(CONTRACTION)
+        },
     );
     Some(Solved {
         body: None,

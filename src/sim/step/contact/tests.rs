@@ -87,8 +87,8 @@ fn the_direct_solve_agrees_with_the_prox_solve_on_recorded_steps() {
             let (d, p, s) = (&sim.derived, &sim.params, &sim.state);
             let mid = Midpoint::new(d, p, s, h);
             let link = crate::sim::chain::Link::default();
-            let free = FreeMotion::new(&d.model, &mid, &link, h);
-            let sets = row_sets(d, p, &mid, false, h);
+            let free = FreeMotion::new::<false>(&d.model, &mid, &link, h).unwrap();
+            let sets = row_sets::<false>(d, p, &mid, false, h);
             let b: [f64; N_CONTACTS] = (d.model.directions.transpose() * free.v_free).into();
             let mut rates = [0.0; N_CONTACTS];
             for (i, rate) in rates.iter_mut().enumerate().take(ROW_STAB_UPPER) {
@@ -181,7 +181,8 @@ fn the_known_layout_path_is_the_general_path_bit_for_bit() {
         for _ in 0..steps {
             let (d, p, s) = (&sim.derived, &sim.params, &sim.state);
             let mid = Midpoint::new(d, p, s, h);
-            let free = FreeMotion::new(&d.model, &mid, &crate::sim::chain::NO_CHAIN, h);
+            let free =
+                FreeMotion::new::<false>(&d.model, &mid, &crate::sim::chain::NO_CHAIN, h).unwrap();
             let (far, rise_bound) = far_from_limit(d, p, s, &mid, &free.v_free, h);
             // `far` proves what `body_contact`'s first attempt answers: none.
             let law = &mid.law;
@@ -201,8 +202,8 @@ fn the_known_layout_path_is_the_general_path_bit_for_bit() {
             let floor_far = mid.depth_of_cut < p.bit.doc_limit
                 && mid.depth_of_cut + h * v_pred[BIT_AXIAL] + rise_bound < p.bit.doc_limit;
             by_reach += (far && !floor_far) as u32;
-            let solved = solve(d, p, s, &mid, &free, h);
-            let general = solve_general(d, p, s, &mid, &free, h, far, rise_bound, None);
+            let solved = solve::<false>(d, p, s, &mid, &free, h);
+            let general = solve_general::<false>(d, p, s, &mid, &free, h, far, rise_bound, None);
             let bits = |x: &Solved| {
                 let body = x
                     .body
@@ -218,7 +219,9 @@ fn the_known_layout_path_is_the_general_path_bit_for_bit() {
             assert_eq!(bits(&solved), bits(&general), "t = {}", s.time);
             compared += 1;
             let mut lambda = [0.0; N_CONTACTS];
-            if far && known_layout::first_guess(d, p, &mid, &free.v_free, h, &mut lambda).is_some()
+            if far
+                && known_layout::first_guess::<false>(d, p, &mid, &free.v_free, h, &mut lambda)
+                    .is_some()
             {
                 known += 1;
                 re_solved += solved.body.is_some() as u32;
