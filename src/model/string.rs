@@ -83,7 +83,9 @@ pub struct StringModel {
     /// True for the benchmark model: the regulator is locked at `c = 0`.
     pub locked: bool,
     /// Locked, with the exact zeros the locked step drops (`sim/step/mod.rs`): `kappa`
-    /// finite and `>= +0`, `M^-1` diagonal, the contraction's row of `W` all `+0.0`.
+    /// finite and `>= +0`, `M^-1` diagonal, the contraction's row of `W` all `+0.0`. The
+    /// simulation's build clears it for a pipe chain's core (the locked step is for a
+    /// lumped string).
     pub exact_lock: bool,
     /// Spline coupling `kappa`, rad/m.
     pub kappa: f64,

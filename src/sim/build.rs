@@ -65,10 +65,12 @@ pub(super) fn check_signal(name: &str, s: &InputSignal) -> Result<(), Error> {
 impl Derived {
     fn new(params: &Params) -> Result<Self, Error> {
         params.validate()?;
-        let (chain, model) = match Chain::new(params)? {
+        let (chain, mut model) = match Chain::new(params)? {
             Some((chain, core)) => (Some(chain), core),
             None => (None, StringModel::new(params)?),
         };
+        // The locked step is for a lumped string (`sim/step/mod.rs`).
+        model.exact_lock &= chain.is_none();
         let formation = Formation::from_params(params)?;
         let bit = BitFactors::new(&params.bit);
         let homogeneous = match &formation {

@@ -44,8 +44,8 @@ impl Simulation {
     /// One step of length `h` without forming the outputs (the state's outputs stay those
     /// of an earlier step until [`Simulation::refresh_outputs`]). The benchmark model is
     /// the DR with its regulator locked: for a lumped string (no pipe chain) whose lock
-    /// holds its exact zeros ([`StringModel::exact_lock`](crate::model::StringModel))
-    /// and a state whose contraction and its rate are `+0.0`, the step is
+    /// holds its exact zeros ([`StringModel::exact_lock`](crate::model::StringModel), set
+    /// only for a lumped string) and a state whose contraction and its rate are `+0.0`, the step is
     /// [`Simulation::step_as`]'s locked instance, which does not form the contraction's
     /// arithmetic (the same values, bit for bit); else its general one. (The chain's
     /// step, called from the general instance only, stays inlined there.)
@@ -54,7 +54,6 @@ impl Simulation {
         let (z, v) = (&self.state.position, &self.state.velocity);
         if self.derived.model.exact_lock
             && (z[CONTRACTION].to_bits() | v[CONTRACTION].to_bits()) == 0
-            && self.derived.chain.is_none()
         {
             self.locked_step(h)
         } else {
