@@ -75,7 +75,9 @@ impl<'a> FreeMotion<'a> {
             let inv = &m.mass_inv;
             let (axial, angular) = (inv[(0, 0)] * x[0], inv[(1, 1)] * x[1]);
             let both = axial * angular;
-            if both != 0.0 && both.is_finite() {
+            // Finite and nonzero: `x - x` is `+0.0` for a finite `x`, NaN for an infinite
+            // or NaN one (cheaper here than `is_finite`'s mask and bound).
+            if both - both == 0.0 && both != 0.0 {
                 Vector3::new(mid.v[0] + axial, mid.v[1] + angular, 0.0)
             } else if x[0].is_finite() && x[1].is_finite() {
                 let full = mid.v + m.mass_inv * x;
