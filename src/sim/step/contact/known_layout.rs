@@ -23,9 +23,16 @@ pub(super) struct LiveRows {
 }
 
 /// `(W^T v)_i`, as `directions.transpose() * v` forms it (the same sum in the same order).
+/// `LOCKED` (the locked step: `W`'s contraction row `+0.0`, `v`'s contraction `+0.0`):
+/// the last term is `(+0.0) (+0.0) = +0.0`, added as the literal.
 #[inline(always)]
-fn row_rate(directions: &ContactDirections, i: usize, v: &Vector3<f64>) -> f64 {
-    directions[(0, i)] * v[0] + directions[(1, i)] * v[1] + directions[(2, i)] * v[2]
+fn row_rate<const LOCKED: bool>(directions: &ContactDirections, i: usize, v: &Vector3<f64>) -> f64 {
+    let contraction = if LOCKED {
+        0.0
+    } else {
+        directions[(2, i)] * v[2]
+    };
+    directions[(0, i)] * v[0] + directions[(1, i)] * v[1] + contraction
 }
 
 /// The end-of-last-step relative velocity of row `i` (an exact zero where it stuck): the
@@ -45,7 +52,7 @@ pub(super) fn previous_rate(d: &Derived, i: usize, mid: &Midpoint) -> f64 {
         ROW_BIT_TORQUE if unit.bit => -v[BIT_ANGLE],
         ROW_STOP_OPEN if unit.stops => v[CONTRACTION],
         ROW_STOP_CLOSED if unit.stops => -v[CONTRACTION],
-        _ => row_rate(&d.model.directions, i, v),
+        _ => row_rate::<false>(&d.model.directions, i, v),
     }
 }
 
@@ -53,10 +60,11 @@ pub(super) fn previous_rate(d: &Derived, i: usize, mid: &Midpoint) -> f64 {
 const NO_STOP: usize = usize::MAX;
 
 /// The regulator stop that is live at the midpoint (`Some(None)` for none), or `None`
-/// where both are (a stroke of zero): then the known layout does not apply.
+/// where both are (a stroke of zero): then the known layout does not apply. None is live
+/// in the locked step (`LOCKED`) or a locked model.
 #[inline(always)]
-fn live_stop(d: &Derived, p: &Params, mid: &Midpoint) -> Option<Option<usize>> {
-    if d.model.locked {
+fn live_stop<const LOCKED: bool>(d: &Derived, p: &Params, mid: &Midpoint) -> Option<Option<usize>> {
+    if LOCKED || d.model.locked {
         return Some(None);
     }
     let c = mid.z_mid[CONTRACTION];
@@ -71,9 +79,10 @@ fn live_stop(d: &Derived, p: &Params, mid: &Midpoint) -> Option<Option<usize>> {
 /// The direct solve's first guess on the known layout into `lambda` (the same impulses,
 /// bit for bit, as `solve_direct` on `row_sets`), and the rows it solved on. `None`
 /// (lambda untouched) where both stops are live or the guess fails: then the general
-/// solve decides. For a step below the limit without stabilizer friction.
+/// solve decides. For a step below the limit without stabilizer friction (`LOCKED` as
+/// `contact::solve`: no stop is live).
 #[inline(always)]
-pub(super) fn first_guess(
+pub(super) fn first_guess<const LOCKED: bool>(
     d: &Derived,
     p: &Params,
     mid: &Midpoint,
@@ -81,17 +90,19 @@ pub(super) fn first_guess(
     h: f64,
     lambda: &mut [f64; N_CONTACTS],
 ) -> Option<LiveRows> {
-    match live_stop(d, p, mid)? {
-        None => first_guess_on::<NO_STOP>(d, p, mid, v_free, h, lambda),
-        Some(ROW_STOP_OPEN) => first_guess_on::<ROW_STOP_OPEN>(d, p, mid, v_free, h, lambda),
-        Some(_) => first_guess_on::<ROW_STOP_CLOSED>(d, p, mid, v_free, h, lambda),
+    match live_stop::<LOCKED>(d, p, mid)? {
+        None => first_guess_on::<LOCKED, NO_STOP>(d, p, mid, v_free, h, lambda),
+        Some(ROW_STOP_OPEN) => {
+            first_guess_on::<LOCKED, ROW_STOP_OPEN>(d, p, mid, v_free, h, lambda)
+        }
+        Some(_) => first_guess_on::<LOCKED, ROW_STOP_CLOSED>(d, p, mid, v_free, h, lambda),
     }
 }
 
 /// [`first_guess`] with the live stop `STOP` (`NO_STOP`: none) known at compile time:
 /// its row's index into `W`, `G`, `lambda` and (in [`end_rate`]) `M^-1 W` a constant.
 #[inline(always)]
-fn first_guess_on<const STOP: usize>(
+fn first_guess_on<const LOCKED: bool, const STOP: usize>(
     d: &Derived,
     p: &Params,
     mid: &Midpoint,
@@ -106,7 +117,7 @@ fn first_guess_on<const STOP: usize>(
         [h * law.wob_contact_bound, h * law.tob_cutting_bound],
     );
     // Arrays written out, not `array::map` (which did not inline: a call per array).
-    let b = |i| row_rate(&m.directions, i, v_free);
+    let b = |i| row_rate::<LOCKED>(&m.directions, i, v_free);
     let rate = |i| previous_rate(d, i, mid);
     let [wf, bt] = BIT_ROWS;
     let tol = p.solver.tolerance;
@@ -134,7 +145,7 @@ pub(super) fn solve_first_guess(
     h: f64,
     lambda: &mut [f64; N_CONTACTS],
 ) -> bool {
-    first_guess(d, p, mid, v_free, h, lambda).is_some()
+    first_guess::<false>(d, p, mid, v_free, h, lambda).is_some()
 }
 
 /// Component `k` of `v_free + mass_inv_w * lambda` where only the rows `live` carry
@@ -197,24 +208,33 @@ pub(super) fn end_velocity(
 /// (the caller checks, and the general path's next attempt takes over). `None` where the
 /// guess fails. A component of the end velocity a sticking row holds at zero is not
 /// formed.
+///
+/// `LOCKED` (the locked step, `contact::solve`): no stop is live, and the contraction's
+/// row of `M^-1 W` is zero, so its end rate is `v_free_c + (zeros) = +0.0` wherever the
+/// bit's two impulses are finite, and is `+0.0` as the literal. Where one is not, the
+/// step fails in both instances, on the end positions of the bit's coordinates: its
+/// row of `M^-1 W` is `(-m_UU, +-0.0)` on the bit's rows, which carries a non-finite
+/// impulse (times `+-0.0` a NaN) into `U_b'` unless the wear flat is held; a held row's
+/// impulse is strictly inside an interval, so finite, and then a non-finite torque
+/// impulse is not (not stuck), and `Phi_b'` carries it through `-m_PhiPhi`.
 #[inline(always)]
-pub(super) fn solve(
+pub(super) fn solve<const LOCKED: bool>(
     d: &Derived,
     p: &Params,
     mid: &Midpoint,
     v_free: &Vector3<f64>,
     h: f64,
 ) -> Option<Solved> {
-    match live_stop(d, p, mid)? {
-        None => solve_on::<NO_STOP>(d, p, mid, v_free, h),
-        Some(ROW_STOP_OPEN) => solve_on::<ROW_STOP_OPEN>(d, p, mid, v_free, h),
-        Some(_) => solve_on::<ROW_STOP_CLOSED>(d, p, mid, v_free, h),
+    match live_stop::<LOCKED>(d, p, mid)? {
+        None => solve_on::<LOCKED, NO_STOP>(d, p, mid, v_free, h),
+        Some(ROW_STOP_OPEN) => solve_on::<LOCKED, ROW_STOP_OPEN>(d, p, mid, v_free, h),
+        Some(_) => solve_on::<LOCKED, ROW_STOP_CLOSED>(d, p, mid, v_free, h),
     }
 }
 
 /// [`solve`] with the live stop `STOP` known at compile time ([`first_guess_on`]).
 #[inline(always)]
-fn solve_on<const STOP: usize>(
+fn solve_on<const LOCKED: bool, const STOP: usize>(
     d: &Derived,
     p: &Params,
     mid: &Midpoint,
@@ -222,7 +242,7 @@ fn solve_on<const STOP: usize>(
     h: f64,
 ) -> Option<Solved> {
     let mut lambda = [0.0; N_CONTACTS];
-    let live = first_guess_on::<STOP>(d, p, mid, v_free, h, &mut lambda)?;
+    let live = first_guess_on::<LOCKED, STOP>(d, p, mid, v_free, h, &mut lambda)?;
     let law = &mid.law;
     let held = match live.placed {
         // The bit's rows on their upper bounds, as `first_guess` forms them: the wear
@@ -242,7 +262,11 @@ fn solve_on<const STOP: usize>(
     let v_end = Vector3::new(
         if held.gap_held { 0.0 } else { rate(BIT_AXIAL) },
         if held.stuck { 0.0 } else { rate(BIT_ANGLE) },
-        if held.on_stop { 0.0 } else { rate(CONTRACTION) },
+        if LOCKED || held.on_stop {
+            0.0
+        } else {
+            rate(CONTRACTION)
+        },
     );
     Some(Solved {
         body: None,
