@@ -19,7 +19,7 @@
 //! `slave`, `fmi2`), the binary runs no benchmark: it takes `cycles` cycles of that run
 //! once, from [`START`], inside [`measured_cycles`], for callgrind to count
 //! (`scripts/measure-cost.sh` collects only inside that function and splits off the
-//! internal steps, `Simulation::internal_step`).
+//! internal steps, `Simulation::general_step` and `locked_step`).
 
 use cpu_time::ThreadTime as Instant;
 use criterion::{black_box, criterion_group, Criterion};

@@ -8,7 +8,8 @@
 #   rig cycle         benches/rig_cycle.rs's 1 ms cycle (set hookload and top-drive speed,
 #                     doStep 1 ms, get 10 Real outputs) from 30 s of the DR's limit cycle,
 #                     counted only inside the cycles (its cost mode, DRILLSIM_RIG_COST):
-#                     per cycle, the internal steps (Simulation::internal_step, inclusive) and
+#                     per cycle, the internal steps (the two instances of the step body,
+#                     Simulation::general_step and locked_step, inclusive) and
 #                     the rest, bare (the steps alone), through the slave and through the
 #                     exported fmi2* functions, at solver.step 1e-3 s and 1e-4 s;
 #   default scenario  `drillsim simulate` (60 s of DR, a row every 0.01 s, CSV written),
@@ -90,7 +91,8 @@ for step in 1e-3 1e-4; do
             --toggle-collect='*measured_cycles*' --callgrind-out-file="$file" \
             "$BENCH" >/dev/null 2>"$file.log"
         all=$(total "$file")
-        steps=$(inclusive "$file" "::internal_step")
+        # The step's two instances (the general one and the BM's locked one).
+        steps=$(($(inclusive "$file" "::general_step") + $(inclusive "$file" "::locked_step")))
         rest=$((all - steps))
         echo "| $step | $run | $((all / CYCLES)) | $((steps / CYCLES)) | $((rest / CYCLES)) ($(pct "$rest" "$steps") %) |"
     done
