@@ -52,8 +52,11 @@ impl Simulation {
     #[inline]
     pub(super) fn internal_step(&mut self, h: f64) -> Result<(), Error> {
         let (z, v) = (&self.state.position, &self.state.velocity);
+        // A step of `h <= 0` (only `step_by` takes one) forms `dz_c = (+0.0) h` as
+        // `-0.0`, which the ledger's zero sums may keep: the general instance takes it.
         if self.derived.model.exact_lock
             && (z[CONTRACTION].to_bits() | v[CONTRACTION].to_bits()) == 0
+            && h > 0.0
         {
             self.locked_step(h)
         } else {
@@ -81,7 +84,7 @@ impl Simulation {
     /// stops are inactive and the contraction's row of `M^-1 W` zero, so its end rate is
     /// `+0.0 + (zeros)`, `+0.0` again, wherever the impulses are finite (elsewhere the step
     /// fails in both instances: `contact/known_layout.rs`, `commit`); and
-    /// `c' = c_M + h/2 (+0.0) = +0.0`. Each phase
+    /// `c = c_M + h/2 (+0.0) = +0.0` (for `h > 0`: `internal_step` checks it). Each phase
     /// writes those zeros as literals and drops the products with them (each says why the
     /// bits are the same).
     #[inline(always)]
