@@ -93,10 +93,20 @@ fn an_open_measure_window_restores_and_runs_on_as_the_original() {
     other.advance_to(4.0).unwrap();
     assert_eq!(other.state(), sim.state());
 
-    // A window's end that is NaN or -inf is still a non-finite number.
-    for end in [f64::NAN, f64::NEG_INFINITY] {
+    // A window open at both ends is allowed too; a start or an end that is NaN or
+    // infinite the other way is still a non-finite number.
+    let mut both_open = saved.clone();
+    both_open.window.as_mut().unwrap().start = f64::NEG_INFINITY;
+    assert!(both_open.is_finite());
+    for (start, end) in [
+        (f64::NAN, f64::INFINITY),
+        (f64::INFINITY, f64::INFINITY),
+        (2.0, f64::NAN),
+        (2.0, f64::NEG_INFINITY),
+    ] {
         let mut bad = saved.clone();
-        bad.window.as_mut().unwrap().end = end;
+        let w = bad.window.as_mut().unwrap();
+        (w.start, w.end) = (start, end);
         refused(bad, non_finite);
     }
 }

@@ -45,15 +45,16 @@ pub struct SimState {
 
 impl SimState {
     /// True when every number of the state is finite (the measures' integrals included),
-    /// but for a measure window's end, which may be `+inf` (a window left open: the
-    /// studies measure from a start to whenever the run stops).
+    /// but for a measure window's bounds, which may be open: its end `+inf` (the studies
+    /// measure from a start to whenever the run stops), its start `-inf`.
     pub fn is_finite(&self) -> bool {
         // The serialized form lists every number (CBOR keeps NaN apart from None).
         ciborium::value::Value::serialized(self).is_ok_and(|v| state_finite(&v))
     }
 }
 
-/// [`all_finite`] of the serialized state `v`, its window's end allowed to be `+inf`.
+/// [`all_finite`] of the serialized state `v`, its window's start allowed to be `-inf`
+/// and its end `+inf`.
 fn state_finite(v: &ciborium::value::Value) -> bool {
     use ciborium::value::Value;
     let Value::Map(fields) = v else {
@@ -61,8 +62,12 @@ fn state_finite(v: &ciborium::value::Value) -> bool {
     };
     fields.iter().all(|(k, v)| match (k.as_text(), v) {
         (Some("window"), Value::Map(window)) => window.iter().all(|(k, v)| {
-            k.as_text() == Some("end") && v.as_float() == Some(f64::INFINITY)
-                || all_finite(k) && all_finite(v)
+            let open = match k.as_text() {
+                Some("start") => f64::NEG_INFINITY,
+                Some("end") => f64::INFINITY,
+                _ => f64::NAN,
+            };
+            v.as_float() == Some(open) || all_finite(k) && all_finite(v)
         }),
         _ => all_finite(k) && all_finite(v),
     })
