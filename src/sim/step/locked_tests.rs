@@ -103,3 +103,24 @@ fn a_moving_contraction_takes_the_general_step() {
     // The contraction kept its rate (the locked coordinate has no force).
     assert_eq!(a.state.velocity[CONTRACTION], 1e-3);
 }
+
+/// A restored state whose bit turns so fast that the smooth forces overflow: the locked
+/// free motion declines the non-finite `h Q` and hands the step to the general instance,
+/// which refuses it as the general step does, with the same error, both states left as
+/// they were.
+#[test]
+fn an_overflowing_force_fails_as_in_the_general_step() {
+    let sim = benchmark(80.0, 1e-3, 420e3, 0.0);
+    for (coordinate, speed) in [(1, f64::MAX / 2.0), (0, -f64::MAX / 2.0)] {
+        let mut state = sim.state().clone();
+        state.velocity[coordinate] = speed;
+        let mut a = Simulation::from_parts(sim.params().clone(), state.clone()).unwrap();
+        let mut b = Simulation::from_parts(sim.params().clone(), state.clone()).unwrap();
+        assert!(a.derived.model.exact_lock);
+        let (ra, rb) = (a.internal_step(1e-3), b.general_step(1e-3));
+        let (ea, eb) = (ra.unwrap_err(), rb.unwrap_err());
+        assert_eq!(ea.to_string(), eb.to_string(), "coordinate {coordinate}");
+        assert_eq!(format!("{:?}", a.state), format!("{:?}", state));
+        assert_eq!(format!("{:?}", b.state), format!("{:?}", state));
+    }
+}
