@@ -83,8 +83,8 @@ impl Simulation {
         &self.state
     }
     /// Replaces the changing state; the parameters stay. Refuses (and keeps its own state)
-    /// a state that cannot run under them: a non-finite number (a measure window's end may
-    /// be `+inf`), a time a step no longer advances, a surface of another
+    /// a state that cannot run under them: a non-finite number (a measure window may be
+    /// open, its start `-inf`, its end `+inf`), a time a step no longer advances, a surface of another
     /// `solver.surface_cells`, a pipe chain that does not fit `string.elements`.
     pub fn set_state(&mut self, state: &SimState) -> Result<(), Error> {
         build::check_state(&self.params, &self.derived, state)?;
@@ -178,7 +178,7 @@ impl Simulation {
     /// [`InputSignal::Linear`], written in place over a line.
     #[inline]
     pub fn set_hookload_line(&mut self, value: f64, slope: f64, from: f64) -> Result<(), Error> {
-        self.set_line(0, "hookload", (value, slope, from))
+        self.set_line::<false>(0, "hookload", (value, slope, from))
     }
     /// Sets the top-drive speed to the line `value + slope (t - from)`, rad/s:
     /// [`Simulation::set_topdrive_speed`] with an [`InputSignal::Linear`].
@@ -189,7 +189,7 @@ impl Simulation {
         slope: f64,
         from: f64,
     ) -> Result<(), Error> {
-        self.set_line(1, "topdrive.speed", (value, slope, from))
+        self.set_line::<false>(1, "topdrive.speed", (value, slope, from))
     }
     /// Replaces input `which` (0 hookload, 1 top-drive speed, named `name` in an error).
     /// Out of line: [`Simulation::set_line`]'s rare way (a line over a table, or a
@@ -203,15 +203,16 @@ impl Simulation {
     }
     /// [`Simulation::set_input`] with a line. Over a line, a finite one is written in
     /// place: no signal built and dropped, and the hint stays a line's (none) — the
-    /// general way costs calls that a rig's every cycle would pay.
+    /// general way costs calls that a rig's every cycle would pay. `KNOWN_FINITE`: the
+    /// caller has checked the line's numbers ([`Simulation::set_finite_input_line`]).
     #[inline]
-    fn set_line(
+    fn set_line<const KNOWN_FINITE: bool>(
         &mut self,
         which: usize,
         name: &str,
         (value, slope, from): (f64, f64, f64),
     ) -> Result<(), Error> {
-        let finite = value.is_finite() && slope.is_finite() && from.is_finite();
+        let finite = KNOWN_FINITE || (value.is_finite() && slope.is_finite() && from.is_finite());
         match self.input_mut(which) {
             InputSignal::Linear {
                 value: v,
@@ -232,35 +233,14 @@ impl Simulation {
     pub(crate) fn set_finite_input_line(
         &mut self,
         id: InputId,
-        (value, slope, from): (f64, f64, f64),
+        line: (f64, f64, f64),
     ) -> Result<(), Error> {
-        debug_assert!(value.is_finite() && slope.is_finite() && from.is_finite());
-        match self.input_mut(id as usize) {
-            InputSignal::Linear {
-                value: v,
-                slope: s,
-                from: f,
-            } => {
-                (*v, *s, *f) = (value, slope, from);
-                Ok(())
-            }
-            InputSignal::Table(_) => self.replace_by_line(id, (value, slope, from)),
-        }
-    }
-    /// Input `id`'s table replaced by a line, the general way (out of line: a slave's
-    /// inputs are lines, a table only in a restored state that carried one).
-    #[cold]
-    #[inline(never)]
-    fn replace_by_line(
-        &mut self,
-        id: InputId,
-        (value, slope, from): (f64, f64, f64),
-    ) -> Result<(), Error> {
-        let line = InputSignal::Linear { value, slope, from };
-        match id {
-            InputId::Hookload => self.set_hookload(line),
-            InputId::TopdriveSpeed => self.set_topdrive_speed(line),
-        }
+        debug_assert!(line.0.is_finite() && line.1.is_finite() && line.2.is_finite());
+        let name = match id {
+            InputId::Hookload => "hookload",
+            InputId::TopdriveSpeed => "topdrive.speed",
+        };
+        self.set_line::<true>(id as usize, name, line)
     }
     /// Input `which`'s signal (0 hookload, 1 top-drive speed).
     #[inline]
