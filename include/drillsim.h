@@ -1004,8 +1004,8 @@ fmi3Status fmi3SetBinary(fmi3Instance instance,
 
 /* From the variable table (src/variables): the model descriptions' GUID (FMI 2.0)
  * and instantiation token (FMI 3.0), and the value reference of every variable. */
-#define DRILLSIM_GUID "{4c0b5a93-9522-442c-1eab-3632b7bfddd9}"
-#define DRILLSIM_INSTANTIATION_TOKEN "{3270bbb1-15c7-1abe-5646-58e9ae423265}"
+#define DRILLSIM_GUID "{0823e234-165b-a020-2c4c-9d1f6cf4a1d3}"
+#define DRILLSIM_INSTANTIATION_TOKEN "{87500bfb-0674-fe9d-2a19-d04f5f0c58c4}"
 #define DRILLSIM_VR_TIME 999u
 #define DRILLSIM_VR_HOOKLOAD 0u
 #define DRILLSIM_VR_TOPDRIVE_SPEED 1u
@@ -1053,6 +1053,7 @@ fmi3Status fmi3SetBinary(fmi3Instance instance,
 #define DRILLSIM_VR_PIPE_INNER_DIAMETER 141u
 #define DRILLSIM_VR_PIPE_MASS_FACTOR 142u
 #define DRILLSIM_VR_PIPE_YOUNGS_MODULUS 143u
+#define DRILLSIM_VR_BIT_BODY_RAMP 144u
 #define DRILLSIM_VR_BIT_DEPTH 200u
 #define DRILLSIM_VR_BIT_ROP 201u
 #define DRILLSIM_VR_BIT_SPEED 202u
@@ -1088,5 +1089,7 @@ fmi3Status fmi3SetBinary(fmi3Instance instance,
 #define DRILLSIM_VR_PIPE_VELOCITY_TOP 232u
 #define DRILLSIM_VR_PIPE_VELOCITY_MIDDLE 233u
 #define DRILLSIM_VR_PIPE_VELOCITY_BOTTOM 234u
+#define DRILLSIM_VR_BIT_WOB_BODY 235u
+#define DRILLSIM_VR_BIT_TOB_BODY 236u
 
 #endif  /* DRILLSIM_H */

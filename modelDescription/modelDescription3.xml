@@ -2,7 +2,7 @@
 <fmiModelDescription
   fmiVersion="3.0"
   modelName="DrillString"
-  instantiationToken="{3270bbb1-15c7-1abe-5646-58e9ae423265}"
+  instantiationToken="{87500bfb-0674-fe9d-2a19-d04f5f0c58c4}"
   description="Lumped axial-torsional drill-string dynamics: benchmark (BM) and downhole-regulator (DR) models"
   author="The drillsim authors"
   version="0.1.0"
@@ -147,13 +147,14 @@
     <Float64 name="pipe.inner_diameter" valueReference="141" description="Drill pipe inner diameter (below pipe.outer_diameter)" causality="parameter" variability="fixed" initial="exact" unit="m" displayUnit="mm" min="0.0" start="0.1086"/>
     <Float64 name="pipe.mass_factor" valueReference="142" description="Pipe mass over the body&apos;s rho A L (tool joints; mass only)" causality="parameter" variability="fixed" initial="exact" min="1.0" start="1.1"/>
     <Float64 name="pipe.youngs_modulus" valueReference="143" description="Young&apos;s modulus E of the pipe" causality="parameter" variability="fixed" initial="exact" unit="Pa" displayUnit="MPa" min="0.0" start="207000000000.0"/>
+    <Float64 name="bit.body_ramp" valueReference="144" description="Slope of the bit body&apos;s leading ramp, m of rise per rad of blade travel: the steepest rock the body climbs as it turns (a steeper ledge is met on the ramp); bounds the body&apos;s torque to (ramp + beta) times its force" causality="parameter" variability="fixed" initial="exact" unit="m/rad" min="0.0" start="0.05"/>
     <Float64 name="bit.depth" valueReference="200" description="Bit axial position U_b" causality="output" variability="continuous" initial="calculated" unit="m"/>
     <Float64 name="bit.rop" valueReference="201" description="Bit axial velocity (rate of penetration)" causality="output" variability="continuous" initial="calculated" unit="m/s" displayUnit="m/h"/>
     <Float64 name="bit.speed" valueReference="202" description="Bit angular velocity" causality="output" variability="continuous" initial="calculated" unit="rad/s" displayUnit="rpm"/>
-    <Float64 name="bit.wob" valueReference="203" description="Weight on bit W" causality="output" variability="continuous" initial="calculated" unit="N" displayUnit="kN"/>
-    <Float64 name="bit.wob_cutting" valueReference="204" description="Cutting weight on bit W_c" causality="output" variability="continuous" initial="calculated" unit="N" displayUnit="kN"/>
+    <Float64 name="bit.wob" valueReference="203" description="Weight on bit W = W_c + W_f + W_body" causality="output" variability="continuous" initial="calculated" unit="N" displayUnit="kN"/>
+    <Float64 name="bit.wob_cutting" valueReference="204" description="The cutters&apos; axial force W_c (cutting, and their bearing on the rock while they do not cut)" causality="output" variability="continuous" initial="calculated" unit="N" displayUnit="kN"/>
     <Float64 name="bit.wob_contact" valueReference="205" description="Wear-flat contact force W_f" causality="output" variability="continuous" initial="calculated" unit="N" displayUnit="kN"/>
-    <Float64 name="bit.tob" valueReference="206" description="Torque on bit T" causality="output" variability="continuous" initial="calculated" unit="N.m" displayUnit="kN.m"/>
+    <Float64 name="bit.tob" valueReference="206" description="Torque on bit T = T_c + T_f + T_body" causality="output" variability="continuous" initial="calculated" unit="N.m" displayUnit="kN.m"/>
     <Float64 name="bit.tob_cutting" valueReference="207" description="Cutting torque T_c" causality="output" variability="continuous" initial="calculated" unit="N.m" displayUnit="kN.m"/>
     <Float64 name="bit.tob_friction" valueReference="208" description="Wear-flat friction torque T_f" causality="output" variability="continuous" initial="calculated" unit="N.m" displayUnit="kN.m"/>
     <Float64 name="bit.depth_of_cut" valueReference="209" description="Depth of cut per blade d" causality="output" variability="continuous" initial="calculated" unit="m" displayUnit="mm"/>
@@ -182,6 +183,8 @@
     <Float64 name="pipe.velocity_top" valueReference="232" description="Axial velocity at the top of the pipe (N = 1: the upper body&apos;s U&apos;)" causality="output" variability="continuous" initial="calculated" unit="m/s"/>
     <Float64 name="pipe.velocity_middle" valueReference="233" description="Axial velocity at mid-length of the pipe (N = 1: U&apos;)" causality="output" variability="continuous" initial="calculated" unit="m/s"/>
     <Float64 name="pipe.velocity_bottom" valueReference="234" description="Axial velocity at the bottom of the pipe (the upper collars, U&apos;)" causality="output" variability="continuous" initial="calculated" unit="m/s"/>
+    <Float64 name="bit.wob_body" valueReference="235" description="Contact force of the bit body at the depth-of-cut limit W_body" causality="output" variability="continuous" initial="calculated" unit="N" displayUnit="kN"/>
+    <Float64 name="bit.tob_body" valueReference="236" description="Torque of the bit body T_body: its friction and its contact force&apos;s torque on the rock&apos;s slope" causality="output" variability="continuous" initial="calculated" unit="N.m" displayUnit="kN.m"/>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="200" dependencies=""/>
@@ -219,6 +222,8 @@
     <Output valueReference="232" dependencies=""/>
     <Output valueReference="233" dependencies=""/>
     <Output valueReference="234" dependencies=""/>
+    <Output valueReference="235" dependencies=""/>
+    <Output valueReference="236" dependencies=""/>
     <InitialUnknown valueReference="200"/>
     <InitialUnknown valueReference="201"/>
     <InitialUnknown valueReference="202"/>
@@ -254,5 +259,7 @@
     <InitialUnknown valueReference="232"/>
     <InitialUnknown valueReference="233"/>
     <InitialUnknown valueReference="234"/>
+    <InitialUnknown valueReference="235"/>
+    <InitialUnknown valueReference="236"/>
   </ModelStructure>
 </fmiModelDescription>

@@ -14,14 +14,24 @@ pub struct EnergyLedger {
     pub gravity: f64,
     /// Dissipated by the axial, torsional and regulator dampers, J.
     pub damping: f64,
-    /// Dissipated by cutting (`W_c` and `T_c`), J.
+    /// Dissipated by the cutters (their cutting force, and their bearing while they do not
+    /// cut), J.
     pub cutting: f64,
-    /// Dissipated by wear-flat contact and friction (`W_f` and `T_f`), J.
+    /// Dissipated by the bit's contact with the rock beyond the cutters (the wear flats'
+    /// and the body's contact and friction), J.
     pub wearflat: f64,
     /// Dissipated by the regulator's inelastic stops, J.
     pub stops: f64,
     /// Dissipated by stabilizer friction, J.
     pub stabilizers: f64,
+    /// Energy the cutters' forces gave back to the bit (the negative parts of their work,
+    /// step by step; inside `cutting`), J: zero, up to round-off, for the passive cutting law.
+    #[serde(default)]
+    pub cutting_returned: f64,
+    /// Energy the wear flats' and the body's forces gave back to the bit (as
+    /// `cutting_returned`; inside `wearflat`), J.
+    #[serde(default)]
+    pub contact_returned: f64,
     /// Stored (kinetic and elastic) energy at initialization, J.
     pub stored_initial: f64,
     /// Stored energy now, J.

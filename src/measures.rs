@@ -32,6 +32,13 @@ pub struct StepRecord {
     pub off_bottom: bool,
     /// At the depth-of-cut limit during the step (at its midpoint).
     pub doc_limited: bool,
+    /// The step reached the limit from short of it: an impact of the bit body.
+    pub landing: bool,
+    /// The body's impulse over the step `W_body dt`, N s.
+    pub body_impulse: f64,
+    /// Stuck while the pipe's torque exceeds the most the bit's laws can resist at rest: a
+    /// jammed bit (`Simulation::jam_torque`).
+    pub jammed: bool,
 }
 
 /// Integrals over a window.
@@ -49,6 +56,12 @@ pub struct Measures {
     stuck_time: f64,
     off_bottom_time: f64,
     doc_limited_time: f64,
+    #[serde(default)]
+    impacts: f64,
+    #[serde(default)]
+    body_impulse: f64,
+    #[serde(default)]
+    jammed_time: f64,
     /// Extremes of the bit speed; meaningful once `time > 0` (finite, so that the state
     /// serializes to any format).
     min_speed: f64,
@@ -70,6 +83,9 @@ impl Default for Measures {
             stuck_time: 0.0,
             off_bottom_time: 0.0,
             doc_limited_time: 0.0,
+            impacts: 0.0,
+            body_impulse: 0.0,
+            jammed_time: 0.0,
             min_speed: 0.0,
             max_speed: 0.0,
         }
@@ -97,15 +113,24 @@ pub struct Summary {
     pub stick_fraction: f64,
     /// Fraction of the time the bit is off bottom, -.
     pub off_bottom_fraction: f64,
-    /// Fraction of the time the depth of cut is at the limit `bit.doc_limit`, -.
+    /// Fraction of the time the depth of cut is at the limit `bit.doc_limit`, -. In bounce
+    /// it counts steps of short impacts and shrinks with the step: see `impact_rate`.
     pub doc_limited_fraction: f64,
+    /// Landings of the bit body on the rock at the depth-of-cut limit per second, 1/s.
+    pub impact_rate: f64,
+    /// The body's mean impulse per landing (its contact force integrated over the time at
+    /// the limit, over the landings), N s (0 without landings).
+    pub mean_impact_impulse: f64,
+    /// Fraction of the time the bit is jammed: stuck while the pipe's torque exceeds the
+    /// most its laws can resist at rest, -.
+    pub jammed_fraction: f64,
     /// Stick-slip severity `(max Phi_b' - min Phi_b') / (2 <Omega_0>)`, -.
     pub severity: f64,
     /// Mean applied weight `W_0 = W_s - H_0`, N.
     pub applied_weight: f64,
-    /// Mean weight on bit `<W_c + W_f>`, N.
+    /// Mean weight on bit `<W_c + W_f + W_body>`, N.
     pub mean_wob: f64,
-    /// Mean torque on bit `<T_c + T_f>`, N m.
+    /// Mean torque on bit `<T_c + T_f + T_body>`, N m.
     pub mean_tob: f64,
     /// Mean top-drive speed, rad/s.
     pub mean_topdrive_speed: f64,
@@ -132,8 +157,8 @@ impl Measures {
 
     /// Every integral and extreme, for finiteness checks.
     #[inline]
-    pub fn integrals(&self) -> [f64; 14] {
-        let [a, b, c, d, e, f, g, h, i, j, k, l] = self.sums();
+    pub fn integrals(&self) -> [f64; 17] {
+        let [a, b, c, d, e, f, g, h, i, j, k, l, m, n, o] = self.sums();
         [
             a,
             b,
@@ -147,6 +172,9 @@ impl Measures {
             j,
             k,
             l,
+            m,
+            n,
+            o,
             self.min_speed,
             self.max_speed,
         ]
@@ -155,7 +183,7 @@ impl Measures {
     /// The integrals (without the extremes), in an order that pairs them as they lie in
     /// memory (for the step's finiteness probe).
     #[inline]
-    pub fn sums(&self) -> [f64; 12] {
+    pub fn sums(&self) -> [f64; 15] {
         [
             self.time,
             self.drilled,
@@ -169,6 +197,9 @@ impl Measures {
             self.off_bottom_time,
             self.applied_weight,
             self.doc_limited_time,
+            self.impacts,
+            self.body_impulse,
+            self.jammed_time,
         ]
     }
 
@@ -192,6 +223,13 @@ impl Measures {
         }
         if r.doc_limited {
             self.doc_limited_time += r.dt;
+        }
+        if r.landing {
+            self.impacts += 1.0;
+        }
+        self.body_impulse += r.body_impulse;
+        if r.jammed {
+            self.jammed_time += r.dt;
         }
         if self.time == r.dt {
             (self.min_speed, self.max_speed) = (r.bit_speed, r.bit_speed);
@@ -222,6 +260,9 @@ impl Measures {
         self.stuck_time += o.stuck_time;
         self.off_bottom_time += o.off_bottom_time;
         self.doc_limited_time += o.doc_limited_time;
+        self.impacts += o.impacts;
+        self.body_impulse += o.body_impulse;
+        self.jammed_time += o.jammed_time;
         if o.time > 0.0 {
             if self.time == o.time {
                 (self.min_speed, self.max_speed) = (o.min_speed, o.max_speed);
@@ -278,6 +319,13 @@ impl Measures {
             stick_fraction: avg(self.stuck_time),
             off_bottom_fraction: avg(self.off_bottom_time),
             doc_limited_fraction: avg(self.doc_limited_time),
+            impact_rate: avg(self.impacts),
+            mean_impact_impulse: if self.impacts > 0.0 {
+                self.body_impulse / self.impacts
+            } else {
+                0.0
+            },
+            jammed_fraction: avg(self.jammed_time),
             severity: if mean_speed != 0.0 {
                 (max_s - min_s) / (2.0 * mean_speed.abs())
             } else {

@@ -14,18 +14,25 @@ pub struct Outputs {
     pub bit_rop: f64,
     /// `bit.speed`: `Phi_b'`, rad/s.
     pub bit_speed: f64,
-    /// `bit.wob`: `W = W_c + W_f`, N.
+    /// `bit.wob`: `W = W_c + W_f + W_body`, N.
     pub wob: f64,
-    /// `bit.wob_cutting`: `W_c`, N.
+    /// `bit.wob_cutting`: the cutters' axial force `W_c`, N.
     pub wob_cutting: f64,
-    /// `bit.wob_contact`: `W_f`, N.
+    /// `bit.wob_contact`: the wear flats' contact force `W_f`, N.
     pub wob_contact: f64,
-    /// `bit.tob`: `T = T_c + T_f`, N m.
+    /// `bit.wob_body`: the bit body's contact force at the depth-of-cut limit, N.
+    #[serde(default)]
+    pub wob_body: f64,
+    /// `bit.tob`: `T = T_c + T_f + T_body`, N m.
     pub tob: f64,
     /// `bit.tob_cutting`: `T_c`, N m.
     pub tob_cutting: f64,
-    /// `bit.tob_friction`: `T_f`, N m.
+    /// `bit.tob_friction`: the wear flats' friction torque `T_f`, N m.
     pub tob_friction: f64,
+    /// `bit.tob_body`: the bit body's torque (its friction and its normal force's torque on
+    /// the rock's slope), N m.
+    #[serde(default)]
+    pub tob_body: f64,
     /// `bit.depth_of_cut`: `d` per blade, m (negative above the rock).
     pub depth_of_cut: f64,
     /// `bit.stuck`: torsional stick.
@@ -80,9 +87,11 @@ impl Outputs {
             self.wob,
             self.wob_cutting,
             self.wob_contact,
+            self.wob_body,
             self.tob,
             self.tob_cutting,
             self.tob_friction,
+            self.tob_body,
             self.depth_of_cut,
             self.surface_torque,
             self.contraction,

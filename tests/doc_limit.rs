@@ -248,9 +248,10 @@ fn below_the_limit_nothing_changes() {
 
 #[test]
 fn the_limit_saturates_cutting_and_carries_the_rest_on_the_body() {
-    // After a drop to 200 kN (stationary depth of cut 5.9 mm unbounded) the bit presses harder than the cutters at d_max can
-    // take: while limited, W_c is the saturated n a zeta eps d_max and the contact force
-    // carries more than the wear-flat bound, with the friction torque beta times it.
+    // After a drop to 200 kN (stationary depth of cut 5.9 mm unbounded) the bit presses
+    // harder than the cutters at d_max can take: while limited and cutting, W_c is the
+    // saturated n a zeta eps d_max, the flats carry at most their bound and the body the
+    // rest, each with the friction torque beta times its force.
     let p = params(false);
     let hookload = InputSignal::Table(vec![(0.0, 420e3), (1.0, 420e3), (1.01, 200e3)]);
     let mut sim = Simulation::new(p.clone(), hookload, InputSignal::constant(rpm(80.0))).unwrap();
@@ -269,10 +270,16 @@ fn the_limit_saturates_cutting_and_carries_the_rest_on_the_body() {
                 "{} vs {saturated}",
                 o.wob_cutting
             );
+            assert!(o.wob_contact <= wearflat_bound * (1.0 + 1e-12));
             assert!(o.tob_friction.abs() <= beta * o.wob_contact * (1.0 + 1e-9));
-            if o.wob_contact > 1.5 * wearflat_bound && o.bit_speed > 0.0 {
+            if o.wob_body > 0.5 * wearflat_bound && o.bit_speed > 0.0 {
                 carried += 1;
                 assert!(rel(o.tob_friction, beta * o.wob_contact) < 1e-9);
+                // The body's torque: its friction less its normal's torque on the rock's
+                // slope, which a slope of at most the ramp's bounds.
+                let body_friction = beta * o.wob_body;
+                assert!(o.tob_body <= body_friction + p.bit.body_ramp * o.wob_body);
+                assert!(o.tob_body >= body_friction - 0.01 * o.wob_body);
             }
         } else if !o.doc_limited {
             assert!(o.wob_contact <= wearflat_bound * (1.0 + 1e-12));

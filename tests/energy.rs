@@ -92,6 +92,9 @@ fn balance_closes_through_bit_bounce() {
         // 1e-8); and the DR's chaotic bounce misses its stops over these 60 s (as it does at
         // 2e-4 s). tests/doc_limit.rs closes the balance through bounce at 1e-3 s too.
         p.solver.step = 1e-4;
+        // A light preload: the bouncing tool leaves its open stop and lands back on it
+        // (at the default 150 kN it rests on the stop through the bounce).
+        p.regulator.f_pre = 20e3;
         let sim = constant(p, 420e3, rpm(80.0));
         let mut run = sim.clone();
         // Known limit: the benchmark bit, stuck against a cut face at the depth-of-cut

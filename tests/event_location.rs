@@ -222,10 +222,10 @@ fn measure_event_location() {
 
 /// At the default internal step (1e-3 s), over the events of twenty simulated seconds of each
 /// scenario, the median error of the located time is below the median error of the step's
-/// end, for every kind of event but reaching the depth-of-cut limit through the bit body,
-/// which is at the step's end by construction (the body's velocity-level law closes the gap
-/// over the step), and so located there: for that kind the median is the step end's. Each
-/// kind is seen at least ten times, so that no single event decides.
+/// end, for every kind of event but reaching the depth-of-cut limit, which is at the step's
+/// end by construction (the body's velocity-level law closes the gap over the step), and so
+/// located there: for that kind the median is the step end's. Each kind is seen at least ten
+/// times, so that no single event decides.
 #[test]
 fn located_events_beat_the_step_end_at_the_default_step() {
     let step = Slave::new().params().solver.step;

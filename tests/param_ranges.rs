@@ -43,6 +43,7 @@ fn invalid_values(name: &str) -> Option<Vec<Bad>> {
         | "bit.xi"
         | "bit.height"
         | "bit.doc_limit"
+        | "bit.body_ramp"
         | "rock.epsilon"
         | "well.stabilizer_radius"
         | "solver.tolerance"

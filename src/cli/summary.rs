@@ -18,6 +18,9 @@ pub const SUMMARY_UNITS: &[(&str, &str)] = &[
     ("stick_fraction", "1"),
     ("off_bottom_fraction", "1"),
     ("doc_limited_fraction", "1"),
+    ("impact_rate", "1/s"),
+    ("mean_impact_impulse", "N.s"),
+    ("jammed_fraction", "1"),
     ("severity", "1"),
     ("applied_weight", "N"),
     ("mean_wob", "N"),
@@ -60,6 +63,7 @@ pub fn summary_json(r: &RunReport) -> serde_json::Value {
         json!({
             "topdrive": e.topdrive, "gravity": e.gravity, "damping": e.damping, "cutting": e.cutting,
             "wearflat": e.wearflat, "stops": e.stops, "stabilizers": e.stabilizers,
+            "cutting_returned": e.cutting_returned, "contact_returned": e.contact_returned,
             "stored_initial": e.stored_initial, "stored_final": e.stored,
         }),
     );
@@ -140,7 +144,8 @@ fn display_one(r: &RunReport) -> String {
          bit speed            {:.1} .. {:.1} rpm (top drive {:.1} rpm)\n\
          stick fraction       {:.4}\n\
          off-bottom fraction  {:.4}\n\
-         doc-limited fraction {:.4}\n\
+         doc-limited fraction {:.4} ({:.2} landings/s, {:.1} N s each)\n\
+         jammed fraction      {:.4}\n\
          stick-slip severity  {:.3}\n\
          energy input         {:.4} MJ (residual {:.3e} J, {:.1e} of input)\n\
          wall time            {:.3} s",
@@ -159,6 +164,9 @@ fn display_one(r: &RunReport) -> String {
         s.stick_fraction,
         s.off_bottom_fraction,
         s.doc_limited_fraction,
+        s.impact_rate,
+        s.mean_impact_impulse,
+        s.jammed_fraction,
         s.severity,
         e.input() * 1e-6,
         e.residual(),

@@ -94,11 +94,10 @@ struct Model<'a> {
 /// layer entered (moving down it is past the midpoint, moving up short of it), whose
 /// boundary on the side it came from is the one crossed.
 ///
-/// A limit reached while the midpoint's depth of cut is still short of it was reached
-/// through the bit body, whose velocity-level law closes the gap over the step: at the
-/// step's end, by construction. Likewise a limit left while the midpoint before was short
-/// of it had been held by the body, which put the bit on the limit at the step's start:
-/// the last time known on it, where the leaving is located (interpolating the two
+/// The limit is reached through the bit body, whose velocity-level law closes the gap over
+/// the step: at the step's end, by construction. A limit left while the midpoint before was
+/// short of it had been held by the body, which put the bit on the limit at the step's
+/// start: the last time known on it, where the leaving is located (interpolating the two
 /// midpoints, both short of the limit, would say nothing).
 fn locate(
     kind: EventKind,
@@ -122,9 +121,12 @@ fn locate(
             let (m0, m1) = (t0 - 0.5 * model.previous_step, 0.5 * (t0 + t1));
             line_crossing(m0, m0, before.depth_of_cut, m1, after.depth_of_cut)
         }
-        EventKind::DocLimitReached if after.depth_of_cut < model.doc_limit => t1,
+        // The body reaches the limit on the rock it rides on (its ramp's envelope), which
+        // the cutters' depth of cut does not show where the ramp lifts the bit ahead of a
+        // ledge: its velocity-level law closes the gap over the step, at the step's end.
+        EventKind::DocLimitReached => t1,
         EventKind::DocLimitLeft if before.depth_of_cut < model.doc_limit => t0,
-        EventKind::DocLimitReached | EventKind::DocLimitLeft => {
+        EventKind::DocLimitLeft => {
             let (m0, m1) = (t0 - 0.5 * model.previous_step, 0.5 * (t0 + t1));
             let (a, b) = (before.depth_of_cut, after.depth_of_cut);
             line_crossing(m0, m0, a - model.doc_limit, m1, b - model.doc_limit)

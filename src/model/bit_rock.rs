@@ -1,10 +1,13 @@
-//! Detournay's bit-rock interface laws (`docs/model.md` 3, paper 001 eqs. 6-10): the cutting
-//! forces from the depth of cut, and the bounds of the set-valued wear-flat contact force
-//! and bit torque. The set-valued laws themselves are solved in the prox step.
+//! Detournay's bit-rock interface laws (`docs/model.md` 3, paper 001 eqs. 6-10): the bounds
+//! of the set-valued cutting force, wear-flat contact force and friction torque from the
+//! depth of cut. The set-valued laws themselves are solved in the step's contact phase.
 //!
-//! The cutters bite at most `d_max = bit.doc_limit` per blade (`docs/model.md` 11): the cutting
-//! forces saturate there, and at the limit the contact bound is lifted (the bit body
-//! carries whatever the cutters cannot; the step makes the contact set `[0, +inf)`).
+//! The cutting force is Detournay's `(W_c, T_c)` while the cutters move into their face and
+//! nothing while they leave it (`docs/model.md` 3): a set-valued row whose direction is the
+//! force's, `(W_c / T_c, 1)` on `(U_b, Phi_b)`, [`BitRockLaw::cut_ratio`]. The cutters bite at
+//! most `d_max = bit.doc_limit` per blade (`docs/model.md` 11): the cutting forces saturate
+//! there, and at the limit the contact bound is lifted (the bit body carries whatever the
+//! cutters cannot; the step makes the contact set `[0, +inf)`).
 
 use super::formation::RockUnderBit;
 use super::params::BitParams;
@@ -14,7 +17,8 @@ use super::params::BitParams;
 pub struct BitRockLaw {
     /// Depth of cut per blade `d`, m (negative when the blade is above the rock).
     pub depth_of_cut: f64,
-    /// Axial cutting force `W_c = n a zeta min(d, d_max) sum(eps)`, N (zero unless `d > 0`).
+    /// Axial cutting force while cutting `W_c = n a zeta min(d, d_max) sum(eps)`, N (zero
+    /// unless `d > 0`): the cutting row's axial bound.
     pub wob_cutting: f64,
     /// Cutting torque while turning forward `Tbar_c = n a^2 min(d, d_max) sum(eps rho^2) / 2`,
     /// N m.
@@ -24,6 +28,10 @@ pub struct BitRockLaw {
     pub wob_contact_bound: f64,
     /// Friction torque per unit contact force `beta = Tbar_f / Wbar_f`, m.
     pub beta: f64,
+    /// `W_c / Tbar_c`, 1/m: the cutting force's direction, its axial part per unit torque
+    /// (`2 zeta / a` in homogeneous rock; a ratio of the layers' sums in layered rock).
+    /// Independent of the depth of cut; 0 where the rock has no cutting resistance.
+    pub cut_ratio: f64,
     /// True when the blade is above the rock (`d < 0`): no cutting and no contact.
     pub off_bottom: bool,
     /// True at the depth-of-cut limit (`d >= d_max`): the cutting forces are saturated and
@@ -93,6 +101,8 @@ pub struct RockLaw {
     contact_bound: f64,
     /// `beta = Tbar_f / Wbar_f`, m.
     beta: f64,
+    /// `W_c / Tbar_c`, 1/m.
+    cut_ratio: f64,
     /// The depth-of-cut limit `d_max`, m.
     doc_limit: f64,
 }
@@ -101,9 +111,16 @@ impl RockLaw {
     /// The coefficients of the bit `bit` in the rock `rock`.
     #[inline]
     pub fn new(bit: &BitFactors, rock: &RockUnderBit) -> Self {
+        let wob_per_cut = bit.cutting_axial * rock.epsilon_axial;
+        let tob_per_cut = bit.cutting_torque * rock.epsilon_torque;
         RockLaw {
-            wob_per_cut: bit.cutting_axial * rock.epsilon_axial,
-            tob_per_cut: bit.cutting_torque * rock.epsilon_torque,
+            wob_per_cut,
+            tob_per_cut,
+            cut_ratio: if tob_per_cut > 0.0 {
+                wob_per_cut / tob_per_cut
+            } else {
+                0.0
+            },
             contact_bound: bit.contact * rock.sigma_axial,
             beta: if rock.sigma_axial > 0.0 {
                 bit.friction * rock.mu_sigma_torque / rock.sigma_axial
@@ -145,6 +162,7 @@ impl RockLaw {
             tob_cutting_bound: self.tob_per_cut * cut,
             wob_contact_bound: if off_bottom { 0.0 } else { self.contact_bound },
             beta: self.beta,
+            cut_ratio: self.cut_ratio,
             off_bottom,
             doc_limited: false,
         }

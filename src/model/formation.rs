@@ -35,6 +35,15 @@ impl Formation {
         }
     }
 
+    /// The rocks the bit may meet: the one rock, or the layers' and the rock above the
+    /// formation's top (`above`).
+    pub fn rocks<'a>(&'a self, above: &'a Rock) -> Vec<&'a Rock> {
+        match self {
+            Formation::Homogeneous(r) => vec![r],
+            Formation::Layered(l) => std::iter::once(above).chain(l.rocks()).collect(),
+        }
+    }
+
     /// Whether the layer sequence repeats.
     pub fn repeats(&self) -> bool {
         matches!(self, Formation::Layered(l) if l.repeats())

@@ -99,6 +99,10 @@ pub struct BitParams {
     /// largest stationary depth of cut of the defaults); a value out of reach (1 m) switches it
     /// off.
     pub doc_limit: f64,
+    /// `bit.body_ramp`: slope of the bit body's leading ramp, m per rad of blade travel
+    /// (`docs/model.md` 11): the steepest rise of the rock the body climbs as it turns; a
+    /// steeper ledge is met on the ramp. Default 0.05.
+    pub body_ramp: f64,
 }
 
 /// Homogeneous rock (used when no `formation` is given).

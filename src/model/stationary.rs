@@ -1,6 +1,9 @@
 //! The analytic stationary drilling state for constant inputs (`docs/model.md` 6): the first
 //! test oracle and the initial state of every run. Covers the deviated well too, where
-//! both stabilizers slip at the constant `(V, r_s Omega)` and their friction opposes it.
+//! both stabilizers slip at the constant `(V, r_s Omega)` and their friction opposes it, and
+//! the depth-of-cut limit (`docs/model.md` 11): where the unbounded depth of cut would pass
+//! `d_max`, the bit cuts `d_max`, drills at `V = n Omega d_max / 2 pi`, and its body rides on
+//! the helical rock carrying the rest of the weight.
 
 use super::bit_rock::bit_rock_law;
 use super::formation::RockUnderBit;
@@ -21,10 +24,17 @@ pub struct Stationary {
     pub wob_cutting: f64,
     /// Wear-flat contact force `W_f`, N.
     pub wob_contact: f64,
+    /// The bit body's contact force at the depth-of-cut limit (0 short of it), N.
+    pub wob_body: f64,
     /// Cutting torque `T_c`, N m.
     pub tob_cutting: f64,
-    /// Friction torque `T_f`, N m.
+    /// Friction torque of the wear flats `T_f`, N m.
     pub tob_friction: f64,
+    /// The body's torque: its friction less its normal force's torque on the helical rock
+    /// (which descends ahead at `n d_max / 2 pi` m/rad), N m.
+    pub tob_body: f64,
+    /// Slope of the rock ahead of the blade, `n d / 2 pi` m/rad (the helix).
+    pub rock_slope: f64,
     /// Torque in the pipe, what the top drive feels, N m.
     pub pipe_torque: f64,
     /// Regulator contraction `c` (0 for the benchmark model), m.
@@ -36,13 +46,17 @@ pub struct Stationary {
 }
 
 impl Stationary {
-    /// Total weight on bit `W = W_c + W_f`, N.
+    /// Total weight on bit `W = W_c + W_f + W_body`, N.
     pub fn wob(&self) -> f64 {
-        self.wob_cutting + self.wob_contact
+        self.wob_cutting + self.wob_contact + self.wob_body
     }
-    /// Total torque on bit `T = T_c + T_f`, N m.
+    /// Total torque on bit `T = T_c + T_f + T_body`, N m.
     pub fn tob(&self) -> f64 {
-        self.tob_cutting + self.tob_friction
+        self.tob_cutting + self.tob_friction + self.tob_body
+    }
+    /// Whether the state is at the depth-of-cut limit (the body carries weight).
+    pub fn doc_limited(&self) -> bool {
+        self.wob_body > 0.0
     }
 }
 
@@ -72,7 +86,7 @@ pub fn stationary(
     // In d every term stays finite for any speed: written in V, `2 pi / (n Omega)` overflows
     // for Omega below about 1e-300 rad/s, which once made the bracket collapse to 0 and its
     // doubling loop spin forever (issue 12, item 1).
-    let (depth_of_cut, rop) = if speed > 0.0 && contact < applied {
+    let (mut depth_of_cut, mut rop) = if speed > 0.0 && contact < applied {
         let k = n * speed / (2.0 * std::f64::consts::PI);
         let damping = s.d_a * k;
         let d = if f_total == 0.0 {
@@ -91,6 +105,12 @@ pub fn stationary(
     } else {
         (0.0, 0.0)
     };
+    // Past the limit the cutters cut d_max, at the rate of penetration that goes with it.
+    let limited = depth_of_cut > bit.doc_limit;
+    if limited {
+        depth_of_cut = bit.doc_limit;
+        rop = n * speed / (2.0 * std::f64::consts::PI) * depth_of_cut;
+    }
     let wob_cutting = cut_axial * depth_of_cut;
     let tob_cutting = if speed > 0.0 {
         cut_torque * depth_of_cut
@@ -102,14 +122,6 @@ pub fn stationary(
     } else {
         applied.clamp(0.0, contact)
     };
-    let tob_friction = if speed > 0.0 {
-        unit.beta * wob_contact
-    } else if speed < 0.0 {
-        -unit.beta * wob_contact
-    } else {
-        0.0
-    };
-    let tob = tob_cutting + tob_friction;
     // Stabilizer friction opposes the slip (V, r_s Omega), which points along
     // (d, 2 pi r_s / n) while turning forward: that form keeps its direction for a crawl
     // whose V and r_s Omega underflow.
@@ -126,13 +138,37 @@ pub fn stationary(
     };
     let stabilizer_upper = (-f_upper * dir.0, -f_upper * dir.1);
     let stabilizer_lower = (-f_lower * dir.0, -f_lower * dir.1);
+    // At the limit the body carries what the axial balance leaves: the applied weight less
+    // the cutting, the flats, the damper and the stabilizers' friction.
+    let wob_body = if limited {
+        let rest = applied - wob_cutting - wob_contact - s.d_a * rop
+            + stabilizer_upper.0
+            + stabilizer_lower.0;
+        rest.max(0.0)
+    } else {
+        0.0
+    };
+    let friction = |load: f64| {
+        if speed > 0.0 {
+            unit.beta * load
+        } else if speed < 0.0 {
+            -unit.beta * load
+        } else {
+            0.0
+        }
+    };
+    let tob_friction = friction(wob_contact);
+    // The body's normal on the helix, `(-1, S')`, turns the bit forward by `S' W_body`.
+    let rock_slope = n * depth_of_cut / (2.0 * std::f64::consts::PI);
+    let tob_body = friction(wob_body) - rock_slope * wob_body;
+    let tob = tob_cutting + tob_friction + tob_body;
     let pipe_torque =
         tob + (s.d_ta + s.d_tb) * speed - r_s * (stabilizer_upper.1 + stabilizer_lower.1);
     let contraction = if model.locked {
         0.0
     } else {
         let reg = &params.regulator;
-        let force = wob_cutting + wob_contact - model.weight_lower - stabilizer_lower.0
+        let force = wob_cutting + wob_contact + wob_body - model.weight_lower - stabilizer_lower.0
             + model.kappa * (tob + s.d_tb * speed - r_s * stabilizer_lower.1);
         if reg.k > 0.0 {
             ((force - reg.f_pre) / reg.k).clamp(0.0, reg.stroke)
@@ -148,8 +184,11 @@ pub fn stationary(
         depth_of_cut,
         wob_cutting,
         wob_contact,
+        wob_body,
         tob_cutting,
         tob_friction,
+        tob_body,
+        rock_slope,
         pipe_torque,
         contraction,
         stabilizer_upper,

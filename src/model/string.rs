@@ -20,11 +20,13 @@ pub const BIT_ANGLE: usize = 1;
 pub const CONTRACTION: usize = 2;
 
 /// Number of set-valued force components (rows of `W^T`).
-pub const N_CONTACTS: usize = 8;
-/// Wear-flat contact force `W_f`, acting on `-dU_b`.
-pub const ROW_WEARFLAT: usize = 0;
-/// Bit torque `T = T_c + T_f`, acting on `-dPhi_b`.
-pub const ROW_BIT_TORQUE: usize = 1;
+pub const N_CONTACTS: usize = 9;
+/// The bit's contact with the rock, acting on `-dU_b` (`docs/model.md` 3): the wear flats
+/// (`W_f <= Wbar_f`), the cutters' bearing while they do not cut, and at the depth-of-cut
+/// limit the bit body (its column then turns to the rock's normal, `docs/model.md` 11).
+pub const ROW_CONTACT: usize = 0;
+/// The friction torque of the wear flats and the body, acting on `-dPhi_b`.
+pub const ROW_FRICTION: usize = 1;
 /// Regulator stop at `c = 0`, pushing `c` up.
 pub const ROW_STOP_OPEN: usize = 2;
 /// Regulator stop at `c = c_max`, pushing `c` down.
@@ -33,8 +35,11 @@ pub const ROW_STOP_CLOSED: usize = 3;
 pub const ROW_STAB_UPPER: usize = 4;
 /// Lower stabilizer friction, axial then tangential component.
 pub const ROW_STAB_LOWER: usize = 6;
+/// The cutting force, in torque units: `Lambda (W_c / T_c, 1)` on `(-dU_b, -dPhi_b)`
+/// (`docs/model.md` 3); its column depends on the rock ([`StringModel::set_cut_ratio`]).
+pub const ROW_CUT: usize = 8;
 
-/// The generalized directions of all set-valued forces, one column each (3 x 8).
+/// The generalized directions of all set-valued forces, one column each (3 x 9).
 pub type ContactDirections = SMatrix<f64, 3, N_CONTACTS>;
 
 /// The smooth generalized forces at one instant, with the parts the energy ledger needs.
@@ -82,11 +87,6 @@ pub struct BodyVelocities {
 pub struct StringModel {
     /// True for the benchmark model: the regulator is locked at `c = 0`.
     pub locked: bool,
-    /// Locked, with the exact zeros the locked step drops (`sim/step/mod.rs`): `kappa`
-    /// finite and `>= +0`, `M^-1` diagonal, the contraction's row of `W` all `+0.0`. The
-    /// simulation's build clears it for a pipe chain's core (the locked step is for a
-    /// lumped string).
-    pub exact_lock: bool,
     /// Spline coupling `kappa`, rad/m.
     pub kappa: f64,
     /// Mass matrix in `z` (with the lock applied).
@@ -132,8 +132,9 @@ impl StringModel {
         );
         let r_s = params.well.stabilizer_radius;
         let mut directions = ContactDirections::zeros();
-        directions[(BIT_AXIAL, ROW_WEARFLAT)] = -1.0;
-        directions[(BIT_ANGLE, ROW_BIT_TORQUE)] = -1.0;
+        directions[(BIT_AXIAL, ROW_CONTACT)] = -1.0;
+        directions[(BIT_ANGLE, ROW_FRICTION)] = -1.0;
+        directions[(BIT_ANGLE, ROW_CUT)] = -1.0;
         directions[(CONTRACTION, ROW_STOP_OPEN)] = 1.0;
         directions[(CONTRACTION, ROW_STOP_CLOSED)] = -1.0;
         // Upper stabilizer slips with (U', r_s Phi_a').
@@ -164,10 +165,8 @@ impl StringModel {
             })?
             .inverse();
         let (weight_upper, weight_lower) = super::well::axial_weights(params);
-        let exact_lock = locked && Self::lock_is_exact(k, &mass_inv, &directions);
         Ok(StringModel {
             locked,
-            exact_lock,
             kappa: k,
             mass,
             mass_inv,
@@ -184,71 +183,35 @@ impl StringModel {
         })
     }
 
-    /// Whether a locked model with the spline coupling `kappa`, `mass_inv` and
-    /// `directions` has the exact zeros the locked step drops: `kappa` finite and `>= +0`
-    /// (so `kappa * (+0.0)` is `+0.0`), `M^-1` diagonal (its off-diagonal entries zeros of
-    /// either sign, its diagonal finite and nonzero) and the contraction's row of `W` all
-    /// `+0.0`. Locking gives all of them (the identity row and column of `M`, the zeroed
-    /// row of `W`); the check keeps the locked step's argument true for any model it runs
-    /// on, and the general step runs wherever it is not.
-    fn lock_is_exact(kappa: f64, mass_inv: &Matrix3<f64>, directions: &ContactDirections) -> bool {
-        let diagonal = (0..3).all(|i| {
-            (0..3).all(|j| {
-                let x = mass_inv[(i, j)];
-                if i == j {
-                    x.is_finite() && x != 0.0
-                } else {
-                    x == 0.0
-                }
-            })
-        });
-        kappa.is_finite()
-            && kappa.is_sign_positive()
-            && diagonal
-            && directions.row(CONTRACTION).iter().all(|w| w.to_bits() == 0)
+    /// The cutting row's column for the rock whose cutting force has the direction
+    /// `(W_c / T_c, 1)` = `(ratio, 1)` on `(U_b, Phi_b)` ([`BitRockLaw::cut_ratio`]).
+    ///
+    /// [`BitRockLaw::cut_ratio`]: super::bit_rock::BitRockLaw::cut_ratio
+    pub fn set_cut_ratio(&mut self, ratio: f64) {
+        self.directions[(BIT_AXIAL, ROW_CUT)] = -ratio;
     }
 
     /// Upper-body angle `Phi_a = Phi_b + kappa c`.
     #[inline]
     pub fn upper_angle(&self, z: &Vector3<f64>) -> f64 {
-        self.upper_angle_of::<false>(z)
-    }
-
-    /// [`StringModel::upper_angle`]; with `AT_ZERO` for a `z` whose contraction is `+0.0`
-    /// and a finite `kappa >= +0` (the locked step's premise,
-    /// [`StringModel::exact_lock`]): then `kappa * c` is `+0.0` and is not formed (the sum keeps its
-    /// `+ 0.0`, which turns a `-0.0` angle into `+0.0` as the product's does).
-    #[inline(always)]
-    pub fn upper_angle_of<const AT_ZERO: bool>(&self, z: &Vector3<f64>) -> f64 {
-        z[BIT_ANGLE]
-            + if AT_ZERO {
-                0.0
-            } else {
-                self.kappa * z[CONTRACTION]
-            }
+        z[BIT_ANGLE] + self.kappa * z[CONTRACTION]
     }
 
     /// Body velocities from generalized velocities.
     #[inline]
     pub fn body_velocities(&self, v: &Vector3<f64>) -> BodyVelocities {
-        self.body_velocities_of::<false>(v)
-    }
-
-    /// [`StringModel::body_velocities`]; with `AT_ZERO` for a `v` whose contraction rate
-    /// is `+0.0` (as [`StringModel::upper_angle_of`]).
-    #[inline(always)]
-    pub fn body_velocities_of<const AT_ZERO: bool>(&self, v: &Vector3<f64>) -> BodyVelocities {
         BodyVelocities {
             upper_axial: v[BIT_AXIAL] + v[CONTRACTION],
-            upper_angular: self.upper_angle_of::<AT_ZERO>(v),
+            upper_angular: self.upper_angle(v),
             bit_axial: v[BIT_AXIAL],
             bit_angular: v[BIT_ANGLE],
             contraction_rate: v[CONTRACTION],
         }
     }
 
-    /// Smooth generalized forces at position `z`, velocity `v`, top-drive angle `phi_td`,
-    /// hookload `hookload` and axial cutting force `wob_cutting` (`docs/model.md` 2's table).
+    /// Smooth generalized forces at position `z`, velocity `v`, top-drive angle `phi_td`
+    /// and hookload `hookload` (`docs/model.md` 2's table; the bit-rock forces are all
+    /// set-valued rows, none of them here).
     #[inline]
     pub fn smooth_forces(
         &self,
@@ -256,26 +219,10 @@ impl StringModel {
         v: &Vector3<f64>,
         phi_td: f64,
         hookload: f64,
-        wob_cutting: f64,
     ) -> SmoothForces {
-        self.smooth_forces_of::<false>(z, v, phi_td, hookload, wob_cutting)
-    }
-
-    /// [`StringModel::smooth_forces`]; with `LOCKED` for the locked regulator at `z` and
-    /// `v` whose contraction and its rate are `+0.0` (the locked step's premise, as
-    /// [`StringModel::upper_angle_of`]).
-    #[inline(always)]
-    pub fn smooth_forces_of<const LOCKED: bool>(
-        &self,
-        z: &Vector3<f64>,
-        v: &Vector3<f64>,
-        phi_td: f64,
-        hookload: f64,
-        wob_cutting: f64,
-    ) -> SmoothForces {
-        let b = self.body_velocities_of::<LOCKED>(v);
+        let b = self.body_velocities(v);
         let upper_axial_load = self.weight_upper - hookload;
-        let pipe_torque = self.c_p * (phi_td - self.upper_angle_of::<LOCKED>(z));
+        let pipe_torque = self.c_p * (phi_td - self.upper_angle(z));
         let mut damping = DampingForces {
             upper_axial: self.d_a * b.upper_axial,
             upper_angular: self.d_ta * b.upper_angular,
@@ -285,11 +232,10 @@ impl StringModel {
         // Forces on U and on Phi_a, mapped with dU = dU_b + dc, dPhi_a = dPhi_b + k dc.
         let on_upper = upper_axial_load - damping.upper_axial;
         let on_upper_angle = pipe_torque - damping.upper_angular;
-        let on_bit = self.weight_lower - wob_cutting;
-        // `-D_tb Phi_b'` as the negated product: `(-x) y` and `-(x y)` are the same bits.
+        let on_bit = self.weight_lower;
         let on_bit_angle = -damping.bit_angular;
-        // The locked regulator's coordinate has no force at all (not even formed).
-        let on_c = if LOCKED || self.locked {
+        // The locked regulator's coordinate has no force at all.
+        let on_c = if self.locked {
             0.0
         } else {
             damping.contraction = self.damper * b.contraction_rate;
@@ -309,21 +255,11 @@ impl StringModel {
     /// over the displacement `dz`: `F . dz` in the bodies' coordinates, J.
     #[inline]
     pub fn damping_work(&self, f: &DampingForces, dz: &Vector3<f64>) -> f64 {
-        self.damping_work_of::<false>(f, dz)
-    }
-
-    /// [`StringModel::damping_work`]; with `LOCKED` for the locked regulator and a `dz`
-    /// whose contraction is `+0.0` (as [`StringModel::smooth_forces_of`]).
-    #[inline(always)]
-    pub fn damping_work_of<const LOCKED: bool>(&self, f: &DampingForces, dz: &Vector3<f64>) -> f64 {
-        let d = self.body_velocities_of::<LOCKED>(dz);
-        let mut work = f.upper_axial * d.upper_axial
+        let d = self.body_velocities(dz);
+        f.upper_axial * d.upper_axial
             + f.upper_angular * d.upper_angular
-            + f.bit_angular * d.bit_angular;
-        if !LOCKED && !self.locked {
-            work += f.contraction * d.contraction_rate;
-        }
-        work
+            + f.bit_angular * d.bit_angular
+            + f.contraction * d.contraction_rate
     }
 
     /// Kinetic energy `1/2 v^T M v`, J.

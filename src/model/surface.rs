@@ -16,8 +16,8 @@
 //! the bit reads). The time step uses it to prove in a few operations that the bit cannot
 //! reach the depth-of-cut limit in a step.
 //!
-//! The blade's cut is in `surface/sweep.rs`, the reach of the bit body's contact in
-//! `surface/reach.rs`; both work over contiguous runs of nodes, and test-only per-node
+//! The blade's cut is in `surface/sweep.rs`, the rock as the bit body meets it (through its
+//! leading ramp) in `surface/body.rs`; both work over contiguous runs of nodes, and test-only per-node
 //! references (`surface/reference.rs`) check them bit for bit.
 
 use serde::{Deserialize, Serialize};
@@ -224,9 +224,10 @@ impl Surface {
     }
 }
 
-mod reach;
-mod rise;
+mod body;
 mod sweep;
+
+pub use body::BodyReach;
 
 #[cfg(test)]
 mod reference;

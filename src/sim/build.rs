@@ -18,8 +18,9 @@ use crate::model::surface::Surface;
 use crate::model::well::stabilizer_friction_bounds;
 use crate::model::Params;
 use crate::outputs::EventLog;
-use crate::solver::ProxSolver;
-use nalgebra::{SMatrix, Vector3};
+use crate::sim::bit_rows::BitForces;
+use crate::sim::rows::RowGeometry;
+use nalgebra::Vector3;
 
 /// Constants derived from the parameters once.
 #[derive(Debug, Clone)]
@@ -35,8 +36,17 @@ pub(super) struct Derived {
     /// In homogeneous rock, the rock under the bit and the laws' coefficients there,
     /// formed once (the same values the step's lookup and [`RockLaw::new`] give).
     pub(super) homogeneous: Option<(RockUnderBit, RockLaw)>,
-    pub(super) solver: ProxSolver<N_CONTACTS>,
-    pub(super) mass_inv_w: SMatrix<f64, 3, N_CONTACTS>,
+    /// The rows' geometry, the cutting row's column for `cut_ratio`.
+    pub(super) rows: RowGeometry,
+    /// The cutting direction `W_c / T_c` the rows were built for (the homogeneous rock's,
+    /// or the rock above a formation's top), 1/m.
+    pub(super) cut_ratio: f64,
+    /// Slope of the bit body's leading ramp, m/rad.
+    pub(super) body_ramp: f64,
+    /// The most torque the bit's laws can resist at rest, N m: full cutting at the limit
+    /// in the hardest rock, and friction and the body's ramp on the whole string's weight.
+    /// A stuck bit under a larger pipe torque is jammed.
+    pub(super) jam_torque: f64,
     /// Bound of the upper stabilizer's friction force, N (0 in a vertical well).
     pub(super) friction_upper: f64,
     /// Bound of the lower stabilizer's friction force, N.
@@ -46,8 +56,6 @@ pub(super) struct Derived {
     /// Whether the step may solve small contact problems directly (else always by the
     /// prox solve; see [`Simulation::set_direct_solve`]).
     pub(super) direct_solve: bool,
-    /// Which contact rows' directions are the model's signed unit vectors.
-    pub(super) unit_rows: super::unit_rows::UnitRows,
 }
 
 pub(super) fn check_signal(name: &str, s: &InputSignal) -> Result<(), Error> {
@@ -69,8 +77,6 @@ impl Derived {
             Some((chain, core)) => (Some(chain), core),
             None => (None, StringModel::new(params)?),
         };
-        // The locked step is for a lumped string (`sim/step/mod.rs`).
-        model.exact_lock &= chain.is_none();
         let formation = Formation::from_params(params)?;
         let bit = BitFactors::new(&params.bit);
         let homogeneous = match &formation {
@@ -80,26 +86,30 @@ impl Derived {
             }
             Formation::Layered(_) => None,
         };
-        let w = model.directions;
-        let mass_inv_w = model.mass_inv * w;
-        let solver = ProxSolver::new(w.transpose() * mass_inv_w);
+        let cut_ratio = RockLaw::new(&bit, &formation.under_bit(0.0))
+            .bounded(1.0)
+            .cut_ratio;
+        model.set_cut_ratio(cut_ratio);
+        let rows = RowGeometry::new(&model);
         let (friction_upper, friction_lower) = stabilizer_friction_bounds(params);
         // The whole string's weight (the chain's core holds only the collars' share).
         let lumped = chain.as_ref().map_or(&model, |c| &c.lumped);
         let weight = lumped.weight_upper + lumped.weight_lower;
+        let jam_torque = jam_torque(params, &formation, weight);
         Ok(Derived {
             model,
             chain,
             formation,
             bit,
             homogeneous,
-            solver,
-            mass_inv_w,
+            rows,
+            cut_ratio,
+            body_ramp: params.bit.body_ramp,
+            jam_torque,
             friction_upper,
             friction_lower,
             weight,
             direct_solve: true,
-            unit_rows: super::unit_rows::UnitRows::of(&w, &mass_inv_w),
         })
     }
 
@@ -158,9 +168,11 @@ impl Simulation {
             stored +=
                 chain_energy::stored_energy(&c.model, &chain_state, m, &position, topdrive_angle);
         }
+        let h = params.solver.step;
         let mut impulses = [0.0; N_CONTACTS];
-        impulses[ROW_WEARFLAT] = st.wob_contact * params.solver.step;
-        impulses[ROW_BIT_TORQUE] = st.tob() * params.solver.step;
+        impulses[ROW_CUT] = st.tob_cutting * h;
+        impulses[ROW_CONTACT] = (st.wob_contact + st.wob_body) * h;
+        impulses[ROW_FRICTION] = (st.tob_friction + st.tob_body + st.rock_slope * st.wob_body) * h;
         let energy = EnergyLedger {
             stored_initial: stored,
             stored,
@@ -169,11 +181,15 @@ impl Simulation {
         let running = Measures::default();
         let bit = BitReport {
             depth_of_cut: st.depth_of_cut,
-            wob_cutting: st.wob_cutting,
-            wob_contact: st.wob_contact,
-            tob: st.tob(),
-            tob_cutting: st.tob_cutting,
-            tob_friction: st.tob_friction,
+            forces: BitForces {
+                wob_cutting: st.wob_cutting,
+                bearing: 0.0,
+                wob_contact: st.wob_contact,
+                wob_body: st.wob_body,
+                tob_cutting: st.tob_cutting,
+                tob_friction: st.tob_friction,
+                tob_body: st.tob_body,
+            },
             stuck: false,
             off_bottom: false,
             doc_limited: st.depth_of_cut >= params.bit.doc_limit,
@@ -252,6 +268,25 @@ impl Simulation {
             stats: SolverStats::default(),
         }
     }
+}
+
+/// The most torque the bit's laws can resist at rest ([`Derived::jam_torque`]): full
+/// cutting at the depth-of-cut limit, and friction plus the body's ramp on the whole
+/// string's buoyed weight `weight`, in the hardest rock the bit may meet, N m.
+fn jam_torque(params: &Params, formation: &Formation, weight: f64) -> f64 {
+    let bit = &params.bit;
+    let (n, a) = (bit.blades as f64, bit.radius);
+    let above = crate::model::formation::Rock {
+        epsilon: params.rock.epsilon,
+        sigma: params.rock.sigma,
+        mu: params.rock.mu,
+    };
+    let rocks = formation.rocks(&above);
+    let epsilon = rocks.iter().fold(0.0f64, |m, r| m.max(r.epsilon));
+    let mu = rocks.iter().fold(0.0f64, |m, r| m.max(r.mu));
+    let cutting = 0.5 * n * a * a * epsilon * bit.doc_limit;
+    let beta = 0.5 * a * bit.xi * mu;
+    cutting + (beta + bit.body_ramp) * weight.max(0.0)
 }
 
 /// Whether `state` can run under `params` (and their `derived` part): every number finite

@@ -142,6 +142,12 @@ impl Link {
         }
     }
 
+    /// The torque of the last element on the collars, N m.
+    #[inline]
+    pub(crate) fn torque_bottom(&self) -> f64 {
+        self.torque_bottom
+    }
+
     /// Adds the last element's pull and torque on the collars to the core's smooth
     /// generalized force (`dU = dU_b + dc`, `dPhi_a = dPhi_b + kappa dc`).
     #[inline]
@@ -166,8 +172,7 @@ pub(super) fn collar_axial(z: &Vector3<f64>) -> f64 {
 /// The chain's whole step of length `h` into `next` (`now` untouched): positions to the
 /// midpoint, forces there with the collars at `z_mid` and the top drive at `phi_td_mid`,
 /// velocities, positions to the end. Returns the midpoint forces on the collars. Always
-/// inlined into the step (its one caller; the inliner, which sees the locked instance's
-/// dead call too, otherwise leaves it a call).
+/// inlined into the step (its one caller).
 #[allow(clippy::too_many_arguments)]
 #[inline(always)]
 pub(crate) fn step(

@@ -18,14 +18,15 @@ use crate::model::Params;
 use crate::outputs::{EventLog, Outputs};
 use crate::variables::InputId;
 
+mod bit_rows;
 mod body_contact;
 mod build;
 mod chain;
 mod chain_energy;
 mod report;
+mod rows;
 mod state;
 mod step;
-mod unit_rows;
 
 pub use crate::outputs::PipeOutputs;
 use build::{check_signal, Derived};

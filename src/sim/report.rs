@@ -10,6 +10,7 @@ use crate::measures::Measures;
 use crate::model::string::*;
 use crate::model::Params;
 use crate::outputs::Outputs;
+use crate::sim::bit_rows::BitForces;
 use nalgebra::Vector3;
 
 /// The bit's forces and flags over a step (or in the stationary state).
@@ -17,16 +18,8 @@ use nalgebra::Vector3;
 pub(super) struct BitReport {
     /// Depth of cut per blade, m.
     pub(super) depth_of_cut: f64,
-    /// Axial cutting force `W_c`, N.
-    pub(super) wob_cutting: f64,
-    /// Wear-flat (or bit-body) contact force `W_f`, N.
-    pub(super) wob_contact: f64,
-    /// Torque on bit `T`, N m.
-    pub(super) tob: f64,
-    /// Its cutting part `T_c`, N m.
-    pub(super) tob_cutting: f64,
-    /// Its friction part `T_f`, N m.
-    pub(super) tob_friction: f64,
+    /// The forces.
+    pub(super) forces: BitForces,
     /// Torsionally stuck.
     pub(super) stuck: bool,
     /// Above the rock.
@@ -36,18 +29,13 @@ pub(super) struct BitReport {
 }
 
 /// What the last step leaves for its outputs beyond the state and its [`Flags`]: the few
-/// numbers the kept state cannot give back. The bit's contact force and torque are the
-/// kept impulses over the kept step (`W_f = Lambda_f / h`, `T = Lambda_T / h`: the same
-/// divisions the step makes), and the torque's friction part is `T` clamped to the
-/// friction bound: formed when the outputs are, not stored by every step.
+/// numbers the kept state cannot give back.
 #[derive(Debug, Clone, Copy)]
 pub(super) struct StepReport {
     /// Depth of cut per blade at the step's midpoint, m.
     pub(super) depth_of_cut: f64,
-    /// Axial cutting force `W_c`, N.
-    pub(super) wob_cutting: f64,
-    /// The friction torque's bound `beta W_f`, N m: `T_f = clamp(T, -beta W_f, beta W_f)`.
-    pub(super) friction_bound: f64,
+    /// The bit's forces over the step.
+    pub(super) bit: BitForces,
     /// Radius (over `a`) inside which the blade is in the tip's layer, at the midpoint.
     pub(super) boundary_radius: f64,
     /// Hookload at the step's midpoint, N.
@@ -55,21 +43,6 @@ pub(super) struct StepReport {
     /// The step's end `t + h`, s, where the top-drive speed output is read (before an
     /// advance snaps the time onto its target).
     pub(super) t_end: f64,
-}
-
-/// The friction part `T_f` of the torque on bit `tob`: `tob` clamped to `[-bound, bound]`
-/// (`bound = beta W_f >= 0`). Two plain selects, the same result as `f64::clamp` wherever
-/// that does not panic (`-bound <= bound`), without its check: a NaN or negative bound
-/// (only from a non-finite step, which the step's finiteness check then refuses through
-/// `W_f`) gives a value here, not a panic.
-#[inline]
-pub(crate) fn friction_torque(tob: f64, bound: f64) -> f64 {
-    let above_floor = if tob < -bound { -bound } else { tob };
-    if above_floor > bound {
-        bound
-    } else {
-        above_floor
-    }
 }
 
 /// The flags the events compare from one step to the next.
@@ -142,15 +115,9 @@ impl Simulation {
         } else {
             [0.0; 4]
         };
-        let (wob_contact, tob) = (lambda[ROW_WEARFLAT] / h, lambda[ROW_BIT_TORQUE] / h);
-        let tob_friction = friction_torque(tob, r.friction_bound);
         let bit = BitReport {
             depth_of_cut: r.depth_of_cut,
-            wob_cutting: r.wob_cutting,
-            wob_contact,
-            tob,
-            tob_cutting: tob - tob_friction,
-            tob_friction,
+            forces: r.bit,
             stuck: flags.stuck,
             off_bottom: flags.off_bottom,
             doc_limited: flags.doc_limited,
@@ -219,12 +186,14 @@ pub(super) fn build_outputs(
         bit_depth: z[BIT_AXIAL],
         bit_rop: v[BIT_AXIAL],
         bit_speed: v[BIT_ANGLE],
-        wob: bit.wob_cutting + bit.wob_contact,
-        wob_cutting: bit.wob_cutting,
-        wob_contact: bit.wob_contact,
-        tob: bit.tob,
-        tob_cutting: bit.tob_cutting,
-        tob_friction: bit.tob_friction,
+        wob: bit.forces.wob(),
+        wob_cutting: bit.forces.wob_cutting,
+        wob_contact: bit.forces.wob_contact,
+        wob_body: bit.forces.wob_body,
+        tob: bit.forces.tob(),
+        tob_cutting: bit.forces.tob_cutting,
+        tob_friction: bit.forces.tob_friction,
+        tob_body: bit.forces.tob_body,
         depth_of_cut: bit.depth_of_cut,
         stuck: bit.stuck,
         off_bottom: bit.off_bottom,
@@ -244,37 +213,5 @@ pub(super) fn build_outputs(
         energy_dissipated: energy.dissipated(),
         energy_stored: energy.stored,
         pipe,
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use super::friction_torque;
-
-    /// The selects give `f64::clamp`'s bits wherever clamp is defined (a bound >= 0, signed
-    /// zeros and infinities included), and a value, not a panic, for a NaN bound.
-    #[test]
-    fn friction_torque_is_clamp_bit_for_bit() {
-        let values = [
-            -f64::INFINITY,
-            -1e300,
-            -3.5,
-            -1e-300,
-            -0.0,
-            0.0,
-            1e-300,
-            2.0,
-            3.5,
-            1e300,
-            f64::INFINITY,
-            f64::NAN,
-        ];
-        for &bound in &values[4..11] {
-            for &tob in &values {
-                let (got, want) = (friction_torque(tob, bound), tob.clamp(-bound, bound));
-                assert_eq!(got.to_bits(), want.to_bits(), "tob {tob}, bound {bound}");
-            }
-        }
-        let _ = friction_torque(1.0, f64::NAN);
     }
 }

@@ -1,7 +1,7 @@
 //! The polish of the prox solve: once Gauss-Seidel has found which rows stick, the
 //! linear system of that active set solved exactly, kept only if it satisfies every law.
 
-use super::dense::solve_dense;
+use super::dense::solve_dense_with;
 use super::prox::ProxSolver;
 use super::sets::RowSet;
 
@@ -11,8 +11,8 @@ const PROXIMAL_WEIGHT: f64 = 1e-12;
 
 impl<const N: usize> ProxSolver<N> {
     /// Takes the rows strictly inside their sets as equalities `gamma_i = 0` and the rows on
-    /// a bound as that bound (a coupled row's bound moves with its normal impulse, so it is
-    /// the linear equation `Lambda_i = offset +- beta Lambda_n`), solves that linear system
+    /// a bound as that bound (a coupled row's bound moves with its load, so it is the
+    /// linear equation `Lambda_i = c + s load(Lambda)` while the load is positive), solves that linear system
     /// exactly, and keeps the result if it satisfies every law to `tol` of the largest
     /// impulse. A sliding disc is held on its rim, re-aimed against the slip the solve gives,
     /// a few times over.
@@ -105,12 +105,24 @@ impl<const N: usize> ProxSolver<N> {
                         equality(&mut a, &mut rhs, i);
                     } else {
                         // Held on the bound it is on; a coupled row's bound moves with its
-                        // normal impulse: Lambda_i -+ beta Lambda_n = offset.
+                        // load.
                         let at_hi = lambda[i] >= hi;
                         a[i][i] = 1.0;
                         rhs[i] = if at_hi { hi } else { lo } - lambda[i];
-                        if let RowSet::Coupled { normal, beta, .. } = set {
-                            a[i][normal] += if at_hi { -beta } else { beta };
+                        if let RowSet::Coupled {
+                            load,
+                            lo_slope,
+                            hi_slope,
+                            ..
+                        } = set
+                        {
+                            // Lambda_i - s (w . Lambda) = constant while the load is positive.
+                            let slope = if at_hi { hi_slope } else { lo_slope };
+                            if load.raw(lambda) > 0.0 {
+                                for (&r, &w) in load.rows.iter().zip(&load.weights) {
+                                    a[i][r] -= slope * w;
+                                }
+                            }
                         }
                     }
                 }
@@ -128,7 +140,7 @@ impl<const N: usize> ProxSolver<N> {
             }
             i += 1;
         }
-        if !solve_dense(&mut a, &mut rhs) {
+        if !solve_dense_with(&mut a, &mut rhs, N, 0.0) {
             return None;
         }
         let mut x = *lambda;

@@ -23,7 +23,7 @@ pub struct SolveReport {
 /// The projected Gauss-Seidel solver for a constant Delassus matrix `G = W^T M^-1 W`.
 #[derive(Debug, Clone)]
 pub struct ProxSolver<const N: usize> {
-    pub(super) g: SMatrix<f64, N, N>,
+    pub(crate) g: SMatrix<f64, N, N>,
     /// `r_i = 1 / G_ii` for scalar rows.
     pub(super) r: [f64; N],
     /// `1 / lambda_max` of the 2x2 block starting at row `i`, for discs.
@@ -168,11 +168,16 @@ impl<const N: usize> ProxSolver<N> {
             }
             // Strongly coupled rows (a stuck bit on a tool resting on its stop) make
             // Gauss-Seidel crawl; once it has found which rows stick, solve those exactly.
+            // Dependent rows (a stuck bit's three rows on its two velocities, beside a stuck
+            // stabilizer) leave a continuum of solutions, along which the iterates may drift
+            // long after every law holds: the laws' residual ends that too.
+            let polish_tol = tol.max(POLISH_TOLERANCE);
             let done = change <= tol * size
                 || size == 0.0
                 || (sweeps.is_power_of_two()
                     && sweeps >= 2
-                    && self.polish(b, sets, lambda, tol.max(POLISH_TOLERANCE)));
+                    && (self.polish(b, sets, lambda, polish_tol)
+                        || self.residual(b, sets, lambda) <= polish_tol * size));
             if done {
                 self.snap_to_bounds(sets, lambda, tol.max(POLISH_TOLERANCE));
                 return SolveReport {

@@ -92,7 +92,12 @@ impl Layered {
         self.layers.is_empty()
     }
 
-    /// Whether the sequence repeats.
+    /// The layers' rocks, in order.
+    pub fn rocks(&self) -> impl Iterator<Item = &Rock> {
+        self.layers.iter().map(|(_, r)| r)
+    }
+
+    /// Whether the layer sequence repeats.
     pub fn repeats(&self) -> bool {
         self.repeat
     }

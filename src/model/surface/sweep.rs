@@ -13,13 +13,21 @@ impl Surface {
     #[inline(always)]
     pub fn sweep(&mut self, phi0: f64, u0: f64, phi1: f64, u1: f64) {
         if phi1 <= phi0 {
+            // Backward: nothing cut, but the next sweep starts here.
+            if phi0 != self.swept_to.0 {
+                self.pass_end = i64::MIN;
+            }
+            self.swept_to = (phi1, floor_index(phi1 / self.cell));
             return;
         }
-        // A step's sweep starts where the last one ended: its cell is known.
+        // A step's sweep starts where the last one ended: its cell is known. One that starts
+        // elsewhere (a state set from outside) skipped the nodes between: the current pass
+        // would miss them, so a new one begins.
         let (swept_to, swept_index) = self.swept_to;
         let start_index = if phi0 == swept_to {
             swept_index
         } else {
+            self.pass_end = i64::MIN;
             floor_index(phi0 / self.cell)
         };
         let first = start_index + 1;
@@ -45,6 +53,13 @@ impl Surface {
         // Once a pass has visited every node, the least depth it left bounds them all (rock
         // is only removed); the visit that completes it comes at most once here.
         self.front_node = last;
+        if self.pass_end == i64::MIN {
+            // No pass begun (a fresh or restored surface): this sweep begins one, which the
+            // visit a whole sector on completes. (Taking `first` itself for that visit made
+            // the floor one node's depth, above the others'.)
+            self.pass_end = first + self.depth.len() as i64;
+            self.pass_least = f64::INFINITY;
+        }
         let start = self.node(first);
         let count = (last - first + 1) as usize;
         // (`first <= last`: the visit completing the pass, `first.max(pass_end)`, is past

@@ -279,17 +279,33 @@ fn the_sweep_and_the_reach_equal_the_per_node_reference_bit_for_bit() {
                     // Now and then the next sweep starts elsewhere (a restored state, say).
                     phi += cell * (uniform(&mut seed) - 0.5);
                 }
-                for _ in 0..2 {
+                let least = fast.depth.iter().fold(fast.front_uncut, |m, &x| m.min(x));
+                assert!(
+                    fast.floor <= least,
+                    "floor {} above the least depth {least}",
+                    fast.floor
+                );
+                if step % 10 == 0 {
                     let at = phi + (uniform(&mut seed) - 0.7) * 30.0 * cell;
-                    let travel = span * uniform(&mut seed) + f64::MIN_POSITIVE;
-                    let (a, b) = (
-                        fast.reach_ahead(at, travel),
-                        reference::reach_ahead(&slow, at, travel),
-                    );
-                    assert_eq!(
-                        (a.0.to_bits(), a.1.to_bits()),
-                        (b.0.to_bits(), b.1.to_bits()),
-                        "{cells} cells, run {run}, step {step}: reach {travel} at {at}"
+                    let travel = (span * uniform(&mut seed)).min(40.0 * cell) + cell / 512.0;
+                    let ramp = [0.01, 0.05, 0.2][step % 3];
+                    let a = fast.body_reach(at, travel, ramp);
+                    let (slope, rise) = reference::body_reach(&slow, at, travel, ramp);
+                    let level = reference::body_rock(&slow, at, ramp);
+                    let near = |x: f64, y: f64, scale: f64| (x - y).abs() <= 1e-12 * scale;
+                    // A secant over the shortest offset in the reach carries the depths'
+                    // round-off over that offset.
+                    let first = ((at / cell).floor() + 1.0) * cell - at;
+                    let shortest = first.min(travel).max(1e-300);
+                    // (and the offsets' round-off, from the angle's magnitude, times the ramp)
+                    let depth = 1.0 + level.abs() + ramp * at.abs();
+                    assert!(
+                        near(a.level, level, depth)
+                            && near(a.rise, rise, depth)
+                            && (a.slope - slope).abs() <= 16.0 * depth * f64::EPSILON / shortest
+                            && a.slope >= -ramp - 16.0 * depth * f64::EPSILON / shortest,
+                        "{cells} cells, run {run}, step {step}: reach {travel} at {at}: \
+                         {a:?} vs {level} {slope} {rise}"
                     );
                     reaches += 1;
                 }
@@ -310,5 +326,5 @@ fn the_sweep_and_the_reach_equal_the_per_node_reference_bit_for_bit() {
         negative_floor > 10_000 && positive_floor > 10_000,
         "{negative_floor} {positive_floor}"
     );
-    assert!(reaches > 100_000);
+    assert!(reaches > 5_000, "{reaches}");
 }

@@ -1,5 +1,6 @@
 //! Phase 4 of the step: the end of the step (`z' = z_M + h/2 v'`), each force's work in the
-//! energy ledger, the step's record for the measures and its report for the outputs, all
+//! energy ledger (the negative parts of the rock's forces' work kept apart: zero for passive
+//! laws), the step's record for the measures and its report for the outputs, all
 //! checked finite before anything is kept; then the commit, and last the blade's sweep that
 //! cuts the rock. The outputs themselves (and the stored energy, a function of the end state)
 //! are formed from the kept state only when a step or an advance ends (`sim/report.rs`).
@@ -10,69 +11,71 @@ use super::midpoint::Midpoint;
 use crate::error::Error;
 use crate::measures::StepRecord;
 use crate::model::string::*;
-use crate::outputs::{all_finite_in, exactly_finite, FiniteProbe};
+use crate::outputs::all_finite_in;
+use crate::sim::bit_rows::{cutting_work, BitForces};
 use crate::sim::build::Derived;
 use crate::sim::chain::ChainState;
 use crate::sim::chain_energy;
-use crate::sim::report::{friction_torque, Flags, StepReport};
+use crate::sim::report::{Flags, StepReport};
 use crate::sim::SimState;
 use nalgebra::Vector3;
 
-/// Ends a step of length `h` (`chain_next`: the pipe chain's end state, already stepped):
-/// forms everything the step changes, checks it finite, and only then keeps it (the
-/// state moves to the end, the chain's end state is swapped in); returns the step's
-/// report for the outputs and its flags for the events. On an error nothing is kept. The rock is cut after it
+/// Ends a step of length `h` (`chain_next`: the pipe chain's end state, already stepped;
+/// `was_limited`: the last step was at the depth-of-cut limit): forms everything the step
+/// changes, checks it finite, and only then keeps it (the state moves to the end, the
+/// chain's end state is swapped in); returns the step's report for the outputs and its
+/// flags for the events. On an error nothing is kept. The rock is cut after it
 /// ([`cut_rock`]).
-///
-/// `LOCKED` (the locked step, `step/mod.rs`): the contraction's end rate is `+0.0` or not
-/// finite (`contact`), so its end position `c_M + h/2 c' = +0.0 + h/2 c'` and its
-/// displacement `h/2 (c + c')` are `+0.0` wherever the step is kept, and are written so;
-/// the probe takes `c'` for `c`'s end position (finite exactly when it is), and the state
-/// keeps its `+0.0` contraction and rate (not stored again).
 #[allow(clippy::too_many_arguments)]
-#[inline]
-pub(super) fn end_step<const LOCKED: bool>(
+pub(super) fn end_step(
     d: &Derived,
     s: &mut SimState,
     chain_next: &mut ChainState,
     mid: &Midpoint,
     free: &FreeMotion,
     solved: &Solved,
+    was_limited: bool,
     h: f64,
 ) -> Result<(StepReport, Flags), Error> {
     let m = &d.model;
     let law = &mid.law;
     let (v, v_end, lambda) = (mid.v, solved.v_end, &solved.lambda);
     let body_slope = solved.body_slope();
-    let mut z_end = mid.z_mid + v_end * (0.5 * h);
-    let (wearflat, torque) = (lambda[ROW_WEARFLAT], lambda[ROW_BIT_TORQUE]);
+    let z_end = mid.z_mid + v_end * (0.5 * h);
+    let bit = BitForces::of(
+        lambda,
+        law,
+        solved.body.map(|b| b.slope),
+        v_end[BIT_AXIAL],
+        h,
+    );
     // At the limit: past it at the midpoint, or brought onto it by the body this step.
-    let doc_limited = law.doc_limited || (solved.body.is_some() && wearflat > 0.0);
+    let doc_limited = law.doc_limited || bit.wob_body > 0.0;
 
     // Energy: each force's work over the step's displacement dz = h (v + v') / 2.
-    let mut dz = (v + v_end) * (0.5 * h);
-    if LOCKED {
-        (z_end[CONTRACTION], dz[CONTRACTION]) = (0.0, 0.0);
-    }
-    let wob_contact = wearflat / h;
-    let tob = torque / h;
-    let friction_bound = law.beta * wob_contact;
-    let tob_friction = friction_torque(tob, friction_bound);
-    let tob_cutting = tob - tob_friction;
-    // The ledger's and the measures' new integrals are formed in locals and kept only
-    // once the step is finite: an error has nothing to restore.
+    let dz = (v + v_end) * (0.5 * h);
     let mut e = s.energy;
     e.topdrive += free.forces.pipe_torque * (mid.phi_td_end - s.topdrive_angle);
     e.gravity += m.gravity_work(&dz, free.core_hookload);
-    e.damping += m.damping_work_of::<LOCKED>(&free.forces.damping, &dz);
-    e.cutting += law.wob_cutting * dz[BIT_AXIAL] + tob_cutting * dz[BIT_ANGLE];
-    // The contact's generalized force is `wob_contact (-1, S')`; at the limit its torque
-    // part `S' wob_contact` is the rock surface's normal reaction, not friction.
-    let contact_slide = dz[BIT_AXIAL] - body_slope * dz[BIT_ANGLE];
-    e.wearflat += wob_contact * contact_slide + tob_friction * dz[BIT_ANGLE];
-    // The stops' and stabilizers' columns are the constant ones (only the wear-flat
-    // column turns at the limit); each row's relative displacement `W_i^T dz` only where
-    // its impulse acts (the same sums: an idle row adds an exact zero).
+    e.damping += m.damping_work(&free.forces.damping, &dz);
+    // The bit's rows, each the dissipation of its own force: cutting along its direction,
+    // the contact along its (possibly turned) column, friction on the angle. The contact's
+    // first share is the cutters' bearing, booked with the cutting.
+    let cutting = cutting_work(lambda, law, &dz, h);
+    let contact = lambda[ROW_CONTACT] / h * (dz[BIT_AXIAL] - body_slope * dz[BIT_ANGLE]);
+    let friction = lambda[ROW_FRICTION] / h * dz[BIT_ANGLE];
+    let bearing_share = if lambda[ROW_CONTACT] > 0.0 {
+        bit.bearing * h / lambda[ROW_CONTACT]
+    } else {
+        0.0
+    };
+    let bearing = contact * bearing_share.clamp(0.0, 1.0);
+    e.cutting += cutting + bearing;
+    e.wearflat += contact - bearing + friction;
+    e.cutting_returned += (-(cutting + bearing)).max(0.0);
+    e.contact_returned += (-(contact - bearing)).max(0.0) + (-friction).max(0.0);
+    // The stops' and stabilizers' columns are the constant ones; each row's relative
+    // displacement `W_i^T dz` only where its impulse acts.
     let rel = |i: usize| (0..3).map(|k| m.directions[(k, i)] * dz[k]).sum::<f64>();
     if lambda[ROW_STOP_OPEN] != 0.0 || lambda[ROW_STOP_CLOSED] != 0.0 {
         e.stops -= (lambda[ROW_STOP_OPEN] * rel(ROW_STOP_OPEN)
@@ -80,100 +83,88 @@ pub(super) fn end_step<const LOCKED: bool>(
             / h;
     }
     if d.friction_upper > 0.0 || d.friction_lower > 0.0 {
-        e.stabilizers -= (ROW_STAB_UPPER..N_CONTACTS)
+        e.stabilizers -= (ROW_STAB_UPPER..ROW_STAB_LOWER + 2)
             .map(|i| lambda[i] * rel(i))
             .sum::<f64>()
             / h;
     }
     // `e.stored` (a function of the end state, not an integral) is formed with the
     // outputs; the chain's share of the ledger's integrals is added here.
-    // The locked step is for a lumped string (`step/mod.rs`).
-    let chain = if LOCKED { None } else { d.chain.as_ref() };
+    let chain = d.chain.as_ref();
     let has_chain = chain.is_some();
     if has_chain {
         let turn = mid.phi_td_end - s.topdrive_angle;
-        // On a copy: the ledger's local is then never borrowed, and stays in registers.
-        let mut with_chain = e;
         chain_energy::account_work(
             chain,
             free.link,
             &s.chain,
             chain_next,
-            &mut with_chain,
+            &mut e,
             turn,
             mid.hookload,
         );
-        e = with_chain;
     }
 
+    // The torque the pipe turns the collars with: what a jammed bit winds up.
+    let pipe_torque = if has_chain {
+        free.link.torque_bottom()
+    } else {
+        free.forces.pipe_torque
+    };
     let record = StepRecord {
         dt: h,
         drilled: dz[BIT_AXIAL],
-        wob_cutting: law.wob_cutting,
-        wob_contact,
-        tob_cutting,
-        tob_friction,
-        bit_work: (law.wob_cutting + wob_contact) * dz[BIT_AXIAL]
-            - wob_contact * body_slope * dz[BIT_ANGLE]
-            + tob * dz[BIT_ANGLE],
+        wob_cutting: bit.wob_cutting,
+        wob_contact: bit.wob_contact + bit.wob_body,
+        tob_cutting: bit.tob_cutting,
+        tob_friction: bit.tob_not_cutting(),
+        bit_work: cutting + contact + friction,
         bit_speed: v_end[BIT_ANGLE],
         topdrive_speed: mid.topdrive_speed,
         applied_weight: d.weight - mid.hookload,
         stuck: solved.stuck,
-        off_bottom: law.off_bottom,
+        off_bottom: law.off_bottom && bit.wob() == 0.0,
         doc_limited,
+        landing: doc_limited && !was_limited,
+        body_impulse: bit.wob_body * h,
+        jammed: solved.stuck && pipe_torque > d.jam_torque,
     };
     let mut running = s.running;
     running.add(&record);
     let report = StepReport {
         depth_of_cut: mid.depth_of_cut,
-        wob_cutting: law.wob_cutting,
-        friction_bound,
+        bit,
         boundary_radius: mid.rock.boundary_radius,
         hookload: mid.hookload,
         t_end: mid.t + h,
     };
     let flags = Flags {
         stuck: solved.stuck,
-        off_bottom: law.off_bottom,
+        off_bottom: record.off_bottom,
         doc_limited,
         layer: mid.rock.layer,
     };
     // Nothing is kept unless the step's state, the ledger's and the measures' integrals
-    // and the report are finite. One probe over the few numbers that cover all of them:
-    // an integral `I + x dt` (or `I + a + b`) is finite only if each term is, a finite
-    // product only if both factors are, and `a - b` with a finite `b` only if `a` is
-    // (`x` infinite gives an infinity, or a NaN for a zero factor; a NaN stays NaN). So
-    // the end positions `z' = z_M + h/2 v'` cover the end velocities; the top drive's
-    // work, its end angle; the measures' integrals, the bit's forces (the torque through
-    // `T_c = T - T_f`, `T_f` finite; a NaN `T` gives a NaN `T_f`) and the hookload
-    // (through the applied weight); the end velocity, the bit speed's extremes (the kept
-    // ones are finite, as the whole state is). The end velocity stands for the impulses
-    // (`v' = v_free + M^-1 W Lambda` mixes every impulse into every velocity), the
-    // chain's nodes for the chain.
-    // (In an order that pairs them as the registers hold them: fewer shuffles.)
+    // and the report are finite: the end positions cover the end velocities (and through
+    // them every impulse), the ledger and the measures cover the bit's forces.
     let kept = [
         e.topdrive,
         e.gravity,
         e.damping,
         e.cutting,
+        e.wearflat,
         e.stops,
         e.stabilizers,
         z_end[0],
         z_end[1],
-        e.wearflat,
-        if LOCKED { v_end[2] } else { z_end[2] },
+        z_end[2],
         mid.depth_of_cut,
         mid.rock.boundary_radius,
+        bit.wob(),
+        bit.tob(),
     ];
-    // The quick sum proves them finite on every ordinary step; only a step it does not
-    // prove finite pays for the exact test (the same answer as the exact test alone).
     let sums = running.sums();
-    let finite = FiniteProbe::default()
-        .plus(&kept)
-        .plus(&sums)
-        .proves_finite()
-        || (exactly_finite(&kept) && exactly_finite(&sums));
+    let finite = all_finite_in(&kept) && all_finite_in(&sums);
     if !finite || (has_chain && !chain_finite(chain_next)) {
         return Err(Error::NonFinite {
             time: mid.t,
@@ -188,14 +179,8 @@ pub(super) fn end_step<const LOCKED: bool>(
     s.energy = e;
     s.running = running;
     s.time = mid.t + h;
-    if LOCKED {
-        let (z, v) = (&mut s.position, &mut s.velocity);
-        (z[BIT_AXIAL], z[BIT_ANGLE]) = (z_end[BIT_AXIAL], z_end[BIT_ANGLE]);
-        (v[BIT_AXIAL], v[BIT_ANGLE]) = (v_end[BIT_AXIAL], v_end[BIT_ANGLE]);
-    } else {
-        s.position = z_end.into();
-        s.velocity = v_end.into();
-    }
+    s.position = z_end.into();
+    s.velocity = v_end.into();
     s.topdrive_angle = mid.phi_td_end;
     s.impulses = solved.lambda;
     s.last_step = h;

@@ -23,92 +23,44 @@ pub(super) struct FreeMotion<'a> {
 
 impl<'a> FreeMotion<'a> {
     /// The free motion of a step of length `h` through the midpoint `mid`, with the pipe
-    /// chain's forces `link` (`LOCKED`: see [`FreeMotion::of_forces`]; `None` only there).
+    /// chain's forces `link`.
     #[inline]
-    pub(super) fn new<const LOCKED: bool>(
-        m: &StringModel,
-        mid: &Midpoint,
-        link: &'a Link,
-        h: f64,
-    ) -> Option<Self> {
+    pub(super) fn new(m: &StringModel, mid: &Midpoint, link: &'a Link, h: f64) -> Self {
         let core_hookload = link.core_hookload(mid.hookload);
-        let forces = link.load_core(m, core_forces::<LOCKED>(m, mid, core_hookload));
-        Self::of_forces::<LOCKED>(m, mid, forces, core_hookload, link, h)
+        let forces = link.load_core(m, core_forces(m, mid, core_hookload));
+        Self::of_forces(m, mid, forces, core_hookload, link, h)
     }
 
-    /// [`FreeMotion::new`] for a lumped string (`N = 1`, [`NO_CHAIN`]): the same values,
-    /// without testing the link (all the hookload on the upper body, no force added).
+    /// [`FreeMotion::new`] for a lumped string (`N = 1`, [`NO_CHAIN`]): all the hookload on
+    /// the upper body, no force added.
     #[inline]
-    pub(super) fn lumped<const LOCKED: bool>(
-        m: &StringModel,
-        mid: &Midpoint,
-        h: f64,
-    ) -> Option<FreeMotion<'static>> {
-        let forces = core_forces::<LOCKED>(m, mid, mid.hookload);
-        FreeMotion::of_forces::<LOCKED>(m, mid, forces, mid.hookload, &NO_CHAIN, h)
+    pub(super) fn lumped(m: &StringModel, mid: &Midpoint, h: f64) -> FreeMotion<'static> {
+        let forces = core_forces(m, mid, mid.hookload);
+        FreeMotion::of_forces(m, mid, forces, mid.hookload, &NO_CHAIN, h)
     }
 
     /// The free velocity `v + h M^-1 Q` of the smooth forces, with what it was formed from.
-    /// Always `Some` but with `LOCKED` (the locked step's premise: `M^-1` diagonal, `c'`
-    /// and `Q_c` `+0.0`), where it is `None` for a non-finite `h Q`.
-    ///
-    /// Locked, `x = h Q` has `x_c = (+0.0) h = +0.0`, and nalgebra's product sums the
-    /// columns' terms in order: `(M^-1 x)_k = (m_k0 x_0 + m_k1 x_1) + m_k2 x_2` with every
-    /// off-diagonal `m` a zero. For finite `x_0, x_1` those terms are zeros, which leave a
-    /// nonzero diagonal term `m_kk x_k` exactly as it is: so where both are nonzero (their
-    /// product finite and nonzero proves it, and that both `x` are finite, `m_kk` being
-    /// finite and nonzero) `v_k + m_kk x_k` is the product's component, bit for bit, and
-    /// `c'`'s is `+0.0 + (zeros)`, `+0.0`. Where a diagonal term is zero (its sign then
-    /// depends on the others) the full product is formed; where an `x` is not finite the
-    /// zero products are NaNs, which the locked step does not carry: `None`.
     #[inline(always)]
-    fn of_forces<const LOCKED: bool>(
+    fn of_forces(
         m: &StringModel,
         mid: &Midpoint,
         forces: SmoothForces,
         core_hookload: f64,
         link: &'a Link,
         h: f64,
-    ) -> Option<Self> {
-        let x = forces.generalized * h;
-        let v_free = if LOCKED {
-            let inv = &m.mass_inv;
-            let (axial, angular) = (inv[(0, 0)] * x[0], inv[(1, 1)] * x[1]);
-            let both = axial * angular;
-            // Finite and nonzero: `x - x` is `+0.0` for a finite `x`, NaN for an infinite
-            // or NaN one (cheaper here than `is_finite`'s mask and bound).
-            if both - both == 0.0 && both != 0.0 {
-                Vector3::new(mid.v[0] + axial, mid.v[1] + angular, 0.0)
-            } else if x[0].is_finite() && x[1].is_finite() {
-                let full = mid.v + m.mass_inv * x;
-                Vector3::new(full[0], full[1], 0.0)
-            } else {
-                return None;
-            }
-        } else {
-            mid.v + m.mass_inv * x
-        };
-        Some(FreeMotion {
+    ) -> Self {
+        let v_free = mid.v + m.mass_inv * (forces.generalized * h);
+        FreeMotion {
             forces,
             v_free,
             core_hookload,
             link,
-        })
+        }
     }
 }
 
 /// The core's smooth forces at the midpoint with `core_hookload` on its upper body.
 #[inline(always)]
-fn core_forces<const LOCKED: bool>(
-    m: &StringModel,
-    mid: &Midpoint,
-    core_hookload: f64,
-) -> SmoothForces {
-    m.smooth_forces_of::<LOCKED>(
-        &mid.z_mid,
-        &mid.v,
-        mid.phi_td_mid,
-        core_hookload,
-        mid.law.wob_cutting,
-    )
+fn core_forces(m: &StringModel, mid: &Midpoint, core_hookload: f64) -> SmoothForces {
+    m.smooth_forces(&mid.z_mid, &mid.v, mid.phi_td_mid, core_hookload)
 }

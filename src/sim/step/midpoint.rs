@@ -3,9 +3,7 @@
 
 use crate::inputs::RowHint;
 use crate::model::bit_rock::{BitRockLaw, RockLaw};
-use crate::model::string::{BIT_ANGLE, BIT_AXIAL, CONTRACTION};
-#[cfg(test)]
-use crate::model::Params;
+use crate::model::string::{BIT_ANGLE, BIT_AXIAL};
 use crate::sim::build::Derived;
 use crate::sim::SimState;
 use nalgebra::Vector3;
@@ -33,8 +31,6 @@ pub(super) struct Midpoint {
     pub(super) phi_td_end: f64,
     /// Where the bit tip is in the formation at the midpoint.
     pub(super) rock: RockPlace,
-    /// Depth of the uncut rock ahead of the blade at the midpoint, m.
-    pub(super) rock_ahead: f64,
     /// Depth of cut per blade at the midpoint, m.
     pub(super) depth_of_cut: f64,
     /// The bit-rock law there.
@@ -53,19 +49,10 @@ pub(super) struct RockPlace {
 }
 
 impl Midpoint {
-    /// The midpoint of a step of length `h` from the state `s` (its inputs looked up
-    /// without hints: the same values). The parameters' part of it is in `d`.
-    #[cfg(test)]
-    pub(super) fn new(d: &Derived, _: &Params, s: &SimState, h: f64) -> Self {
-        Self::with_hints::<false>(d, s, &mut [RowHint::default(); 2], h)
-    }
-
     /// The midpoint of a step of length `h` from the state `s`, its inputs looked up from
-    /// the hints of the hookload and the top-drive speed. With `LOCKED` the state's
-    /// contraction and its rate are `+0.0` (the locked step's premise): written as
-    /// literals, as is the midpoint's `+0.0 + (+0.0) h/2 = +0.0`.
+    /// the hints of the hookload and the top-drive speed.
     #[inline]
-    pub(super) fn with_hints<const LOCKED: bool>(
+    pub(super) fn with_hints(
         d: &Derived,
         s: &SimState,
         [hookload_row, speed_row]: &mut [RowHint; 2],
@@ -78,14 +65,8 @@ impl Midpoint {
         let [speed_quarter, topdrive_speed] = s
             .topdrive_speed
             .at_two_with([t + 0.25 * h, t_mid], speed_row);
-        let (mut z, mut v) = (Vector3::from(s.position), Vector3::from(s.velocity));
-        if LOCKED {
-            (z[CONTRACTION], v[CONTRACTION]) = (0.0, 0.0);
-        }
-        let mut z_mid = z + v * (0.5 * h);
-        if LOCKED {
-            z_mid[CONTRACTION] = 0.0;
-        }
+        let (z, v) = (Vector3::from(s.position), Vector3::from(s.velocity));
+        let z_mid = z + v * (0.5 * h);
         // Exact for inputs linear over the step: the midpoint rule on each half.
         let phi_td_mid = s.topdrive_angle + 0.5 * h * speed_quarter;
         let phi_td_end = s.topdrive_angle + h * topdrive_speed;
@@ -118,7 +99,6 @@ impl Midpoint {
                 boundary_radius: rock.boundary_radius,
                 period: rock.period,
             },
-            rock_ahead,
             depth_of_cut,
             law,
         }
