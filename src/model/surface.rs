@@ -96,16 +96,6 @@ fn lesser(x: f64, least: f64) -> f64 {
     }
 }
 
-/// `x.max(most)` for a `most` that is not NaN: a NaN `x` is skipped, as by `f64::max`.
-#[inline(always)]
-fn greater(x: f64, most: f64) -> f64 {
-    if x > most {
-        x
-    } else {
-        most
-    }
-}
-
 impl Surface {
     /// A surface of `cells` nodes over a sector of `sector` rad, initialised to the
     /// stationary helix of a bit at angle `phi_b` and depth `u_b` that cuts `depth_of_cut`
