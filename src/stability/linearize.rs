@@ -73,6 +73,9 @@ pub struct Linearization {
     pub system: LinearSystem,
     /// Which configuration it is.
     pub configuration: Configuration,
+    /// At the depth-of-cut limit: the bit's axial motion is held to its rotation by the
+    /// body's contact, and the system is reduced by that constraint (no delay is left).
+    pub doc_limited: bool,
     /// The stationary state it linearizes about.
     pub stationary: Stationary,
 }
@@ -80,8 +83,8 @@ pub struct Linearization {
 /// Linearizes the model of `params` (BM or DR by `regulator.enabled`) about its stationary
 /// state for hookload `hookload` (N) and top-drive speed `speed` (rad/s). `Ok(None)` when
 /// that state does not drill (`V = 0`: the bit rests on the rock or the string does not
-/// turn), or when its depth of cut reaches `bit.doc_limit` (the cutting saturated): there
-/// the full-contact linearization does not apply.
+/// turn). At the depth-of-cut limit the system is reduced by the body's contact
+/// ([`reduce_at_the_limit`]).
 pub fn linearize(
     params: &Params,
     hookload: f64,
@@ -91,11 +94,10 @@ pub fn linearize(
     let model = StringModel::new(params)?;
     let rock = Formation::from_params(params)?.under_bit(0.0);
     let st = stationary(params, &model, &rock, hookload, speed);
-    // Beyond the depth-of-cut limit the cutting saturates and the bit body carries the
-    // rest: no regenerative feedback, and not the full-contact state linearized here.
-    if !(st.rop > 0.0 && speed > 0.0) || st.depth_of_cut >= params.bit.doc_limit {
+    if !(st.rop > 0.0 && speed > 0.0) {
         return Ok(None);
     }
+    let doc_limited = st.doc_limited();
     let configuration = if model.locked {
         Configuration::Benchmark
     } else if st.contraction <= 0.0 {
@@ -246,19 +248,69 @@ pub fn linearize(
     let cut_force = &bit_axial * unit.wob_cutting + &bit_angle * unit.tob_cutting_bound;
     let cut_gauge = &bit_axial - &bit_angle * (st.rop / speed);
     let delay = 2.0 * std::f64::consts::PI / (params.bit.blades as f64 * speed);
+    let mut system = LinearSystem {
+        coordinates,
+        motions,
+        mass,
+        damping,
+        stiffness,
+        cut_force,
+        cut_gauge,
+        delay,
+        bodies,
+    };
+    if doc_limited {
+        system = reduce_at_the_limit(&system, st.rock_slope, unit.beta);
+    }
     Ok(Some(Linearization {
-        system: LinearSystem {
-            coordinates,
-            motions,
-            mass,
-            damping,
-            stiffness,
-            cut_force,
-            cut_gauge,
-            delay,
-            bodies,
-        },
+        system,
         configuration,
+        doc_limited,
         stationary: st,
     }))
+}
+
+/// The system at the depth-of-cut limit (`docs/model.md` 13): the cutting is saturated (no
+/// perturbation of it), and the body's contact holds the depth of cut at `d_max`:
+/// `delta U_b(t) - delta U_b(t - t_n) = S' (delta Phi_b(t) - delta Phi_b(t - t_n))`, `S' =
+/// V / Omega_0` the helix's slope. Its modes are the neutral ones of a reshaped surface
+/// (`exp(-lambda t_n) = 1`, on the imaginary axis) and those with `delta U_b = S' delta
+/// Phi_b`: the bit follows the helix, the body's force `delta lambda` a reaction. That force
+/// acts as `g delta lambda`, `g = (-1, S' - beta)` on `(U_b, Phi_b)`: its normal and its
+/// friction `beta`, which a faster bit sheds (the axial damper and inertia unload the body as
+/// the helix lifts it): velocity weakening. The reduced system `L^T M T q'' + L^T C T q' + L^T
+/// K T q = 0` takes `x = T q` (`U_b = S' Phi_b`) and the equations `L^T` that do not see the
+/// reaction (`L^T g = 0`); no delay is left. `x`'s first two coordinates are `U_b, Phi_b`.
+pub fn reduce_at_the_limit(system: &LinearSystem, slope: f64, beta: f64) -> LinearSystem {
+    let m = system.dof();
+    // Columns of T and L: Phi_b's carries U_b along (slope resp. slope - beta), the rest are
+    // the other coordinates' unit vectors.
+    let basis = |carry: f64| {
+        DMatrix::from_fn(m, m - 1, |i, j| match (i, j) {
+            (0, 0) => carry,
+            (i, j) if i == j + 1 => 1.0,
+            _ => 0.0,
+        })
+    };
+    let (t, l) = (basis(slope), basis(slope - beta));
+    let reduce = |a: &DMatrix<f64>| l.transpose() * a * &t;
+    let n = m - 1;
+    LinearSystem {
+        coordinates: system.coordinates[1..].to_vec(),
+        motions: system.motions[1..].to_vec(),
+        mass: reduce(&system.mass),
+        damping: reduce(&system.damping),
+        stiffness: reduce(&system.stiffness),
+        cut_force: DVector::zeros(n),
+        cut_gauge: DVector::zeros(n),
+        delay: system.delay,
+        bodies: system
+            .bodies
+            .iter()
+            .map(|b| Body {
+                map: t.transpose() * &b.map,
+                ..b.clone()
+            })
+            .collect(),
+    }
 }

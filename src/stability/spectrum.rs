@@ -75,7 +75,7 @@ impl Discretization {
 /// The highest natural frequency `omega_max`, rad/s: the square root of the largest
 /// eigenvalue modulus of `M^-1 (K + 2 e g^T)`.
 pub fn highest_frequency(system: &LinearSystem) -> f64 {
-    let Some(inv) = system.mass.clone().cholesky().map(|c| c.inverse()) else {
+    let Some(inv) = system.mass_inverse() else {
         return 0.0;
     };
     let a = inv * (&system.stiffness + &system.cut_force * system.cut_gauge.transpose() * 2.0);
@@ -192,11 +192,8 @@ pub fn generator(system: &LinearSystem, intervals: usize) -> Result<DMatrix<f64>
     let s = 2 * m;
     let n = intervals;
     let inv = system
-        .mass
-        .clone()
-        .cholesky()
-        .ok_or(SpectrumError::Mass { dof: m })?
-        .inverse();
+        .mass_inverse()
+        .ok_or(SpectrumError::Mass { dof: m })?;
     let b = inv * &system.cut_force;
     let (_, d) = chebyshev(n);
     let scale = 2.0 / system.delay;

@@ -112,11 +112,17 @@ impl LinearSystem {
         out
     }
 
+    /// `M^-1`, or `None` when `M` is singular. (By LU: a system reduced by the bit body's
+    /// constraint at the depth-of-cut limit has a mass matrix that is not symmetric.)
+    pub fn mass_inverse(&self) -> Option<DMatrix<f64>> {
+        self.mass.clone().lu().try_inverse()
+    }
+
     /// The first-order form `X' = A0 X(t) + A1 X(t - tau)`, `X = [x, x']`: returns
     /// `(A0, A1)`, or `None` when `M` is singular.
     pub fn first_order(&self) -> Option<(DMatrix<f64>, DMatrix<f64>)> {
         let m = self.dof();
-        let inv = self.mass.clone().cholesky()?.inverse();
+        let inv = self.mass_inverse()?;
         let cut = &self.cut_force * self.cut_gauge.transpose();
         let mut a0 = DMatrix::zeros(2 * m, 2 * m);
         let mut a1 = DMatrix::zeros(2 * m, 2 * m);
