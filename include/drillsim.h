@@ -1004,8 +1004,8 @@ fmi3Status fmi3SetBinary(fmi3Instance instance,
 
 /* From the variable table (src/variables): the model descriptions' GUID (FMI 2.0)
  * and instantiation token (FMI 3.0), and the value reference of every variable. */
-#define DRILLSIM_GUID "{0823e234-165b-a020-2c4c-9d1f6cf4a1d3}"
-#define DRILLSIM_INSTANTIATION_TOKEN "{87500bfb-0674-fe9d-2a19-d04f5f0c58c4}"
+#define DRILLSIM_GUID "{f0da2321-737e-f764-5042-b19e910294c1}"
+#define DRILLSIM_INSTANTIATION_TOKEN "{2527a2b7-c36d-f033-1c65-75e30a953cc8}"
 #define DRILLSIM_VR_TIME 999u
 #define DRILLSIM_VR_HOOKLOAD 0u
 #define DRILLSIM_VR_TOPDRIVE_SPEED 1u

@@ -2,7 +2,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="DrillString"
-  guid="{0823e234-165b-a020-2c4c-9d1f6cf4a1d3}"
+  guid="{f0da2321-737e-f764-5042-b19e910294c1}"
   description="Lumped axial-torsional drill-string dynamics: benchmark (BM) and downhole-regulator (DR) models"
   author="The drillsim authors"
   version="0.1.0"
@@ -233,8 +233,8 @@
       <Real unit="kg" min="0.0" start="20000.0"/>
     </ScalarVariable>
     <!-- 35 -->
-    <ScalarVariable name="solver.step" valueReference="132" description="Internal time step" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" min="1e-9" max="0.01" start="0.001"/>
+    <ScalarVariable name="solver.step" valueReference="132" description="Internal time step (the default holds the bit-bounce averages within 1 % of converged ones, docs/performance.md)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" min="1e-9" max="0.01" start="0.0002"/>
     </ScalarVariable>
     <!-- 36 -->
     <ScalarVariable name="solver.surface_cells" valueReference="133" description="Cells of the bottom-hole surface on one blade sector" causality="parameter" variability="fixed" initial="exact">

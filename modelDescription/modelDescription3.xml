@@ -2,7 +2,7 @@
 <fmiModelDescription
   fmiVersion="3.0"
   modelName="DrillString"
-  instantiationToken="{87500bfb-0674-fe9d-2a19-d04f5f0c58c4}"
+  instantiationToken="{2527a2b7-c36d-f033-1c65-75e30a953cc8}"
   description="Lumped axial-torsional drill-string dynamics: benchmark (BM) and downhole-regulator (DR) models"
   author="The drillsim authors"
   version="0.1.0"
@@ -133,7 +133,7 @@
     <Float64 name="well.mu_w" valueReference="129" description="Stabilizer-wall friction coefficient" causality="parameter" variability="fixed" initial="exact" min="0.0" start="0.25"/>
     <Float64 name="well.stabilizer_radius" valueReference="130" description="Stabilizer radius r_s" causality="parameter" variability="fixed" initial="exact" unit="m" displayUnit="mm" min="0.0" start="0.108"/>
     <Float64 name="well.M_ds" valueReference="131" description="Mass of the inclined string section" causality="parameter" variability="fixed" initial="exact" unit="kg" min="0.0" start="20000.0"/>
-    <Float64 name="solver.step" valueReference="132" description="Internal time step" causality="parameter" variability="fixed" initial="exact" unit="s" min="1e-9" max="0.01" start="0.001"/>
+    <Float64 name="solver.step" valueReference="132" description="Internal time step (the default holds the bit-bounce averages within 1 % of converged ones, docs/performance.md)" causality="parameter" variability="fixed" initial="exact" unit="s" min="1e-9" max="0.01" start="0.0002"/>
     <Int32 name="solver.surface_cells" valueReference="133" description="Cells of the bottom-hole surface on one blade sector" causality="parameter" variability="fixed" initial="exact" min="16" max="1048576" start="4096"/>
     <Float64 name="solver.tolerance" valueReference="134" description="Relative tolerance of the prox Gauss-Seidel iteration" causality="parameter" variability="fixed" initial="exact" min="0.0" start="1e-13"/>
     <Int32 name="solver.max_iterations" valueReference="135" description="Cap on Gauss-Seidel sweeps per step" causality="parameter" variability="fixed" initial="exact" min="1" start="200"/>

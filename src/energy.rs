@@ -29,7 +29,10 @@ pub struct EnergyLedger {
     #[serde(default)]
     pub cutting_returned: f64,
     /// Energy the wear flats' and the body's forces gave back to the bit (as
-    /// `cutting_returned`; inside `wearflat`), J.
+    /// `cutting_returned`; inside `wearflat`), J: not zero, but O(h), the midpoint scheme's
+    /// touch-downs (a contact that stops a rising bit at a step's end acts over the step's
+    /// mean displacement, still upward: 2.9e-6 of the input through 30 s of bounce at the
+    /// 2e-4 s default).
     #[serde(default)]
     pub contact_returned: f64,
     /// Stored (kinetic and elastic) energy at initialization, J.

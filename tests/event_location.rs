@@ -220,7 +220,7 @@ fn measure_event_location() {
     }
 }
 
-/// At the default internal step (1e-3 s), over the events of twenty simulated seconds of each
+/// At the default internal step (2e-4 s), over the events of twenty simulated seconds of each
 /// scenario, the median error of the located time is below the median error of the step's
 /// end, for every kind of event but reaching the depth-of-cut limit, which is at the step's
 /// end by construction (the body's velocity-level law closes the gap over the step), and so
@@ -229,7 +229,7 @@ fn measure_event_location() {
 #[test]
 fn located_events_beat_the_step_end_at_the_default_step() {
     let step = Slave::new().params().solver.step;
-    assert_eq!(step, 1e-3, "the default internal step");
+    assert_eq!(step, 2e-4, "the default internal step");
     let runs: Vec<_> = scenarios()
         .into_iter()
         .map(|(_, mut scenario)| {

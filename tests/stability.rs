@@ -191,6 +191,11 @@ struct Case {
     /// Measure on the bit's angular velocity (else its axial one).
     angular: bool,
     window: (f64, f64),
+    /// Average the signal over each blade pass: at the depth-of-cut limit a disturbance
+    /// leaves a ripple in the rock, which the bit then follows pass after pass (the neutral
+    /// modes of docs/model.md 13, periodic in the pass): the average removes them and keeps
+    /// the slow mode (scaled by a constant, its rate unchanged).
+    pass_average: bool,
 }
 
 /// A small kick off the stationary state, simulated: its growth rate and frequency while
@@ -208,6 +213,7 @@ fn small_disturbances_grow_or_decay_at_the_predicted_rate_and_frequency() {
             kick: (1e-5, 0.0),
             angular: false,
             window: (1.0, 5.0),
+            pass_average: false,
         },
         // BM, defaults, 150 rpm: the torsional mode alone is unstable, slowly.
         Case {
@@ -218,6 +224,7 @@ fn small_disturbances_grow_or_decay_at_the_predicted_rate_and_frequency() {
             kick: (0.0, 0.02),
             angular: true,
             window: (10.0, 50.0),
+            pass_average: false,
         },
         // BM, D_ta 350, 150 rpm: stable, the torsional mode decays slowest.
         Case {
@@ -228,6 +235,7 @@ fn small_disturbances_grow_or_decay_at_the_predicted_rate_and_frequency() {
             kick: (0.0, 0.5),
             angular: true,
             window: (2.0, 14.0),
+            pass_average: false,
         },
         // BM, D_ta 350, 120 rpm: stable, just above the axial crossing.
         Case {
@@ -238,6 +246,7 @@ fn small_disturbances_grow_or_decay_at_the_predicted_rate_and_frequency() {
             kick: (1e-4, 0.0),
             angular: false,
             window: (2.0, 10.0),
+            pass_average: false,
         },
         // BM, D_ta 350, either side of the axial crossing (400 kN: the crossing moves with the load).
         Case {
@@ -248,6 +257,7 @@ fn small_disturbances_grow_or_decay_at_the_predicted_rate_and_frequency() {
             kick: (1e-5, 0.0),
             angular: false,
             window: (1.0, 6.0),
+            pass_average: false,
         },
         Case {
             d_ta: 350.0,
@@ -257,6 +267,21 @@ fn small_disturbances_grow_or_decay_at_the_predicted_rate_and_frequency() {
             kick: (1e-4, 0.0),
             angular: false,
             window: (1.0, 8.0),
+            pass_average: false,
+        },
+        // BM at the depth-of-cut limit, 200 kN (docs/model.md 13): the bit held to the helix
+        // by its body, whose friction weakens with the speed, is unstable with the default
+        // torsional damping. (Stable with 350 N m s: tests/bit_law.rs keeps that run on the
+        // stationary state, exactly.)
+        Case {
+            d_ta: 50.0,
+            regulator: false,
+            hookload: 200e3,
+            speed_rpm: 80.0,
+            kick: (0.0, 0.01),
+            angular: true,
+            window: (2.0, 14.0),
+            pass_average: true,
         },
         // DR off its stops, 360 kN, 80 rpm: the bit body's axial mode on the spring (20 Hz).
         Case {
@@ -267,6 +292,7 @@ fn small_disturbances_grow_or_decay_at_the_predicted_rate_and_frequency() {
             kick: (1e-7, 0.0),
             angular: false,
             window: (0.3, 1.2),
+            pass_average: false,
         },
     ];
     for c in cases {
@@ -286,6 +312,7 @@ fn small_disturbances_grow_or_decay_at_the_predicted_rate_and_frequency() {
         state.velocity[1] += c.kick.1;
         sim.set_state(&state).unwrap();
         let (mut t, mut y) = (Vec::new(), Vec::new());
+        let mut steps = 0usize;
         while sim.time() < c.window.1 {
             sim.step().unwrap();
             let o = sim.outputs();
@@ -295,7 +322,10 @@ fn small_disturbances_grow_or_decay_at_the_predicted_rate_and_frequency() {
                 "left the linear regime at {} s",
                 sim.time()
             );
-            if sim.time() >= c.window.0 {
+            // Every fifth step: the extrema of a slow mode span thousands of steps, where a
+            // sample per step would let round-off make false ones.
+            steps += 1;
+            if sim.time() >= c.window.0 && steps % 5 == 0 {
                 t.push(sim.time());
                 y.push(if c.angular {
                     o.bit_speed - st.speed
@@ -303,6 +333,18 @@ fn small_disturbances_grow_or_decay_at_the_predicted_rate_and_frequency() {
                     o.bit_rop - st.rop
                 });
             }
+        }
+        if c.pass_average {
+            // The pass, a whole number of samples (every fifth step of 1e-4 s: 375 at 80 rpm).
+            let pass = 2.0 * std::f64::consts::PI / (p.bit.blades as f64 * rpm(c.speed_rpm));
+            let width = (pass / (t[1] - t[0])).round() as usize;
+            assert!((width as f64 * (t[1] - t[0]) - pass).abs() < 1e-6 * pass);
+            let sums: Vec<f64> = y
+                .windows(width)
+                .map(|w| w.iter().sum::<f64>() / width as f64)
+                .collect();
+            t = t[width - 1..].to_vec();
+            y = sums;
         }
         let (rate, freq) = envelope(&t, &y);
         println!(

@@ -134,7 +134,7 @@ pub struct WellParams {
 /// The time stepping (`docs/model.md` 7).
 #[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
 pub struct SolverParams {
-    /// `solver.step`: fixed internal time step, s. Default 1e-3.
+    /// `solver.step`: fixed internal time step, s. Default 2e-4.
     pub step: f64,
     /// `solver.surface_cells`: cells of the bottom-hole surface on one blade sector. Default 4096.
     pub surface_cells: i32,

@@ -30,7 +30,7 @@ pub struct Stationary {
     pub tob_cutting: f64,
     /// Friction torque of the wear flats `T_f`, N m.
     pub tob_friction: f64,
-    /// The body's torque: its friction less its normal force's torque on the helical rock
+    /// The body's torque: its friction less the contact's normal torque on the helical rock
     /// (which descends ahead at `n d_max / 2 pi` m/rad), N m.
     pub tob_body: f64,
     /// Slope of the rock ahead of the blade, `n d / 2 pi` m/rad (the helix).
@@ -158,9 +158,16 @@ pub fn stationary(
         }
     };
     let tob_friction = friction(wob_contact);
-    // The body's normal on the helix, `(-1, S')`, turns the bit forward by `S' W_body`.
+    // At the limit the bit's contact (the flats with the body) rides on the helix, whose
+    // normal `(-1, S')` turns the bit forward by `S'` times that contact force; below it the
+    // flats' contact is axial.
     let rock_slope = n * depth_of_cut / (2.0 * std::f64::consts::PI);
-    let tob_body = friction(wob_body) - rock_slope * wob_body;
+    let normal_torque = if limited {
+        rock_slope * (wob_contact + wob_body)
+    } else {
+        0.0
+    };
+    let tob_body = friction(wob_body) - normal_torque;
     let tob = tob_cutting + tob_friction + tob_body;
     let pipe_torque =
         tob + (s.d_ta + s.d_tb) * speed - r_s * (stabilizer_upper.1 + stabilizer_lower.1);

@@ -172,7 +172,12 @@ impl Simulation {
         let mut impulses = [0.0; N_CONTACTS];
         impulses[ROW_CUT] = st.tob_cutting * h;
         impulses[ROW_CONTACT] = (st.wob_contact + st.wob_body) * h;
-        impulses[ROW_FRICTION] = (st.tob_friction + st.tob_body + st.rock_slope * st.wob_body) * h;
+        impulses[ROW_FRICTION] = st.tob_friction * h
+            + if st.doc_limited() {
+                (st.tob_body + st.rock_slope * (st.wob_contact + st.wob_body)) * h
+            } else {
+                0.0
+            };
         let energy = EnergyLedger {
             stored_initial: stored,
             stored,

@@ -84,7 +84,7 @@ fn label(f: Family) -> String {
 }
 
 fn regime(s: &crate::measures::Summary) -> &'static str {
-    if s.off_bottom_fraction > 0.01 {
+    if super::is_bounce(s) {
         "bounce"
     } else if s.stick_fraction > 0.0 {
         "stick-slip"

@@ -176,14 +176,15 @@ pub fn count_rising(v: &[f64]) -> String {
     format!("{k} of {} steps up", v.len().saturating_sub(1))
 }
 
-/// Off-bottom time fraction above which a run is reported as bit bounce, -.
-pub const BOUNCE_OFF_BOTTOM: f64 = 0.01;
+/// Off-bottom time fraction above which a run is reported as bit bounce, -: the
+/// classifier's ([`regimes::classify::BOUNCE`]).
+pub const BOUNCE_OFF_BOTTOM: f64 = regimes::classify::BOUNCE;
 
-/// Whether a run's measures are those of bit bounce (off bottom more than
-/// [`BOUNCE_OFF_BOTTOM`] of the time): its efficiency and MSE describe bouncing, not
-/// better drilling.
+/// Whether a run's measures are those of bit bounce (the classifier's rule: off bottom
+/// more than [`BOUNCE_OFF_BOTTOM`] of the time, and not jammed): its efficiency and MSE
+/// describe bouncing, not better drilling.
 pub fn is_bounce(s: &crate::measures::Summary) -> bool {
-    s.off_bottom_fraction > BOUNCE_OFF_BOTTOM
+    regimes::classify::classify(s) == regimes::classify::Regime::BitBounce
 }
 
 /// Writes the CSV at `path` and its units sidecar `<stem>.units.json` (`{column: unit}`,

@@ -185,6 +185,6 @@ mod tests {
             assert!(html.contains(&format!("<td>{}</td><td>{}</td>", v.name, v.vr)));
         }
         assert!(md.contains("| string.M_a | 101 | parameter | Real | kg | 62090.0 | (0.0, inf) |"));
-        assert!(md.contains("| solver.step | 132 | parameter | Real | s | 0.001 | [1e-9, 0.01] |"));
+        assert!(md.contains("| solver.step | 132 | parameter | Real | s | 0.0002 | [1e-9, 0.01] |"));
     }
 }

@@ -203,7 +203,7 @@ pub static VARIABLES: &[Variable] = &[
     param("well.mu_w", 129, real!(well.mu_w), R(0.25), NONNEG, "", "", "Stabilizer-wall friction coefficient"),
     param("well.stabilizer_radius", 130, real!(well.stabilizer_radius), R(0.108), POS, "m", "mm", "Stabilizer radius r_s"),
     param("well.M_ds", 131, real!(well.m_ds), R(20_000.0), NONNEG, "kg", "", "Mass of the inclined string section"),
-    param("solver.step", 132, real!(solver.step), R(1e-3), STEP_RANGE, "s", "", "Internal time step"),
+    param("solver.step", 132, real!(solver.step), R(2e-4), STEP_RANGE, "s", "", "Internal time step (the default holds the bit-bounce averages within 1 % of converged ones, docs/performance.md)"),
     param("solver.surface_cells", 133, int!(solver.surface_cells), I(4096), Range::between(16.0, (1 << 20) as f64), "", "", "Cells of the bottom-hole surface on one blade sector"),
     param("solver.tolerance", 134, real!(solver.tolerance), R(1e-13), POS, "", "", "Relative tolerance of the prox Gauss-Seidel iteration"),
     param("solver.max_iterations", 135, int!(solver.max_iterations), I(200), Range::at_least(1.0), "", "", "Cap on Gauss-Seidel sweeps per step"),

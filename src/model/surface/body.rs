@@ -102,7 +102,13 @@ impl Surface {
             if x > 0.0 && at < next_at {
                 let here = self.uncut_at_node(m).min(next + ramp * (next_at - at));
                 let change = here - level;
-                slope = slope.min(change / x);
+                // A node a round-off ahead of the blade (the blade on it, read from the
+                // cell before) gives a secant of round-off over round-off: the slope is read
+                // only over offsets of a 1/1024 of a cell or more, over which the rock's
+                // round-off is negligible, and the ramp bounds what a shorter one could add.
+                if x >= tiny {
+                    slope = slope.min(change / x);
+                }
                 rise = rise.max(-change);
                 (next, next_at) = (here, at);
             }

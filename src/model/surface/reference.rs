@@ -75,7 +75,9 @@ pub(super) fn body_reach(s: &Surface, psi: f64, travel: f64, ramp: f64) -> (f64,
         let x = at - psi;
         if x > 0.0 && x <= travel {
             let change = least_ahead(s, at, uncut_at_node(s, m), ramp) - start;
-            least = least.min(change / x);
+            if x >= s.cell / 1024.0 {
+                least = least.min(change / x);
+            }
             rise = rise.max(-change);
         }
     }

@@ -1,18 +1,25 @@
-//! The regime of a settled run, from its time fractions and severity: bit bounce, then
-//! stick-slip, then riding on the depth-of-cut limit, then an oscillation in full
-//! contact, else steady. Ordered rules: a new class is one more row.
+//! The regime of a settled run, from its time fractions and severity: a jammed bit, then bit
+//! bounce, then stick-slip, then riding on the depth-of-cut limit, then an oscillation in
+//! full contact, else steady. Ordered rules: a new class is one more row. One place for the
+//! thresholds: the maps, the studies and the sweeps all classify here.
 
 use crate::measures::Summary;
 use plotters::style::RGBColor;
 
-/// A time fraction above this counts (stick, lift-off, depth-of-cut limit), -.
+/// A time fraction above this counts (stick, the depth-of-cut limit, a jammed bit), -.
 pub const FRACTION: f64 = 1e-3;
+/// An off-bottom time fraction above this is bit bounce, -: a bit that leaves the rock for
+/// single steps now and then (a coarse step landing a step late) is not bouncing.
+pub const BOUNCE: f64 = 1e-2;
 /// A stick-slip severity above this, without stick or lift-off, is a limit cycle, -.
 pub const SEVERITY: f64 = 0.02;
 
 /// What a settled run does.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Regime {
+    /// The bit is stuck while the pipe's torque exceeds what its laws can resist at rest:
+    /// a defect of the model, never a drilling regime (`Summary::jammed_fraction`).
+    Jammed,
     /// The stationary state (or an oscillation below [`SEVERITY`]).
     Steady,
     /// A limit cycle in full contact, no stick, no lift-off (the axial regenerative cycle).
@@ -27,7 +34,8 @@ pub enum Regime {
 
 impl Regime {
     /// All regimes in the order of [`Regime::index`].
-    pub const ALL: [Regime; 5] = [
+    pub const ALL: [Regime; 6] = [
+        Regime::Jammed,
         Regime::Steady,
         Regime::Oscillating,
         Regime::StickSlip,
@@ -37,6 +45,7 @@ impl Regime {
     /// Name for tables and legends.
     pub fn label(&self) -> &'static str {
         match self {
+            Regime::Jammed => "jammed",
             Regime::Steady => "steady",
             Regime::Oscillating => "oscillating",
             Regime::StickSlip => "stick-slip",
@@ -50,6 +59,7 @@ impl Regime {
     }
     pub(super) fn colour(&self) -> RGBColor {
         match self {
+            Regime::Jammed => RGBColor(255, 0, 255),
             Regime::Steady => RGBColor(120, 190, 120),
             Regime::Oscillating => RGBColor(240, 200, 80),
             Regime::StickSlip => RGBColor(210, 60, 50),
@@ -64,7 +74,8 @@ type Rule = fn(&Summary) -> bool;
 
 /// The classifier: the first rule that holds names the regime, else steady.
 const RULES: &[(Regime, Rule)] = &[
-    (Regime::BitBounce, |s| s.off_bottom_fraction > FRACTION),
+    (Regime::Jammed, |s| s.jammed_fraction > FRACTION),
+    (Regime::BitBounce, |s| s.off_bottom_fraction > BOUNCE),
     (Regime::StickSlip, |s| s.stick_fraction > FRACTION),
     (Regime::DocLimited, |s| s.doc_limited_fraction > FRACTION),
     (Regime::Oscillating, |s| s.severity > SEVERITY),
