@@ -17,6 +17,41 @@ fn unbreakable_layer(duration: f64) -> String {
     )
 }
 
+/// A run of `drillsim simulate` with `args`, stopped by SIGINT once it has opened its
+/// temporary files in `out` (it writes its outputs through them and renames them at the
+/// end). Returns the exit code.
+fn interrupted(dir: &std::path::Path, args: &[&str], out: &std::path::Path) -> Option<i32> {
+    let temps = |out: &std::path::Path| -> usize {
+        std::fs::read_dir(out).map_or(0, |d| {
+            d.filter(|e| {
+                e.as_ref()
+                    .is_ok_and(|e| e.file_name().to_string_lossy().ends_with(".tmp"))
+            })
+            .count()
+        })
+    };
+    let mut child = std::process::Command::new(env!("CARGO_BIN_EXE_drillsim"))
+        .current_dir(dir)
+        .args(args)
+        .stderr(std::process::Stdio::null())
+        .spawn()
+        .unwrap();
+    let start = std::time::Instant::now();
+    while temps(out) < 3 {
+        assert!(
+            start.elapsed().as_secs() < 30,
+            "no temporary files in {out:?}"
+        );
+        std::thread::sleep(std::time::Duration::from_millis(20));
+    }
+    let killed = std::process::Command::new("kill")
+        .args(["-INT", &child.id().to_string()])
+        .status()
+        .unwrap();
+    assert!(killed.success());
+    child.wait().unwrap().code()
+}
+
 #[test]
 fn a_failed_run_leaves_the_previous_outputs_intact() {
     let dir = scratch("atomic");
@@ -27,15 +62,16 @@ fn a_failed_run_leaves_the_previous_outputs_intact() {
             .iter()
             .map(|f| (f.to_string(), std::fs::read(dir.join("r").join(f)).unwrap()))
             .collect();
-    // The bit reaches a layer of rock no force can cut at about 0.43 s: the cutting
-    // force overflows and the run fails after writing some 40 rows. (Inputs cannot run
-    // away any more: they must stay in their ranges.)
-    write(dir.join("bad.json"), &unbreakable_layer(2.0));
-    refused(
+    // A long run into the same folder, interrupted once it writes: the run fails midway
+    // (no valid input makes a run's state overflow any more: every bit-rock force is a
+    // bounded set-valued reaction, so the failure here is the user's Ctrl-C).
+    write(dir.join("long.json"), r#"{"duration": 1000}"#);
+    let code = interrupted(
         &dir,
-        &["simulate", "--scenario", "bad.json", "--out", "r"],
-        &["non-finite", "t = 0.4"],
+        &["simulate", "--scenario", "long.json", "--out", "r"],
+        &dir.join("r"),
     );
+    assert_eq!(code, Some(130));
     for (name, bytes) in &before {
         assert!(
             std::fs::read(dir.join("r").join(name)).unwrap() == *bytes,
@@ -52,6 +88,32 @@ fn a_failed_run_leaves_the_previous_outputs_intact() {
         ["summary.json", "timeseries.csv", "timeseries.units.json"],
         "no temporary file is left"
     );
+}
+
+/// A layer of rock no force can cut (epsilon and sigma 1e300) stops the bit: it rests on
+/// it, the cutting and the contact exact reactions, and the run ends normally. (With the
+/// earlier law the explicit cutting force overflowed at the layer and the run failed.)
+#[test]
+fn a_layer_no_force_can_cut_stops_the_bit() {
+    let dir = scratch("unbreakable");
+    write(dir.join("hard.json"), &unbreakable_layer(3.0));
+    let r = drillsim(&dir, &["simulate", "--scenario", "hard.json", "--out", "r"]);
+    assert!(r.ok, "{}", r.stderr);
+    let rows = std::fs::read_to_string(dir.join("r").join("timeseries.csv")).unwrap();
+    let mut lines = rows.lines();
+    let header: Vec<&str> = lines.next().unwrap().split(',').collect();
+    let depth = header.iter().position(|&h| h == "bit.depth").unwrap();
+    let depths: Vec<f64> = lines
+        .map(|l| l.split(',').nth(depth).unwrap().parse().unwrap())
+        .collect();
+    // The layer starts 4 mm below the start; the bit tip stops within a depth of cut of
+    // it (the cone's tip reaches it first), and stays: over the last second it moves less
+    // than 10 um (it drilled 9 mm/s before).
+    let last = depths[depths.len() - 1];
+    assert!(last < 0.004 + 0.005, "the bit went on to {last} m");
+    let late = &depths[depths.len() * 2 / 3..];
+    let spread = late.iter().fold(0.0f64, |m, &d| m.max((d - last).abs()));
+    assert!(spread < 1e-5, "the bit still moves: {spread} m");
 }
 
 #[test]
@@ -134,42 +196,20 @@ fn runs_past_the_limits_are_refused_before_they_start() {
         ],
         &["10000", "--allow-large"],
     );
-    // --allow-large lifts the step limit: this run starts, and fails where its bit meets
-    // the unbreakable layer, as a short run of the same scenario does, not at the limit.
-    write(dir.join("runaway.json"), &unbreakable_layer(60.0));
+    // --allow-large lifts the step limit: this run starts (it opens its outputs), and is
+    // stopped by the user.
     let args = [
         "simulate",
-        "--scenario",
-        "runaway.json",
         "--duration",
         "1e9",
         "--output-interval",
         "1000",
+        "--out",
+        "runaway",
     ];
     refused(&dir, &args, &["internal steps"]);
     let with: Vec<&str> = args.iter().copied().chain(["--allow-large"]).collect();
-    // The step that fails is the first whose midpoint sees the runaway (after 1.0001 s):
-    // the error names its start, within one internal step of 1 s whatever the step.
-    let time_of = |message: &str| -> f64 {
-        message
-            .split("at t = ")
-            .nth(1)
-            .and_then(|rest| rest.split_whitespace().next())
-            .and_then(|x| x.parse().ok())
-            .unwrap_or_else(|| panic!("no time in: {message}"))
-    };
-    let message = refused(&dir, &with, &["non-finite", "at t = "]);
-    let short = refused(
-        &dir,
-        &["simulate", "--scenario", "runaway.json"],
-        &["non-finite", "at t = "],
-    );
-    // The same step fails (its time summed over other communication points: to rounding).
-    let (at, short_at) = (time_of(&message), time_of(&short));
-    assert!(
-        (at - short_at).abs() < 1e-12 && at > 0.4 && at < 0.5,
-        "failed at t = {at} s: {message}; the short run: {short}"
-    );
+    assert_eq!(interrupted(&dir, &with, &dir.join("runaway")), Some(130));
     // A scenario that never ends is not read at all: a device is not a regular file.
     refused(
         &dir,

@@ -188,11 +188,15 @@ impl Simulation {
         }
         let bit = BitReport {
             depth_of_cut: saved.depth_of_cut,
-            wob_cutting: saved.wob_cutting,
-            wob_contact: saved.wob_contact,
-            tob: saved.tob,
-            tob_cutting: saved.tob_cutting,
-            tob_friction: saved.tob_friction,
+            forces: BitForces {
+                wob_cutting: saved.wob_cutting,
+                bearing: 0.0,
+                wob_contact: saved.wob_contact,
+                wob_body: saved.wob_body,
+                tob_cutting: saved.tob_cutting,
+                tob_friction: saved.tob_friction,
+                tob_body: saved.tob_body,
+            },
             stuck: saved.stuck,
             off_bottom: saved.off_bottom,
             doc_limited: saved.doc_limited,
