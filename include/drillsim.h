@@ -836,7 +836,7 @@ fmi3Status fmi3GetNumberOfEventIndicators(fmi3Instance instance,
 fmi3Status fmi3GetNumberOfContinuousStates(fmi3Instance instance,
                                            size_t *nContinuousStates);
 
-// Not provided (this FMU has no variables of this type): fmi3Error.
+// No variables of this type: OK for none, else fmi3Error ([`no_variables`]).
 //
 // # Safety
 // FMI calling rules.
@@ -846,7 +846,7 @@ fmi3Status fmi3GetFloat32(fmi3Instance instance,
                           fmi3Float32 *values,
                           size_t nValues);
 
-// Not provided (this FMU has no variables of this type): fmi3Error.
+// No variables of this type: OK for none, else fmi3Error ([`no_variables`]).
 //
 // # Safety
 // FMI calling rules.
@@ -856,7 +856,7 @@ fmi3Status fmi3GetInt8(fmi3Instance instance,
                        fmi3Int8 *values,
                        size_t nValues);
 
-// Not provided (this FMU has no variables of this type): fmi3Error.
+// No variables of this type: OK for none, else fmi3Error ([`no_variables`]).
 //
 // # Safety
 // FMI calling rules.
@@ -866,7 +866,7 @@ fmi3Status fmi3GetUInt8(fmi3Instance instance,
                         fmi3UInt8 *values,
                         size_t nValues);
 
-// Not provided (this FMU has no variables of this type): fmi3Error.
+// No variables of this type: OK for none, else fmi3Error ([`no_variables`]).
 //
 // # Safety
 // FMI calling rules.
@@ -876,7 +876,7 @@ fmi3Status fmi3GetInt16(fmi3Instance instance,
                         fmi3Int16 *values,
                         size_t nValues);
 
-// Not provided (this FMU has no variables of this type): fmi3Error.
+// No variables of this type: OK for none, else fmi3Error ([`no_variables`]).
 //
 // # Safety
 // FMI calling rules.
@@ -886,7 +886,7 @@ fmi3Status fmi3GetUInt16(fmi3Instance instance,
                          fmi3UInt16 *values,
                          size_t nValues);
 
-// Not provided (this FMU has no variables of this type): fmi3Error.
+// No variables of this type: OK for none, else fmi3Error ([`no_variables`]).
 //
 // # Safety
 // FMI calling rules.
@@ -896,7 +896,7 @@ fmi3Status fmi3GetUInt32(fmi3Instance instance,
                          fmi3UInt32 *values,
                          size_t nValues);
 
-// Not provided (this FMU has no variables of this type): fmi3Error.
+// No variables of this type: OK for none, else fmi3Error ([`no_variables`]).
 //
 // # Safety
 // FMI calling rules.
@@ -906,7 +906,7 @@ fmi3Status fmi3GetUInt64(fmi3Instance instance,
                          fmi3UInt64 *values,
                          size_t nValues);
 
-// Not provided (this FMU has no variables of this type): fmi3Error.
+// No variables of this type: OK for none, else fmi3Error ([`no_variables`]).
 //
 // # Safety
 // FMI calling rules.
@@ -917,7 +917,7 @@ fmi3Status fmi3GetBinary(fmi3Instance instance,
                          fmi3Binary *values,
                          size_t nValues);
 
-// Not provided (this FMU has no variables of this type): fmi3Error.
+// No variables of this type: OK for none, else fmi3Error ([`no_variables`]).
 //
 // # Safety
 // FMI calling rules.
@@ -927,7 +927,7 @@ fmi3Status fmi3SetFloat32(fmi3Instance instance,
                           const fmi3Float32 *values,
                           size_t nValues);
 
-// Not provided (this FMU has no variables of this type): fmi3Error.
+// No variables of this type: OK for none, else fmi3Error ([`no_variables`]).
 //
 // # Safety
 // FMI calling rules.
@@ -937,7 +937,7 @@ fmi3Status fmi3SetInt8(fmi3Instance instance,
                        const fmi3Int8 *values,
                        size_t nValues);
 
-// Not provided (this FMU has no variables of this type): fmi3Error.
+// No variables of this type: OK for none, else fmi3Error ([`no_variables`]).
 //
 // # Safety
 // FMI calling rules.
@@ -947,7 +947,7 @@ fmi3Status fmi3SetUInt8(fmi3Instance instance,
                         const fmi3UInt8 *values,
                         size_t nValues);
 
-// Not provided (this FMU has no variables of this type): fmi3Error.
+// No variables of this type: OK for none, else fmi3Error ([`no_variables`]).
 //
 // # Safety
 // FMI calling rules.
@@ -957,7 +957,7 @@ fmi3Status fmi3SetInt16(fmi3Instance instance,
                         const fmi3Int16 *values,
                         size_t nValues);
 
-// Not provided (this FMU has no variables of this type): fmi3Error.
+// No variables of this type: OK for none, else fmi3Error ([`no_variables`]).
 //
 // # Safety
 // FMI calling rules.
@@ -967,7 +967,7 @@ fmi3Status fmi3SetUInt16(fmi3Instance instance,
                          const fmi3UInt16 *values,
                          size_t nValues);
 
-// Not provided (this FMU has no variables of this type): fmi3Error.
+// No variables of this type: OK for none, else fmi3Error ([`no_variables`]).
 //
 // # Safety
 // FMI calling rules.
@@ -977,7 +977,7 @@ fmi3Status fmi3SetUInt32(fmi3Instance instance,
                          const fmi3UInt32 *values,
                          size_t nValues);
 
-// Not provided (this FMU has no variables of this type): fmi3Error.
+// No variables of this type: OK for none, else fmi3Error ([`no_variables`]).
 //
 // # Safety
 // FMI calling rules.
@@ -987,7 +987,7 @@ fmi3Status fmi3SetUInt64(fmi3Instance instance,
                          const fmi3UInt64 *values,
                          size_t nValues);
 
-// Not provided (this FMU has no variables of this type): fmi3Error.
+// No variables of this type: OK for none, else fmi3Error ([`no_variables`]).
 //
 // # Safety
 // FMI calling rules.
@@ -1004,8 +1004,8 @@ fmi3Status fmi3SetBinary(fmi3Instance instance,
 
 /* From the variable table (src/variables): the model descriptions' GUID (FMI 2.0)
  * and instantiation token (FMI 3.0), and the value reference of every variable. */
-#define DRILLSIM_GUID "{f0da2321-737e-f764-5042-b19e910294c1}"
-#define DRILLSIM_INSTANTIATION_TOKEN "{2527a2b7-c36d-f033-1c65-75e30a953cc8}"
+#define DRILLSIM_GUID "{2b5a7d3c-5fc8-0c93-d1f1-e0459e8fc0c6}"
+#define DRILLSIM_INSTANTIATION_TOKEN "{492c8d68-3af7-a590-9a25-e8bd8e1be70b}"
 #define DRILLSIM_VR_TIME 999u
 #define DRILLSIM_VR_HOOKLOAD 0u
 #define DRILLSIM_VR_TOPDRIVE_SPEED 1u

@@ -83,14 +83,15 @@ fn digest(mut p: Params, regulator: bool, d_a: f64) -> u64 {
 
 /// The lumped model's digests with the passive bit law (docs/model.md 3 and 11: one-sided
 /// cutting, the cutters' bearing, the body on its ramped rock) and the generic direct solve
-/// (the earlier known-layout solve retired): the step's arithmetic changed on purpose, and
-/// the trajectories of these unstable and chaotic runs with it. (Before, at 2f75ce1, they were
+/// (the earlier known-layout solve retired), on the grid-exact clock (docs/cosimulation.md
+/// 4): the step's arithmetic changed on purpose, and the trajectories of these unstable and
+/// chaotic runs with it. (Before, at 2f75ce1, they were
 /// 0x9a26bb1a9344d898, 0x7972186b49c71343, 0x0fb0a609897b4406 and 0x41f2a1e7eacdd385.)
 const LUMPED: [(&str, bool, f64, u64); 4] = [
-    ("bm_stick_slip", false, 1.2e6, 0xeef802da18aeba57),
-    ("dr_stick_slip", true, 1.2e6, 0xf202c768a9cefdd2),
-    ("bm_bounce", false, 1e5, 0xf023c190c3e50f37),
-    ("dr_bounce", true, 1e5, 0x0ee49a9e843e1904),
+    ("bm_stick_slip", false, 1.2e6, 0xd6e16df0bd2debe6),
+    ("dr_stick_slip", true, 1.2e6, 0x97fd62125a99c5b5),
+    ("bm_bounce", false, 1e5, 0x1ea1e5d7d2a18b6e),
+    ("dr_bounce", true, 1e5, 0x7be2fbb3dedaf32c),
 ];
 
 #[test]

@@ -18,6 +18,11 @@ pub(crate) const DEG: f64 = 180.0 / std::f64::consts::PI;
 /// Every unit the variables use.
 pub static UNITS: &[Unit] = &[
     Unit {
+        name: "m/rad",
+        base: [0, 1, 0, -1],
+        display: &[],
+    },
+    Unit {
         name: "N",
         base: [1, 1, -2, 0],
         display: &[("kN", 1e-3)],
@@ -98,3 +103,24 @@ pub static UNITS: &[Unit] = &[
         display: &[],
     },
 ];
+
+#[cfg(test)]
+mod tests {
+    use super::UNITS;
+
+    /// Every unit a variable uses is defined (importers refuse an undefined one: fmpy's
+    /// check of the model description).
+    #[test]
+    fn every_unit_a_variable_uses_is_defined() {
+        for v in super::super::VARIABLES {
+            if !v.unit.is_empty() {
+                assert!(
+                    UNITS.iter().any(|u| u.name == v.unit),
+                    "{}: unit {} is not defined",
+                    v.name,
+                    v.unit
+                );
+            }
+        }
+    }
+}

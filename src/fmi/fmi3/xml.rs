@@ -4,8 +4,7 @@
 
 use super::TIME_VR;
 use crate::fmi::xml::{
-    enumeration_items, esc, hash_guid, log_categories, range_attrs, real, unit_definitions,
-    write_header,
+    enumeration_items, esc, hash_guid, log_categories, real, unit_definitions, write_header,
 };
 use crate::variables::{Causality, Start, VarType, Variability, Variable, VARIABLES};
 use std::fmt::Write;
@@ -52,7 +51,7 @@ fn variable(x: &mut String, v: &Variable) {
         v.vr
     );
     if !v.description.is_empty() {
-        let _ = write!(x, " description=\"{}\"", esc(v.description));
+        let _ = write!(x, " description=\"{}\"", esc(&v.declared_description()));
     }
     let _ = write!(
         x,
@@ -71,7 +70,7 @@ fn variable(x: &mut String, v: &Variable) {
         }
     }
     if v.enumeration.is_none() && v.causality() != Causality::Output {
-        x.push_str(&range_attrs(&v.range, v.var_type() == VarType::Integer));
+        x.push_str(&v.xml_range());
     }
     match v.start {
         Start::Real(s) => {
@@ -94,6 +93,15 @@ fn variable(x: &mut String, v: &Variable) {
     }
 }
 
+/// `solver.step`'s default: the `fixedInternalStepSize` declared (a parameter may change it;
+/// the attribute is the step of an FMU run with the defaults).
+fn default_step() -> f64 {
+    match crate::variables::by_name("solver.step").map(|v| v.start) {
+        Some(Start::Real(h)) => h,
+        _ => unreachable!("solver.step is a Real parameter with a start value"),
+    }
+}
+
 fn generate(token: Option<&str>) -> String {
     let mut x = String::with_capacity(32 * 1024);
     write_header(&mut x, "3.0", ("instantiationToken", token));
@@ -101,16 +109,18 @@ fn generate(token: Option<&str>) -> String {
         x,
         "  <CoSimulation\n    modelIdentifier=\"{MODEL_IDENTIFIER}\"\n    \
          canHandleVariableCommunicationStepSize=\"true\"\n    \
+         fixedInternalStepSize=\"{}\"\n    \
          canGetAndSetFMUState=\"true\"\n    \
          canSerializeFMUState=\"true\"\n    \
          canBeInstantiatedOnlyOncePerProcess=\"false\"\n    \
-         providesDirectionalDerivative=\"false\"\n    \
+         providesDirectionalDerivatives=\"false\"\n    \
          providesAdjointDerivatives=\"false\"\n    \
          maxOutputDerivativeOrder=\"0\"\n    \
          providesIntermediateUpdate=\"false\"\n    \
          mightReturnEarlyFromDoStep=\"true\"\n    \
          canReturnEarlyAfterIntermediateUpdate=\"false\"\n    \
-         hasEventMode=\"true\"/>"
+         hasEventMode=\"true\"/>",
+        real(default_step())
     );
     unit_definitions(&mut x);
     x.push_str("  <TypeDefinitions>\n");
