@@ -368,12 +368,10 @@ fn stick_slip_cycle_agrees() {
 }
 
 #[test]
-#[ignore = "fails: the product's step at the depth-of-cut limit turns the flats' force along the rock's normal too, so its own stationary state (docs/model.md 6) is not a fixed point of it"]
 fn product_holds_its_stationary_state_at_the_limit() {
-    // docs/model.md 6: at the limit only the body's share of the contact rides on the helix's
-    // normal. The oracle holds that state (the test above); the product leaves it within a
-    // step (body torque 1714 N m against 1849) and drifts by percents; it follows instead the
-    // oracle's variant that turns the whole contact row (docs/model.md 2's table), to 1e-9.
+    // docs/model.md 6: at the limit the whole contact rides on the helix's normal. The
+    // oracle holds that state (the test above); so must the product, and follow the oracle
+    // to round-off there.
     let mut p = bm();
     p.string.d_ta = 350.0;
     let mut sim = product(&p, 200e3, 80.0);

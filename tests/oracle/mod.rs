@@ -99,8 +99,8 @@ pub struct Oracle {
     pub counters: Counters,
     /// Check every step's solution for uniqueness (slow).
     pub check_unique: bool,
-    /// The variant law, for diagnosis: the whole contact row along the rock's normal at
-    /// the limit (docs/model.md 2's table), not only the body's share (section 6).
+    /// The law of docs/model.md 2 and 6: the whole contact row along the rock's normal at
+    /// the limit (the default); false for the variant where only the body's share turns.
     pub turn_flats_at_limit: bool,
     pub stationary: Stationary,
 }
@@ -109,7 +109,7 @@ impl Oracle {
     /// On the stationary state of the initial inputs, with its helical surface.
     pub fn new(p: &drillsim::Params, hookload: Vec<(f64, f64)>, omega: f64) -> Self {
         let law = Law::new(p);
-        let st = stationary(&law, at(&hookload, 0.0), omega);
+        let st = stationary(&law, at(&hookload, 0.0), omega, false);
         let mut o = Oracle {
             law,
             hookload,
@@ -128,7 +128,7 @@ impl Oracle {
             windows: Vec::new(),
             counters: Counters::default(),
             check_unique: false,
-            turn_flats_at_limit: false,
+            turn_flats_at_limit: true,
             stationary: st,
         };
         o.ledger.stored_initial = o.stored();

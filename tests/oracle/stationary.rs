@@ -14,8 +14,10 @@ pub struct Stationary {
     pub twist: f64,
 }
 
-/// The stationary state at hookload `h0` (N) and top-drive speed `omega` (rad/s).
-pub fn stationary(law: &Law, h0: f64, omega: f64) -> Stationary {
+/// The stationary state at hookload `h0` (N) and top-drive speed `omega` (rad/s). At the
+/// limit the whole contact (the flats with the body) rides on the helix's normal
+/// (docs/model.md 2 and 6), unless `body_only`: then only the body's share does.
+pub fn stationary(law: &Law, h0: f64, omega: f64, body_only: bool) -> Stationary {
     let applied = law.weight - h0;
     let n = law.blades as f64;
     let v_free = (applied - law.wf_bar)
@@ -35,7 +37,12 @@ pub fn stationary(law: &Law, h0: f64, omega: f64) -> Stationary {
     let slope = n * d / (2.0 * std::f64::consts::PI);
     let tob_cutting = law.tc_per_d * d;
     let tob_friction = law.beta * wflats;
-    let tob_body = (law.beta - slope) * wbody;
+    let on_normal = match (wbody > 0.0, body_only) {
+        (false, _) => 0.0,
+        (true, true) => wbody,
+        (true, false) => wbody + wflats,
+    };
+    let tob_body = law.beta * wbody - slope * on_normal;
     Stationary {
         rop,
         forces: BitForces {
