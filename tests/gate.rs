@@ -305,9 +305,12 @@ fn field<'a>(v: &'a mut Value, key: &str) -> &'a mut Value {
         .1
 }
 
+/// One crafted state: its name, the edit of a valid record, what the refusal says.
+type Craft = (&'static str, Box<dyn Fn(&mut Value)>, &'static str);
+
 /// The edits of a valid record (taken after 0.1 s of the default DR) that break an
 /// invariant, with what the refusal says.
-fn crafts() -> Vec<(&'static str, Box<dyn Fn(&mut Value)>, &'static str)> {
+fn crafts() -> Vec<Craft> {
     let float = |v: &mut Value| v.as_float().unwrap();
     vec![
         (

@@ -170,10 +170,7 @@ impl Slave {
         };
         sim.clear_events();
         let now = start + sim.time();
-        // `t` and `h` finite (`x - x` is 0 for a finite `x`, NaN for an infinite or NaN
-        // one: the sum is 0 only if both are), `h` positive: a few float operations, where
-        // `abs() < INFINITY` compiles to integer tests of the bits.
-        if !((t - t) + (h - h) == 0.0 && h > 0.0) {
+        if !(t.is_finite() && h.is_finite() && h > 0.0) {
             return Err(bad(format!(
                 "currentCommunicationPoint = {} and communicationStepSize = {} must be finite, the step size positive (not negative, not zero)", G(t), G(h)
             )));

@@ -46,7 +46,8 @@ pub(super) fn solve_dense_with<const K: usize>(
                 pivot = row;
             }
         }
-        if !(a[pivot][col].abs() > tiny) {
+        let size = a[pivot][col].abs();
+        if size.is_nan() || size <= tiny {
             return false;
         }
         a.swap(col, pivot);

@@ -302,8 +302,9 @@ fn solve4(mut m: [[f64; 5]; 4]) -> Option<[f64; 4]> {
         m.swap(col, p);
         for i in col + 1..4 {
             let f = m[i][col] / m[col][col];
-            for j in col..5 {
-                m[i][j] -= f * m[col][j];
+            let pivot_row = m[col];
+            for (x, p) in m[i][col..5].iter_mut().zip(&pivot_row[col..5]) {
+                *x -= f * p;
             }
         }
     }

@@ -50,7 +50,7 @@ impl Surface {
     /// for a body without a ramp, which meets the rock as the blade does: `E = S`).
     pub fn body_rock(&self, psi: f64, ramp: f64) -> f64 {
         let here = self.rock_ahead(psi);
-        if !(ramp < f64::INFINITY) {
+        if ramp == f64::INFINITY {
             return here;
         }
         let mut best = here;
@@ -76,7 +76,7 @@ impl Surface {
     pub fn body_reach(&self, psi: f64, travel: f64, ramp: f64) -> BodyReach {
         let level = self.body_rock(psi, ramp);
         let tiny = self.cell / 1024.0;
-        if !(travel > tiny) {
+        if travel.is_nan() || travel <= tiny {
             let slope = (self.body_rock(psi + tiny, ramp) - level) / tiny;
             return BodyReach {
                 level,
