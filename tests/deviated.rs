@@ -95,7 +95,7 @@ fn stabilizer_friction_opposes_the_slip_on_the_disc_and_lies_inside_when_stuck()
             }
         }
         assert!(
-            capped < 3000,
+            capped < 1000,
             "DR={regulator}: {capped} capped solves in 300000 steps"
         );
         assert!(

@@ -51,7 +51,8 @@ impl<const N: usize> ProxSolver<N> {
         ProxSolver { g, r, r_disc }
     }
 
-    /// Puts every impulse that lies within `tol` (of the largest) of a bound exactly on it,
+    /// Puts every impulse that lies within `tol` (of the largest) of a bound exactly on it
+    /// (and every disc impulse outside its disc on the rim),
     /// the bounds of coupled rows taken at the final normal impulse. A caller that reads
     /// "strictly inside" as "sticking" then never mistakes a slipping row, left a rounding
     /// error inside its moving bound, for a stuck one.
@@ -60,8 +61,10 @@ impl<const N: usize> ProxSolver<N> {
         let near = tol * size;
         for i in 0..N {
             if let RowSet::Disc { radius } = sets[i] {
+                // Onto the rim from outside whatever the distance: an accepted polish may
+                // leave a disc held as stuck a residual's width beyond it.
                 let norm = lambda[i].hypot(lambda[i + 1]);
-                if norm > 0.0 && (norm - radius).abs() <= near {
+                if norm > radius || (norm > 0.0 && (norm - radius).abs() <= near) {
                     lambda[i] *= radius / norm;
                     lambda[i + 1] *= radius / norm;
                 }
@@ -171,11 +174,13 @@ impl<const N: usize> ProxSolver<N> {
             // Dependent rows (a stuck bit's three rows on its two velocities, beside a stuck
             // stabilizer) leave a continuum of solutions, along which the iterates may drift
             // long after every law holds: the laws' residual ends that too.
+            // The last sweep is checked too: drift along such a continuum can outlast the
+            // last power of two with every law already met.
             let polish_tol = tol.max(POLISH_TOLERANCE);
+            let check = (sweeps.is_power_of_two() && sweeps >= 2) || sweeps == max_sweeps;
             let done = change <= tol * size
                 || size == 0.0
-                || (sweeps.is_power_of_two()
-                    && sweeps >= 2
+                || (check
                     && (self.polish(b, sets, lambda, polish_tol)
                         || self.residual(b, sets, lambda) <= polish_tol * size));
             if done {
