@@ -75,19 +75,18 @@ fn the_case_that_jammed_drills_without_jamming() {
     assert!(c.mse >= epsilon);
 }
 
-/// Over the bounce points of the default regime map (the DR at 80 rpm, 340-400 kN, and the
-/// map's other speeds at 340 kN): the cutters return nothing (round-off), the contact only
-/// the midpoint scheme's touch-downs (O(h): below 1e-4 of the input), the depth of cut stays
-/// within 1e-6 m of its limit, the MSE is at least the rock's intrinsic specific energy, and
-/// the energy balance closes to 1e-6 of the input.
+/// Over every DR point of the default regime map (9 hookloads from 340 to 460 kN x 9 speeds
+/// from 40 to 200 rpm, 30 s each), its bounce points among them: the cutters return nothing
+/// (round-off), the contact only the midpoint scheme's touch-downs (O(h): below 1e-4 of the
+/// input), the depth of cut stays within 1e-6 m of its limit, the MSE is at least the rock's
+/// intrinsic specific energy, and the energy balance closes to 1e-6 of the input.
 #[test]
 fn in_bounce_the_rock_returns_no_energy_and_the_limit_holds() {
     let mut cases = Vec::new();
-    for hookload in [340e3, 355e3, 370e3, 385e3, 400e3] {
-        cases.push((hookload, 80.0));
-    }
-    for speed in [60.0, 120.0, 160.0, 200.0] {
-        cases.push((340e3, speed));
+    for k in 0..9 {
+        for j in 0..9 {
+            cases.push((340e3 + 15e3 * k as f64, 40.0 + 20.0 * j as f64));
+        }
     }
     let mut bounced = 0;
     for (hookload, speed) in cases {
@@ -111,7 +110,8 @@ fn in_bounce_the_rock_returns_no_energy_and_the_limit_holds() {
         assert!(c.balance.abs() < 1e-6, "{}", c.balance);
         assert_eq!(c.jammed, 0.0);
     }
-    assert!(bounced >= 8, "the cases bounce: {bounced} of 9");
+    // The committed map (docs/maps/regimes-defaults) has the DR bounce at 46 of its 81 points.
+    assert!(bounced >= 30, "the cases bounce: {bounced} of 81");
 }
 
 /// A stuck bit at the limit whose blade has turned back off its cut face by a round-off:
