@@ -12,12 +12,16 @@
 //! variable (name, unit, default, range, description) is in `docs/variables.md`.
 //!
 //! The faces, each using [`sim::Simulation`]:
-//! - the FMI 2.0 Co-Simulation C API in [`fmi`] (the cdylib, packaged as `DrillString.fmu`);
-//! - the command line (`src/main.rs`, [`cli`]);
+//! - the FMI 2.0 and 3.0 Co-Simulation C APIs in [`fmi`] (and `fmi::fmi3`), thin adapters
+//!   over the version-neutral slave in [`cosim`] (the cdylib, packaged as `DrillString.fmu`
+//!   and `DrillString3.fmu`);
+//! - the command line (`src/main.rs`, [`cli`]), with the studies in [`study`] and the
+//!   linear stability maps in [`stability`];
 //! - the Python package in `python/` (native bindings over the same run driver).
 //!
-//! Arrows point one way: faces use [`sim`], which uses [`model`] and [`solver`]; the model
-//! uses nothing of ours.
+//! Arrows point down the layers of `ARCHITECTURE.md` (faces use [`sim`], which uses
+//! [`model`] and [`solver`]; the model uses only [`error`] and [`json`]), but for the
+//! circles it names; `tests/architecture.rs` checks every module's uses against it.
 
 #![warn(missing_docs)]
 // Only the FMI adapters (`fmi`, `fmi3`) may use unsafe code; each allows it where needed.
