@@ -207,10 +207,13 @@ fmi2Status fmi2DeSerializeFMUstate(fmi2Component c,
                                    size_t size,
                                    fmi2FMUstate *FMUstate);
 
-// Not provided (`providesDirectionalDerivative="false"`): fmi2Error.
+// The directional derivative `dvUnknown = J dvKnown` of Real outputs with respect to
+// inputs at the current communication point ([`crate::cosim::derivatives`]); refused in
+// initializationMode (the stationary start's derivatives are not provided).
 //
 // # Safety
-// FMI calling rules.
+// FMI calling rules: `vUnknown_ref` and `dvUnknown` hold `nUnknown` elements,
+// `vKnown_ref` and `dvKnown` hold `nKnown`.
 fmi2Status fmi2GetDirectionalDerivative(fmi2Component c,
                                         const fmi2ValueReference *vUnknown_ref,
                                         size_t nUnknown,
@@ -617,21 +620,7 @@ fmi3Status fmi3GetVariableDependencies(fmi3Instance instance,
                                        fmi3DependencyKind *dependencyKinds,
                                        size_t nDependencies);
 
-// Not provided (providesDirectionalDerivative and providesAdjointDerivatives are false): fmi3Error.
-//
-// # Safety
-// FMI calling rules.
-fmi3Status fmi3GetDirectionalDerivative(fmi3Instance instance,
-                                        const fmi3ValueReference *unknowns,
-                                        size_t nUnknowns,
-                                        const fmi3ValueReference *knowns,
-                                        size_t nKnowns,
-                                        const fmi3Float64 *seed,
-                                        size_t nSeed,
-                                        fmi3Float64 *sensitivity,
-                                        size_t nSensitivity);
-
-// Not provided (providesDirectionalDerivative and providesAdjointDerivatives are false): fmi3Error.
+// Not provided (providesAdjointDerivatives is false): fmi3Error.
 //
 // # Safety
 // FMI calling rules.
@@ -1004,8 +993,8 @@ fmi3Status fmi3SetBinary(fmi3Instance instance,
 
 /* From the variable table (src/variables): the model descriptions' GUID (FMI 2.0)
  * and instantiation token (FMI 3.0), and the value reference of every variable. */
-#define DRILLSIM_GUID "{2b5a7d3c-5fc8-0c93-d1f1-e0459e8fc0c6}"
-#define DRILLSIM_INSTANTIATION_TOKEN "{492c8d68-3af7-a590-9a25-e8bd8e1be70b}"
+#define DRILLSIM_GUID "{cb6842f2-99f5-603b-8ab5-2c0f7b9af9de}"
+#define DRILLSIM_INSTANTIATION_TOKEN "{2fd78a09-1347-f487-7ed9-f14f36c4c3f4}"
 #define DRILLSIM_VR_TIME 999u
 #define DRILLSIM_VR_HOOKLOAD 0u
 #define DRILLSIM_VR_TOPDRIVE_SPEED 1u

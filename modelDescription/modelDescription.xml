@@ -2,7 +2,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="DrillString"
-  guid="{2b5a7d3c-5fc8-0c93-d1f1-e0459e8fc0c6}"
+  guid="{cb6842f2-99f5-603b-8ab5-2c0f7b9af9de}"
   description="Lumped axial-torsional drill-string dynamics: benchmark (BM) and downhole-regulator (DR) models"
   author="The drillsim authors"
   version="0.1.0"
@@ -20,7 +20,7 @@
     canNotUseMemoryManagementFunctions="true"
     canGetAndSetFMUstate="true"
     canSerializeFMUstate="true"
-    providesDirectionalDerivative="false"/>
+    providesDirectionalDerivative="true"/>
   <UnitDefinitions>
     <Unit name="m/rad">
       <BaseUnit m="1" rad="-1"/>
@@ -465,10 +465,10 @@
       <Unknown index="72" dependencies=""/>
       <Unknown index="73" dependencies=""/>
       <Unknown index="74" dependencies=""/>
-      <Unknown index="75" dependencies=""/>
+      <Unknown index="75" dependencies="1"/>
       <Unknown index="76" dependencies=""/>
-      <Unknown index="77" dependencies=""/>
-      <Unknown index="78" dependencies=""/>
+      <Unknown index="77" dependencies="2"/>
+      <Unknown index="78" dependencies="2"/>
       <Unknown index="79" dependencies=""/>
       <Unknown index="80" dependencies=""/>
       <Unknown index="81" dependencies=""/>

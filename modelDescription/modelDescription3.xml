@@ -2,7 +2,7 @@
 <fmiModelDescription
   fmiVersion="3.0"
   modelName="DrillString"
-  instantiationToken="{492c8d68-3af7-a590-9a25-e8bd8e1be70b}"
+  instantiationToken="{2fd78a09-1347-f487-7ed9-f14f36c4c3f4}"
   description="Lumped axial-torsional drill-string dynamics: benchmark (BM) and downhole-regulator (DR) models"
   author="The drillsim authors"
   version="0.1.0"
@@ -17,7 +17,7 @@
     canGetAndSetFMUState="true"
     canSerializeFMUState="true"
     canBeInstantiatedOnlyOncePerProcess="false"
-    providesDirectionalDerivatives="false"
+    providesDirectionalDerivatives="true"
     providesAdjointDerivatives="false"
     maxOutputDerivativeOrder="0"
     providesIntermediateUpdate="false"
@@ -218,10 +218,10 @@
     <Output valueReference="224" dependencies=""/>
     <Output valueReference="225" dependencies=""/>
     <Output valueReference="226" dependencies=""/>
-    <Output valueReference="227" dependencies=""/>
+    <Output valueReference="227" dependencies="0"/>
     <Output valueReference="228" dependencies=""/>
-    <Output valueReference="229" dependencies=""/>
-    <Output valueReference="230" dependencies=""/>
+    <Output valueReference="229" dependencies="1"/>
+    <Output valueReference="230" dependencies="1"/>
     <Output valueReference="231" dependencies=""/>
     <Output valueReference="232" dependencies=""/>
     <Output valueReference="233" dependencies=""/>

@@ -14,6 +14,7 @@ use drillsim::fmi::types::*;
 use drillsim::fmi::*;
 use drillsim::outputs::EventKind;
 use drillsim::variables::{outputs, VarType};
+use fmi_driver::three::{expect_error, instantiate3, Log3};
 use fmi_driver::{instantiate, Env};
 use std::cell::RefCell;
 use std::ffi::{c_char, c_void, CStr, CString};
@@ -21,51 +22,6 @@ use std::ffi::{c_char, c_void, CStr, CString};
 const H: f64 = 0.01;
 const HOOKLOAD: u32 = 0;
 const SOLVER_STEP: f64 = 1e-4;
-
-/// Messages of one FMI 3.0 instance: (status, category, text).
-#[derive(Default)]
-struct Log3(RefCell<Vec<(i32, String, String)>>);
-
-impl Log3 {
-    fn errors(&self) -> Vec<String> {
-        let log = self.0.borrow();
-        log.iter()
-            .filter(|m| m.0 == fmi3Error)
-            .map(|m| m.2.clone())
-            .collect()
-    }
-}
-
-unsafe extern "C" fn log3(
-    env: *mut c_void,
-    status: i32,
-    category: *const c_char,
-    msg: *const c_char,
-) {
-    let log = &*(env as *const Log3);
-    let text = |p: *const c_char| CStr::from_ptr(p).to_string_lossy().into_owned();
-    log.0.borrow_mut().push((status, text(category), text(msg)));
-}
-
-unsafe fn instantiate3(log: &Log3, event_mode: bool, early: bool) -> fmi3Instance {
-    let token = CString::new(xml3::instantiation_token()).unwrap();
-    let c = fmi3InstantiateCoSimulation(
-        c"three".as_ptr(),
-        token.as_ptr(),
-        std::ptr::null(),
-        fmi3False,
-        fmi3False,
-        event_mode as u8,
-        early as u8,
-        std::ptr::null(),
-        0,
-        log as *const Log3 as *mut c_void,
-        Some(log3),
-        None,
-    );
-    assert!(!c.is_null(), "{:?}", log.errors());
-    c
-}
 
 /// The value references of the Real outputs.
 fn real_outputs() -> Vec<u32> {
@@ -290,15 +246,6 @@ fn fmi3_states_roll_back_and_serialize() {
     }
 }
 
-fn expect_error(log: &Log3, status: fmi3Status, words: &[&str]) {
-    assert_eq!(status, fmi3Error);
-    let errors = log.errors();
-    let last = errors.last().expect("a message");
-    for w in words {
-        assert!(last.contains(w), "{w:?} not in {last:?}");
-    }
-}
-
 /// The FMI 2.0 bad-call checks (`python_tests/test_fmu.py`), mirrored.
 #[test]
 fn bad_calls_return_errors_with_messages() {
@@ -362,10 +309,21 @@ fn bad_calls_return_errors_with_messages() {
         let st = fmi3DoStep(c, 0.0, -H, 1, &mut e, &mut t, &mut r, &mut l);
         expect_error(&log, st, &["not negative"]);
         expect_error(&log, fmi3EnterEventMode(c), &["eventModeUsed"]);
-        let mut x = 0.0;
+        let mut x = f64::NAN;
+        let st = fmi3GetDirectionalDerivative(c, &rop, 1, &HOOKLOAD, 1, &1.0, 1, &mut x, 1);
+        assert_eq!(
+            (st, x),
+            (fmi3OK, 0.0),
+            "the ROP does not depend directly on the hookload"
+        );
         expect_error(
             &log,
-            fmi3GetDirectionalDerivative(c, &rop, 1, &HOOKLOAD, 1, &1.0, 1, &mut x, 1),
+            fmi3GetDirectionalDerivative(c, &rop, 1, &HOOKLOAD, 1, &1.0, 2, &mut x, 1),
+            &["nSeed"],
+        );
+        expect_error(
+            &log,
+            fmi3GetAdjointDerivative(c, &rop, 1, &HOOKLOAD, 1, &1.0, 1, &mut x, 1),
             &["not supported"],
         );
         assert_eq!(

@@ -11,13 +11,16 @@
 //! - `do_step`, which returns the events of the step to the caller ([`step`]);
 //! - one generic get/set driven by the variable table ([`values`]), per value type
 //!   ([`scalar`]);
-//! - snapshots for FMU states ([`snapshot`]).
+//! - snapshots for FMU states ([`snapshot`]);
+//! - the directional derivatives of the outputs with respect to the inputs
+//!   ([`derivatives`]).
 //!
 //! Every call either does all it was asked or nothing: arguments are checked first, then
 //! applied. Errors are typed ([`SlaveError`]); the slave holds no raw pointer and no
 //! logger.
 
 pub mod crc;
+pub mod derivatives;
 pub mod error;
 pub mod inputs;
 pub mod scalar;

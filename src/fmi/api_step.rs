@@ -1,5 +1,6 @@
 //! The exported stepping functions: input derivatives, doStep, and the status queries
-//! (with the functions this FMU does not provide, which log and return fmi2Error). A
+//! (with the functions this FMU does not provide, which log and return fmi2Error) and
+//! the directional derivatives. A
 //! status query this FMU cannot answer (it never returns fmi2Pending or fmi2Discard from
 //! fmi2DoStep) logs why and returns fmi2Discard, as the Reference-FMUs do.
 
@@ -7,10 +8,13 @@
 
 use super::*;
 
-/// Not provided (`providesDirectionalDerivative="false"`): fmi2Error.
+/// The directional derivative `dvUnknown = J dvKnown` of Real outputs with respect to
+/// inputs at the current communication point ([`crate::cosim::derivatives`]); refused in
+/// initializationMode (the stationary start's derivatives are not provided).
 ///
 /// # Safety
-/// FMI calling rules.
+/// FMI calling rules: `vUnknown_ref` and `dvUnknown` hold `nUnknown` elements,
+/// `vKnown_ref` and `dvKnown` hold `nKnown`.
 #[no_mangle]
 pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
     c: fmi2Component,
@@ -21,20 +25,17 @@ pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
     dvKnown: *const fmi2Real,
     dvUnknown: *mut fmi2Real,
 ) -> fmi2Status {
-    let _ = (
-        vUnknown_ref,
-        nUnknown,
-        vKnown_ref,
-        nKnown,
-        dvKnown,
-        dvUnknown,
-    );
-    unsupported(
-        c,
-        "fmi2GetDirectionalDerivative",
-        mask::GET,
-        "providesDirectionalDerivative is false",
-    )
+    const F: &str = "fmi2GetDirectionalDerivative";
+    guard(c, F, mask::GET, |inst| {
+        let unknowns = slice(inst, F, "vUnknown_ref", vUnknown_ref, nUnknown)?;
+        let knowns = slice(inst, F, "vKnown_ref", vKnown_ref, nKnown)?;
+        let seed = slice(inst, F, "dvKnown", dvKnown, nKnown)?;
+        let out = slice_mut(inst, F, "dvUnknown", dvUnknown, nUnknown)?;
+        let r = inst
+            .slave
+            .directional_derivative(unknowns, knowns, seed, out);
+        inst.check(F, r)
+    })
 }
 
 /// Sets first derivatives of inputs (order 1 only); see [`instance`] for their lifetime.

@@ -220,7 +220,7 @@ fn generate(guid: Option<&str>) -> String {
          canNotUseMemoryManagementFunctions=\"true\"\n    \
          canGetAndSetFMUstate=\"true\"\n    \
          canSerializeFMUstate=\"true\"\n    \
-         providesDirectionalDerivative=\"false\"/>"
+         providesDirectionalDerivative=\"true\"/>"
     );
 
     unit_definitions(&mut x);
@@ -266,22 +266,32 @@ fn generate(guid: Option<&str>) -> String {
     }
     x.push_str("  </ModelVariables>\n");
 
-    // Outputs: none depends directly on an input in step mode (an input acts through
-    // the dynamics, over a step), so `dependencies=""`: no algebraic loop through this FMU.
-    // Initial unknowns: every output, with no `dependencies` attribute (in initialization
-    // the stationary state depends on the inputs and parameters directly).
-    let outputs: Vec<usize> = VARIABLES
+    // Outputs: the inputs each depends on directly (an output formed from an input,
+    // `Variable::feedthrough`), as indices; the others `dependencies=""` (an input acts on
+    // them through the dynamics, over a step). Initial unknowns: every output, with no
+    // `dependencies` attribute (in initialization the stationary state depends on the
+    // inputs and parameters directly).
+    let index_of = |name: &str| {
+        VARIABLES
+            .iter()
+            .position(|v| v.name == name)
+            .map_or(0, |i| i + 1)
+    };
+    let outputs: Vec<(usize, &Variable)> = VARIABLES
         .iter()
         .enumerate()
         .filter(|(_, v)| v.causality() == Causality::Output)
-        .map(|(i, _)| i + 1)
+        .map(|(i, v)| (i + 1, v))
         .collect();
     x.push_str("  <ModelStructure>\n    <Outputs>\n");
-    for i in &outputs {
-        let _ = writeln!(x, "      <Unknown index=\"{i}\" dependencies=\"\"/>");
+    for (i, v) in &outputs {
+        let deps = crate::variables::direct_inputs(v)
+            .map(|input| index_of(input.name).to_string())
+            .unwrap_or_default();
+        let _ = writeln!(x, "      <Unknown index=\"{i}\" dependencies=\"{deps}\"/>");
     }
     x.push_str("    </Outputs>\n    <InitialUnknowns>\n");
-    for i in &outputs {
+    for (i, _) in &outputs {
         let _ = writeln!(x, "      <Unknown index=\"{i}\"/>");
     }
     x.push_str("    </InitialUnknowns>\n  </ModelStructure>\n");

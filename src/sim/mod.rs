@@ -24,6 +24,7 @@ mod build;
 mod chain;
 mod chain_energy;
 pub mod clock;
+mod feedthrough;
 mod report;
 mod rows;
 mod state;
@@ -33,6 +34,7 @@ pub use crate::outputs::PipeOutputs;
 use build::{check_signal, Derived};
 pub use chain::ChainState;
 pub use clock::Target;
+pub use feedthrough::Feedthrough;
 use report::{Flags, StepReport};
 pub use state::SimState;
 
@@ -202,6 +204,7 @@ impl Simulation {
         check_signal(name, &s)?;
         self.input_hints[which] = RowHint::for_signal(&s);
         *self.input_mut(which) = s;
+        self.reform_feedthrough(which);
         Ok(())
     }
     /// [`Simulation::set_input`] with a line. Over a line, a finite one is written in
@@ -223,6 +226,7 @@ impl Simulation {
                 from: f,
             } if finite => {
                 (*v, *s, *f) = (value, slope, from);
+                self.reform_feedthrough(which);
                 Ok(())
             }
             _ => self.set_input(which, name, InputSignal::Linear { value, slope, from }),

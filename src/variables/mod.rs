@@ -17,6 +17,7 @@ mod units;
 use crate::error::Error;
 use crate::model::Params;
 use crate::outputs::Outputs;
+use crate::sim::Feedthrough;
 
 pub use index::{by_vr, input_range_contains, real_output, real_slot, OutputGetter, RealSlot};
 pub use range::{Bound, Range};
@@ -138,9 +139,31 @@ pub struct Variable {
     pub display_unit: &'static str,
     /// One line for importers' variable browsers.
     pub description: &'static str,
+    /// For an output that is an instantaneous function of an input: that input and the
+    /// partial derivative with respect to it ([`crate::sim::Feedthrough`]); the model
+    /// descriptions' dependencies and the directional derivatives come from it. None:
+    /// the output does not depend directly on any input.
+    pub feedthrough: Option<(InputId, fn(&Feedthrough) -> f64)>,
 }
 
 impl Variable {
+    /// This output depends directly on `input`, with the partial derivative `partial`.
+    pub(crate) const fn fed_by(self, input: InputId, partial: fn(&Feedthrough) -> f64) -> Self {
+        Variable {
+            feedthrough: Some((input, partial)),
+            ..self
+        }
+    }
+
+    /// The partial derivative of this variable with respect to `input` under `f`: zero
+    /// unless it is an output fed by `input`.
+    pub fn partial(&self, input: InputId, f: &Feedthrough) -> f64 {
+        match self.feedthrough {
+            Some((id, partial)) if id == input => partial(f),
+            _ => 0.0,
+        }
+    }
+
     /// FMI causality.
     pub fn causality(&self) -> Causality {
         match self.access {
@@ -319,6 +342,15 @@ pub fn outputs() -> impl Iterator<Item = &'static Variable> {
     VARIABLES
         .iter()
         .filter(|v| v.causality() == Causality::Output)
+}
+
+/// The input an output depends on directly (its [`Variable::feedthrough`]), if any: the
+/// model descriptions' `dependencies`.
+pub fn direct_inputs(v: &Variable) -> Option<&'static Variable> {
+    let (id, _) = v.feedthrough?;
+    VARIABLES
+        .iter()
+        .find(|u| matches!(u.access, Access::Input(i, _) if i == id))
 }
 
 /// An output's value as a number (Booleans as 0/1).

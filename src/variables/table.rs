@@ -31,6 +31,7 @@ pub(super) const fn param(
         unit,
         display_unit,
         description,
+        feedthrough: None,
     }
 }
 
@@ -244,10 +245,10 @@ pub static VARIABLES: &[Variable] = &[
     output("stabilizer.lower_axial", 224, Access::RealOut(|o| o.stabilizer_lower_axial), "N", "kN", "Axial friction force on the lower stabilizer"),
     output("stabilizer.lower_tangential", 225, Access::RealOut(|o| o.stabilizer_lower_tangential), "N", "kN", "Tangential friction force on the lower stabilizer"),
     output("bit.doc_limited", 226, Access::BoolOut(|o| o.doc_limited), "", "", "Depth of cut at the limit bit.doc_limit (the bit body rides on the rock)"),
-    output("surface.tension", 227, Access::RealOut(|o| o.pipe.tension), "N", "kN", "Axial force in the top pipe element, below the top node that carries the hookload: the hookload less that node's weight, damping and inertia load (N = 1: the hookload)"),
+    output("surface.tension", 227, Access::RealOut(|o| o.pipe.tension), "N", "kN", "Axial force in the top pipe element, below the top node that carries the hookload: the hookload less that node's weight, damping and inertia load (N = 1: the hookload)").fed_by(InputId::Hookload, |f| f.tension),
     output("pipe.twist", 228, Access::RealOut(|o| o.pipe.twist), "rad", "deg", "Twist of the pipe Phi_td - Phi_a (top drive over the upper collars)"),
-    output("pipe.speed_top", 229, Access::RealOut(|o| o.pipe.speed_top), "rad/s", "rpm", "Angular velocity at the top of the pipe (the top drive)"),
-    output("pipe.speed_middle", 230, Access::RealOut(|o| o.pipe.speed_middle), "rad/s", "rpm", "Angular velocity at mid-length of the pipe (N = 1: mean of top and bottom)"),
+    output("pipe.speed_top", 229, Access::RealOut(|o| o.pipe.speed_top), "rad/s", "rpm", "Angular velocity at the top of the pipe (the top drive)").fed_by(InputId::TopdriveSpeed, |f| f.speed_top),
+    output("pipe.speed_middle", 230, Access::RealOut(|o| o.pipe.speed_middle), "rad/s", "rpm", "Angular velocity at mid-length of the pipe (N = 1: mean of top and bottom)").fed_by(InputId::TopdriveSpeed, |f| f.speed_middle),
     output("pipe.speed_bottom", 231, Access::RealOut(|o| o.pipe.speed_bottom), "rad/s", "rpm", "Angular velocity at the bottom of the pipe (the upper collars, Phi_a')"),
     output("pipe.velocity_top", 232, Access::RealOut(|o| o.pipe.velocity_top), "m/s", "", "Axial velocity at the top of the pipe (N = 1: the upper body's U')"),
     output("pipe.velocity_middle", 233, Access::RealOut(|o| o.pipe.velocity_middle), "m/s", "", "Axial velocity at mid-length of the pipe (N = 1: U')"),

@@ -24,6 +24,8 @@
 
 #![allow(dead_code)]
 
+pub mod three;
+
 use drillsim::fmi::instance::{mask, Machine};
 use drillsim::fmi::types::*;
 use drillsim::fmi::*;

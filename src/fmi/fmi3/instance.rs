@@ -68,6 +68,9 @@ pub mod mask3 {
     pub const GET: u32 = INSTANTIATED | INIT | EVENT | STEP | TERMINATED | ERROR;
     /// `fmi3Set*` (per-variable rules on top).
     pub const SET: u32 = INSTANTIATED | INIT | EVENT | STEP;
+    /// `fmi3GetDirectionalDerivative` (FMI 3.0 3.2 and 4.2: Initialization, Event and Step
+    /// Mode, and Terminated; and Error, where the outputs stay readable).
+    pub const DERIVATIVES: u32 = INIT | EVENT | STEP | TERMINATED | ERROR;
     /// `fmi3Terminate`.
     pub const TERMINATE: u32 = EVENT | STEP;
 }

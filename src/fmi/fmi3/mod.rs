@@ -19,6 +19,7 @@
 
 #![allow(non_snake_case, unsafe_code)]
 
+mod api_derivatives;
 mod api_lifecycle;
 mod api_state;
 mod api_step;
@@ -31,6 +32,7 @@ mod unsupported_me;
 mod unsupported_types;
 pub mod xml;
 
+pub use api_derivatives::*;
 pub use api_lifecycle::*;
 pub use api_state::*;
 pub use api_step::*;

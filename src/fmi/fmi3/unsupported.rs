@@ -1,5 +1,5 @@
 //! The FMI 3.0 functions this FMU does not provide (Model Exchange, Scheduled Execution,
-//! clocks, configuration mode, derivatives, the types it has no variables of): each logs
+//! clocks, configuration mode, adjoint derivatives, the types it has no variables of): each logs
 //! why and returns fmi3Error, after the same instance and state checks as every other
 //! function (so that an importer can load every symbol of the standard).
 
@@ -17,8 +17,7 @@ use super::unsupported;
 /// Why they are refused (each shared by several functions).
 const NO_CLOCKS: &str = "this FMU has no clocks";
 const NO_DEPENDENCIES: &str = "providesPerElementDependencies is false";
-const NO_DERIVATIVES: &str =
-    "providesDirectionalDerivatives and providesAdjointDerivatives are false";
+const NO_ADJOINTS: &str = "providesAdjointDerivatives is false";
 
 /// Not provided (this FMU has no clocks): fmi3Error.
 ///
@@ -82,26 +81,7 @@ pub unsafe extern "C" fn fmi3GetVariableDependencies(
     unsupported(instance, "fmi3GetVariableDependencies", NO_DEPENDENCIES)
 }
 
-/// Not provided (providesDirectionalDerivative and providesAdjointDerivatives are false): fmi3Error.
-///
-/// # Safety
-/// FMI calling rules.
-#[no_mangle]
-pub unsafe extern "C" fn fmi3GetDirectionalDerivative(
-    instance: fmi3Instance,
-    unknowns: *const fmi3ValueReference,
-    nUnknowns: usize,
-    knowns: *const fmi3ValueReference,
-    nKnowns: usize,
-    seed: *const fmi3Float64,
-    nSeed: usize,
-    sensitivity: *mut fmi3Float64,
-    nSensitivity: usize,
-) -> fmi3Status {
-    unsupported(instance, "fmi3GetDirectionalDerivative", NO_DERIVATIVES)
-}
-
-/// Not provided (providesDirectionalDerivative and providesAdjointDerivatives are false): fmi3Error.
+/// Not provided (providesAdjointDerivatives is false): fmi3Error.
 ///
 /// # Safety
 /// FMI calling rules.
@@ -117,7 +97,7 @@ pub unsafe extern "C" fn fmi3GetAdjointDerivative(
     sensitivity: *mut fmi3Float64,
     nSensitivity: usize,
 ) -> fmi3Status {
-    unsupported(instance, "fmi3GetAdjointDerivative", NO_DERIVATIVES)
+    unsupported(instance, "fmi3GetAdjointDerivative", NO_ADJOINTS)
 }
 
 /// Not provided (this FMU has no structural parameters): fmi3Error.

@@ -113,7 +113,7 @@ fn generate(token: Option<&str>) -> String {
          canGetAndSetFMUState=\"true\"\n    \
          canSerializeFMUState=\"true\"\n    \
          canBeInstantiatedOnlyOncePerProcess=\"false\"\n    \
-         providesDirectionalDerivatives=\"false\"\n    \
+         providesDirectionalDerivatives=\"true\"\n    \
          providesAdjointDerivatives=\"false\"\n    \
          maxOutputDerivativeOrder=\"0\"\n    \
          providesIntermediateUpdate=\"false\"\n    \
@@ -144,8 +144,9 @@ fn generate(token: Option<&str>) -> String {
         variable(&mut x, v);
     }
     x.push_str("  </ModelVariables>\n");
-    // As in FMI 2.0: no output depends directly on an input in step mode; the initial
-    // unknowns (every output) have no dependencies attribute.
+    // As in FMI 2.0: each output's direct inputs (`Variable::feedthrough`), by value
+    // reference, the others `dependencies=""`; the initial unknowns (every output) have
+    // no dependencies attribute.
     x.push_str("  <ModelStructure>\n");
     let outputs = || {
         VARIABLES
@@ -153,9 +154,12 @@ fn generate(token: Option<&str>) -> String {
             .filter(|v| v.causality() == Causality::Output)
     };
     for v in outputs() {
+        let deps = crate::variables::direct_inputs(v)
+            .map(|input| input.vr.to_string())
+            .unwrap_or_default();
         let _ = writeln!(
             x,
-            "    <Output valueReference=\"{}\" dependencies=\"\"/>",
+            "    <Output valueReference=\"{}\" dependencies=\"{deps}\"/>",
             v.vr
         );
     }

@@ -1,0 +1,68 @@
+//! The outputs that are instantaneous functions of the inputs (`docs/cosimulation.md`,
+//! "Directional derivatives"). Of all outputs only three read an input when they are
+//! formed (`chain::outputs`): `pipe.speed_top` is the top-drive speed, and for the lumped
+//! pipe (`string.elements = 1`) `pipe.speed_middle` is the mean of it and the collars'
+//! speed and `surface.tension` is the hookload. Every other output is the state's
+//! (positions, velocities, the top drive's angle, the pipe chain, the running measures and
+//! energy) or the last step's (the bit's and the stabilizers' forces, impulses over the
+//! step divided by it, and the flags of its contact solve).
+//!
+//! So when an input is set these three are formed again from the new signal (an importer
+//! that sets an input and reads the outputs at the same communication point sees them
+//! follow it), and their partial derivatives with respect to the inputs are the constants
+//! of [`Feedthrough`]: the Jacobian the FMUs' directional derivatives return.
+
+use super::Simulation;
+
+/// The partial derivatives of the outputs that depend directly on an input, at any
+/// state: every other (output, input) pair has a zero partial derivative.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Feedthrough {
+    /// `d pipe.speed_top / d topdrive.speed`: 1.
+    pub speed_top: f64,
+    /// `d pipe.speed_middle / d topdrive.speed`: 1/2 for the lumped pipe (the mean of the
+    /// top drive's and the collars' speed), 0 for a chain (a node's own speed).
+    pub speed_middle: f64,
+    /// `d surface.tension / d hookload`: 1 for the lumped pipe (the tension is the
+    /// hookload), 0 for a chain (the top element's spring).
+    pub tension: f64,
+}
+
+impl Simulation {
+    /// The partial derivatives of the outputs with respect to the inputs that are not
+    /// zero ([`Feedthrough`]): constants of the pipe's discretization.
+    pub fn feedthrough(&self) -> Feedthrough {
+        let lumped = self.derived.chain.is_none();
+        let lumped_only = if lumped { 1.0 } else { 0.0 };
+        Feedthrough {
+            speed_top: 1.0,
+            speed_middle: 0.5 * lumped_only,
+            tension: lumped_only,
+        }
+    }
+
+    /// Forms again the outputs that follow input `which` (0 hookload, 1 top-drive speed)
+    /// directly, from its signal now, by `chain::outputs`' formulas. Nothing to do while a
+    /// step's outputs are pending: they are formed from the new signal.
+    #[inline]
+    pub(super) fn reform_feedthrough(&mut self, which: usize) {
+        if self.report.is_some() {
+            return;
+        }
+        let lumped = self.derived.chain.is_none();
+        let s = &mut self.state;
+        let t = s.time;
+        let pipe = &mut s.outputs.pipe;
+        if which == 0 {
+            if lumped {
+                pipe.tension = s.hookload.at(t);
+            }
+        } else {
+            let speed = s.topdrive_speed.at(t);
+            pipe.speed_top = speed;
+            if lumped {
+                pipe.speed_middle = 0.5 * (speed + pipe.speed_bottom);
+            }
+        }
+    }
+}
