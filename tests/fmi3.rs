@@ -7,17 +7,16 @@
 
 mod fmi_driver;
 use drillsim::cosim::Slave;
+use drillsim::fmi::fmi3;
 use drillsim::fmi::fmi3::types::*;
 use drillsim::fmi::fmi3::*;
-use drillsim::fmi::fmi3::{self, xml as xml3};
 use drillsim::fmi::types::*;
 use drillsim::fmi::*;
 use drillsim::outputs::EventKind;
 use drillsim::variables::{outputs, VarType};
-use fmi_driver::three::{expect_error, instantiate3, Log3};
+use fmi_driver::three::{expect_error, instantiate3, log3, Log3};
 use fmi_driver::{instantiate, Env};
-use std::cell::RefCell;
-use std::ffi::{c_char, c_void, CStr, CString};
+use std::ffi::{c_void, CString};
 
 const H: f64 = 0.01;
 const HOOKLOAD: u32 = 0;

@@ -127,11 +127,14 @@ fn ranges_enumerations_and_header_attributes_come_from_the_table() {
     }
 }
 
-/// Issue 12 item 9: no output depends directly on an input in step mode
-/// (`dependencies=""` on every `ModelStructure/Outputs` entry); the initial unknowns keep
-/// no `dependencies` attribute (in initialization they depend on the inputs).
+/// Issue 12 item 9, as issue 26 item 4 refines it: in step mode an output depends
+/// directly only on the input it is formed from (`pipe.speed_top` and `pipe.speed_middle`
+/// on `topdrive.speed`, `surface.tension` on `hookload`, by index), every other output
+/// `dependencies=""`; the initial unknowns keep no `dependencies` attribute (in
+/// initialization they depend on the inputs). `tests/directional_derivatives.rs` checks
+/// each pair against the outputs' central differences.
 #[test]
-fn outputs_declare_no_direct_dependencies() {
+fn outputs_declare_only_their_direct_inputs() {
     let doc = xml::model_description();
     let section = |name: &str| {
         let a = doc.find(&format!("<{name}>")).unwrap();
@@ -141,7 +144,10 @@ fn outputs_declare_no_direct_dependencies() {
     let outputs = section("Outputs");
     let n = outputs.matches("<Unknown ").count();
     assert!(n > 20);
-    assert_eq!(outputs.matches("dependencies=\"\"").count(), n);
+    assert_eq!(outputs.matches("dependencies=\"\"").count(), n - 3);
+    // Indices 1 and 2 are the inputs hookload and topdrive.speed.
+    assert_eq!(outputs.matches("dependencies=\"1\"").count(), 1);
+    assert_eq!(outputs.matches("dependencies=\"2\"").count(), 2);
     assert!(!section("InitialUnknowns").contains("dependencies"));
 }
 
@@ -199,7 +205,8 @@ fn fmi3_model_description_is_up_to_date_and_matches_the_table() {
         .iter()
         .filter(|v| v.causality() == Causality::Output)
         .count();
-    assert_eq!(doc.matches("dependencies=\"\"/>").count(), outputs);
+    assert_eq!(doc.matches("dependencies=\"\"/>").count(), outputs - 3);
+    assert!(doc.contains("providesDirectionalDerivatives=\"true\""));
 }
 
 /// `docs/variables.md` is what the table generates, and both FMUs carry the generated

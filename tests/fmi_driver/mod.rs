@@ -1547,7 +1547,9 @@ impl Driver {
         self.check_refusal(i, name, st, allowed);
         let ok = self.check(i, name, st, b);
         if kind <= 5 {
-            assert!(!ok, "{name} is not supported");
+            // Not supported; or, for the directional derivative (kind 0), refused for
+            // its unknowns, which are the inputs and not outputs.
+            assert!(!ok, "{name} is refused");
         }
     }
 

@@ -21,7 +21,7 @@ impl Log3 {
     }
 }
 
-unsafe extern "C" fn log3(
+pub unsafe extern "C" fn log3(
     env: *mut c_void,
     status: i32,
     category: *const c_char,
