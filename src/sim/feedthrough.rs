@@ -28,17 +28,24 @@ pub struct Feedthrough {
     pub tension: f64,
 }
 
-impl Simulation {
-    /// The partial derivatives of the outputs with respect to the inputs that are not
-    /// zero ([`Feedthrough`]): constants of the pipe's discretization.
-    pub fn feedthrough(&self) -> Feedthrough {
-        let lumped = self.derived.chain.is_none();
+impl Feedthrough {
+    /// The partial derivatives of the lumped pipe (`lumped`, `string.elements = 1`) or of
+    /// a pipe chain.
+    pub fn of(lumped: bool) -> Self {
         let lumped_only = if lumped { 1.0 } else { 0.0 };
         Feedthrough {
             speed_top: 1.0,
             speed_middle: 0.5 * lumped_only,
             tension: lumped_only,
         }
+    }
+}
+
+impl Simulation {
+    /// The partial derivatives of the outputs with respect to the inputs that are not
+    /// zero ([`Feedthrough`]): constants of the pipe's discretization.
+    pub fn feedthrough(&self) -> Feedthrough {
+        Feedthrough::of(self.derived.chain.is_none())
     }
 
     /// Forms again the outputs that follow input `which` (0 hookload, 1 top-drive speed)

@@ -96,6 +96,34 @@ const HEADINGS: [&str; 8] = [
     "description",
 ];
 
+/// The outputs that depend directly on an input, with their partial derivatives (the
+/// directional derivatives of both FMUs, `docs/cosimulation.md`), from the table.
+pub fn feedthrough_text() -> String {
+    use crate::sim::Feedthrough;
+    let (lumped, chain) = (Feedthrough::of(true), Feedthrough::of(false));
+    let pairs: Vec<String> = VARIABLES
+        .iter()
+        .filter_map(|v| {
+            let (_, partial) = v.feedthrough?;
+            let input = super::direct_inputs(v)?.name;
+            let (a, b) = (partial(&lumped), partial(&chain));
+            let value = if a == b {
+                format!("{a}")
+            } else {
+                format!("{a} for string.elements = 1, {b} for a pipe chain")
+            };
+            Some(format!("{} on {input} ({value})", v.name))
+        })
+        .collect();
+    format!(
+        "Directional derivatives (both FMUs, after initialization): an output depends \
+         directly on an input only when it is formed from it, and is formed again when that \
+         input is set: {}. Every other partial derivative of an output with respect to an \
+         input is 0 (the output is the state's or the last step's).",
+        pairs.join("; ")
+    )
+}
+
 /// `docs/variables.md`.
 pub fn markdown() -> String {
     let mut s = String::from(
@@ -107,6 +135,8 @@ pub fn markdown() -> String {
          their range are refused when initialization ends, inputs when set. In FMI 3.0 the \
          independent variable `time` has value reference 999.\n\n",
     );
+    s.push_str(&feedthrough_text());
+    s.push_str("\n\n");
     let esc = |x: &str| x.replace('|', "\\|");
     s.push_str(&format!("| {} |\n", HEADINGS.join(" | ")));
     s.push_str(&format!("|{}\n", " --- |".repeat(HEADINGS.len())));
@@ -173,8 +203,9 @@ pub fn html(title: &str, fmi: Fmi) -> String {
          </head>\n<body>\n<h1>{0}</h1>\n<p>Lumped axial-torsional drill-string dynamics: the benchmark (BM) and \
          downhole-regulator (DR) models, Detournay bit-rock laws with exact set-valued contact \
          and friction, regenerative cutting, layered formations and deviated wells. Every \
-         variable below: unit (SI, with the display unit), default, range and description.</p>\n<table>\n<tr>",
-        esc(title)
+         variable below: unit (SI, with the display unit), default, range and description.</p>\n<p>{1}</p>\n<table>\n<tr>",
+        esc(title),
+        esc(&feedthrough_text())
     );
     for h in HEADINGS {
         s.push_str(&format!("<th>{h}</th>"));
