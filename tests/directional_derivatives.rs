@@ -16,8 +16,8 @@ use drillsim::fmi::fmi3::*;
 use drillsim::fmi::types::*;
 use drillsim::fmi::*;
 use drillsim::variables::{self, outputs, Access, VarType};
-use fmi_driver::three::{expect_error, instantiate3, Log3};
-use fmi_driver::{instantiate, Env};
+use fmi_driver::three::{expect_error, instantiate3, serialize3, Log3};
+use fmi_driver::{instantiate, serialized, Env};
 
 const INPUTS: [u32; 2] = [0, 1];
 const H: f64 = 0.01;
@@ -97,6 +97,13 @@ trait Face {
     fn bits_after_round_trip(&self, vrs: &[u32]) -> Vec<u64>;
 }
 
+/// The bits of Real outputs `vrs`.
+fn read_bits(face: &dyn Face, vrs: &[u32]) -> Vec<u64> {
+    let mut y = vec![f64::NAN; vrs.len()];
+    assert_eq!(face.get(vrs, &mut y), 0);
+    y.iter().map(|x| x.to_bits()).collect()
+}
+
 struct Two(fmi2Component);
 struct Three(fmi3Instance);
 
@@ -131,29 +138,21 @@ impl Face for Two {
     /// The outputs after serializing the FMU state and deserializing it into the
     /// instance (the deserialization forms the outputs of the state again and compares).
     fn bits_after_round_trip(&self, vrs: &[u32]) -> Vec<u64> {
+        let bytes = serialized(self.0);
         unsafe {
             let c = self.0;
-            let mut s: fmi2FMUstate = std::ptr::null_mut();
-            assert_eq!(fmi2GetFMUstate(c, &mut s), fmi2OK);
-            let mut size = 0;
-            assert_eq!(fmi2SerializedFMUstateSize(c, s, &mut size), fmi2OK);
-            let mut bytes = vec![0 as fmi2Byte; size];
-            assert_eq!(
-                fmi2SerializeFMUstate(c, s, bytes.as_mut_ptr(), size),
-                fmi2OK
-            );
             let mut back: fmi2FMUstate = std::ptr::null_mut();
-            assert_eq!(
-                fmi2DeSerializeFMUstate(c, bytes.as_ptr(), size, &mut back),
-                fmi2OK
+            let st = fmi2DeSerializeFMUstate(
+                c,
+                bytes.as_ptr() as *const fmi2Byte,
+                bytes.len(),
+                &mut back,
             );
+            assert_eq!(st, fmi2OK);
             assert_eq!(fmi2SetFMUstate(c, back), fmi2OK);
-            assert_eq!(fmi2FreeFMUstate(c, &mut s), fmi2OK);
             assert_eq!(fmi2FreeFMUstate(c, &mut back), fmi2OK);
         }
-        let mut y = vec![f64::NAN; vrs.len()];
-        assert_eq!(self.get(vrs, &mut y), 0);
-        y.iter().map(|x| x.to_bits()).collect()
+        read_bits(self, vrs)
     }
 }
 
@@ -197,25 +196,15 @@ impl Face for Three {
             let c = self.0;
             let mut s: fmi3FMUState = std::ptr::null_mut();
             assert_eq!(fmi3GetFMUState(c, &mut s), fmi3OK);
-            let mut size = 0;
-            assert_eq!(fmi3SerializedFMUStateSize(c, s, &mut size), fmi3OK);
-            let mut bytes = vec![0u8; size];
-            assert_eq!(
-                fmi3SerializeFMUState(c, s, bytes.as_mut_ptr(), size),
-                fmi3OK
-            );
+            let bytes = serialize3(c, s);
             let mut back: fmi3FMUState = std::ptr::null_mut();
-            assert_eq!(
-                fmi3DeserializeFMUState(c, bytes.as_ptr(), size, &mut back),
-                fmi3OK
-            );
+            let st = fmi3DeserializeFMUState(c, bytes.as_ptr(), bytes.len(), &mut back);
+            assert_eq!(st, fmi3OK);
             assert_eq!(fmi3SetFMUState(c, back), fmi3OK);
             assert_eq!(fmi3FreeFMUState(c, &mut s), fmi3OK);
             assert_eq!(fmi3FreeFMUState(c, &mut back), fmi3OK);
         }
-        let mut y = vec![f64::NAN; vrs.len()];
-        assert_eq!(self.get(vrs, &mut y), 0);
-        y.iter().map(|x| x.to_bits()).collect()
+        read_bits(self, vrs)
     }
 }
 

@@ -14,7 +14,7 @@ use drillsim::fmi::types::*;
 use drillsim::fmi::*;
 use drillsim::outputs::EventKind;
 use drillsim::variables::{outputs, VarType};
-use fmi_driver::three::{expect_error, instantiate3, log3, Log3};
+use fmi_driver::three::{expect_error, instantiate3, log3, serialize3, Log3};
 use fmi_driver::{instantiate, Env};
 use std::ffi::{c_void, CString};
 
@@ -168,18 +168,6 @@ fn early_returns_match_the_fmi2_events_to_one_internal_step() {
             .count();
         assert_eq!(located, returns.len());
     }
-}
-
-/// The serialized bytes of FMU state `s` of instance `c`.
-unsafe fn serialize3(c: fmi3Instance, s: fmi3FMUState) -> Vec<u8> {
-    let mut size = 0;
-    assert_eq!(fmi3SerializedFMUStateSize(c, s, &mut size), fmi3OK);
-    let mut bytes = vec![0u8; size];
-    assert_eq!(
-        fmi3SerializeFMUState(c, s, bytes.as_mut_ptr(), size),
-        fmi3OK
-    );
-    bytes
 }
 
 #[test]

@@ -61,3 +61,15 @@ pub fn expect_error(log: &Log3, status: fmi3Status, words: &[&str]) {
         assert!(last.contains(w), "{w:?} not in {last:?}");
     }
 }
+
+/// The serialized bytes of FMU state `s` of instance `c`.
+pub unsafe fn serialize3(c: fmi3Instance, s: fmi3FMUState) -> Vec<u8> {
+    let mut size = 0;
+    assert_eq!(fmi3SerializedFMUStateSize(c, s, &mut size), fmi3OK);
+    let mut bytes = vec![0u8; size];
+    assert_eq!(
+        fmi3SerializeFMUState(c, s, bytes.as_mut_ptr(), size),
+        fmi3OK
+    );
+    bytes
+}
