@@ -51,7 +51,8 @@ def real_outputs(model_description):
 
 def uncoupled(fmu_path, model_description, unzipdir, names, stop, speed, initial_speed, hookload=420e3):
     """The DrillString FMU alone: stationary at `initial_speed`, `speed` from t = 0 on,
-    steps k * H; the outputs at every point."""
+    steps k * H; the outputs at every point (at t = 0 read before the speed is set, as the
+    master reads them: `pipe.speed_top` follows a set input at once)."""
     vr = {v.name: v.valueReference for v in model_description.modelVariables}
     s = FMU2Slave(guid=model_description.guid, unzipDirectory=unzipdir,
                   modelIdentifier=model_description.coSimulation.modelIdentifier, instanceName="alone")
@@ -62,9 +63,9 @@ def uncoupled(fmu_path, model_description, unzipdir, names, stop, speed, initial
         s.enterInitializationMode()
         s.setReal([vr["hookload"], vr["topdrive.speed"]], [hookload, initial_speed])
         s.exitInitializationMode()
-        s.setReal([vr["topdrive.speed"]], [speed])
         vrs = [vr[n] for n in names]
         rows = [s.getReal(vrs)]
+        s.setReal([vr["topdrive.speed"]], [speed])
         for k in range(round(stop / H)):
             s.doStep(k * H, (k + 1) * H - k * H)
             rows.append(s.getReal(vrs))

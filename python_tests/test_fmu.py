@@ -246,8 +246,9 @@ def test_bad_calls_return_errors_with_messages(make_slave, vr, log_capture):
     expect_error(log_capture, s.cancelStep, "not supported")
     s.doStep(0.0, H)
     assert s.getReal([vr["hookload"]]) == [420e3]
-    # Unsupported.
-    expect_error(log_capture, lambda: s.getDirectionalDerivative([vr["bit.rop"]], [vr["hookload"]], [1.0]), "not supported")
+    # Directional derivatives: of outputs with respect to inputs only.
+    assert s.getDirectionalDerivative([vr["bit.rop"]], [vr["hookload"]], [1.0]) == [0.0]
+    expect_error(log_capture, lambda: s.getDirectionalDerivative([vr["bit.rop"]], [vr["bit.wob"]], [1.0]), "`bit.wob`", "is an output, not an input")
 
     # Null pointers with n > 0 through raw ctypes.
     dll, c = s.dll, s.component
@@ -297,3 +298,33 @@ def test_input_derivatives_interpolate_within_a_step(make_slave, vr):
     s.setReal([vr["hookload"]], [420e3])
     s.doStep(0.1, 0.1)
     assert s.getReal([vr["hookload"]]) == [420e3]
+
+
+def test_directional_derivatives_through_fmpy(make_slave, vr, model_description):
+    """fmpy's reading of the ModelStructure and its own fmi2GetDirectionalDerivative call
+    (docs/cosimulation.md 5): the three declared feedthrough pairs, and the derivatives of
+    every Real output against central differences of the outputs read without stepping."""
+    assert model_description.coSimulation.providesDirectionalDerivative
+    deps = {u.variable.name: [d.name for d in u.dependencies] for u in model_description.outputs}
+    assert deps["pipe.speed_top"] == ["topdrive.speed"]
+    assert deps["pipe.speed_middle"] == ["topdrive.speed"]
+    assert deps["surface.tension"] == ["hookload"]
+    assert sum(1 for d in deps.values() if d) == 3
+    reals = [
+        v.valueReference
+        for v in model_description.modelVariables
+        if v.causality == "output" and v.type == "Real"
+    ]
+    s = make_slave()
+    initialize(s, vr)
+    steps(s, [vr["bit.rop"]], 0, 200)
+    for name, value, nonzero in (("hookload", 420e3, 1), ("topdrive.speed", 80 * math.pi / 30, 2)):
+        dv = 1e-3 * value
+        s.setReal([vr[name]], [value + dv])
+        up = np.array(s.getReal(reals))
+        s.setReal([vr[name]], [value - dv])
+        down = np.array(s.getReal(reals))
+        s.setReal([vr[name]], [value])
+        d = np.array(s.getDirectionalDerivative(reals, [vr[name]], [1.0]))
+        np.testing.assert_allclose(d, (up - down) / (2 * dv), rtol=0, atol=1e-9)
+        assert np.count_nonzero(d) == nonzero, (name, d)

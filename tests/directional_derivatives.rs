@@ -284,7 +284,7 @@ fn check_against_differences(face: &dyn Face, case: &Case) -> f64 {
             // The declared dependencies hold every pair that moves.
             if difference != 0.0 {
                 let v = variables::by_vr(vrs[i]).unwrap();
-                let declared = variables::direct_inputs(v).map(|u| u.vr);
+                let declared = variables::direct_input(v).map(|u| u.vr);
                 assert_eq!(declared, Some(input), "{}: {name} not declared", case.name);
             }
         }

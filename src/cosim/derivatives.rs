@@ -22,7 +22,7 @@ fn known(vr: u32) -> SlaveResult<InputId> {
     match v.access {
         Access::Input(id, _) => Ok(id),
         _ => Err(bad(format!(
-            "known value reference {vr} (`{}`) is a {}, not an input: in this mode the knowns are the inputs",
+            "known value reference {vr} (`{}`) is {}, not an input: in this mode the knowns are the inputs",
             v.name,
             causality_name(v)
         ))),
@@ -36,18 +36,19 @@ fn unknown(vr: u32) -> SlaveResult<&'static Variable> {
         Ok(v)
     } else {
         Err(bad(format!(
-            "unknown value reference {vr} (`{}`) is a {}, not an output: in this mode the unknowns are the Real outputs",
+            "unknown value reference {vr} (`{}`) is {}, not an output: in this mode the unknowns are the Real outputs",
             v.name,
             causality_name(v)
         )))
     }
 }
 
+/// The variable's causality with its article, for messages.
 fn causality_name(v: &Variable) -> &'static str {
     match v.causality() {
-        Causality::Parameter => "parameter",
-        Causality::Input => "input",
-        Causality::Output => "output",
+        Causality::Parameter => "a parameter",
+        Causality::Input => "an input",
+        Causality::Output => "an output",
     }
 }
 

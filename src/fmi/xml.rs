@@ -285,7 +285,7 @@ fn generate(guid: Option<&str>) -> String {
         .collect();
     x.push_str("  <ModelStructure>\n    <Outputs>\n");
     for (i, v) in &outputs {
-        let deps = crate::variables::direct_inputs(v)
+        let deps = crate::variables::direct_input(v)
             .map(|input| index_of(input.name).to_string())
             .unwrap_or_default();
         let _ = writeln!(x, "      <Unknown index=\"{i}\" dependencies=\"{deps}\"/>");

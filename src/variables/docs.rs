@@ -105,7 +105,7 @@ pub fn feedthrough_text() -> String {
         .iter()
         .filter_map(|v| {
             let (_, partial) = v.feedthrough?;
-            let input = super::direct_inputs(v)?.name;
+            let input = super::direct_input(v)?.name;
             let (a, b) = (partial(&lumped), partial(&chain));
             let value = if a == b {
                 format!("{a}")

@@ -346,7 +346,7 @@ pub fn outputs() -> impl Iterator<Item = &'static Variable> {
 
 /// The input an output depends on directly (its [`Variable::feedthrough`]), if any: the
 /// model descriptions' `dependencies`.
-pub fn direct_inputs(v: &Variable) -> Option<&'static Variable> {
+pub fn direct_input(v: &Variable) -> Option<&'static Variable> {
     let (id, _) = v.feedthrough?;
     VARIABLES
         .iter()

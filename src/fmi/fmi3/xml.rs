@@ -154,7 +154,7 @@ fn generate(token: Option<&str>) -> String {
             .filter(|v| v.causality() == Causality::Output)
     };
     for v in outputs() {
-        let deps = crate::variables::direct_inputs(v)
+        let deps = crate::variables::direct_input(v)
             .map(|input| input.vr.to_string())
             .unwrap_or_default();
         let _ = writeln!(
