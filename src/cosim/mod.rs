@@ -1,5 +1,5 @@
 //! The version-neutral co-simulation slave: everything an FMU instance does, without
-//! knowing FMI. The FMI 2.0 and 3.0 adapters (`crate::fmi`, `crate::fmi3`) map their
+//! knowing FMI. The FMI 2.0 and 3.0 adapters (`crate::fmi` and `crate::fmi::fmi3`) map their
 //! calls, state masks, statuses and logging onto it.
 //!
 //! - a mode machine ([`Mode`]);
@@ -11,13 +11,16 @@
 //! - `do_step`, which returns the events of the step to the caller ([`step`]);
 //! - one generic get/set driven by the variable table ([`values`]), per value type
 //!   ([`scalar`]);
-//! - snapshots for FMU states ([`snapshot`]).
+//! - snapshots for FMU states ([`snapshot`]);
+//! - the directional derivatives of the outputs with respect to the inputs
+//!   ([`derivatives`]).
 //!
 //! Every call either does all it was asked or nothing: arguments are checked first, then
 //! applied. Errors are typed ([`SlaveError`]); the slave holds no raw pointer and no
 //! logger.
 
 pub mod crc;
+pub mod derivatives;
 pub mod error;
 pub mod inputs;
 pub mod scalar;
