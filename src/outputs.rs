@@ -391,3 +391,30 @@ mod tests {
         }
     }
 }
+
+/// The partial derivatives of the outputs that depend directly on an input, at any
+/// state: every other (output, input) pair has a zero partial derivative.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Feedthrough {
+    /// `d pipe.speed_top / d topdrive.speed`: 1.
+    pub speed_top: f64,
+    /// `d pipe.speed_middle / d topdrive.speed`: 1/2 for the lumped pipe (the mean of the
+    /// top drive's and the collars' speed), 0 for a chain (a node's own speed).
+    pub speed_middle: f64,
+    /// `d surface.tension / d hookload`: 1 for the lumped pipe (the tension is the
+    /// hookload), 0 for a chain (the top element's spring).
+    pub tension: f64,
+}
+
+impl Feedthrough {
+    /// The partial derivatives of the lumped pipe (`lumped`, `string.elements = 1`) or of
+    /// a pipe chain.
+    pub fn of(lumped: bool) -> Self {
+        let lumped_only = if lumped { 1.0 } else { 0.0 };
+        Feedthrough {
+            speed_top: 1.0,
+            speed_middle: 0.5 * lumped_only,
+            tension: lumped_only,
+        }
+    }
+}

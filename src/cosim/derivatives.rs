@@ -4,7 +4,7 @@
 //! mode the unknowns are the Real outputs and the knowns the inputs, the state held, as
 //! the standards define it for Co-Simulation (the derivative of the output function, not
 //! of the step). The nonzero partial derivatives are the constants of
-//! [`crate::sim::Feedthrough`], declared per output in the variable table; every other
+//! [`crate::outputs::Feedthrough`], declared per output in the variable table; every other
 //! output does not depend directly on an input (`docs/cosimulation.md`).
 //!
 //! In initialization the initial unknowns are the stationary drilling state, which

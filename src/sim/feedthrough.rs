@@ -10,36 +10,11 @@
 //! So when an input is set these three are formed again from the new signal (an importer
 //! that sets an input and reads the outputs at the same communication point sees them
 //! follow it), and their partial derivatives with respect to the inputs are the constants
-//! of [`Feedthrough`]: the Jacobian the FMUs' directional derivatives return.
+//! of [`Feedthrough`] (`src/outputs.rs`, beside the outputs it describes, so that the
+//! variable table can name them without using the simulation): the Jacobian the FMUs' directional derivatives return.
 
 use super::Simulation;
-
-/// The partial derivatives of the outputs that depend directly on an input, at any
-/// state: every other (output, input) pair has a zero partial derivative.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Feedthrough {
-    /// `d pipe.speed_top / d topdrive.speed`: 1.
-    pub speed_top: f64,
-    /// `d pipe.speed_middle / d topdrive.speed`: 1/2 for the lumped pipe (the mean of the
-    /// top drive's and the collars' speed), 0 for a chain (a node's own speed).
-    pub speed_middle: f64,
-    /// `d surface.tension / d hookload`: 1 for the lumped pipe (the tension is the
-    /// hookload), 0 for a chain (the top element's spring).
-    pub tension: f64,
-}
-
-impl Feedthrough {
-    /// The partial derivatives of the lumped pipe (`lumped`, `string.elements = 1`) or of
-    /// a pipe chain.
-    pub fn of(lumped: bool) -> Self {
-        let lumped_only = if lumped { 1.0 } else { 0.0 };
-        Feedthrough {
-            speed_top: 1.0,
-            speed_middle: 0.5 * lumped_only,
-            tension: lumped_only,
-        }
-    }
-}
+use crate::outputs::Feedthrough;
 
 impl Simulation {
     /// The partial derivatives of the outputs with respect to the inputs that are not

@@ -30,11 +30,11 @@ mod rows;
 mod state;
 mod step;
 
+pub use crate::outputs::Feedthrough;
 pub use crate::outputs::PipeOutputs;
 use build::{check_signal, Derived};
 pub use chain::ChainState;
 pub use clock::Target;
-pub use feedthrough::Feedthrough;
 use report::{Flags, StepReport};
 pub use state::SimState;
 

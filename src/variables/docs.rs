@@ -99,7 +99,7 @@ const HEADINGS: [&str; 8] = [
 /// The outputs that depend directly on an input, with their partial derivatives (the
 /// directional derivatives of both FMUs, `docs/cosimulation.md`), from the table.
 pub fn feedthrough_text() -> String {
-    use crate::sim::Feedthrough;
+    use crate::outputs::Feedthrough;
     let (lumped, chain) = (Feedthrough::of(true), Feedthrough::of(false));
     let pairs: Vec<String> = VARIABLES
         .iter()

@@ -16,8 +16,8 @@ mod units;
 
 use crate::error::Error;
 use crate::model::Params;
+use crate::outputs::Feedthrough;
 use crate::outputs::Outputs;
-use crate::sim::Feedthrough;
 
 pub use index::{by_vr, input_range_contains, real_output, real_slot, OutputGetter, RealSlot};
 pub use range::{Bound, Range};
@@ -140,7 +140,7 @@ pub struct Variable {
     /// One line for importers' variable browsers.
     pub description: &'static str,
     /// For an output that is an instantaneous function of an input: that input and the
-    /// partial derivative with respect to it ([`crate::sim::Feedthrough`]); the model
+    /// partial derivative with respect to it ([`crate::outputs::Feedthrough`]); the model
     /// descriptions' dependencies and the directional derivatives come from it. None:
     /// the output does not depend directly on any input.
     pub feedthrough: Option<(InputId, fn(&Feedthrough) -> f64)>,
