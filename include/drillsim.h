@@ -208,8 +208,9 @@ fmi2Status fmi2DeSerializeFMUstate(fmi2Component c,
                                    fmi2FMUstate *FMUstate);
 
 // The directional derivative `dvUnknown = J dvKnown` of Real outputs with respect to
-// inputs at the current communication point ([`crate::cosim::derivatives`]); refused in
-// initializationMode (the stationary start's derivatives are not provided).
+// inputs at the current communication point ([`crate::cosim::derivatives`]); in
+// initializationMode of the stationary start, with respect to inputs and Real parameters
+// (central differences of its solve).
 //
 // # Safety
 // FMI calling rules: `vUnknown_ref` and `dvUnknown` hold `nUnknown` elements,

@@ -467,11 +467,11 @@ fn fmi2_bad_arguments_and_states_are_refused_with_messages() {
             d,
         );
         assert_eq!(fmi2EnterInitializationMode(c), fmi2OK);
-        refused(
-            call(&u, &k, &[1.0], &mut d),
-            &["initializationMode", "stationary"],
-            d,
-        );
+        // In initialization: of the stationary start (d pipe.speed_top / d topdrive.speed
+        // is 1 there too, by central differences).
+        assert_eq!(call(&u, &k, &[1.0], &mut d), fmi2OK);
+        assert!((d - 1.0).abs() < 1e-6, "{d}");
+        d = f64::NAN;
         assert_eq!(fmi2ExitInitializationMode(c), fmi2OK);
         refused(
             call(&[9999], &k, &[1.0], &mut d),
@@ -569,11 +569,12 @@ fn fmi3_bad_arguments_and_states_are_refused_with_messages() {
             &["not allowed in state Instantiated"],
         );
         assert_eq!(fmi3EnterInitializationMode(c, 0, 0.0, 0.0, 0, 0.0), fmi3OK);
-        expect_error(
-            &log,
+        assert_eq!(
             fmi3GetDirectionalDerivative(c, &u, 1, &k, 1, &1.0, 1, &mut d, 1),
-            &["stationary"],
+            fmi3OK
         );
+        assert!((d - 1.0).abs() < 1e-6, "{d}");
+        d = f64::NAN;
         assert_eq!(fmi3ExitInitializationMode(c), fmi3OK);
         for (unknown, known, words) in [
             (9999, k, &["unknown value reference 9999"][..]),
@@ -625,4 +626,60 @@ fn the_knowns_are_the_two_inputs() {
         .map(|v| v.vr)
         .collect();
     assert_eq!(inputs, INPUTS);
+}
+
+/// In initialization the derivatives are those of the stationary start: against the
+/// stationary ROP of `docs/model.md` 6 in full contact, `V = (W_0 - n a sigma l) /
+/// (2 pi a zeta eps / Omega + D_a)` with `W_0 = W_s - H`, differentiated by hand with
+/// respect to the hookload, the top-drive speed and the parameter `string.D_a`.
+#[test]
+fn in_initialization_the_derivatives_are_the_stationary_states() {
+    use drillsim::cosim::Slave;
+    let vr = |name: &str| variables::by_name(name).expect(name).vr;
+    let mut slave = Slave::new();
+    slave
+        .set::<bool>(&[vr("regulator.enabled")], |_| false)
+        .unwrap();
+    let (hookload, omega) = (420e3, 80.0 * std::f64::consts::PI / 30.0);
+    slave
+        .set::<f64>(&[vr("hookload"), vr("topdrive.speed")], |i| {
+            [hookload, omega][i]
+        })
+        .unwrap();
+    slave.enter_initialization().unwrap();
+    let p = slave.params().clone();
+    let (a, zeta, eps) = (p.bit.radius, p.bit.zeta, p.rock.epsilon);
+    let bound = p.bit.blades as f64 * a * p.rock.sigma * p.bit.wearflat;
+    let k = 2.0 * std::f64::consts::PI * a * zeta * eps;
+    let rop = slave.outputs().unwrap().bit_rop;
+    // W_0 from the stationary ROP itself (the string's weight is the model's).
+    let w0 = rop * (k / omega + p.string.d_a) + bound;
+    let denominator = k / omega + p.string.d_a;
+    let expected = [
+        -1.0 / denominator,
+        (w0 - bound) * k / (omega * omega) / (denominator * denominator),
+        -rop / denominator,
+    ];
+    let knowns = [vr("hookload"), vr("topdrive.speed"), vr("string.D_a")];
+    for (j, want) in expected.into_iter().enumerate() {
+        let mut seed = [0.0; 3];
+        seed[j] = 1.0;
+        let mut d = [f64::NAN];
+        slave
+            .directional_derivative(&[vr("bit.rop")], &knowns, &seed, &mut d)
+            .unwrap();
+        assert!(
+            (d[0] - want).abs() <= 1e-6 * want.abs(),
+            "d bit.rop / d {}: {} against {want}",
+            variables::by_vr(knowns[j]).unwrap().name,
+            d[0]
+        );
+    }
+    // A known that is neither an input nor a Real parameter is refused, nothing written.
+    let mut d = [f64::NAN];
+    let e = slave
+        .directional_derivative(&[vr("bit.rop")], &[vr("bit.wob")], &[1.0], &mut d)
+        .unwrap_err();
+    assert!(format!("{e}").contains("bit.wob"), "{e}");
+    assert!(d[0].is_nan());
 }

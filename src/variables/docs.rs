@@ -116,7 +116,9 @@ pub fn feedthrough_text() -> String {
         })
         .collect();
     format!(
-        "Directional derivatives (both FMUs, after initialization): an output depends \
+        "Directional derivatives (both FMUs; in initialization those of the stationary start, \
+         by central differences of its solve, with respect to inputs and Real parameters; \
+         after it): an output depends \
          directly on an input only when it is formed from it, and is formed again when that \
          input is set: {}. Every other partial derivative of an output with respect to an \
          input is 0 (the output is the state's or the last step's).",

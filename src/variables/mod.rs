@@ -143,12 +143,16 @@ pub struct Variable {
     /// partial derivative with respect to it ([`crate::outputs::Feedthrough`]); the model
     /// descriptions' dependencies and the directional derivatives come from it. None:
     /// the output does not depend directly on any input.
-    pub feedthrough: Option<(InputId, fn(&Feedthrough) -> f64)>,
+    pub feedthrough: Option<(InputId, Partial)>,
 }
+
+/// A partial derivative of an output with respect to an input, read from the pipe's
+/// [`Feedthrough`] constants.
+pub type Partial = fn(&Feedthrough) -> f64;
 
 impl Variable {
     /// This output depends directly on `input`, with the partial derivative `partial`.
-    pub(crate) const fn fed_by(self, input: InputId, partial: fn(&Feedthrough) -> f64) -> Self {
+    pub(crate) const fn fed_by(self, input: InputId, partial: Partial) -> Self {
         Variable {
             feedthrough: Some((input, partial)),
             ..self

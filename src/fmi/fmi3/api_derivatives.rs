@@ -6,8 +6,9 @@
 use super::*;
 
 /// The directional derivative `sensitivity = J seed` of Float64 outputs with respect to
-/// inputs at the current communication point ([`crate::cosim::derivatives`]); refused in
-/// Initialization Mode (the stationary start's derivatives are not provided). Every
+/// inputs at the current communication point ([`crate::cosim::derivatives`]); in
+/// Initialization Mode of the stationary start, with respect to inputs and Real parameters
+/// (central differences of its solve). Every
 /// variable is a scalar: `nSeed` must be `nKnowns` and `nSensitivity` `nUnknowns`.
 ///
 /// # Safety
