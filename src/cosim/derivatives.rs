@@ -49,6 +49,18 @@ fn unknown(vr: u32) -> SlaveResult<&'static Variable> {
     }
 }
 
+/// `seed[j]`, the seed of known `v`, must be finite.
+fn finite_seed(j: usize, s: f64, v: &Variable) -> SlaveResult {
+    if s.is_finite() {
+        Ok(())
+    } else {
+        Err(bad(format!(
+            "seed[{j}] = {s} (for known `{}`) must be finite",
+            v.name
+        )))
+    }
+}
+
 /// The variable's causality with its article, for messages.
 fn causality_name(v: &Variable) -> &'static str {
     match v.causality() {
@@ -87,12 +99,7 @@ impl Slave {
         let mut inputs = Vec::with_capacity(knowns.len());
         for (j, (&vr, &s)) in knowns.iter().zip(seed).enumerate() {
             let id = known(vr)?;
-            if !s.is_finite() {
-                return Err(bad(format!(
-                    "seed[{j}] = {s} (for known `{}`) must be finite",
-                    lookup(vr, VarType::Real)?.name
-                )));
-            }
+            finite_seed(j, s, lookup(vr, VarType::Real)?)?;
             inputs.push(id);
         }
         let mut outputs = Vec::with_capacity(unknowns.len());
@@ -138,12 +145,7 @@ impl Slave {
                     causality_name(v)
                 )));
             }
-            if !s.is_finite() {
-                return Err(bad(format!(
-                    "seed[{j}] = {s} (for known `{}`) must be finite",
-                    v.name
-                )));
-            }
+            finite_seed(j, s, v)?;
             columns.push(v);
         }
         let mut result = vec![0.0; unknowns.len()];
@@ -203,25 +205,19 @@ impl Slave {
     /// The simulation initialization would build with the known `v` at `x` (`None` where
     /// it refuses `x`: outside an input's range, or a parameter the model refuses).
     fn build_with(&self, v: &Variable, x: f64) -> Option<crate::Simulation> {
-        let mut params = self.params.clone();
-        let mut signals = [InputId::Hookload, InputId::TopdriveSpeed]
-            .map(|id| inputs::slot(&self.inputs, id).signal());
+        let (mut params, mut inputs) = (self.params.clone(), self.inputs);
         match v.access {
             Access::Input(id, _) => {
-                let slot = inputs::slot(&self.inputs, id);
-                signals[id as usize] = crate::InputSignal::Linear {
-                    value: slot.value + (x - slot.signal().at(0.0)),
-                    slope: slot.slope,
-                    from: slot.from,
-                };
                 if !v.range.contains(x) {
                     return None;
                 }
+                // The line moved so that it passes through `x` at the start.
+                let slot = &mut inputs[id as usize];
+                slot.value += x - slot.signal().at(0.0);
             }
             Access::RealParam(_, set) => set(&mut params, x),
             _ => unreachable!("checked to be an input or a Real parameter"),
         }
-        let [hookload, speed] = signals;
-        crate::Simulation::new(params, hookload, speed).ok()
+        Slave::build_from(params, &inputs).ok()
     }
 }

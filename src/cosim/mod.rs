@@ -181,10 +181,15 @@ impl Slave {
     }
 
     fn build(&self) -> Result<Simulation, crate::Error> {
+        Slave::build_from(self.params.clone(), &self.inputs)
+    }
+
+    /// The simulation of `params` with the inputs `inputs` from t = 0.
+    fn build_from(params: Params, inputs: &inputs::Inputs) -> Result<Simulation, crate::Error> {
         Simulation::new(
-            self.params.clone(),
-            inputs::slot(&self.inputs, InputId::Hookload).signal(),
-            inputs::slot(&self.inputs, InputId::TopdriveSpeed).signal(),
+            params,
+            inputs::slot(inputs, InputId::Hookload).signal(),
+            inputs::slot(inputs, InputId::TopdriveSpeed).signal(),
         )
     }
 

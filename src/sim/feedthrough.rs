@@ -13,8 +13,9 @@
 //! of [`Feedthrough`] (`src/outputs.rs`, beside the outputs it describes, so that the
 //! variable table can name them without using the simulation): the Jacobian the FMUs' directional derivatives return.
 
-use super::Simulation;
+use super::{chain, Simulation};
 use crate::outputs::Feedthrough;
+use nalgebra::Vector3;
 
 impl Simulation {
     /// The partial derivatives of the outputs with respect to the inputs that are not
@@ -24,27 +25,32 @@ impl Simulation {
     }
 
     /// Forms again the outputs that follow input `which` (0 hookload, 1 top-drive speed)
-    /// directly, from its signal now, by `chain::outputs`' formulas. Nothing to do while a
-    /// step's outputs are pending: they are formed from the new signal.
+    /// directly, from its signal now, by the one formula of the outputs
+    /// (`chain::outputs`), keeping every other output. Nothing to do while a step's
+    /// outputs are pending: they are formed from the new signal.
     #[inline]
     pub(super) fn reform_feedthrough(&mut self, which: usize) {
         if self.report.is_some() {
             return;
         }
-        let lumped = self.derived.chain.is_none();
-        let s = &mut self.state;
+        let s = &self.state;
         let t = s.time;
-        let pipe = &mut s.outputs.pipe;
+        let (_, fresh) = chain::outputs(
+            self.derived.chain.as_ref(),
+            &s.chain,
+            &self.derived.model,
+            &self.params,
+            &Vector3::from(s.position),
+            &Vector3::from(s.velocity),
+            s.topdrive_angle,
+            s.topdrive_speed.at(t),
+            s.hookload.at(t),
+        );
+        let pipe = &mut self.state.outputs.pipe;
         if which == 0 {
-            if lumped {
-                pipe.tension = s.hookload.at(t);
-            }
+            pipe.tension = fresh.tension;
         } else {
-            let speed = s.topdrive_speed.at(t);
-            pipe.speed_top = speed;
-            if lumped {
-                pipe.speed_middle = 0.5 * (speed + pipe.speed_bottom);
-            }
+            (pipe.speed_top, pipe.speed_middle) = (fresh.speed_top, fresh.speed_middle);
         }
     }
 }
