@@ -994,8 +994,8 @@ fmi3Status fmi3SetBinary(fmi3Instance instance,
 
 /* From the variable table (src/variables): the model descriptions' GUID (FMI 2.0)
  * and instantiation token (FMI 3.0), and the value reference of every variable. */
-#define DRILLSIM_GUID "{cb6842f2-99f5-603b-8ab5-2c0f7b9af9de}"
-#define DRILLSIM_INSTANTIATION_TOKEN "{2fd78a09-1347-f487-7ed9-f14f36c4c3f4}"
+#define DRILLSIM_GUID "{5485be2d-4994-58fc-9868-1c64dd65b9e3}"
+#define DRILLSIM_INSTANTIATION_TOKEN "{dd82af62-1cc2-ba1f-e90a-082046a736ee}"
 #define DRILLSIM_VR_TIME 999u
 #define DRILLSIM_VR_HOOKLOAD 0u
 #define DRILLSIM_VR_TOPDRIVE_SPEED 1u
@@ -1044,6 +1044,8 @@ fmi3Status fmi3SetBinary(fmi3Instance instance,
 #define DRILLSIM_VR_PIPE_MASS_FACTOR 142u
 #define DRILLSIM_VR_PIPE_YOUNGS_MODULUS 143u
 #define DRILLSIM_VR_BIT_BODY_RAMP 144u
+#define DRILLSIM_VR_BIT_WEAR_COEFFICIENT 145u
+#define DRILLSIM_VR_ROCK_ABRASIVENESS 146u
 #define DRILLSIM_VR_BIT_DEPTH 200u
 #define DRILLSIM_VR_BIT_ROP 201u
 #define DRILLSIM_VR_BIT_SPEED 202u
@@ -1081,5 +1083,6 @@ fmi3Status fmi3SetBinary(fmi3Instance instance,
 #define DRILLSIM_VR_PIPE_VELOCITY_BOTTOM 234u
 #define DRILLSIM_VR_BIT_WOB_BODY 235u
 #define DRILLSIM_VR_BIT_TOB_BODY 236u
+#define DRILLSIM_VR_BIT_WEARFLAT_CURRENT 237u
 
 #endif  /* DRILLSIM_H */

@@ -2,7 +2,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="DrillString"
-  guid="{cb6842f2-99f5-603b-8ab5-2c0f7b9af9de}"
+  guid="{5485be2d-4994-58fc-9868-1c64dd65b9e3}"
   description="Lumped axial-torsional drill-string dynamics: benchmark (BM) and downhole-regulator (DR) models"
   author="The drillsim authors"
   version="0.1.0"
@@ -288,158 +288,168 @@
       <Real unit="m/rad" min="5e-324" start="0.05"/>
     </ScalarVariable>
     <!-- 48 -->
+    <ScalarVariable name="bit.wear_coefficient" valueReference="145" description="Wear coefficient k_w: the wear flats grow as d(l^2) = 2 k_w A dE_f / (n a) with the friction work dE_f on them (0: bit.wearflat stays)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m3/J" min="0.0" start="0.0"/>
+    </ScalarVariable>
+    <!-- 49 -->
+    <ScalarVariable name="rock.abrasiveness" valueReference="146" description="Abrasiveness A of homogeneous rock to the wear flats (wear per unit friction work over the reference rock&apos;s)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0.0" start="1.0"/>
+    </ScalarVariable>
+    <!-- 50 -->
     <ScalarVariable name="bit.depth" valueReference="200" description="Bit axial position U_b" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 49 -->
+    <!-- 51 -->
     <ScalarVariable name="bit.rop" valueReference="201" description="Bit axial velocity (rate of penetration)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s" displayUnit="m/h"/>
     </ScalarVariable>
-    <!-- 50 -->
+    <!-- 52 -->
     <ScalarVariable name="bit.speed" valueReference="202" description="Bit angular velocity" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="rpm"/>
     </ScalarVariable>
-    <!-- 51 -->
+    <!-- 53 -->
     <ScalarVariable name="bit.wob" valueReference="203" description="Weight on bit W = W_c + W_f + W_body" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
-    <!-- 52 -->
+    <!-- 54 -->
     <ScalarVariable name="bit.wob_cutting" valueReference="204" description="The cutters&apos; axial force W_c (cutting, and their bearing on the rock while they do not cut)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
-    <!-- 53 -->
+    <!-- 55 -->
     <ScalarVariable name="bit.wob_contact" valueReference="205" description="Wear-flat contact force W_f" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
-    <!-- 54 -->
+    <!-- 56 -->
     <ScalarVariable name="bit.tob" valueReference="206" description="Torque on bit T = T_c + T_f + T_body" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m" displayUnit="kN.m"/>
     </ScalarVariable>
-    <!-- 55 -->
+    <!-- 57 -->
     <ScalarVariable name="bit.tob_cutting" valueReference="207" description="Cutting torque T_c" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m" displayUnit="kN.m"/>
     </ScalarVariable>
-    <!-- 56 -->
+    <!-- 58 -->
     <ScalarVariable name="bit.tob_friction" valueReference="208" description="Wear-flat friction torque T_f" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m" displayUnit="kN.m"/>
     </ScalarVariable>
-    <!-- 57 -->
+    <!-- 59 -->
     <ScalarVariable name="bit.depth_of_cut" valueReference="209" description="Depth of cut per blade d" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <!-- 58 -->
+    <!-- 60 -->
     <ScalarVariable name="bit.stuck" valueReference="210" description="Bit torsionally stuck" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <!-- 59 -->
+    <!-- 61 -->
     <ScalarVariable name="bit.off_bottom" valueReference="211" description="Bit off bottom (no contact)" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <!-- 60 -->
+    <!-- 62 -->
     <ScalarVariable name="surface.torque" valueReference="212" description="Pipe torque at the top drive" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m" displayUnit="kN.m"/>
     </ScalarVariable>
-    <!-- 61 -->
+    <!-- 63 -->
     <ScalarVariable name="regulator.contraction" valueReference="213" description="Regulator contraction c" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <!-- 62 -->
+    <!-- 64 -->
     <ScalarVariable name="formation.layer" valueReference="214" description="Index of the layer at the bit tip (-1 above the formation&apos;s top)" causality="output" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
-    <!-- 63 -->
+    <!-- 65 -->
     <ScalarVariable name="avg.rop" valueReference="215" description="Average ROP since initialization" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s" displayUnit="m/h"/>
     </ScalarVariable>
-    <!-- 64 -->
+    <!-- 66 -->
     <ScalarVariable name="avg.efficiency" valueReference="216" description="Drilling efficiency since initialization" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <!-- 65 -->
+    <!-- 67 -->
     <ScalarVariable name="avg.mse" valueReference="217" description="Mechanical specific energy since initialization" causality="output" variability="continuous" initial="calculated">
       <Real unit="Pa" displayUnit="MPa"/>
     </ScalarVariable>
-    <!-- 66 -->
+    <!-- 68 -->
     <ScalarVariable name="energy.input" valueReference="218" description="Work of the top drive and of gravity less hookload" causality="output" variability="continuous" initial="calculated">
       <Real unit="J" displayUnit="MJ"/>
     </ScalarVariable>
-    <!-- 67 -->
+    <!-- 69 -->
     <ScalarVariable name="energy.dissipated" valueReference="219" description="Energy dissipated" causality="output" variability="continuous" initial="calculated">
       <Real unit="J" displayUnit="MJ"/>
     </ScalarVariable>
-    <!-- 68 -->
+    <!-- 70 -->
     <ScalarVariable name="energy.stored" valueReference="220" description="Kinetic and elastic energy" causality="output" variability="continuous" initial="calculated">
       <Real unit="J" displayUnit="MJ"/>
     </ScalarVariable>
-    <!-- 69 -->
+    <!-- 71 -->
     <ScalarVariable name="formation.boundary_radius" valueReference="221" description="Radius (over the bit radius) inside which the blade is in the tip&apos;s layer" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <!-- 70 -->
+    <!-- 72 -->
     <ScalarVariable name="stabilizer.upper_axial" valueReference="222" description="Axial friction force on the upper stabilizer" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
-    <!-- 71 -->
+    <!-- 73 -->
     <ScalarVariable name="stabilizer.upper_tangential" valueReference="223" description="Tangential friction force on the upper stabilizer" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
-    <!-- 72 -->
+    <!-- 74 -->
     <ScalarVariable name="stabilizer.lower_axial" valueReference="224" description="Axial friction force on the lower stabilizer" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
-    <!-- 73 -->
+    <!-- 75 -->
     <ScalarVariable name="stabilizer.lower_tangential" valueReference="225" description="Tangential friction force on the lower stabilizer" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
-    <!-- 74 -->
+    <!-- 76 -->
     <ScalarVariable name="bit.doc_limited" valueReference="226" description="Depth of cut at the limit bit.doc_limit (the bit body rides on the rock)" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <!-- 75 -->
+    <!-- 77 -->
     <ScalarVariable name="surface.tension" valueReference="227" description="Axial force in the top pipe element, below the top node that carries the hookload: the hookload less that node&apos;s weight, damping and inertia load (N = 1: the hookload)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
-    <!-- 76 -->
+    <!-- 78 -->
     <ScalarVariable name="pipe.twist" valueReference="228" description="Twist of the pipe Phi_td - Phi_a (top drive over the upper collars)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- 77 -->
+    <!-- 79 -->
     <ScalarVariable name="pipe.speed_top" valueReference="229" description="Angular velocity at the top of the pipe (the top drive)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="rpm"/>
     </ScalarVariable>
-    <!-- 78 -->
+    <!-- 80 -->
     <ScalarVariable name="pipe.speed_middle" valueReference="230" description="Angular velocity at mid-length of the pipe (N = 1: mean of top and bottom)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="rpm"/>
     </ScalarVariable>
-    <!-- 79 -->
+    <!-- 81 -->
     <ScalarVariable name="pipe.speed_bottom" valueReference="231" description="Angular velocity at the bottom of the pipe (the upper collars, Phi_a&apos;)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="rpm"/>
     </ScalarVariable>
-    <!-- 80 -->
+    <!-- 82 -->
     <ScalarVariable name="pipe.velocity_top" valueReference="232" description="Axial velocity at the top of the pipe (N = 1: the upper body&apos;s U&apos;)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 81 -->
+    <!-- 83 -->
     <ScalarVariable name="pipe.velocity_middle" valueReference="233" description="Axial velocity at mid-length of the pipe (N = 1: U&apos;)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 82 -->
+    <!-- 84 -->
     <ScalarVariable name="pipe.velocity_bottom" valueReference="234" description="Axial velocity at the bottom of the pipe (the upper collars, U&apos;)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 83 -->
+    <!-- 85 -->
     <ScalarVariable name="bit.wob_body" valueReference="235" description="Contact force of the bit body at the depth-of-cut limit W_body" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
-    <!-- 84 -->
+    <!-- 86 -->
     <ScalarVariable name="bit.tob_body" valueReference="236" description="Torque of the bit body T_body: its friction and its contact force&apos;s torque on the rock&apos;s slope" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m" displayUnit="kN.m"/>
+    </ScalarVariable>
+    <!-- 87 -->
+    <ScalarVariable name="bit.wearflat_current" valueReference="237" description="Wear-flat length l now (bit.wearflat grown by wear, bit.wear_coefficient)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="48" dependencies=""/>
-      <Unknown index="49" dependencies=""/>
       <Unknown index="50" dependencies=""/>
       <Unknown index="51" dependencies=""/>
       <Unknown index="52" dependencies=""/>
@@ -465,20 +475,21 @@
       <Unknown index="72" dependencies=""/>
       <Unknown index="73" dependencies=""/>
       <Unknown index="74" dependencies=""/>
-      <Unknown index="75" dependencies="1"/>
+      <Unknown index="75" dependencies=""/>
       <Unknown index="76" dependencies=""/>
-      <Unknown index="77" dependencies="2"/>
-      <Unknown index="78" dependencies="2"/>
-      <Unknown index="79" dependencies=""/>
-      <Unknown index="80" dependencies=""/>
+      <Unknown index="77" dependencies="1"/>
+      <Unknown index="78" dependencies=""/>
+      <Unknown index="79" dependencies="2"/>
+      <Unknown index="80" dependencies="2"/>
       <Unknown index="81" dependencies=""/>
       <Unknown index="82" dependencies=""/>
       <Unknown index="83" dependencies=""/>
       <Unknown index="84" dependencies=""/>
+      <Unknown index="85" dependencies=""/>
+      <Unknown index="86" dependencies=""/>
+      <Unknown index="87" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="48"/>
-      <Unknown index="49"/>
       <Unknown index="50"/>
       <Unknown index="51"/>
       <Unknown index="52"/>
@@ -514,6 +525,9 @@
       <Unknown index="82"/>
       <Unknown index="83"/>
       <Unknown index="84"/>
+      <Unknown index="85"/>
+      <Unknown index="86"/>
+      <Unknown index="87"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

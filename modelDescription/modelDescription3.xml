@@ -2,7 +2,7 @@
 <fmiModelDescription
   fmiVersion="3.0"
   modelName="DrillString"
-  instantiationToken="{2fd78a09-1347-f487-7ed9-f14f36c4c3f4}"
+  instantiationToken="{dd82af62-1cc2-ba1f-e90a-082046a736ee}"
   description="Lumped axial-torsional drill-string dynamics: benchmark (BM) and downhole-regulator (DR) models"
   author="The drillsim authors"
   version="0.1.0"
@@ -152,6 +152,8 @@
     <Float64 name="pipe.mass_factor" valueReference="142" description="Pipe mass over the body&apos;s rho A L (tool joints; mass only)" causality="parameter" variability="fixed" initial="exact" min="1.0" start="1.1"/>
     <Float64 name="pipe.youngs_modulus" valueReference="143" description="Young&apos;s modulus E of the pipe (min 5e-324 is the least value accepted: must be above 0.0)" causality="parameter" variability="fixed" initial="exact" unit="Pa" displayUnit="MPa" min="5e-324" start="207000000000.0"/>
     <Float64 name="bit.body_ramp" valueReference="144" description="Slope of the bit body&apos;s leading ramp, m of rise per rad of blade travel: the steepest rock the body climbs as it turns (a steeper ledge is met on the ramp); bounds the body&apos;s torque to (ramp + beta) times its force (min 5e-324 is the least value accepted: must be above 0.0)" causality="parameter" variability="fixed" initial="exact" unit="m/rad" min="5e-324" start="0.05"/>
+    <Float64 name="bit.wear_coefficient" valueReference="145" description="Wear coefficient k_w: the wear flats grow as d(l^2) = 2 k_w A dE_f / (n a) with the friction work dE_f on them (0: bit.wearflat stays)" causality="parameter" variability="fixed" initial="exact" unit="m3/J" min="0.0" start="0.0"/>
+    <Float64 name="rock.abrasiveness" valueReference="146" description="Abrasiveness A of homogeneous rock to the wear flats (wear per unit friction work over the reference rock&apos;s)" causality="parameter" variability="fixed" initial="exact" min="0.0" start="1.0"/>
     <Float64 name="bit.depth" valueReference="200" description="Bit axial position U_b" causality="output" variability="continuous" initial="calculated" unit="m"/>
     <Float64 name="bit.rop" valueReference="201" description="Bit axial velocity (rate of penetration)" causality="output" variability="continuous" initial="calculated" unit="m/s" displayUnit="m/h"/>
     <Float64 name="bit.speed" valueReference="202" description="Bit angular velocity" causality="output" variability="continuous" initial="calculated" unit="rad/s" displayUnit="rpm"/>
@@ -189,6 +191,7 @@
     <Float64 name="pipe.velocity_bottom" valueReference="234" description="Axial velocity at the bottom of the pipe (the upper collars, U&apos;)" causality="output" variability="continuous" initial="calculated" unit="m/s"/>
     <Float64 name="bit.wob_body" valueReference="235" description="Contact force of the bit body at the depth-of-cut limit W_body" causality="output" variability="continuous" initial="calculated" unit="N" displayUnit="kN"/>
     <Float64 name="bit.tob_body" valueReference="236" description="Torque of the bit body T_body: its friction and its contact force&apos;s torque on the rock&apos;s slope" causality="output" variability="continuous" initial="calculated" unit="N.m" displayUnit="kN.m"/>
+    <Float64 name="bit.wearflat_current" valueReference="237" description="Wear-flat length l now (bit.wearflat grown by wear, bit.wear_coefficient)" causality="output" variability="continuous" initial="calculated" unit="m" displayUnit="mm"/>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="200" dependencies=""/>
@@ -228,6 +231,7 @@
     <Output valueReference="234" dependencies=""/>
     <Output valueReference="235" dependencies=""/>
     <Output valueReference="236" dependencies=""/>
+    <Output valueReference="237" dependencies=""/>
     <InitialUnknown valueReference="200"/>
     <InitialUnknown valueReference="201"/>
     <InitialUnknown valueReference="202"/>
@@ -265,5 +269,6 @@
     <InitialUnknown valueReference="234"/>
     <InitialUnknown valueReference="235"/>
     <InitialUnknown valueReference="236"/>
+    <InitialUnknown valueReference="237"/>
   </ModelStructure>
 </fmiModelDescription>

@@ -8,6 +8,9 @@ use crate::measures::Summary;
 use crate::scenario::Scenario;
 use crate::sim::Simulation;
 
+mod bit_run;
+pub use bit_run::{BitRun, StoppedBy};
+
 /// The result of one run.
 #[derive(Debug, Clone)]
 pub struct RunReport {
@@ -24,6 +27,8 @@ pub struct RunReport {
     pub whole_periods: Option<(u32, Summary)>,
     /// Wall time of the simulation, s.
     pub wall_seconds: f64,
+    /// The bit run's report, with wear (`bit.wear_coefficient > 0`) or stopping rules.
+    pub bit_run: Option<BitRun>,
 }
 
 /// How many communication points [`communication_points`] yields for `duration` and
@@ -70,13 +75,19 @@ pub fn run_until(
     stop.check()?;
     let mut sim = scenario.build()?;
     row(0.0, &sim)?;
+    let mut watch = bit_run::Watch::new(scenario.stop, &sim);
     for t in communication_points(scenario.duration, scenario.output_interval) {
         // Polled at every row too: rows closer than POLL_STEPS steps never reach a poll
         // inside the advance.
         stop.check()?;
         sim.advance_to_polling(t, || stop.check())?;
         row(t, &sim)?;
+        if !scenario.stop.is_empty() && watch.ends_at(t, &sim) {
+            break;
+        }
     }
+    let bit_run = (!scenario.stop.is_empty() || scenario.params.bit.wear_coefficient > 0.0)
+        .then(|| watch.report(&sim));
     let a = scenario.params.bit.radius;
     let w = sim.window().expect("the scenario sets a window");
     let layers = w.layer_summaries(a);
@@ -84,9 +95,13 @@ pub fn run_until(
     Ok(RunReport {
         summary: sim.summary(),
         energy: *sim.energy(),
-        window: scenario.window.unwrap_or((0.0, scenario.duration)),
+        window: {
+            let (a, b) = scenario.window.unwrap_or((0.0, scenario.duration));
+            (a, b.min(sim.time()))
+        },
         layers,
         whole_periods,
         wall_seconds: start.elapsed().as_secs_f64(),
+        bit_run,
     })
 }

@@ -33,6 +33,9 @@ pub struct Outputs {
     /// the rock's slope), N m.
     #[serde(default)]
     pub tob_body: f64,
+    /// `bit.wearflat_current`: the wear flats' length now (`bit.wearflat` grown by wear), m.
+    #[serde(default)]
+    pub wearflat: f64,
     /// `bit.depth_of_cut`: `d` per blade, m (negative above the rock).
     pub depth_of_cut: f64,
     /// `bit.stuck`: torsional stick.
@@ -92,6 +95,7 @@ impl Outputs {
             self.tob_cutting,
             self.tob_friction,
             self.tob_body,
+            self.wearflat,
             self.depth_of_cut,
             self.surface_torque,
             self.contraction,

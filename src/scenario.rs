@@ -18,13 +18,17 @@ use crate::variables::{
 };
 use serde_json::{Map, Value};
 
+pub mod stop;
+pub use stop::StopRules;
+
 /// The top-level fields of a scenario document.
-const FIELDS: [&str; 5] = [
+const FIELDS: [&str; 6] = [
     "duration",
     "output_interval",
     "window",
     "parameters",
     "inputs",
+    "stop",
 ];
 /// The inputs' names.
 const INPUT_NAMES: [&str; 2] = ["hookload", "topdrive.speed"];
@@ -43,6 +47,8 @@ pub struct Scenario {
     pub hookload: InputSignal,
     /// Top-drive speed signal. Default 80 rpm.
     pub topdrive_speed: InputSignal,
+    /// When a bit run ends before `duration` (none by default).
+    pub stop: StopRules,
 }
 
 impl Default for Scenario {
@@ -55,6 +61,7 @@ impl Default for Scenario {
             params: Params::default(),
             hookload: InputSignal::constant(DEFAULT_HOOKLOAD),
             topdrive_speed: InputSignal::constant(DEFAULT_TOPDRIVE_SPEED),
+            stop: StopRules::default(),
         }
     }
 }
@@ -184,6 +191,7 @@ impl Scenario {
             match key.as_str() {
                 "duration" => sc.duration = number("duration", value)?,
                 "output_interval" => sc.output_interval = number("output_interval", value)?,
+                "stop" => sc.stop = StopRules::parse(value)?,
                 "window" => {
                     let pair = value
                         .as_array()
@@ -222,7 +230,7 @@ impl Scenario {
                         other
                     };
                     let hint = crate::suggest::did_you_mean(other, FIELDS);
-                    return Err(err(field, format!("unknown field{hint} (expected duration, output_interval, window, parameters or inputs)")));
+                    return Err(err(field, format!("unknown field{hint} (expected duration, output_interval, window, parameters, inputs or stop)")));
                 }
             }
         }
@@ -308,7 +316,9 @@ impl Scenario {
             // Formation and profile documents name their own inner field.
             Error::Scenario { field, message } => err(format!("parameters.{field}"), message),
             other => other,
-        })
+        })?;
+        // After the parameters: a rule's reach depends on them.
+        self.stop.validate(self)
     }
 
     /// A simulation at the scenario's initial state, with its averaging window set.

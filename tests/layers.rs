@@ -12,11 +12,13 @@ const SOFT: Rock = Rock {
     epsilon: 150e6,
     sigma: 150e6,
     mu: 0.75,
+    abrasiveness: 1.0,
 };
 const HARD: Rock = Rock {
     epsilon: 200e6,
     sigma: 200e6,
     mu: 1.0,
+    abrasiveness: 1.0,
 };
 
 fn layer_json(thickness: f64, r: Rock) -> String {
@@ -82,6 +84,7 @@ fn two_layers(profile: i32) -> (Formation, f64) {
         epsilon: SOFT.epsilon,
         sigma: SOFT.sigma,
         mu: SOFT.mu,
+        abrasiveness: 1.0,
     };
     p.bit.profile = profile;
     let f = formation(&mut p, 0.3, false, &[(0.3, SOFT), (1.0, HARD)]);

@@ -55,10 +55,19 @@ fn invalid_values(name: &str) -> Option<Vec<Bad>> {
         "pipe.mass_factor" => r(&[0.99, 0.0, -1.0]),
         "regulator.stroke" => r(&[0.0, -0.1]),
         // Not negative.
-        "string.D_a" | "string.D_ta" | "string.D_tb" | "regulator.K" | "regulator.F_pre"
-        | "regulator.D" | "bit.wearflat" | "rock.sigma" | "rock.mu" | "well.mu_w" | "well.M_ds" => {
-            r(&[-1.0, -1e-300, -1e300])
-        }
+        "string.D_a"
+        | "string.D_ta"
+        | "string.D_tb"
+        | "regulator.K"
+        | "regulator.F_pre"
+        | "regulator.D"
+        | "bit.wearflat"
+        | "rock.sigma"
+        | "rock.mu"
+        | "well.mu_w"
+        | "well.M_ds"
+        | "bit.wear_coefficient"
+        | "rock.abrasiveness" => r(&[-1.0, -1e-300, -1e300]),
         // Not negative, and below the steel density.
         "mud.density" => r(&[-1.0, 7850.0, 1e5]),
         // Intervals.

@@ -56,6 +56,10 @@ pub struct SimulateArgs {
     /// Lifts the limits on output rows (2e6) and internal steps (2e9).
     #[arg(long)]
     pub allow_large: bool,
+    /// Prints the run's progress to stderr every few seconds (simulated time, drilled
+    /// length, wear flat): for long bit runs.
+    #[arg(long)]
+    pub progress: bool,
 }
 
 /// The last flag that set the scenario field `field` (`parameters.` and the name for a
@@ -265,6 +269,19 @@ pub const SUMMARY: &str = "summary.json";
 /// Runs `scenario` and writes `timeseries.csv` (the chosen columns), its units sidecar and
 /// `summary.json` into `out`; the previous files are replaced only on success.
 pub fn run_to_dir(scenario: &Scenario, out: &Path, columns: &[Column]) -> Result<RunReport, Error> {
+    run_to_dir_with(scenario, out, columns, false)
+}
+
+/// How often `--progress` prints, s of wall time.
+const PROGRESS_SECONDS: f64 = 5.0;
+
+/// [`run_to_dir`], printing the run's progress to stderr when `progress` is set.
+pub fn run_to_dir_with(
+    scenario: &Scenario,
+    out: &Path,
+    columns: &[Column],
+    progress: bool,
+) -> Result<RunReport, Error> {
     std::fs::create_dir_all(out).map_err(|e| io_err(out, e))?;
     // All three are opened (and their targets checked) before the run starts.
     let mut csv = Staged::create(&out.join(TIMESERIES))?;
@@ -280,7 +297,25 @@ pub fn run_to_dir(scenario: &Scenario, out: &Path, columns: &[Column]) -> Result
     }
     // The rows are formatted and written on a second thread (csv_writer).
     let mut rows = RowWriter::start(csv, columns)?;
-    let report = run_with(scenario, |t, sim| rows.push(row_of(t, sim)))?;
+    let started = std::time::Instant::now();
+    let mut next_print = PROGRESS_SECONDS;
+    let mut start_depth = None;
+    let report = run_with(scenario, |t, sim| {
+        let depth0 = *start_depth.get_or_insert(sim.outputs().bit_depth);
+        if progress && started.elapsed().as_secs_f64() >= next_print {
+            next_print += PROGRESS_SECONDS;
+            eprintln!(
+                "t = {:.0} of {:.0} s ({:.1} %), drilled {:.2} m, wear flat {:.3} mm, {:.0} s wall",
+                t,
+                scenario.duration,
+                100.0 * t / scenario.duration,
+                sim.outputs().bit_depth - depth0,
+                sim.state().wearflat * 1e3,
+                started.elapsed().as_secs_f64()
+            );
+        }
+        rows.push(row_of(t, sim))
+    })?;
     let csv = rows.finish()?;
     let unit_map: serde_json::Map<String, Value> =
         std::iter::once(("time".to_string(), "s".into()))
@@ -318,7 +353,7 @@ fn row_of(t: f64, sim: &Simulation) -> Row {
 pub fn run(args: &SimulateArgs) -> Result<String, Error> {
     let sc = scenario_of(args)?;
     let cols = columns(&args.outputs)?;
-    let report = run_to_dir(&sc, &args.out, &cols)?;
+    let report = run_to_dir_with(&sc, &args.out, &cols, args.progress)?;
     Ok(format!(
         "{}\nwrote {}, {} and {}",
         super::summary::display(&report),

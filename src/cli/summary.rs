@@ -37,6 +37,16 @@ pub const SUMMARY_UNITS: &[(&str, &str)] = &[
     ("wall_seconds", "s"),
 ];
 
+/// The SI unit of every key of `summary.json`'s `bit_run` (there when the run is one).
+pub const BIT_RUN_UNITS: &[(&str, &str)] = &[
+    ("footage", "m"),
+    ("time", "s"),
+    ("wearflat_initial", "m"),
+    ("wearflat_final", "m"),
+    ("bit_energy_per_metre", "J/m"),
+    ("topdrive_energy_per_metre", "J/m"),
+];
+
 /// The unit of a summary key, if it has one.
 pub fn summary_unit(key: &str) -> Option<&'static str> {
     SUMMARY_UNITS
@@ -86,18 +96,35 @@ pub fn summary_json(r: &RunReport) -> serde_json::Value {
             .insert("periods".into(), json!(n));
         m.insert("whole_periods".into(), v);
     }
+    if let Some(b) = &r.bit_run {
+        m.insert(
+            "bit_run".into(),
+            serde_json::to_value(b).expect("plain data"),
+        );
+    }
     m.insert("wall_seconds".into(), json!(r.wall_seconds));
     let units: serde_json::Map<String, serde_json::Value> = SUMMARY_UNITS
         .iter()
         .map(|(k, u)| (k.to_string(), json!(u)))
         .collect();
     m.insert("units".into(), serde_json::Value::Object(units));
+    if let Some(bit_run) = m.get_mut("bit_run").and_then(|b| b.as_object_mut()) {
+        let units: serde_json::Map<String, serde_json::Value> = BIT_RUN_UNITS
+            .iter()
+            .map(|(k, u)| (k.to_string(), json!(u)))
+            .collect();
+        bit_run.insert("units".into(), serde_json::Value::Object(units));
+    }
     v
 }
 
 /// The summary in display units (m/h, kN, kN m, rpm), one line a measure.
 pub fn display(r: &RunReport) -> String {
     let mut text = display_one(r);
+    if let Some(lines) = display_bit_run(r) {
+        text.push('\n');
+        text.push_str(&lines);
+    }
     if r.layers.len() > 1 || r.whole_periods.is_some() {
         for (k, s) in &r.layers {
             text.push_str(&format!(
@@ -118,6 +145,34 @@ pub fn display(r: &RunReport) -> String {
         }
     }
     text
+}
+
+/// The bit run's lines of the display, if the run was one.
+pub fn display_bit_run(r: &RunReport) -> Option<String> {
+    let b = r.bit_run.as_ref()?;
+    let per_metre = |x: Option<f64>| {
+        x.map_or("n/a (nothing drilled)".into(), |x| {
+            format!("{:.3} MJ/m", x * 1e-6)
+        })
+    };
+    Some(format!(
+        "bit run              {:.2} m in {:.2} h ({:.3} m/h), stopped by {}\n\
+         wear flat            {:.3} mm -> {:.3} mm\n\
+         energy per metre     bit {}, top drive {}",
+        b.footage,
+        b.time / 3600.0,
+        b.avg_rop * 3600.0,
+        match b.stopped_by {
+            crate::driver::StoppedBy::Duration => "the duration",
+            crate::driver::StoppedBy::Wearflat => "stop.wearflat",
+            crate::driver::StoppedBy::Drilled => "stop.drilled",
+            crate::driver::StoppedBy::RopFloor => "stop.rop_floor",
+        },
+        b.wearflat_initial * 1e3,
+        b.wearflat_final * 1e3,
+        per_metre(b.bit_energy_per_metre),
+        per_metre(b.topdrive_energy_per_metre),
+    ))
 }
 
 fn display_one(r: &RunReport) -> String {

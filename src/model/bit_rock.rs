@@ -76,12 +76,17 @@ pub struct BitFactors {
 impl BitFactors {
     /// The factors of the bit `bit`.
     pub fn new(bit: &BitParams) -> Self {
+        BitFactors::with_wearflat(bit, bit.wearflat)
+    }
+
+    /// The factors of the bit `bit` with wear flats of length `l` (a worn bit's).
+    pub fn with_wearflat(bit: &BitParams, l: f64) -> Self {
         let n = bit.blades as f64;
         let a = bit.radius;
         BitFactors {
             cutting_axial: n * a * bit.zeta,
             cutting_torque: 0.5 * n * a * a,
-            contact: n * a * bit.wearflat,
+            contact: n * a * l,
             friction: 0.5 * a * bit.xi,
             doc_limit: bit.doc_limit,
         }
@@ -189,6 +194,7 @@ mod tests {
                 epsilon: 130e6,
                 sigma: 60e6,
                 mu: 0.6,
+                abrasiveness: 1.0,
             },
             0,
         );

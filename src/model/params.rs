@@ -103,6 +103,11 @@ pub struct BitParams {
     /// (`docs/model.md` 11): the steepest rise of the rock the body climbs as it turns; a
     /// steeper ledge is met on the ramp. Default 0.05.
     pub body_ramp: f64,
+    /// `bit.wear_coefficient`: the wear flats' growth per unit friction work on them,
+    /// `d(l^2) = 2 k_w A dE_f / (n a)`, m^3/J (`docs/model.md` 12). Default 0: the flats
+    /// keep `wearflat`.
+    #[serde(default)]
+    pub wear_coefficient: f64,
 }
 
 /// Homogeneous rock (used when no `formation` is given).
@@ -114,6 +119,10 @@ pub struct RockParams {
     pub sigma: f64,
     /// `rock.mu`: wear-flat friction coefficient, -. Default 0.75.
     pub mu: f64,
+    /// `rock.abrasiveness`: the rock's abrasiveness to the wear flats, - (`docs/model.md`
+    /// 12). Default 1 (the reference rock).
+    #[serde(default = "super::rock::reference_abrasiveness")]
+    pub abrasiveness: f64,
 }
 
 /// The well trajectory and the stabilizers (`docs/model.md` 4).

@@ -20,6 +20,14 @@ impl Params {
                 "must be below string.steel_density (the string would float)",
             ));
         }
+        if self.bit.wear_coefficient > 0.0 && self.bit.wearflat == 0.0 {
+            return Err(invalid(
+                "bit.wearflat",
+                self.bit.wearflat,
+                "must be positive when bit.wear_coefficient > 0: a sharp cutter's flats carry no \
+                 load, so they never start to wear (docs/model.md 12)",
+            ));
+        }
         Profile::from_params(self.bit.profile, &self.bit.profile_table)?;
         Formation::from_params(self)?;
         if self.pipe.inner_diameter >= self.pipe.outer_diameter {
@@ -47,6 +55,7 @@ impl Formation {
             epsilon: params.rock.epsilon,
             sigma: params.rock.sigma,
             mu: params.rock.mu,
+            abrasiveness: params.rock.abrasiveness,
         };
         if params.formation.trim().is_empty() {
             return Ok(Formation::Homogeneous(above));

@@ -15,6 +15,16 @@ pub struct Rock {
     pub sigma: f64,
     /// Wear-flat friction coefficient `mu`, -.
     pub mu: f64,
+    /// Abrasiveness `A` of the rock to the cutters' wear flats, - (`docs/model.md` 12): the
+    /// wear per unit friction work relative to the reference rock (1). Matters only with
+    /// `bit.wear_coefficient > 0`.
+    #[serde(default = "reference_abrasiveness")]
+    pub abrasiveness: f64,
+}
+
+/// The reference rock's abrasiveness: a layer that does not give its own.
+pub const fn reference_abrasiveness() -> f64 {
+    1.0
 }
 
 /// The rock properties integrated over the blade radius at one bit position: sums over
@@ -30,6 +40,9 @@ pub struct RockUnderBit {
     pub sigma_axial: f64,
     /// `sum_k mu_k sigma_k (rho_hi^2 - rho_lo^2)`, Pa: weights the friction torque.
     pub mu_sigma_torque: f64,
+    /// `sum_k A_k mu_k sigma_k (rho_hi^2 - rho_lo^2)`, Pa: the friction torque weighted by
+    /// each layer's abrasiveness (the wear per unit friction work, `docs/model.md` 12).
+    pub abrasion_torque: f64,
     /// Index of the layer at the bit tip (-1 above the formation's top; 0 for homogeneous rock).
     pub layer: i32,
     /// Radius (over `a`) inside which the blade lies in the tip's layer: 0 as the tip
@@ -47,9 +60,20 @@ impl RockUnderBit {
             epsilon_torque: rock.epsilon,
             sigma_axial: rock.sigma,
             mu_sigma_torque: rock.mu * rock.sigma,
+            abrasion_torque: rock.abrasiveness * (rock.mu * rock.sigma),
             layer,
             boundary_radius: 1.0,
             period: 0,
+        }
+    }
+
+    /// The abrasiveness the flats' friction work sees, `A_bar = sum(A mu sigma rho^2) /
+    /// sum(mu sigma rho^2)` (1 where nothing rubs).
+    pub fn abrasiveness(&self) -> f64 {
+        if self.mu_sigma_torque > 0.0 {
+            self.abrasion_torque / self.mu_sigma_torque
+        } else {
+            1.0
         }
     }
 }
@@ -93,6 +117,7 @@ impl LayerSum {
                 epsilon_torque: 0.0,
                 sigma_axial: 0.0,
                 mu_sigma_torque: 0.0,
+                abrasion_torque: 0.0,
                 layer: 0,
                 boundary_radius: 1.0,
                 period: 0,
@@ -110,6 +135,7 @@ impl LayerSum {
         self.sum.epsilon_torque += rock.epsilon * d2;
         self.sum.sigma_axial += rock.sigma * d1;
         self.sum.mu_sigma_torque += rock.mu * rock.sigma * d2;
+        self.sum.abrasion_torque += rock.abrasiveness * (rock.mu * rock.sigma * d2);
     }
 
     /// Adds the next span inward (its `rho.1` is the previous span's `rho.0`).

@@ -56,6 +56,9 @@ pub(super) struct Derived {
     /// Whether the step may solve small contact problems directly (else always by the
     /// prox solve; see [`Simulation::set_direct_solve`]).
     pub(super) direct_solve: bool,
+    /// With wear (`bit.wear_coefficient > 0`), `2 k_w / (n a)`, 1/N: the growth of `l^2`
+    /// per joule of friction work on the flats in rock of abrasiveness 1.
+    pub(super) wear_rate: Option<f64>,
 }
 
 pub(super) fn check_signal(name: &str, s: &InputSignal) -> Result<(), Error> {
@@ -110,7 +113,19 @@ impl Derived {
             friction_lower,
             weight,
             direct_solve: true,
+            wear_rate: (params.bit.wear_coefficient > 0.0).then(|| {
+                2.0 * params.bit.wear_coefficient / (params.bit.blades as f64 * params.bit.radius)
+            }),
         })
+    }
+
+    /// The bit's laws for wear flats of length `l` (the parameters' `bit.wearflat` at the
+    /// start; a worn bit's after that).
+    pub(super) fn set_wearflat(&mut self, params: &Params, l: f64) {
+        self.bit = BitFactors::with_wearflat(&params.bit, l);
+        if let Some((rock, law)) = &mut self.homogeneous {
+            *law = RockLaw::new(&self.bit, rock);
+        }
     }
 
     /// The lumped model: the stepped one for `N = 1`, the one the chain refines otherwise.
@@ -198,6 +213,7 @@ impl Simulation {
             stuck: false,
             off_bottom: false,
             doc_limited: st.depth_of_cut >= params.bit.doc_limit,
+            wearflat: params.bit.wearflat,
         };
         let stabilizers = [
             st.stabilizer_upper.0,
@@ -236,6 +252,7 @@ impl Simulation {
             window: None,
             outputs,
             chain: chain_state,
+            wearflat: params.bit.wearflat,
         };
         let sim = Simulation::assemble(params, derived, state);
         if !sim.state.is_finite() {
@@ -256,6 +273,10 @@ impl Simulation {
         // The surface's depth bound is not saved; without it every step takes the exact
         // test of the body contact.
         state.surface.refresh_floor();
+        let mut derived = derived;
+        if derived.wear_rate.is_some() {
+            derived.set_wearflat(&params, state.wearflat);
+        }
         Ok(Simulation::assemble(params, derived, state))
     }
 
@@ -287,6 +308,7 @@ fn jam_torque(params: &Params, formation: &Formation, weight: f64) -> f64 {
         epsilon: params.rock.epsilon,
         sigma: params.rock.sigma,
         mu: params.rock.mu,
+        abrasiveness: params.rock.abrasiveness,
     };
     let rocks = formation.rocks(&above);
     let epsilon = rocks.iter().fold(0.0f64, |m, r| m.max(r.epsilon));
@@ -325,6 +347,18 @@ pub(super) fn check_state(
             reason: format!(
                 "does not match the saved surface of {} cells",
                 state.surface.cells()
+            ),
+        });
+    }
+    if state.wearflat < 0.0
+        || (derived.wear_rate.is_none() && state.wearflat != params.bit.wearflat)
+    {
+        return Err(Error::InvalidParameter {
+            name: "bit.wearflat".into(),
+            value: params.bit.wearflat,
+            reason: format!(
+                "does not match the saved wear-flat length {} m (without wear it stays bit.wearflat)",
+                crate::numbers::G(state.wearflat)
             ),
         });
     }

@@ -103,6 +103,9 @@ impl Simulation {
     /// would cost more than the restore.
     pub(crate) fn restore_state(&mut self, state: &SimState) {
         self.state.clone_from(state);
+        if self.derived.wear_rate.is_some() {
+            self.derived.set_wearflat(&self.params, state.wearflat);
+        }
         self.report = None;
         self.flags = Flags::of_outputs(&state.outputs);
         self.input_hints = input_hints(&self.state);

@@ -26,6 +26,8 @@ pub(super) struct BitReport {
     pub(super) off_bottom: bool,
     /// At the depth-of-cut limit.
     pub(super) doc_limited: bool,
+    /// The wear flats' length now, m.
+    pub(super) wearflat: f64,
 }
 
 /// What the last step leaves for its outputs beyond the state and its [`Flags`]: the few
@@ -118,6 +120,7 @@ impl Simulation {
             stuck: flags.stuck,
             off_bottom: flags.off_bottom,
             doc_limited: flags.doc_limited,
+            wearflat: s.wearflat,
         };
         let omega_td = s.topdrive_speed.at(r.t_end);
         let outputs = build_outputs(
@@ -200,6 +203,7 @@ impl Simulation {
             stuck: saved.stuck,
             off_bottom: saved.off_bottom,
             doc_limited: saved.doc_limited,
+            wearflat: s.wearflat,
         };
         let stabilizers = [
             saved.stabilizer_upper_axial,
@@ -282,6 +286,7 @@ pub(super) fn build_outputs(
         tob_cutting: bit.forces.tob_cutting,
         tob_friction: bit.forces.tob_friction,
         tob_body: bit.forces.tob_body,
+        wearflat: bit.wearflat,
         depth_of_cut: bit.depth_of_cut,
         stuck: bit.stuck,
         off_bottom: bit.off_bottom,

@@ -49,6 +49,9 @@ pub struct SimState {
     pub outputs: Outputs,
     /// The distributed pipe's nodes (empty for `string.elements = 1`).
     pub chain: ChainState,
+    /// The wear flats' length now, m: `bit.wearflat` at the start, grown by wear
+    /// (`docs/model.md` 12).
+    pub wearflat: f64,
 }
 
 impl SimState {

@@ -217,6 +217,8 @@ pub static VARIABLES: &[Variable] = &[
     param("pipe.mass_factor", 142, real!(pipe.mass_factor), R(1.1), Range::at_least(1.0), "", "", "Pipe mass over the body's rho A L (tool joints; mass only)"),
     param("pipe.youngs_modulus", 143, real!(pipe.youngs_modulus), R(207e9), POS, "Pa", "MPa", "Young's modulus E of the pipe"),
     param("bit.body_ramp", 144, real!(bit.body_ramp), R(0.05), POS, "m/rad", "", "Slope of the bit body's leading ramp, m of rise per rad of blade travel: the steepest rock the body climbs as it turns (a steeper ledge is met on the ramp); bounds the body's torque to (ramp + beta) times its force"),
+    param("bit.wear_coefficient", 145, real!(bit.wear_coefficient), R(0.0), NONNEG, "m3/J", "", "Wear coefficient k_w: the wear flats grow as d(l^2) = 2 k_w A dE_f / (n a) with the friction work dE_f on them (0: bit.wearflat stays)"),
+    param("rock.abrasiveness", 146, real!(rock.abrasiveness), R(1.0), NONNEG, "", "", "Abrasiveness A of homogeneous rock to the wear flats (wear per unit friction work over the reference rock's)"),
     // Outputs.
     output("bit.depth", 200, Access::RealOut(|o| o.bit_depth), "m", "", "Bit axial position U_b"),
     output("bit.rop", 201, Access::RealOut(|o| o.bit_rop), "m/s", "m/h", "Bit axial velocity (rate of penetration)"),
@@ -255,4 +257,5 @@ pub static VARIABLES: &[Variable] = &[
     output("pipe.velocity_bottom", 234, Access::RealOut(|o| o.pipe.velocity_bottom), "m/s", "", "Axial velocity at the bottom of the pipe (the upper collars, U')"),
     output("bit.wob_body", 235, Access::RealOut(|o| o.wob_body), "N", "kN", "Contact force of the bit body at the depth-of-cut limit W_body"),
     output("bit.tob_body", 236, Access::RealOut(|o| o.tob_body), "N.m", "kN.m", "Torque of the bit body T_body: its friction and its contact force's torque on the rock's slope"),
+    output("bit.wearflat_current", 237, Access::RealOut(|o| o.wearflat), "m", "mm", "Wear-flat length l now (bit.wearflat grown by wear, bit.wear_coefficient)"),
 ];

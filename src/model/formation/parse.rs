@@ -97,10 +97,13 @@ impl Formation {
                 .as_object()
                 .ok_or_else(|| ferr(&path, "must be an object"))?;
             for key in o.keys() {
-                if !matches!(key.as_str(), "thickness" | "epsilon" | "sigma" | "mu") {
+                if !matches!(
+                    key.as_str(),
+                    "thickness" | "epsilon" | "sigma" | "mu" | "abrasiveness"
+                ) {
                     return Err(ferr(
                         format!("{path}.{key}"),
-                        "unknown field (expected thickness, epsilon, sigma, mu)",
+                        "unknown field (expected thickness, epsilon, sigma, mu, abrasiveness)",
                     ));
                 }
             }
@@ -112,6 +115,8 @@ impl Formation {
                 epsilon: get("epsilon")?,
                 sigma: get("sigma")?,
                 mu: get("mu")?,
+                abrasiveness: field_number(o, &path, "abrasiveness")?
+                    .unwrap_or(super::super::rock::reference_abrasiveness()),
             };
             if thickness > MAX_DEPTH {
                 return Err(ferr(
@@ -133,6 +138,9 @@ impl Formation {
             }
             if rock.mu < 0.0 {
                 return Err(ferr(format!("{path}.mu"), "must not be negative"));
+            }
+            if rock.abrasiveness < 0.0 {
+                return Err(ferr(format!("{path}.abrasiveness"), "must not be negative"));
             }
             layers.push((thickness, rock));
         }

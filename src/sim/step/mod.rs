@@ -17,7 +17,9 @@
 //! 5. [`events`]: stick, slip, lift-off, touch-down, layer entry and solver-cap events, and
 //!    the solver's counters;
 //! 6. [`commit`]'s last part: the blade's sweep from the old to the new position cuts the
-//!    rock surface (last: an out-of-line call, with nothing of the step live across it).
+//!    rock surface (last: an out-of-line call, with nothing of the step live across it);
+//! 7. [`wear`] (only with `bit.wear_coefficient > 0`): the wear flats grow by the friction
+//!    work done on them, for the next step's laws.
 //!
 //! The outputs are formed from the kept state and the last step's report when a public
 //! step or advance ends (`sim/report.rs`), not after every internal step.
@@ -27,6 +29,7 @@ mod contact;
 mod events;
 mod free_motion;
 mod midpoint;
+mod wear;
 
 use super::{chain, Simulation};
 use crate::error::Error;
@@ -76,6 +79,7 @@ impl Simulation {
             h,
         )?;
         self.report = Some(report);
+        let report = &report;
         events::record(
             &mut self.events,
             &mut self.stats,
@@ -85,6 +89,25 @@ impl Simulation {
         );
         self.flags = flags;
         commit::cut_rock(&mut self.state, &mid.z);
+        if self.derived.wear_rate.is_some() {
+            let turned = self.state.position[crate::model::string::BIT_ANGLE]
+                - mid.z[crate::model::string::BIT_ANGLE];
+            let work = report.bit.tob_friction * turned;
+            let abrasiveness = match &self.derived.homogeneous {
+                Some((rock, _)) => rock.abrasiveness(),
+                None => {
+                    let depth = mid.z_mid[crate::model::string::BIT_AXIAL];
+                    self.derived.formation.under_bit(depth).abrasiveness()
+                }
+            };
+            wear::grow_flats(
+                &mut self.derived,
+                &self.params,
+                &mut self.state,
+                work,
+                abrasiveness,
+            );
+        }
         Ok(())
     }
 }
