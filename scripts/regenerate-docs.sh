@@ -9,6 +9,7 @@
 #   interbedded-*        docs/studies/interbedded-{defaults,flat,tuned}
 #   regimes-*            docs/maps/regimes-{defaults,tuned}
 #   distributed          docs/studies/distributed (N = 1 against 20 pipe elements)
+#   footage              docs/studies/footage (bit runs to a dull wear flat, BM against DR)
 #   work-precision       docs/performance.md (its generated part) and docs/performance/
 #
 # The commands are those docs/analysis.md lists. Not regenerated here: the README's
@@ -27,6 +28,7 @@ ALL=(variables
   interbedded-defaults interbedded-flat interbedded-tuned
   regimes-defaults regimes-tuned
   distributed
+  footage
   work-precision)
 TUNED=docs/tuned-regulator.json
 HEAVY=docs/maps/heavy-torsional-damping.json
@@ -46,6 +48,7 @@ command_of() {
     regimes-defaults) echo "study regimes --out docs/maps/regimes-defaults" ;;
     regimes-tuned) echo "study regimes --scenario $TUNED --out docs/maps/regimes-tuned" ;;
     distributed) echo "study distributed --out docs/studies/distributed" ;;
+    footage) echo "study footage --out docs/studies/footage" ;;
     work-precision) echo "study work-precision --out docs" ;;
     *) return 1 ;;
   esac

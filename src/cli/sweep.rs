@@ -40,6 +40,9 @@ pub enum StudyName {
     WorkPrecision,
     /// The deviated, interbedded and regime studies at 1 and 20 pipe elements (docs/model.md 12).
     Distributed,
+    /// Bit runs to a dull wear flat: ROP and footage of the DR against the BM per field
+    /// (paper 001 Figs. 3-4; docs/model.md 14).
+    Footage,
 }
 
 /// Flags of `drillsim study`.
@@ -210,6 +213,7 @@ pub fn run_study(args: StudyArgs) -> Result<String, crate::Error> {
         StudyName::Regimes => ("out/study-regimes", "regimes"),
         StudyName::WorkPrecision => ("out/study-work-precision", "work-precision"),
         StudyName::Distributed => ("out/study-distributed", "distributed"),
+        StudyName::Footage => ("out/study-footage", "footage"),
     };
     let out = args.out.unwrap_or_else(|| PathBuf::from(dir));
     let report = match args.name {
@@ -218,6 +222,7 @@ pub fn run_study(args: StudyArgs) -> Result<String, crate::Error> {
         StudyName::Regimes => regimes::run(&sc, &out, args.serial, &Default::default())?,
         StudyName::WorkPrecision => work_precision::report::run(&sc, &out, args.serial)?,
         StudyName::Distributed => crate::study::distributed::run(&sc, &out, args.serial)?,
+        StudyName::Footage => crate::study::footage::run(&sc, &out, args.serial)?,
     };
     let first = report
         .lines()

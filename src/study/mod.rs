@@ -5,8 +5,10 @@
 pub mod cycle;
 pub mod deviated;
 pub mod distributed;
+pub mod footage;
 pub mod interbedded;
 pub mod plot;
+pub mod quadrant;
 pub mod regimes;
 pub mod settle;
 pub mod sweep;
