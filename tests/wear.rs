@@ -157,7 +157,7 @@ fn a_worn_state_restores_its_flats_and_continues_identically() {
     let saved = sim.state().clone();
     assert!(saved.wearflat > sim.params().bit.wearflat);
     sim.advance_to(10.0).unwrap();
-    let after = sim.outputs().clone();
+    let after = *sim.outputs();
     let mut again = drillsim::Simulation::from_parts(sim.params().clone(), saved.clone()).unwrap();
     again.advance_to(10.0).unwrap();
     assert_eq!(again.outputs(), &after, "from_parts");

@@ -1,9 +1,10 @@
 """Scenario documents from Python arguments.
 
 A scenario is the JSON document the command line reads (``duration``, ``output_interval``,
-``window``, ``parameters``, ``inputs``), given as a dict, a path to a JSON file, or nothing
+``window``, ``parameters``, ``inputs``, ``stop``), given as a dict, a path to a JSON file, or nothing
 (the built-in default: DR, the documented defaults, 60 s). Keywords add to it or override
-it: ``duration``, ``output_interval``, ``window``, ``parameters`` and ``inputs`` as in the
+it: ``duration``, ``output_interval``, ``window``, ``parameters``, ``inputs`` and ``stop`` (a
+bit run's stopping rules: ``wearflat``, ``drilled``, ``rop_floor``, ``rop_window``) as in the
 document, and any FMI variable name, e.g. ``hookload=440e3`` or
 ``**{"regulator.enabled": False}``. A double underscore stands for the dot
 (``regulator__enabled=False``). An input given as a number is constant; one given as
@@ -20,6 +21,8 @@ from typing import Any, Mapping
 from . import _native
 
 _TOP_LEVEL = ("duration", "output_interval", "window")
+# Objects whose fields a keyword adds to (``stop={"wearflat": 3e-3}``: a bit run's rules).
+_OBJECTS = ("parameters", "inputs", "stop")
 
 
 def _table():
@@ -70,7 +73,7 @@ def document(scenario=None, **keywords) -> dict:
         value = _plain(value)
         if key in _TOP_LEVEL:
             doc[key] = value
-        elif key in ("parameters", "inputs"):
+        elif key in _OBJECTS:
             doc.setdefault(key, {}).update(value)
         else:
             name = key.replace("__", ".")
@@ -78,7 +81,7 @@ def document(scenario=None, **keywords) -> dict:
             if row is None:
                 raise ValueError(
                     f"`{key}`: not a scenario field (duration, output_interval, window, "
-                    "parameters, inputs) nor a variable name (drillsim.variables())"
+                    "parameters, inputs, stop) nor a variable name (drillsim.variables())"
                 )
             causality = row[1]
             if causality == "output":

@@ -98,3 +98,31 @@ def test_bad_input_names_the_field():
         drillsim.simulate(**{"bit.rop": 1.0})
     with pytest.raises(ValueError, match="duration"):
         drillsim.summary(duration=-1)
+
+
+def test_a_bit_run_stops_on_its_rule_and_reports_like_the_cli(drillsim_bin, tmp_path):
+    # The flats grow (bit.wear_coefficient) until stop.wearflat ends the run; Python's
+    # keywords build the same scenario the CLI reads, and both report the same bit run.
+    doc = {
+        "duration": 300,
+        "output_interval": 0.5,
+        "parameters": {"regulator.enabled": False, "bit.wear_coefficient": 1e-13},
+        "stop": {"wearflat": 0.9e-3},
+    }
+    path = tmp_path / "bit-run.json"
+    path.write_text(json.dumps(doc))
+    run([drillsim_bin, "simulate", "--scenario", str(path), "--out", str(tmp_path / "cli")])
+    cli = json.loads((tmp_path / "cli" / "summary.json").read_text())["bit_run"]
+    s = drillsim.summary(
+        duration=300,
+        output_interval=0.5,
+        stop={"wearflat": 0.9e-3},
+        **{"regulator.enabled": False, "bit.wear_coefficient": 1e-13},
+    )["bit_run"]
+    assert s == cli
+    assert s["stopped_by"] == "wearflat"
+    assert 0.9e-3 <= s["wearflat_final"] < 0.9e-3 + 1e-5
+    assert s["time"] < 300
+    assert s["units"]["footage"] == "m"
+    with pytest.raises(ValueError, match="stop.wearflat"):
+        drillsim.summary(stop={"wearflat": 0.9e-3})
