@@ -994,8 +994,8 @@ fmi3Status fmi3SetBinary(fmi3Instance instance,
 
 /* From the variable table (src/variables): the model descriptions' GUID (FMI 2.0)
  * and instantiation token (FMI 3.0), and the value reference of every variable. */
-#define DRILLSIM_GUID "{5485be2d-4994-58fc-9868-1c64dd65b9e3}"
-#define DRILLSIM_INSTANTIATION_TOKEN "{dd82af62-1cc2-ba1f-e90a-082046a736ee}"
+#define DRILLSIM_GUID "{8487bd42-ceed-ce90-507d-2bf8cdb57879}"
+#define DRILLSIM_INSTANTIATION_TOKEN "{93720a96-84bf-1afb-325b-783316ae8440}"
 #define DRILLSIM_VR_TIME 999u
 #define DRILLSIM_VR_HOOKLOAD 0u
 #define DRILLSIM_VR_TOPDRIVE_SPEED 1u

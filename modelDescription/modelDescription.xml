@@ -2,7 +2,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="DrillString"
-  guid="{5485be2d-4994-58fc-9868-1c64dd65b9e3}"
+  guid="{8487bd42-ceed-ce90-507d-2bf8cdb57879}"
   description="Lumped axial-torsional drill-string dynamics: benchmark (BM) and downhole-regulator (DR) models"
   author="The drillsim authors"
   version="0.1.0"
@@ -73,6 +73,9 @@
     <Unit name="Pa">
       <BaseUnit kg="1" m="-1" s="-2"/>
       <DisplayUnit name="MPa" factor="1e-6"/>
+    </Unit>
+    <Unit name="m3/J">
+      <BaseUnit kg="-1" m="1" s="2"/>
     </Unit>
     <Unit name="J">
       <BaseUnit kg="1" m="2" s="-2"/>

@@ -2,7 +2,7 @@
 <fmiModelDescription
   fmiVersion="3.0"
   modelName="DrillString"
-  instantiationToken="{dd82af62-1cc2-ba1f-e90a-082046a736ee}"
+  instantiationToken="{93720a96-84bf-1afb-325b-783316ae8440}"
   description="Lumped axial-torsional drill-string dynamics: benchmark (BM) and downhole-regulator (DR) models"
   author="The drillsim authors"
   version="0.1.0"
@@ -76,6 +76,9 @@
     <Unit name="Pa">
       <BaseUnit kg="1" m="-1" s="-2"/>
       <DisplayUnit name="MPa" factor="1e-6"/>
+    </Unit>
+    <Unit name="m3/J">
+      <BaseUnit kg="-1" m="1" s="2"/>
     </Unit>
     <Unit name="J">
       <BaseUnit kg="1" m="2" s="-2"/>

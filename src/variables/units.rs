@@ -93,6 +93,11 @@ pub static UNITS: &[Unit] = &[
         display: &[("MPa", 1e-6)],
     },
     Unit {
+        name: "m3/J",
+        base: [-1, 1, 2, 0],
+        display: &[],
+    },
+    Unit {
         name: "J",
         base: [1, 2, -2, 0],
         display: &[("MJ", 1e-6)],
