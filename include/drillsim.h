@@ -994,11 +994,12 @@ fmi3Status fmi3SetBinary(fmi3Instance instance,
 
 /* From the variable table (src/variables): the model descriptions' GUID (FMI 2.0)
  * and instantiation token (FMI 3.0), and the value reference of every variable. */
-#define DRILLSIM_GUID "{8487bd42-ceed-ce90-507d-2bf8cdb57879}"
-#define DRILLSIM_INSTANTIATION_TOKEN "{93720a96-84bf-1afb-325b-783316ae8440}"
+#define DRILLSIM_GUID "{7f7f65da-2633-7168-ef31-94cc07a085ff}"
+#define DRILLSIM_INSTANTIATION_TOKEN "{14b30f78-7387-6b7c-fcd4-6cbcda075a45}"
 #define DRILLSIM_VR_TIME 999u
 #define DRILLSIM_VR_HOOKLOAD 0u
 #define DRILLSIM_VR_TOPDRIVE_SPEED 1u
+#define DRILLSIM_VR_TOPDRIVE_TORQUE 2u
 #define DRILLSIM_VR_REGULATOR_ENABLED 100u
 #define DRILLSIM_VR_STRING_M_A 101u
 #define DRILLSIM_VR_STRING_M_B 102u
@@ -1046,6 +1047,12 @@ fmi3Status fmi3SetBinary(fmi3Instance instance,
 #define DRILLSIM_VR_BIT_BODY_RAMP 144u
 #define DRILLSIM_VR_BIT_WEAR_COEFFICIENT 145u
 #define DRILLSIM_VR_ROCK_ABRASIVENESS 146u
+#define DRILLSIM_VR_TOPDRIVE_MODE 147u
+#define DRILLSIM_VR_TOPDRIVE_INERTIA 148u
+#define DRILLSIM_VR_TOPDRIVE_KP 149u
+#define DRILLSIM_VR_TOPDRIVE_KI 150u
+#define DRILLSIM_VR_TOPDRIVE_TORQUE_MAX 151u
+#define DRILLSIM_VR_TOPDRIVE_TUNING 152u
 #define DRILLSIM_VR_BIT_DEPTH 200u
 #define DRILLSIM_VR_BIT_ROP 201u
 #define DRILLSIM_VR_BIT_SPEED 202u
@@ -1084,5 +1091,6 @@ fmi3Status fmi3SetBinary(fmi3Instance instance,
 #define DRILLSIM_VR_BIT_WOB_BODY 235u
 #define DRILLSIM_VR_BIT_TOB_BODY 236u
 #define DRILLSIM_VR_BIT_WEARFLAT_CURRENT 237u
+#define DRILLSIM_VR_TOPDRIVE_MOTOR_TORQUE 238u
 
 #endif  /* DRILLSIM_H */

@@ -2,7 +2,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="DrillString"
-  guid="{8487bd42-ceed-ce90-507d-2bf8cdb57879}"
+  guid="{7f7f65da-2633-7168-ef31-94cc07a085ff}"
   description="Lumped axial-torsional drill-string dynamics: benchmark (BM) and downhole-regulator (DR) models"
   author="The drillsim authors"
   version="0.1.0"
@@ -94,6 +94,19 @@
         <Item name="table" value="3" description="The tabulated profile bit.profile_table"/>
       </Enumeration>
     </SimpleType>
+    <SimpleType name="TopdriveMode">
+      <Enumeration>
+        <Item name="speed" value="0" description="An ideal source of topdrive.speed, whatever torque it takes"/>
+        <Item name="controller" value="1" description="A motor of topdrive.inertia under the built-in PI speed controller on topdrive.speed"/>
+        <Item name="torque" value="2" description="A motor of topdrive.inertia driven by the input topdrive.torque"/>
+      </Enumeration>
+    </SimpleType>
+    <SimpleType name="TopdriveTuning">
+      <Enumeration>
+        <Item name="manual" value="0" description="The gains topdrive.kp and topdrive.ki as given"/>
+        <Item name="soft" value="1" description="Impedance-matched: kp the pipe&apos;s torsional impedance, ki cancelling the inertia at the string&apos;s torsional frequency"/>
+      </Enumeration>
+    </SimpleType>
   </TypeDefinitions>
   <LogCategories>
     <Category name="logEvents" description="Stick, slip, lift-off, touch-down, depth-of-cut limit reached or left, and layer entry of the bit"/>
@@ -107,359 +120,384 @@
       <Real unit="N" displayUnit="kN" min="0.0" max="100000000.0" start="420000.0"/>
     </ScalarVariable>
     <!-- 2 -->
-    <ScalarVariable name="topdrive.speed" valueReference="1" description="Top-drive angular velocity Omega_0" causality="input" variability="continuous">
+    <ScalarVariable name="topdrive.speed" valueReference="1" description="Top-drive angular velocity Omega_0 (topdrive.mode = controller: the set point)" causality="input" variability="continuous">
       <Real unit="rad/s" displayUnit="rpm" min="-100.0" max="100.0" start="8.377580409572781"/>
     </ScalarVariable>
     <!-- 3 -->
+    <ScalarVariable name="topdrive.torque" valueReference="2" description="Motor torque of the top drive, used when topdrive.mode = torque (limited to topdrive.torque_max)" causality="input" variability="continuous">
+      <Real unit="N.m" displayUnit="kN.m" min="-10000000.0" max="10000000.0" start="0.0"/>
+    </ScalarVariable>
+    <!-- 4 -->
     <ScalarVariable name="regulator.enabled" valueReference="100" description="true: downhole-regulator (DR) model; false: benchmark model (BM), regulator locked" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="true"/>
     </ScalarVariable>
-    <!-- 4 -->
+    <!-- 5 -->
     <ScalarVariable name="string.M_a" valueReference="101" description="Mass above the regulator (min 5e-324 is the least value accepted: must be above 0.0)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg" min="5e-324" start="62090.0"/>
     </ScalarVariable>
-    <!-- 5 -->
+    <!-- 6 -->
     <ScalarVariable name="string.M_b" valueReference="102" description="Mass below the regulator (min 5e-324 is the least value accepted: must be above 0.0)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg" min="5e-324" start="4497.0"/>
     </ScalarVariable>
-    <!-- 6 -->
+    <!-- 7 -->
     <ScalarVariable name="string.I_a" valueReference="103" description="Inertia above the regulator (min 5e-324 is the least value accepted: must be above 0.0)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" min="5e-324" start="124.2"/>
     </ScalarVariable>
-    <!-- 7 -->
+    <!-- 8 -->
     <ScalarVariable name="string.I_b" valueReference="104" description="Inertia below the regulator (min 5e-324 is the least value accepted: must be above 0.0)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" min="5e-324" start="19.4"/>
     </ScalarVariable>
-    <!-- 8 -->
+    <!-- 9 -->
     <ScalarVariable name="string.C_p" valueReference="105" description="Pipe torsional stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m/rad" min="1e-6" start="628.3"/>
     </ScalarVariable>
-    <!-- 9 -->
+    <!-- 10 -->
     <ScalarVariable name="string.D_a" valueReference="106" description="Axial damping" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.s/m" min="0.0" start="1200000.0"/>
     </ScalarVariable>
-    <!-- 10 -->
+    <!-- 11 -->
     <ScalarVariable name="string.D_ta" valueReference="107" description="Torsional damping above the regulator" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m.s/rad" min="0.0" start="50.0"/>
     </ScalarVariable>
-    <!-- 11 -->
+    <!-- 12 -->
     <ScalarVariable name="string.D_tb" valueReference="108" description="Torsional damping below the regulator" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m.s/rad" min="0.0" start="10.0"/>
     </ScalarVariable>
-    <!-- 12 -->
+    <!-- 13 -->
     <ScalarVariable name="mud.density" valueReference="109" description="Drilling mud density (below string.steel_density)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg/m3" min="0.0" start="1200.0"/>
     </ScalarVariable>
-    <!-- 13 -->
+    <!-- 14 -->
     <ScalarVariable name="string.steel_density" valueReference="110" description="Steel density (min 5e-324 is the least value accepted: must be above 0.0)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg/m3" min="5e-324" start="7850.0"/>
     </ScalarVariable>
-    <!-- 14 -->
+    <!-- 15 -->
     <ScalarVariable name="regulator.lead" valueReference="111" description="Helical spline lead h_b (per turn)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="1e-6" start="1.0"/>
     </ScalarVariable>
-    <!-- 15 -->
+    <!-- 16 -->
     <ScalarVariable name="regulator.K" valueReference="112" description="Regulator spring stiffness K_b" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="0.0" start="1000000.0"/>
     </ScalarVariable>
-    <!-- 16 -->
+    <!-- 17 -->
     <ScalarVariable name="regulator.F_pre" valueReference="113" description="Regulator spring preload" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N" displayUnit="kN" min="0.0" start="150000.0"/>
     </ScalarVariable>
-    <!-- 17 -->
+    <!-- 18 -->
     <ScalarVariable name="regulator.D" valueReference="114" description="Regulator damper D_b" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.s/m" min="0.0" start="50000.0"/>
     </ScalarVariable>
-    <!-- 18 -->
+    <!-- 19 -->
     <ScalarVariable name="regulator.stroke" valueReference="115" description="Regulator stroke c_max (min 5e-324 is the least value accepted: must be above 0.0)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="5e-324" start="0.15"/>
     </ScalarVariable>
-    <!-- 19 -->
+    <!-- 20 -->
     <ScalarVariable name="bit.radius" valueReference="116" description="Bit radius a (min 5e-324 is the least value accepted: must be above 0.0)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="5e-324" start="0.1111"/>
     </ScalarVariable>
-    <!-- 20 -->
+    <!-- 21 -->
     <ScalarVariable name="bit.blades" valueReference="117" description="Number of blades n" causality="parameter" variability="fixed" initial="exact">
       <Integer min="1" start="4"/>
     </ScalarVariable>
-    <!-- 21 -->
+    <!-- 22 -->
     <ScalarVariable name="bit.zeta" valueReference="118" description="Inclination of the cutting force zeta (min 5e-324 is the least value accepted: must be above 0.0)" causality="parameter" variability="fixed" initial="exact">
       <Real min="5e-324" start="0.7"/>
     </ScalarVariable>
-    <!-- 22 -->
+    <!-- 23 -->
     <ScalarVariable name="bit.xi" valueReference="119" description="Orientation of the wear-flat contact force xi (min 5e-324 is the least value accepted: must be above 0.0)" causality="parameter" variability="fixed" initial="exact">
       <Real min="5e-324" start="1.0"/>
     </ScalarVariable>
-    <!-- 23 -->
+    <!-- 24 -->
     <ScalarVariable name="bit.wearflat" valueReference="120" description="Wear-flat length l" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="0.0" start="0.0006"/>
     </ScalarVariable>
-    <!-- 24 -->
+    <!-- 25 -->
     <ScalarVariable name="bit.height" valueReference="121" description="Bit profile height b (min 5e-324 is the least value accepted: must be above 0.0)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="5e-324" start="0.222"/>
     </ScalarVariable>
-    <!-- 25 -->
+    <!-- 26 -->
     <ScalarVariable name="bit.profile" valueReference="122" description="Bit profile: 0 flat, 1 cone, 2 parabola, 3 table (bit.profile_table)" causality="parameter" variability="fixed" initial="exact">
       <Enumeration declaredType="BitProfile" start="1"/>
     </ScalarVariable>
-    <!-- 26 -->
+    <!-- 27 -->
     <ScalarVariable name="rock.epsilon" valueReference="123" description="Intrinsic specific energy of homogeneous rock (min 5e-324 is the least value accepted: must be above 0.0)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="Pa" displayUnit="MPa" min="5e-324" start="150000000.0"/>
     </ScalarVariable>
-    <!-- 27 -->
+    <!-- 28 -->
     <ScalarVariable name="rock.sigma" valueReference="124" description="Wear-flat contact pressure of homogeneous rock" causality="parameter" variability="fixed" initial="exact">
       <Real unit="Pa" displayUnit="MPa" min="0.0" start="150000000.0"/>
     </ScalarVariable>
-    <!-- 28 -->
+    <!-- 29 -->
     <ScalarVariable name="rock.mu" valueReference="125" description="Wear-flat friction coefficient of homogeneous rock" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.0" start="0.75"/>
     </ScalarVariable>
-    <!-- 29 -->
+    <!-- 30 -->
     <ScalarVariable name="formation" valueReference="126" description="Layered formation as JSON (empty: homogeneous rock.*)" causality="parameter" variability="fixed" initial="exact">
       <String start=""/>
     </ScalarVariable>
-    <!-- 30 -->
+    <!-- 31 -->
     <ScalarVariable name="well.inclination" valueReference="127" description="Well inclination Theta" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0.0" max="1.5707963267948966" start="0.0"/>
     </ScalarVariable>
-    <!-- 31 -->
+    <!-- 32 -->
     <ScalarVariable name="well.delta" valueReference="128" description="Share Delta of the normal force on the upper stabilizer" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.0" max="1.0" start="0.5"/>
     </ScalarVariable>
-    <!-- 32 -->
+    <!-- 33 -->
     <ScalarVariable name="well.mu_w" valueReference="129" description="Stabilizer-wall friction coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.0" start="0.25"/>
     </ScalarVariable>
-    <!-- 33 -->
+    <!-- 34 -->
     <ScalarVariable name="well.stabilizer_radius" valueReference="130" description="Stabilizer radius r_s (min 5e-324 is the least value accepted: must be above 0.0)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="5e-324" start="0.108"/>
     </ScalarVariable>
-    <!-- 34 -->
+    <!-- 35 -->
     <ScalarVariable name="well.M_ds" valueReference="131" description="Mass of the inclined string section" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg" min="0.0" start="20000.0"/>
     </ScalarVariable>
-    <!-- 35 -->
+    <!-- 36 -->
     <ScalarVariable name="solver.step" valueReference="132" description="Internal time step (the default holds the bit-bounce averages within 1 % of converged ones, docs/performance.md)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" min="1e-9" max="0.01" start="0.0002"/>
     </ScalarVariable>
-    <!-- 36 -->
+    <!-- 37 -->
     <ScalarVariable name="solver.surface_cells" valueReference="133" description="Cells of the bottom-hole surface on one blade sector" causality="parameter" variability="fixed" initial="exact">
       <Integer min="16" max="1048576" start="4096"/>
     </ScalarVariable>
-    <!-- 37 -->
+    <!-- 38 -->
     <ScalarVariable name="solver.tolerance" valueReference="134" description="Relative tolerance of the prox Gauss-Seidel iteration (min 5e-324 is the least value accepted: must be above 0.0)" causality="parameter" variability="fixed" initial="exact">
       <Real min="5e-324" start="1e-13"/>
     </ScalarVariable>
-    <!-- 38 -->
+    <!-- 39 -->
     <ScalarVariable name="solver.max_iterations" valueReference="135" description="Cap on Gauss-Seidel sweeps per step" causality="parameter" variability="fixed" initial="exact">
       <Integer min="1" start="200"/>
     </ScalarVariable>
-    <!-- 39 -->
+    <!-- 40 -->
     <ScalarVariable name="bit.profile_table" valueReference="136" description="Bit profile as JSON [[rho, f], ...] from [0, 0] to [1, 1], used when bit.profile = 3" causality="parameter" variability="fixed" initial="exact">
       <String start=""/>
     </ScalarVariable>
-    <!-- 40 -->
+    <!-- 41 -->
     <ScalarVariable name="bit.doc_limit" valueReference="137" description="Depth-of-cut limit d_max per blade (cutter exposure; the bit body carries the rest) (min 5e-324 is the least value accepted: must be above 0.0)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="5e-324" start="0.005"/>
     </ScalarVariable>
-    <!-- 41 -->
+    <!-- 42 -->
     <ScalarVariable name="string.elements" valueReference="138" description="Elements N of the distributed drill pipe (1: lumped model, the pipe a spring string.C_p)" causality="parameter" variability="fixed" initial="exact">
       <Integer min="1" max="1000" start="1"/>
     </ScalarVariable>
-    <!-- 42 -->
+    <!-- 43 -->
     <ScalarVariable name="pipe.length" valueReference="139" description="Drill pipe length L (above the upper collars) (min 5e-324 is the least value accepted: must be above 0.0)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="5e-324" start="1500.0"/>
     </ScalarVariable>
-    <!-- 43 -->
+    <!-- 44 -->
     <ScalarVariable name="pipe.outer_diameter" valueReference="140" description="Drill pipe outer diameter (min 1e-323 is the least value accepted: must be above 0.0)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-323" start="0.127"/>
     </ScalarVariable>
-    <!-- 44 -->
+    <!-- 45 -->
     <ScalarVariable name="pipe.inner_diameter" valueReference="141" description="Drill pipe inner diameter (below pipe.outer_diameter) (min 5e-324 is the least value accepted: must be above 0.0)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="5e-324" start="0.1086"/>
     </ScalarVariable>
-    <!-- 45 -->
+    <!-- 46 -->
     <ScalarVariable name="pipe.mass_factor" valueReference="142" description="Pipe mass over the body&apos;s rho A L (tool joints; mass only)" causality="parameter" variability="fixed" initial="exact">
       <Real min="1.0" start="1.1"/>
     </ScalarVariable>
-    <!-- 46 -->
+    <!-- 47 -->
     <ScalarVariable name="pipe.youngs_modulus" valueReference="143" description="Young&apos;s modulus E of the pipe (min 5e-324 is the least value accepted: must be above 0.0)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="Pa" displayUnit="MPa" min="5e-324" start="207000000000.0"/>
     </ScalarVariable>
-    <!-- 47 -->
+    <!-- 48 -->
     <ScalarVariable name="bit.body_ramp" valueReference="144" description="Slope of the bit body&apos;s leading ramp, m of rise per rad of blade travel: the steepest rock the body climbs as it turns (a steeper ledge is met on the ramp); bounds the body&apos;s torque to (ramp + beta) times its force (min 5e-324 is the least value accepted: must be above 0.0)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/rad" min="5e-324" start="0.05"/>
     </ScalarVariable>
-    <!-- 48 -->
+    <!-- 49 -->
     <ScalarVariable name="bit.wear_coefficient" valueReference="145" description="Wear coefficient k_w: the wear flats grow as d(l^2) = 2 k_w A dE_f / (n a) with the friction work dE_f on them (0: bit.wearflat stays)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m3/J" min="0.0" start="0.0"/>
     </ScalarVariable>
-    <!-- 49 -->
+    <!-- 50 -->
     <ScalarVariable name="rock.abrasiveness" valueReference="146" description="Abrasiveness A of homogeneous rock to the wear flats (wear per unit friction work over the reference rock&apos;s)" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.0" start="1.0"/>
     </ScalarVariable>
-    <!-- 50 -->
+    <!-- 51 -->
+    <ScalarVariable name="topdrive.mode" valueReference="147" description="Top drive: 0 speed (ideal source), 1 controller (PI on topdrive.speed), 2 torque (input topdrive.torque)" causality="parameter" variability="fixed" initial="exact">
+      <Enumeration declaredType="TopdriveMode" start="0"/>
+    </ScalarVariable>
+    <!-- 52 -->
+    <ScalarVariable name="topdrive.inertia" valueReference="148" description="Inertia of the top drive&apos;s motor and gearbox on the main shaft (modes controller and torque) (min 5e-324 is the least value accepted: must be above 0.0)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="5e-324" start="1000.0"/>
+    </ScalarVariable>
+    <!-- 53 -->
+    <ScalarVariable name="topdrive.kp" valueReference="149" description="Proportional gain of the top drive&apos;s speed controller (tuning manual)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m.s/rad" min="0.0" start="10000.0"/>
+    </ScalarVariable>
+    <!-- 54 -->
+    <ScalarVariable name="topdrive.ki" valueReference="150" description="Integral gain of the top drive&apos;s speed controller (tuning manual)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m/rad" min="0.0" start="20000.0"/>
+    </ScalarVariable>
+    <!-- 55 -->
+    <ScalarVariable name="topdrive.torque_max" valueReference="151" description="Torque limit of the top drive&apos;s motor (modes controller and torque) (min 5e-324 is the least value accepted: must be above 0.0)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m" displayUnit="kN.m" min="5e-324" start="50000.0"/>
+    </ScalarVariable>
+    <!-- 56 -->
+    <ScalarVariable name="topdrive.tuning" valueReference="152" description="Speed controller gains: 0 manual (topdrive.kp, topdrive.ki), 1 soft (impedance-matched to the pipe)" causality="parameter" variability="fixed" initial="exact">
+      <Enumeration declaredType="TopdriveTuning" start="0"/>
+    </ScalarVariable>
+    <!-- 57 -->
     <ScalarVariable name="bit.depth" valueReference="200" description="Bit axial position U_b" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 51 -->
+    <!-- 58 -->
     <ScalarVariable name="bit.rop" valueReference="201" description="Bit axial velocity (rate of penetration)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s" displayUnit="m/h"/>
     </ScalarVariable>
-    <!-- 52 -->
+    <!-- 59 -->
     <ScalarVariable name="bit.speed" valueReference="202" description="Bit angular velocity" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="rpm"/>
     </ScalarVariable>
-    <!-- 53 -->
+    <!-- 60 -->
     <ScalarVariable name="bit.wob" valueReference="203" description="Weight on bit W = W_c + W_f + W_body" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
-    <!-- 54 -->
+    <!-- 61 -->
     <ScalarVariable name="bit.wob_cutting" valueReference="204" description="The cutters&apos; axial force W_c (cutting, and their bearing on the rock while they do not cut)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
-    <!-- 55 -->
+    <!-- 62 -->
     <ScalarVariable name="bit.wob_contact" valueReference="205" description="Wear-flat contact force W_f" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
-    <!-- 56 -->
+    <!-- 63 -->
     <ScalarVariable name="bit.tob" valueReference="206" description="Torque on bit T = T_c + T_f + T_body" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m" displayUnit="kN.m"/>
     </ScalarVariable>
-    <!-- 57 -->
+    <!-- 64 -->
     <ScalarVariable name="bit.tob_cutting" valueReference="207" description="Cutting torque T_c" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m" displayUnit="kN.m"/>
     </ScalarVariable>
-    <!-- 58 -->
+    <!-- 65 -->
     <ScalarVariable name="bit.tob_friction" valueReference="208" description="Wear-flat friction torque T_f" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m" displayUnit="kN.m"/>
     </ScalarVariable>
-    <!-- 59 -->
+    <!-- 66 -->
     <ScalarVariable name="bit.depth_of_cut" valueReference="209" description="Depth of cut per blade d" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <!-- 60 -->
+    <!-- 67 -->
     <ScalarVariable name="bit.stuck" valueReference="210" description="Bit torsionally stuck" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <!-- 61 -->
+    <!-- 68 -->
     <ScalarVariable name="bit.off_bottom" valueReference="211" description="Bit off bottom (no contact)" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <!-- 62 -->
+    <!-- 69 -->
     <ScalarVariable name="surface.torque" valueReference="212" description="Pipe torque at the top drive" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m" displayUnit="kN.m"/>
     </ScalarVariable>
-    <!-- 63 -->
+    <!-- 70 -->
     <ScalarVariable name="regulator.contraction" valueReference="213" description="Regulator contraction c" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <!-- 64 -->
+    <!-- 71 -->
     <ScalarVariable name="formation.layer" valueReference="214" description="Index of the layer at the bit tip (-1 above the formation&apos;s top)" causality="output" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
-    <!-- 65 -->
+    <!-- 72 -->
     <ScalarVariable name="avg.rop" valueReference="215" description="Average ROP since initialization" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s" displayUnit="m/h"/>
     </ScalarVariable>
-    <!-- 66 -->
+    <!-- 73 -->
     <ScalarVariable name="avg.efficiency" valueReference="216" description="Drilling efficiency since initialization" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <!-- 67 -->
+    <!-- 74 -->
     <ScalarVariable name="avg.mse" valueReference="217" description="Mechanical specific energy since initialization" causality="output" variability="continuous" initial="calculated">
       <Real unit="Pa" displayUnit="MPa"/>
     </ScalarVariable>
-    <!-- 68 -->
+    <!-- 75 -->
     <ScalarVariable name="energy.input" valueReference="218" description="Work of the top drive and of gravity less hookload" causality="output" variability="continuous" initial="calculated">
       <Real unit="J" displayUnit="MJ"/>
     </ScalarVariable>
-    <!-- 69 -->
+    <!-- 76 -->
     <ScalarVariable name="energy.dissipated" valueReference="219" description="Energy dissipated" causality="output" variability="continuous" initial="calculated">
       <Real unit="J" displayUnit="MJ"/>
     </ScalarVariable>
-    <!-- 70 -->
+    <!-- 77 -->
     <ScalarVariable name="energy.stored" valueReference="220" description="Kinetic and elastic energy" causality="output" variability="continuous" initial="calculated">
       <Real unit="J" displayUnit="MJ"/>
     </ScalarVariable>
-    <!-- 71 -->
+    <!-- 78 -->
     <ScalarVariable name="formation.boundary_radius" valueReference="221" description="Radius (over the bit radius) inside which the blade is in the tip&apos;s layer" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <!-- 72 -->
+    <!-- 79 -->
     <ScalarVariable name="stabilizer.upper_axial" valueReference="222" description="Axial friction force on the upper stabilizer" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
-    <!-- 73 -->
+    <!-- 80 -->
     <ScalarVariable name="stabilizer.upper_tangential" valueReference="223" description="Tangential friction force on the upper stabilizer" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
-    <!-- 74 -->
+    <!-- 81 -->
     <ScalarVariable name="stabilizer.lower_axial" valueReference="224" description="Axial friction force on the lower stabilizer" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
-    <!-- 75 -->
+    <!-- 82 -->
     <ScalarVariable name="stabilizer.lower_tangential" valueReference="225" description="Tangential friction force on the lower stabilizer" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
-    <!-- 76 -->
+    <!-- 83 -->
     <ScalarVariable name="bit.doc_limited" valueReference="226" description="Depth of cut at the limit bit.doc_limit (the bit body rides on the rock)" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <!-- 77 -->
+    <!-- 84 -->
     <ScalarVariable name="surface.tension" valueReference="227" description="Axial force in the top pipe element, below the top node that carries the hookload: the hookload less that node&apos;s weight, damping and inertia load (N = 1: the hookload)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
-    <!-- 78 -->
+    <!-- 85 -->
     <ScalarVariable name="pipe.twist" valueReference="228" description="Twist of the pipe Phi_td - Phi_a (top drive over the upper collars)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- 79 -->
+    <!-- 86 -->
     <ScalarVariable name="pipe.speed_top" valueReference="229" description="Angular velocity at the top of the pipe (the top drive)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="rpm"/>
     </ScalarVariable>
-    <!-- 80 -->
+    <!-- 87 -->
     <ScalarVariable name="pipe.speed_middle" valueReference="230" description="Angular velocity at mid-length of the pipe (N = 1: mean of top and bottom)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="rpm"/>
     </ScalarVariable>
-    <!-- 81 -->
+    <!-- 88 -->
     <ScalarVariable name="pipe.speed_bottom" valueReference="231" description="Angular velocity at the bottom of the pipe (the upper collars, Phi_a&apos;)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="rpm"/>
     </ScalarVariable>
-    <!-- 82 -->
+    <!-- 89 -->
     <ScalarVariable name="pipe.velocity_top" valueReference="232" description="Axial velocity at the top of the pipe (N = 1: the upper body&apos;s U&apos;)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 83 -->
+    <!-- 90 -->
     <ScalarVariable name="pipe.velocity_middle" valueReference="233" description="Axial velocity at mid-length of the pipe (N = 1: U&apos;)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 84 -->
+    <!-- 91 -->
     <ScalarVariable name="pipe.velocity_bottom" valueReference="234" description="Axial velocity at the bottom of the pipe (the upper collars, U&apos;)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 85 -->
+    <!-- 92 -->
     <ScalarVariable name="bit.wob_body" valueReference="235" description="Contact force of the bit body at the depth-of-cut limit W_body" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
-    <!-- 86 -->
+    <!-- 93 -->
     <ScalarVariable name="bit.tob_body" valueReference="236" description="Torque of the bit body T_body: its friction and its contact force&apos;s torque on the rock&apos;s slope" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m" displayUnit="kN.m"/>
     </ScalarVariable>
-    <!-- 87 -->
+    <!-- 94 -->
     <ScalarVariable name="bit.wearflat_current" valueReference="237" description="Wear-flat length l now (bit.wearflat grown by wear, bit.wear_coefficient)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <!-- 95 -->
+    <ScalarVariable name="topdrive.motor_torque" valueReference="238" description="Torque of the top drive&apos;s motor (mode speed: the torque the ideal source takes, surface.torque)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m" displayUnit="kN.m"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="50" dependencies=""/>
-      <Unknown index="51" dependencies=""/>
-      <Unknown index="52" dependencies=""/>
-      <Unknown index="53" dependencies=""/>
-      <Unknown index="54" dependencies=""/>
-      <Unknown index="55" dependencies=""/>
-      <Unknown index="56" dependencies=""/>
       <Unknown index="57" dependencies=""/>
       <Unknown index="58" dependencies=""/>
       <Unknown index="59" dependencies=""/>
@@ -480,26 +518,27 @@
       <Unknown index="74" dependencies=""/>
       <Unknown index="75" dependencies=""/>
       <Unknown index="76" dependencies=""/>
-      <Unknown index="77" dependencies="1"/>
+      <Unknown index="77" dependencies=""/>
       <Unknown index="78" dependencies=""/>
-      <Unknown index="79" dependencies="2"/>
-      <Unknown index="80" dependencies="2"/>
+      <Unknown index="79" dependencies=""/>
+      <Unknown index="80" dependencies=""/>
       <Unknown index="81" dependencies=""/>
       <Unknown index="82" dependencies=""/>
       <Unknown index="83" dependencies=""/>
-      <Unknown index="84" dependencies=""/>
+      <Unknown index="84" dependencies="1"/>
       <Unknown index="85" dependencies=""/>
-      <Unknown index="86" dependencies=""/>
-      <Unknown index="87" dependencies=""/>
+      <Unknown index="86" dependencies="2"/>
+      <Unknown index="87" dependencies="2"/>
+      <Unknown index="88" dependencies=""/>
+      <Unknown index="89" dependencies=""/>
+      <Unknown index="90" dependencies=""/>
+      <Unknown index="91" dependencies=""/>
+      <Unknown index="92" dependencies=""/>
+      <Unknown index="93" dependencies=""/>
+      <Unknown index="94" dependencies=""/>
+      <Unknown index="95" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="50"/>
-      <Unknown index="51"/>
-      <Unknown index="52"/>
-      <Unknown index="53"/>
-      <Unknown index="54"/>
-      <Unknown index="55"/>
-      <Unknown index="56"/>
       <Unknown index="57"/>
       <Unknown index="58"/>
       <Unknown index="59"/>
@@ -531,6 +570,14 @@
       <Unknown index="85"/>
       <Unknown index="86"/>
       <Unknown index="87"/>
+      <Unknown index="88"/>
+      <Unknown index="89"/>
+      <Unknown index="90"/>
+      <Unknown index="91"/>
+      <Unknown index="92"/>
+      <Unknown index="93"/>
+      <Unknown index="94"/>
+      <Unknown index="95"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -2,7 +2,7 @@
 <fmiModelDescription
   fmiVersion="3.0"
   modelName="DrillString"
-  instantiationToken="{93720a96-84bf-1afb-325b-783316ae8440}"
+  instantiationToken="{14b30f78-7387-6b7c-fcd4-6cbcda075a45}"
   description="Lumped axial-torsional drill-string dynamics: benchmark (BM) and downhole-regulator (DR) models"
   author="The drillsim authors"
   version="0.1.0"
@@ -95,6 +95,15 @@
       <Item name="parabola" value="2" description="Parabolic bit face of height bit.height"/>
       <Item name="table" value="3" description="The tabulated profile bit.profile_table"/>
     </EnumerationType>
+    <EnumerationType name="TopdriveMode">
+      <Item name="speed" value="0" description="An ideal source of topdrive.speed, whatever torque it takes"/>
+      <Item name="controller" value="1" description="A motor of topdrive.inertia under the built-in PI speed controller on topdrive.speed"/>
+      <Item name="torque" value="2" description="A motor of topdrive.inertia driven by the input topdrive.torque"/>
+    </EnumerationType>
+    <EnumerationType name="TopdriveTuning">
+      <Item name="manual" value="0" description="The gains topdrive.kp and topdrive.ki as given"/>
+      <Item name="soft" value="1" description="Impedance-matched: kp the pipe&apos;s torsional impedance, ki cancelling the inertia at the string&apos;s torsional frequency"/>
+    </EnumerationType>
   </TypeDefinitions>
   <LogCategories>
     <Category name="logEvents" description="Stick, slip, lift-off, touch-down, depth-of-cut limit reached or left, and layer entry of the bit"/>
@@ -105,7 +114,8 @@
   <ModelVariables>
     <Float64 name="time" valueReference="999" description="Simulation time" causality="independent" variability="continuous" unit="s"/>
     <Float64 name="hookload" valueReference="0" description="Hook load H_0" causality="input" variability="continuous" unit="N" displayUnit="kN" min="0.0" max="100000000.0" start="420000.0"/>
-    <Float64 name="topdrive.speed" valueReference="1" description="Top-drive angular velocity Omega_0" causality="input" variability="continuous" unit="rad/s" displayUnit="rpm" min="-100.0" max="100.0" start="8.377580409572781"/>
+    <Float64 name="topdrive.speed" valueReference="1" description="Top-drive angular velocity Omega_0 (topdrive.mode = controller: the set point)" causality="input" variability="continuous" unit="rad/s" displayUnit="rpm" min="-100.0" max="100.0" start="8.377580409572781"/>
+    <Float64 name="topdrive.torque" valueReference="2" description="Motor torque of the top drive, used when topdrive.mode = torque (limited to topdrive.torque_max)" causality="input" variability="continuous" unit="N.m" displayUnit="kN.m" min="-10000000.0" max="10000000.0" start="0.0"/>
     <Boolean name="regulator.enabled" valueReference="100" description="true: downhole-regulator (DR) model; false: benchmark model (BM), regulator locked" causality="parameter" variability="fixed" initial="exact" start="true"/>
     <Float64 name="string.M_a" valueReference="101" description="Mass above the regulator (min 5e-324 is the least value accepted: must be above 0.0)" causality="parameter" variability="fixed" initial="exact" unit="kg" min="5e-324" start="62090.0"/>
     <Float64 name="string.M_b" valueReference="102" description="Mass below the regulator (min 5e-324 is the least value accepted: must be above 0.0)" causality="parameter" variability="fixed" initial="exact" unit="kg" min="5e-324" start="4497.0"/>
@@ -157,6 +167,12 @@
     <Float64 name="bit.body_ramp" valueReference="144" description="Slope of the bit body&apos;s leading ramp, m of rise per rad of blade travel: the steepest rock the body climbs as it turns (a steeper ledge is met on the ramp); bounds the body&apos;s torque to (ramp + beta) times its force (min 5e-324 is the least value accepted: must be above 0.0)" causality="parameter" variability="fixed" initial="exact" unit="m/rad" min="5e-324" start="0.05"/>
     <Float64 name="bit.wear_coefficient" valueReference="145" description="Wear coefficient k_w: the wear flats grow as d(l^2) = 2 k_w A dE_f / (n a) with the friction work dE_f on them (0: bit.wearflat stays)" causality="parameter" variability="fixed" initial="exact" unit="m3/J" min="0.0" start="0.0"/>
     <Float64 name="rock.abrasiveness" valueReference="146" description="Abrasiveness A of homogeneous rock to the wear flats (wear per unit friction work over the reference rock&apos;s)" causality="parameter" variability="fixed" initial="exact" min="0.0" start="1.0"/>
+    <Enumeration name="topdrive.mode" valueReference="147" description="Top drive: 0 speed (ideal source), 1 controller (PI on topdrive.speed), 2 torque (input topdrive.torque)" causality="parameter" variability="fixed" initial="exact" declaredType="TopdriveMode" start="0"/>
+    <Float64 name="topdrive.inertia" valueReference="148" description="Inertia of the top drive&apos;s motor and gearbox on the main shaft (modes controller and torque) (min 5e-324 is the least value accepted: must be above 0.0)" causality="parameter" variability="fixed" initial="exact" unit="kg.m2" min="5e-324" start="1000.0"/>
+    <Float64 name="topdrive.kp" valueReference="149" description="Proportional gain of the top drive&apos;s speed controller (tuning manual)" causality="parameter" variability="fixed" initial="exact" unit="N.m.s/rad" min="0.0" start="10000.0"/>
+    <Float64 name="topdrive.ki" valueReference="150" description="Integral gain of the top drive&apos;s speed controller (tuning manual)" causality="parameter" variability="fixed" initial="exact" unit="N.m/rad" min="0.0" start="20000.0"/>
+    <Float64 name="topdrive.torque_max" valueReference="151" description="Torque limit of the top drive&apos;s motor (modes controller and torque) (min 5e-324 is the least value accepted: must be above 0.0)" causality="parameter" variability="fixed" initial="exact" unit="N.m" displayUnit="kN.m" min="5e-324" start="50000.0"/>
+    <Enumeration name="topdrive.tuning" valueReference="152" description="Speed controller gains: 0 manual (topdrive.kp, topdrive.ki), 1 soft (impedance-matched to the pipe)" causality="parameter" variability="fixed" initial="exact" declaredType="TopdriveTuning" start="0"/>
     <Float64 name="bit.depth" valueReference="200" description="Bit axial position U_b" causality="output" variability="continuous" initial="calculated" unit="m"/>
     <Float64 name="bit.rop" valueReference="201" description="Bit axial velocity (rate of penetration)" causality="output" variability="continuous" initial="calculated" unit="m/s" displayUnit="m/h"/>
     <Float64 name="bit.speed" valueReference="202" description="Bit angular velocity" causality="output" variability="continuous" initial="calculated" unit="rad/s" displayUnit="rpm"/>
@@ -195,6 +211,7 @@
     <Float64 name="bit.wob_body" valueReference="235" description="Contact force of the bit body at the depth-of-cut limit W_body" causality="output" variability="continuous" initial="calculated" unit="N" displayUnit="kN"/>
     <Float64 name="bit.tob_body" valueReference="236" description="Torque of the bit body T_body: its friction and its contact force&apos;s torque on the rock&apos;s slope" causality="output" variability="continuous" initial="calculated" unit="N.m" displayUnit="kN.m"/>
     <Float64 name="bit.wearflat_current" valueReference="237" description="Wear-flat length l now (bit.wearflat grown by wear, bit.wear_coefficient)" causality="output" variability="continuous" initial="calculated" unit="m" displayUnit="mm"/>
+    <Float64 name="topdrive.motor_torque" valueReference="238" description="Torque of the top drive&apos;s motor (mode speed: the torque the ideal source takes, surface.torque)" causality="output" variability="continuous" initial="calculated" unit="N.m" displayUnit="kN.m"/>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="200" dependencies=""/>
@@ -235,6 +252,7 @@
     <Output valueReference="235" dependencies=""/>
     <Output valueReference="236" dependencies=""/>
     <Output valueReference="237" dependencies=""/>
+    <Output valueReference="238" dependencies=""/>
     <InitialUnknown valueReference="200"/>
     <InitialUnknown valueReference="201"/>
     <InitialUnknown valueReference="202"/>
@@ -273,5 +291,6 @@
     <InitialUnknown valueReference="235"/>
     <InitialUnknown valueReference="236"/>
     <InitialUnknown valueReference="237"/>
+    <InitialUnknown valueReference="238"/>
   </ModelStructure>
 </fmiModelDescription>

@@ -47,6 +47,9 @@ pub struct Outputs {
     pub doc_limited: bool,
     /// `surface.torque`: `C_p (Phi_td - Phi_a)`, N m.
     pub surface_torque: f64,
+    /// `topdrive.motor_torque`: the top drive's motor torque (the ideal source's: the
+    /// surface torque), N m.
+    pub motor_torque: f64,
     /// `regulator.contraction`: `c`, m.
     pub contraction: f64,
     /// `formation.layer`: layer index at the bit tip (-1 above the formation's top).
@@ -98,6 +101,7 @@ impl Outputs {
             self.wearflat,
             self.depth_of_cut,
             self.surface_torque,
+            self.motor_torque,
             self.contraction,
             self.boundary_radius,
             self.stabilizer_upper_axial,
@@ -400,10 +404,12 @@ mod tests {
 /// state: every other (output, input) pair has a zero partial derivative.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Feedthrough {
-    /// `d pipe.speed_top / d topdrive.speed`: 1.
+    /// `d pipe.speed_top / d topdrive.speed`: 1 for the ideal speed source, 0 for a top
+    /// drive with inertia (its speed is a state).
     pub speed_top: f64,
     /// `d pipe.speed_middle / d topdrive.speed`: 1/2 for the lumped pipe (the mean of the
-    /// top drive's and the collars' speed), 0 for a chain (a node's own speed).
+    /// top drive's and the collars' speed) under the ideal source, 0 for a chain (a node's
+    /// own speed) or a top drive with inertia.
     pub speed_middle: f64,
     /// `d surface.tension / d hookload`: 1 for the lumped pipe (the tension is the
     /// hookload), 0 for a chain (the top element's spring).
@@ -412,12 +418,14 @@ pub struct Feedthrough {
 
 impl Feedthrough {
     /// The partial derivatives of the lumped pipe (`lumped`, `string.elements = 1`) or of
-    /// a pipe chain.
-    pub fn of(lumped: bool) -> Self {
+    /// a pipe chain, under the ideal speed source (`ideal_drive`) or a top drive with
+    /// inertia.
+    pub fn of(lumped: bool, ideal_drive: bool) -> Self {
         let lumped_only = if lumped { 1.0 } else { 0.0 };
+        let ideal = if ideal_drive { 1.0 } else { 0.0 };
         Feedthrough {
-            speed_top: 1.0,
-            speed_middle: 0.5 * lumped_only,
+            speed_top: ideal,
+            speed_middle: 0.5 * lumped_only * ideal,
             tension: lumped_only,
         }
     }

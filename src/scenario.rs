@@ -31,7 +31,7 @@ const FIELDS: [&str; 6] = [
     "stop",
 ];
 /// The inputs' names.
-const INPUT_NAMES: [&str; 2] = ["hookload", "topdrive.speed"];
+const INPUT_NAMES: [&str; 3] = ["hookload", "topdrive.speed", "topdrive.torque"];
 /// A parsed scenario.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Scenario {
@@ -47,6 +47,8 @@ pub struct Scenario {
     pub hookload: InputSignal,
     /// Top-drive speed signal. Default 80 rpm.
     pub topdrive_speed: InputSignal,
+    /// The top drive's motor torque signal (`topdrive.mode = torque`). Default 0.
+    pub topdrive_torque: InputSignal,
     /// When a bit run ends before `duration` (none by default).
     pub stop: StopRules,
 }
@@ -61,6 +63,7 @@ impl Default for Scenario {
             params: Params::default(),
             hookload: InputSignal::constant(DEFAULT_HOOKLOAD),
             topdrive_speed: InputSignal::constant(DEFAULT_TOPDRIVE_SPEED),
+            topdrive_torque: InputSignal::constant(0.0),
             stop: StopRules::default(),
         }
     }
@@ -216,9 +219,12 @@ impl Scenario {
                             Some(Access::Input(InputId::TopdriveSpeed, _)) => {
                                 sc.topdrive_speed = signal
                             }
+                            Some(Access::Input(InputId::TopdriveTorque, _)) => {
+                                sc.topdrive_torque = signal
+                            }
                             _ => {
                                 let hint = crate::suggest::did_you_mean(name, INPUT_NAMES);
-                                return Err(err(field, format!("unknown input `{name}`{hint} (the inputs are `hookload` and `topdrive.speed`)")));
+                                return Err(err(field, format!("unknown input `{name}`{hint} (the inputs are `hookload`, `topdrive.speed` and `topdrive.torque`)")));
                             }
                         }
                     }
@@ -255,6 +261,7 @@ impl Scenario {
                 match id {
                     InputId::Hookload => self.hookload = signal,
                     InputId::TopdriveSpeed => self.topdrive_speed = signal,
+                    InputId::TopdriveTorque => self.topdrive_torque = signal,
                 }
                 Ok(())
             }
@@ -304,6 +311,11 @@ impl Scenario {
             &self.topdrive_speed,
             "inputs.topdrive.speed",
         )?;
+        crate::limits::inputs::check_signal(
+            InputId::TopdriveTorque,
+            &self.topdrive_torque,
+            "inputs.topdrive.torque",
+        )?;
         self.params.validate().map_err(|e| match e {
             Error::InvalidParameter {
                 name,
@@ -328,6 +340,7 @@ impl Scenario {
             self.hookload.clone(),
             self.topdrive_speed.clone(),
         )?;
+        sim.set_topdrive_torque(self.topdrive_torque.clone())?;
         let (a, b) = self.window.unwrap_or((0.0, self.duration));
         sim.set_window(a, b);
         Ok(sim)

@@ -345,8 +345,7 @@ fn the_time_series_reads_back_to_the_same_values() {
     let mut expected: Vec<Vec<f64>> = Vec::new();
     drillsim::driver::run_with(&sc, |t, sim| {
         let row = std::iter::once(t).chain(table.iter().map(|v| match v.access {
-            Access::Input(variables::InputId::Hookload, _) => sim.hookload().at(t),
-            Access::Input(variables::InputId::TopdriveSpeed, _) => sim.topdrive_speed().at(t),
+            Access::Input(id, _) => sim.input(id).at(t),
             _ => variables::output_value(v, sim.outputs()),
         }));
         expected.push(row.collect());

@@ -617,15 +617,17 @@ fn fmi3_bad_arguments_and_states_are_refused_with_messages() {
     }
 }
 
-/// The variable table and the model agree on which inputs there are.
+/// The variable table and the model agree on which inputs there are: the two the cases
+/// vary, and the motor torque (`topdrive.torque`, 2), which no output follows directly
+/// (it moves the top drive's speed through its inertia).
 #[test]
-fn the_knowns_are_the_two_inputs() {
+fn the_knowns_are_the_inputs() {
     let inputs: Vec<u32> = variables::VARIABLES
         .iter()
         .filter(|v| matches!(v.access, Access::Input(..)))
         .map(|v| v.vr)
         .collect();
-    assert_eq!(inputs, INPUTS);
+    assert_eq!(inputs, [INPUTS[0], INPUTS[1], 2]);
 }
 
 /// In initialization the derivatives are those of the stationary start: against the

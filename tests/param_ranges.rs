@@ -50,7 +50,9 @@ fn invalid_values(name: &str) -> Option<Vec<Bad>> {
         | "pipe.length"
         | "pipe.outer_diameter"
         | "pipe.inner_diameter"
-        | "pipe.youngs_modulus" => r(&[0.0, -0.0, -1.0, -1e300]),
+        | "pipe.youngs_modulus"
+        | "topdrive.inertia"
+        | "topdrive.torque_max" => r(&[0.0, -0.0, -1.0, -1e300]),
         // Tool joints only add mass.
         "pipe.mass_factor" => r(&[0.99, 0.0, -1.0]),
         "regulator.stroke" => r(&[0.0, -0.1]),
@@ -67,7 +69,9 @@ fn invalid_values(name: &str) -> Option<Vec<Bad>> {
         | "well.mu_w"
         | "well.M_ds"
         | "bit.wear_coefficient"
-        | "rock.abrasiveness" => r(&[-1.0, -1e-300, -1e300]),
+        | "rock.abrasiveness"
+        | "topdrive.kp"
+        | "topdrive.ki" => r(&[-1.0, -1e-300, -1e300]),
         // Not negative, and below the steel density.
         "mud.density" => r(&[-1.0, 7850.0, 1e5]),
         // Intervals.
@@ -77,6 +81,8 @@ fn invalid_values(name: &str) -> Option<Vec<Bad>> {
         // Integers.
         "bit.blades" => i(&[0, -1, i32::MIN]),
         "bit.profile" => i(&[-1, 4, i32::MAX]),
+        "topdrive.mode" => i(&[-1, 3, i32::MAX]),
+        "topdrive.tuning" => i(&[-1, 2, i32::MIN]),
         "solver.surface_cells" => i(&[0, 15, -4096, (1 << 20) + 1, i32::MAX]),
         "solver.max_iterations" => i(&[0, -1, i32::MIN]),
         "string.elements" => i(&[0, -1, 1001, i32::MIN, i32::MAX]),

@@ -8,7 +8,7 @@ use drillsim::interrupt::Stop;
 use drillsim::limits::{self, Allow};
 use drillsim::scenario::Scenario;
 use drillsim::study::sweep;
-use drillsim::variables::{self, Causality, VarType};
+use drillsim::variables::{self, Causality, InputId, VarType};
 use drillsim::Error;
 use serde_json::Value;
 
@@ -123,11 +123,11 @@ pub fn simulate(
     let scenario = Scenario::parse(scenario_json)?;
     let rows = limits::check_run(&scenario, Allow::python(allow_large))?;
     let outputs: Vec<_> = variables::outputs().collect();
-    let mut columns = vec![
-        "time".to_string(),
-        "hookload".into(),
-        "topdrive.speed".into(),
-    ];
+    let mut columns = vec!["time".to_string()];
+    columns.extend(variables::VARIABLES.iter().filter_map(|v| match v.access {
+        variables::Access::Input(..) => Some(v.name.to_string()),
+        _ => None,
+    }));
     columns.extend(outputs.iter().map(|v| v.name.to_string()));
     // Reserved as counted, within the limit; past it (allow_large) grown row by row,
     // where running out of memory is an error, not the interpreter's abort.
@@ -147,8 +147,7 @@ pub fn simulate(
         if keep_series {
             values.try_reserve(width).map_err(|_| out_of_memory(rows))?;
             values.push(t);
-            values.push(sim.hookload().at(t));
-            values.push(sim.topdrive_speed().at(t));
+            values.extend(InputId::ALL.map(|id| sim.input(id).at(t)));
             let o = sim.outputs();
             values.extend(outputs.iter().map(|v| variables::output_value(v, o)));
         }

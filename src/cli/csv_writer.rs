@@ -32,7 +32,7 @@ pub struct Row {
     /// Time, s.
     pub time: f64,
     /// The inputs the model saw at `time`: hookload (N), top-drive speed (rad/s).
-    pub inputs: [f64; 2],
+    pub inputs: [f64; crate::variables::INPUTS],
     /// The outputs at `time`.
     pub outputs: Outputs,
 }
@@ -262,7 +262,7 @@ mod tests {
             }
             let row = Row {
                 time: k as f64 * 0.01,
-                inputs: [420e3, specials[(k / 3) % specials.len()]],
+                inputs: [420e3, specials[(k / 3) % specials.len()], 0.0],
                 outputs,
             };
             let mut line = Vec::new();

@@ -174,6 +174,7 @@ pub fn apply(path: &Path, mode: InputInterpolation, scenario: &mut Scenario) -> 
         match id {
             InputId::Hookload => scenario.hookload = s,
             InputId::TopdriveSpeed => scenario.topdrive_speed = s,
+            InputId::TopdriveTorque => scenario.topdrive_torque = s,
         }
     }
     Ok(())

@@ -344,7 +344,7 @@ pub fn run_to_dir_with(
 fn row_of(t: f64, sim: &Simulation) -> Row {
     Row {
         time: t,
-        inputs: [sim.hookload().at(t), sim.topdrive_speed().at(t)],
+        inputs: InputId::ALL.map(|id| sim.input(id).at(t)),
         outputs: *sim.outputs(),
     }
 }

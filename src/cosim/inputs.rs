@@ -66,11 +66,11 @@ impl InputSlot {
 }
 
 /// The inputs, indexed by [`InputId`].
-pub type Inputs = [InputSlot; 2];
+pub type Inputs = [InputSlot; crate::variables::INPUTS];
 
 /// Every input at its start value from the variable table.
 pub fn start_inputs() -> Inputs {
-    let mut slots = [InputSlot::start(0.0); 2];
+    let mut slots = [InputSlot::start(0.0); crate::variables::INPUTS];
     for v in VARIABLES {
         if let Access::Input(id, start) = v.access {
             slots[id as usize] = InputSlot::start(start);
@@ -86,11 +86,7 @@ pub fn start_inputs() -> Inputs {
 pub fn check_lines(inputs: &Inputs, t0: f64, t1: f64) -> super::SlaveResult {
     for (k, slot) in inputs.iter().enumerate() {
         if slot.slope != 0.0 {
-            let id = if k == InputId::Hookload as usize {
-                InputId::Hookload
-            } else {
-                InputId::TopdriveSpeed
-            };
+            let id = InputId::ALL[k];
             crate::limits::inputs::check_line(id, (slot.value, slot.slope, slot.from), t0, t1)
                 .map_err(super::error::bad)?;
         }

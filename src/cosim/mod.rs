@@ -186,11 +186,13 @@ impl Slave {
 
     /// The simulation of `params` with the inputs `inputs` from t = 0.
     fn build_from(params: Params, inputs: &inputs::Inputs) -> Result<Simulation, crate::Error> {
-        Simulation::new(
+        let mut sim = Simulation::new(
             params,
             inputs::slot(inputs, InputId::Hookload).signal(),
             inputs::slot(inputs, InputId::TopdriveSpeed).signal(),
-        )
+        )?;
+        sim.set_topdrive_torque(inputs::slot(inputs, InputId::TopdriveTorque).signal())?;
+        Ok(sim)
     }
 
     /// The preview is stale once a parameter or input changes. (Tested first: while
@@ -241,6 +243,7 @@ impl Slave {
         match id {
             InputId::Hookload => sim.set_hookload_line(value, slope, from)?,
             InputId::TopdriveSpeed => sim.set_topdrive_speed_line(value, slope, from)?,
+            InputId::TopdriveTorque => sim.set_topdrive_torque_line(value, slope, from)?,
         }
         Ok(())
     }

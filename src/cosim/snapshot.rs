@@ -126,6 +126,7 @@ fn check_invariants(
             let held = match id {
                 InputId::Hookload => sim.hookload(),
                 InputId::TopdriveSpeed => sim.topdrive_speed(),
+                InputId::TopdriveTorque => sim.topdrive_torque(),
             };
             if *held != slot.signal() {
                 return Err(corrupt(format!(

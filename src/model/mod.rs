@@ -12,6 +12,7 @@ pub mod rock;
 pub mod stationary;
 pub mod string;
 pub mod surface;
+pub mod topdrive;
 pub mod well;
 
 pub use bit_rock::{bit_rock_law, bounded_bit_rock_law, BitRockLaw};

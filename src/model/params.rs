@@ -153,6 +153,27 @@ pub struct SolverParams {
     pub max_iterations: i32,
 }
 
+/// The top drive: an ideal speed source, or a motor with its inertia under a PI speed
+/// controller or an outside torque (`docs/model.md` 15).
+#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
+pub struct TopdriveParams {
+    /// `topdrive.mode`: 0 speed (an ideal source of `topdrive.speed`), 1 controller (the
+    /// built-in PI on it), 2 torque (the input `topdrive.torque`). Default 0.
+    pub mode: i32,
+    /// `topdrive.inertia`: the motor's and gearbox's inertia on the main shaft, kg m2.
+    /// Default 1000.
+    pub inertia: f64,
+    /// `topdrive.kp`: proportional gain of the speed controller, N m s/rad. Default 1e4.
+    pub kp: f64,
+    /// `topdrive.ki`: integral gain of the speed controller, N m/rad. Default 2e4.
+    pub ki: f64,
+    /// `topdrive.torque_max`: the motor's torque limit, N m. Default 50e3.
+    pub torque_max: f64,
+    /// `topdrive.tuning`: 0 manual (`kp`, `ki` as given), 1 soft (impedance-matched to
+    /// the pipe). Default 0.
+    pub tuning: i32,
+}
+
 /// All parameters of one simulation.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Params {
@@ -174,6 +195,9 @@ pub struct Params {
     pub well: WellParams,
     /// The numerics.
     pub solver: SolverParams,
+    /// The top drive.
+    #[serde(default)]
+    pub topdrive: TopdriveParams,
 }
 
 impl Params {
@@ -200,6 +224,7 @@ impl Params {
             formation: String::new(),
             well: WellParams::default(),
             solver: SolverParams::default(),
+            topdrive: TopdriveParams::default(),
         }
     }
 }

@@ -15,6 +15,7 @@ use crate::model::formation::{Formation, RockUnderBit};
 use crate::model::stationary::stationary;
 use crate::model::string::*;
 use crate::model::surface::Surface;
+use crate::model::topdrive::{DriveState, TopDrive};
 use crate::model::well::stabilizer_friction_bounds;
 use crate::model::Params;
 use crate::outputs::EventLog;
@@ -59,6 +60,9 @@ pub(super) struct Derived {
     /// With wear (`bit.wear_coefficient > 0`), `2 k_w / (n a)`, 1/N: the growth of `l^2`
     /// per joule of friction work on the flats in rock of abrasiveness 1.
     pub(super) wear_rate: Option<f64>,
+    /// A top drive with inertia (`topdrive.mode` controller or torque); `None` for the
+    /// ideal speed source.
+    pub(super) drive: Option<TopDrive>,
 }
 
 pub(super) fn check_signal(name: &str, s: &InputSignal) -> Result<(), Error> {
@@ -99,6 +103,7 @@ impl Derived {
         let lumped = chain.as_ref().map_or(&model, |c| &c.lumped);
         let weight = lumped.weight_upper + lumped.weight_lower;
         let jam_torque = jam_torque(params, &formation, weight);
+        let drive = TopDrive::new(params)?;
         Ok(Derived {
             model,
             chain,
@@ -116,6 +121,7 @@ impl Derived {
             wear_rate: (params.bit.wear_coefficient > 0.0).then(|| {
                 2.0 * params.bit.wear_coefficient / (params.bit.blades as f64 * params.bit.radius)
             }),
+            drive,
         })
     }
 
@@ -178,10 +184,19 @@ impl Simulation {
             0.0,
             st.depth_of_cut,
         );
+        // The pipe's torque on the top drive is the stationary pipe torque, lumped or
+        // chained (the chain's nodes turn rigidly: no damping between them).
+        let drive = match &derived.drive {
+            Some(drive) => drive.start(omega0, st.pipe_torque)?,
+            None => DriveState::default(),
+        };
         let mut stored = m.kinetic_energy(&velocity) + m.elastic_energy(&position, topdrive_angle);
         if let Some(c) = chain {
             stored +=
                 chain_energy::stored_energy(&c.model, &chain_state, m, &position, topdrive_angle);
+        }
+        if let Some(d) = &derived.drive {
+            stored += d.kinetic_energy(drive.speed);
         }
         let h = params.solver.step;
         let mut impulses = [0.0; N_CONTACTS];
@@ -228,6 +243,7 @@ impl Simulation {
             &position,
             &velocity,
             (topdrive_angle, omega0),
+            derived.drive.map(|_| drive.torque),
             h0,
             &bit,
             (rock.layer, rock.boundary_radius),
@@ -247,6 +263,8 @@ impl Simulation {
             last_step: params.solver.step,
             hookload,
             topdrive_speed,
+            topdrive_torque: InputSignal::constant(0.0),
+            drive,
             energy,
             running,
             window: None,

@@ -21,7 +21,7 @@ impl Simulation {
     /// The partial derivatives of the outputs with respect to the inputs that are not
     /// zero ([`Feedthrough`]): constants of the pipe's discretization.
     pub fn feedthrough(&self) -> Feedthrough {
-        Feedthrough::of(self.derived.chain.is_none())
+        Feedthrough::of(self.derived.chain.is_none(), self.derived.drive.is_none())
     }
 
     /// Forms again the outputs that follow input `which` (0 hookload, 1 top-drive speed)
@@ -43,13 +43,13 @@ impl Simulation {
             &Vector3::from(s.position),
             &Vector3::from(s.velocity),
             s.topdrive_angle,
-            s.topdrive_speed.at(t),
+            self.topdrive_speed_now(),
             s.hookload.at(t),
         );
         let pipe = &mut self.state.outputs.pipe;
         if which == 0 {
             pipe.tension = fresh.tension;
-        } else {
+        } else if which == 1 {
             (pipe.speed_top, pipe.speed_middle) = (fresh.speed_top, fresh.speed_middle);
         }
     }

@@ -199,13 +199,43 @@ impl Simulation {
     ) -> Result<(), Error> {
         self.set_line::<false>(1, "topdrive.speed", (value, slope, from))
     }
-    /// Replaces input `which` (0 hookload, 1 top-drive speed, named `name` in an error).
+    /// Replaces the top drive's motor torque signal (`topdrive.mode = torque`).
+    #[inline]
+    pub fn set_topdrive_torque(&mut self, s: InputSignal) -> Result<(), Error> {
+        self.set_input(2, "topdrive.torque", s)
+    }
+    /// Sets the motor torque to the line `value + slope (t - from)`, N m.
+    #[inline]
+    pub fn set_topdrive_torque_line(
+        &mut self,
+        value: f64,
+        slope: f64,
+        from: f64,
+    ) -> Result<(), Error> {
+        self.set_line::<false>(2, "topdrive.torque", (value, slope, from))
+    }
+    /// The top drive's speed now, rad/s: the input's under the ideal source, else the
+    /// motor's.
+    #[inline]
+    pub(super) fn topdrive_speed_now(&self) -> f64 {
+        let s = &self.state;
+        if self.derived.drive.is_some() {
+            s.drive.speed
+        } else {
+            s.topdrive_speed.at(s.time)
+        }
+    }
+    /// Replaces input `which` (0 hookload, 1 top-drive speed, 2 motor torque; named `name`
+    /// in an error).
     /// Out of line: [`Simulation::set_line`]'s rare way (a line over a table, or a
     /// non-finite line to refuse), kept out of the rig's every set.
     #[inline(never)]
     fn set_input(&mut self, which: usize, name: &str, s: InputSignal) -> Result<(), Error> {
         check_signal(name, &s)?;
-        self.input_hints[which] = RowHint::for_signal(&s);
+        // The motor torque is read once per step, without a hint.
+        if let Some(hint) = self.input_hints.get_mut(which) {
+            *hint = RowHint::for_signal(&s);
+        }
         *self.input_mut(which) = s;
         self.reform_feedthrough(which);
         Ok(())
@@ -249,15 +279,17 @@ impl Simulation {
         let name = match id {
             InputId::Hookload => "hookload",
             InputId::TopdriveSpeed => "topdrive.speed",
+            InputId::TopdriveTorque => "topdrive.torque",
         };
         self.set_line::<true>(id as usize, name, line)
     }
-    /// Input `which`'s signal (0 hookload, 1 top-drive speed).
+    /// Input `which`'s signal (0 hookload, 1 top-drive speed, 2 motor torque).
     #[inline]
     fn input_mut(&mut self, which: usize) -> &mut InputSignal {
         match which {
             0 => &mut self.state.hookload,
-            _ => &mut self.state.topdrive_speed,
+            1 => &mut self.state.topdrive_speed,
+            _ => &mut self.state.topdrive_torque,
         }
     }
     /// The current hookload signal.
@@ -267,6 +299,18 @@ impl Simulation {
     /// The current top-drive speed signal.
     pub fn topdrive_speed(&self) -> &InputSignal {
         &self.state.topdrive_speed
+    }
+    /// The current motor torque signal.
+    pub fn topdrive_torque(&self) -> &InputSignal {
+        &self.state.topdrive_torque
+    }
+    /// The current signal of input `id`.
+    pub fn input(&self, id: InputId) -> &InputSignal {
+        match id {
+            InputId::Hookload => &self.state.hookload,
+            InputId::TopdriveSpeed => &self.state.topdrive_speed,
+            InputId::TopdriveTorque => &self.state.topdrive_torque,
+        }
     }
 
     /// Averages the measures over `[start, end]` from now on (steps whose midpoint lies in it).
@@ -309,6 +353,7 @@ impl Simulation {
             + self.state.chain.heap_bytes()
             + table(&self.state.hookload)
             + table(&self.state.topdrive_speed)
+            + table(&self.state.topdrive_torque)
     }
 
     /// Advances to time `target` with the internal step, on the grid of whole steps

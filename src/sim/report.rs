@@ -100,7 +100,7 @@ impl Simulation {
         let z = Vector3::from(s.position);
         let v = Vector3::from(s.velocity);
         let phi_td = s.topdrive_angle;
-        let stored = stored_energy(m, chain, s);
+        let stored = stored_energy(d, s);
         let energy = crate::energy::EnergyLedger { stored, ..s.energy };
         // In a vertical well the stabilizers carry nothing: no divisions for them.
         let (lambda, h) = (&s.impulses, s.last_step);
@@ -122,7 +122,10 @@ impl Simulation {
             doc_limited: flags.doc_limited,
             wearflat: s.wearflat,
         };
-        let omega_td = s.topdrive_speed.at(r.t_end);
+        let (omega_td, motor_torque) = match d.drive {
+            Some(_) => (s.drive.speed, Some(s.drive.torque)),
+            None => (s.topdrive_speed.at(r.t_end), None),
+        };
         let outputs = build_outputs(
             m,
             p,
@@ -130,6 +133,7 @@ impl Simulation {
             &z,
             &v,
             (phi_td, omega_td),
+            motor_torque,
             r.hookload,
             &bit,
             (flags.layer, r.boundary_radius),
@@ -151,16 +155,20 @@ impl Simulation {
     }
 }
 
-/// The energy stored in state `s`: kinetic and elastic, of the lumped bodies and of the
-/// pipe chain's nodes (when `chain` is there).
+/// The energy stored in state `s`: kinetic and elastic, of the lumped bodies, of the
+/// pipe chain's nodes (when there is a chain) and of a top drive with inertia.
 #[inline]
-fn stored_energy(m: &StringModel, chain: Option<&Chain>, s: &super::SimState) -> f64 {
+fn stored_energy(d: &super::build::Derived, s: &super::SimState) -> f64 {
+    let (m, chain) = (&d.model, d.chain.as_ref());
     let z = Vector3::from(s.position);
     let v = Vector3::from(s.velocity);
     let phi_td = s.topdrive_angle;
     let mut stored = m.kinetic_energy(&v) + m.elastic_energy(&z, phi_td);
     if let Some(c) = chain {
         stored += super::chain_energy::stored_energy(&c.model, &s.chain, m, &z, phi_td);
+    }
+    if let Some(drive) = &d.drive {
+        stored += drive.kinetic_energy(s.drive.speed);
     }
     stored
 }
@@ -181,7 +189,7 @@ impl Simulation {
         let z = Vector3::from(s.position);
         let v = Vector3::from(s.velocity);
         let phi_td = s.topdrive_angle;
-        let stored = stored_energy(m, chain, s);
+        let stored = stored_energy(d, s);
         if stored.to_bits() != s.energy.stored.to_bits() {
             return Err(format!(
                 "the stored energy {} J is not that of the positions and velocities, {} J",
@@ -217,7 +225,8 @@ impl Simulation {
             (chain, &s.chain),
             &z,
             &v,
-            (phi_td, s.topdrive_speed.at(s.time)),
+            (phi_td, self.topdrive_speed_now()),
+            d.drive.map(|_| s.drive.torque),
             saved.pipe.tension,
             &bit,
             (saved.layer, saved.boundary_radius),
@@ -256,6 +265,7 @@ pub(super) fn build_outputs(
     z: &Vector3<f64>,
     v: &Vector3<f64>,
     (phi_td, omega_td): (f64, f64),
+    motor_torque: Option<f64>,
     hookload: f64,
     bit: &BitReport,
     (layer, boundary_radius): (i32, f64),
@@ -292,6 +302,7 @@ pub(super) fn build_outputs(
         off_bottom: bit.off_bottom,
         doc_limited: bit.doc_limited,
         surface_torque,
+        motor_torque: motor_torque.unwrap_or(surface_torque),
         contraction: z[CONTRACTION],
         layer,
         boundary_radius,

@@ -7,6 +7,7 @@ use crate::inputs::InputSignal;
 use crate::measures::{Measures, WindowMeasures};
 use crate::model::string::N_CONTACTS;
 use crate::model::surface::Surface;
+use crate::model::topdrive::DriveState;
 use crate::outputs::Outputs;
 use serde::{Deserialize, Serialize};
 
@@ -39,6 +40,12 @@ pub struct SimState {
     pub hookload: InputSignal,
     /// Top-drive speed signal.
     pub topdrive_speed: InputSignal,
+    /// The top drive's motor torque signal (`topdrive.mode = torque`).
+    #[serde(default = "no_torque")]
+    pub topdrive_torque: InputSignal,
+    /// The top drive's motor (`topdrive.mode` controller or torque; else unused).
+    #[serde(default)]
+    pub drive: DriveState,
     /// Energy ledger (its stored energy formed with the outputs).
     pub energy: EnergyLedger,
     /// Measures since initialization.
@@ -52,6 +59,11 @@ pub struct SimState {
     /// The wear flats' length now, m: `bit.wearflat` at the start, grown by wear
     /// (`docs/model.md` 12).
     pub wearflat: f64,
+}
+
+/// The motor torque input of a state saved before it existed: none.
+fn no_torque() -> InputSignal {
+    InputSignal::constant(0.0)
 }
 
 impl SimState {

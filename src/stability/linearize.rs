@@ -91,6 +91,13 @@ pub fn linearize(
     speed: f64,
 ) -> Result<Option<Linearization>, Error> {
     params.validate()?;
+    if params.topdrive.mode != 0 {
+        return Err(crate::model::params::invalid(
+            "topdrive.mode",
+            params.topdrive.mode as f64,
+            "the linearization holds the top drive's speed: only mode 0 (speed) is linearized",
+        ));
+    }
     let model = StringModel::new(params)?;
     let rock = Formation::from_params(params)?.under_bit(0.0);
     let st = stationary(params, &model, &rock, hookload, speed);

@@ -100,7 +100,7 @@ const HEADINGS: [&str; 8] = [
 /// directional derivatives of both FMUs, `docs/cosimulation.md`), from the table.
 pub fn feedthrough_text() -> String {
     use crate::outputs::Feedthrough;
-    let (lumped, chain) = (Feedthrough::of(true), Feedthrough::of(false));
+    let (lumped, chain) = (Feedthrough::of(true, true), Feedthrough::of(false, true));
     let pairs: Vec<String> = VARIABLES
         .iter()
         .filter_map(|v| {
@@ -112,7 +112,13 @@ pub fn feedthrough_text() -> String {
             } else {
                 format!("{a} for string.elements = 1, {b} for a pipe chain")
             };
-            Some(format!("{} on {input} ({value})", v.name))
+            // With inertia the top drive's speed is a state: nothing follows its input.
+            let drive = if input == "topdrive.speed" {
+                "; 0 with topdrive.mode controller or torque"
+            } else {
+                ""
+            };
+            Some(format!("{} on {input} ({value}{drive})", v.name))
         })
         .collect();
     format!(

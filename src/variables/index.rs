@@ -120,8 +120,8 @@ pub fn real_slot(vr: u32) -> RealSlot {
 }
 
 /// The range of each input, by [`InputId`], read from its row when the crate is built.
-const INPUT_RANGES: [Range; 2] = {
-    let mut ranges = [Range::ANY; 2];
+const INPUT_RANGES: [Range; super::INPUTS] = {
+    let mut ranges = [Range::ANY; super::INPUTS];
     let mut i = 0;
     while i < VARIABLES.len() {
         if let Access::Input(id, _) = VARIABLES[i].access {
@@ -139,9 +139,11 @@ const INPUT_RANGES: [Range; 2] = {
 pub fn input_range_contains(id: InputId, x: f64) -> bool {
     const HOOKLOAD: Range = INPUT_RANGES[InputId::Hookload as usize];
     const TOPDRIVE_SPEED: Range = INPUT_RANGES[InputId::TopdriveSpeed as usize];
+    const TOPDRIVE_TORQUE: Range = INPUT_RANGES[InputId::TopdriveTorque as usize];
     match id {
         InputId::Hookload => HOOKLOAD.contains(x),
         InputId::TopdriveSpeed => TOPDRIVE_SPEED.contains(x),
+        InputId::TopdriveTorque => TOPDRIVE_TORQUE.contains(x),
     }
 }
 
@@ -294,6 +296,6 @@ mod tests {
                 );
             }
         }
-        assert_eq!(inputs, 2, "both inputs probed");
+        assert_eq!(inputs, super::super::INPUTS, "every input probed");
     }
 }

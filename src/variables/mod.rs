@@ -53,6 +53,20 @@ pub enum InputId {
     Hookload,
     /// `topdrive.speed`, rad/s.
     TopdriveSpeed,
+    /// `topdrive.torque`, N m.
+    TopdriveTorque,
+}
+
+/// How many inputs there are.
+pub const INPUTS: usize = 3;
+
+impl InputId {
+    /// Every input, in the order of their indices.
+    pub const ALL: [InputId; INPUTS] = [
+        InputId::Hookload,
+        InputId::TopdriveSpeed,
+        InputId::TopdriveTorque,
+    ];
 }
 
 /// How a variable is read and written, which also fixes its FMI type.

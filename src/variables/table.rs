@@ -128,6 +128,40 @@ pub const DEFAULT_TOPDRIVE_SPEED: f64 = 80.0 / RPM;
 /// Nominal hookload, N.
 pub const DEFAULT_HOOKLOAD: f64 = 420e3;
 
+/// Items of the `topdrive.mode` enumeration.
+pub static TOPDRIVE_MODES: &[EnumItem] = &[
+    EnumItem {
+        name: "speed",
+        value: 0,
+        description: "An ideal source of topdrive.speed, whatever torque it takes",
+    },
+    EnumItem {
+        name: "controller",
+        value: 1,
+        description:
+            "A motor of topdrive.inertia under the built-in PI speed controller on topdrive.speed",
+    },
+    EnumItem {
+        name: "torque",
+        value: 2,
+        description: "A motor of topdrive.inertia driven by the input topdrive.torque",
+    },
+];
+
+/// Items of the `topdrive.tuning` enumeration.
+pub static TOPDRIVE_TUNINGS: &[EnumItem] = &[
+    EnumItem {
+        name: "manual",
+        value: 0,
+        description: "The gains topdrive.kp and topdrive.ki as given",
+    },
+    EnumItem {
+        name: "soft",
+        value: 1,
+        description: "Impedance-matched: kp the pipe's torsional impedance, ki cancelling the inertia at the string's torsional frequency",
+    },
+];
+
 /// Items of the `bit.profile` enumeration.
 pub static BIT_PROFILES: &[EnumItem] = &[
     EnumItem {
@@ -170,7 +204,8 @@ use Start::{Bool as B, Int as I, Real as R, Text as S};
 pub static VARIABLES: &[Variable] = &[
     // Inputs.
     input("hookload", 0, InputId::Hookload, DEFAULT_HOOKLOAD, Range::between(0.0, 1e8), "N", "kN", "Hook load H_0"),
-    input("topdrive.speed", 1, InputId::TopdriveSpeed, DEFAULT_TOPDRIVE_SPEED, Range::between(-100.0, 100.0), "rad/s", "rpm", "Top-drive angular velocity Omega_0"),
+    input("topdrive.speed", 1, InputId::TopdriveSpeed, DEFAULT_TOPDRIVE_SPEED, Range::between(-100.0, 100.0), "rad/s", "rpm", "Top-drive angular velocity Omega_0 (topdrive.mode = controller: the set point)"),
+    input("topdrive.torque", 2, InputId::TopdriveTorque, 0.0, Range::between(-1e7, 1e7), "N.m", "kN.m", "Motor torque of the top drive, used when topdrive.mode = torque (limited to topdrive.torque_max)"),
     // Parameters.
     param("regulator.enabled", 100, Access::BoolParam(|p| p.regulator.enabled, |p, x| p.regulator.enabled = x), B(true), ANY, "", "", "true: downhole-regulator (DR) model; false: benchmark model (BM), regulator locked"),
     param("string.M_a", 101, real!(string.m_a), R(62_090.0), POS, "kg", "", "Mass above the regulator"),
@@ -219,6 +254,12 @@ pub static VARIABLES: &[Variable] = &[
     param("bit.body_ramp", 144, real!(bit.body_ramp), R(0.05), POS, "m/rad", "", "Slope of the bit body's leading ramp, m of rise per rad of blade travel: the steepest rock the body climbs as it turns (a steeper ledge is met on the ramp); bounds the body's torque to (ramp + beta) times its force"),
     param("bit.wear_coefficient", 145, real!(bit.wear_coefficient), R(0.0), NONNEG, "m3/J", "", "Wear coefficient k_w: the wear flats grow as d(l^2) = 2 k_w A dE_f / (n a) with the friction work dE_f on them (0: bit.wearflat stays)"),
     param("rock.abrasiveness", 146, real!(rock.abrasiveness), R(1.0), NONNEG, "", "", "Abrasiveness A of homogeneous rock to the wear flats (wear per unit friction work over the reference rock's)"),
+    enumeration("topdrive.mode", 147, int!(topdrive.mode), 0, "TopdriveMode", TOPDRIVE_MODES, "Top drive: 0 speed (ideal source), 1 controller (PI on topdrive.speed), 2 torque (input topdrive.torque)"),
+    param("topdrive.inertia", 148, real!(topdrive.inertia), R(1000.0), POS, "kg.m2", "", "Inertia of the top drive's motor and gearbox on the main shaft (modes controller and torque)"),
+    param("topdrive.kp", 149, real!(topdrive.kp), R(1e4), NONNEG, "N.m.s/rad", "", "Proportional gain of the top drive's speed controller (tuning manual)"),
+    param("topdrive.ki", 150, real!(topdrive.ki), R(2e4), NONNEG, "N.m/rad", "", "Integral gain of the top drive's speed controller (tuning manual)"),
+    param("topdrive.torque_max", 151, real!(topdrive.torque_max), R(50e3), POS, "N.m", "kN.m", "Torque limit of the top drive's motor (modes controller and torque)"),
+    enumeration("topdrive.tuning", 152, int!(topdrive.tuning), 0, "TopdriveTuning", TOPDRIVE_TUNINGS, "Speed controller gains: 0 manual (topdrive.kp, topdrive.ki), 1 soft (impedance-matched to the pipe)"),
     // Outputs.
     output("bit.depth", 200, Access::RealOut(|o| o.bit_depth), "m", "", "Bit axial position U_b"),
     output("bit.rop", 201, Access::RealOut(|o| o.bit_rop), "m/s", "m/h", "Bit axial velocity (rate of penetration)"),
@@ -258,4 +299,5 @@ pub static VARIABLES: &[Variable] = &[
     output("bit.wob_body", 235, Access::RealOut(|o| o.wob_body), "N", "kN", "Contact force of the bit body at the depth-of-cut limit W_body"),
     output("bit.tob_body", 236, Access::RealOut(|o| o.tob_body), "N.m", "kN.m", "Torque of the bit body T_body: its friction and its contact force's torque on the rock's slope"),
     output("bit.wearflat_current", 237, Access::RealOut(|o| o.wearflat), "m", "mm", "Wear-flat length l now (bit.wearflat grown by wear, bit.wear_coefficient)"),
+    output("topdrive.motor_torque", 238, Access::RealOut(|o| o.motor_torque), "N.m", "kN.m", "Torque of the top drive's motor (mode speed: the torque the ideal source takes, surface.torque)"),
 ];

@@ -11,6 +11,7 @@ use super::midpoint::Midpoint;
 use crate::error::Error;
 use crate::measures::StepRecord;
 use crate::model::string::*;
+use crate::model::topdrive::DriveState;
 use crate::outputs::all_finite_in;
 use crate::sim::bit_rows::{cutting_work, BitForces};
 use crate::sim::build::Derived;
@@ -34,6 +35,7 @@ pub(super) fn end_step(
     mid: &Midpoint,
     free: &FreeMotion,
     solved: &Solved,
+    drive: Option<(DriveState, f64)>,
     was_limited: bool,
     h: f64,
 ) -> Result<(StepReport, Flags), Error> {
@@ -56,6 +58,11 @@ pub(super) fn end_step(
     let dz = (v + v_end) * (0.5 * h);
     let mut e = s.energy;
     e.topdrive += free.forces.pipe_torque * (mid.phi_td_end - s.topdrive_angle);
+    // A motor with inertia: its work is the pipe's (booked here and with the chain) and
+    // its kinetic energy's change, `(T_m - T_pipe) dPhi_td` exactly (the midpoint step).
+    if let Some((next, load)) = &drive {
+        e.topdrive += (next.torque - load) * (mid.phi_td_end - s.topdrive_angle);
+    }
     e.gravity += m.gravity_work(&dz, free.core_hookload);
     e.damping += m.damping_work(&free.forces.damping, &dz);
     // The bit's rows, each the dissipation of its own force: cutting along its direction,
@@ -120,7 +127,11 @@ pub(super) fn end_step(
         tob_friction: bit.tob_not_cutting(),
         bit_work: cutting + contact + friction,
         bit_speed: v_end[BIT_ANGLE],
-        topdrive_speed: mid.topdrive_speed,
+        // The top drive's speed over the step: the input's, or a motor's own mean.
+        topdrive_speed: match &drive {
+            Some((next, _)) => 0.5 * (s.drive.speed + next.speed),
+            None => mid.topdrive_speed,
+        },
         applied_weight: d.weight - mid.hookload,
         stuck: solved.stuck,
         off_bottom: law.off_bottom && bit.wob() == 0.0,
@@ -164,7 +175,8 @@ pub(super) fn end_step(
         bit.tob(),
     ];
     let sums = running.sums();
-    let finite = all_finite_in(&kept) && all_finite_in(&sums);
+    let drive_finite = drive.is_none_or(|(n, _)| all_finite_in(&[n.speed, n.integral, n.torque]));
+    let finite = all_finite_in(&kept) && all_finite_in(&sums) && drive_finite;
     if !finite || (has_chain && !chain_finite(chain_next)) {
         return Err(Error::NonFinite {
             time: mid.t,
@@ -182,6 +194,9 @@ pub(super) fn end_step(
     s.position = z_end.into();
     s.velocity = v_end.into();
     s.topdrive_angle = mid.phi_td_end;
+    if let Some((next, _)) = drive {
+        s.drive = next;
+    }
     s.impulses = solved.lambda;
     s.last_step = h;
     // A lumped string's chain states are both empty: nothing to swap.

@@ -17,7 +17,7 @@ pub(super) struct Midpoint {
     pub(super) t_mid: f64,
     /// Hookload at the midpoint, N.
     pub(super) hookload: f64,
-    /// Top-drive speed at the midpoint, rad/s.
+    /// Top-drive speed input at the midpoint, rad/s (a controller's set point).
     pub(super) topdrive_speed: f64,
     /// Positions at the start.
     pub(super) z: Vector3<f64>,
@@ -67,9 +67,18 @@ impl Midpoint {
             .at_two_with([t + 0.25 * h, t_mid], speed_row);
         let (z, v) = (Vector3::from(s.position), Vector3::from(s.velocity));
         let z_mid = z + v * (0.5 * h);
-        // Exact for inputs linear over the step: the midpoint rule on each half.
-        let phi_td_mid = s.topdrive_angle + 0.5 * h * speed_quarter;
-        let phi_td_end = s.topdrive_angle + h * topdrive_speed;
+        // Exact for inputs linear over the step: the midpoint rule on each half. A top
+        // drive with inertia moves with its own speed (its end angle comes with its new
+        // speed, `drive.rs`).
+        let (phi_td_mid, phi_td_end) = if d.drive.is_some() {
+            let phi_td_mid = s.topdrive_angle + 0.5 * h * s.drive.speed;
+            (phi_td_mid, phi_td_mid)
+        } else {
+            (
+                s.topdrive_angle + 0.5 * h * speed_quarter,
+                s.topdrive_angle + h * topdrive_speed,
+            )
+        };
         // Homogeneous rock: the lookup's answer and the laws' coefficients formed once
         // (read in place, not copied).
         let looked_up;

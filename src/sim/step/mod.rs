@@ -7,6 +7,8 @@
 //!    which gives the pull and torque of its last element on the collars at the midpoint;
 //!    [`free_motion`]: the smooth forces on the bodies at `(t_M, z_M, v)`, the chain's
 //!    included, and the free velocity `v_free = v + h M^-1 Q`;
+//!    [`drive`] (a top drive with inertia only): the motor's new speed and the top
+//!    drive's end angle, from the pipe's torque on it at the midpoint;
 //! 3. [`contact`]: all set-valued impulses together on velocity level (the bit's cutting,
 //!    contact and friction rows, `bit_rows`); at the depth-of-cut limit the contact row is
 //!    the bit body's unilateral contact (`body_contact`), re-solved at most a few times
@@ -26,6 +28,7 @@
 
 mod commit;
 mod contact;
+mod drive;
 mod events;
 mod free_motion;
 mod midpoint;
@@ -46,7 +49,7 @@ impl Simulation {
     /// of an earlier step until [`Simulation::refresh_outputs`]): the phases in order.
     pub(super) fn internal_step(&mut self, h: f64) -> Result<(), Error> {
         let (d, p) = (&self.derived, &self.params);
-        let mid = midpoint::Midpoint::with_hints(d, &self.state, &mut self.input_hints, h);
+        let mut mid = midpoint::Midpoint::with_hints(d, &self.state, &mut self.input_hints, h);
         let next = &mut self.chain_next;
         let (now, m) = (&self.state.chain, &d.model);
         let link;
@@ -66,6 +69,10 @@ impl Simulation {
                 free_motion::FreeMotion::new(m, &mid, &link, h)
             }
         };
+        let drive = d.drive.as_ref().map(|drive| {
+            let load = drive::load_torque(&free, d.chain.is_some());
+            (drive::advance(drive, &self.state, &mut mid, load, h), load)
+        });
         let solved = contact::solve(d, p, &self.state, &mid, &free, h);
         let was_limited = self.flags.doc_limited;
         let (report, flags) = commit::end_step(
@@ -75,6 +82,7 @@ impl Simulation {
             &mid,
             &free,
             &solved,
+            drive,
             was_limited,
             h,
         )?;
