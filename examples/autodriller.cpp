@@ -25,75 +25,21 @@
 // Build (scripts/test-all.sh):
 //   g++ -std=c++17 -Wall -Wextra -Werror -Iinclude -I<fmpy>/c-code examples/autodriller.cpp
 //       -Ltarget/release -ldrillsim -Wl,-rpath,$PWD/target/release -o target/autodriller
-#include "drillsim.h"
-#include "fmi2Functions.h"
+#include "fmi2_slave.hpp"
 
 #include <algorithm>
-#include <cmath>
-#include <cstdarg>
-#include <cstdio>
-#include <cstdlib>
-#include <stdexcept>
-#include <string>
 #include <vector>
 
 namespace {
+
+using rig::check;
+using rig::FmiError;
+using rig::logger;
 
 // Value references from modelDescription.xml (stable: src/variables.rs).
 constexpr fmi2ValueReference VR_HOOKLOAD = 0, VR_TOPDRIVE = 1, VR_REGULATOR = 100,
                              VR_FORMATION = 126, VR_DEPTH = 200, VR_ROP = 201,
                              VR_SPEED = 202, VR_WOB = 203, VR_STUCK = 210, VR_LAYER = 214;
-
-void logger(fmi2ComponentEnvironment, fmi2String name, fmi2Status status, fmi2String category,
-            fmi2String message, ...) {
-    char text[2048];
-    va_list args;
-    va_start(args, message);
-    std::vsnprintf(text, sizeof text, message, args);
-    va_end(args);
-    std::fprintf(stderr, "[%s|%s|%d] %s\n", name, category, static_cast<int>(status), text);
-}
-
-struct FmiError : std::runtime_error {
-    using std::runtime_error::runtime_error;
-};
-
-void check(fmi2Status s, const char *what) {
-    if (s != fmi2OK) throw FmiError(std::string(what) + " returned status " + std::to_string(s));
-}
-
-// The instance, freed on every path out.
-class Slave {
-  public:
-    Slave(const char *guid, const fmi2CallbackFunctions *cb)
-        : c_(fmi2Instantiate("autodriller", fmi2CoSimulation, guid, nullptr, cb, fmi2False, fmi2False)) {
-        if (c_ == nullptr) throw FmiError("fmi2Instantiate failed (wrong GUID?)");
-    }
-    ~Slave() { fmi2FreeInstance(c_); }
-    Slave(const Slave &) = delete;
-    Slave &operator=(const Slave &) = delete;
-    fmi2Component get() const { return c_; }
-
-    void set_real(fmi2ValueReference vr, double x) { check(fmi2SetReal(c_, &vr, 1, &x), "fmi2SetReal"); }
-    double real(fmi2ValueReference vr) const {
-        double x = 0.0;
-        check(fmi2GetReal(c_, &vr, 1, &x), "fmi2GetReal");
-        return x;
-    }
-    int integer(fmi2ValueReference vr) const {
-        fmi2Integer x = 0;
-        check(fmi2GetInteger(c_, &vr, 1, &x), "fmi2GetInteger");
-        return x;
-    }
-    bool boolean(fmi2ValueReference vr) const {
-        fmi2Boolean x = fmi2False;
-        check(fmi2GetBoolean(c_, &vr, 1, &x), "fmi2GetBoolean");
-        return x != fmi2False;
-    }
-
-  private:
-    fmi2Component c_;
-};
 
 struct Options {
     std::string guid;
@@ -112,12 +58,7 @@ struct Options {
     std::exit(2);
 }
 
-double number(const char *s, const char *flag) {
-    char *end = nullptr;
-    double x = std::strtod(s, &end);
-    if (end == s || *end != '\0' || !std::isfinite(x)) usage(std::string("bad number for ") + flag + ": " + s);
-    return x;
-}
+double number(const char *s, const char *flag) { return rig::number(s, flag, usage); }
 
 Options parse(int argc, char **argv) {
     Options o;
@@ -148,7 +89,7 @@ Options parse(int argc, char **argv) {
 
 int run(const Options &o) {
     const fmi2CallbackFunctions cb = {logger, nullptr, nullptr, nullptr, nullptr};
-    Slave s(o.guid.c_str(), &cb);
+    rig::Slave s("autodriller", o.guid.c_str(), &cb);
     const double pi = 3.141592653589793;
 
     check(fmi2SetupExperiment(s.get(), fmi2False, 0.0, 0.0, fmi2True, o.stop), "fmi2SetupExperiment");

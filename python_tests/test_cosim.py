@@ -2,7 +2,9 @@
 controller FMU built from Python with pythonfmu (examples/cosim/), through the master loop
 of examples/cosim/master.py; and the C++ autodriller (examples/autodriller.cpp) that
 holds a weight on bit through the C API, compiled by scripts/test-all.sh and passed in
-DRILLSIM_AUTODRILLER (default target/autodriller)."""
+DRILLSIM_AUTODRILLER (default target/autodriller); and the C++ torque-feedback rig
+controller (examples/torque_feedback.cpp) that drives the top drive's motor torque
+(`topdrive.mode = torque`), passed in DRILLSIM_TORQUE_FEEDBACK."""
 
 import io
 import json
@@ -220,3 +222,42 @@ def test_autodriller_rejects_a_wrong_guid_and_a_bad_formation(autodriller, model
     assert p.returncode == 1 and "fmi2Instantiate" in p.stderr
     p = subprocess.run([autodriller, model_description.guid, "--formation", "{not json"], capture_output=True, text=True)
     assert p.returncode == 1 and "formation" in p.stderr
+
+
+# The torque-feedback rig controller (topdrive.mode = torque through the C API).
+
+
+@pytest.fixture(scope="session")
+def torque_feedback():
+    return str(_path("DRILLSIM_TORQUE_FEEDBACK", "target/torque_feedback"))
+
+
+def stick_slip(r, start=100.0):
+    """Stick fraction and severity (max - min bit speed over twice the mean top-drive speed)
+    from `start` on."""
+    after = r["time"] >= start
+    w, top = r["bit_speed"][after], r["topdrive_speed"][after]
+    return r["stuck"][after].mean(), (w.max() - w.min()) / (2 * top.mean())
+
+
+@pytest.mark.parametrize("elements", [1, 20])
+def test_torque_feedback_cures_the_stick_slip_of_the_stiff_drive(torque_feedback, model_description, elements):
+    # The BM at 80 rpm sticks under a stiff speed loop (--z 0); the same loop with torque
+    # feedback at the pipe's impedance does not. Both drive the motor torque from C++.
+    n = ["--elements", str(elements), "--every", "10"]
+    stiff = drive(torque_feedback, model_description.guid, "--z", "0", *n)
+    soft = drive(torque_feedback, model_description.guid, *n)
+    (stick0, sev0), (stick1, sev1) = stick_slip(stiff), stick_slip(soft)
+    print(f"\nN = {elements}: stiff drive stick {stick0:.3f}, severity {sev0:.3f}; "
+          f"torque feedback stick {stick1:.3f}, severity {sev1:.3f}")
+    assert stick0 > 0.1 and sev0 > 1.0
+    assert stick1 == 0.0 and sev1 < 0.3
+    # The motor torque is the command, within the motor's limit, and the pipe's torque
+    # follows it on average (the string is driven, not held).
+    assert np.abs(soft["motor_torque"]).max() <= 50e3
+    assert abs(soft["motor_torque"].mean() - soft["surface_torque"].mean()) < 0.02 * soft["surface_torque"].mean()
+
+
+def test_torque_feedback_rejects_a_wrong_guid(torque_feedback):
+    p = subprocess.run([torque_feedback, "{wrong}"], capture_output=True, text=True)
+    assert p.returncode == 1 and "fmi2Instantiate" in p.stderr

@@ -10,6 +10,7 @@
 #   regimes-*            docs/maps/regimes-{defaults,tuned}
 #   distributed          docs/studies/distributed (N = 1 against 20 pipe elements)
 #   footage              docs/studies/footage (bit runs to a dull wear flat, BM against DR)
+#   topdrive             docs/studies/topdrive (stick-slip under the ideal, a stiff and a soft top drive)
 #   work-precision       docs/performance.md (its generated part) and docs/performance/
 #
 # The commands are those docs/analysis.md lists. Not regenerated here: the README's
@@ -29,6 +30,7 @@ ALL=(variables
   regimes-defaults regimes-tuned
   distributed
   footage
+  topdrive
   work-precision)
 TUNED=docs/tuned-regulator.json
 HEAVY=docs/maps/heavy-torsional-damping.json
@@ -49,6 +51,7 @@ command_of() {
     regimes-tuned) echo "study regimes --scenario $TUNED --out docs/maps/regimes-tuned" ;;
     distributed) echo "study distributed --out docs/studies/distributed" ;;
     footage) echo "study footage --out docs/studies/footage" ;;
+    topdrive) echo "study topdrive --out docs/studies/topdrive" ;;
     work-precision) echo "study work-precision --out docs" ;;
     *) return 1 ;;
   esac

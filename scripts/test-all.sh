@@ -93,6 +93,10 @@ echo "== C++: examples/autodriller.cpp against drillsim.h and libdrillsim"
 g++ -std=c++17 -Wall -Wextra -Werror -Iinclude -I"$FMI_HEADERS" examples/autodriller.cpp \
   -Ltarget/release -ldrillsim -Wl,-rpath,"$PWD/target/release" -o target/autodriller
 export DRILLSIM_AUTODRILLER="$PWD/target/autodriller"
+echo "== C++: examples/torque_feedback.cpp (topdrive.mode = torque) against drillsim.h"
+g++ -std=c++17 -Wall -Wextra -Werror -Iinclude -I"$FMI_HEADERS" examples/torque_feedback.cpp \
+  -Ltarget/release -ldrillsim -Wl,-rpath,"$PWD/target/release" -o target/torque_feedback
+export DRILLSIM_TORQUE_FEEDBACK="$PWD/target/torque_feedback"
 # --- end of the co-simulation block ------------------------------------------------------
 
 echo "== Python: pytest against the packaged FMU"

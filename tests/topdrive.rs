@@ -282,5 +282,4 @@ fn an_explicit_coupling_is_stable_below_two_inertias_over_the_gain() {
     );
     assert!(inside < 2.0, "stable inside the bound: {inside}");
     assert!(outside > 50.0, "unstable past it: {outside}");
-
 }

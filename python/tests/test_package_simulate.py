@@ -126,3 +126,19 @@ def test_a_bit_run_stops_on_its_rule_and_reports_like_the_cli(drillsim_bin, tmp_
     assert s["units"]["footage"] == "m"
     with pytest.raises(ValueError, match="stop.wearflat"):
         drillsim.summary(stop={"wearflat": 0.9e-3})
+
+
+def test_a_soft_top_drive_from_python_sticks_less_than_the_ideal_source():
+    # topdrive.mode and topdrive.tuning are enumerations of the variable table: Python
+    # takes them by value like the CLI. The BM at 80 rpm sticks under the ideal source;
+    # the soft-tuned motor sticks less (docs/model.md 15), and its torque is an output.
+    common = dict(duration=300, output_interval=0.5, window=[100, 300], regulator__enabled=False)
+    ideal = drillsim.summary(**common)
+    df = drillsim.simulate(**common, topdrive__mode=1, topdrive__tuning=1)
+    soft = df.attrs["summary"]
+    assert ideal["stick_fraction"] > 0.1
+    assert soft["stick_fraction"] < 0.5 * ideal["stick_fraction"]
+    assert df.attrs["units"]["topdrive.motor_torque"] == "N.m"
+    assert (df["topdrive.motor_torque"].abs() <= 50e3).all()
+    with pytest.raises(ValueError, match="topdrive.ki"):
+        drillsim.summary(topdrive__mode=1, topdrive__ki=0.0)

@@ -43,6 +43,9 @@ pub enum StudyName {
     /// Bit runs to a dull wear flat: ROP and footage of the DR against the BM per field
     /// (paper 001 Figs. 3-4; docs/model.md 14).
     Footage,
+    /// Stick-slip severity over rpm under the ideal, a stiff and a soft top drive, BM and
+    /// DR, at 1 and 20 pipe elements (docs/model.md 15).
+    Topdrive,
 }
 
 /// Flags of `drillsim study`.
@@ -214,6 +217,7 @@ pub fn run_study(args: StudyArgs) -> Result<String, crate::Error> {
         StudyName::WorkPrecision => ("out/study-work-precision", "work-precision"),
         StudyName::Distributed => ("out/study-distributed", "distributed"),
         StudyName::Footage => ("out/study-footage", "footage"),
+        StudyName::Topdrive => ("out/study-topdrive", "topdrive"),
     };
     let out = args.out.unwrap_or_else(|| PathBuf::from(dir));
     let report = match args.name {
@@ -223,6 +227,7 @@ pub fn run_study(args: StudyArgs) -> Result<String, crate::Error> {
         StudyName::WorkPrecision => work_precision::report::run(&sc, &out, args.serial)?,
         StudyName::Distributed => crate::study::distributed::run(&sc, &out, args.serial)?,
         StudyName::Footage => crate::study::footage::run(&sc, &out, args.serial)?,
+        StudyName::Topdrive => crate::study::topdrive::run(&sc, &out, args.serial)?,
     };
     let first = report
         .lines()

@@ -12,6 +12,7 @@ pub mod quadrant;
 pub mod regimes;
 pub mod settle;
 pub mod sweep;
+pub mod topdrive;
 pub mod work_precision;
 
 pub(crate) use crate::error::io_err as io;
