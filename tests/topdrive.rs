@@ -283,3 +283,40 @@ fn an_explicit_coupling_is_stable_below_two_inertias_over_the_gain() {
     assert!(inside < 2.0, "stable inside the bound: {inside}");
     assert!(outside > 50.0, "unstable past it: {outside}");
 }
+
+#[test]
+fn a_motor_state_restores_and_continues_identically() {
+    // The motor's speed, integral and torque, and the torque input, are the FMU state's.
+    for mode in [1, 2] {
+        let p = bm(|p| {
+            p.topdrive.mode = mode;
+            p.topdrive.tuning = 1;
+        });
+        let mut sim = constant(p, 420e3, rpm(80.0));
+        let t0 = sim.outputs().surface_torque;
+        let swing: Vec<(f64, f64)> = (0..=20)
+            .map(|k| (k as f64, t0 * (1.0 + 0.2 * (k as f64).cos())))
+            .collect();
+        sim.set_topdrive_torque(InputSignal::Table(swing)).unwrap();
+        sim.advance_to(6.0).unwrap();
+        let saved = sim.state().clone();
+        assert!(
+            saved.drive.speed != rpm(80.0),
+            "mode {mode}: the motor has moved"
+        );
+        sim.advance_to(12.0).unwrap();
+        let after = *sim.outputs();
+        let mut again = Simulation::from_parts(sim.params().clone(), saved.clone()).unwrap();
+        again.advance_to(12.0).unwrap();
+        assert_eq!(again.outputs(), &after, "mode {mode}: from_parts");
+        sim.set_state(&saved).unwrap();
+        sim.advance_to(12.0).unwrap();
+        assert_eq!(sim.outputs(), &after, "mode {mode}: set_state");
+        assert_eq!(
+            after.pipe.speed_top,
+            sim.state().drive.speed,
+            "pipe.speed_top is the motor's"
+        );
+        assert_eq!(after.motor_torque, sim.state().drive.torque);
+    }
+}
