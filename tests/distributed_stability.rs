@@ -132,3 +132,61 @@ fn the_linearization_takes_any_n_the_simulation_needs_a_fine_step() {
     p.solver.step = chain.max_step();
     assert!(drillsim::Simulation::new(p, hookload, speed).is_ok());
 }
+
+#[test]
+fn the_band_solve_equals_the_dense_one_and_the_band_stays_narrow() {
+    // Delta(lambda) x = r in the band form (reverse Cuthill-McKee, elimination inside the
+    // band) against nalgebra's dense LU, for the lumped and two distributed strings at
+    // points on and off the roots' region; the band's width does not grow with N.
+    use drillsim::stability::banded::Band;
+    use nalgebra::Complex;
+    for (elements, regulator) in [(1, false), (1, true), (20, true), (50, false)] {
+        let mut p = Params::default();
+        p.string.elements = elements;
+        p.regulator.enabled = regulator;
+        let lin = linearize(&p, 400e3, rpm(80.0)).unwrap().unwrap();
+        let s = &lin.system;
+        let band = Band::of(s);
+        let (lower, upper) = band.bandwidths();
+        if elements > 1 {
+            assert!(
+                lower <= 4 && upper <= 4,
+                "N = {elements}: bandwidths {lower}, {upper}"
+            );
+        }
+        let m = s.dof();
+        let r = DVector::from_fn(m, |i, _| {
+            Complex::new((i as f64).sin(), 1.0 + (i as f64).cos())
+        });
+        for lambda in [
+            Complex::new(0.1, 2.0),
+            Complex::new(-3.0, 40.0),
+            Complex::new(1.8, 30.4),
+        ] {
+            let dense = s.characteristic(lambda).lu().solve(&r).unwrap();
+            let banded = band.solve_characteristic(s, lambda, &r).unwrap();
+            let err = (&dense - &banded).norm() / dense.norm();
+            assert!(err < 1e-11, "N = {elements}, lambda {lambda}: {err:.2e}");
+        }
+    }
+}
+
+#[test]
+fn every_polished_root_of_a_long_string_makes_delta_singular() {
+    // The roots at N = 50 (polished in the band form) against the characteristic matrix
+    // itself: its smallest singular value there, relative to its largest, is round-off.
+    let mut p = Params::default();
+    p.string.elements = 50;
+    let lin = linearize(&p, 400e3, rpm(80.0)).unwrap().unwrap();
+    let roots = rightmost_roots(&lin.system, Discretization::default(), 12).unwrap();
+    assert!(roots.len() >= 6);
+    for r in roots.iter().filter(|r| r.polished) {
+        let sv = lin.system.characteristic(r.value).singular_values();
+        let ratio = sv.min() / sv.max();
+        assert!(
+            ratio < 1e-12,
+            "root {}: smallest singular value {ratio:.2e} of the largest",
+            r.value
+        );
+    }
+}

@@ -30,12 +30,14 @@ pub const CROSSING_ANALYSES: f64 = 2.0 * 52.0;
 
 /// The estimated CPU time of one point, s, on one core of the machine the constants were
 /// measured on (docs/hardening.md): the eigenvalue solve of the generator of order
-/// `order`, and the root polishing and mode naming (Newton's method on the
-/// characteristic matrix of `dof` coordinates, 12 roots x 32 continuation steps), with a
-/// few milliseconds for the rest. An estimate within a factor of about 2.
+/// `order`, the root polishing and mode naming (Newton's method on the characteristic
+/// matrix of `dof` coordinates in its band form, 12 roots x 32 continuation steps, `m^2`
+/// for its dense products) and the dense decompositions of `m x m` matrices, with a few
+/// milliseconds for the rest. An estimate within a factor of about 2 (measured at 20, 30,
+/// 50 and 100 pipe elements: 15, 32, 100 and 700 ms against 16, 35, 150 and 1070).
 pub fn point_seconds(dof: usize, order: usize) -> f64 {
     let (m, o) = (dof as f64, order as f64);
-    3e-3 + 3.6e-9 * o.powi(3) + (5e-4 * m * m).max(6e-6 * m.powi(3))
+    3e-3 + 3.6e-9 * o.powi(3) + 3e-6 * m * m + 2e-8 * m.powi(3)
 }
 
 /// Generalized coordinates of the linearization of `params`: the bit and the upper body

@@ -11,10 +11,12 @@
 //! - [`linearize`]: that system for the lumped BM and DR from the parameters and inputs;
 //! - [`spectrum`]: the rightmost roots, by a Chebyshev discretization of the infinitesimal
 //!   generator (Breda, Maset and Vermiglio) and a dense eigenvalue solve, each root then
-//!   polished by Newton's method on the characteristic matrix;
+//!   polished by Newton's method on the characteristic matrix ([`system`], its solves in
+//!   the matrix's band form, [`banded`]);
 //! - [`mode`]: whether a root's mode is torsional or axial, from its kinetic energy;
 //! - [`map`]: the verdict over a grid of hookload x top-drive speed.
 
+pub mod banded;
 pub mod heatmap;
 pub mod linearize;
 pub mod map;

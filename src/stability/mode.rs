@@ -11,6 +11,7 @@
 //! stick-slip modes). Where the path cannot be followed (two roots collide on the way) the
 //! kinetic-energy split decides instead.
 
+use super::banded::Band;
 use super::system::{polish, LinearSystem, Motion};
 use nalgebra::{Complex, DMatrix};
 
@@ -103,7 +104,9 @@ fn block_singularity(system: &LinearSystem, lambda: Complex<f64>, idx: &[usize])
 
 /// The mode of the root `lambda` and the axial share of its kinetic energy (None as
 /// [`mode_shape`]).
-pub fn classify(system: &LinearSystem, lambda: Complex<f64>) -> Option<(Mode, f64)> {
+///
+/// `band`: [`Band::of`] `system` (its couplings scaled keep or thin its pattern).
+pub fn classify(system: &LinearSystem, band: &Band, lambda: Complex<f64>) -> Option<(Mode, f64)> {
     let share = axial_energy_share(system, lambda)?;
     let by_energy = if share > 0.5 {
         Mode::Axial
@@ -113,7 +116,7 @@ pub fn classify(system: &LinearSystem, lambda: Complex<f64>) -> Option<(Mode, f6
     let mut root = lambda;
     for k in 1..=STEPS {
         let s = 1.0 - k as f64 / STEPS as f64;
-        match polish(&system.with_coupling(s), root) {
+        match polish(&system.with_coupling(s), band, root) {
             Some(r) => root = r,
             None => return Some((by_energy, share)),
         }

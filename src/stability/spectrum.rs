@@ -309,12 +309,13 @@ pub fn rightmost_roots(
     eig.retain(|l| l.im >= -1e-9 * l.norm().max(1.0));
     eig.sort_by(|a, b| b.re.total_cmp(&a.re));
     let mut roots: Vec<Root> = Vec::new();
+    let band = super::banded::Band::of(system);
     for l in eig {
         if roots.len() >= count {
             break;
         }
         let polished = if discretization.newton {
-            polish(system, l)
+            polish(system, &band, l)
         } else {
             None
         };
@@ -327,7 +328,8 @@ pub fn rightmost_roots(
         if roots.iter().any(close) {
             continue;
         }
-        let (mode, axial_share) = classify(system, value).ok_or(SpectrumError::Degenerate)?;
+        let (mode, axial_share) =
+            classify(system, &band, value).ok_or(SpectrumError::Degenerate)?;
         roots.push(Root {
             value,
             polished: polished.is_some(),

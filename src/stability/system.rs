@@ -14,6 +14,7 @@
 //! axially or in torsion: the kinetic energy of a mode splits over them, which names the
 //! mode. An N-element string fills the same struct with its larger matrices.
 
+use super::banded::Band;
 use nalgebra::{Complex, DMatrix, DVector};
 
 /// Whether a body moves along the hole axis or turns about it.
@@ -149,21 +150,65 @@ impl LinearSystem {
     }
 }
 
-/// Newton's method on `det Delta = 0`: `lambda -= 1 / tr(Delta^-1 Delta')`.
-pub(crate) fn polish(system: &LinearSystem, start: Complex<f64>) -> Option<Complex<f64>> {
+/// `Delta'(lambda) x = (2 lambda M + C) x + tau exp(-lambda tau) e (g . x)`, without forming
+/// `Delta'`.
+fn derivative_times(
+    system: &LinearSystem,
+    lambda: Complex<f64>,
+    x: &DVector<Complex<f64>>,
+) -> DVector<Complex<f64>> {
+    let m = system.dof();
+    let delayed = (-lambda * system.delay).exp() * system.delay;
+    let gx: Complex<f64> = (0..m).map(|k| x[k] * system.cut_gauge[k]).sum();
+    DVector::from_fn(m, |i, _| {
+        let mut sum = Complex::new(0.0, 0.0);
+        for k in 0..m {
+            sum += x[k] * (system.mass[(i, k)] * 2.0 * lambda + system.damping[(i, k)]);
+        }
+        sum + delayed * gx * system.cut_force[i]
+    })
+}
+
+/// Newton's method on the nonlinear eigenvalue problem `Delta(lambda) x = 0` (Ruhe's
+/// nonlinear inverse iteration, "Algorithms for the nonlinear eigenvalue problem", SIAM J.
+/// Numer. Anal. 10, 1973): with `u = Delta(lambda)^-1 Delta'(lambda) x`, `lambda -= (x^H x)
+/// / (x^H u)` and `x = u / |u|`. It converges quadratically to a simple root, like Newton
+/// on `det Delta = 0` (`lambda -= 1 / tr(Delta^-1 Delta')`), which it replaced: one solve
+/// per iteration instead of an inverse and a matrix product, and that solve in `Delta`'s
+/// band form ([`super::banded`]).
+///
+/// `band`: [`Band::of`] `system`, or of a system with the same pattern or a wider one (the
+/// callers form it once for a spectrum and every coupling of its continuation).
+pub(crate) fn polish(
+    system: &LinearSystem,
+    band: &Band,
+    start: Complex<f64>,
+) -> Option<Complex<f64>> {
+    let m = system.dof();
     let mut lambda = start;
     let mut last = f64::INFINITY;
+    // The start vector: one inverse-iteration step from a fixed, generic right-hand side.
+    let generic = DVector::from_fn(m, |i, _| Complex::new(1.0, 0.5 + i as f64 * 0.1));
+    let Some(mut x) = band.solve_characteristic(system, lambda, &generic) else {
+        return Some(lambda);
+    };
     for _ in 0..40 {
-        let delta = system.characteristic(lambda);
-        // An exactly singular matrix (a zero pivot) means lambda is a root to round-off.
-        let Some(inv) = delta.lu().try_inverse() else {
-            return Some(lambda);
-        };
-        let trace = (inv * system.characteristic_derivative(lambda)).trace();
-        if trace.norm() == 0.0 || !trace.is_finite() {
+        let norm = x.norm();
+        if !(norm > 0.0 && norm.is_finite()) {
             return None;
         }
-        let step = Complex::new(1.0, 0.0) / trace;
+        x /= Complex::new(norm, 0.0);
+        // An exactly singular matrix (a zero pivot) means lambda is a root to round-off.
+        let Some(u) =
+            band.solve_characteristic(system, lambda, &derivative_times(system, lambda, &x))
+        else {
+            return Some(lambda);
+        };
+        let den = x.dotc(&u);
+        if den.norm() == 0.0 || !den.is_finite() {
+            return None;
+        }
+        let step = Complex::new(1.0, 0.0) / den;
         lambda -= step;
         if !lambda.is_finite() || (lambda - start).norm() > 0.1 * start.norm() + 1.0 {
             return None;
@@ -172,6 +217,7 @@ pub(crate) fn polish(system: &LinearSystem, start: Complex<f64>) -> Option<Compl
         if last <= 1e-13 * lambda.norm().max(1.0) {
             return Some(lambda);
         }
+        x = u;
     }
     // Round-off can keep the last steps from shrinking further: accept a tiny one.
     (last <= 1e-9 * lambda.norm().max(1.0)).then_some(lambda)
