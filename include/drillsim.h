@@ -994,8 +994,8 @@ fmi3Status fmi3SetBinary(fmi3Instance instance,
 
 /* From the variable table (src/variables): the model descriptions' GUID (FMI 2.0)
  * and instantiation token (FMI 3.0), and the value reference of every variable. */
-#define DRILLSIM_GUID "{7f7f65da-2633-7168-ef31-94cc07a085ff}"
-#define DRILLSIM_INSTANTIATION_TOKEN "{14b30f78-7387-6b7c-fcd4-6cbcda075a45}"
+#define DRILLSIM_GUID "{2dad558f-e33e-eca6-c812-1fdc5aff2873}"
+#define DRILLSIM_INSTANTIATION_TOKEN "{3000ab37-f3db-90b0-b8fc-a710464b2f57}"
 #define DRILLSIM_VR_TIME 999u
 #define DRILLSIM_VR_HOOKLOAD 0u
 #define DRILLSIM_VR_TOPDRIVE_SPEED 1u

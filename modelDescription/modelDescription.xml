@@ -2,7 +2,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="DrillString"
-  guid="{7f7f65da-2633-7168-ef31-94cc07a085ff}"
+  guid="{2dad558f-e33e-eca6-c812-1fdc5aff2873}"
   description="Lumped axial-torsional drill-string dynamics: benchmark (BM) and downhole-regulator (DR) models"
   author="The drillsim authors"
   version="0.1.0"
@@ -492,7 +492,7 @@
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
     <!-- 95 -->
-    <ScalarVariable name="topdrive.motor_torque" valueReference="238" description="Torque of the top drive&apos;s motor (mode speed: the torque the ideal source takes, surface.torque)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="topdrive.motor_torque" valueReference="238" description="Torque of the top drive&apos;s motor over the last step (at the start the pipe&apos;s stationary torque; mode speed: the torque the ideal source takes, surface.torque)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m" displayUnit="kN.m"/>
     </ScalarVariable>
   </ModelVariables>

@@ -2,7 +2,7 @@
 <fmiModelDescription
   fmiVersion="3.0"
   modelName="DrillString"
-  instantiationToken="{14b30f78-7387-6b7c-fcd4-6cbcda075a45}"
+  instantiationToken="{3000ab37-f3db-90b0-b8fc-a710464b2f57}"
   description="Lumped axial-torsional drill-string dynamics: benchmark (BM) and downhole-regulator (DR) models"
   author="The drillsim authors"
   version="0.1.0"
@@ -211,7 +211,7 @@
     <Float64 name="bit.wob_body" valueReference="235" description="Contact force of the bit body at the depth-of-cut limit W_body" causality="output" variability="continuous" initial="calculated" unit="N" displayUnit="kN"/>
     <Float64 name="bit.tob_body" valueReference="236" description="Torque of the bit body T_body: its friction and its contact force&apos;s torque on the rock&apos;s slope" causality="output" variability="continuous" initial="calculated" unit="N.m" displayUnit="kN.m"/>
     <Float64 name="bit.wearflat_current" valueReference="237" description="Wear-flat length l now (bit.wearflat grown by wear, bit.wear_coefficient)" causality="output" variability="continuous" initial="calculated" unit="m" displayUnit="mm"/>
-    <Float64 name="topdrive.motor_torque" valueReference="238" description="Torque of the top drive&apos;s motor (mode speed: the torque the ideal source takes, surface.torque)" causality="output" variability="continuous" initial="calculated" unit="N.m" displayUnit="kN.m"/>
+    <Float64 name="topdrive.motor_torque" valueReference="238" description="Torque of the top drive&apos;s motor over the last step (at the start the pipe&apos;s stationary torque; mode speed: the torque the ideal source takes, surface.torque)" causality="output" variability="continuous" initial="calculated" unit="N.m" displayUnit="kN.m"/>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="200" dependencies=""/>

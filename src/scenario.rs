@@ -31,7 +31,6 @@ const FIELDS: [&str; 6] = [
     "stop",
 ];
 /// The inputs' names.
-const INPUT_NAMES: [&str; 3] = ["hookload", "topdrive.speed", "topdrive.torque"];
 /// A parsed scenario.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Scenario {
@@ -223,8 +222,15 @@ impl Scenario {
                                 sc.topdrive_torque = signal
                             }
                             _ => {
-                                let hint = crate::suggest::did_you_mean(name, INPUT_NAMES);
-                                return Err(err(field, format!("unknown input `{name}`{hint} (the inputs are `hookload`, `topdrive.speed` and `topdrive.torque`)")));
+                                let hint =
+                                    crate::suggest::did_you_mean(name, variables::input_names());
+                                return Err(err(
+                                    field,
+                                    format!(
+                                        "unknown input `{name}`{hint} (the inputs are {})",
+                                        variables::input_list()
+                                    ),
+                                ));
                             }
                         }
                     }

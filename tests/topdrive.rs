@@ -218,6 +218,15 @@ fn bad_top_drives_are_refused_by_name() {
     refused(&|p| p.topdrive.mode = 7, "topdrive.mode");
     refused(&|p| p.topdrive.tuning = 3, "topdrive.tuning");
     refused(&|p| p.topdrive.torque_max = 100.0, "topdrive.torque_max");
+    // Too light for the step: the explicit coupling's bound k h^2 (N = 100: 2.5e-3).
+    refused(
+        &|p| {
+            p.string.elements = 100;
+            p.topdrive.inertia = 1e-3;
+        },
+        "topdrive.inertia",
+    );
+    refused(&|p| p.topdrive.ki = 1e-310, "topdrive.ki");
     let mut p = params(false);
     p.topdrive.mode = 2;
     let mut sim = Simulation::new(
@@ -231,6 +240,26 @@ fn bad_top_drives_are_refused_by_name() {
         .unwrap_err()
         .to_string();
     assert!(e.contains("topdrive.torque"), "{e}");
+    // A runaway motor: far more torque than the string takes.
+    let mut p = params(false);
+    p.topdrive.mode = 2;
+    p.topdrive.torque_max = 1e7;
+    let mut sim = Simulation::new(
+        p,
+        InputSignal::constant(420e3),
+        InputSignal::constant(rpm(80.0)),
+    )
+    .unwrap();
+    sim.set_topdrive_torque(InputSignal::constant(1e7)).unwrap();
+    let e = sim.advance_to(30.0).unwrap_err().to_string();
+    assert!(
+        e.contains("topdrive.torque") && e.contains("1000 rad/s"),
+        "{e}"
+    );
+    assert!(
+        sim.state().drive.speed.abs() <= 1e3,
+        "the state before the step is kept"
+    );
 }
 
 /// An outside PI speed controller driving `torque` mode, its torque held over each

@@ -1,6 +1,6 @@
 //! `simulate --input-file`: input signals from a CSV file as fmpy and fmusim take it, a
 //! `time` column (s) and one column per input (`hookload` in N, `topdrive.speed` in
-//! rad/s), one header row, rows in non-decreasing time (a repeated time is a jump).
+//! rad/s, `topdrive.torque` in N m), one header row, rows in non-decreasing time (a repeated time is a jump).
 //!
 //! Between rows the values are read as `--input-interpolation` says:
 //! - `sampled` (the default, what fmpy's `simulate_fmu` does with a Co-Simulation FMU):
@@ -72,11 +72,23 @@ pub fn parse(path: &Path, text: &str) -> Result<Vec<InputColumn>, Error> {
         let id = match variables::by_name(name).map(|v| v.access) {
             Some(Access::Input(id, _)) => id,
             Some(_) => {
-                return Err(flag(path, format!("column `{name}` is not an input (the inputs are `hookload` and `topdrive.speed`)")))
+                return Err(flag(
+                    path,
+                    format!(
+                        "column `{name}` is not an input (the inputs are {})",
+                        variables::input_list()
+                    ),
+                ))
             }
             None => {
-                let hint = crate::suggest::did_you_mean(name, ["hookload", "topdrive.speed"]);
-                return Err(flag(path, format!("unknown column `{name}`{hint} (the inputs are `hookload` and `topdrive.speed`)")));
+                let hint = crate::suggest::did_you_mean(name, variables::input_names());
+                return Err(flag(
+                    path,
+                    format!(
+                        "unknown column `{name}`{hint} (the inputs are {})",
+                        variables::input_list()
+                    ),
+                ));
             }
         };
         if columns.iter().any(|&(_, other)| other == id) {
@@ -87,7 +99,7 @@ pub fn parse(path: &Path, text: &str) -> Result<Vec<InputColumn>, Error> {
     if columns.is_empty() {
         return Err(flag(
             path,
-            "has no input column (`hookload`, `topdrive.speed`)",
+            format!("has no input column ({})", variables::input_list()),
         ));
     }
     let mut tables: Vec<Vec<(f64, f64)>> = vec![Vec::new(); columns.len()];

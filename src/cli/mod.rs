@@ -18,7 +18,8 @@ use clap::{Parser, Subcommand};
 
 /// The naming scheme, in the help of every subcommand that writes results.
 const NAMING: &str = "Names and units: the columns of timeseries.csv are the FMI variable \
-names (`time`, the inputs `hookload` and `topdrive.speed`, then the outputs such as \
+names (`time`, the inputs `hookload`, `topdrive.speed` and `topdrive.torque`, then the \
+outputs such as \
 `bit.rop`), in SI units, listed per column in timeseries.units.json. summary.json and the \
 sweep CSV name the measures in snake_case (`avg_rop`, `mean_wob`, ...), in SI units, listed \
 in summary.json's `units` object and the sweep's .units.json. (numpy: \

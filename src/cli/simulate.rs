@@ -40,8 +40,9 @@ pub struct SimulateArgs {
     /// Interval between output rows, s (replaces the scenario's).
     #[arg(long, value_name = "SECONDS", allow_negative_numbers = true)]
     pub output_interval: Option<f64>,
-    /// Inputs from a CSV file: a `time` column (s) and columns `hookload` (N) and/or
-    /// `topdrive.speed` (rad/s), as fmpy and fmusim take; they replace the scenario's.
+    /// Inputs from a CSV file: a `time` column (s) and any of the input columns
+    /// `hookload` (N), `topdrive.speed` (rad/s), `topdrive.torque` (N m), as fmpy and
+    /// fmusim take; they replace the scenario's.
     #[arg(long, value_name = "CSV")]
     pub input_file: Option<PathBuf>,
     /// How --input-file's rows are read between their times: `sampled` (fmpy's: linear
@@ -50,7 +51,7 @@ pub struct SimulateArgs {
     #[arg(long, value_enum, default_value_t = InputInterpolation::Sampled)]
     pub input_interpolation: InputInterpolation,
     /// The columns of timeseries.csv after `time`, comma-separated FMI names (default:
-    /// the two inputs, then every output).
+    /// the inputs, then every output).
     #[arg(long, value_delimiter = ',', value_name = "NAMES")]
     pub outputs: Vec<String>,
     /// Lifts the limits on output rows (2e6) and internal steps (2e9).

@@ -6,8 +6,9 @@
 //! The motor is one more smooth body of the midpoint step: its angle to the midpoint with
 //! its speed, the pipe's torque on it there, and its new speed from
 //! `J (w' - w) = h (T_m - T_pipe)`. The controller is implicit in the new speed (backward
-//! Euler on its proportional and integral parts), so no gain makes the step unstable, and
-//! the limit is exact: the torque is the one of the linear law unless that exceeds the
+//! Euler on its proportional and integral parts), so no gain makes the motor's own loop
+//! unstable (its coupling to the pipe is explicit, like the chain's: [`TopDrive::new`]
+//! refuses an inertia too small for the step), and the limit is exact: the torque is the one of the linear law unless that exceeds the
 //! limit, and then the limit (the law is monotone in the torque, so that is its one
 //! solution). While the motor is at its limit the integral holds (anti-windup by
 //! conditional integration).
@@ -16,6 +17,10 @@ use super::params::{invalid, Params};
 use super::pipe::PipeProperties;
 use crate::error::Error;
 use serde::{Deserialize, Serialize};
+
+/// The fastest a top drive with inertia may turn, rad/s (about 9,500 rpm): ten times the
+/// speed input's range, far past any drilling motion (a step past it is refused).
+pub const MAX_TOPDRIVE_SPEED: f64 = 1e3;
 
 /// How the top drive turns the pipe.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -92,6 +97,26 @@ impl TopDrive {
                 ))
             }
         };
+        // The motor meets the pipe's torque explicitly (as the chain's nodes meet each
+        // other): its mode on the top element's spring `k`, `w = sqrt(k / J)`, needs
+        // `w h < 2`; the bound asks for `w h <= 1`.
+        let k = params.string.c_p * params.string.elements.max(1) as f64;
+        let h = params.solver.step;
+        let least = k * h * h;
+        if !(t.inertia >= least) {
+            return Err(invalid(
+                "topdrive.inertia",
+                t.inertia,
+                &format!(
+                    "with solver.step = {} s and the top pipe element's torsional stiffness \
+                     {} N m/rad the motor's coupling to the pipe is unstable: needs at least \
+                     {} kg m2 (or a shorter step)",
+                    crate::numbers::G(h),
+                    crate::numbers::G(k),
+                    crate::numbers::G(least)
+                ),
+            ));
+        }
         if mode == DriveMode::Controller && !(ki > 0.0) {
             return Err(invalid(
                 "topdrive.ki",
@@ -134,6 +159,13 @@ impl TopDrive {
             DriveMode::Controller => load / self.ki,
             DriveMode::Torque => 0.0,
         };
+        if !integral.is_finite() {
+            return Err(invalid(
+                "topdrive.ki",
+                self.ki,
+                "too small: the integral that holds the stationary torque overflows",
+            ));
+        }
         Ok(DriveState {
             speed,
             integral,

@@ -350,6 +350,24 @@ impl Params {
     }
 }
 
+/// The inputs' names, in table order.
+pub fn input_names() -> Vec<&'static str> {
+    VARIABLES
+        .iter()
+        .filter(|v| matches!(v.access, Access::Input(..)))
+        .map(|v| v.name)
+        .collect()
+}
+
+/// The inputs' names for a message: "`hookload`, `topdrive.speed` and `topdrive.torque`".
+pub fn input_list() -> String {
+    let names: Vec<String> = input_names().iter().map(|n| format!("`{n}`")).collect();
+    match names.split_last() {
+        Some((last, rest)) if !rest.is_empty() => format!("{} and {last}", rest.join(", ")),
+        _ => names.concat(),
+    }
+}
+
 /// The variable with this name.
 pub fn by_name(name: &str) -> Option<&'static Variable> {
     VARIABLES.iter().find(|v| v.name == name)

@@ -299,5 +299,5 @@ pub static VARIABLES: &[Variable] = &[
     output("bit.wob_body", 235, Access::RealOut(|o| o.wob_body), "N", "kN", "Contact force of the bit body at the depth-of-cut limit W_body"),
     output("bit.tob_body", 236, Access::RealOut(|o| o.tob_body), "N.m", "kN.m", "Torque of the bit body T_body: its friction and its contact force's torque on the rock's slope"),
     output("bit.wearflat_current", 237, Access::RealOut(|o| o.wearflat), "m", "mm", "Wear-flat length l now (bit.wearflat grown by wear, bit.wear_coefficient)"),
-    output("topdrive.motor_torque", 238, Access::RealOut(|o| o.motor_torque), "N.m", "kN.m", "Torque of the top drive's motor (mode speed: the torque the ideal source takes, surface.torque)"),
+    output("topdrive.motor_torque", 238, Access::RealOut(|o| o.motor_torque), "N.m", "kN.m", "Torque of the top drive's motor over the last step (at the start the pipe's stationary torque; mode speed: the torque the ideal source takes, surface.torque)"),
 ];

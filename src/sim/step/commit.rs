@@ -11,7 +11,7 @@ use super::midpoint::Midpoint;
 use crate::error::Error;
 use crate::measures::StepRecord;
 use crate::model::string::*;
-use crate::model::topdrive::DriveState;
+use crate::model::topdrive::{DriveState, MAX_TOPDRIVE_SPEED};
 use crate::outputs::all_finite_in;
 use crate::sim::bit_rows::{cutting_work, BitForces};
 use crate::sim::build::Derived;
@@ -176,6 +176,22 @@ pub(super) fn end_step(
     ];
     let sums = running.sums();
     let drive_finite = drive.is_none_or(|(n, _)| all_finite_in(&[n.speed, n.integral, n.torque]));
+    // A motor driven past any drilling speed (more torque than the string takes, in
+    // `torque` mode) is refused with the input that drove it.
+    if let Some((next, _)) = &drive {
+        if next.speed.abs() > MAX_TOPDRIVE_SPEED {
+            return Err(Error::InvalidInput {
+                name: "topdrive.torque".into(),
+                value: next.torque,
+                reason: format!(
+                    "drives the top drive past {} rad/s at t = {} s: more torque than the \
+                     string takes",
+                    MAX_TOPDRIVE_SPEED,
+                    crate::numbers::G(mid.t)
+                ),
+            });
+        }
+    }
     let finite = all_finite_in(&kept) && all_finite_in(&sums) && drive_finite;
     if !finite || (has_chain && !chain_finite(chain_next)) {
         return Err(Error::NonFinite {
