@@ -486,12 +486,14 @@ fn degenerate_stability_maps_are_refused_before_they_run() {
         ],
         &["map points", "100000000"],
     );
+    // 300 elements: the generator's dense eigenvalue solve is of order ~1600 (the band
+    // solves made 50 elements a map of seconds).
     write(
-        dir.join("n50.json"),
-        r#"{"parameters": {"string.elements": 50}}"#,
+        dir.join("n300.json"),
+        r#"{"parameters": {"string.elements": 300}}"#,
     );
     let message = map(
-        &["--scenario", "n50.json", "--speed-rpm", "20:200:37"],
+        &["--scenario", "n300.json", "--speed-rpm", "100:200:37"],
         &["estimated CPU time", "--allow-large"],
     );
     assert!(!message.contains("panicked"), "{message}");

@@ -2,6 +2,7 @@
 //! one colour per group, a cross over the points of runs flagged as bit bounce) and time
 //! series over shaded layers (soft green, hard red), one panel per quantity.
 
+use plotters::coord::types::RangedCoordf64;
 use plotters::coord::Shift;
 use plotters::prelude::*;
 use std::path::Path;
@@ -60,6 +61,38 @@ fn range(values: impl Iterator<Item = f64>) -> (f64, f64) {
     axis_range(values, 0.06)
 }
 
+/// A chart on `area` over `x` and `y` with the papers' margins, its grid and its axis
+/// labels drawn (and its caption, if any): what every figure's data is drawn on.
+pub fn meshed_chart<'a, DB: DrawingBackend>(
+    area: &'a DrawingArea<DB, Shift>,
+    caption: Option<&str>,
+    (x, y): ((f64, f64), (f64, f64)),
+    (x_label, y_label): (&str, &str),
+) -> Result<ChartContext<'a, DB, Cartesian2d<RangedCoordf64, RangedCoordf64>>, String>
+where
+    DB::ErrorType: 'static,
+{
+    let e = |e: DrawingAreaErrorKind<DB::ErrorType>| e.to_string();
+    let mut builder = ChartBuilder::on(area);
+    if let Some(c) = caption {
+        builder.caption(c, ("sans-serif", 22));
+    }
+    let mut chart = builder
+        .margin(12)
+        .x_label_area_size(45)
+        .y_label_area_size(70)
+        .build_cartesian_2d(x.0..x.1, y.0..y.1)
+        .map_err(e)?;
+    chart
+        .configure_mesh()
+        .x_desc(x_label)
+        .y_desc(y_label)
+        .label_style(("sans-serif", 15))
+        .draw()
+        .map_err(e)?;
+    Ok(chart)
+}
+
 fn draw_lines<DB: DrawingBackend>(
     root: DrawingArea<DB, Shift>,
     title: &str,
@@ -74,20 +107,7 @@ where
     root.fill(&WHITE).map_err(e)?;
     let (x0, x1) = range(series.iter().flat_map(|s| s.points.iter().map(|p| p.0)));
     let (y0, y1) = range(series.iter().flat_map(|s| s.points.iter().map(|p| p.1)));
-    let mut chart = ChartBuilder::on(&root)
-        .caption(title, ("sans-serif", 22))
-        .margin(12)
-        .x_label_area_size(45)
-        .y_label_area_size(70)
-        .build_cartesian_2d(x0..x1, y0..y1)
-        .map_err(e)?;
-    chart
-        .configure_mesh()
-        .x_desc(x_label)
-        .y_desc(y_label)
-        .label_style(("sans-serif", 15))
-        .draw()
-        .map_err(e)?;
+    let mut chart = meshed_chart(&root, Some(title), ((x0, x1), (y0, y1)), (x_label, y_label))?;
     for s in series {
         let colour = PALETTE[s.colour % PALETTE.len()];
         let style = colour.stroke_width(2);

@@ -2,7 +2,7 @@
 //! change %, footage change %), the axes through zero, each marker labelled with its
 //! field, and the legend and the fields' key in a panel beside the data (never over it).
 
-use super::plot::{axis_range, PALETTE};
+use super::plot::{axis_range, meshed_chart, PALETTE};
 use plotters::coord::Shift;
 use plotters::prelude::*;
 use std::path::Path;
@@ -35,19 +35,7 @@ where
     // The origin always in view: the quadrants are the message.
     let (x0, x1) = axis_range(all().map(|p| p.0).chain([0.0]), 0.1);
     let (y0, y1) = axis_range(all().map(|p| p.1).chain([0.0]), 0.1);
-    let mut chart = ChartBuilder::on(&plot)
-        .margin(12)
-        .x_label_area_size(45)
-        .y_label_area_size(70)
-        .build_cartesian_2d(x0..x1, y0..y1)
-        .map_err(e)?;
-    chart
-        .configure_mesh()
-        .x_desc(x_label)
-        .y_desc(y_label)
-        .label_style(("sans-serif", 15))
-        .draw()
-        .map_err(e)?;
+    let mut chart = meshed_chart(&plot, None, ((x0, x1), (y0, y1)), (x_label, y_label))?;
     let axis = BLACK.stroke_width(1);
     chart
         .draw_series([
