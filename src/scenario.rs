@@ -30,7 +30,16 @@ const FIELDS: [&str; 6] = [
     "inputs",
     "stop",
 ];
-/// The inputs' names.
+/// The scenario's name for the applied weight `W_0` (what the driller reads as WOB), in
+/// place of the hookload: an input of scenarios, `--set`, sweeps and Python, not of the
+/// FMUs (a co-simulation drives the hookload).
+pub const WOB: &str = "wob";
+
+/// Whether `name` is one [`Scenario::set`] takes: a variable, or [`WOB`].
+pub fn is_settable(name: &str) -> bool {
+    name == WOB || variables::by_name(name).is_some()
+}
+
 /// A parsed scenario.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Scenario {
@@ -48,6 +57,9 @@ pub struct Scenario {
     pub topdrive_speed: InputSignal,
     /// The top drive's motor torque signal (`topdrive.mode = torque`). Default 0.
     pub topdrive_torque: InputSignal,
+    /// The applied weight `W_0` (`wob`), N, when given instead of the hookload: the
+    /// hookload is then the string's buoyed weight less it ([`Scenario::hookload_signal`]).
+    pub applied_weight: Option<InputSignal>,
     /// When a bit run ends before `duration` (none by default).
     pub stop: StopRules,
 }
@@ -63,6 +75,7 @@ impl Default for Scenario {
             hookload: InputSignal::constant(DEFAULT_HOOKLOAD),
             topdrive_speed: InputSignal::constant(DEFAULT_TOPDRIVE_SPEED),
             topdrive_torque: InputSignal::constant(0.0),
+            applied_weight: None,
             stop: StopRules::default(),
         }
     }
@@ -210,9 +223,20 @@ impl Scenario {
                     }
                 }
                 "inputs" => {
-                    for (name, v) in object("inputs", value)? {
+                    let inputs = object("inputs", value)?;
+                    if inputs.contains_key(WOB) && inputs.contains_key("hookload") {
+                        return Err(err(
+                            "inputs.wob",
+                            "give the hookload or the weight on bit, not both (the one follows from the other and the string's weight)",
+                        ));
+                    }
+                    for (name, v) in inputs {
                         let field = format!("inputs.{name}");
                         let signal = parse_signal(&field, v)?;
+                        if name == WOB {
+                            sc.applied_weight = Some(signal);
+                            continue;
+                        }
                         match variables::by_name(name).map(|v| v.access) {
                             Some(Access::Input(InputId::Hookload, _)) => sc.hookload = signal,
                             Some(Access::Input(InputId::TopdriveSpeed, _)) => {
@@ -258,14 +282,19 @@ impl Scenario {
         Scenario::parse(&text)
     }
 
-    /// Sets one parameter, or one input to a constant, by its FMI name; `value` is JSON
-    /// (`false`, `420e3`, ...). Call [`Scenario::validate`] after the last change.
+    /// Sets one parameter, or one input to a constant, by its FMI name (or the applied
+    /// weight by [`WOB`]); `value` is JSON (`false`, `420e3`, ...). Call
+    /// [`Scenario::validate`] after the last change.
     pub fn set(&mut self, name: &str, value: &Value) -> Result<(), Error> {
+        if name == WOB {
+            self.applied_weight = Some(InputSignal::constant(number(name, value)?));
+            return Ok(());
+        }
         match variables::by_name(name).map(|v| v.access) {
             Some(Access::Input(id, _)) => {
                 let signal = InputSignal::constant(number(name, value)?);
                 match id {
-                    InputId::Hookload => self.hookload = signal,
+                    InputId::Hookload => self.set_hookload(signal),
                     InputId::TopdriveSpeed => self.topdrive_speed = signal,
                     InputId::TopdriveTorque => self.topdrive_torque = signal,
                 }
@@ -312,6 +341,9 @@ impl Scenario {
         }
         // Every value an input takes lies in its range (a table's rows bound it).
         crate::limits::inputs::check_signal(InputId::Hookload, &self.hookload, "inputs.hookload")?;
+        if let Some(w) = &self.applied_weight {
+            self.check_applied_weight(w)?;
+        }
         crate::limits::inputs::check_signal(
             InputId::TopdriveSpeed,
             &self.topdrive_speed,
@@ -339,11 +371,72 @@ impl Scenario {
         self.stop.validate(self)
     }
 
+    /// Sets the hookload signal, in place of an applied weight if one was given.
+    pub fn set_hookload(&mut self, signal: InputSignal) {
+        self.hookload = signal;
+        self.applied_weight = None;
+    }
+
+    /// The string's buoyed weight `W_s`, N: what the hookload and the applied weight add up
+    /// to at rest (in an inclined well, its axial components, section 4 of docs/model.md).
+    pub fn string_weight(&self) -> f64 {
+        let (upper, lower) = crate::model::well::axial_weights(&self.params);
+        upper + lower
+    }
+
+    /// The hookload the run takes: the hookload signal, or `W_s - W_0` of the applied
+    /// weight, row by row.
+    pub fn hookload_signal(&self) -> InputSignal {
+        let Some(w) = &self.applied_weight else {
+            return self.hookload.clone();
+        };
+        let ws = self.string_weight();
+        match w {
+            InputSignal::Linear { value, slope, from } => InputSignal::Linear {
+                value: ws - value,
+                slope: -slope,
+                from: *from,
+            },
+            InputSignal::Table(points) => {
+                InputSignal::Table(points.iter().map(|&(t, x)| (t, ws - x)).collect())
+            }
+        }
+    }
+
+    /// Refuses an applied weight that is negative (the bit would hang off bottom) or
+    /// exceeds the string's weight (the hookload would be negative), naming `inputs.wob`.
+    fn check_applied_weight(&self, w: &InputSignal) -> Result<(), Error> {
+        let ws = self.string_weight();
+        let values: Vec<f64> = match w {
+            InputSignal::Linear { value, .. } => vec![*value],
+            InputSignal::Table(points) => points.iter().map(|p| p.1).collect(),
+        };
+        for x in values {
+            if !(x >= 0.0) {
+                return Err(err(
+                    "inputs.wob",
+                    format!("{} N: the weight on bit must not be negative (a hookload above the string's weight lifts the bit off bottom; give the hookload for that)", G(x)),
+                ));
+            }
+            if !(x <= ws) {
+                return Err(err(
+                    "inputs.wob",
+                    format!(
+                        "{} N exceeds the string's buoyed weight, {} N: no hookload gives it",
+                        G(x),
+                        G(ws)
+                    ),
+                ));
+            }
+        }
+        Ok(())
+    }
+
     /// A simulation at the scenario's initial state, with its averaging window set.
     pub fn build(&self) -> Result<Simulation, Error> {
         let mut sim = Simulation::new(
             self.params.clone(),
-            self.hookload.clone(),
+            self.hookload_signal(),
             self.topdrive_speed.clone(),
         )?;
         sim.set_topdrive_torque(self.topdrive_torque.clone())?;

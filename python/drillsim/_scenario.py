@@ -5,7 +5,8 @@ A scenario is the JSON document the command line reads (``duration``, ``output_i
 (the built-in default: DR, the documented defaults, 60 s). Keywords add to it or override
 it: ``duration``, ``output_interval``, ``window``, ``parameters``, ``inputs`` and ``stop`` (a
 bit run's stopping rules: ``wearflat``, ``drilled``, ``rop_floor``, ``rop_window``) as in the
-document, and any FMI variable name, e.g. ``hookload=440e3`` or
+document, ``wob`` (the applied weight W_0 in N, in place of the hookload: the hookload is
+then the string's buoyed weight less it), and any FMI variable name, e.g. ``hookload=440e3`` or
 ``**{"regulator.enabled": False}``. A double underscore stands for the dot
 (``regulator__enabled=False``). An input given as a number is constant; one given as
 ``[[t0, v0], [t1, v1], ...]`` is piecewise linear in time (linear between points, held
@@ -75,6 +76,11 @@ def document(scenario=None, **keywords) -> dict:
             doc[key] = value
         elif key in _OBJECTS:
             doc.setdefault(key, {}).update(value)
+        elif key == "wob":
+            # The applied weight in place of the hookload (a scenario input, not an FMU's).
+            inputs = doc.setdefault("inputs", {})
+            inputs.pop("hookload", None)
+            inputs["wob"] = value
         else:
             name = key.replace("__", ".")
             row = _VARIABLES.get(name)

@@ -142,3 +142,13 @@ def test_a_soft_top_drive_from_python_sticks_less_than_the_ideal_source():
     assert (df["topdrive.motor_torque"].abs() <= 50e3).all()
     with pytest.raises(ValueError, match="topdrive.ki"):
         drillsim.summary(topdrive__mode=1, topdrive__ki=0.0)
+
+
+def test_the_weight_on_bit_replaces_the_hookload():
+    # wob= is the applied weight W_0; the hookload follows from the string's weight.
+    s = drillsim.summary(duration=5, wob=150e3, regulator__enabled=False)
+    assert abs(s["applied_weight"] - 150e3) < 1e-6
+    base = {"inputs": {"hookload": 400e3}}
+    assert abs(drillsim.summary(base, duration=5, wob=140e3)["applied_weight"] - 140e3) < 1e-6
+    with pytest.raises(ValueError, match="inputs.wob"):
+        drillsim.summary(wob=-1.0)

@@ -184,7 +184,7 @@ pub fn apply(path: &Path, mode: InputInterpolation, scenario: &mut Scenario) -> 
     for (id, points) in parse(path, &text)? {
         let s = signal(points, mode, scenario);
         match id {
-            InputId::Hookload => scenario.hookload = s,
+            InputId::Hookload => scenario.set_hookload(s),
             InputId::TopdriveSpeed => scenario.topdrive_speed = s,
             InputId::TopdriveTorque => scenario.topdrive_torque = s,
         }

@@ -120,10 +120,13 @@ pub fn parse_varies(
             .split_once('=')
             .map_or(spec.as_str(), |(n, _)| n)
             .trim();
-        if crate::variables::by_name(name).is_none() {
+        if !crate::scenario::is_settable(name) {
             let hint = crate::suggest::did_you_mean(
                 name,
-                crate::variables::VARIABLES.iter().map(|v| v.name),
+                crate::variables::VARIABLES
+                    .iter()
+                    .map(|v| v.name)
+                    .chain([crate::scenario::WOB]),
             );
             return Err(crate::Error::Flag {
                 flag: flag(),
@@ -187,6 +190,12 @@ pub fn run_sweep(args: SweepArgs) -> Result<String, crate::Error> {
         .iter()
         .filter_map(|v| crate::variables::by_name(&v.name))
         .map(|v| (v.name.to_string(), super::simulate::unit_of(v).into()))
+        .chain(
+            varies
+                .iter()
+                .filter(|v| v.name == crate::scenario::WOB)
+                .map(|v| (v.name.clone(), "N".into())),
+        )
         .chain(
             sweep::COLUMNS
                 .iter()

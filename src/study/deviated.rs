@@ -35,7 +35,7 @@ impl Case {
         let mut sc = base.clone();
         sc.params.regulator.enabled = self.regulator;
         sc.params.well.inclination = self.inclination.to_radians();
-        sc.hookload = crate::InputSignal::constant(self.hookload);
+        sc.set_hookload(crate::InputSignal::constant(self.hookload));
         sc
     }
 }

@@ -62,7 +62,7 @@ impl Case {
                 sc.topdrive_speed = InputSignal::constant(rpm * std::f64::consts::PI / 30.0)
             }
         }
-        sc.hookload = InputSignal::constant(self.hookload);
+        sc.set_hookload(InputSignal::constant(self.hookload));
         sc
     }
 }

@@ -130,7 +130,7 @@ impl Case {
         }
         p.bit.wear_coefficient = self.wear_coefficient;
         self.field.rock.apply(&mut sc);
-        sc.hookload = InputSignal::constant(self.field.hookload);
+        sc.set_hookload(InputSignal::constant(self.field.hookload));
         sc.topdrive_speed = InputSignal::constant(self.field.rpm * std::f64::consts::PI / 30.0);
         // The wear scales time: the cap with it.
         sc.duration = CAP * WEAR_COEFFICIENT / self.wear_coefficient;

@@ -54,7 +54,7 @@ impl Case {
         sc.params.rock.sigma = SOFT.1;
         sc.params.rock.mu = SOFT.2;
         sc.params.formation = formation(self.ratio as f64 * sc.params.bit.height);
-        sc.hookload = crate::InputSignal::constant(self.hookload);
+        sc.set_hookload(crate::InputSignal::constant(self.hookload));
         sc
     }
 }

@@ -65,7 +65,7 @@ impl Case {
     pub fn scenario(&self, base: &Scenario) -> Result<Scenario, Error> {
         let mut sc = base.clone();
         sc.params.regulator.enabled = self.regulator;
-        sc.hookload = InputSignal::constant(self.hookload);
+        sc.set_hookload(InputSignal::constant(self.hookload));
         sc.topdrive_speed = match self.start {
             Start::Stationary => InputSignal::Table(vec![
                 (0.0, self.speed * (1.0 + DISTURBANCE)),

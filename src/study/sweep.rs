@@ -33,7 +33,7 @@ impl Vary {
             .split_once('=')
             .ok_or_else(|| err(spec, "must be name=start:stop:count or name=v1,v2,..."))?;
         let name = name.trim();
-        if crate::variables::by_name(name).is_none() {
+        if !crate::scenario::is_settable(name) {
             return Err(err(spec, format!("unknown name `{name}`")));
         }
         let scalar = |s: &str| -> Result<Value, Error> {

@@ -1,0 +1,83 @@
+//! The applied weight as an input (`wob`): the hookload follows as the string's buoyed
+//! weight less it, `H = W_s - W_0`, with `W_s = (1 - rho_mud / rho_steel) (M_a + M_b) g`
+//! in a vertical well (written here from docs/model.md 2, not from the code), and the axial
+//! components in an inclined one.
+
+use drillsim::scenario::Scenario;
+use drillsim::Error;
+
+fn summary(doc: &str) -> drillsim::measures::Summary {
+    let sc = Scenario::parse(doc).unwrap();
+    sc.validate().unwrap();
+    drillsim::driver::run_with(&sc, |_, _| Ok(()))
+        .unwrap()
+        .summary
+}
+
+#[test]
+fn a_weight_on_bit_runs_as_the_hookload_it_implies() {
+    let p = drillsim::Params::default();
+    let ws = (1.0 - p.mud_density / p.string.steel_density) * (p.string.m_a + p.string.m_b) * 9.81;
+    let w0 = 150e3;
+    let by_wob = summary(
+        r#"{"duration": 20, "inputs": {"wob": 150e3}, "parameters": {"regulator.enabled": false}}"#,
+    );
+    let by_hookload = summary(&format!(
+        r#"{{"duration": 20, "inputs": {{"hookload": {}}}, "parameters": {{"regulator.enabled": false}}}}"#,
+        ws - w0
+    ));
+    assert!(
+        (by_wob.applied_weight - w0).abs() < 1e-9 * w0,
+        "{}",
+        by_wob.applied_weight
+    );
+    assert!((by_wob.avg_rop / by_hookload.avg_rop - 1.0).abs() < 1e-9);
+    assert!((by_wob.mean_wob / by_hookload.mean_wob - 1.0).abs() < 1e-9);
+}
+
+#[test]
+fn a_table_of_weights_is_a_table_of_hookloads_and_a_study_base_may_carry_one() {
+    let mut sc = Scenario::parse(r#"{"inputs": {"wob": [[0, 100e3], [30, 200e3]]}}"#).unwrap();
+    sc.validate().unwrap();
+    let ws = sc.string_weight();
+    let h = sc.hookload_signal();
+    for (t, w) in [(0.0, 100e3), (15.0, 150e3), (30.0, 200e3)] {
+        assert!((h.at(t) - (ws - w)).abs() < 1e-9, "t = {t}");
+    }
+    // A hookload given later replaces the weight (a study's own grid over a base).
+    sc.set_hookload(drillsim::InputSignal::constant(400e3));
+    assert_eq!(sc.hookload_signal().at(0.0), 400e3);
+    // --set wob= takes it back.
+    sc.set("wob", &serde_json::json!(120e3)).unwrap();
+    assert!((sc.hookload_signal().at(0.0) - (ws - 120e3)).abs() < 1e-9);
+}
+
+#[test]
+fn in_an_inclined_well_the_weight_is_the_axial_one() {
+    let doc = |inc: f64| {
+        format!(r#"{{"parameters": {{"well.inclination": {inc}}}, "inputs": {{"wob": 100e3}}}}"#)
+    };
+    let vertical = Scenario::parse(&doc(0.0)).unwrap().string_weight();
+    let inclined = Scenario::parse(&doc(0.6)).unwrap().string_weight();
+    assert!(inclined < vertical);
+    let sc = Scenario::parse(&doc(0.6)).unwrap();
+    assert!((sc.hookload_signal().at(0.0) - (inclined - 100e3)).abs() < 1e-9);
+}
+
+#[test]
+fn impossible_weights_are_refused_by_name() {
+    let refused = |doc: &str, part: &str| match Scenario::parse(doc).and_then(|s| s.validate()) {
+        Err(Error::Scenario { field, message }) => {
+            assert_eq!(field, "inputs.wob", "{doc}");
+            assert!(message.contains(part), "{doc}: {message}");
+        }
+        other => panic!("{doc}: {other:?}"),
+    };
+    refused(r#"{"inputs": {"wob": -1}}"#, "negative");
+    refused(
+        r#"{"inputs": {"wob": 1e7}}"#,
+        "exceeds the string's buoyed weight",
+    );
+    refused(r#"{"inputs": {"wob": [[0, 1e5], [10, 9e5]]}}"#, "exceeds");
+    refused(r#"{"inputs": {"wob": 1e5, "hookload": 4e5}}"#, "not both");
+}
