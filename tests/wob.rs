@@ -81,3 +81,42 @@ fn impossible_weights_are_refused_by_name() {
     refused(r#"{"inputs": {"wob": [[0, 1e5], [10, 9e5]]}}"#, "exceeds");
     refused(r#"{"inputs": {"wob": 1e5, "hookload": 4e5}}"#, "not both");
 }
+
+mod cli_support;
+
+#[test]
+fn a_stability_map_takes_weights_on_bit() {
+    let dir = cli_support::scratch("wob-map");
+    let run = cli_support::drillsim(
+        &dir,
+        &[
+            "stability",
+            "--wob",
+            "100e3:250e3:4",
+            "--speed-rpm",
+            "60:120:3",
+            "--out",
+            "s",
+        ],
+    );
+    assert!(run.ok, "{}", run.stderr);
+    let csv = std::fs::read_to_string(dir.join("s/stability.csv")).unwrap();
+    let header: Vec<&str> = csv.lines().next().unwrap().split(',').collect();
+    let col = header.iter().position(|&c| c == "applied_weight").unwrap();
+    let mut weights: Vec<f64> = csv
+        .lines()
+        .skip(1)
+        .map(|l| l.split(',').nth(col).unwrap().parse::<f64>().unwrap())
+        .collect();
+    weights.sort_by(f64::total_cmp);
+    weights.dedup_by(|a, b| (*a - *b).abs() < 1e-3);
+    assert_eq!(weights.len(), 4, "{weights:?}");
+    for (w, want) in weights.iter().zip([100e3, 150e3, 200e3, 250e3]) {
+        assert!((w - want).abs() < 1e-6 * want, "{w} vs {want}");
+    }
+    cli_support::refused(
+        &dir,
+        &["stability", "--wob", "1e5:9e5:3", "--out", "t"],
+        &["--wob", "buoyed weight"],
+    );
+}

@@ -26,6 +26,10 @@ pub struct StabilityArgs {
     /// Hookloads `start:stop:count`, N.
     #[arg(long, default_value = "300e3:470e3:35")]
     pub hookload: String,
+    /// Weights on bit `start:stop:count`, N, in place of `--hookload`: each the hookload
+    /// of the string's buoyed weight less it.
+    #[arg(long, conflicts_with = "hookload")]
+    pub wob: Option<String>,
     /// Top-drive speeds `start:stop:count`, rpm.
     #[arg(long, default_value = "20:200:37")]
     pub speed_rpm: String,
@@ -251,8 +255,27 @@ pub fn run(args: StabilityArgs) -> Result<String, Error> {
         .scenario
         .as_ref()
         .map_or(Ok(Scenario::default()), |p| Scenario::from_file(p))?;
+    let hookloads = match &args.wob {
+        None => parse_range("hookload", &args.hookload)?,
+        Some(wob) => {
+            let ws = base.string_weight();
+            let weights = parse_range("wob", wob)?;
+            if let Some(&w) = weights.iter().find(|&&w| !(0.0..=ws).contains(&w)) {
+                return Err(Error::Flag {
+                    flag: format!("--wob {wob}"),
+                    message: format!(
+                        "{} N lies outside [0, {}] N, the string's buoyed weight",
+                        crate::numbers::G(w),
+                        crate::numbers::G(ws)
+                    ),
+                });
+            }
+            // Ascending hookloads: the weights from the heaviest down.
+            weights.iter().rev().map(|w| ws - w).collect()
+        }
+    };
     let spec = MapSpec {
-        hookloads: parse_range("hookload", &args.hookload)?,
+        hookloads,
         speeds: parse_range("speed-rpm", &args.speed_rpm)?
             .into_iter()
             .map(|w| w * RPM)
