@@ -9,6 +9,7 @@ use crate::scenario::Scenario;
 use crate::sim::Simulation;
 
 mod bit_run;
+pub mod trust;
 pub use bit_run::{BitRun, StoppedBy};
 
 /// The result of one run.
@@ -29,6 +30,8 @@ pub struct RunReport {
     pub wall_seconds: f64,
     /// The bit run's report, with wear (`bit.wear_coefficient > 0`) or stopping rules.
     pub bit_run: Option<BitRun>,
+    /// Why its numbers may not be trusted ([`trust`]); empty when nothing was seen.
+    pub warnings: Vec<String>,
 }
 
 /// How many communication points [`communication_points`] yields for `duration` and
@@ -76,12 +79,20 @@ pub fn run_until(
     let mut sim = scenario.build()?;
     row(0.0, &sim)?;
     let mut watch = bit_run::Watch::new(scenario.stop, &sim);
+    // The window's measures at its middle (the first output point past it): how far
+    // its first half differs from the whole says whether it is settled.
+    let (w0, w1) = scenario.window.unwrap_or((0.0, scenario.duration));
+    let middle = 0.5 * (w0 + w1.min(scenario.duration));
+    let mut first_half = None;
     for t in communication_points(scenario.duration, scenario.output_interval) {
         // Polled at every row too: rows closer than POLL_STEPS steps never reach a poll
         // inside the advance.
         stop.check()?;
         sim.advance_to_polling(t, || stop.check())?;
         row(t, &sim)?;
+        if first_half.is_none() && t >= middle {
+            first_half = Some(sim.summary());
+        }
         if !scenario.stop.is_empty() && watch.ends_at(t, &sim) {
             break;
         }
@@ -92,8 +103,12 @@ pub fn run_until(
     let w = sim.window().expect("the scenario sets a window");
     let layers = w.layer_summaries(a);
     let whole_periods = (w.periods > 0).then(|| (w.periods, w.whole_periods.summary(a)));
+    let summary = sim.summary();
+    // A run stopped early by a rule has no settled second half to compare.
+    let half = first_half.filter(|_| sim.time() >= w1.min(scenario.duration));
+    let warnings = trust::warnings(&summary, half.as_ref(), sim.solver_stats());
     Ok(RunReport {
-        summary: sim.summary(),
+        summary,
         energy: *sim.energy(),
         window: {
             let (a, b) = scenario.window.unwrap_or((0.0, scenario.duration));
@@ -103,5 +118,6 @@ pub fn run_until(
         whole_periods,
         wall_seconds: start.elapsed().as_secs_f64(),
         bit_run,
+        warnings,
     })
 }

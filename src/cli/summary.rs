@@ -103,6 +103,11 @@ pub fn summary_json(r: &RunReport) -> serde_json::Value {
         );
     }
     m.insert("wall_seconds".into(), json!(r.wall_seconds));
+    m.insert(
+        "regime".into(),
+        json!(crate::study::regimes::classify::classify(&r.summary).label()),
+    );
+    m.insert("warnings".into(), json!(r.warnings));
     let units: serde_json::Map<String, serde_json::Value> = SUMMARY_UNITS
         .iter()
         .map(|(k, u)| (k.to_string(), json!(u)))
@@ -121,6 +126,13 @@ pub fn summary_json(r: &RunReport) -> serde_json::Value {
 /// The summary in display units (m/h, kN, kN m, rpm), one line a measure.
 pub fn display(r: &RunReport) -> String {
     let mut text = display_one(r);
+    text.push_str(&format!(
+        "\nregime               {}",
+        crate::study::regimes::classify::classify(&r.summary).label()
+    ));
+    for w in &r.warnings {
+        text.push_str(&format!("\nwarning: {w}"));
+    }
     if let Some(lines) = display_bit_run(r) {
         text.push('\n');
         text.push_str(&lines);

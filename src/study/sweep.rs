@@ -144,8 +144,19 @@ pub const COLUMNS: &[&str] = &[
     "mean_tob",
     "energy_input",
     "energy_residual",
+    "regime",
+    "warnings",
     "error",
 ];
+
+/// A CSV field in quotes (its own quotes turned to apostrophes), empty when `s` is.
+fn quoted(s: &str) -> String {
+    if s.is_empty() {
+        String::new()
+    } else {
+        format!("\"{}\"", s.replace('"', "'"))
+    }
+}
 
 /// Writes one row per case.
 pub fn write_csv(
@@ -190,12 +201,14 @@ pub fn write_csv(
                     s.mean_tob.to_string(),
                     r.energy.input().to_string(),
                     r.energy.residual().to_string(),
+                    super::regimes::classify::classify(s).label().to_string(),
+                    quoted(&r.warnings.join("; ")),
                     String::new(),
                 ]);
             }
             Err(e) => {
                 row.extend(std::iter::repeat_n(String::new(), COLUMNS.len() - 1));
-                row.push(format!("\"{}\"", e.to_string().replace('"', "'")));
+                row.push(quoted(&e.to_string()));
             }
         }
         writeln!(out, "{}", row.join(","))?;
