@@ -53,8 +53,28 @@ pub enum Command {
     Plot(plot::PlotArgs),
     /// Linear stability map of BM and DR over hookload x speed: CSV, figures, report.
     Stability(stability::StabilityArgs),
-    /// Print every variable (unit, default, range, description) as a Markdown table.
-    Variables,
+    /// Print every variable (unit, default, range, description) as a Markdown table, CSV
+    /// or JSON.
+    Variables(VariablesArgs),
+}
+
+/// Flags of `drillsim variables`.
+#[derive(clap::Args, Debug)]
+pub struct VariablesArgs {
+    /// `markdown` (the table of docs/variables.md), `csv` or `json`.
+    #[arg(long, value_enum, default_value_t = TableFormat::Markdown)]
+    pub format: TableFormat,
+}
+
+/// How `drillsim variables` prints the table.
+#[derive(clap::ValueEnum, Clone, Copy, Debug)]
+pub enum TableFormat {
+    /// The Markdown table.
+    Markdown,
+    /// Comma-separated, a header row.
+    Csv,
+    /// An array of objects.
+    Json,
 }
 
 /// Writes `text` to standard output: a closed pipe or a full disk is an error, not the
@@ -74,7 +94,14 @@ pub fn complain(e: &dyn std::fmt::Display) {
 }
 
 fn report(result: Result<String, crate::Error>) -> i32 {
-    match result.and_then(|text| print(&format!("{text}\n"))) {
+    // Nothing to print (the output went to standard output already): no empty line.
+    match result.and_then(|text| {
+        if text.is_empty() {
+            Ok(())
+        } else {
+            print(&format!("{text}\n"))
+        }
+    }) {
         Ok(()) => 0,
         Err(e) => {
             complain(&e);
@@ -94,7 +121,11 @@ pub fn main() -> i32 {
         Command::Simulate(args) => report(simulate::run(&args)),
         Command::Plot(args) => report(plot::run(&args)),
         Command::Stability(args) => report(stability::run(args)),
-        Command::Variables => match print(&crate::variables::docs::markdown()) {
+        Command::Variables(args) => match print(&match args.format {
+            TableFormat::Markdown => crate::variables::docs::markdown(),
+            TableFormat::Csv => crate::variables::docs::csv(),
+            TableFormat::Json => crate::variables::docs::json(),
+        }) {
             Ok(()) => 0,
             Err(e) => {
                 complain(&e);

@@ -20,7 +20,7 @@ use std::io::Write;
 use std::path::{Path, PathBuf};
 
 /// Flags of `drillsim simulate`.
-#[derive(Args, Debug, Default)]
+#[derive(Args, Debug, Default, Clone)]
 pub struct SimulateArgs {
     /// Scenario JSON file (at most 16 MiB); every field optional (default: the built-in
     /// scenario, 60 s of the DR model at 420 kN and 80 rpm).
@@ -34,9 +34,27 @@ pub struct SimulateArgs {
     /// applied in order after the scenario file.
     #[arg(long = "set", value_name = "NAME=VALUE")]
     pub set: Vec<String>,
-    /// Simulated duration, s (replaces the scenario's).
-    #[arg(long, value_name = "SECONDS", allow_negative_numbers = true)]
+    /// Simulated duration, s (replaces the scenario's). `--stop-time` is fmpy's and
+    /// fmusim's name for it.
+    #[arg(
+        long,
+        visible_alias = "stop-time",
+        value_name = "SECONDS",
+        allow_negative_numbers = true
+    )]
     pub duration: Option<f64>,
+    /// fmpy's and fmusim's start time: 0 only (a run starts on its stationary state at
+    /// t = 0; use a scenario's window to measure later).
+    #[arg(long, value_name = "SECONDS", allow_negative_numbers = true)]
+    pub start_time: Option<f64>,
+    /// `--start-value NAME VALUE`: fmpy's and fmusim's spelling of `--set NAME=VALUE`.
+    /// Repeatable; applied after the `--set`s.
+    #[arg(long, num_args = 2, value_names = ["NAME", "VALUE"], action = clap::ArgAction::Append)]
+    pub start_value: Vec<String>,
+    /// Also writes timeseries.csv to this file, or to standard output for `-` (the
+    /// summary then goes to standard error): fmpy's and fmusim's `--output-file`.
+    #[arg(long, value_name = "CSV")]
+    pub output_file: Option<PathBuf>,
     /// Interval between output rows, s (replaces the scenario's).
     #[arg(long, value_name = "SECONDS", allow_negative_numbers = true)]
     pub output_interval: Option<f64>,
@@ -51,8 +69,13 @@ pub struct SimulateArgs {
     #[arg(long, value_enum, default_value_t = InputInterpolation::Sampled)]
     pub input_interpolation: InputInterpolation,
     /// The columns of timeseries.csv after `time`, comma-separated FMI names (default:
-    /// the inputs, then every output).
-    #[arg(long, value_delimiter = ',', value_name = "NAMES")]
+    /// the inputs, then every output). `--output-variables` is fmpy's name for it.
+    #[arg(
+        long,
+        visible_alias = "output-variables",
+        value_delimiter = ',',
+        value_name = "NAMES"
+    )]
     pub outputs: Vec<String>,
     /// Lifts the limits on output rows (2e6) and internal steps (2e9).
     #[arg(long)]
@@ -352,14 +375,39 @@ fn row_of(t: f64, sim: &Simulation) -> Row {
 
 /// Runs `drillsim simulate`: the report's text for the terminal.
 pub fn run(args: &SimulateArgs) -> Result<String, Error> {
+    if let Some(t) = args.start_time.filter(|&t| t != 0.0) {
+        return Err(Error::Flag {
+            flag: format!("--start-time {t}"),
+            message: "a run starts at t = 0 on its stationary state; measure later with a scenario's window".into(),
+        });
+    }
+    // fmpy's start values are --set's, after them.
+    let mut args = args.clone();
+    for pair in args.start_value.chunks(2) {
+        args.set.push(format!("{}={}", pair[0], pair[1]));
+    }
+    let args = &args;
     let sc = scenario_of(args)?;
     let cols = columns(&args.outputs)?;
     let report = run_to_dir_with(&sc, &args.out, &cols, args.progress)?;
-    Ok(format!(
+    let text = format!(
         "{}\nwrote {}, {} and {}",
         super::summary::display(&report),
         args.out.join(TIMESERIES).display(),
         args.out.join(TIMESERIES_UNITS).display(),
         args.out.join(SUMMARY).display()
-    ))
+    );
+    let Some(file) = &args.output_file else {
+        return Ok(text);
+    };
+    let written = args.out.join(TIMESERIES);
+    if file.as_os_str() == "-" {
+        // The CSV on standard output, the summary on standard error.
+        let csv = std::fs::read_to_string(&written).map_err(|e| io_err(&written, e))?;
+        super::print(&csv)?;
+        eprintln!("{text}");
+        return Ok(String::new());
+    }
+    std::fs::copy(&written, file).map_err(|e| io_err(file, e))?;
+    Ok(format!("{text}\nwrote {}", file.display()))
 }

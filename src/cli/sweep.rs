@@ -21,6 +21,9 @@ pub struct SweepArgs {
     /// One run at a time (default: all cores).
     #[arg(long)]
     pub serial: bool,
+    /// Runs at a time, `-j N` (default: all cores; 1 is `--serial`).
+    #[arg(short = 'j', long, value_name = "N", conflicts_with = "serial")]
+    pub jobs: Option<usize>,
     /// Lifts the limits on grid points (1e4, 1e6 with this flag: every case is held in
     /// memory), output points and steps per run, and steps per sweep (1e11).
     #[arg(long)]
@@ -184,7 +187,24 @@ pub fn run_sweep(args: SweepArgs) -> Result<String, crate::Error> {
     }
     let mut csv = Staged::create(&args.out)?;
     let mut units = Staged::create(&units_path(&args.out))?;
-    let results = sweep::run(&cases, args.serial);
+    let results = match args.jobs {
+        Some(0) => {
+            return Err(crate::Error::Flag {
+                flag: "-j 0".into(),
+                message: "needs at least one run at a time".into(),
+            })
+        }
+        Some(1) => sweep::run(&cases, true),
+        Some(n) => rayon::ThreadPoolBuilder::new()
+            .num_threads(n)
+            .build()
+            .map_err(|e| crate::Error::Flag {
+                flag: format!("-j {n}"),
+                message: e.to_string(),
+            })?
+            .install(|| sweep::run(&cases, false)),
+        None => sweep::run(&cases, args.serial),
+    };
     sweep::write_csv(csv.writer(), &cases, &results).map_err(|e| csv.err(e))?;
     let unit_map: serde_json::Map<String, serde_json::Value> = varies
         .iter()

@@ -155,6 +155,40 @@ pub fn markdown() -> String {
     s
 }
 
+/// The variable table as CSV: the Markdown table's columns, with a header row (fields
+/// quoted where they hold a comma or a quote).
+pub fn csv() -> String {
+    let field = |x: &str| {
+        if x.contains([',', '"', '\n']) {
+            format!("\"{}\"", x.replace('"', "\"\""))
+        } else {
+            x.to_string()
+        }
+    };
+    let mut s = HEADINGS.map(|h| h.replace(' ', "_")).join(",") + "\n";
+    for r in rows() {
+        let cells: Vec<String> = r.iter().map(|c| field(c)).collect();
+        s.push_str(&(cells.join(",") + "\n"));
+    }
+    s
+}
+
+/// The variable table as JSON: an array of objects keyed by the CSV's column names.
+pub fn json() -> String {
+    let keys = HEADINGS.map(|h| h.replace(' ', "_"));
+    let table: Vec<serde_json::Value> = rows()
+        .map(|r| {
+            serde_json::Value::Object(
+                keys.iter()
+                    .zip(r)
+                    .map(|(k, v)| (k.clone(), serde_json::Value::String(v)))
+                    .collect(),
+            )
+        })
+        .collect();
+    serde_json::to_string_pretty(&table).expect("plain data") + "\n"
+}
+
 /// The FMI version of an FMU's documentation page: its type names and its model
 /// description's range attributes.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
