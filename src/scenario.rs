@@ -125,6 +125,23 @@ pub fn set_parameter(
     })?;
     match var.access {
         Access::RealParam(_, set) => set(params, number(field, value)?),
+        Access::IntParam(_, set) if var.enumeration.is_some() && value.is_string() => {
+            // An Enumeration by its item's name (`"controller"`), as the model
+            // descriptions name them.
+            let given = value.as_str().expect("a string");
+            let items = var.items();
+            let item = items.iter().find(|i| i.name == given).ok_or_else(|| {
+                let names: Vec<String> = items
+                    .iter()
+                    .map(|i| format!("{} ({})", i.value, i.name))
+                    .collect();
+                err(
+                    field,
+                    format!("`{given}` is not one of its items: {}", names.join(", ")),
+                )
+            })?;
+            set(params, item.value)
+        }
         Access::IntParam(_, set) => {
             let x = number(field, value)?;
             if x.fract() != 0.0 || x.abs() > i32::MAX as f64 {

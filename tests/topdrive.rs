@@ -349,3 +349,21 @@ fn a_motor_state_restores_and_continues_identically() {
         assert_eq!(after.motor_torque, sim.state().drive.torque);
     }
 }
+
+#[test]
+fn enumerations_are_set_by_their_item_names_too() {
+    use drillsim::scenario::Scenario;
+    let by_name = Scenario::parse(r#"{"parameters": {"topdrive.mode": "controller", "topdrive.tuning": "soft", "bit.profile": "parabola"}}"#).unwrap();
+    let by_value = Scenario::parse(
+        r#"{"parameters": {"topdrive.mode": 1, "topdrive.tuning": 1, "bit.profile": 2}}"#,
+    )
+    .unwrap();
+    assert_eq!(by_name.params, by_value.params);
+    let e = Scenario::parse(r#"{"parameters": {"topdrive.mode": "fast"}}"#)
+        .unwrap_err()
+        .to_string();
+    assert!(
+        e.contains("parameters.topdrive.mode") && e.contains("1 (controller)"),
+        "{e}"
+    );
+}
