@@ -9,6 +9,7 @@ use crate::scenario::Scenario;
 use crate::sim::Simulation;
 
 mod bit_run;
+pub mod no_effect;
 pub mod trust;
 pub use bit_run::{BitRun, StoppedBy};
 
@@ -106,7 +107,8 @@ pub fn run_until(
     let summary = sim.summary();
     // A run stopped early by a rule has no settled second half to compare.
     let half = first_half.filter(|_| sim.time() >= w1.min(scenario.duration));
-    let warnings = trust::warnings(&summary, half.as_ref(), sim.solver_stats());
+    let mut warnings = no_effect::warnings(scenario);
+    warnings.extend(trust::warnings(&summary, half.as_ref(), sim.solver_stats()));
     Ok(RunReport {
         summary,
         energy: *sim.energy(),

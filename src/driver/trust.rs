@@ -1,6 +1,7 @@
 //! When a run's numbers cannot be trusted: the warnings every summary and sweep row
-//! carries (`summary.json`'s `warnings`, printed by the command line). Each names what it
-//! saw and why it matters; none stops a run.
+//! carries (`summary.json`'s `warnings`, printed by the command line), after those of
+//! [`super::no_effect`] (parameters set without effect). Each names what it saw and why it
+//! matters; none stops a run.
 //!
 //! - The contact solve stopped at its sweep cap on more than [`CAPPED_SHARE`] of the steps:
 //!   its set-valued forces are not converged there.
