@@ -416,14 +416,50 @@ fn plot_writes_time_series_and_sweep_figures_with_units_on_the_axes() {
         ],
     );
     assert!(r.ok, "{}", r.stderr);
+    // Display units by default (docs/variables.md's), SI with --si.
     assert_figure(
         &dir.join("r/plot-bit_speed"),
-        &["time (s)", "bit.speed (rad/s)"],
+        &["time (s)", "bit.speed (rpm)"],
     );
     assert_figure(
         &dir.join("r/plot-surface_torque"),
-        &["time (s)", "surface.torque (N.m)"],
+        &["time (s)", "surface.torque (kN.m)"],
     );
+    let si = drillsim(
+        &dir,
+        &[
+            "plot",
+            "--run",
+            "r",
+            "--columns",
+            "bit.speed",
+            "--si",
+            "--out",
+            "si",
+        ],
+    );
+    assert!(si.ok, "{}", si.stderr);
+    assert_figure(
+        &dir.join("si/plot-bit_speed"),
+        &["time (s)", "bit.speed (rad/s)"],
+    );
+    // The values follow their unit: the run turns steadily at 80 rpm (8.378 rad/s), drawn
+    // about that middle: `bit.speed - 80 (rpm)` against `bit.speed - 8.378 (rad/s)`.
+    let middle = |p: &str| -> f64 {
+        let texts = svg_texts(&dir.join(p));
+        let l = texts
+            .iter()
+            .find(|t| t.starts_with("bit.speed - "))
+            .expect("an offset label");
+        l["bit.speed - ".len()..]
+            .split(' ')
+            .next()
+            .unwrap()
+            .parse()
+            .unwrap()
+    };
+    assert!((middle("r/plot-bit_speed.svg") - 80.0).abs() < 1e-6);
+    assert!((middle("si/plot-bit_speed.svg") - 80.0 * std::f64::consts::PI / 30.0).abs() < 1e-6);
     assert_figure(
         &dir.join("r/plot-bit_stuck"),
         &["time (s)", "bit.stuck (-)"],
@@ -463,11 +499,11 @@ fn plot_writes_time_series_and_sweep_figures_with_units_on_the_axes() {
     let legend = ["regulator.enabled = false", "regulator.enabled = true"];
     assert_figure(
         &dir.join("s/sweep-avg_rop"),
-        &["hookload (N)", "avg_rop (m/s)", legend[0], legend[1]],
+        &["hookload (kN)", "avg_rop (m/h)", legend[0], legend[1]],
     );
     assert_figure(
         &dir.join("s/sweep-efficiency"),
-        &["hookload (N)", "efficiency (-)"],
+        &["hookload (kN)", "efficiency (-)"],
     );
     refused(
         &dir,

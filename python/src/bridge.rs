@@ -87,19 +87,10 @@ pub fn variable_table() -> Vec<VariableInfo> {
                 VarType::String => "String",
             },
             unit: v.unit,
-            display: display_of(v),
+            display: v.display(),
             description: v.description,
         })
         .collect()
-}
-
-fn display_of(v: &variables::Variable) -> (&'static str, f64) {
-    variables::UNITS
-        .iter()
-        .filter(|u| u.name == v.unit)
-        .flat_map(|u| u.display.iter())
-        .find(|(name, _)| *name == v.display_unit)
-        .map_or(("", 1.0), |&(name, factor)| (name, factor))
 }
 
 /// A time series: column names and the rows, row-major.

@@ -39,6 +39,10 @@ pub struct PlotArgs {
     /// Folder for the figures (default: the run's folder, or the sweep CSV's folder).
     #[arg(long)]
     pub out: Option<PathBuf>,
+    /// Axes in SI units (default: display units, rpm, m/h, kN, kN m, MPa, as
+    /// docs/variables.md shows each variable).
+    #[arg(long)]
+    pub si: bool,
 }
 
 /// A CSV read as a header and columns of cells; [`Table::column`] reads them as numbers.
@@ -111,18 +115,51 @@ fn units(path: &Path) -> Result<serde_json::Map<String, serde_json::Value>, Erro
     }
 }
 
-/// `(unit)` of `name`, the studies' axis style; `(-)` for a dimensionless quantity.
-fn unit(name: &str, units: &serde_json::Map<String, serde_json::Value>) -> String {
-    match units.get(name).and_then(|u| u.as_str()) {
-        Some("1") => "(-)".to_string(),
+/// The unit `name` is drawn in and the factor from its SI values (`display = factor *
+/// SI`): a variable's display unit (docs/variables.md), a measure's unit's first display
+/// unit (`m/s` -> `m/h`), or the sidecar's SI unit with `si` (or when the sidecar's unit is
+/// not the variable's).
+fn axis_unit(
+    name: &str,
+    units: &serde_json::Map<String, serde_json::Value>,
+    si: bool,
+) -> (Option<String>, f64) {
+    let Some(u) = units.get(name).and_then(|u| u.as_str()) else {
+        return (None, 1.0);
+    };
+    if si {
+        return (Some(u.to_string()), 1.0);
+    }
+    match crate::variables::by_name(name) {
+        Some(v) if v.unit == u => match v.display() {
+            ("", _) => (Some(u.to_string()), 1.0),
+            (d, f) => (Some(d.to_string()), f),
+        },
+        Some(_) => (Some(u.to_string()), 1.0),
+        None => {
+            let (d, f) = crate::variables::display_of_unit(u);
+            (Some(d), f)
+        }
+    }
+}
+
+/// `(unit)` for an axis, the studies' style; `(-)` for a dimensionless quantity.
+fn unit_text(unit: &Option<String>) -> String {
+    match unit.as_deref() {
+        Some("1") | Some("") => "(-)".to_string(),
         Some(u) => format!("({u})"),
         None => "(unit unknown)".to_string(),
     }
 }
 
-/// `name (unit)`.
-fn label(name: &str, units: &serde_json::Map<String, serde_json::Value>) -> String {
-    format!("{name} {}", unit(name, units))
+/// `name (unit)` and the factor to its values.
+fn label(
+    name: &str,
+    units: &serde_json::Map<String, serde_json::Value>,
+    si: bool,
+) -> (String, f64) {
+    let (u, f) = axis_unit(name, units, si);
+    (format!("{name} {}", unit_text(&u)), f)
 }
 
 fn out_dir(args: &PlotArgs, default: &Path) -> Result<PathBuf, Error> {
@@ -146,14 +183,14 @@ pub fn plot_run(run: &Path, args: &PlotArgs) -> Result<Vec<PathBuf>, Error> {
     let time = table.column("time", &csv, "--run")?;
     let mut written = Vec::new();
     for name in &names {
-        let y = table.column(name.trim(), &csv, &flag)?;
+        let (u, factor) = axis_unit(name.trim(), &units, args.si);
+        let y: Vec<f64> = table
+            .column(name.trim(), &csv, &flag)?
+            .into_iter()
+            .map(|v| v * factor)
+            .collect();
         let stem = dir.join(format!("plot-{}", name.trim().replace('.', "_")));
-        time_series_chart(
-            &stem,
-            name.trim(),
-            &unit(name.trim(), &units),
-            &thin(&time, &y),
-        )?;
+        time_series_chart(&stem, name.trim(), &unit_text(&u), &thin(&time, &y))?;
         written.push(stem.with_extension("svg"));
     }
     Ok(written)
@@ -188,7 +225,12 @@ pub fn plot_sweep(csv: &Path, args: &PlotArgs) -> Result<Vec<PathBuf>, Error> {
             ),
         });
     }
-    let x = table.column(&x_name, csv, "--x")?;
+    let (x_label, x_factor) = label(&x_name, &units, args.si);
+    let x: Vec<f64> = table
+        .column(&x_name, csv, "--x")?
+        .into_iter()
+        .map(|v| v * x_factor)
+        .collect();
     let others: Vec<&str> = varied.iter().copied().filter(|v| *v != x_name).collect();
     let dir = out_dir(
         args,
@@ -205,7 +247,12 @@ pub fn plot_sweep(csv: &Path, args: &PlotArgs) -> Result<Vec<PathBuf>, Error> {
     let mut written = Vec::new();
     for name in &names {
         let name = name.trim();
-        let y = table.column(name, csv, &flag)?;
+        let (y_label, y_factor) = label(name, &units, args.si);
+        let y: Vec<f64> = table
+            .column(name, csv, &flag)?
+            .into_iter()
+            .map(|v| v * y_factor)
+            .collect();
         // One line per combination of the other varied names, in order of appearance.
         let other_cells: Vec<&[String]> = others
             .iter()
@@ -250,8 +297,8 @@ pub fn plot_sweep(csv: &Path, args: &PlotArgs) -> Result<Vec<PathBuf>, Error> {
         line_chart(
             &stem,
             &format!("{name} against {x_name}"),
-            &label(&x_name, &units),
-            &label(name, &units),
+            &x_label,
+            &y_label,
             &series,
         )
         .map_err(|e| io_err(&stem, e))?;

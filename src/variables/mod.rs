@@ -350,6 +350,31 @@ impl Params {
     }
 }
 
+impl Variable {
+    /// Its display unit and factor (`display = factor * SI`), `("", 1)` when it is shown in
+    /// its SI unit.
+    pub fn display(&self) -> (&'static str, f64) {
+        UNITS
+            .iter()
+            .filter(|u| u.name == self.unit)
+            .flat_map(|u| u.display.iter())
+            .find(|(name, _)| *name == self.display_unit)
+            .map_or(("", 1.0), |&(name, factor)| (name, factor))
+    }
+}
+
+/// The display unit and factor of an SI unit: its first display unit (`m/s` -> `m/h`),
+/// `(unit, 1)` when it has none.
+pub fn display_of_unit(unit: &str) -> (String, f64) {
+    UNITS
+        .iter()
+        .find(|u| u.name == unit)
+        .and_then(|u| u.display.first())
+        .map_or((unit.to_string(), 1.0), |&(name, factor)| {
+            (name.to_string(), factor)
+        })
+}
+
 /// The inputs' names, in table order.
 pub fn input_names() -> Vec<&'static str> {
     VARIABLES
