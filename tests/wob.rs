@@ -120,3 +120,34 @@ fn a_stability_map_takes_weights_on_bit() {
         &["--wob", "buoyed weight"],
     );
 }
+
+#[test]
+fn study_regimes_takes_a_grid_of_weights_and_speeds() {
+    let dir = cli_support::scratch("wob-regimes");
+    let run = cli_support::drillsim_within(
+        120,
+        &dir,
+        &[
+            "study",
+            "regimes",
+            "--wob",
+            "120e3:180e3:2",
+            "--speed-rpm",
+            "60:120:2",
+            "--out",
+            "r",
+        ],
+    );
+    assert!(run.ok, "{}", run.stderr);
+    let report = std::fs::read_to_string(dir.join("r/report.md")).unwrap();
+    assert!(
+        report.contains("applied weights W_0 from 120 to 180 kN")
+            && report.contains("2 speeds from 60 to 120 rpm"),
+        "{report}"
+    );
+    cli_support::refused(
+        &dir,
+        &["study", "deviated", "--wob", "1e5:2e5:2"],
+        &["--wob", "only `study regimes`"],
+    );
+}

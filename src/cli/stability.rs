@@ -45,6 +45,28 @@ pub struct StabilityArgs {
     pub allow_large: bool,
 }
 
+/// A map's hookloads, ascending: from `--hookload start:stop:count`, or from `--wob` (each
+/// the string's buoyed weight less a weight on bit, refused outside `[0, W_s]`).
+pub fn hookloads_of(base: &Scenario, hookload: &str, wob: Option<&str>) -> Result<Vec<f64>, Error> {
+    let Some(wob) = wob else {
+        return parse_range("hookload", hookload);
+    };
+    let ws = base.string_weight();
+    let weights = parse_range("wob", wob)?;
+    if let Some(&w) = weights.iter().find(|&&w| !(0.0..=ws).contains(&w)) {
+        return Err(Error::Flag {
+            flag: format!("--wob {wob}"),
+            message: format!(
+                "{} N lies outside [0, {}] N, the string's buoyed weight",
+                crate::numbers::G(w),
+                crate::numbers::G(ws)
+            ),
+        });
+    }
+    // Ascending hookloads: the weights from the heaviest down.
+    Ok(weights.iter().rev().map(|w| ws - w).collect())
+}
+
 /// Parses `start:stop:count` (both ends included, count >= 2) for the flag `flag`.
 pub fn parse_range(flag: &str, spec: &str) -> Result<Vec<f64>, Error> {
     let err = |m: &str| Error::Flag {
@@ -255,25 +277,7 @@ pub fn run(args: StabilityArgs) -> Result<String, Error> {
         .scenario
         .as_ref()
         .map_or(Ok(Scenario::default()), |p| Scenario::from_file(p))?;
-    let hookloads = match &args.wob {
-        None => parse_range("hookload", &args.hookload)?,
-        Some(wob) => {
-            let ws = base.string_weight();
-            let weights = parse_range("wob", wob)?;
-            if let Some(&w) = weights.iter().find(|&&w| !(0.0..=ws).contains(&w)) {
-                return Err(Error::Flag {
-                    flag: format!("--wob {wob}"),
-                    message: format!(
-                        "{} N lies outside [0, {}] N, the string's buoyed weight",
-                        crate::numbers::G(w),
-                        crate::numbers::G(ws)
-                    ),
-                });
-            }
-            // Ascending hookloads: the weights from the heaviest down.
-            weights.iter().rev().map(|w| ws - w).collect()
-        }
-    };
+    let hookloads = hookloads_of(&base, &args.hookload, args.wob.as_deref())?;
     let spec = MapSpec {
         hookloads,
         speeds: parse_range("speed-rpm", &args.speed_rpm)?

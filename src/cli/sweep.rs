@@ -68,6 +68,15 @@ pub struct StudyArgs {
     /// Bit profile for the runs (default: the base scenario's `bit.profile`).
     #[arg(long)]
     pub profile: Option<StudyProfile>,
+    /// `regimes` only: hookloads `start:stop:count`, N (default 340e3:460e3:9).
+    #[arg(long)]
+    pub hookload: Option<String>,
+    /// `regimes` only: weights on bit `start:stop:count`, N, in place of `--hookload`.
+    #[arg(long, conflicts_with = "hookload")]
+    pub wob: Option<String>,
+    /// `regimes` only: top-drive speeds `start:stop:count`, rpm (default 40:200:9).
+    #[arg(long)]
+    pub speed_rpm: Option<String>,
 }
 
 /// The bit profiles `--profile` offers (`bit.profile` 0, 1, 2).
@@ -236,6 +245,38 @@ pub fn run_sweep(args: SweepArgs) -> Result<String, crate::Error> {
 /// Runs `drillsim study`.
 pub fn run_study(args: StudyArgs) -> Result<String, crate::Error> {
     let mut sc = base(&args.scenario)?;
+    let grid = [
+        ("--hookload", &args.hookload),
+        ("--wob", &args.wob),
+        ("--speed-rpm", &args.speed_rpm),
+    ];
+    if !matches!(args.name, StudyName::Regimes) {
+        if let Some((flag, _)) = grid.iter().find(|(_, v)| v.is_some()) {
+            return Err(crate::Error::Flag {
+                flag: flag.to_string(),
+                message: "only `study regimes` takes a grid; the other studies fix their own"
+                    .into(),
+            });
+        }
+    }
+    let mut regimes = crate::study::regimes::RegimeSpec::default();
+    if args.hookload.is_some() || args.wob.is_some() {
+        let default = "340e3:460e3:9".to_string();
+        let h = args.hookload.as_ref().unwrap_or(&default);
+        regimes.hookloads = super::stability::hookloads_of(&sc, h, args.wob.as_deref())?;
+    }
+    if let Some(s) = &args.speed_rpm {
+        regimes.speeds = super::stability::parse_range("speed-rpm", s)?
+            .into_iter()
+            .map(|w| w * std::f64::consts::PI / 30.0)
+            .collect();
+    }
+    let counts = [regimes.hookloads.len() as u64, regimes.speeds.len() as u64];
+    crate::limits::check_grid(
+        &counts,
+        crate::limits::Allow::cli(false),
+        "regime map points",
+    )?;
     if let Some(profile) = args.profile {
         sc.params.bit.profile = profile as i32;
     }
@@ -252,7 +293,7 @@ pub fn run_study(args: StudyArgs) -> Result<String, crate::Error> {
     let report = match args.name {
         StudyName::Deviated => deviated::run(&sc, &out, args.serial)?,
         StudyName::Interbedded => interbedded::run(&sc, &out, args.serial)?,
-        StudyName::Regimes => regimes::run(&sc, &out, args.serial, &Default::default())?,
+        StudyName::Regimes => regimes::run(&sc, &out, args.serial, &regimes)?,
         StudyName::WorkPrecision => work_precision::report::run(&sc, &out, args.serial)?,
         StudyName::Distributed => crate::study::distributed::run(&sc, &out, args.serial)?,
         StudyName::Footage => crate::study::footage::run(&sc, &out, args.serial)?,

@@ -339,7 +339,7 @@ pub fn run(base: &Scenario, out: &Path, serial: bool, spec: &RegimeSpec) -> Resu
         "# Regime maps: where the regulator helps\n\n\
          Written by `drillsim study regimes`; every number below comes from that run.\n\n\
          - Base scenario: {}; the study sets the model, the hookload, the top-drive speed, the start and the tool settings itself.\n\
-         - Grid: {nh} hookloads from {:.0} to {:.0} kN x {nw} speeds from {:.0} to {:.0} rpm, BM and DR, each started near the stationary state (a {:.0} % speed step) and from rest: {} runs; {} tool-setting runs at {:.0} kN, {:.0} rpm. {failed} runs failed.\n\
+         - Grid: {nh} hookloads from {:.0} to {:.0} kN (applied weights W_0 from {:.0} to {:.0} kN) x {nw} speeds from {:.0} to {:.0} rpm, BM and DR, each started near the stationary state (a {:.0} % speed step) and from rest: {} runs; {} tool-setting runs at {:.0} kN, {:.0} rpm. {failed} runs failed.\n\
          - Wall time {wall:.0} s on {} cores: maps {map_wall:.0} s, linear maps ({}x finer grid) {lin_wall:.1} s, tool settings {tool_wall:.0} s.\n\
          - Settling: each run drops {:.0} s, then averages over a window doubling from {:.0} s up to {:.0} s until ROP, efficiency and cutting force ratio change by less than 1 %; {unconverged} map runs did not converge within that (limit cycles with long periods, reported with their last window).\n\
          - Regimes: jammed if stuck while the pipe's torque exceeds what the bit can resist at rest more than {FRACTION} of the time, else bit bounce if off bottom more than {BOUNCE} of the time, else stick-slip if stuck more than {FRACTION} of it, else doc-limited if at the depth-of-cut limit more than {FRACTION} of it, else oscillating if the severity exceeds {SEVERITY}, else steady.\n\n\
@@ -360,7 +360,10 @@ pub fn run(base: &Scenario, out: &Path, serial: bool, spec: &RegimeSpec) -> Resu
          ![preload](tool_f_pre.png)\n\n![damper](tool_d.png)\n\n![spring](tool_k.png)\n\n![lead](tool_lead.png)\n\n\
          Tables: `regimes.csv`, `tool_settings.csv`, units in the `.units.json` beside each.\n",
         super::base_description(base),
-        hx[0], hx[nh - 1], wy[0], wy[nw - 1], 100.0 * DISTURBANCE, cases.len(), tools.runs, nominal.0 * 1e-3, nominal.1 / RPM,
+        hx[0], hx[nh - 1],
+        (base.string_weight() - spec.hookloads[nh - 1]) * 1e-3,
+        (base.string_weight() - spec.hookloads[0]) * 1e-3,
+        wy[0], wy[nw - 1], 100.0 * DISTURBANCE, cases.len(), tools.runs, nominal.0 * 1e-3, nominal.1 / RPM,
         rayon::current_num_threads(), r, SETTLE.0, SETTLE.1, SETTLE.2,
         quantiles(&rop_ratio.values), quantiles(&eff_ratio.values),
         list(&coexist), list(&disagree), bm.avg_rop * 3600.0, bm.efficiency,
