@@ -64,14 +64,7 @@ Options parse(int argc, char **argv) {
     Options o;
     if (argc < 2) usage("missing GUID");
     o.guid = argv[1];
-    for (int i = 2; i < argc; i++) {
-        std::string a = argv[i];
-        if (a == "--dr") {
-            o.dr = true;
-            continue;
-        }
-        if (i + 1 >= argc) usage("missing value for " + a);
-        const char *v = argv[++i];
+    rig::each_flag(argc, argv, usage, [&] { o.dr = true; }, [&](const std::string &a, const char *v) {
         if (a == "--target") o.target = number(v, "--target");
         else if (a == "--stop") o.stop = number(v, "--stop");
         else if (a == "--rpm") o.rpm = number(v, "--rpm");
@@ -82,7 +75,7 @@ Options parse(int argc, char **argv) {
         else if (a == "--formation") o.formation = v;
         else if (a == "--every") o.every = std::max(1L, static_cast<long>(number(v, "--every")));
         else usage("unknown option " + a);
-    }
+    });
     if (!(o.tau > 0.0) || !(o.stop > 0.0)) usage("--tau and --stop must be positive");
     return o;
 }

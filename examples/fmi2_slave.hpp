@@ -1,6 +1,6 @@
 // The pieces the C++ rig controllers share: the logger, the status check, the FMI 2.0
-// instance freed on every path out (with typed gets and sets), and strict number parsing
-// for their flags. Header-only; examples/autodriller.cpp and examples/torque_feedback.cpp
+// instance freed on every path out (with typed gets and sets), and strict number and
+// flag parsing. Header-only; examples/autodriller.cpp and examples/torque_feedback.cpp
 // include it.
 #pragma once
 
@@ -86,6 +86,21 @@ double number(const char *s, const char *flag, Usage usage) {
     double x = std::strtod(s, &end);
     if (end == s || *end != '\0' || !std::isfinite(x)) usage(std::string("bad number for ") + flag + ": " + s);
     return x;
+}
+
+// The flags after the GUID: `--dr` alone (on_dr), every other one with its value
+// (on_value(flag, value)); a flag without its value exits 2 through `usage`.
+template <typename Usage, typename Dr, typename OnValue>
+void each_flag(int argc, char **argv, Usage usage, Dr on_dr, OnValue on_value) {
+    for (int i = 2; i < argc; i++) {
+        const std::string a = argv[i];
+        if (a == "--dr") {
+            on_dr();
+            continue;
+        }
+        if (i + 1 >= argc) usage("missing value for " + a);
+        on_value(a, argv[++i]);
+    }
 }
 
 }  // namespace rig

@@ -59,14 +59,7 @@ Options parse(int argc, char **argv) {
     Options o;
     if (argc < 2) usage("missing GUID");
     o.guid = argv[1];
-    for (int i = 2; i < argc; i++) {
-        std::string a = argv[i];
-        if (a == "--dr") {
-            o.dr = true;
-            continue;
-        }
-        if (i + 1 >= argc) usage("missing value for " + a);
-        const char *v = argv[++i];
+    rig::each_flag(argc, argv, usage, [&] { o.dr = true; }, [&](const std::string &a, const char *v) {
         const double x = rig::number(v, a.c_str(), usage);
         if (a == "--stop") o.stop = x;
         else if (a == "--rpm") o.rpm = x;
@@ -77,7 +70,7 @@ Options parse(int argc, char **argv) {
         else if (a == "--elements") o.elements = static_cast<int>(x);
         else if (a == "--every") o.every = std::max(1L, static_cast<long>(x));
         else usage("unknown option " + a);
-    }
+    });
     if (!(o.tau > 0.0) || !(o.stop > 0.0) || !(o.ki > 0.0) || o.z < 0.0)
         usage("--tau, --stop and --ki must be positive, --z not negative");
     return o;
