@@ -83,7 +83,7 @@ fn the_summary_and_a_sweep_row_carry_regime_and_warnings() {
     let sc = Scenario::parse(r#"{"duration": 10, "inputs": {"hookload": 600e3}}"#).unwrap();
     let r = drillsim::driver::run_with(&sc, |_, _| Ok(())).unwrap();
     let v = drillsim::cli::summary::summary_json(&r);
-    assert_eq!(v["regime"], "bit bounce");
+    assert_eq!(v["regime"], "off bottom");
     assert!(v["warnings"][0].as_str().unwrap().contains("off bottom"));
     let cases = drillsim::study::sweep::expand(
         &sc,

@@ -11,7 +11,7 @@ pub mod tools;
 
 use figures::MapFindings;
 
-pub use classify::{classify, Regime, BOUNCE, FRACTION, SEVERITY};
+pub use classify::{classify, Regime, BOUNCE, FRACTION, OFF_BOTTOM, SEVERITY};
 pub use tools::{preload_damper_grid, tool_settings};
 
 use super::settle::{settle, Settled};
@@ -342,7 +342,7 @@ pub fn run(base: &Scenario, out: &Path, serial: bool, spec: &RegimeSpec) -> Resu
          - Grid: {nh} hookloads from {:.0} to {:.0} kN (applied weights W_0 from {:.0} to {:.0} kN) x {nw} speeds from {:.0} to {:.0} rpm, BM and DR, each started near the stationary state (a {:.0} % speed step) and from rest: {} runs; {} tool-setting runs at {:.0} kN, {:.0} rpm. {failed} runs failed.\n\
          - Wall time {wall:.0} s on {} cores: maps {map_wall:.0} s, linear maps ({}x finer grid) {lin_wall:.1} s, tool settings {tool_wall:.0} s.\n\
          - Settling: each run drops {:.0} s, then averages over a window doubling from {:.0} s up to {:.0} s until ROP, efficiency and cutting force ratio change by less than 1 %; {unconverged} map runs did not converge within that (limit cycles with long periods, reported with their last window).\n\
-         - Regimes: jammed if stuck while the pipe's torque exceeds what the bit can resist at rest more than {FRACTION} of the time, else bit bounce if off bottom more than {BOUNCE} of the time, else stick-slip if stuck more than {FRACTION} of it, else doc-limited if at the depth-of-cut limit more than {FRACTION} of it, else oscillating if the severity exceeds {SEVERITY}, else steady.\n\n\
+         - Regimes: jammed if stuck while the pipe's torque exceeds what the bit can resist at rest more than {FRACTION} of the time, else off bottom if off bottom more than {OFF_BOTTOM} of the time, else bit bounce if off bottom more than {BOUNCE} of it, else stick-slip if stuck more than {FRACTION} of it, else doc-limited if at the depth-of-cut limit more than {FRACTION} of it, else oscillating if the severity exceeds {SEVERITY}, else steady.\n\n\
          ## Regime counts\n\n{counts}\n\
          ## DR/BM ratios over the map (started near the stationary state)\n\n\
          - average ROP: {}\n- efficiency: {}\n\n\

@@ -1,5 +1,5 @@
-//! The regime of a settled run, from its time fractions and severity: a jammed bit, then bit
-//! bounce, then stick-slip, then riding on the depth-of-cut limit, then an oscillation in
+//! The regime of a settled run, from its time fractions and severity: a jammed bit, then a
+//! bit off bottom all the window, then bit bounce, then stick-slip, then riding on the depth-of-cut limit, then an oscillation in
 //! full contact, else steady. Ordered rules: a new class is one more row. One place for the
 //! thresholds: the maps, the studies and the sweeps all classify here.
 
@@ -13,6 +13,9 @@ pub const FRACTION: f64 = 1e-3;
 pub const BOUNCE: f64 = 1e-2;
 /// A stick-slip severity above this, without stick or lift-off, is a limit cycle, -.
 pub const SEVERITY: f64 = 0.02;
+/// An off-bottom time fraction above this is a bit that never drills, not bit bounce, -
+/// (the threshold of the run's warning, `driver::trust`).
+pub const OFF_BOTTOM: f64 = crate::driver::trust::OFF_BOTTOM;
 
 /// What a settled run does.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -30,17 +33,20 @@ pub enum Regime {
     BitBounce,
     /// The bit body rides on the rock at the depth-of-cut limit (`docs/model.md` 11).
     DocLimited,
+    /// The bit hangs off bottom (nearly) all the window: nothing is drilled.
+    OffBottom,
 }
 
 impl Regime {
     /// All regimes in the order of [`Regime::index`].
-    pub const ALL: [Regime; 6] = [
+    pub const ALL: [Regime; 7] = [
         Regime::Jammed,
         Regime::Steady,
         Regime::Oscillating,
         Regime::StickSlip,
         Regime::BitBounce,
         Regime::DocLimited,
+        Regime::OffBottom,
     ];
     /// Name for tables and legends.
     pub fn label(&self) -> &'static str {
@@ -51,6 +57,7 @@ impl Regime {
             Regime::StickSlip => "stick-slip",
             Regime::BitBounce => "bit bounce",
             Regime::DocLimited => "doc-limited",
+            Regime::OffBottom => "off bottom",
         }
     }
     /// Position in [`Regime::ALL`].
@@ -65,6 +72,7 @@ impl Regime {
             Regime::StickSlip => RGBColor(210, 60, 50),
             Regime::BitBounce => RGBColor(90, 80, 200),
             Regime::DocLimited => RGBColor(60, 60, 60),
+            Regime::OffBottom => RGBColor(170, 170, 170),
         }
     }
 }
@@ -75,6 +83,7 @@ type Rule = fn(&Summary) -> bool;
 /// The classifier: the first rule that holds names the regime, else steady.
 const RULES: &[(Regime, Rule)] = &[
     (Regime::Jammed, |s| s.jammed_fraction > FRACTION),
+    (Regime::OffBottom, |s| s.off_bottom_fraction > OFF_BOTTOM),
     (Regime::BitBounce, |s| s.off_bottom_fraction > BOUNCE),
     (Regime::StickSlip, |s| s.stick_fraction > FRACTION),
     (Regime::DocLimited, |s| s.doc_limited_fraction > FRACTION),
