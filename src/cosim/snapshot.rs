@@ -18,7 +18,7 @@ use crate::model::string::CONTRACTION;
 use crate::model::Params;
 use crate::numbers::G;
 use crate::sim::{SimState, Simulation};
-use crate::variables::{Access, InputId, VARIABLES};
+use crate::variables::{Access, VARIABLES};
 use serde::{Deserialize, Serialize};
 
 /// Leading bytes of a serialized state.
@@ -123,12 +123,7 @@ fn check_invariants(
             )));
         }
         if let Some(sim) = sim {
-            let held = match id {
-                InputId::Hookload => sim.hookload(),
-                InputId::TopdriveSpeed => sim.topdrive_speed(),
-                InputId::TopdriveTorque => sim.topdrive_torque(),
-            };
-            if *held != slot.signal() {
+            if *sim.input(id) != slot.signal() {
                 return Err(corrupt(format!(
                     "input `{}` of the simulation differs from its slot",
                     v.name

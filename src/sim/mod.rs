@@ -300,10 +300,6 @@ impl Simulation {
     pub fn topdrive_speed(&self) -> &InputSignal {
         &self.state.topdrive_speed
     }
-    /// The current motor torque signal.
-    pub fn topdrive_torque(&self) -> &InputSignal {
-        &self.state.topdrive_torque
-    }
     /// The current signal of input `id`.
     pub fn input(&self, id: InputId) -> &InputSignal {
         match id {
