@@ -63,6 +63,41 @@ def test_fmu_matches_command_line(name, parameters, fmu_path, drillsim_bin, outp
         np.testing.assert_allclose(a, b, rtol=1e-12, atol=1e-12 * scale, err_msg=f"{name} {col}")
 
 
+BHA = {
+    "pipe": {"od": "5 in", "id": "4.276 in", "length": "9843 ft", "weight": "21.9 lbm/ft"},
+    "collars_above": [{"od": "8 in", "id": "2.8125 in", "length": "400 ft"}],
+    "collars_below": [{"od": "8 in", "id": "2.8125 in", "length": "90 ft"}],
+    "bit": {"diameter": "12.25 in", "blades": 5},
+    "mud_density": "10 ppg",
+}
+
+
+def test_fmu_takes_a_bha_through_drillsim_bha(fmu_path, drillsim_bin, output_names, tmp_path):
+    """The FMU takes parameters, not dimensions: `drillsim bha --format json` gives them,
+    and the FMU started with them runs the CLI's BHA scenario to round-off."""
+    import json
+    import subprocess
+
+    scenario = {"duration": 3.0, "output_interval": H, "bha": BHA, "inputs": {"hookload": 950e3}}
+    path = tmp_path / "bha.json"
+    path.write_text(json.dumps(scenario))
+    derived = json.loads(
+        subprocess.run(
+            [drillsim_bin, "bha", "--scenario", str(path), "--format", "json"],
+            check=True, capture_output=True, text=True,
+        ).stdout
+    )["parameters"]
+    assert derived["bit.blades"] == 5 and abs(derived["bit.radius"] - 0.155575) < 1e-15
+    cli = run_cli(drillsim_bin, scenario, tmp_path)
+    start = dict(derived, hookload=950e3)
+    fmu = simulate_fmu(fmu_path, stop_time=3.0, output_interval=H, start_values=start, output=output_names)
+    for col in output_names:
+        b = np.asarray(cli[col], dtype=float)
+        np.testing.assert_allclose(
+            np.asarray(fmu[col], dtype=float), b, rtol=1e-12, atol=1e-12 * max(1.0, np.abs(b).max()), err_msg=col
+        )
+
+
 def test_dynamic_run_matches_command_line(fmu_path, drillsim_bin, output_names, tmp_path):
     scenario = {"duration": 5.0, "output_interval": H, "inputs": DYNAMIC}
     cli = run_cli(drillsim_bin, scenario, tmp_path)

@@ -33,6 +33,9 @@ pub struct RunReport {
     pub bit_run: Option<BitRun>,
     /// Why its numbers may not be trusted ([`trust`]); empty when nothing was seen.
     pub warnings: Vec<String>,
+    /// The parameters the scenario's `bha` section derived (empty without one), and the
+    /// string's buoyed weight, N.
+    pub bha: (Vec<crate::model::bha::Derived>, f64),
 }
 
 /// How many communication points [`communication_points`] yields for `duration` and
@@ -121,5 +124,6 @@ pub fn run_until(
         wall_seconds: start.elapsed().as_secs_f64(),
         bit_run,
         warnings,
+        bha: (scenario.bha.clone(), scenario.string_weight()),
     })
 }

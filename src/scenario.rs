@@ -18,11 +18,14 @@ use crate::variables::{
 };
 use serde_json::{Map, Value};
 
+pub mod bha;
+pub mod quantity;
 pub mod stop;
 pub use stop::StopRules;
 
 /// The top-level fields of a scenario document.
-const FIELDS: [&str; 6] = [
+const FIELDS: [&str; 7] = [
+    "bha",
     "duration",
     "output_interval",
     "window",
@@ -62,6 +65,9 @@ pub struct Scenario {
     pub applied_weight: Option<InputSignal>,
     /// When a bit run ends before `duration` (none by default).
     pub stop: StopRules,
+    /// The parameters a `bha` section derived, by FMI name (empty without one): they
+    /// follow from the dimensions, so setting one of them is refused (the dampers excepted).
+    pub bha: Vec<crate::model::bha::Derived>,
 }
 
 impl Default for Scenario {
@@ -77,6 +83,7 @@ impl Default for Scenario {
             topdrive_torque: InputSignal::constant(0.0),
             applied_weight: None,
             stop: StopRules::default(),
+            bha: Vec::new(),
         }
     }
 }
@@ -221,6 +228,8 @@ impl Scenario {
         let mut sc = Scenario::default();
         for (key, value) in top {
             match key.as_str() {
+                // Applied after the parameters, whatever the order of the keys.
+                "bha" => {}
                 "duration" => sc.duration = number("duration", value)?,
                 "output_interval" => sc.output_interval = number("output_interval", value)?,
                 "stop" => sc.stop = StopRules::parse(value)?,
@@ -283,9 +292,13 @@ impl Scenario {
                         other
                     };
                     let hint = crate::suggest::did_you_mean(other, FIELDS);
-                    return Err(err(field, format!("unknown field{hint} (expected duration, output_interval, window, parameters, inputs or stop)")));
+                    return Err(err(field, format!("unknown field{hint} (expected bha, duration, output_interval, window, parameters, inputs or stop)")));
                 }
             }
+        }
+        if let Some(b) = top.get("bha") {
+            let given = top.get("parameters").and_then(Value::as_object);
+            sc.apply_bha(b, |name| given.is_some_and(|g| g.contains_key(name)))?;
         }
         sc.validate()?;
         Ok(sc)
@@ -317,8 +330,51 @@ impl Scenario {
                 }
                 Ok(())
             }
-            _ => set_parameter(&mut self.params, name, value, name),
+            _ => {
+                let derived = self.bha.iter().any(|(n, _)| *n == name);
+                if derived && !crate::model::bha::Bha::is_damper(name) {
+                    return Err(err(
+                        name,
+                        "follows from the scenario's bha section: change the dimensions there",
+                    ));
+                }
+                set_parameter(&mut self.params, name, value, name)
+            }
         }
+    }
+
+    /// Derives the parameters of the `bha` section `v` into the scenario. A derived
+    /// parameter the scenario's `parameters` also give (`given`) is refused, naming both,
+    /// unless it is a damper (the given one stands) or has the derived value.
+    fn apply_bha(&mut self, v: &Value, given: impl Fn(&str) -> bool) -> Result<(), Error> {
+        let numeric = |p: &Params, name: &str| match variables::by_name(name).map(|v| v.access) {
+            Some(Access::RealParam(get, _)) => Some(get(p)),
+            Some(Access::IntParam(get, _)) => Some(get(p) as f64),
+            _ => None,
+        };
+        let mut applied = Vec::new();
+        for (name, value) in bha::parse(v, &self.params)?.parameters() {
+            let current = numeric(&self.params, name);
+            if given(name) && crate::model::bha::Bha::is_damper(name) {
+                applied.push((name, current.expect("a damper is a number")));
+                continue;
+            }
+            if given(name) && current != Some(value) {
+                return Err(err(
+                    format!("parameters.{name}"),
+                    "follows from the bha section: give the dimensions there, or drop the bha",
+                ));
+            }
+            set_parameter(
+                &mut self.params,
+                name,
+                &Value::from(value),
+                &format!("bha ({name})"),
+            )?;
+            applied.push((name, value));
+        }
+        self.bha = applied;
+        Ok(())
     }
 
     /// Checks the run settings and every parameter; errors name the field.

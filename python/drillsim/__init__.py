@@ -7,6 +7,7 @@ through native bindings (the same code as the ``drillsim`` command line and the 
 - :func:`simulate`: one run, its time series as a pandas DataFrame (units in
   ``df.attrs["units"]``);
 - :func:`summary`: one run's measures (average ROP, efficiency, MSE, ...);
+- :func:`bha`: the model's parameters from a BHA in dimensions (SI or field units);
 - :func:`sweep`: a grid of runs, on all cores or on a Dask cluster;
 - :func:`plot_timeseries`, :func:`plot_sweep`: matplotlib figures;
 - :func:`variables`: every parameter, input and output with unit and description;
@@ -20,7 +21,7 @@ Everything is in SI units; the model and its choices are in docs/model.md of the
 repository, the variables in docs/variables.md.
 """
 
-from ._core import SUMMARY_UNITS, display_unit, simulate, stability, summary, unit, variables
+from ._core import SUMMARY_UNITS, bha, display_unit, simulate, stability, summary, unit, variables
 from ._native import InternalError
 from ._sweep import read_sweep_csv, sweep
 from .plot import plot_sweep, plot_timeseries
@@ -30,6 +31,7 @@ __version__ = "0.1.0"
 __all__ = [
     "simulate",
     "summary",
+    "bha",
     "sweep",
     "read_sweep_csv",
     "plot_timeseries",

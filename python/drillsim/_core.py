@@ -105,6 +105,21 @@ def simulate(scenario=None, *, allow_large: bool = False, **keywords) -> pd.Data
     return df
 
 
+def bha(bha=None, scenario=None, **keywords) -> dict:
+    """The model parameters a BHA in dimensions gives, by FMI name in SI units: what a
+    scenario's ``bha`` section sets (``drillsim bha --format json`` on the command line),
+    and what an FMU takes as start values. ``bha`` is the section (a dict: ``pipe``,
+    ``collars_above``, ``collars_below``, ``bit``, ``mud_density``, ...; each length a
+    number in m or a string with its unit, ``"12.25 in"``), else the scenario's own.
+    Bad dimensions raise ``ValueError`` naming the field (``bha.pipe.od``)."""
+    if bha is not None:
+        keywords["bha"] = bha
+    doc = _scenario.document(scenario, **keywords)
+    if "bha" not in doc:
+        raise ValueError("bha: give the section, or a scenario that has one")
+    return json.loads(_native.bha(_scenario.to_json(doc)))["parameters"]
+
+
 def summary(scenario=None, *, allow_large: bool = False, **keywords) -> dict:
     """Runs one scenario without keeping the time series; returns the command line's
     ``summary.json`` document as a dict: the measures over the scenario's window (SI units,

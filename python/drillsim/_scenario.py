@@ -1,9 +1,10 @@
 """Scenario documents from Python arguments.
 
-A scenario is the JSON document the command line reads (``duration``, ``output_interval``,
-``window``, ``parameters``, ``inputs``, ``stop``), given as a dict, a path to a JSON file, or nothing
+A scenario is the JSON document the command line reads (``bha``, ``duration``,
+``output_interval``, ``window``, ``parameters``, ``inputs``, ``stop``), given as a dict, a path to a JSON file, or nothing
 (the built-in default: DR, the documented defaults, 60 s). Keywords add to it or override
-it: ``duration``, ``output_interval``, ``window``, ``parameters``, ``inputs`` and ``stop`` (a
+it: ``bha`` (the string in dimensions, replacing the document's: see :func:`drillsim.bha`),
+``duration``, ``output_interval``, ``window``, ``parameters``, ``inputs`` and ``stop`` (a
 bit run's stopping rules: ``wearflat``, ``drilled``, ``rop_floor``, ``rop_window``) as in the
 document, ``wob`` (the applied weight W_0 in N, in place of the hookload: the hookload is
 then the string's buoyed weight less it), and any FMI variable name, e.g. ``hookload=440e3`` or
@@ -21,7 +22,7 @@ from typing import Any, Mapping
 
 from . import _native
 
-_TOP_LEVEL = ("duration", "output_interval", "window")
+_TOP_LEVEL = ("duration", "output_interval", "window", "bha")
 # Objects whose fields a keyword adds to (``stop={"wearflat": 3e-3}``: a bit run's rules).
 _OBJECTS = ("parameters", "inputs", "stop")
 
@@ -86,7 +87,7 @@ def document(scenario=None, **keywords) -> dict:
             row = _VARIABLES.get(name)
             if row is None:
                 raise ValueError(
-                    f"`{key}`: not a scenario field (duration, output_interval, window, "
+                    f"`{key}`: not a scenario field (bha, duration, output_interval, window, "
                     "parameters, inputs, stop) nor a variable name (drillsim.variables())"
                 )
             causality = row[1]

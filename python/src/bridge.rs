@@ -18,6 +18,12 @@ pub fn read_scenario(path: &str) -> Result<String, Error> {
     limits::read_text(std::path::Path::new(path), limits::MAX_SCENARIO_BYTES)
 }
 
+/// What a scenario document's `bha` section derives: `drillsim bha --format json`'s text.
+pub fn bha(scenario_json: &str) -> Result<String, Error> {
+    let sc = drillsim::scenario::Scenario::parse(scenario_json)?;
+    Ok(drillsim::cli::bha::derived_json(&sc).to_string())
+}
+
 /// The linear stability map of the BM and the DR over `hookloads` (N) x `speeds`
 /// (rad/s) for a scenario document: the command line's `stability.csv` text and its
 /// units sidecar (JSON), from the same rows. The map passes the library's limits first.

@@ -117,6 +117,12 @@ fn read_scenario(path: &str) -> PyResult<String> {
     bridge::read_scenario(path).map_err(value_error)
 }
 
+/// The parameters a scenario document's `bha` section derives: `{"parameters": {...}}`.
+#[pyfunction]
+fn bha(scenario_json: &str) -> PyResult<String> {
+    bridge::bha(scenario_json).map_err(value_error)
+}
+
 /// Runs a scenario document (JSON text). Returns `(columns, values, summary_json)`:
 /// `values` is the time series as little-endian f64 bytes, row-major (`None` when
 /// `series` is false), `summary_json` the command line's summary document.
@@ -212,6 +218,7 @@ fn _panic_for_tests(py: Python<'_>) -> PyResult<()> {
 fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(variables, m)?)?;
     m.add_function(wrap_pyfunction!(read_scenario, m)?)?;
+    m.add_function(wrap_pyfunction!(bha, m)?)?;
     m.add_function(wrap_pyfunction!(simulate, m)?)?;
     m.add_function(wrap_pyfunction!(sweep_points, m)?)?;
     m.add_function(wrap_pyfunction!(sweep_csv, m)?)?;

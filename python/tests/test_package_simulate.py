@@ -152,3 +152,30 @@ def test_the_weight_on_bit_replaces_the_hookload():
     assert abs(drillsim.summary(base, duration=5, wob=140e3)["applied_weight"] - 140e3) < 1e-6
     with pytest.raises(ValueError, match="inputs.wob"):
         drillsim.summary(wob=-1.0)
+
+
+BHA = {
+    "pipe": {"od": "5 in", "id": "4.276 in", "length": "9843 ft", "weight": "21.9 lbm/ft"},
+    "collars_above": [{"od": "8 in", "id": "2.8125 in", "length": "400 ft"}],
+    "collars_below": [{"od": "8 in", "id": "2.8125 in", "length": "90 ft"}],
+    "bit": {"diameter": "12.25 in", "blades": 5},
+    "mud_density": "10 ppg",
+}
+
+
+def test_a_bha_gives_the_command_lines_parameters(drillsim_bin, tmp_path):
+    path = tmp_path / "bha.json"
+    path.write_text(json.dumps({"bha": BHA}))
+    out = run([drillsim_bin, "bha", "--scenario", str(path), "--format", "json"]).stdout
+    assert drillsim.bha(BHA) == json.loads(out)["parameters"]
+    p = drillsim.bha(BHA)
+    assert p["bit.radius"] == 0.155575 and p["bit.blades"] == 5 and p["pipe.length"] == 3000.1464
+    # A run with the bha reports what it derived, and is the run with those parameters.
+    a = drillsim.summary(bha=BHA, duration=2.0, wob=150e3)
+    b = drillsim.summary(duration=2.0, wob=150e3, parameters=p)
+    assert a["bha"]["parameters"] == p
+    assert a["avg_rop"] == b["avg_rop"] and a["mean_tob"] == b["mean_tob"]
+    with pytest.raises(ValueError, match=r"bha\.pipe\.od"):
+        drillsim.bha(dict(BHA, pipe={"od": "5 inch", "id": 0.1, "length": 100}))
+    with pytest.raises(ValueError, match=r"parameters\.string\.C_p"):
+        drillsim.simulate(bha=BHA, duration=1.0, **{"string.C_p": 500.0})

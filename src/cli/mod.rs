@@ -3,6 +3,7 @@
 //! output files, input files, the summary); the limits they check are the library's
 //! ([`crate::limits`]).
 
+pub mod bha;
 pub mod csv_writer;
 pub mod fmu;
 pub mod input_file;
@@ -56,6 +57,9 @@ pub enum Command {
     /// Print every variable (unit, default, range, description) as a Markdown table, CSV
     /// or JSON.
     Variables(VariablesArgs),
+    /// Print the parameters a scenario's `bha` section derives from the dimensions (for
+    /// an FMU's start values, or to read them).
+    Bha(bha::BhaArgs),
 }
 
 /// Flags of `drillsim variables`.
@@ -121,6 +125,7 @@ pub fn main() -> i32 {
         Command::Simulate(args) => report(simulate::run(&args)),
         Command::Plot(args) => report(plot::run(&args)),
         Command::Stability(args) => report(stability::run(args)),
+        Command::Bha(args) => report(bha::run(&args)),
         Command::Variables(args) => match print(&match args.format {
             TableFormat::Markdown => crate::variables::docs::markdown(),
             TableFormat::Csv => crate::variables::docs::csv(),

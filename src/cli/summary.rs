@@ -34,6 +34,7 @@ pub const SUMMARY_UNITS: &[(&str, &str)] = &[
     ("energy_stored_change", "J"),
     ("energy_residual", "J"),
     ("energy", "J"),
+    ("string_weight", "N"),
     ("wall_seconds", "s"),
 ];
 
@@ -100,6 +101,19 @@ pub fn summary_json(r: &RunReport) -> serde_json::Value {
         m.insert(
             "bit_run".into(),
             serde_json::to_value(b).expect("plain data"),
+        );
+    }
+    if !r.bha.0.is_empty() {
+        // What the dimensions gave, in the parameters' own SI units (docs/variables.md).
+        let derived: serde_json::Map<String, serde_json::Value> = r
+            .bha
+            .0
+            .iter()
+            .map(|(k, v)| (k.to_string(), json!(v)))
+            .collect();
+        m.insert(
+            "bha".into(),
+            json!({"parameters": derived, "string_weight": r.bha.1}),
         );
     }
     m.insert("wall_seconds".into(), json!(r.wall_seconds));

@@ -69,7 +69,12 @@ const RULES: &[Rule] = &[
 pub fn warnings(scenario: &Scenario) -> Vec<String> {
     let (p, defaults) = (&scenario.params, Params::default());
     let mut out = Vec::new();
-    for v in VARIABLES.iter().filter(|v| differs(v, p, &defaults)) {
+    // What a bha derives describes the string consistently at every N: not an idle choice.
+    let derived = |v: &Variable| scenario.bha.iter().any(|(n, _)| *n == v.name);
+    for v in VARIABLES
+        .iter()
+        .filter(|v| differs(v, p, &defaults) && !derived(v))
+    {
         let idle = RULES.iter().find(|r| {
             (r.idle)(p)
                 && r.names.iter().any(|n| {

@@ -2,6 +2,7 @@
 //! surface, the formation and the well. Pure functions and plain data, no I/O, nothing of
 //! the solver or of the faces.
 
+pub mod bha;
 pub mod bit_rock;
 pub mod formation;
 pub mod params;
