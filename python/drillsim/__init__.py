@@ -11,7 +11,8 @@ through native bindings (the same code as the ``drillsim`` command line and the 
 - :func:`sweep`: a grid of runs, on all cores or on a Dask cluster;
 - :func:`plot_timeseries`, :func:`plot_sweep`: matplotlib figures;
 - :func:`variables`: every parameter, input and output with unit and description;
-- :func:`stability`: the linear stability map of BM and DR over hookload x speed.
+- :func:`stability`: the linear stability map of BM and DR over hookload x speed;
+- :func:`regime_map`: the simulated regime map over weight on bit x speed (``drillsim map``).
 
 Bad input raises ``ValueError`` naming the field; an internal failure raises
 :class:`InternalError` (a ``RuntimeError``); Ctrl-C stops a run with
@@ -21,7 +22,7 @@ Everything is in SI units; the model and its choices are in docs/model.md of the
 repository, the variables in docs/variables.md.
 """
 
-from ._core import SUMMARY_UNITS, bha, display_unit, simulate, stability, summary, unit, variables
+from ._core import SUMMARY_UNITS, bha, display_unit, regime_map, simulate, stability, summary, unit, variables
 from ._native import InternalError
 from ._sweep import read_sweep_csv, sweep
 from .plot import plot_sweep, plot_timeseries
@@ -40,6 +41,7 @@ __all__ = [
     "unit",
     "display_unit",
     "stability",
+    "regime_map",
     "SUMMARY_UNITS",
     "InternalError",
 ]

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+import os
 
 import numpy as np
 import pandas as pd
@@ -155,6 +156,55 @@ def stability(
         [float(h) for h in hookloads],
         [float(w) * (np.pi / 30.0) for w in speeds],  # rpm as the CLI converts it
         int(intervals),
+        allow_large,
+    )
+    import io
+
+    from ._sweep import read_csv_exact
+
+    df = read_csv_exact(io.StringIO(text))
+    df.attrs["units"] = json.loads(units)
+    return df
+
+
+def regime_map(
+    scenario=None,
+    *,
+    wob=None,
+    hookload=None,
+    rpm=None,
+    models=("bm", "dr"),
+    settle=None,
+    linear: bool = True,
+    out=None,
+    allow_large: bool = False,
+    **keywords,
+) -> pd.DataFrame:
+    """The regime map of ``drillsim map``: BM and DR (``models``: any of ``"bm"``, ``"dr"``,
+    ``"scenario"``) at every weight on bit ``wob`` (N; or ``hookload``, N) x top-drive
+    speed ``rpm`` (default 40-200 in 9 points), each point started near its stationary
+    state and settled over whole stick-slip cycles (``settle``: ``(transient, window,
+    longest)`` in s, default 20, 14 and 28 periods of the string's torsional pendulum).
+    One row per model and point, as ``map.csv``: regime, severity, stick and off-bottom
+    fractions, average ROP (m/s), MSE (Pa), DR/BM ratios, the linear verdict
+    (``linear=True``), whether the point settled, and its warnings. ``out``: a folder for
+    the command line's table, figures and report too. ``scenario`` and keywords as in
+    :func:`simulate` (a ``bha=`` for your own string). Bad axes raise ``ValueError``
+    naming ``wob``, ``hookload``, ``rpm``, ``models`` or ``settle``."""
+    if (wob is None) == (hookload is None):
+        raise ValueError("wob: give the weights on bit (wob=...) or the hookloads (hookload=...), one of them")
+    loads = np.atleast_1d(wob if wob is not None else hookload).astype(float)
+    speeds = np.linspace(40.0, 200.0, 9) if rpm is None else np.atleast_1d(rpm).astype(float)
+    doc = _scenario.document(scenario, **keywords)
+    text, units = _native.regime_map(
+        _scenario.to_json(doc),
+        [float(x) for x in loads],
+        wob is not None,
+        [float(w) * (np.pi / 30.0) for w in speeds],
+        [models] if isinstance(models, str) else [str(m) for m in models],
+        None if settle is None else tuple(float(x) for x in settle),
+        bool(linear),
+        None if out is None else os.fspath(out),
         allow_large,
     )
     import io

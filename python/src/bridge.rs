@@ -24,6 +24,58 @@ pub fn bha(scenario_json: &str) -> Result<String, Error> {
     Ok(drillsim::cli::bha::derived_json(&sc).to_string())
 }
 
+/// The regime map of a scenario document (`drillsim map`): `loads` are weights on bit
+/// (`wob`) or hookloads, N; `speeds` rad/s; `models` of `bm`, `dr`, `scenario`; `settle`
+/// `(transient, window, longest)` s or the default; `out` a folder for the command line's
+/// files (table, figures, report). Returns `map.csv`'s text and its units sidecar (JSON).
+#[allow(clippy::too_many_arguments)]
+pub fn regime_map(
+    scenario_json: &str,
+    loads: Vec<f64>,
+    wob: bool,
+    speeds: Vec<f64>,
+    models: Vec<String>,
+    settle: Option<(f64, f64, f64)>,
+    linear: bool,
+    out: Option<String>,
+    allow_large: bool,
+) -> Result<(String, String), Error> {
+    use drillsim::study::map::{rows, run_map, settle_for, Load, Model, Request, COLUMNS};
+    let scenario = Scenario::parse(scenario_json)?;
+    let models = models
+        .iter()
+        .map(|m| match m.as_str() {
+            "bm" | "BM" => Ok(Model::Bm),
+            "dr" | "DR" => Ok(Model::Dr),
+            "scenario" => Ok(Model::AsGiven),
+            other => Err(Error::Scenario {
+                field: "models".into(),
+                message: format!("`{other}` is not bm, dr or scenario"),
+            }),
+        })
+        .collect::<Result<Vec<_>, _>>()?;
+    let req = Request {
+        load: if wob { Load::Wob(loads) } else { Load::Hookload(loads) },
+        speeds,
+        models,
+        settle: settle.unwrap_or_else(|| settle_for(&scenario)),
+        linear,
+    };
+    req.check(&scenario, Allow::python(allow_large))?;
+    let header: Vec<&str> = COLUMNS.iter().map(|c| c.0).collect();
+    let map = run_map(&scenario, &req, false)?;
+    if let Some(dir) = out {
+        let dir = std::path::Path::new(&dir);
+        std::fs::create_dir_all(dir).map_err(|e| drillsim::error::io_err(dir, e))?;
+        drillsim::study::map::write(&map, &scenario, dir)?;
+    }
+    let units: serde_json::Map<String, Value> = COLUMNS
+        .iter()
+        .map(|(c, u)| (c.to_string(), Value::from(*u)))
+        .collect();
+    Ok((drillsim::study::csv(&header, &rows(&map)), Value::Object(units).to_string()))
+}
+
 /// The linear stability map of the BM and the DR over `hookloads` (N) x `speeds`
 /// (rad/s) for a scenario document: the command line's `stability.csv` text and its
 /// units sidecar (JSON), from the same rows. The map passes the library's limits first.

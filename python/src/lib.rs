@@ -146,6 +146,27 @@ fn simulate<'py>(
     })
 }
 
+/// The regime map (`drillsim map`) of a scenario document: `(map.csv's text, units)`.
+#[pyfunction]
+#[pyo3(signature = (scenario_json, loads, wob, speeds, models, settle=None, linear=true, out=None, allow_large=false))]
+#[allow(clippy::too_many_arguments)]
+fn regime_map(
+    py: Python<'_>,
+    scenario_json: &str,
+    loads: Vec<f64>,
+    wob: bool,
+    speeds: Vec<f64>,
+    models: Vec<String>,
+    settle: Option<(f64, f64, f64)>,
+    linear: bool,
+    out: Option<String>,
+    allow_large: bool,
+) -> PyResult<(String, String)> {
+    interruptible(py, |_stop| {
+        bridge::regime_map(scenario_json, loads, wob, speeds, models, settle, linear, out, allow_large)
+    })
+}
+
 /// The linear stability map of BM and DR over hookloads (N) x speeds (rad/s) for a
 /// scenario document: `(csv_text, units_json)`, the command line's `stability.csv`.
 #[pyfunction]
@@ -219,6 +240,7 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(variables, m)?)?;
     m.add_function(wrap_pyfunction!(read_scenario, m)?)?;
     m.add_function(wrap_pyfunction!(bha, m)?)?;
+    m.add_function(wrap_pyfunction!(regime_map, m)?)?;
     m.add_function(wrap_pyfunction!(simulate, m)?)?;
     m.add_function(wrap_pyfunction!(sweep_points, m)?)?;
     m.add_function(wrap_pyfunction!(sweep_csv, m)?)?;

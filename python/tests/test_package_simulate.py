@@ -179,3 +179,24 @@ def test_a_bha_gives_the_command_lines_parameters(drillsim_bin, tmp_path):
         drillsim.bha(dict(BHA, pipe={"od": "5 inch", "id": 0.1, "length": 100}))
     with pytest.raises(ValueError, match=r"parameters\.string\.C_p"):
         drillsim.simulate(bha=BHA, duration=1.0, **{"string.C_p": 500.0})
+
+
+def test_regime_map_is_the_command_lines(drillsim_bin, tmp_path):
+    """drillsim.regime_map runs `drillsim map`'s points: the same table to the digit, the
+    same files with `out=`, and bad axes named."""
+    path = tmp_path / "bha.json"
+    path.write_text(json.dumps({"bha": BHA}))
+    out = tmp_path / "cli"
+    run([drillsim_bin, "map", "--scenario", str(path), "--wob", "60e3:120e3:2", "--rpm", "80:160:2",
+         "--settle", "5:4:8", "--out", str(out)])
+    cli = (out / "map.csv").read_text()
+    df = drillsim.regime_map(bha=BHA, wob=[60e3, 120e3], rpm=[80, 160], settle=(5, 4, 8), out=tmp_path / "py")
+    assert (tmp_path / "py" / "map.csv").read_text() == cli
+    assert list(df.model) == ["BM"] * 4 + ["DR"] * 4
+    assert df.attrs["units"]["avg_rop"] == "m/s"
+    assert set(df.regime) <= {"steady", "oscillating", "stick-slip", "bit bounce", "doc-limited", "off bottom", "jammed"}
+    for bad, field in [(dict(wob=[120e3, 60e3]), "wob"), (dict(wob=[60e3], rpm=[0.5]), "rpm"),
+                       (dict(wob=[60e3], models=["bm", "bm"]), "models"), (dict(wob=[5e6]), "wob"),
+                       (dict(wob=[60e3], settle=(1, 5, 2)), "settle")]:
+        with pytest.raises(ValueError, match=field):
+            drillsim.regime_map(bha=BHA, **bad)

@@ -7,6 +7,7 @@ pub mod bha;
 pub mod csv_writer;
 pub mod fmu;
 pub mod input_file;
+pub mod map;
 pub mod output;
 pub mod plot;
 pub mod simulate;
@@ -57,6 +58,10 @@ pub enum Command {
     /// Print every variable (unit, default, range, description) as a Markdown table, CSV
     /// or JSON.
     Variables(VariablesArgs),
+    /// Regime map over weight on bit x top-drive speed for a scenario (a BHA of its
+    /// own): BM and DR settled and classified, severity, ROP, MSE, DR/BM ratios, the
+    /// linear boundary; a table, labelled heatmaps and a report.
+    Map(map::MapArgs),
     /// Print the parameters a scenario's `bha` section derives from the dimensions (for
     /// an FMU's start values, or to read them).
     Bha(bha::BhaArgs),
@@ -126,6 +131,7 @@ pub fn main() -> i32 {
         Command::Plot(args) => report(plot::run(&args)),
         Command::Stability(args) => report(stability::run(args)),
         Command::Bha(args) => report(bha::run(&args)),
+        Command::Map(args) => report(map::run(&args)),
         Command::Variables(args) => match print(&match args.format {
             TableFormat::Markdown => crate::variables::docs::markdown(),
             TableFormat::Csv => crate::variables::docs::csv(),

@@ -129,7 +129,7 @@ fn flag_err(flag: &str, e: Error) -> Error {
 }
 
 /// Parses the value of `--set name=value`: JSON (number, Boolean, object), else text.
-fn set_value(text: &str) -> Value {
+pub fn set_value(text: &str) -> Value {
     // Strict: a formation with a repeated key stays text, which the formation's own
     // parser then refuses naming the key.
     crate::json::parse(text.trim()).unwrap_or_else(|_| Value::String(text.to_string()))

@@ -218,6 +218,7 @@ fn figure(out: &Path, model: &str, spec: &MapSpec, points: &[MapPoint]) -> Resul
             boundary_label: "linear stability boundary",
             marks: &marks,
             mark_labels: &["torsional mode leads", "axial mode leads"],
+            cell_text: &[],
         },
     )
     .map_err(|e| io(&stem, e))

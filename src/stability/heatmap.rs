@@ -1,7 +1,8 @@
-//! Colour maps over hookload x top-drive speed, in the house style of the study figures
-//! (PNG and SVG, sans-serif, a framed legend): one coloured cell per grid point, a colour
-//! bar (or a legend of classes), the linear stability boundary drawn along the cell edges
-//! where the verdict changes, and optional markers (which mode leads, say).
+//! Colour maps over hookload (or weight on bit) x top-drive speed, in the house style of the
+//! study figures (PNG and SVG, sans-serif): one coloured cell per grid point, optionally
+//! with its value written in it, a colour bar (or the classes' legend), the linear
+//! stability boundary drawn along the cell edges where the verdict changes, and optional
+//! markers (which mode leads, say). The legend sits below the chart, never over the data.
 
 use plotters::coord::Shift;
 use plotters::prelude::*;
@@ -52,6 +53,12 @@ pub enum Scale {
     },
     /// Values are class indices; one colour and legend entry per class.
     Categorical(Vec<(String, RGBColor)>),
+    /// A growth rate: blue below 0, red above, saturated at `±limit`, and any positive
+    /// value at least a third saturated, so that a weak instability never looks neutral.
+    Growth {
+        /// Saturation, in the values' unit.
+        limit: f64,
+    },
 }
 
 impl Scale {
@@ -87,11 +94,19 @@ impl Scale {
             Scale::Categorical(classes) => classes
                 .get(v as usize)
                 .map_or(RGBColor(190, 190, 190), |c| c.1),
+            Scale::Growth { limit } => {
+                let t = v / limit.max(f64::MIN_POSITIVE);
+                if t > 0.0 {
+                    mix((255.0, 255.0, 255.0), (200.0, 30.0, 30.0), 0.35 + 0.65 * t)
+                } else {
+                    mix((255.0, 255.0, 255.0), (30.0, 70.0, 200.0), -t)
+                }
+            }
         }
     }
     fn range(&self) -> (f64, f64) {
         match self {
-            Scale::Diverging { limit } => (-limit, *limit),
+            Scale::Diverging { limit } | Scale::Growth { limit } => (-limit, *limit),
             Scale::Sequential { lo, hi } => (*lo, *hi),
             Scale::Categorical(c) => (0.0, c.len() as f64),
         }
@@ -131,6 +146,57 @@ pub struct Heatmap<'a> {
     pub marks: &'a [Mark],
     /// Legend text per marker kind.
     pub mark_labels: &'a [&'a str],
+    /// Text written in each cell, x-major as the values (empty: none).
+    pub cell_text: &'a [String],
+}
+
+/// What a legend entry shows beside its text.
+enum Swatch {
+    Filled(RGBColor),
+    Line,
+    Circle,
+    Cross,
+}
+
+/// Black or white, whichever reads on `c`.
+fn text_colour(c: RGBColor) -> RGBColor {
+    let luma = 0.299 * f64::from(c.0) + 0.587 * f64::from(c.1) + 0.114 * f64::from(c.2);
+    if luma > 140.0 {
+        RGBColor(0, 0, 0)
+    } else {
+        RGBColor(255, 255, 255)
+    }
+}
+
+/// The legend in a strip of its own, entries left to right, wrapping.
+fn draw_legend<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    entries: &[(Swatch, String)],
+) -> Result<(), DrawingAreaErrorKind<DB::ErrorType>> {
+    let (width, _) = area.dim_in_pixel();
+    let font = ("sans-serif", 14).into_font();
+    let (mut x, mut y) = (70i32, 8i32);
+    for (swatch, label) in entries {
+        let text_width = 8 * label.len() as i32;
+        if x + 30 + text_width > width as i32 && x > 70 {
+            x = 70;
+            y += 22;
+        }
+        match swatch {
+            Swatch::Filled(c) => {
+                area.draw(&Rectangle::new([(x, y), (x + 16, y + 14)], c.filled()))?
+            }
+            Swatch::Line => area.draw(&PathElement::new(
+                vec![(x, y + 7), (x + 20, y + 7)],
+                BLACK.stroke_width(3),
+            ))?,
+            Swatch::Circle => area.draw(&Circle::new((x + 8, y + 7), 3, BLACK.stroke_width(1)))?,
+            Swatch::Cross => area.draw(&Cross::new((x + 8, y + 7), 3, BLACK.stroke_width(1)))?,
+        }
+        area.draw(&Text::new(label.as_str(), (x + 26, y), font.clone()))?;
+        x += 26 + text_width + 24;
+    }
+    Ok(())
 }
 
 fn boundary_segments(b: &Grid) -> Vec<[(f64, f64); 2]> {
@@ -159,7 +225,8 @@ where
     let e = |e: DrawingAreaErrorKind<DB::ErrorType>| e.to_string();
     root.fill(&WHITE).map_err(e)?;
     let categorical = matches!(h.scale, Scale::Categorical(_));
-    let (main, bar) = root.split_horizontally(if categorical { 1000 } else { 860 });
+    let (chart_area, legend_area) = root.split_vertically(root.dim_in_pixel().1 - 70);
+    let (main, bar) = chart_area.split_horizontally(if categorical { 1000 } else { 860 });
     let g = h.grid;
     let (ex, ey) = (Grid::edges(&g.x), Grid::edges(&g.y));
     let (x0, x1) = (ex[0], *ex.last().expect("cells"));
@@ -191,15 +258,32 @@ where
         .label_style(("sans-serif", 15))
         .draw()
         .map_err(e)?;
+    // Each cell's text, centred, in black or white against its colour.
+    for (k, text) in h
+        .cell_text
+        .iter()
+        .enumerate()
+        .filter(|(_, t)| !t.is_empty())
+    {
+        let (i, j) = (k / ny, k % ny);
+        let colour = text_colour(h.scale.colour(g.values[k]));
+        let style = ("sans-serif", 13).into_font().color(&colour).pos(
+            plotters::style::text_anchor::Pos::new(
+                plotters::style::text_anchor::HPos::Center,
+                plotters::style::text_anchor::VPos::Center,
+            ),
+        );
+        chart
+            .draw_series(std::iter::once(Text::new(
+                text.clone(),
+                (g.x[i], g.y[j]),
+                style,
+            )))
+            .map_err(e)?;
+    }
+    let mut legend = Vec::new();
     if let Scale::Categorical(classes) = &h.scale {
-        for (name, colour) in classes {
-            let c = *colour;
-            chart
-                .draw_series(std::iter::empty::<Rectangle<(f64, f64)>>())
-                .map_err(e)?
-                .label(name.as_str())
-                .legend(move |(x, y)| Rectangle::new([(x, y - 6), (x + 14, y + 6)], c.filled()));
-        }
+        legend.extend(classes.iter().map(|(n, c)| (Swatch::Filled(*c), n.clone())));
     }
     if let Some(b) = h.boundary {
         let segments = boundary_segments(b);
@@ -209,9 +293,8 @@ where
                     .iter()
                     .map(|s| PathElement::new(s.to_vec(), BLACK.stroke_width(3))),
             )
-            .map_err(e)?
-            .label(h.boundary_label)
-            .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], BLACK.stroke_width(3)));
+            .map_err(e)?;
+        legend.push((Swatch::Line, h.boundary_label.to_string()));
     }
     for (kind, label) in h.mark_labels.iter().enumerate() {
         let pts: Vec<(f64, f64)> = h
@@ -224,25 +307,16 @@ where
         if kind == 0 {
             chart
                 .draw_series(pts.iter().map(|&p| Circle::new(p, 3, style)))
-                .map_err(e)?
-                .label(*label)
-                .legend(move |(x, y)| Circle::new((x + 8, y), 3, style));
+                .map_err(e)?;
+            legend.push((Swatch::Circle, label.to_string()));
         } else {
             chart
                 .draw_series(pts.iter().map(|&p| Cross::new(p, 3, style)))
-                .map_err(e)?
-                .label(*label)
-                .legend(move |(x, y)| Cross::new((x + 8, y), 3, style));
+                .map_err(e)?;
+            legend.push((Swatch::Cross, label.to_string()));
         }
     }
-    chart
-        .configure_series_labels()
-        .background_style(WHITE.mix(0.85))
-        .border_style(BLACK)
-        .label_font(("sans-serif", 14))
-        .position(SeriesLabelPosition::UpperRight)
-        .draw()
-        .map_err(e)?;
+    draw_legend(&legend_area, &legend).map_err(e)?;
     if !categorical {
         let (lo, hi) = h.scale.range();
         let mut cb = ChartBuilder::on(&bar)

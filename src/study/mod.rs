@@ -7,6 +7,7 @@ pub mod deviated;
 pub mod distributed;
 pub mod footage;
 pub mod interbedded;
+pub mod map;
 pub mod plot;
 pub mod quadrant;
 pub mod regimes;

@@ -29,6 +29,18 @@ pub struct Settled {
     pub window: f64,
     /// Whether `window` counts whole layer repetitions.
     pub by_periods: bool,
+    /// Why the averages may not be trusted, as a run's summary says it
+    /// ([`crate::driver::trust`]): the window before the last doubling is the final
+    /// window's first half.
+    pub warnings: Vec<String>,
+}
+
+fn trust(
+    whole: &Summary,
+    first_half: Option<&Summary>,
+    sim: &crate::sim::Simulation,
+) -> Vec<String> {
+    crate::driver::trust::warnings(whole, first_half, sim.solver_stats())
 }
 
 fn change(a: &Summary, b: &Summary) -> f64 {
@@ -79,7 +91,9 @@ pub fn settle(
                     let change = previous
                         .as_ref()
                         .map_or(f64::INFINITY, |p| change(p, &summary));
+                    let warnings = trust(&summary, previous.as_ref(), &sim);
                     return Ok(Settled {
+                        warnings,
                         summary,
                         layers,
                         change,
@@ -98,7 +112,9 @@ pub fn settle(
         if let Some(p) = &previous {
             let c = change(p, &summary);
             if c < CONVERGED || 2.0 * target > max_window {
+                let warnings = trust(&summary, Some(p), &sim);
                 return Ok(Settled {
+                    warnings,
                     summary,
                     layers,
                     change: c,
@@ -106,6 +122,89 @@ pub fn settle(
                     transient,
                     window: target,
                     by_periods: periodic,
+                });
+            }
+        }
+        previous = Some(summary);
+        target *= 2.0;
+    }
+}
+
+/// How finely [`settle_whole_cycles`] looks for a stick, s: a window's ends fall within
+/// this of one.
+pub const STICK_RESOLUTION: f64 = 0.01;
+
+/// Advances `sim` in steps of [`STICK_RESOLUTION`] until the bit sticks (`true`) or the
+/// time reaches `limit` (`false`).
+fn advance_to_stick(sim: &mut crate::sim::Simulation, limit: f64) -> Result<bool, Error> {
+    use crate::outputs::EventKind;
+    sim.clear_events();
+    while sim.time() < limit {
+        sim.advance_to((sim.time() + STICK_RESOLUTION).min(limit))?;
+        if sim
+            .events()
+            .events()
+            .iter()
+            .any(|e| e.kind == EventKind::Stick)
+        {
+            sim.clear_events();
+            return Ok(true);
+        }
+        sim.clear_events();
+    }
+    Ok(false)
+}
+
+/// [`settle`] over whole stick-slip cycles: after the transient, the window opens at the
+/// bit's next stick and every window closes at the first stick after its length, so a
+/// periodic cycle's averages carry no partial cycle (which at 14 cycles a window is a few
+/// percent). A run that does not stick within two `period`s after the transient (steady,
+/// oscillating, bouncing without stick) is averaged over plain time windows, as
+/// [`settle`] does; so is a repeating formation (whole layer repetitions). `period` (the
+/// torsional pendulum's, s) also bounds the wait for a stick past a window's length.
+pub fn settle_whole_cycles(
+    scenario: &Scenario,
+    transient: f64,
+    window: f64,
+    max_window: f64,
+    period: f64,
+) -> Result<Settled, Error> {
+    if crate::model::Formation::from_params(&scenario.params)?.repeats() {
+        return settle(scenario, transient, window, max_window, f64::INFINITY);
+    }
+    let mut sim = scenario.build()?;
+    sim.advance_to(transient)?;
+    let sticks = advance_to_stick(&mut sim, transient + 2.0 * period)?;
+    if !sticks {
+        return settle(scenario, transient, window, max_window, f64::INFINITY);
+    }
+    let start = sim.time();
+    sim.set_window(start, f64::INFINITY);
+    let a = scenario.params.bit.radius;
+    let mut target = window;
+    let mut previous: Option<Summary> = None;
+    loop {
+        // The last wait for a stick may have run past this window's length already.
+        if sim.time() < start + target {
+            sim.advance_to(start + target)?;
+        }
+        // A cycle still open at the window's length closes at its stick (within two
+        // pendulum periods; a cycle that long is no longer the stick-slip one).
+        advance_to_stick(&mut sim, start + target + 2.0 * period)?;
+        let summary = sim.window().expect("window set").total.summary(a);
+        let layers = sim.window().expect("window set").layer_summaries(a);
+        if let Some(p) = &previous {
+            let c = change(p, &summary);
+            if c < CONVERGED || 2.0 * target > max_window {
+                return Ok(Settled {
+                    warnings: trust(&summary, Some(p), &sim),
+                    summary,
+                    layers,
+                    change: c,
+                    converged: c < CONVERGED,
+                    transient: start,
+                    window: sim.time() - start,
+                    by_periods: false,
                 });
             }
         }

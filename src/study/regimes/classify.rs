@@ -64,7 +64,7 @@ impl Regime {
     pub fn index(&self) -> usize {
         Regime::ALL.iter().position(|r| r == self).expect("listed")
     }
-    pub(super) fn colour(&self) -> RGBColor {
+    pub(crate) fn colour(&self) -> RGBColor {
         match self {
             Regime::Jammed => RGBColor(255, 0, 255),
             Regime::Steady => RGBColor(120, 190, 120),

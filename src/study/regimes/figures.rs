@@ -80,6 +80,7 @@ pub fn map_figures<'a>(
                 },
                 marks,
                 mark_labels,
+                cell_text: &[],
             },
         )
         .map_err(|e| io(&path, e))

@@ -281,7 +281,7 @@ pub fn run_tools(
             title: &format!("DR/BM {title} at {:.0} kN, {:.0} rpm over preload and damper (red: the DR gains)", nominal.0 * 1e-3, nominal.1 / RPM),
             x_label: "preload F_pre (kN)", y_label: "log10 of the damper D_b (N s/m)", colour_label: "DR/BM - 1 (%)",
             grid: &g, scale: Scale::Diverging { limit }, boundary: None, boundary_label: "",
-            marks: &marks, mark_labels: &["DR bounces", "DR sticks or oscillates"],
+            marks: &marks, mark_labels: &["DR bounces", "DR sticks or oscillates"], cell_text: &[],
         }).map_err(|e| io(&path, e))?;
     }
 
