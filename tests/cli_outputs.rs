@@ -510,4 +510,37 @@ fn plot_writes_time_series_and_sweep_figures_with_units_on_the_axes() {
         &["plot", "--sweep", "s/sweep.csv", "--x", "hookloda"],
         &["did you mean `hookload`"],
     );
+    // Several columns: also stacked panels on one time axis (labelled once), the window
+    // of summary.json named and shaded.
+    assert_figure(
+        &dir.join("r/plot-panels"),
+        &[
+            "time (s)",
+            "bit.speed (rpm)",
+            "surface.torque (kN.m)",
+            "bit.stuck (-)",
+            "the averaging window 0 .. 1 s shaded",
+        ],
+    );
+    let texts = svg_texts(&dir.join("r/plot-panels.svg"));
+    assert_eq!(
+        texts.iter().filter(|t| *t == "time (s)").count(),
+        1,
+        "{texts:?}"
+    );
+    // Two varied names: a heatmap of each measure with its value in each cell, in the
+    // figure's display unit (m/h), from the CSV's SI values.
+    assert_figure(
+        &dir.join("s/sweep-avg_rop-map"),
+        &["hookload (kN)", "regulator.enabled (-)", "avg_rop (m/h)"],
+    );
+    let csv = std::fs::read_to_string(dir.join("s/sweep.csv")).unwrap();
+    let header: Vec<&str> = csv.lines().next().unwrap().split(',').collect();
+    let k = header.iter().position(|h| *h == "avg_rop").unwrap();
+    let texts = svg_texts(&dir.join("s/sweep-avg_rop-map.svg"));
+    for line in csv.lines().skip(1) {
+        let rop: f64 = line.split(',').nth(k).unwrap().parse().unwrap();
+        let cell = format!("{:.3}", rop * 3600.0);
+        assert!(texts.contains(&cell), "no cell `{cell}` in {texts:?}");
+    }
 }

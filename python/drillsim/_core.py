@@ -88,8 +88,14 @@ def _frame(columns, values) -> pd.DataFrame:
 def simulate(scenario=None, *, allow_large: bool = False, **keywords) -> pd.DataFrame:
     """Runs one scenario and returns its time series: ``time``, the inputs (``hookload``,
     ``topdrive.speed``) and every output, one row per output interval from t = 0, in SI
-    units. ``df.attrs["units"]`` maps each column to its SI unit and
+    units, indexed by time (the index ``time [s]``: ``df.loc[20:60]`` is a window).
     ``df.attrs["summary"]`` holds the run's summary (as :func:`summary` returns it).
+
+    **Units.** Every column is named by its FMI variable, and a name has one SI unit:
+    :func:`unit` gives it for any column of any frame derived from this one, whatever pandas
+    did to ``attrs`` (which many operations drop); ``df.attrs["units"]`` holds them too, and
+    :func:`with_units` renames the columns ``name [unit]`` (SI or display units) for a
+    table or a CSV. Values go in and come out in SI, the unit the names carry.
 
     ``scenario`` is ``None`` (the defaults), a dict or a path to a scenario JSON file;
     keywords set scenario fields and variables by name (see ``drillsim._scenario``).
@@ -100,10 +106,30 @@ def simulate(scenario=None, *, allow_large: bool = False, **keywords) -> pd.Data
     doc = _scenario.document(scenario, **keywords)
     columns, values, summary_text = _native.simulate(_scenario.to_json(doc), True, allow_large)
     df = _frame(columns, values)
+    df.index = pd.Index(df["time"].to_numpy(), name="time [s]")
     df.attrs["units"] = {c: unit(c) for c in columns}
     df.attrs["summary"] = json.loads(summary_text)
     df.attrs["scenario"] = doc
     return df
+
+
+def with_units(df: pd.DataFrame, *, display: bool = False) -> pd.DataFrame:
+    """A copy of ``df`` with each column named ``name [unit]`` (``[-]`` for a dimensionless
+    one, none for a column without a unit) and, with ``display=True``, its values in the
+    display unit (rpm, m/h, kN, ...: :func:`display_unit`). For reading and export; the
+    library's functions take the plain names."""
+    out = df.copy()
+    renamed = {}
+    for name in df.columns:
+        u, factor = display_unit(name) if display else (unit(name), 1.0)
+        if display and factor != 1.0:
+            out[name] = df[name] * factor
+        kind = _TABLE[name][2] if name in _TABLE else "Real"
+        if u:
+            renamed[name] = f"{name} [{u}]"
+        elif kind == "Real" and name in _TABLE:
+            renamed[name] = f"{name} [-]"
+    return out.rename(columns=renamed)
 
 
 def bha(bha=None, scenario=None, **keywords) -> dict:

@@ -72,3 +72,49 @@ def test_the_fig11_example_writes_its_figure(tmp_path):
     # mostly the pale green of the shading, so green outweighs red over the whole image.
     img = imread(out)[..., :3]
     assert img[..., 1].mean() > img[..., 0].mean()
+
+
+def test_the_frame_is_indexed_by_time_and_its_units_survive(df):
+    assert df.index.name == "time [s]"
+    np.testing.assert_array_equal(df.index.to_numpy(), df["time"].to_numpy())
+    part = df.loc[1.0:2.0]
+    assert part["time"].min() >= 1.0 and part["time"].max() <= 2.0 and len(part) == 101
+    # pandas drops attrs in many operations; the unit is the name's.
+    derived = (df[["bit.speed", "bit.wob"]] * 2).rolling(5).mean()
+    assert [drillsim.unit(c) for c in derived.columns] == ["rad/s", "N"]
+    named = drillsim.with_units(df[["time", "bit.speed", "bit.stuck", "bit.rop"]], display=True)
+    assert list(named.columns) == ["time [s]", "bit.speed [rpm]", "bit.stuck", "bit.rop [m/h]"]
+    np.testing.assert_allclose(named["bit.rop [m/h]"], df["bit.rop"] * 3600.0, rtol=1e-15)
+
+
+def test_plots_draw_on_the_callers_axes_with_the_window_shaded(df):
+    from matplotlib.figure import Figure
+
+    fig = Figure()
+    axes = fig.subplots(2, 1)
+    got = drillsim.plot_timeseries(df, ["bit.speed", "bit.wob"], ax=axes, window=(1.0, 3.0))
+    assert got is fig and len(fig.axes) == 2
+    assert len(axes[1].lines) == 1 and axes[1].get_ylabel() == "bit.wob [kN]"
+    shade = axes[0].patches[0]
+    assert shade.get_x() == 1.0 and shade.get_x() + shade.get_width() == 3.0
+    with pytest.raises(ValueError, match="ax: 1 axes given for 2 panels"):
+        drillsim.plot_timeseries(df, ["bit.speed", "bit.wob"], ax=axes[0])
+
+
+def test_the_regime_map_plot_puts_values_in_cells_and_the_legend_outside(tmp_path):
+    m = drillsim.regime_map(wob=[100e3, 200e3], rpm=[60, 120], settle=(2, 2, 4), linear=False)
+    fig = drillsim.plot_map(m, "BM", tmp_path / "map.png")
+    assert_image(tmp_path / "map.png")
+    ax = fig.axes[0]
+    texts = [t.get_text() for t in ax.texts]
+    bm = m[m.model == "BM"]
+    for _, row in bm.iterrows():
+        assert any(t.startswith(f"{row.avg_rop * 3600:.1f} / {row.severity:.2f}") for t in texts), texts
+    assert ax.get_xlabel() == "weight on bit W_0 [kN]"
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+
+    renderer = FigureCanvasAgg(fig).get_renderer()
+    legend = ax.get_legend().get_window_extent(renderer)
+    assert legend.x0 >= ax.get_window_extent(renderer).x1, "the legend lies right of the data"
+    with pytest.raises(ValueError, match="model"):
+        drillsim.plot_map(m, "scenario")

@@ -2,12 +2,15 @@
 //! SVG, `name (unit)` on the axes, the units read from the sidecars the runs write):
 //! - `--run DIR`: the time series of chosen columns of `DIR/timeseries.csv`, one figure
 //!   per column (`DIR/plot-<column>.png|svg`, dots in the name written as `_`; drawn by
-//!   [`super::time_series`]);
+//!   [`super::time_series`]) and, for several columns, all of them as stacked panels on one
+//!   time axis with the averaging window of `summary.json` shaded (`DIR/plot-panels`);
 //! - `--sweep FILE.csv`: chosen measures against a varied name, one line per combination
-//!   of the other varied names (`sweep-<measure>.png|svg` beside the CSV).
+//!   of the other varied names (`sweep-<measure>.png|svg` beside the CSV), and for a sweep
+//!   over two names a heatmap of each measure over them with its value in each cell
+//!   (`sweep-<measure>-map.png|svg`).
 
 use super::simulate::{TIMESERIES, TIMESERIES_UNITS};
-use super::time_series::{thin, time_series_chart};
+use super::time_series::{stacked_chart, thin, time_series_chart, Panel};
 use crate::error::{io_err, Error};
 use crate::limits::read_text;
 use crate::study::plot::{line_chart, Series};
@@ -182,6 +185,7 @@ pub fn plot_run(run: &Path, args: &PlotArgs) -> Result<Vec<PathBuf>, Error> {
     let flag = format!("--columns {}", names.join(","));
     let time = table.column("time", &csv, "--run")?;
     let mut written = Vec::new();
+    let mut panels = Vec::new();
     for name in &names {
         let (u, factor) = axis_unit(name.trim(), &units, args.si);
         let y: Vec<f64> = table
@@ -190,10 +194,99 @@ pub fn plot_run(run: &Path, args: &PlotArgs) -> Result<Vec<PathBuf>, Error> {
             .map(|v| v * factor)
             .collect();
         let stem = dir.join(format!("plot-{}", name.trim().replace('.', "_")));
-        time_series_chart(&stem, name.trim(), &unit_text(&u), &thin(&time, &y))?;
+        let points = thin(&time, &y);
+        time_series_chart(&stem, name.trim(), &unit_text(&u), &points)?;
+        written.push(stem.with_extension("svg"));
+        panels.push(Panel {
+            name: name.trim().to_string(),
+            label: format!("{} {}", name.trim(), unit_text(&u)),
+            points,
+        });
+    }
+    if panels.len() > 1 {
+        let stem = dir.join("plot-panels");
+        stacked_chart(&stem, &panels, run_window(run)?)?;
         written.push(stem.with_extension("svg"));
     }
     Ok(written)
+}
+
+/// The averaging window `[start, end]` of the run's `summary.json`, if it has one.
+fn run_window(run: &Path) -> Result<Option<(f64, f64)>, Error> {
+    let path = run.join("summary.json");
+    if !path.exists() {
+        return Ok(None);
+    }
+    let text = read_text(&path, 1 << 24)?;
+    let doc: serde_json::Value =
+        serde_json::from_str(&text).map_err(|e| io_err(&path, format!("not JSON: {e}")))?;
+    Ok(doc["window"]
+        .as_array()
+        .and_then(|w| Some((w.first()?.as_f64()?, w.get(1)?.as_f64()?))))
+}
+
+/// The heatmap of a measure `z` over two varied names `x`, `y` (display values), each
+/// cell the row of that pair (NaN where none).
+fn sweep_map(
+    stem: &Path,
+    (x_name, x): (&str, &[f64]),
+    (y_name, y): (&str, &[f64]),
+    (z_name, z): (&str, &[f64]),
+) -> Result<(), Error> {
+    use crate::stability::heatmap::{heatmap, Grid, Heatmap, Scale};
+    let axis = |v: &[f64]| {
+        let mut a: Vec<f64> = v.iter().copied().filter(|x| x.is_finite()).collect();
+        a.sort_by(f64::total_cmp);
+        a.dedup();
+        a
+    };
+    let (xs, ys) = (axis(x), axis(y));
+    let mut values = vec![f64::NAN; xs.len() * ys.len()];
+    for k in 0..z.len() {
+        let i = xs.iter().position(|v| *v == x[k]);
+        let j = ys.iter().position(|v| *v == y[k]);
+        if let (Some(i), Some(j)) = (i, j) {
+            values[i * ys.len() + j] = z[k];
+        }
+    }
+    let finite: Vec<f64> = values.iter().copied().filter(|v| v.is_finite()).collect();
+    let lo = finite.iter().copied().fold(f64::INFINITY, f64::min);
+    let hi = finite.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+    let text: Vec<String> = values
+        .iter()
+        .map(|v| {
+            if v.is_finite() {
+                format!("{v:.3}")
+            } else {
+                String::new()
+            }
+        })
+        .collect();
+    let title = format!("{z_name} over {x_name} and {y_name}");
+    heatmap(
+        stem,
+        &Heatmap {
+            title: &title,
+            x_label: x_name,
+            y_label: y_name,
+            colour_label: z_name,
+            grid: &Grid {
+                x: xs,
+                y: ys,
+                values,
+            },
+            scale: Scale::Sequential {
+                lo: lo.min(hi),
+                hi: hi.max(lo),
+            },
+            boundary: None,
+            boundary_label: "",
+            marks: &[],
+            mark_labels: &[],
+            cell_text: &text,
+        },
+    )
+    .map_err(|e| io_err(stem, e))
 }
 
 /// Plots a sweep's measures against a varied name; returns the files written.
@@ -293,6 +386,18 @@ pub fn plot_sweep(csv: &Path, args: &PlotArgs) -> Result<Vec<PathBuf>, Error> {
                 }
             })
             .collect();
+        if varied.len() == 2 {
+            let other = others[0];
+            let (o_label, o_factor) = label(other, &units, args.si);
+            let o: Vec<f64> = table
+                .column(other, csv, "--sweep")?
+                .into_iter()
+                .map(|v| v * o_factor)
+                .collect();
+            let stem = dir.join(format!("sweep-{}-map", name.replace('.', "_")));
+            sweep_map(&stem, (&x_label, &x), (&o_label, &o), (&y_label, &y))?;
+            written.push(stem.with_extension("svg"));
+        }
         let stem = dir.join(format!("sweep-{}", name.replace('.', "_")));
         line_chart(
             &stem,

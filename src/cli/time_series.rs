@@ -145,3 +145,109 @@ pub fn time_series_chart(
     )
     .map_err(|e| io_err(&svg, e))
 }
+
+/// One panel of [`stacked_chart`]: its title (the column), y-axis label with unit, points.
+pub struct Panel {
+    /// The column's name.
+    pub name: String,
+    /// Its axis label, `name (unit)`.
+    pub label: String,
+    /// `(t, y)`.
+    pub points: Vec<(f64, f64)>,
+}
+
+/// The averaging window's shade: light grey behind the data.
+const WINDOW_SHADE: RGBColor = RGBColor(225, 225, 225);
+
+fn draw_stacked<DB: DrawingBackend>(
+    root: DrawingArea<DB, plotters::coord::Shift>,
+    panels: &[Panel],
+    window: Option<(f64, f64)>,
+) -> Result<(), String>
+where
+    DB::ErrorType: 'static,
+{
+    let e = |e: DrawingAreaErrorKind<DB::ErrorType>| e.to_string();
+    root.fill(&WHITE).map_err(e)?;
+    let (x0, x1) = span(panels.iter().flat_map(|p| p.points.iter().map(|q| q.0)));
+    let x_span = x1 - x0;
+    let title_height = 30;
+    let (head, body) = root.split_vertically(title_height);
+    let caption = match window {
+        Some((a, b)) => format!("the averaging window {a} .. {b} s shaded"),
+        None => String::new(),
+    };
+    head.draw(&Text::new(caption, (90, 8), ("sans-serif", 15).into_font()))
+        .map_err(e)?;
+    let areas = body.split_evenly((panels.len(), 1));
+    for (k, (area, panel)) in areas.iter().zip(panels).enumerate() {
+        let last = k + 1 == panels.len();
+        let (y0, y1) = span(panel.points.iter().map(|p| p.1));
+        let y_span = y1 - y0;
+        let mut chart = ChartBuilder::on(area)
+            .margin_left(12)
+            .margin_right(12)
+            .margin_top(6)
+            .x_label_area_size(if last { 45 } else { 8 })
+            .y_label_area_size(90)
+            .build_cartesian_2d(x0..x1, y0..y1)
+            .map_err(e)?;
+        if let Some((a, b)) = window {
+            chart
+                .draw_series(std::iter::once(Rectangle::new(
+                    [(a.max(x0), y0), (b.min(x1), y1)],
+                    WINDOW_SHADE.filled(),
+                )))
+                .map_err(e)?;
+        }
+        let y_ticks = |v: &f64| tick(*v, y_span);
+        let x_ticks = |v: &f64| {
+            if last {
+                tick(*v, x_span)
+            } else {
+                String::new()
+            }
+        };
+        chart
+            .configure_mesh()
+            .y_desc(panel.label.as_str())
+            .x_desc(if last { "time (s)" } else { "" })
+            .y_label_formatter(&y_ticks)
+            .x_label_formatter(&x_ticks)
+            .y_labels(5)
+            .label_style(("sans-serif", 14))
+            .draw()
+            .map_err(e)?;
+        chart
+            .draw_series(LineSeries::new(
+                panel.points.iter().copied(),
+                PALETTE[(k + 1) % PALETTE.len()].stroke_width(1),
+            ))
+            .map_err(e)?;
+    }
+    root.present().map_err(e)
+}
+
+/// Writes `stem.png` and `stem.svg`: the panels stacked on one time axis, each with its
+/// own y axis, and the averaging window shaded behind all of them.
+pub fn stacked_chart(
+    stem: &Path,
+    panels: &[Panel],
+    window: Option<(f64, f64)>,
+) -> Result<(), Error> {
+    let height = 60 + 220 * panels.len() as u32;
+    let png = stem.with_extension("png");
+    let svg = stem.with_extension("svg");
+    draw_stacked(
+        BitMapBackend::new(&png, (1200, height)).into_drawing_area(),
+        panels,
+        window,
+    )
+    .map_err(|e| io_err(&png, e))?;
+    draw_stacked(
+        SVGBackend::new(&svg, (1200, height)).into_drawing_area(),
+        panels,
+        window,
+    )
+    .map_err(|e| io_err(&svg, e))
+}
