@@ -11,35 +11,8 @@ import pandas as pd
 from . import _native, _scenario
 
 # Units of the summary's measures (the fields of the library's Summary and of the
-# command line's summary.json and sweep CSV); "" for a ratio.
-SUMMARY_UNITS = {
-    "duration": "s",
-    "drilled_depth": "m",
-    "avg_rop": "m/s",
-    "efficiency": "",
-    "cutting_force_ratio": "",
-    "contact_force_ratio": "",
-    "mse": "Pa",
-    "stick_fraction": "",
-    "off_bottom_fraction": "",
-    "severity": "",
-    "applied_weight": "N",
-    "mean_wob": "N",
-    "mean_tob": "N.m",
-    "mean_topdrive_speed": "rad/s",
-    "min_bit_speed": "rad/s",
-    "max_bit_speed": "rad/s",
-    "doc_limited_fraction": "",
-    "impact_rate": "1/s",
-    "mean_impact_impulse": "N.s",
-    "jammed_fraction": "",
-    "window": "s",
-    "energy_input": "J",
-    "energy_dissipated": "J",
-    "energy_stored_change": "J",
-    "energy_residual": "J",
-    "wall_seconds": "s",
-}
+# command line's summary.json and sweep CSV): the library's own table, "1" for a ratio.
+SUMMARY_UNITS = dict(_native.summary_units())
 
 
 def variables() -> pd.DataFrame:
@@ -57,7 +30,8 @@ _TABLE = {row[0]: row for row in _native.variables()}
 
 
 def unit(name: str) -> str:
-    """SI unit of a variable, a time-series column or a summary measure ("" for none)."""
+    """SI unit of a variable, a time-series column or a summary measure ("1" for a
+    dimensionless measure, "" for a variable without a unit)."""
     if name == "time":
         return "s"
     if name in _TABLE:
@@ -125,10 +99,10 @@ def with_units(df: pd.DataFrame, *, display: bool = False) -> pd.DataFrame:
         if display and factor != 1.0:
             out[name] = df[name] * factor
         kind = _TABLE[name][2] if name in _TABLE else "Real"
-        if u:
-            renamed[name] = f"{name} [{u}]"
-        elif kind == "Real" and name in _TABLE:
+        if u == "1" or (not u and kind == "Real" and name in _TABLE):
             renamed[name] = f"{name} [-]"
+        elif u:
+            renamed[name] = f"{name} [{u}]"
     return out.rename(columns=renamed)
 
 

@@ -20,7 +20,8 @@ from ._core import display_unit, unit
 
 def _label(name: str, display: bool) -> tuple[str, float]:
     u, factor = display_unit(name) if display else (unit(name), 1.0)
-    return (f"{name} [{u}]" if u else name), factor
+    # A ratio ("1") reads best by its name alone.
+    return (f"{name} [{u}]" if u and u != "1" else name), factor
 
 
 def _axes(ax, count: int, size: tuple[float, float]):

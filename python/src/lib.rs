@@ -117,6 +117,12 @@ fn read_scenario(path: &str) -> PyResult<String> {
     bridge::read_scenario(path).map_err(value_error)
 }
 
+/// The SI unit of every summary measure (`1`: dimensionless), the command line's table.
+#[pyfunction]
+fn summary_units() -> Vec<(&'static str, &'static str)> {
+    drillsim::cli::summary::SUMMARY_UNITS.to_vec()
+}
+
 /// The parameters a scenario document's `bha` section derives: `{"parameters": {...}}`.
 #[pyfunction]
 fn bha(scenario_json: &str) -> PyResult<String> {
@@ -240,6 +246,7 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(variables, m)?)?;
     m.add_function(wrap_pyfunction!(read_scenario, m)?)?;
     m.add_function(wrap_pyfunction!(bha, m)?)?;
+    m.add_function(wrap_pyfunction!(summary_units, m)?)?;
     m.add_function(wrap_pyfunction!(regime_map, m)?)?;
     m.add_function(wrap_pyfunction!(simulate, m)?)?;
     m.add_function(wrap_pyfunction!(sweep_points, m)?)?;

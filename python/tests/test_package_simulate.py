@@ -200,3 +200,11 @@ def test_regime_map_is_the_command_lines(drillsim_bin, tmp_path):
                        (dict(wob=[60e3], settle=(1, 5, 2)), "settle")]:
         with pytest.raises(ValueError, match=field):
             drillsim.regime_map(bha=BHA, **bad)
+
+
+def test_the_summary_units_are_the_command_lines(default_run):
+    """One table of measures: the package's units are the summary.json's, "1" for a ratio."""
+    _, summary = default_run
+    for name, u in summary["units"].items():
+        assert drillsim.SUMMARY_UNITS[name] == u, name
+    assert drillsim.unit("efficiency") == "1"
