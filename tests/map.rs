@@ -346,3 +346,26 @@ fn bad_grids_are_refused_naming_the_flag() {
         );
     }
 }
+
+#[test]
+fn every_map_takes_the_same_grid_syntax() {
+    // `drillsim stability` reads `--wob` with a unit and `--rpm` as `drillsim map` does:
+    // the same axes as the grid in N, bit for bit.
+    let dir = std::env::temp_dir().join(format!("drillsim-grid-{}", std::process::id()));
+    let klbf = 4448.2216152605;
+    let in_n = format!("{}:{}:2", 20.0 * klbf, 40.0 * klbf);
+    let mut tables = Vec::new();
+    for (k, wob) in ["20:40:2 klbf", in_n.as_str()].iter().enumerate() {
+        let out = dir.join(k.to_string());
+        let r = std::process::Command::new(env!("CARGO_BIN_EXE_drillsim"))
+            .args(["stability", "--wob", wob, "--rpm", "80:120:2", "--out"])
+            .arg(&out)
+            .output()
+            .unwrap();
+        assert!(r.status.success(), "{}", String::from_utf8_lossy(&r.stderr));
+        tables.push(std::fs::read_to_string(out.join("stability.csv")).unwrap());
+    }
+    assert_eq!(tables[0], tables[1]);
+    assert_eq!(tables[0].lines().count(), 1 + 2 * 2 * 2);
+    std::fs::remove_dir_all(&dir).unwrap();
+}

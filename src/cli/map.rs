@@ -2,6 +2,7 @@
 //! the user's scenario ([`crate::study::map`]). A grid is `start:stop:count`, in SI or with
 //! its unit after a space: `--wob "10:50:9 klbf"`, `--wob "50:250:9 kN"`.
 
+use super::stability::{range_in, FORCE, RPM_UNIT};
 use crate::error::Error;
 use crate::scenario::Scenario;
 use crate::study::map::{Load, Model, Request};
@@ -58,40 +59,6 @@ fn flag(flag: &str, value: &str, message: impl Into<String>) -> Error {
     }
 }
 
-/// Forces, N per unit: the pound-force is 0.45359237 kg x 9.80665 m/s2, the tonne-force
-/// 1000 kg x 9.80665 m/s2.
-const FORCE: &[(&str, f64)] = &[
-    ("N", 1.0),
-    ("kN", 1e3),
-    ("lbf", 4.4482216152605),
-    ("klbf", 4448.2216152605),
-    ("tf", 9806.65),
-];
-
-/// `start:stop:count` with an optional unit from `units` after a space, in SI.
-fn range_in(name: &str, spec: &str, units: &[(&str, f64)]) -> Result<Vec<f64>, Error> {
-    let (numbers, factor) = match spec.trim().split_once(char::is_whitespace) {
-        None => (spec.trim(), 1.0),
-        Some((numbers, unit)) => {
-            let unit = unit.trim();
-            let f = units.iter().find(|u| u.0 == unit).ok_or_else(|| {
-                let names: Vec<&str> = units.iter().map(|u| u.0).collect();
-                flag(
-                    name,
-                    spec,
-                    format!("`{unit}` is not a unit here (units: {})", names.join(", ")),
-                )
-            })?;
-            (numbers, f.1)
-        }
-    };
-    let values = super::stability::parse_range(name, numbers).map_err(|e| match e {
-        Error::Flag { message, .. } => flag(name, spec, message),
-        other => other,
-    })?;
-    Ok(values.into_iter().map(|x| x * factor).collect())
-}
-
 /// The request of the flags, on the base scenario `sc`.
 pub fn request(args: &MapArgs, sc: &Scenario) -> Result<Request, Error> {
     let load = match (&args.wob, &args.hookload) {
@@ -104,7 +71,7 @@ pub fn request(args: &MapArgs, sc: &Scenario) -> Result<Request, Error> {
             })
         }
     };
-    let speeds: Vec<f64> = range_in("rpm", &args.rpm, &[("rpm", 1.0)])?
+    let speeds: Vec<f64> = range_in("rpm", &args.rpm, RPM_UNIT)?
         .into_iter()
         .map(|r| r * std::f64::consts::PI / 30.0)
         .collect();

@@ -23,15 +23,15 @@ pub struct StabilityArgs {
     /// Output folder.
     #[arg(long, default_value = "out/stability")]
     pub out: PathBuf,
-    /// Hookloads `start:stop:count`, N.
-    #[arg(long, default_value = "300e3:470e3:35")]
+    /// Hookloads `start:stop:count`, N or with a unit (kN, lbf, klbf, tf).
+    #[arg(long, default_value = "300e3:470e3:35", allow_hyphen_values = true)]
     pub hookload: String,
-    /// Weights on bit `start:stop:count`, N, in place of `--hookload`: each the hookload
-    /// of the string's buoyed weight less it.
-    #[arg(long, conflicts_with = "hookload")]
+    /// Weights on bit `start:stop:count`, N or with a unit, in place of `--hookload`:
+    /// each the hookload of the string's buoyed weight less it.
+    #[arg(long, conflicts_with = "hookload", allow_hyphen_values = true)]
     pub wob: Option<String>,
-    /// Top-drive speeds `start:stop:count`, rpm.
-    #[arg(long, default_value = "20:200:37")]
+    /// Top-drive speeds `start:stop:count`, rpm (`--rpm` as `drillsim map` spells it).
+    #[arg(long, visible_alias = "rpm", default_value = "20:200:37")]
     pub speed_rpm: String,
     /// Least number of Chebyshev intervals of the generator's discretization (2 to 600).
     #[arg(long, default_value_t = 24)]
@@ -45,14 +45,59 @@ pub struct StabilityArgs {
     pub allow_large: bool,
 }
 
+/// Forces, N per unit: the pound-force is 0.45359237 kg x 9.80665 m/s2, the tonne-force
+/// 1000 kg x 9.80665 m/s2.
+pub const FORCE: &[(&str, f64)] = &[
+    ("N", 1.0),
+    ("kN", 1e3),
+    ("lbf", 4.4482216152605),
+    ("klbf", 4448.2216152605),
+    ("tf", 9806.65),
+];
+
+fn flag(flag: &str, value: &str, message: impl Into<String>) -> Error {
+    Error::Flag {
+        flag: format!("--{flag} {value}"),
+        message: message.into(),
+    }
+}
+
+/// `start:stop:count` with an optional unit from `units` after a space, in SI.
+pub fn range_in(name: &str, spec: &str, units: &[(&str, f64)]) -> Result<Vec<f64>, Error> {
+    let (numbers, factor) = match spec.trim().split_once(char::is_whitespace) {
+        None => (spec.trim(), 1.0),
+        Some((numbers, unit)) => {
+            let unit = unit.trim();
+            let f = units.iter().find(|u| u.0 == unit).ok_or_else(|| {
+                let names: Vec<&str> = units.iter().map(|u| u.0).collect();
+                flag(
+                    name,
+                    spec,
+                    format!("`{unit}` is not a unit here (units: {})", names.join(", ")),
+                )
+            })?;
+            (numbers, f.1)
+        }
+    };
+    let values = parse_range(name, numbers).map_err(|e| match e {
+        Error::Flag { message, .. } => flag(name, spec, message),
+        other => other,
+    })?;
+    Ok(values.into_iter().map(|x| x * factor).collect())
+}
+
+/// A speed axis: rpm, the only unit its flags take.
+pub const RPM_UNIT: &[(&str, f64)] = &[("rpm", 1.0)];
+
 /// A map's hookloads, ascending: from `--hookload start:stop:count`, or from `--wob` (each
-/// the string's buoyed weight less a weight on bit, refused outside `[0, W_s]`).
+/// the string's buoyed weight less a weight on bit, refused outside `[0, W_s]`); either in
+/// N or with a unit of [`FORCE`] (`"10:60:11 klbf"`).
 pub fn hookloads_of(base: &Scenario, hookload: &str, wob: Option<&str>) -> Result<Vec<f64>, Error> {
     let Some(wob) = wob else {
-        return parse_range("hookload", hookload);
+        return range_in("hookload", hookload, FORCE);
     };
     let ws = base.string_weight();
-    let weights = parse_range("wob", wob)?;
+    let weights = range_in("wob", wob, FORCE)?;
     if let Some(&w) = weights.iter().find(|&&w| !(0.0..=ws).contains(&w)) {
         return Err(Error::Flag {
             flag: format!("--wob {wob}"),
@@ -281,7 +326,7 @@ pub fn run(args: StabilityArgs) -> Result<String, Error> {
     let hookloads = hookloads_of(&base, &args.hookload, args.wob.as_deref())?;
     let spec = MapSpec {
         hookloads,
-        speeds: parse_range("speed-rpm", &args.speed_rpm)?
+        speeds: range_in("speed-rpm", &args.speed_rpm, RPM_UNIT)?
             .into_iter()
             .map(|w| w * RPM)
             .collect(),

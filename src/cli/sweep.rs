@@ -68,14 +68,17 @@ pub struct StudyArgs {
     /// Bit profile for the runs (default: the base scenario's `bit.profile`).
     #[arg(long)]
     pub profile: Option<StudyProfile>,
-    /// `regimes` only: hookloads `start:stop:count`, N (default 340e3:460e3:9).
-    #[arg(long)]
+    /// `regimes` only: hookloads `start:stop:count`, N or with a unit (kN, klbf, ...;
+    /// default 340e3:460e3:9).
+    #[arg(long, allow_hyphen_values = true)]
     pub hookload: Option<String>,
-    /// `regimes` only: weights on bit `start:stop:count`, N, in place of `--hookload`.
-    #[arg(long, conflicts_with = "hookload")]
+    /// `regimes` only: weights on bit `start:stop:count`, N or with a unit, in place of
+    /// `--hookload` (the grid of `drillsim map`).
+    #[arg(long, conflicts_with = "hookload", allow_hyphen_values = true)]
     pub wob: Option<String>,
-    /// `regimes` only: top-drive speeds `start:stop:count`, rpm (default 40:200:9).
-    #[arg(long)]
+    /// `regimes` only: top-drive speeds `start:stop:count`, rpm (default 40:200:9; `--rpm`
+    /// as `drillsim map` spells it).
+    #[arg(long, visible_alias = "rpm", allow_hyphen_values = true)]
     pub speed_rpm: Option<String>,
 }
 
@@ -266,7 +269,7 @@ pub fn run_study(args: StudyArgs) -> Result<String, crate::Error> {
         regimes.hookloads = super::stability::hookloads_of(&sc, h, args.wob.as_deref())?;
     }
     if let Some(s) = &args.speed_rpm {
-        regimes.speeds = super::stability::parse_range("speed-rpm", s)?
+        regimes.speeds = super::stability::range_in("speed-rpm", s, super::stability::RPM_UNIT)?
             .into_iter()
             .map(|w| w * std::f64::consts::PI / 30.0)
             .collect();
