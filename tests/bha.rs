@@ -235,3 +235,50 @@ fn bad_dimensions_name_their_field() {
         "{e}"
     );
 }
+
+#[test]
+fn impossible_or_implausible_strings_are_refused_by_their_field() {
+    let cases = [
+        (
+            json!({"bit": {"diameter": "2 in", "blades": 5}}),
+            "bha.bit.diameter",
+        ),
+        (
+            json!({"stabilizer_diameter": "1 in"}),
+            "bha.stabilizer_diameter",
+        ),
+        (
+            json!({"stabilizer_diameter": "13 in"}),
+            "bha.stabilizer_diameter",
+        ),
+        (
+            json!({"pipe": {"od": "5 in", "id": "4 in", "length": "1e9 ft"}}),
+            "bha.pipe.length",
+        ),
+        (
+            json!({"pipe": {"od": "5 in", "id": "4 in", "length": 1e-300}}),
+            "bha.pipe.length",
+        ),
+        (
+            json!({"pipe": {"od": "5 in", "id": "4 in", "length": 1000, "weight": "1e300 kg/m"}}),
+            "bha.pipe.weight",
+        ),
+        (
+            json!({"collars_below": [{"od": "8 in", "id": "2 in", "length": 10, "mass_factor": 1e300}]}),
+            "bha.collars_below[0].mass_factor",
+        ),
+        (json!({"mud_density": "100 ppg"}), "bha.mud_density"),
+        (
+            json!({"steel": {"youngs_modulus": "1 Pa"}}),
+            "bha.steel.youngs_modulus",
+        ),
+    ];
+    for (change, field) in cases {
+        let mut bha = field_bha();
+        for (k, v) in change.as_object().unwrap() {
+            bha[k] = v.clone();
+        }
+        let e = scenario(json!({ "bha": bha })).unwrap_err();
+        assert!(e.contains(field), "{change}: expected `{field}` in: {e}");
+    }
+}

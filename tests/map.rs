@@ -38,7 +38,7 @@ fn each_regime_falls_where_the_hand_checks_put_it() {
         settle: settle_for(&base),
         linear: true,
     };
-    let map = run_map(&base, &req, false).unwrap();
+    let map = run_map(&base, &req, false, &drillsim::interrupt::NEVER).unwrap();
     let preload = base.params.regulator.f_pre;
     for i in 0..weights.len() {
         for j in 0..speeds.len() {
@@ -118,7 +118,7 @@ fn off_bottom_and_unsettled_points_are_flagged() {
         settle: (40.0, 2.0, 4.0),
         linear: false,
     };
-    let map = run_map(&base, &req, false).unwrap();
+    let map = run_map(&base, &req, false, &drillsim::interrupt::NEVER).unwrap();
     let rows = drillsim::study::map::rows(&map);
     let col = |name: &str| {
         drillsim::study::map::COLUMNS
@@ -241,7 +241,7 @@ fn a_jammed_point_is_classified_and_flagged() {
         settle: (2.0, 2.0, 4.0),
         linear: false,
     };
-    let mut map = run_map(&base, &req, false).unwrap();
+    let mut map = run_map(&base, &req, false, &drillsim::interrupt::NEVER).unwrap();
     let settled = map.points[0].run.as_mut().unwrap();
     assert!(settled.warnings.is_empty(), "{:?}", settled.warnings);
     settled.summary.jammed_fraction = 0.02;
@@ -368,4 +368,64 @@ fn every_map_takes_the_same_grid_syntax() {
     assert_eq!(tables[0], tables[1]);
     assert_eq!(tables[0].lines().count(), 1 + 2 * 2 * 2);
     std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn the_wait_for_a_stick_ends_when_its_limit_falls_between_steps() {
+    // A pendulum period whose multiples land a few ulps past a step (I_a = 123.884...):
+    // the wait for a stick once spun forever on the step the time cannot pass.
+    use drillsim::study::settle::settle_whole_cycles;
+    let (tx, rx) = std::sync::mpsc::channel();
+    std::thread::spawn(move || {
+        let mut sc = Scenario::default();
+        sc.params.regulator.enabled = false;
+        sc.params.string.i_a = 123.88414548459976;
+        sc.params.string.d_ta = 350.0;
+        let period =
+            2.0 * std::f64::consts::PI * (sc.params.string.i_a / sc.params.string.c_p).sqrt();
+        let _ = tx.send(settle_whole_cycles(&sc, 2.0, 2.0, 4.0, period).map(|s| s.window));
+    });
+    let window = rx
+        .recv_timeout(std::time::Duration::from_secs(60))
+        .expect("settles in time");
+    assert!(window.unwrap() >= 4.0);
+}
+
+#[test]
+fn the_helpers_bad_inputs_are_refused_by_name() {
+    let base = base();
+    let ws = base.string_weight();
+    let request = |load: Load, rpm: Vec<f64>, settle: (f64, f64, f64)| Request {
+        load,
+        speeds: rpm.iter().map(|r| r * RPM).collect(),
+        models: vec![Model::Bm],
+        settle,
+        linear: false,
+    };
+    let allow = drillsim::limits::Allow::cli(false);
+    for (req, field) in [
+        (
+            request(Load::Hookload(vec![-1e9, 1e9]), vec![60.0], (2.0, 2.0, 4.0)),
+            "hookload",
+        ),
+        (
+            request(Load::Wob(vec![1e5]), vec![1e300], (2.0, 2.0, 4.0)),
+            "rpm",
+        ),
+        (
+            request(Load::Wob(vec![1e5]), vec![60.0], (1e-300, 1e-300, 1e-300)),
+            "settle",
+        ),
+        (
+            request(Load::Wob(vec![1e5]), vec![60.0], (f64::INFINITY, 2.0, 4.0)),
+            "settle",
+        ),
+    ] {
+        let e = req.check(&base, allow).unwrap_err().to_string();
+        assert!(e.contains(field), "{field}: {e}");
+    }
+    // A hookload above the string's weight is a point off bottom, not an error.
+    request(Load::Hookload(vec![ws + 1e4]), vec![60.0], (2.0, 2.0, 4.0))
+        .check(&base, allow)
+        .unwrap();
 }

@@ -193,16 +193,28 @@ def regime_map(
     naming ``wob``, ``hookload``, ``rpm``, ``models`` or ``settle``."""
     if (wob is None) == (hookload is None):
         raise ValueError("wob: give the weights on bit (wob=...) or the hookloads (hookload=...), one of them")
-    loads = np.atleast_1d(wob if wob is not None else hookload).astype(float)
-    speeds = np.linspace(40.0, 200.0, 9) if rpm is None else np.atleast_1d(rpm).astype(float)
+    def numbers(name, values):
+        try:
+            return [float(x) for x in np.atleast_1d(values)]
+        except (TypeError, ValueError):
+            raise ValueError(f"{name}: must be numbers in SI (N for wob and hookload, rpm for rpm), not {values!r}") from None
+
+    loads = numbers("wob" if wob is not None else "hookload", wob if wob is not None else hookload)
+    speeds = numbers("rpm", np.linspace(40.0, 200.0, 9) if rpm is None else rpm)
+    if models is None or not all(isinstance(m, str) for m in ([models] if isinstance(models, str) else models)):
+        raise ValueError(f"models: must be names among 'bm', 'dr', 'scenario', not {models!r}")
+    if settle is not None:
+        settle = numbers("settle", settle)
+        if len(settle) != 3:
+            raise ValueError(f"settle: must be (transient, window, longest) in s, not {settle!r}")
     doc = _scenario.document(scenario, **keywords)
     text, units = _native.regime_map(
         _scenario.to_json(doc),
-        [float(x) for x in loads],
+        loads,
         wob is not None,
-        [float(w) * (np.pi / 30.0) for w in speeds],
-        [models] if isinstance(models, str) else [str(m) for m in models],
-        None if settle is None else tuple(float(x) for x in settle),
+        [w * (np.pi / 30.0) for w in speeds],
+        [models] if isinstance(models, str) else list(models),
+        None if settle is None else tuple(settle),
         bool(linear),
         None if out is None else os.fspath(out),
         allow_large,

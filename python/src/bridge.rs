@@ -39,6 +39,7 @@ pub fn regime_map(
     linear: bool,
     out: Option<String>,
     allow_large: bool,
+    stop: &Stop,
 ) -> Result<(String, String), Error> {
     use drillsim::study::map::{rows, run_map, settle_for, Load, Model, Request, COLUMNS};
     let scenario = Scenario::parse(scenario_json)?;
@@ -63,10 +64,13 @@ pub fn regime_map(
     };
     req.check(&scenario, Allow::python(allow_large))?;
     let header: Vec<&str> = COLUMNS.iter().map(|c| c.0).collect();
-    let map = run_map(&scenario, &req, false)?;
-    if let Some(dir) = out {
-        let dir = std::path::Path::new(&dir);
+    // The folder first: a map that cannot be written is refused before it runs.
+    let dir = out.as_deref().map(std::path::Path::new);
+    if let Some(dir) = dir {
         std::fs::create_dir_all(dir).map_err(|e| drillsim::error::io_err(dir, e))?;
+    }
+    let map = run_map(&scenario, &req, false, stop)?;
+    if let Some(dir) = dir {
         drillsim::study::map::write(&map, &scenario, dir)?;
     }
     let units: serde_json::Map<String, Value> = COLUMNS

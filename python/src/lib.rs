@@ -168,8 +168,8 @@ fn regime_map(
     out: Option<String>,
     allow_large: bool,
 ) -> PyResult<(String, String)> {
-    interruptible(py, |_stop| {
-        bridge::regime_map(scenario_json, loads, wob, speeds, models, settle, linear, out, allow_large)
+    interruptible(py, |stop| {
+        bridge::regime_map(scenario_json, loads, wob, speeds, models, settle, linear, out, allow_large, stop)
     })
 }
 

@@ -30,12 +30,16 @@ pub enum BhaFormat {
 /// or fmpy's `start_values`. An Integer parameter (`bit.blades`) is an integer: fmpy's
 /// start values and an FMU's fmi2SetInteger take no 5.0.
 pub fn derived_json(sc: &Scenario) -> serde_json::Value {
+    serde_json::json!({ "parameters": derived_parameters(&sc.bha) })
+}
+
+/// The derived parameters as a JSON object, an Integer parameter as an integer.
+pub fn derived_parameters(derived: &[crate::model::bha::Derived]) -> serde_json::Value {
     let integer = |name: &str| {
         crate::variables::by_name(name).map(|v| v.var_type())
             == Some(crate::variables::VarType::Integer)
     };
-    let map: serde_json::Map<String, serde_json::Value> = sc
-        .bha
+    let map: serde_json::Map<String, serde_json::Value> = derived
         .iter()
         .map(|&(k, v)| {
             let value = if integer(k) {
@@ -46,7 +50,7 @@ pub fn derived_json(sc: &Scenario) -> serde_json::Value {
             (k.to_string(), value)
         })
         .collect();
-    serde_json::json!({ "parameters": map })
+    serde_json::Value::Object(map)
 }
 
 /// The derived parameters of the scenario at `args.scenario`.

@@ -137,6 +137,12 @@ pub fn run(args: &MapArgs) -> Result<String, Error> {
             flag: f.clone(),
             message: "must be name=value".into(),
         })?;
+        if ["hookload", "wob", "topdrive.speed"].contains(&name.trim()) {
+            return Err(Error::Flag {
+                flag: f,
+                message: "the map sets the load and the speed of every point itself (--wob or --hookload, --rpm)".into(),
+            });
+        }
         sc.set(name.trim(), &super::simulate::set_value(value))
             .and_then(|()| sc.validate())
             .map_err(|e| match e {

@@ -14,6 +14,7 @@ use super::{err, number, object};
 use crate::error::Error;
 use crate::model::bha::{Bha, Section, STABILIZER_UNDERGAUGE};
 use crate::model::Params;
+use crate::numbers::G;
 use serde_json::{Map, Value};
 
 const FIELDS: [&str; 7] = [
@@ -30,6 +31,22 @@ const BIT_FIELDS: [&str; 2] = ["diameter", "blades"];
 const STEEL_FIELDS: [&str; 3] = ["density", "shear_modulus", "youngs_modulus"];
 /// The steel's shear modulus when the BHA does not give it, Pa (`docs/model.md` 9).
 const SHEAR_MODULUS: f64 = 79.3e9;
+
+/// The longest string or section a BHA takes, m.
+const MAX_LENGTH: f64 = 20_000.0;
+/// The largest mass over a section's body `rho A L` (heavy-weight pipe is about 1.6).
+const MAX_MASS_FACTOR: f64 = 3.0;
+
+/// Refuses `x` outside `[lo, hi]` (SI), naming `field`; `unit` ends the message.
+fn within(field: &str, x: f64, lo: f64, hi: f64, unit: &str) -> Result<(), Error> {
+    if !(lo..=hi).contains(&x) {
+        return Err(err(
+            field,
+            format!("{} lies outside [{}, {}] {unit}", G(x), G(lo), G(hi)),
+        ));
+    }
+    Ok(())
+}
 
 /// Refuses a member of `map` that is not in `known`, naming it and the known ones.
 fn only(field: &str, map: &Map<String, Value>, known: &[&str]) -> Result<(), Error> {
@@ -86,6 +103,14 @@ fn section(field: &str, v: &Value, rho: f64, mass_factor: f64) -> Result<Section
         required(field, m, "length")?,
         Kind::Length,
     )?;
+    within(&format!("{field}.od"), outer_diameter, 0.01, 2.0, "m")?;
+    within(
+        &format!("{field}.length"),
+        length,
+        0.1,
+        MAX_LENGTH,
+        "m (the deepest wells are about 15 km)",
+    )?;
     let mut s = Section {
         outer_diameter,
         inner_diameter,
@@ -107,6 +132,13 @@ fn section(field: &str, v: &Value, rho: f64, mass_factor: f64) -> Result<Section
                     "must be at least 1 (the joints add mass to the body's)",
                 ));
             }
+            within(
+                &format!("{field}.mass_factor"),
+                f,
+                1.0,
+                MAX_MASS_FACTOR,
+                "(joints and upsets add tens of percent)",
+            )?;
             s.mass_factor = f;
         }
         (None, Some(w)) => {
@@ -122,6 +154,16 @@ fn section(field: &str, v: &Value, rho: f64, mass_factor: f64) -> Result<Section
                 ));
             }
             s.mass_factor = w / body;
+            if s.mass_factor > MAX_MASS_FACTOR {
+                return Err(err(
+                    f,
+                    format!(
+                        "{} kg/m is {} times the body's {body:.3} kg/m: at most {MAX_MASS_FACTOR} (joints and upsets add tens of percent)",
+                        G(w),
+                        G(s.mass_factor)
+                    ),
+                ));
+            }
         }
         (None, None) => {}
     }
@@ -165,6 +207,10 @@ pub fn parse(v: &Value, params: &Params) -> Result<Bha, Error> {
         get("density", Kind::Density, &mut rho)?;
         get("shear_modulus", Kind::Modulus, &mut shear_modulus)?;
         get("youngs_modulus", Kind::Modulus, &mut youngs_modulus)?;
+        // Aluminium, titanium and steel strings all lie well inside these.
+        within("bha.steel.density", rho, 1000.0, 20_000.0, "kg/m3")?;
+        within("bha.steel.shear_modulus", shear_modulus, 1e9, 1e12, "Pa")?;
+        within("bha.steel.youngs_modulus", youngs_modulus, 1e9, 1e12, "Pa")?;
     }
     // Without a mass factor or a weight the pipe keeps the parameter's (1.1 by default:
     // drill pipe has tool joints); a collar section has none.
@@ -198,18 +244,57 @@ pub fn parse(v: &Value, params: &Params) -> Result<Bha, Error> {
             "must be a whole number of blades, 1 to 64",
         ));
     }
+    // The bit drills the hole the string hangs in: wider than every tubular.
+    let widest = above
+        .iter()
+        .chain(&below)
+        .chain(std::iter::once(&pipe))
+        .map(|s| s.outer_diameter)
+        .fold(0.0, f64::max);
+    let collars = above
+        .iter()
+        .chain(&below)
+        .map(|s| s.outer_diameter)
+        .fold(0.0, f64::max);
+    if !(bit_diameter > widest) {
+        return Err(err(
+            "bha.bit.diameter",
+            format!(
+                "{} m must exceed the widest tubular's OD, {} m: the string hangs in the hole the bit drills",
+                G(bit_diameter),
+                G(widest)
+            ),
+        ));
+    }
     let stabilizer_diameter = match m.get("stabilizer_diameter") {
         Some(v) => positive("bha.stabilizer_diameter", v, Kind::Length)?,
-        None => bit_diameter - STABILIZER_UNDERGAUGE,
+        None => (bit_diameter - STABILIZER_UNDERGAUGE).max(collars),
     };
-    if !(stabilizer_diameter <= bit_diameter) {
+    if !(stabilizer_diameter <= bit_diameter && stabilizer_diameter >= collars) {
         return Err(err(
             "bha.stabilizer_diameter",
-            "must not exceed the bit's diameter",
+            format!(
+                "{} m must lie between the collars' OD, {} m, and the bit's diameter, {} m: a stabilizer stands off the collars and fits the hole",
+                G(stabilizer_diameter),
+                G(collars),
+                G(bit_diameter)
+            ),
         ));
     }
     let mud_density = match m.get("mud_density") {
-        Some(v) => positive("bha.mud_density", v, Kind::Density)?,
+        Some(v) => {
+            let x = quantity::parse("bha.mud_density", v, Kind::Density)?;
+            // The heaviest muds are about 2.6 sg (22 ppg); a mud as dense as the steel
+            // would float the string.
+            within(
+                "bha.mud_density",
+                x,
+                0.0,
+                3000.0_f64.min(0.9 * rho),
+                "kg/m3",
+            )?;
+            x
+        }
         None => params.mud_density,
     };
     Ok(Bha {

@@ -11,7 +11,7 @@ use super::settle::{settle_whole_cycles, Settled};
 use super::{io, run_cases};
 use crate::error::Error;
 use crate::scenario::Scenario;
-use crate::stability::map::{stability_map, MapPoint, MapSpec};
+use crate::stability::map::{stability_map_until, MapPoint, MapSpec};
 use crate::stability::table::{cell, write_table};
 use crate::stability::Discretization;
 use std::path::Path;
@@ -119,6 +119,8 @@ pub struct Map {
     pub string_weight: f64,
     /// Wall time, s.
     pub wall: f64,
+    /// Cores it ran on.
+    pub cores: usize,
 }
 
 impl Map {
@@ -133,6 +135,13 @@ impl Map {
             Load::Wob(v) | Load::Hookload(v) => v,
         }
     }
+}
+
+/// The upper end of an input's declared range.
+fn input_max(name: &str) -> f64 {
+    crate::variables::by_name(name)
+        .and_then(|v| v.declared_bounds().1)
+        .unwrap_or(f64::INFINITY)
 }
 
 fn invalid(field: &str, message: String) -> Error {
@@ -177,9 +186,33 @@ impl Request {
                     ));
                 }
             }
-            Load::Hookload(h) => axis("hookload", h)?,
+            Load::Hookload(h) => {
+                axis("hookload", h)?;
+                let max = input_max("hookload");
+                if let Some(x) = h.iter().find(|&&x| !(0.0..=max).contains(&x)) {
+                    return Err(invalid(
+                        "hookload",
+                        format!(
+                            "{} N lies outside [0, {}] N, the input's range",
+                            crate::numbers::G(*x),
+                            crate::numbers::G(max)
+                        ),
+                    ));
+                }
+            }
         }
         axis("rpm", &self.speeds)?;
+        let max = input_max("topdrive.speed");
+        if let Some(w) = self.speeds.iter().find(|&&w| w > max) {
+            return Err(invalid(
+                "rpm",
+                format!(
+                    "{} rpm exceeds the top drive's range, {} rpm",
+                    crate::numbers::G(w * 30.0 / std::f64::consts::PI),
+                    crate::numbers::G(max * 30.0 / std::f64::consts::PI)
+                ),
+            ));
+        }
         // Below 1 rpm a bit barely turns: a regime map there has no cycles to settle.
         if self.speeds[0] < std::f64::consts::PI / 30.0 {
             return Err(invalid(
@@ -202,10 +235,15 @@ impl Request {
             return Err(invalid("models", "names a model twice".into()));
         }
         let (t, w, l) = self.settle;
-        if !(t >= 0.0 && w > 0.0 && l >= w && l.is_finite()) {
+        // A window shorter than a hundred steps averages next to nothing.
+        let shortest = 100.0 * base.params.solver.step;
+        if !(t >= 0.0 && t.is_finite() && w >= shortest && l >= w && l.is_finite()) {
             return Err(invalid(
                 "settle",
-                "must be (transient, window, longest) with 0 <= transient, 0 < window <= longest, finite".into(),
+                format!(
+                    "must be (transient, window, longest) in s, finite, with 0 <= transient and {} s (100 steps) <= window <= longest",
+                    crate::numbers::G(shortest)
+                ),
             ));
         }
         let n_load = match &self.load {
@@ -247,8 +285,14 @@ impl Request {
     }
 }
 
-/// Runs the map on `base`.
-pub fn run_map(base: &Scenario, spec: &Request, serial: bool) -> Result<Map, Error> {
+/// Runs the map on `base`; ends with [`Error::Interrupted`] soon after `stop` is
+/// requested (polled before each point and by the linear map).
+pub fn run_map(
+    base: &Scenario,
+    spec: &Request,
+    serial: bool,
+    stop: &crate::interrupt::Stop,
+) -> Result<Map, Error> {
     let clock = std::time::Instant::now();
     let ws = base.string_weight();
     let n_load = match &spec.load {
@@ -274,8 +318,15 @@ pub fn run_map(base: &Scenario, spec: &Request, serial: bool) -> Result<Map, Err
     let (transient, window, longest) = spec.settle;
     let period = torsional_period(base);
     let runs = run_cases(&cases, serial, "regime map", |(_, c)| {
+        stop.check()?;
         settle_whole_cycles(&c.scenario(base)?, transient, window, longest, period)
     });
+    stop.check()?;
+    // A map of nothing but failures is the first failure, not a table of blanks.
+    if !runs.is_empty() && runs.iter().all(|r| r.is_err()) {
+        let first = runs.into_iter().next().expect("a run");
+        return Err(first.err().expect("a failed run"));
+    }
     let mut linear: Vec<Option<MapPoint>> = (0..cases.len()).map(|_| None).collect();
     if spec.linear {
         let hookloads: Vec<f64> = (0..n_load).map(|i| spec.hookload(ws, i)).collect();
@@ -292,7 +343,7 @@ pub fn run_map(base: &Scenario, spec: &Request, serial: bool) -> Result<Map, Err
         for (m, model) in spec.models.iter().enumerate() {
             let mut p = base.params.clone();
             p.regulator.enabled = model.regulator(base);
-            let points = stability_map(&p, &lin, serial, "linear map")?;
+            let points = stability_map_until(&p, &lin, serial, "linear map", stop)?;
             for i in 0..n_load {
                 let k = if ascending { i } else { n_load - 1 - i };
                 for j in 0..nj {
@@ -319,6 +370,11 @@ pub fn run_map(base: &Scenario, spec: &Request, serial: bool) -> Result<Map, Err
         points,
         string_weight: ws,
         wall: clock.elapsed().as_secs_f64(),
+        cores: if serial {
+            1
+        } else {
+            rayon::current_num_threads()
+        },
     })
 }
 
@@ -423,7 +479,7 @@ pub fn rows(map: &Map) -> Vec<Vec<String>> {
 /// `report.md` into `out`; returns the report.
 pub fn run(base: &Scenario, spec: &Request, out: &Path, serial: bool) -> Result<String, Error> {
     std::fs::create_dir_all(out).map_err(|e| io(out, e))?;
-    let map = run_map(base, spec, serial)?;
+    let map = run_map(base, spec, serial, &crate::interrupt::NEVER)?;
     write(&map, base, out)
 }
 

@@ -134,13 +134,23 @@ pub fn settle(
 /// this of one.
 pub const STICK_RESOLUTION: f64 = 0.01;
 
+/// How long [`settle_whole_cycles`] waits for a stick past a window's length, in periods
+/// of the torsional pendulum: a low-speed stick-slip cycle sticks for most of its period,
+/// which can last several pendulum periods.
+pub const STICK_WAIT: f64 = 4.0;
+
 /// Advances `sim` in steps of [`STICK_RESOLUTION`] until the bit sticks (`true`) or the
 /// time reaches `limit` (`false`).
 fn advance_to_stick(sim: &mut crate::sim::Simulation, limit: f64) -> Result<bool, Error> {
     use crate::outputs::EventKind;
     sim.clear_events();
     while sim.time() < limit {
+        let before = sim.time();
         sim.advance_to((sim.time() + STICK_RESOLUTION).min(limit))?;
+        // A limit a few ulps past a step lands on that step: the time stops moving.
+        if sim.time() <= before {
+            break;
+        }
         if sim
             .events()
             .events()
@@ -158,7 +168,7 @@ fn advance_to_stick(sim: &mut crate::sim::Simulation, limit: f64) -> Result<bool
 /// [`settle`] over whole stick-slip cycles: after the transient, the window opens at the
 /// bit's next stick and every window closes at the first stick after its length, so a
 /// periodic cycle's averages carry no partial cycle (which at 14 cycles a window is a few
-/// percent). A run that does not stick within two `period`s after the transient (steady,
+/// percent). A run that does not stick within [`STICK_WAIT`] `period`s after the transient (steady,
 /// oscillating, bouncing without stick) is averaged over plain time windows, as
 /// [`settle`] does; so is a repeating formation (whole layer repetitions). `period` (the
 /// torsional pendulum's, s) also bounds the wait for a stick past a window's length.
@@ -174,7 +184,7 @@ pub fn settle_whole_cycles(
     }
     let mut sim = scenario.build()?;
     sim.advance_to(transient)?;
-    let sticks = advance_to_stick(&mut sim, transient + 2.0 * period)?;
+    let sticks = advance_to_stick(&mut sim, transient + STICK_WAIT * period)?;
     if !sticks {
         return settle(scenario, transient, window, max_window, f64::INFINITY);
     }
@@ -188,16 +198,23 @@ pub fn settle_whole_cycles(
         if sim.time() < start + target {
             sim.advance_to(start + target)?;
         }
-        // A cycle still open at the window's length closes at its stick (within two
-        // pendulum periods; a cycle that long is no longer the stick-slip one).
-        advance_to_stick(&mut sim, start + target + 2.0 * period)?;
+        // A cycle still open at the window's length closes at its stick, within
+        // [`STICK_WAIT`] pendulum periods; past that the window ends mid-cycle, and says so.
+        let open_cycle = !advance_to_stick(&mut sim, start + target + STICK_WAIT * period)?;
         let summary = sim.window().expect("window set").total.summary(a);
         let layers = sim.window().expect("window set").layer_summaries(a);
         if let Some(p) = &previous {
             let c = change(p, &summary);
             if c < CONVERGED || 2.0 * target > max_window {
+                let mut warnings = trust(&summary, Some(p), &sim);
+                if open_cycle {
+                    warnings.push(format!(
+                        "the window ends mid-cycle: no stick within {STICK_WAIT} pendulum periods ({:.1} s) after its length (a stick-slip cycle that long, or one that stopped sticking)",
+                        STICK_WAIT * period
+                    ));
+                }
                 return Ok(Settled {
-                    warnings: trust(&summary, Some(p), &sim),
+                    warnings,
                     summary,
                     layers,
                     change: c,

@@ -262,7 +262,7 @@ pub fn report(map: &Map, base: &Scenario, figures: &Figures) -> String {
         map.spec.models.iter().map(|m| m.label()).collect::<Vec<_>>().join(" and "),
         map.points.len(),
         map.wall,
-        rayon::current_num_threads(),
+        map.cores,
         super::torsional_period(base),
     );
     for (m, model) in map.spec.models.iter().enumerate() {
@@ -296,6 +296,28 @@ pub fn report(map: &Map, base: &Scenario, figures: &Figures) -> String {
                 span(&speeds, "rpm"),
                 span(&rops, "m/h"),
             ));
+            // A steady bit that does not drill rests on its flats: say so, a driller reads
+            // "steady" as drilling smoothly.
+            let resting: Vec<(usize, usize)> = at
+                .iter()
+                .copied()
+                .filter(|&(i, j)| {
+                    r == Regime::Steady
+                        && map
+                            .at(m, i, j)
+                            .run
+                            .as_ref()
+                            .is_ok_and(|s| s.summary.avg_rop.abs() < 1e-9)
+                })
+                .collect();
+            if !resting.is_empty() {
+                let loads: Vec<f64> = resting.iter().map(|&(i, _)| load_kn[i]).collect();
+                text.push_str(&format!(
+                    "  - of these, {} do not drill (ROP 0: the flats carry the whole weight), {axis} {}.\n",
+                    resting.len(),
+                    span(&loads, unit),
+                ));
+            }
         }
         let flagged: Vec<String> = (0..ni)
             .flat_map(|i| (0..nj).map(move |j| (i, j)))
@@ -309,7 +331,8 @@ pub fn report(map: &Map, base: &Scenario, figures: &Figures) -> String {
                             why.insert(
                                 0,
                                 format!(
-                                    "not settled within {longest:.0} s (last change {:.1} %)",
+                                    "not settled within {:.0} s (last change {:.1} %)",
+                                    s.window,
                                     100.0 * s.change
                                 ),
                             );
