@@ -8,6 +8,7 @@
 #   deviated-*           docs/studies/deviated-{defaults,tuned}
 #   interbedded-*        docs/studies/interbedded-{defaults,flat,tuned}
 #   regimes-*            docs/maps/regimes-{defaults,tuned}
+#   question-*           docs/question/map, docs/question/map-tuned (the worked example)
 #   distributed          docs/studies/distributed (N = 1 against 20 pipe elements)
 #   footage              docs/studies/footage (bit runs to a dull wear flat, BM against DR)
 #   topdrive             docs/studies/topdrive (stick-slip under the ideal, a stiff and a soft top drive)
@@ -28,12 +29,14 @@ ALL=(variables
   deviated-defaults deviated-tuned
   interbedded-defaults interbedded-flat interbedded-tuned
   regimes-defaults regimes-tuned
+  question-default-tool question-tuned-tool
   distributed
   footage
   topdrive
   work-precision)
 TUNED=docs/tuned-regulator.json
 HEAVY=docs/maps/heavy-torsional-damping.json
+QUESTION=docs/question/bha.json
 
 # The arguments of `drillsim` for one report.
 command_of() {
@@ -49,6 +52,8 @@ command_of() {
     interbedded-tuned) echo "study interbedded --scenario $TUNED --out docs/studies/interbedded-tuned" ;;
     regimes-defaults) echo "study regimes --out docs/maps/regimes-defaults" ;;
     regimes-tuned) echo "study regimes --scenario $TUNED --out docs/maps/regimes-tuned" ;;
+    question-default-tool) echo "map --scenario $QUESTION --wob 10:60:11#klbf --rpm 40:200:9 --out docs/question/map" ;;
+    question-tuned-tool) echo "map --scenario $QUESTION --set regulator.F_pre=100e3 --set regulator.D=5e5 --wob 10:60:11#klbf --rpm 40:200:9 --out docs/question/map-tuned" ;;
     distributed) echo "study distributed --out docs/studies/distributed" ;;
     footage) echo "study footage --out docs/studies/footage" ;;
     topdrive) echo "study topdrive --out docs/studies/topdrive" ;;
@@ -79,6 +84,8 @@ echo "regenerating ${#names[@]} report(s) with $BIN ($(nproc) cores, load averag
 total_start=$(date +%s.%N)
 for name in "${names[@]}"; do
   read -r -a args <<<"$(command_of "$name")"
+  # A `#` inside an argument stands for a space (a grid's unit: `10:60:11#klbf`).
+  args=("${args[@]//#/ }")
   start=$(date +%s.%N)
   status=0
   # The report's CPU time (user + system, all threads) beside its wall time: on a shared
