@@ -199,22 +199,45 @@ pub(crate) fn step(
     let k = c.axial_stiffness;
     let x = &now.axial_position;
     let v = &now.axial_velocity;
+    // One node's update, from the position of the node (or collars) below at the midpoint:
+    // the running `above` (tension of the element above) and `x_mid` carry down the chain.
+    // The loops zip slices of equal length, so no index is checked per node (bounds
+    // checks were a quarter of the chain's instructions); the last node, whose neighbour
+    // below is the collars, is peeled off. The arithmetic is the indexed loop's, in its
+    // order: the same bits. (Reciprocal masses in place of the divisions were measured:
+    // 4 % of a 200-element run, not worth the round-off change.)
     let mut above = hookload;
     let mut x_mid = x[0] + half * v[0];
-    for j in 0..n {
-        let x_below = if j + 1 < n {
-            x[j + 1] + half * v[j + 1]
-        } else {
-            collar_axial(z_mid)
-        };
+    let mut axial = |x_below: f64, vj: f64, weight: f64, damping: f64, mass: f64| {
         let below = k * (x_below - x_mid);
-        let force = c.node_weight[j] - c.node_axial_damping[j] * v[j] + below - above;
-        let v_end = v[j] + h * force / c.node_mass[j];
-        next.axial_velocity[j] = v_end;
-        next.axial_position[j] = x_mid + half * v_end;
+        let force = weight - damping * vj + below - above;
+        let v_end = vj + h * force / mass;
+        let x_end = x_mid + half * v_end;
         above = below;
         x_mid = x_below;
+        (v_end, x_end)
+    };
+    let last = n - 1;
+    let params = c.node_weight[..last]
+        .iter()
+        .zip(&c.node_axial_damping[..last])
+        .zip(&c.node_mass[..last]);
+    let below = x[1..].iter().zip(&v[1..]);
+    let out = next.axial_velocity[..last]
+        .iter_mut()
+        .zip(&mut next.axial_position[..last]);
+    for (((&vj, (&xb, &vb)), ((&weight, &damping), &mass)), (v_out, x_out)) in
+        v[..last].iter().zip(below).zip(params).zip(out)
+    {
+        (*v_out, *x_out) = axial(xb + half * vb, vj, weight, damping, mass);
     }
+    (next.axial_velocity[last], next.axial_position[last]) = axial(
+        collar_axial(z_mid),
+        v[last],
+        c.node_weight[last],
+        c.node_axial_damping[last],
+        c.node_mass[last],
+    );
     let tension_bottom = above;
     // Torsion: node j (1..N-1) between element j (torque `above`) and element j + 1.
     let kt = c.torsional_stiffness;
@@ -223,20 +246,34 @@ pub(crate) fn step(
     let mut th_mid = th[0] + half * w[0];
     let torque_top = kt * (phi_td_mid - th_mid);
     let mut above = torque_top;
-    for j in 0..n - 1 {
-        let th_below = if j + 2 < n {
-            th[j + 1] + half * w[j + 1]
-        } else {
-            m.upper_angle(z_mid)
-        };
+    let mut torsion = |th_below: f64, wj: f64, damping: f64, inertia: f64| {
         let below = kt * (th_mid - th_below);
-        let torque = above - below - c.node_torsional_damping[j] * w[j];
-        let w_end = w[j] + h * torque / c.node_inertia[j];
-        next.angular_velocity[j] = w_end;
-        next.angle[j] = th_mid + half * w_end;
+        let torque = above - below - damping * wj;
+        let w_end = wj + h * torque / inertia;
+        let th_end = th_mid + half * w_end;
         above = below;
         th_mid = th_below;
+        (w_end, th_end)
+    };
+    let last = n - 2;
+    let params = c.node_torsional_damping[..last]
+        .iter()
+        .zip(&c.node_inertia[..last]);
+    let below = th[1..].iter().zip(&w[1..]);
+    let out = next.angular_velocity[..last]
+        .iter_mut()
+        .zip(&mut next.angle[..last]);
+    for (((&wj, (&tb, &wb)), (&damping, &inertia)), (w_out, th_out)) in
+        w[..last].iter().zip(below).zip(params).zip(out)
+    {
+        (*w_out, *th_out) = torsion(tb + half * wb, wj, damping, inertia);
     }
+    (next.angular_velocity[last], next.angle[last]) = torsion(
+        m.upper_angle(z_mid),
+        w[last],
+        c.node_torsional_damping[last],
+        c.node_inertia[last],
+    );
     Link {
         active: true,
         tension_bottom,
