@@ -35,7 +35,23 @@ impl<const N: usize> ProxSolver<N> {
                 }
             }
         }
-        for reading in 0..1usize << on_rim.min(4) {
+        // The reading the Gauss-Seidel iterate points to comes first: a disc whose slip is
+        // clearly not zero slides. (Tried in plain order, two sliding stabilizers, the
+        // inclined well's steady state, took three failed readings and about seventeen
+        // dense solves a step before the right one.) The others follow in order, so any
+        // reading is still found. Where two readings both meet the tolerance (a stick-slip
+        // transition) the first in this order is kept: the same to the tolerance.
+        let scale = b.iter().fold(0.0f64, |m, x| m.max(x.abs()));
+        let mut predicted = 0usize;
+        for (k, &i) in rim[..on_rim.min(4)].iter().enumerate() {
+            let slip = self.gamma(b, lambda, i).hypot(self.gamma(b, lambda, i + 1));
+            if slip > 1e-9 * scale {
+                predicted |= 1 << k;
+            }
+        }
+        let readings = 1usize << on_rim.min(4);
+        let order = std::iter::once(predicted).chain((0..readings).filter(|&r| r != predicted));
+        for reading in order {
             let mut sliding = [false; N];
             for (k, &i) in rim[..on_rim].iter().enumerate() {
                 sliding[i] = reading >> k & 1 == 1;
