@@ -5,6 +5,7 @@ DrillString3.fmu (beside it, or DRILLSIM_FMU3) is validated and simulated too, a
 the FMI 2.0 results."""
 
 import ctypes
+import json
 import math
 import threading
 
@@ -15,7 +16,7 @@ from fmpy.fmi1 import FMICallException
 from fmpy.fmi2 import FMU2Slave, fmi2CoSimulation, fmi2Error, fmi2ModelExchange, fmi2OK
 from fmpy.validation import validate_fmu
 
-from conftest import run_cli
+from conftest import ROOT, run_cli
 
 STOP = 10.0
 H = 0.01
@@ -63,19 +64,13 @@ def test_fmu_matches_command_line(name, parameters, fmu_path, drillsim_bin, outp
         np.testing.assert_allclose(a, b, rtol=1e-12, atol=1e-12 * scale, err_msg=f"{name} {col}")
 
 
-BHA = {
-    "pipe": {"od": "5 in", "id": "4.276 in", "length": "9843 ft", "weight": "21.9 lbm/ft"},
-    "collars_above": [{"od": "8 in", "id": "2.8125 in", "length": "400 ft"}],
-    "collars_below": [{"od": "8 in", "id": "2.8125 in", "length": "90 ft"}],
-    "bit": {"diameter": "12.25 in", "blades": 5},
-    "mud_density": "10 ppg",
-}
+# The 12.25 in BHA of the worked example (docs/question), in field units.
+BHA = json.loads((ROOT / "docs" / "question" / "bha.json").read_text())["bha"]
 
 
 def test_fmu_takes_a_bha_through_drillsim_bha(fmu_path, drillsim_bin, output_names, tmp_path):
     """The FMU takes parameters, not dimensions: `drillsim bha --format json` gives them,
     and the FMU started with them runs the CLI's BHA scenario to round-off."""
-    import json
     import subprocess
 
     scenario = {"duration": 3.0, "output_interval": H, "bha": BHA, "inputs": {"hookload": 950e3}}

@@ -154,13 +154,8 @@ def test_the_weight_on_bit_replaces_the_hookload():
         drillsim.summary(wob=-1.0)
 
 
-BHA = {
-    "pipe": {"od": "5 in", "id": "4.276 in", "length": "9843 ft", "weight": "21.9 lbm/ft"},
-    "collars_above": [{"od": "8 in", "id": "2.8125 in", "length": "400 ft"}],
-    "collars_below": [{"od": "8 in", "id": "2.8125 in", "length": "90 ft"}],
-    "bit": {"diameter": "12.25 in", "blades": 5},
-    "mud_density": "10 ppg",
-}
+# The 12.25 in BHA of the worked example (docs/question), in field units.
+BHA = json.loads((ROOT / "docs" / "question" / "bha.json").read_text())["bha"]
 
 
 def test_a_bha_gives_the_command_lines_parameters(drillsim_bin, tmp_path):

@@ -57,6 +57,31 @@ fn verdicts(map: &Map, m: usize) -> Option<Grid> {
     })
 }
 
+/// A heatmap over the map's axes with `grid` in `scale` and `text` in its cells, without
+/// a boundary or marks (the callers add theirs).
+fn panel<'a>(
+    map: &Map,
+    title: &'a str,
+    colour_label: &'a str,
+    grid: &'a Grid,
+    scale: Scale,
+    text: &'a [String],
+) -> Heatmap<'a> {
+    Heatmap {
+        title,
+        x_label: x_label(map),
+        y_label: "top-drive speed (rpm)",
+        colour_label,
+        grid,
+        scale,
+        boundary: None,
+        boundary_label: "",
+        marks: &[],
+        mark_labels: &[],
+        cell_text: text,
+    }
+}
+
 /// Whether a settled point is flagged: not settled, or with a warning.
 fn flagged(s: &Settled) -> bool {
     !s.converged || !s.warnings.is_empty()
@@ -107,23 +132,21 @@ pub fn draw(map: &Map, out: &Path) -> Result<Figures, Error> {
             "{}: regime; in each cell average ROP (m/h) / stick-slip severity",
             model.label()
         );
-        heatmap(
-            &out.join(&stem),
-            &Heatmap {
-                title: &title,
-                x_label: x_label(map),
-                y_label: "top-drive speed (rpm)",
-                colour_label: "",
-                grid: &regimes,
-                scale: Scale::Categorical(classes.clone()),
-                boundary: boundary.as_ref(),
-                boundary_label: "linear stability boundary",
-                marks: &marks,
-                mark_labels: &["a warning (map.csv)", "not settled"],
-                cell_text: &text,
-            },
-        )
-        .map_err(fail)?;
+        let h = Heatmap {
+            boundary: boundary.as_ref(),
+            boundary_label: "linear stability boundary",
+            marks: &marks,
+            mark_labels: &["a warning (map.csv)", "not settled"],
+            ..panel(
+                map,
+                &title,
+                "",
+                &regimes,
+                Scale::Categorical(classes.clone()),
+                &text,
+            )
+        };
+        heatmap(&out.join(&stem), &h).map_err(fail)?;
         figures.push((stem, title));
         if let Some(b) = &boundary {
             let rates = grid(map, &|i, j| {
@@ -151,23 +174,13 @@ pub fn draw(map: &Map, out: &Path) -> Result<Figures, Error> {
                 "{}: growth rate of the stationary state's rightmost root (1/s)",
                 model.label()
             );
-            heatmap(
-                &out.join(&stem),
-                &Heatmap {
-                    title: &title,
-                    x_label: x_label(map),
-                    y_label: "top-drive speed (rpm)",
-                    colour_label: "growth rate (1/s); any red cell is unstable",
-                    grid: &rates,
-                    scale: Scale::Growth { limit },
-                    boundary: Some(b),
-                    boundary_label: "linear stability boundary",
-                    marks: &[],
-                    mark_labels: &[],
-                    cell_text: &text,
-                },
-            )
-            .map_err(fail)?;
+            let label = "growth rate (1/s); any red cell is unstable";
+            let h = Heatmap {
+                boundary: Some(b),
+                boundary_label: "linear stability boundary",
+                ..panel(map, &title, label, &rates, Scale::Growth { limit }, &text)
+            };
+            heatmap(&out.join(&stem), &h).map_err(fail)?;
             figures.push((stem, title));
         }
     }
@@ -200,23 +213,19 @@ pub fn draw(map: &Map, out: &Path) -> Result<Figures, Error> {
                 ratio(map, i, j, f).map_or(String::new(), |x| format!("{x:.2}"))
             });
             let title = format!("DR/BM {what}; in each cell the ratio");
-            heatmap(
-                &out.join(stem),
-                &Heatmap {
-                    title: &title,
-                    x_label: x_label(map),
-                    y_label: "top-drive speed (rpm)",
-                    colour_label: "DR/BM - 1",
-                    grid: &r,
-                    scale: Scale::Diverging { limit },
-                    boundary: boundary.as_ref(),
-                    boundary_label: "linear stability boundary (DR)",
-                    marks: &[],
-                    mark_labels: &[],
-                    cell_text: &text,
-                },
-            )
-            .map_err(fail)?;
+            let h = Heatmap {
+                boundary: boundary.as_ref(),
+                boundary_label: "linear stability boundary (DR)",
+                ..panel(
+                    map,
+                    &title,
+                    "DR/BM - 1",
+                    &r,
+                    Scale::Diverging { limit },
+                    &text,
+                )
+            };
+            heatmap(&out.join(stem), &h).map_err(fail)?;
             figures.push((stem.to_string(), title));
         }
     }
