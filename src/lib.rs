@@ -41,12 +41,14 @@ pub mod measures;
 pub mod model;
 pub mod numbers;
 pub mod outputs;
+pub mod parallel;
 pub mod scenario;
 pub mod sim;
 pub mod solver;
 pub mod stability;
 pub mod study;
 pub mod suggest;
+pub mod tables;
 pub mod variables;
 
 pub use error::Error;

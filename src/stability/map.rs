@@ -167,7 +167,7 @@ pub fn stability_map_until(
         .iter()
         .flat_map(|&h| spec.speeds.iter().map(move |&w| (h, w)))
         .collect();
-    crate::study::run_cases(&cases, serial, label, |&(h, w)| {
+    crate::parallel::run_cases(&cases, serial, label, |&(h, w)| {
         stop.check()?;
         analyse(params, h, w, spec.discretization)
     })

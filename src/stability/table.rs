@@ -1,7 +1,7 @@
 //! Tables as CSV with a units sidecar: `<stem>.csv` holds SI values under plain column
 //! names, `<stem>.units.json` maps each column to its unit (or its set of values), so a
 //! reader never guesses whether a speed is in rad/s or rpm. The writing itself is the
-//! studies' [`crate::study::write_csv_with_units`].
+//! studies' [`crate::tables::write_csv_with_units`].
 
 use crate::error::Error;
 use std::path::Path;
@@ -12,7 +12,7 @@ pub fn write_table(
     columns: &[(&str, &str)],
     rows: &[Vec<String>],
 ) -> Result<(), Error> {
-    crate::study::write_csv_with_units(&stem.with_extension("csv"), columns, rows)
+    crate::tables::write_csv_with_units(&stem.with_extension("csv"), columns, rows)
 }
 
 /// A number for a CSV cell: full precision, empty when not finite.
