@@ -76,3 +76,16 @@ def test_ctrl_c_interrupts_a_long_run():
             drillsim.summary(duration=1e5, output_interval=10)
     finally:
         timer.cancel()
+
+
+def test_ctrl_c_interrupts_a_regime_map_inside_a_point():
+    # One point whose transient alone is 1e6 s (hours of CPU): only a stop polled inside
+    # the point can end it; polled between points only, the map would run on for hours.
+    timer = threading.Timer(0.5, os.kill, (os.getpid(), signal.SIGINT))
+    timer.start()
+    try:
+        with pytest.raises(KeyboardInterrupt):
+            drillsim.regime_map(wob=[100e3], rpm=[60], models=["bm"], settle=(1e6, 400, 800),
+                                linear=False, allow_large=True)
+    finally:
+        timer.cancel()

@@ -7,7 +7,7 @@
 pub mod figures;
 
 use super::regimes::{classify, Case, Start};
-use super::settle::{settle_whole_cycles, Settled};
+use super::settle::{settle_whole_cycles_until, Settled};
 use super::{io, run_cases};
 use crate::error::Error;
 use crate::scenario::Scenario;
@@ -319,7 +319,7 @@ pub fn run_map(
     let period = torsional_period(base);
     let runs = run_cases(&cases, serial, "regime map", |(_, c)| {
         stop.check()?;
-        settle_whole_cycles(&c.scenario(base)?, transient, window, longest, period)
+        settle_whole_cycles_until(&c.scenario(base)?, transient, window, longest, period, stop)
     });
     stop.check()?;
     // A map of nothing but failures is the first failure, not a table of blanks.

@@ -63,6 +63,26 @@ pub fn settle(
     max_window: f64,
     max_time: f64,
 ) -> Result<Settled, Error> {
+    settle_until(
+        scenario,
+        transient,
+        window,
+        max_window,
+        max_time,
+        &crate::interrupt::NEVER,
+    )
+}
+
+/// [`settle`] that ends with [`Error::Interrupted`] soon after `stop` is requested (polled
+/// as the run advances); the same steps otherwise.
+pub fn settle_until(
+    scenario: &Scenario,
+    transient: f64,
+    window: f64,
+    max_window: f64,
+    max_time: f64,
+    stop: &crate::interrupt::Stop,
+) -> Result<Settled, Error> {
     let mut sim = scenario.build()?;
     sim.set_window(transient, f64::INFINITY);
     let a = scenario.params.bit.radius;
@@ -103,10 +123,10 @@ pub fn settle(
                         by_periods: true,
                     });
                 }
-                sim.advance_to(sim.time() + 1.0)?;
+                sim.advance_to_polling(sim.time() + 1.0, || stop.check())?;
             }
         } else {
-            sim.advance_to(transient + target)?;
+            sim.advance_to_polling(transient + target, || stop.check())?;
         }
         let (summary, layers) = snapshot(&sim);
         if let Some(p) = &previous {
@@ -141,10 +161,15 @@ pub const STICK_WAIT: f64 = 4.0;
 
 /// Advances `sim` in steps of [`STICK_RESOLUTION`] until the bit sticks (`true`) or the
 /// time reaches `limit` (`false`).
-fn advance_to_stick(sim: &mut crate::sim::Simulation, limit: f64) -> Result<bool, Error> {
+fn advance_to_stick(
+    sim: &mut crate::sim::Simulation,
+    limit: f64,
+    stop: &crate::interrupt::Stop,
+) -> Result<bool, Error> {
     use crate::outputs::EventKind;
     sim.clear_events();
     while sim.time() < limit {
+        stop.check()?;
         let before = sim.time();
         sim.advance_to((sim.time() + STICK_RESOLUTION).min(limit))?;
         // A limit a few ulps past a step lands on that step: the time stops moving.
@@ -179,14 +204,35 @@ pub fn settle_whole_cycles(
     max_window: f64,
     period: f64,
 ) -> Result<Settled, Error> {
+    settle_whole_cycles_until(
+        scenario,
+        transient,
+        window,
+        max_window,
+        period,
+        &crate::interrupt::NEVER,
+    )
+}
+
+/// [`settle_whole_cycles`] that ends with [`Error::Interrupted`] soon after `stop` is
+/// requested; the same steps otherwise.
+pub fn settle_whole_cycles_until(
+    scenario: &Scenario,
+    transient: f64,
+    window: f64,
+    max_window: f64,
+    period: f64,
+    stop: &crate::interrupt::Stop,
+) -> Result<Settled, Error> {
+    let plain = || settle_until(scenario, transient, window, max_window, f64::INFINITY, stop);
     if crate::model::Formation::from_params(&scenario.params)?.repeats() {
-        return settle(scenario, transient, window, max_window, f64::INFINITY);
+        return plain();
     }
     let mut sim = scenario.build()?;
-    sim.advance_to(transient)?;
-    let sticks = advance_to_stick(&mut sim, transient + STICK_WAIT * period)?;
+    sim.advance_to_polling(transient, || stop.check())?;
+    let sticks = advance_to_stick(&mut sim, transient + STICK_WAIT * period, stop)?;
     if !sticks {
-        return settle(scenario, transient, window, max_window, f64::INFINITY);
+        return plain();
     }
     let start = sim.time();
     sim.set_window(start, f64::INFINITY);
@@ -196,11 +242,11 @@ pub fn settle_whole_cycles(
     loop {
         // The last wait for a stick may have run past this window's length already.
         if sim.time() < start + target {
-            sim.advance_to(start + target)?;
+            sim.advance_to_polling(start + target, || stop.check())?;
         }
         // A cycle still open at the window's length closes at its stick, within
         // [`STICK_WAIT`] pendulum periods; past that the window ends mid-cycle, and says so.
-        let open_cycle = !advance_to_stick(&mut sim, start + target + STICK_WAIT * period)?;
+        let open_cycle = !advance_to_stick(&mut sim, start + target + STICK_WAIT * period, stop)?;
         let summary = sim.window().expect("window set").total.summary(a);
         let layers = sim.window().expect("window set").layer_summaries(a);
         if let Some(p) = &previous {
