@@ -133,17 +133,14 @@ pub fn run(args: &MapArgs) -> Result<String, Error> {
     };
     for spec in &args.set {
         let f = format!("--set {spec}");
-        let (name, value) = spec.split_once('=').ok_or_else(|| Error::Flag {
-            flag: f.clone(),
-            message: "must be name=value".into(),
-        })?;
-        if ["hookload", "wob", "topdrive.speed"].contains(&name.trim()) {
+        let (name, value) = super::simulate::parse_set(spec)?;
+        if ["hookload", "wob", "topdrive.speed"].contains(&name) {
             return Err(Error::Flag {
                 flag: f,
                 message: "the map sets the load and the speed of every point itself (--wob or --hookload, --rpm)".into(),
             });
         }
-        sc.set(name.trim(), &super::simulate::set_value(value))
+        sc.set(name, &value)
             .and_then(|()| sc.validate())
             .map_err(|e| match e {
                 Error::Scenario { message, field } => Error::Flag {

@@ -135,6 +135,16 @@ pub fn set_value(text: &str) -> Value {
     crate::json::parse(text.trim()).unwrap_or_else(|_| Value::String(text.to_string()))
 }
 
+/// `--set name=value` as the trimmed name and its JSON value ([`set_value`]); a spec
+/// without `=` is refused naming the flag. Every command that takes `--set` reads it here.
+pub fn parse_set(spec: &str) -> Result<(&str, Value), Error> {
+    let (name, value) = spec.split_once('=').ok_or_else(|| Error::Flag {
+        flag: format!("--set {spec}"),
+        message: "must be name=value".into(),
+    })?;
+    Ok((name.trim(), set_value(value)))
+}
+
 /// The scenario of the flags: the file or the default, then `--set`, `--duration`,
 /// `--output-interval`, checked together (so that the flags' order does not matter, e.g.
 /// for `string.elements` against `solver.step`), then the limits, then `--input-file`. An
@@ -146,13 +156,9 @@ pub fn scenario_of(args: &SimulateArgs) -> Result<Scenario, Error> {
         None => Scenario::default(),
     };
     for spec in &args.set {
-        let flag = format!("--set {spec}");
-        let (name, value) = spec.split_once('=').ok_or_else(|| Error::Flag {
-            flag: flag.clone(),
-            message: "must be name=value".into(),
-        })?;
-        sc.set(name.trim(), &set_value(value))
-            .map_err(|e| flag_err(&flag, e))?;
+        let (name, value) = parse_set(spec)?;
+        sc.set(name, &value)
+            .map_err(|e| flag_err(&format!("--set {spec}"), e))?;
     }
     if let Some(d) = args.duration {
         sc.duration = d;
