@@ -994,8 +994,8 @@ fmi3Status fmi3SetBinary(fmi3Instance instance,
 
 /* From the variable table (src/variables): the model descriptions' GUID (FMI 2.0)
  * and instantiation token (FMI 3.0), and the value reference of every variable. */
-#define DRILLSIM_GUID "{2dad558f-e33e-eca6-c812-1fdc5aff2873}"
-#define DRILLSIM_INSTANTIATION_TOKEN "{3000ab37-f3db-90b0-b8fc-a710464b2f57}"
+#define DRILLSIM_GUID "{4609256d-eee7-17e9-11e0-9a8686be89f4}"
+#define DRILLSIM_INSTANTIATION_TOKEN "{bbf76056-a2a3-de84-d50f-e2ed43d6acff}"
 #define DRILLSIM_VR_TIME 999u
 #define DRILLSIM_VR_HOOKLOAD 0u
 #define DRILLSIM_VR_TOPDRIVE_SPEED 1u
@@ -1053,6 +1053,10 @@ fmi3Status fmi3SetBinary(fmi3Instance instance,
 #define DRILLSIM_VR_TOPDRIVE_KI 150u
 #define DRILLSIM_VR_TOPDRIVE_TORQUE_MAX 151u
 #define DRILLSIM_VR_TOPDRIVE_TUNING 152u
+#define DRILLSIM_VR_WELL_SURVEY 153u
+#define DRILLSIM_VR_WELL_MU_STATIC 154u
+#define DRILLSIM_VR_WELL_MU_KINETIC 155u
+#define DRILLSIM_VR_WELL_BHA_LENGTH 156u
 #define DRILLSIM_VR_BIT_DEPTH 200u
 #define DRILLSIM_VR_BIT_ROP 201u
 #define DRILLSIM_VR_BIT_SPEED 202u
@@ -1092,5 +1096,9 @@ fmi3Status fmi3SetBinary(fmi3Instance instance,
 #define DRILLSIM_VR_BIT_TOB_BODY 236u
 #define DRILLSIM_VR_BIT_WEARFLAT_CURRENT 237u
 #define DRILLSIM_VR_TOPDRIVE_MOTOR_TORQUE 238u
+#define DRILLSIM_VR_PIPE_WALL_TORQUE 239u
+#define DRILLSIM_VR_PIPE_WALL_DRAG 240u
+#define DRILLSIM_VR_PIPE_WALL_NORMAL_FORCE 241u
+#define DRILLSIM_VR_PIPE_STUCK_NODES 242u
 
 #endif  /* DRILLSIM_H */

@@ -2,7 +2,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="DrillString"
-  guid="{2dad558f-e33e-eca6-c812-1fdc5aff2873}"
+  guid="{4609256d-eee7-17e9-11e0-9a8686be89f4}"
   description="Lumped axial-torsional drill-string dynamics: benchmark (BM) and downhole-regulator (DR) models"
   author="The drillsim authors"
   version="0.1.0"
@@ -340,168 +340,196 @@
       <Enumeration declaredType="TopdriveTuning" start="0"/>
     </ScalarVariable>
     <!-- 57 -->
+    <ScalarVariable name="well.survey" valueReference="153" description="Well trajectory as JSON [[md, inclination, azimuth], ...] in m, rad, rad, joined by minimum curvature (empty: the single well.inclination); friction along the pipe needs string.elements &gt;= 2" causality="parameter" variability="fixed" initial="exact">
+      <String start=""/>
+    </ScalarVariable>
+    <!-- 58 -->
+    <ScalarVariable name="well.mu_static" valueReference="154" description="Pipe-wall friction coefficient while a pipe node sticks (with well.survey)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0.0" start="0.3"/>
+    </ScalarVariable>
+    <!-- 59 -->
+    <ScalarVariable name="well.mu_kinetic" valueReference="155" description="Pipe-wall friction coefficient while a pipe node slides, at most well.mu_static (with well.survey)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0.0" start="0.25"/>
+    </ScalarVariable>
+    <!-- 60 -->
+    <ScalarVariable name="well.bha_length" valueReference="156" description="Length of the assembly below the pipe (collars, regulator, bit): the bit lies at pipe.length + well.bha_length along well.survey" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0.0" start="150.0"/>
+    </ScalarVariable>
+    <!-- 61 -->
     <ScalarVariable name="bit.depth" valueReference="200" description="Bit axial position U_b" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 58 -->
+    <!-- 62 -->
     <ScalarVariable name="bit.rop" valueReference="201" description="Bit axial velocity (rate of penetration)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s" displayUnit="m/h"/>
     </ScalarVariable>
-    <!-- 59 -->
+    <!-- 63 -->
     <ScalarVariable name="bit.speed" valueReference="202" description="Bit angular velocity" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="rpm"/>
     </ScalarVariable>
-    <!-- 60 -->
+    <!-- 64 -->
     <ScalarVariable name="bit.wob" valueReference="203" description="Weight on bit W = W_c + W_f + W_body" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
-    <!-- 61 -->
+    <!-- 65 -->
     <ScalarVariable name="bit.wob_cutting" valueReference="204" description="The cutters&apos; axial force W_c (cutting, and their bearing on the rock while they do not cut)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
-    <!-- 62 -->
+    <!-- 66 -->
     <ScalarVariable name="bit.wob_contact" valueReference="205" description="Wear-flat contact force W_f" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
-    <!-- 63 -->
+    <!-- 67 -->
     <ScalarVariable name="bit.tob" valueReference="206" description="Torque on bit T = T_c + T_f + T_body" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m" displayUnit="kN.m"/>
     </ScalarVariable>
-    <!-- 64 -->
+    <!-- 68 -->
     <ScalarVariable name="bit.tob_cutting" valueReference="207" description="Cutting torque T_c" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m" displayUnit="kN.m"/>
     </ScalarVariable>
-    <!-- 65 -->
+    <!-- 69 -->
     <ScalarVariable name="bit.tob_friction" valueReference="208" description="Wear-flat friction torque T_f" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m" displayUnit="kN.m"/>
     </ScalarVariable>
-    <!-- 66 -->
+    <!-- 70 -->
     <ScalarVariable name="bit.depth_of_cut" valueReference="209" description="Depth of cut per blade d" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <!-- 67 -->
+    <!-- 71 -->
     <ScalarVariable name="bit.stuck" valueReference="210" description="Bit torsionally stuck" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <!-- 68 -->
+    <!-- 72 -->
     <ScalarVariable name="bit.off_bottom" valueReference="211" description="Bit off bottom (no contact)" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <!-- 69 -->
+    <!-- 73 -->
     <ScalarVariable name="surface.torque" valueReference="212" description="Pipe torque at the top drive" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m" displayUnit="kN.m"/>
     </ScalarVariable>
-    <!-- 70 -->
+    <!-- 74 -->
     <ScalarVariable name="regulator.contraction" valueReference="213" description="Regulator contraction c" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <!-- 71 -->
+    <!-- 75 -->
     <ScalarVariable name="formation.layer" valueReference="214" description="Index of the layer at the bit tip (-1 above the formation&apos;s top)" causality="output" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
-    <!-- 72 -->
+    <!-- 76 -->
     <ScalarVariable name="avg.rop" valueReference="215" description="Average ROP since initialization" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s" displayUnit="m/h"/>
     </ScalarVariable>
-    <!-- 73 -->
+    <!-- 77 -->
     <ScalarVariable name="avg.efficiency" valueReference="216" description="Drilling efficiency since initialization" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <!-- 74 -->
+    <!-- 78 -->
     <ScalarVariable name="avg.mse" valueReference="217" description="Mechanical specific energy since initialization" causality="output" variability="continuous" initial="calculated">
       <Real unit="Pa" displayUnit="MPa"/>
     </ScalarVariable>
-    <!-- 75 -->
+    <!-- 79 -->
     <ScalarVariable name="energy.input" valueReference="218" description="Work of the top drive and of gravity less hookload" causality="output" variability="continuous" initial="calculated">
       <Real unit="J" displayUnit="MJ"/>
     </ScalarVariable>
-    <!-- 76 -->
+    <!-- 80 -->
     <ScalarVariable name="energy.dissipated" valueReference="219" description="Energy dissipated" causality="output" variability="continuous" initial="calculated">
       <Real unit="J" displayUnit="MJ"/>
     </ScalarVariable>
-    <!-- 77 -->
+    <!-- 81 -->
     <ScalarVariable name="energy.stored" valueReference="220" description="Kinetic and elastic energy" causality="output" variability="continuous" initial="calculated">
       <Real unit="J" displayUnit="MJ"/>
     </ScalarVariable>
-    <!-- 78 -->
+    <!-- 82 -->
     <ScalarVariable name="formation.boundary_radius" valueReference="221" description="Radius (over the bit radius) inside which the blade is in the tip&apos;s layer" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <!-- 79 -->
+    <!-- 83 -->
     <ScalarVariable name="stabilizer.upper_axial" valueReference="222" description="Axial friction force on the upper stabilizer" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
-    <!-- 80 -->
+    <!-- 84 -->
     <ScalarVariable name="stabilizer.upper_tangential" valueReference="223" description="Tangential friction force on the upper stabilizer" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
-    <!-- 81 -->
+    <!-- 85 -->
     <ScalarVariable name="stabilizer.lower_axial" valueReference="224" description="Axial friction force on the lower stabilizer" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
-    <!-- 82 -->
+    <!-- 86 -->
     <ScalarVariable name="stabilizer.lower_tangential" valueReference="225" description="Tangential friction force on the lower stabilizer" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
-    <!-- 83 -->
+    <!-- 87 -->
     <ScalarVariable name="bit.doc_limited" valueReference="226" description="Depth of cut at the limit bit.doc_limit (the bit body rides on the rock)" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <!-- 84 -->
+    <!-- 88 -->
     <ScalarVariable name="surface.tension" valueReference="227" description="Axial force in the top pipe element, below the top node that carries the hookload: the hookload less that node&apos;s weight, damping and inertia load (N = 1: the hookload)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
-    <!-- 85 -->
+    <!-- 89 -->
     <ScalarVariable name="pipe.twist" valueReference="228" description="Twist of the pipe Phi_td - Phi_a (top drive over the upper collars)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- 86 -->
+    <!-- 90 -->
     <ScalarVariable name="pipe.speed_top" valueReference="229" description="Angular velocity at the top of the pipe (the top drive)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="rpm"/>
     </ScalarVariable>
-    <!-- 87 -->
+    <!-- 91 -->
     <ScalarVariable name="pipe.speed_middle" valueReference="230" description="Angular velocity at mid-length of the pipe (N = 1: mean of top and bottom)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="rpm"/>
     </ScalarVariable>
-    <!-- 88 -->
+    <!-- 92 -->
     <ScalarVariable name="pipe.speed_bottom" valueReference="231" description="Angular velocity at the bottom of the pipe (the upper collars, Phi_a&apos;)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="rpm"/>
     </ScalarVariable>
-    <!-- 89 -->
+    <!-- 93 -->
     <ScalarVariable name="pipe.velocity_top" valueReference="232" description="Axial velocity at the top of the pipe (N = 1: the upper body&apos;s U&apos;)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 90 -->
+    <!-- 94 -->
     <ScalarVariable name="pipe.velocity_middle" valueReference="233" description="Axial velocity at mid-length of the pipe (N = 1: U&apos;)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 91 -->
+    <!-- 95 -->
     <ScalarVariable name="pipe.velocity_bottom" valueReference="234" description="Axial velocity at the bottom of the pipe (the upper collars, U&apos;)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 92 -->
+    <!-- 96 -->
     <ScalarVariable name="bit.wob_body" valueReference="235" description="Contact force of the bit body at the depth-of-cut limit W_body" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
-    <!-- 93 -->
+    <!-- 97 -->
     <ScalarVariable name="bit.tob_body" valueReference="236" description="Torque of the bit body T_body: its friction and its contact force&apos;s torque on the rock&apos;s slope" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m" displayUnit="kN.m"/>
     </ScalarVariable>
-    <!-- 94 -->
+    <!-- 98 -->
     <ScalarVariable name="bit.wearflat_current" valueReference="237" description="Wear-flat length l now (bit.wearflat grown by wear, bit.wear_coefficient)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <!-- 95 -->
+    <!-- 99 -->
     <ScalarVariable name="topdrive.motor_torque" valueReference="238" description="Torque of the top drive&apos;s motor over the last step (at the start the pipe&apos;s stationary torque; mode speed: the torque the ideal source takes, surface.torque)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m" displayUnit="kN.m"/>
+    </ScalarVariable>
+    <!-- 100 -->
+    <ScalarVariable name="pipe.wall_torque" valueReference="239" description="Friction torque of the wall on the pipe over the last step, summed over the nodes (against the rotation; 0 without well.survey)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m" displayUnit="kN.m"/>
+    </ScalarVariable>
+    <!-- 101 -->
+    <ScalarVariable name="pipe.wall_drag" valueReference="240" description="Axial friction force of the wall on the pipe over the last step, summed over the nodes (positive up, against a downward motion)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <!-- 102 -->
+    <ScalarVariable name="pipe.wall_normal_force" valueReference="241" description="Normal force of the wall on the pipe over the last step, summed over the nodes (soft-string, at the dynamic tension)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <!-- 103 -->
+    <ScalarVariable name="pipe.stuck_nodes" valueReference="242" description="Pipe nodes that stick to the wall at the end of the last step (of string.elements - 1)" causality="output" variability="discrete" initial="calculated">
+      <Integer/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="57" dependencies=""/>
-      <Unknown index="58" dependencies=""/>
-      <Unknown index="59" dependencies=""/>
-      <Unknown index="60" dependencies=""/>
       <Unknown index="61" dependencies=""/>
       <Unknown index="62" dependencies=""/>
       <Unknown index="63" dependencies=""/>
@@ -525,24 +553,28 @@
       <Unknown index="81" dependencies=""/>
       <Unknown index="82" dependencies=""/>
       <Unknown index="83" dependencies=""/>
-      <Unknown index="84" dependencies="1"/>
+      <Unknown index="84" dependencies=""/>
       <Unknown index="85" dependencies=""/>
-      <Unknown index="86" dependencies="2"/>
-      <Unknown index="87" dependencies="2"/>
-      <Unknown index="88" dependencies=""/>
+      <Unknown index="86" dependencies=""/>
+      <Unknown index="87" dependencies=""/>
+      <Unknown index="88" dependencies="1"/>
       <Unknown index="89" dependencies=""/>
-      <Unknown index="90" dependencies=""/>
-      <Unknown index="91" dependencies=""/>
+      <Unknown index="90" dependencies="2"/>
+      <Unknown index="91" dependencies="2"/>
       <Unknown index="92" dependencies=""/>
       <Unknown index="93" dependencies=""/>
       <Unknown index="94" dependencies=""/>
       <Unknown index="95" dependencies=""/>
+      <Unknown index="96" dependencies=""/>
+      <Unknown index="97" dependencies=""/>
+      <Unknown index="98" dependencies=""/>
+      <Unknown index="99" dependencies=""/>
+      <Unknown index="100" dependencies=""/>
+      <Unknown index="101" dependencies=""/>
+      <Unknown index="102" dependencies=""/>
+      <Unknown index="103" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="57"/>
-      <Unknown index="58"/>
-      <Unknown index="59"/>
-      <Unknown index="60"/>
       <Unknown index="61"/>
       <Unknown index="62"/>
       <Unknown index="63"/>
@@ -578,6 +610,14 @@
       <Unknown index="93"/>
       <Unknown index="94"/>
       <Unknown index="95"/>
+      <Unknown index="96"/>
+      <Unknown index="97"/>
+      <Unknown index="98"/>
+      <Unknown index="99"/>
+      <Unknown index="100"/>
+      <Unknown index="101"/>
+      <Unknown index="102"/>
+      <Unknown index="103"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

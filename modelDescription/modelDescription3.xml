@@ -2,7 +2,7 @@
 <fmiModelDescription
   fmiVersion="3.0"
   modelName="DrillString"
-  instantiationToken="{3000ab37-f3db-90b0-b8fc-a710464b2f57}"
+  instantiationToken="{bbf76056-a2a3-de84-d50f-e2ed43d6acff}"
   description="Lumped axial-torsional drill-string dynamics: benchmark (BM) and downhole-regulator (DR) models"
   author="The drillsim authors"
   version="0.1.0"
@@ -173,6 +173,12 @@
     <Float64 name="topdrive.ki" valueReference="150" description="Integral gain of the top drive&apos;s speed controller (tuning manual)" causality="parameter" variability="fixed" initial="exact" unit="N.m/rad" min="0.0" start="20000.0"/>
     <Float64 name="topdrive.torque_max" valueReference="151" description="Torque limit of the top drive&apos;s motor (modes controller and torque) (min 5e-324 is the least value accepted: must be above 0.0)" causality="parameter" variability="fixed" initial="exact" unit="N.m" displayUnit="kN.m" min="5e-324" start="50000.0"/>
     <Enumeration name="topdrive.tuning" valueReference="152" description="Speed controller gains: 0 manual (topdrive.kp, topdrive.ki), 1 soft (impedance-matched to the pipe)" causality="parameter" variability="fixed" initial="exact" declaredType="TopdriveTuning" start="0"/>
+    <String name="well.survey" valueReference="153" description="Well trajectory as JSON [[md, inclination, azimuth], ...] in m, rad, rad, joined by minimum curvature (empty: the single well.inclination); friction along the pipe needs string.elements &gt;= 2" causality="parameter" variability="fixed" initial="exact">
+      <Start value=""/>
+    </String>
+    <Float64 name="well.mu_static" valueReference="154" description="Pipe-wall friction coefficient while a pipe node sticks (with well.survey)" causality="parameter" variability="fixed" initial="exact" min="0.0" start="0.3"/>
+    <Float64 name="well.mu_kinetic" valueReference="155" description="Pipe-wall friction coefficient while a pipe node slides, at most well.mu_static (with well.survey)" causality="parameter" variability="fixed" initial="exact" min="0.0" start="0.25"/>
+    <Float64 name="well.bha_length" valueReference="156" description="Length of the assembly below the pipe (collars, regulator, bit): the bit lies at pipe.length + well.bha_length along well.survey" causality="parameter" variability="fixed" initial="exact" unit="m" min="0.0" start="150.0"/>
     <Float64 name="bit.depth" valueReference="200" description="Bit axial position U_b" causality="output" variability="continuous" initial="calculated" unit="m"/>
     <Float64 name="bit.rop" valueReference="201" description="Bit axial velocity (rate of penetration)" causality="output" variability="continuous" initial="calculated" unit="m/s" displayUnit="m/h"/>
     <Float64 name="bit.speed" valueReference="202" description="Bit angular velocity" causality="output" variability="continuous" initial="calculated" unit="rad/s" displayUnit="rpm"/>
@@ -212,6 +218,10 @@
     <Float64 name="bit.tob_body" valueReference="236" description="Torque of the bit body T_body: its friction and its contact force&apos;s torque on the rock&apos;s slope" causality="output" variability="continuous" initial="calculated" unit="N.m" displayUnit="kN.m"/>
     <Float64 name="bit.wearflat_current" valueReference="237" description="Wear-flat length l now (bit.wearflat grown by wear, bit.wear_coefficient)" causality="output" variability="continuous" initial="calculated" unit="m" displayUnit="mm"/>
     <Float64 name="topdrive.motor_torque" valueReference="238" description="Torque of the top drive&apos;s motor over the last step (at the start the pipe&apos;s stationary torque; mode speed: the torque the ideal source takes, surface.torque)" causality="output" variability="continuous" initial="calculated" unit="N.m" displayUnit="kN.m"/>
+    <Float64 name="pipe.wall_torque" valueReference="239" description="Friction torque of the wall on the pipe over the last step, summed over the nodes (against the rotation; 0 without well.survey)" causality="output" variability="continuous" initial="calculated" unit="N.m" displayUnit="kN.m"/>
+    <Float64 name="pipe.wall_drag" valueReference="240" description="Axial friction force of the wall on the pipe over the last step, summed over the nodes (positive up, against a downward motion)" causality="output" variability="continuous" initial="calculated" unit="N" displayUnit="kN"/>
+    <Float64 name="pipe.wall_normal_force" valueReference="241" description="Normal force of the wall on the pipe over the last step, summed over the nodes (soft-string, at the dynamic tension)" causality="output" variability="continuous" initial="calculated" unit="N" displayUnit="kN"/>
+    <Int32 name="pipe.stuck_nodes" valueReference="242" description="Pipe nodes that stick to the wall at the end of the last step (of string.elements - 1)" causality="output" variability="discrete" initial="calculated"/>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="200" dependencies=""/>
@@ -253,6 +263,10 @@
     <Output valueReference="236" dependencies=""/>
     <Output valueReference="237" dependencies=""/>
     <Output valueReference="238" dependencies=""/>
+    <Output valueReference="239" dependencies=""/>
+    <Output valueReference="240" dependencies=""/>
+    <Output valueReference="241" dependencies=""/>
+    <Output valueReference="242" dependencies=""/>
     <InitialUnknown valueReference="200"/>
     <InitialUnknown valueReference="201"/>
     <InitialUnknown valueReference="202"/>
@@ -292,5 +306,9 @@
     <InitialUnknown valueReference="236"/>
     <InitialUnknown valueReference="237"/>
     <InitialUnknown valueReference="238"/>
+    <InitialUnknown valueReference="239"/>
+    <InitialUnknown valueReference="240"/>
+    <InitialUnknown valueReference="241"/>
+    <InitialUnknown valueReference="242"/>
   </ModelStructure>
 </fmiModelDescription>

@@ -36,6 +36,9 @@ pub struct RunReport {
     /// The parameters the scenario's `bha` section derived (empty without one), and the
     /// string's buoyed weight, N.
     pub bha: (Vec<crate::model::bha::Derived>, f64),
+    /// The pipe's profiles the scenario asked for, with the output instants they were
+    /// taken at.
+    pub profiles: Vec<(f64, crate::sim::PipeProfile)>,
 }
 
 /// How many communication points [`communication_points`] yields for `duration` and
@@ -82,6 +85,17 @@ pub fn run_until(
     stop.check()?;
     let mut sim = scenario.build()?;
     row(0.0, &sim)?;
+    // Each profile at the first output instant at or after its time.
+    let mut profiles = Vec::with_capacity(scenario.profiles.len());
+    let mut take_profiles = |t: f64, sim: &Simulation| {
+        while let Some(&wanted) = scenario.profiles.get(profiles.len()) {
+            if wanted > t {
+                break;
+            }
+            profiles.push((t, sim.profile().expect("checked: string.elements >= 2")));
+        }
+    };
+    take_profiles(0.0, &sim);
     let mut watch = bit_run::Watch::new(scenario.stop, &sim);
     // The window's measures at its middle (the first output point past it): how far
     // its first half differs from the whole says whether it is settled.
@@ -94,6 +108,7 @@ pub fn run_until(
         stop.check()?;
         sim.advance_to_polling(t, || stop.check())?;
         row(t, &sim)?;
+        take_profiles(t, &sim);
         if first_half.is_none() && t >= middle {
             first_half = Some(sim.summary());
         }
@@ -125,5 +140,6 @@ pub fn run_until(
         bit_run,
         warnings,
         bha: (scenario.bha.clone(), scenario.string_weight()),
+        profiles,
     })
 }

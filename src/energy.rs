@@ -24,6 +24,9 @@ pub struct EnergyLedger {
     pub stops: f64,
     /// Dissipated by stabilizer friction, J.
     pub stabilizers: f64,
+    /// Dissipated by the wall's friction along the pipe (`docs/model.md` 17), J.
+    #[serde(default)]
+    pub wall: f64,
     /// Energy the cutters' forces gave back to the bit (the negative parts of their work,
     /// step by step; inside `cutting`), J: zero, up to round-off, for the passive cutting law.
     #[serde(default)]
@@ -49,7 +52,7 @@ impl EnergyLedger {
 
     /// Total dissipated, J.
     pub fn dissipated(&self) -> f64 {
-        self.damping + self.cutting + self.wearflat + self.stops + self.stabilizers
+        self.damping + self.cutting + self.wearflat + self.stops + self.stabilizers + self.wall
     }
 
     /// `input - dissipated - (stored - stored_initial)`: zero for an exact balance, J.

@@ -319,11 +319,23 @@ pub struct PipeOutputs {
     pub velocity_middle: f64,
     /// `pipe.velocity_bottom`: axial velocity at the bottom (the collars), m/s.
     pub velocity_bottom: f64,
+    /// `pipe.wall_torque`: the wall's friction torque summed over the nodes, N m.
+    #[serde(default)]
+    pub wall_torque: f64,
+    /// `pipe.wall_drag`: the wall's axial friction summed over the nodes (up), N.
+    #[serde(default)]
+    pub wall_drag: f64,
+    /// `pipe.wall_normal_force`: the wall's normal force summed over the nodes, N.
+    #[serde(default)]
+    pub wall_normal_force: f64,
+    /// `pipe.stuck_nodes`: pipe nodes stuck to the wall.
+    #[serde(default)]
+    pub stuck_nodes: i32,
 }
 
 impl PipeOutputs {
     /// The numbers, for finiteness checks.
-    pub fn values(&self) -> [f64; 8] {
+    pub fn values(&self) -> [f64; 11] {
         [
             self.tension,
             self.twist,
@@ -333,6 +345,9 @@ impl PipeOutputs {
             self.velocity_top,
             self.velocity_middle,
             self.velocity_bottom,
+            self.wall_torque,
+            self.wall_drag,
+            self.wall_normal_force,
         ]
     }
 }

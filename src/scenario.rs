@@ -24,7 +24,7 @@ pub mod stop;
 pub use stop::StopRules;
 
 /// The top-level fields of a scenario document.
-const FIELDS: [&str; 7] = [
+const FIELDS: [&str; 8] = [
     "bha",
     "duration",
     "output_interval",
@@ -32,7 +32,11 @@ const FIELDS: [&str; 7] = [
     "parameters",
     "inputs",
     "stop",
+    "profiles",
 ];
+
+/// The most profiles a run records (each is `string.elements + 1` rows).
+pub const MAX_PROFILES: usize = 10_000;
 /// The scenario's name for the applied weight `W_0` (what the driller reads as WOB), in
 /// place of the hookload: an input of scenarios, `--set`, sweeps and Python, not of the
 /// FMUs (a co-simulation drives the hookload).
@@ -68,6 +72,9 @@ pub struct Scenario {
     /// The parameters a `bha` section derived, by FMI name (empty without one): they
     /// follow from the dimensions, so setting one of them is refused (the dampers excepted).
     pub bha: Vec<crate::model::bha::Derived>,
+    /// Times at which the run records the pipe's profile along the hole, s, ascending
+    /// (`docs/model.md` 17; each at the first output row at or after it). Default none.
+    pub profiles: Vec<f64>,
 }
 
 impl Default for Scenario {
@@ -84,6 +91,7 @@ impl Default for Scenario {
             applied_weight: None,
             stop: StopRules::default(),
             bha: Vec::new(),
+            profiles: Vec::new(),
         }
     }
 }
@@ -164,8 +172,8 @@ pub fn set_parameter(
         ),
         Access::StringParam(_, set) => match value {
             Value::String(s) => set(params, s.clone()),
-            // A formation may be written inline as JSON.
-            Value::Object(_) => set(params, value.to_string()),
+            // A formation, a survey or a table may be written inline as JSON.
+            Value::Object(_) | Value::Array(_) => set(params, value.to_string()),
             _ => return Err(err(field, format!("must be a string, not {}", kind(value)))),
         },
         _ => {
@@ -233,6 +241,16 @@ impl Scenario {
                 "duration" => sc.duration = number("duration", value)?,
                 "output_interval" => sc.output_interval = number("output_interval", value)?,
                 "stop" => sc.stop = StopRules::parse(value)?,
+                "profiles" => {
+                    let times = value.as_array().ok_or_else(|| {
+                        err("profiles", "must be an array of times [t, ...] in seconds")
+                    })?;
+                    sc.profiles = times
+                        .iter()
+                        .enumerate()
+                        .map(|(i, t)| number(&format!("profiles[{i}]"), t))
+                        .collect::<Result<_, _>>()?;
+                }
                 "window" => {
                     let pair = value
                         .as_array()
@@ -292,7 +310,7 @@ impl Scenario {
                         other
                     };
                     let hint = crate::suggest::did_you_mean(other, FIELDS);
-                    return Err(err(field, format!("unknown field{hint} (expected bha, duration, output_interval, window, parameters, inputs or stop)")));
+                    return Err(err(field, format!("unknown field{hint} (expected bha, duration, output_interval, window, parameters, inputs, stop or profiles)")));
                 }
             }
         }
@@ -377,6 +395,38 @@ impl Scenario {
         Ok(())
     }
 
+    /// The profile times: within the run, ascending, not too many, and a pipe to profile.
+    fn check_profiles(&self) -> Result<(), Error> {
+        if self.profiles.is_empty() {
+            return Ok(());
+        }
+        if self.params.string.elements < 2 {
+            return Err(err(
+                "profiles",
+                "need string.elements >= 2: the lumped pipe has no nodes along the hole",
+            ));
+        }
+        if self.profiles.len() > MAX_PROFILES {
+            return Err(err(
+                "profiles",
+                format!("{} times, more than {MAX_PROFILES}", self.profiles.len()),
+            ));
+        }
+        for (i, &t) in self.profiles.iter().enumerate() {
+            let field = format!("profiles[{i}]");
+            if !(0.0..=self.duration).contains(&t) {
+                return Err(err(
+                    field,
+                    format!("{} s is outside the run [0, {}] s", G(t), G(self.duration)),
+                ));
+            }
+            if i > 0 && t <= self.profiles[i - 1] {
+                return Err(err(field, "the times must increase"));
+            }
+        }
+        Ok(())
+    }
+
     /// Checks the run settings and every parameter; errors name the field.
     pub fn validate(&self) -> Result<(), Error> {
         // Written so that NaN fails too (a flag can carry one; a file cannot).
@@ -412,6 +462,7 @@ impl Scenario {
                 ));
             }
         }
+        self.check_profiles()?;
         // Every value an input takes lies in its range (a table's rows bound it).
         crate::limits::inputs::check_signal(InputId::Hookload, &self.hookload, "inputs.hookload")?;
         if let Some(w) = &self.applied_weight {
@@ -451,8 +502,14 @@ impl Scenario {
     }
 
     /// The string's buoyed weight `W_s`, N: what the hookload and the applied weight add up
-    /// to at rest (in an inclined well, its axial components, section 4 of docs/model.md).
+    /// to at rest (in an inclined well, its axial components, section 4 of docs/model.md;
+    /// along a survey's hole, each body's, section 17).
     pub fn string_weight(&self) -> f64 {
+        if let Ok(Some(c)) = crate::model::pipe::ChainModel::new(&self.params) {
+            if c.weights_along_hole {
+                return c.node_weight.iter().sum::<f64>() + c.collar_weight + c.lower_weight;
+            }
+        }
         let (upper, lower) = crate::model::well::axial_weights(&self.params);
         upper + lower
     }

@@ -544,3 +544,51 @@ fn plot_writes_time_series_and_sweep_figures_with_units_on_the_axes() {
         assert!(texts.contains(&cell), "no cell `{cell}` in {texts:?}");
     }
 }
+
+#[test]
+fn profiles_are_written_and_plotted_along_the_hole_and_a_later_run_drops_them() {
+    let dir = scratch("profiles");
+    let survey = "[[0,0,0],[500,0,0],[1100,1.0472,0],[3000,1.0472,0]]";
+    let scenario = format!(
+        r#"{{"duration": 2, "profiles": [0, 1.005, 2],
+            "parameters": {{"string.elements": 10, "well.survey": {survey}}}}}"#
+    );
+    std::fs::write(dir.join("well.json"), scenario).unwrap();
+    let r = drillsim(&dir, &["simulate", "--scenario", "well.json", "--out", "r"]);
+    assert!(r.ok, "{}", r.stderr);
+    let csv = std::fs::read_to_string(dir.join("r/profiles.csv")).unwrap();
+    let rows: Vec<&str> = csv.lines().collect();
+    assert_eq!(
+        rows[0],
+        "time,md,speed,velocity,tension,torque,normal_load,stuck"
+    );
+    // Three instants of 11 nodes; the middle one at the first output row after 1.005 s.
+    assert_eq!(rows.len(), 1 + 3 * 11);
+    assert!(rows[12].starts_with("1.01,0,"), "{}", rows[12]);
+    assert!(dir.join("r/profiles.units.json").is_file());
+    let r = drillsim(&dir, &["plot", "--run", "r"]);
+    assert!(r.ok, "{}", r.stderr);
+    assert_figure(&dir.join("r/profile-tension"), &["md (m)", "tension (kN)"]);
+    assert_figure(&dir.join("r/profile-normal_load"), &["md (m)"]);
+    // The same folder for a run without profiles: no stale profile of another run.
+    let r = drillsim(&dir, &["simulate", "--duration", "1", "--out", "r"]);
+    assert!(r.ok, "{}", r.stderr);
+    assert!(!dir.join("r/profiles.csv").exists());
+    assert!(!dir.join("r/profiles.units.json").exists());
+    // At N = 1 there is no pipe to profile: refused by field.
+    let r = drillsim(
+        &dir,
+        &[
+            "simulate",
+            "--duration",
+            "1",
+            "--set",
+            "string.elements=1",
+            "--scenario",
+            "well.json",
+            "--out",
+            "s",
+        ],
+    );
+    assert!(!r.ok && r.stderr.contains("profiles"), "{}", r.stderr);
+}

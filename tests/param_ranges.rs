@@ -71,7 +71,10 @@ fn invalid_values(name: &str) -> Option<Vec<Bad>> {
         | "bit.wear_coefficient"
         | "rock.abrasiveness"
         | "topdrive.kp"
-        | "topdrive.ki" => r(&[-1.0, -1e-300, -1e300]),
+        | "topdrive.ki"
+        | "well.mu_static"
+        | "well.mu_kinetic"
+        | "well.bha_length" => r(&[-1.0, -1e-300, -1e300]),
         // Not negative, and below the steel density.
         "mud.density" => r(&[-1.0, 7850.0, 1e5]),
         // Intervals.
@@ -93,6 +96,13 @@ fn invalid_values(name: &str) -> Option<Vec<Bad>> {
             Text(
                 r#"{"top": 0, "layers": [{"thickness": 1, "epsilon": 0, "sigma": 1e8, "mu": 0.5}]}"#,
             ),
+        ]),
+        "well.survey" => Some(vec![
+            Text("[[0,0,0]]"),
+            Text("[[0,0,0],[0,0.1,0],[3000,0.2,0]]"),
+            Text("[[0,0,0],[3000,4,0]]"),
+            Text("[[0,0,0],[10,0.1,0]]"),
+            Text("[[0,0,0],[3000,0.1]]"),
         ]),
         "bit.profile_table" => Some(vec![
             Text("[[0,0],[0.5]]"),

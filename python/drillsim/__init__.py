@@ -10,7 +10,9 @@ through native bindings (the same code as the ``drillsim`` command line and the 
 - :func:`summary`: one run's measures (average ROP, efficiency, MSE, ...);
 - :func:`bha`: the model's parameters from a BHA in dimensions (SI or field units);
 - :func:`sweep`: a grid of runs, on all cores or on a Dask cluster;
-- :func:`plot_timeseries`, :func:`plot_sweep`, :func:`plot_map`: matplotlib figures, on
+- a scenario's ``profiles`` (times, s; ``string.elements >= 2``): the pipe along the hole
+  at those instants in ``df.attrs["profiles"]`` (a row per node, :func:`profile_units`);
+- :func:`plot_timeseries`, :func:`plot_profile`, :func:`plot_sweep`, :func:`plot_map`: matplotlib figures, on
   axes of their own or the caller's (``ax=``);
 - :func:`variables`: every parameter, input and output with unit and description;
 - :func:`stability`: the linear stability map of BM and DR over hookload x speed;
@@ -28,6 +30,7 @@ from ._core import (
     SUMMARY_UNITS,
     bha,
     display_unit,
+    profile_units,
     regime_map,
     simulate,
     stability,
@@ -38,7 +41,7 @@ from ._core import (
 )
 from ._native import InternalError
 from ._sweep import read_sweep_csv, sweep
-from .plot import plot_map, plot_sweep, plot_timeseries
+from .plot import plot_map, plot_profile, plot_sweep, plot_timeseries
 
 __version__ = "0.1.0"
 
@@ -49,6 +52,8 @@ __all__ = [
     "sweep",
     "read_sweep_csv",
     "plot_timeseries",
+    "plot_profile",
+    "profile_units",
     "plot_sweep",
     "plot_map",
     "with_units",

@@ -78,13 +78,35 @@ def simulate(scenario=None, *, allow_large: bool = False, **keywords) -> pd.Data
     ``allow_large=True``; Ctrl-C stops a run with ``KeyboardInterrupt``.
     """
     doc = _scenario.document(scenario, **keywords)
-    columns, values, summary_text = _native.simulate(_scenario.to_json(doc), True, allow_large)
+    columns, values, summary_text, profiles = _native.simulate(
+        _scenario.to_json(doc), True, allow_large
+    )
     df = _frame(columns, values)
     df.index = pd.Index(df["time"].to_numpy(), name="time [s]")
     df.attrs["units"] = {c: unit(c) for c in columns}
     df.attrs["summary"] = json.loads(summary_text)
     df.attrs["scenario"] = doc
+    df.attrs["profiles"] = _profiles(profiles)
     return df
+
+
+def _profiles(values) -> pd.DataFrame | None:
+    """The pipe's profiles of a run (its scenario's ``profiles``) as one long frame: a row
+    per node and instant, columns ``time``, ``md`` and the quantities in SI units
+    (``drillsim.profile_units()``); ``None`` when the scenario asked for none."""
+    if len(values) == 0:
+        return None
+    names = [name for name, _ in _native.profile_columns()]
+    data = np.frombuffer(values, dtype="<f8").reshape(-1, len(names))
+    df = pd.DataFrame(data, columns=names)
+    df["stuck"] = df["stuck"] != 0.0
+    df.attrs["units"] = profile_units()
+    return df
+
+
+def profile_units() -> dict:
+    """The SI unit of each column of a run's profiles (``df.attrs["profiles"]``)."""
+    return dict(_native.profile_columns())
 
 
 def with_units(df: pd.DataFrame, *, display: bool = False) -> pd.DataFrame:
@@ -128,7 +150,7 @@ def summary(scenario=None, *, allow_large: bool = False, **keywords) -> dict:
     repeating formation, the measures over whole repetitions (``whole_periods``).
     ``allow_large`` as in :func:`simulate`."""
     doc = _scenario.document(scenario, **keywords)
-    _, _, summary_text = _native.simulate(_scenario.to_json(doc), False, allow_large)
+    _, _, summary_text, _ = _native.simulate(_scenario.to_json(doc), False, allow_large)
     return json.loads(summary_text)
 
 

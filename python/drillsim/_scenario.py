@@ -1,10 +1,11 @@
 """Scenario documents from Python arguments.
 
 A scenario is the JSON document the command line reads (``bha``, ``duration``,
-``output_interval``, ``window``, ``parameters``, ``inputs``, ``stop``), given as a dict, a path to a JSON file, or nothing
+``output_interval``, ``window``, ``parameters``, ``inputs``, ``stop``, ``profiles``), given as a dict, a path to a JSON file, or nothing
 (the built-in default: DR, the documented defaults, 60 s). Keywords add to it or override
 it: ``bha`` (the string in dimensions, replacing the document's: see :func:`drillsim.bha`),
-``duration``, ``output_interval``, ``window``, ``parameters``, ``inputs`` and ``stop`` (a
+``duration``, ``output_interval``, ``window``, ``profiles`` (times of the pipe's profiles),
+``parameters``, ``inputs`` and ``stop`` (a
 bit run's stopping rules: ``wearflat``, ``drilled``, ``rop_floor``, ``rop_window``) as in the
 document, ``wob`` (the applied weight W_0 in N, in place of the hookload: the hookload is
 then the string's buoyed weight less it), and any FMI variable name, e.g. ``hookload=440e3`` or
@@ -22,7 +23,7 @@ from typing import Any, Mapping
 
 from . import _native
 
-_TOP_LEVEL = ("duration", "output_interval", "window", "bha")
+_TOP_LEVEL = ("duration", "output_interval", "window", "bha", "profiles")
 # Objects whose fields a keyword adds to (``stop={"wearflat": 3e-3}``: a bit run's rules).
 _OBJECTS = ("parameters", "inputs", "stop")
 
@@ -88,7 +89,7 @@ def document(scenario=None, **keywords) -> dict:
             if row is None:
                 raise ValueError(
                     f"`{key}`: not a scenario field (bha, duration, output_interval, window, "
-                    "parameters, inputs, stop) nor a variable name (drillsim.variables())"
+                    "profiles, parameters, inputs, stop) nor a variable name (drillsim.variables())"
                 )
             causality = row[1]
             if causality == "output":

@@ -1,5 +1,5 @@
-"""Matplotlib figures: a run's time series, a sweep's measures against a varied name, and a
-regime map.
+"""Matplotlib figures: a run's time series, its pipe profiles along the hole, a sweep's
+measures against a varied name, and a regime map.
 
 The figures are built on ``matplotlib.figure.Figure`` (no pyplot), so they work in any
 backend, in threads and without a display. Each function draws on axes of its own, or on
@@ -56,6 +56,46 @@ def plot_timeseries(df, columns: Sequence[str] | str, path=None, *, display_unit
         axis.set_ylabel(label)
         axis.grid(alpha=0.3)
     axes[-1].set_xlabel("time [s]")
+    if title:
+        fig.suptitle(title)
+    if path is not None:
+        fig.savefig(path, dpi=120)
+    return fig
+
+
+# The display units of a profile's quantities: those of the outputs they profile.
+_PROFILE_DISPLAY = {
+    "speed": ("rpm", 30.0 / np.pi),
+    "velocity": ("m/h", 3600.0),
+    "tension": ("kN", 1e-3),
+    "torque": ("kN.m", 1e-3),
+    "normal_load": ("N/m", 1.0),
+}
+
+
+def plot_profile(df, columns: Sequence[str] | str = ("speed", "tension", "torque", "normal_load"),
+                 path=None, *, display_units: bool = True, title: str | None = None,
+                 ax=None) -> Figure:
+    """One panel per quantity of a run's pipe profiles against measured depth, one line per
+    instant: ``df`` is a :func:`drillsim.simulate` result whose scenario set ``profiles``
+    (or its ``df.attrs["profiles"]`` frame)."""
+    profiles = df.attrs.get("profiles") if "md" not in df.columns else df
+    if profiles is None:
+        raise ValueError("no profiles in this run: give the scenario `profiles` (times, s)")
+    columns = [columns] if isinstance(columns, str) else list(columns)
+    missing = [c for c in columns if c not in _PROFILE_DISPLAY]
+    if missing:
+        raise ValueError(f"no profile quantity {missing} (the quantities: {list(_PROFILE_DISPLAY)})")
+    units = profiles.attrs.get("units", {})
+    fig, axes = _axes(ax, len(columns), (8, 1.8 + 1.7 * len(columns)))
+    for axis, name in zip(axes, columns):
+        u, factor = _PROFILE_DISPLAY[name] if display_units else (units.get(name, ""), 1.0)
+        for t, rows in profiles.groupby("time"):
+            axis.plot(rows["md"], rows[name] * factor, lw=1.0, label=f"t = {t:g} s")
+        axis.set_ylabel(f"{name} [{u}]")
+        axis.grid(alpha=0.3)
+    axes[-1].set_xlabel("md [m]")
+    axes[0].legend(loc="upper left", bbox_to_anchor=(1.01, 1.0), fontsize="small")
     if title:
         fig.suptitle(title)
     if path is not None:

@@ -163,8 +163,9 @@ pub struct Series {
     pub values: Vec<f64>,
 }
 
-/// Runs a scenario document; returns the time series (when asked for) and the
-/// `summary.json` document of the command line. The run passes the library's limits
+/// Runs a scenario document; returns the time series (when asked for), the
+/// `summary.json` document of the command line and the pipe's profiles (the scenario's
+/// `profiles`; rows of `drillsim::sim::PROFILE_COLUMNS`, flat). The run passes the library's limits
 /// first (rows and steps, counted before anything is allocated; `allow_large` lifts
 /// them), and ends with [`Error::Interrupted`] soon after `stop` is requested.
 pub fn simulate(
@@ -172,7 +173,7 @@ pub fn simulate(
     keep_series: bool,
     allow_large: bool,
     stop: &Stop,
-) -> Result<(Option<Series>, String), Error> {
+) -> Result<(Option<Series>, String, Vec<f64>), Error> {
     let scenario = Scenario::parse(scenario_json)?;
     let rows = limits::check_run(&scenario, Allow::python(allow_large))?;
     let outputs: Vec<_> = variables::outputs().collect();
@@ -207,7 +208,8 @@ pub fn simulate(
         Ok(())
     })?;
     let summary = serde_json::to_string(&summary_json(&report)).expect("a summary is plain data");
-    Ok((keep_series.then_some(Series { columns, values }), summary))
+    let profiles = drillsim::sim::profile_rows(&report.profiles).concat();
+    Ok((keep_series.then_some(Series { columns, values }), summary, profiles))
 }
 
 /// The cases of a sweep, admitted by the library's limits as the command line's are

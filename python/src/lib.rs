@@ -129,9 +129,11 @@ fn bha(scenario_json: &str) -> PyResult<String> {
     bridge::bha(scenario_json).map_err(value_error)
 }
 
-/// Runs a scenario document (JSON text). Returns `(columns, values, summary_json)`:
-/// `values` is the time series as little-endian f64 bytes, row-major (`None` when
-/// `series` is false), `summary_json` the command line's summary document.
+/// Runs a scenario document (JSON text). Returns `(columns, values, summary_json,
+/// profiles)`: `values` is the time series as little-endian f64 bytes, row-major (`None`
+/// when `series` is false), `summary_json` the command line's summary document,
+/// `profiles` the pipe's profiles as little-endian f64 bytes, rows of
+/// [`profile_columns`].
 #[pyfunction]
 #[pyo3(signature = (scenario_json, series=true, allow_large=false))]
 fn simulate<'py>(
@@ -139,17 +141,22 @@ fn simulate<'py>(
     scenario_json: &str,
     series: bool,
     allow_large: bool,
-) -> PyResult<(Vec<String>, Option<Bound<'py, PyBytes>>, String)> {
-    let (s, summary) = interruptible(py, |stop| {
+) -> PyResult<(Vec<String>, Option<Bound<'py, PyBytes>>, String, Bound<'py, PyBytes>)> {
+    let (s, summary, profiles) = interruptible(py, |stop| {
         bridge::simulate(scenario_json, series, allow_large, stop)
     })?;
+    let le = |v: &[f64]| v.iter().flat_map(|x| x.to_le_bytes()).collect::<Vec<u8>>();
+    let profiles = PyBytes::new(py, &le(&profiles));
     Ok(match s {
-        Some(s) => {
-            let bytes: Vec<u8> = s.values.iter().flat_map(|x| x.to_le_bytes()).collect();
-            (s.columns, Some(PyBytes::new(py, &bytes)), summary)
-        }
-        None => (Vec::new(), None, summary),
+        Some(s) => (s.columns, Some(PyBytes::new(py, &le(&s.values))), summary, profiles),
+        None => (Vec::new(), None, summary, profiles),
     })
+}
+
+/// The columns of a pipe profile with their SI units (`docs/model.md` 17).
+#[pyfunction]
+fn profile_columns() -> Vec<(&'static str, &'static str)> {
+    drillsim::sim::PROFILE_COLUMNS.to_vec()
 }
 
 /// The regime map (`drillsim map`) of a scenario document: `(map.csv's text, units)`.
@@ -247,6 +254,7 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(read_scenario, m)?)?;
     m.add_function(wrap_pyfunction!(bha, m)?)?;
     m.add_function(wrap_pyfunction!(summary_units, m)?)?;
+    m.add_function(wrap_pyfunction!(profile_columns, m)?)?;
     m.add_function(wrap_pyfunction!(regime_map, m)?)?;
     m.add_function(wrap_pyfunction!(simulate, m)?)?;
     m.add_function(wrap_pyfunction!(sweep_points, m)?)?;

@@ -118,3 +118,21 @@ def test_the_regime_map_plot_puts_values_in_cells_and_the_legend_outside(tmp_pat
     assert legend.x0 >= ax.get_window_extent(renderer).x1, "the legend lies right of the data"
     with pytest.raises(ValueError, match="model"):
         drillsim.plot_map(m, "scenario")
+
+
+def test_profiles_come_with_the_run_and_plot_along_the_hole(tmp_path):
+    survey = [[0, 0, 0], [500, 0, 0], [1100, 1.0472, 0], [3000, 1.0472, 0]]
+    df = drillsim.simulate(duration=2, profiles=[0, 2], **{"string.elements": 10, "well.survey": survey})
+    p = df.attrs["profiles"]
+    assert list(p.columns) == ["time", "md", "speed", "velocity", "tension", "torque", "normal_load", "stuck"]
+    assert len(p) == 2 * 11 and sorted(set(p["time"])) == [0.0, 2.0]
+    # The top node's tension and torque are the outputs' at the same instant.
+    top = p[(p["time"] == 2.0) & (p["md"] == 0.0)].iloc[0]
+    assert top["tension"] == df["surface.tension"].iloc[-1]
+    assert top["torque"] == df["surface.torque"].iloc[-1]
+    assert drillsim.profile_units()["normal_load"] == "N/m"
+    fig = drillsim.plot_profile(df, path=tmp_path / "profile.png")
+    assert len(fig.axes) == 4 and (tmp_path / "profile.png").is_file()
+    assert drillsim.simulate(duration=1).attrs["profiles"] is None
+    with pytest.raises(ValueError, match="profiles"):
+        drillsim.plot_profile(drillsim.simulate(duration=1))

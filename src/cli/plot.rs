@@ -4,12 +4,14 @@
 //!   per column (`DIR/plot-<column>.png|svg`, dots in the name written as `_`; drawn by
 //!   [`super::time_series`]) and, for several columns, all of them as stacked panels on one
 //!   time axis with the averaging window of `summary.json` shaded (`DIR/plot-panels`);
+//!   and when the run recorded the pipe's profiles (`DIR/profiles.csv`), each profile
+//!   quantity against measured depth, one line per instant (`DIR/profile-<quantity>`);
 //! - `--sweep FILE.csv`: chosen measures against a varied name, one line per combination
 //!   of the other varied names (`sweep-<measure>.png|svg` beside the CSV), and for a sweep
 //!   over two names a heatmap of each measure over them with its value in each cell
 //!   (`sweep-<measure>-map.png|svg`).
 
-use super::simulate::{TIMESERIES, TIMESERIES_UNITS};
+use super::simulate::{PROFILES, TIMESERIES, TIMESERIES_UNITS};
 use super::time_series::{stacked_chart, thin, time_series_chart, Panel};
 use crate::error::{io_err, Error};
 use crate::limits::read_text;
@@ -206,6 +208,54 @@ pub fn plot_run(run: &Path, args: &PlotArgs) -> Result<Vec<PathBuf>, Error> {
     if panels.len() > 1 {
         let stem = dir.join("plot-panels");
         stacked_chart(&stem, &panels, run_window(run)?)?;
+        written.push(stem.with_extension("svg"));
+    }
+    let profiles = run.join(PROFILES);
+    if profiles.is_file() {
+        written.extend(plot_profiles(&profiles, &dir, args.si)?);
+    }
+    Ok(written)
+}
+
+/// The quantities of a profile drawn against measured depth.
+const PROFILE_PLOTS: [&str; 4] = ["speed", "tension", "torque", "normal_load"];
+
+/// A run's pipe profiles (`profiles.csv`): each quantity against measured depth, one line
+/// per instant (`profile-<quantity>.png|svg`).
+fn plot_profiles(csv: &Path, dir: &Path, si: bool) -> Result<Vec<PathBuf>, Error> {
+    let table = Table::read(csv)?;
+    let units = units(&csv.with_extension("units.json"))?;
+    let flag = "profiles.csv";
+    let time = table.column("time", csv, flag)?;
+    let md = table.column("md", csv, flag)?;
+    let mut written = Vec::new();
+    for name in PROFILE_PLOTS {
+        let (label, factor) = label(name, &units, si);
+        let y = table.column(name, csv, flag)?;
+        let mut series: Vec<Series> = Vec::new();
+        for (i, &t) in time.iter().enumerate() {
+            if i == 0 || time[i - 1] != t {
+                series.push(Series {
+                    label: format!("t = {} s", crate::numbers::G(t)),
+                    points: Vec::new(),
+                    colour: series.len(),
+                    dashed: false,
+                    flagged: Vec::new(),
+                });
+            }
+            let s = series.last_mut().expect("a series");
+            s.points.push((md[i], y[i] * factor));
+            s.flagged.push(false);
+        }
+        let stem = dir.join(format!("profile-{name}"));
+        line_chart(
+            &stem,
+            &format!("{name} along the pipe"),
+            "md (m)",
+            &label,
+            &series,
+        )
+        .map_err(|e| io_err(&stem, e))?;
         written.push(stem.with_extension("svg"));
     }
     Ok(written)

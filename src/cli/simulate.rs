@@ -295,6 +295,9 @@ pub const TIMESERIES: &str = "timeseries.csv";
 pub const TIMESERIES_UNITS: &str = "timeseries.units.json";
 /// The summary.
 pub const SUMMARY: &str = "summary.json";
+/// The pipe's profiles along the hole, when the scenario asks for them (`profiles`), with
+/// its units sidecar `profiles.units.json`.
+pub const PROFILES: &str = "profiles.csv";
 
 /// Runs `scenario` and writes `timeseries.csv` (the chosen columns), its units sidecar and
 /// `summary.json` into `out`; the previous files are replaced only on success.
@@ -365,8 +368,45 @@ pub fn run_to_dir_with(
         .writer()
         .write_all(text.as_bytes())
         .map_err(|e| summary.err(e))?;
-    output::commit(vec![csv, units, summary])?;
+    let mut staged = vec![csv, units, summary];
+    let profiles = out.join(PROFILES);
+    if report.profiles.is_empty() {
+        // A folder's files describe one run: an earlier run's profiles go.
+        for old in [profiles.clone(), profiles.with_extension("units.json")] {
+            if old.is_file() {
+                std::fs::remove_file(&old).map_err(|e| io_err(&old, e))?;
+            }
+        }
+    } else {
+        staged.extend(profile_files(&profiles, &report)?);
+    }
+    output::commit(staged)?;
     Ok(report)
+}
+
+/// `profiles.csv` and its units sidecar, staged.
+fn profile_files(path: &Path, report: &RunReport) -> Result<[Staged; 2], Error> {
+    let mut csv = Staged::create(path)?;
+    let mut units = Staged::create(&path.with_extension("units.json"))?;
+    let header: Vec<&str> = crate::sim::PROFILE_COLUMNS.iter().map(|c| c.0).collect();
+    let rows: Vec<Vec<String>> = crate::sim::profile_rows(&report.profiles)
+        .iter()
+        .map(|r| r.iter().map(|x| x.to_string()).collect())
+        .collect();
+    let text = crate::tables::csv(&header, &rows);
+    csv.writer()
+        .write_all(text.as_bytes())
+        .map_err(|e| csv.err(e))?;
+    let unit_map: serde_json::Map<String, Value> = crate::sim::PROFILE_COLUMNS
+        .iter()
+        .map(|(c, u)| (c.to_string(), Value::from(*u)))
+        .collect();
+    let text = serde_json::to_string_pretty(&unit_map).expect("plain data") + "\n";
+    units
+        .writer()
+        .write_all(text.as_bytes())
+        .map_err(|e| units.err(e))?;
+    Ok([csv, units])
 }
 
 /// The numbers of the row at time `t`: the inputs as the model saw them, the outputs.
@@ -396,13 +436,20 @@ pub fn run(args: &SimulateArgs) -> Result<String, Error> {
     let sc = scenario_of(args)?;
     let cols = columns(&args.outputs)?;
     let report = run_to_dir_with(&sc, &args.out, &cols, args.progress)?;
-    let text = format!(
+    let mut text = format!(
         "{}\nwrote {}, {} and {}",
         super::summary::display(&report),
         args.out.join(TIMESERIES).display(),
         args.out.join(TIMESERIES_UNITS).display(),
         args.out.join(SUMMARY).display()
     );
+    if !report.profiles.is_empty() {
+        text += &format!(
+            ", and {} ({} profiles)",
+            args.out.join(PROFILES).display(),
+            report.profiles.len()
+        );
+    }
     let Some(file) = &args.output_file else {
         return Ok(text);
     };

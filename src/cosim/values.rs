@@ -157,7 +157,8 @@ impl Slave {
     }
 
     /// Sets String parameters; `None` for a value that is not a string (NULL or not
-    /// UTF-8). A non-empty `formation` must at least be a JSON object; the model validates
+    /// UTF-8). A non-empty `formation` must at least be a JSON object, a `well.survey` an
+    /// array; the model validates
     /// the rest when initialization ends.
     pub fn set_strings(&mut self, vrs: &[u32], values: &[Option<&str>]) -> SlaveResult {
         for (vr, s) in vrs.iter().zip(values) {
@@ -168,6 +169,13 @@ impl Slave {
             };
             // Capped before anything reads it: a document is at most a scenario file's size.
             crate::limits::check_document(v.name, s).map_err(SlaveError::Model)?;
+            if v.name == "well.survey" && !s.trim().is_empty() {
+                if !matches!(crate::json::parse(s), Ok(serde_json::Value::Array(_))) {
+                    return Err(bad(
+                        "`well.survey` must be empty or a JSON array like [[md, inclination, azimuth], ...]",
+                    ));
+                }
+            }
             if v.name == "formation" && !s.trim().is_empty() {
                 match crate::json::parse(s) {
                     Ok(serde_json::Value::Object(_)) => {}

@@ -28,8 +28,13 @@ struct Rule {
 const RULES: &[Rule] = &[
     Rule {
         names: &["pipe."],
-        // The soft top-drive tuning reads the pipe's impedance even at N = 1.
-        idle: |p| p.string.elements == 1 && !(p.topdrive.mode != 0 && p.topdrive.tuning == 1),
+        // The soft top-drive tuning reads the pipe's impedance even at N = 1, and a survey
+        // the pipe's length (where the bit lies).
+        idle: |p| {
+            p.string.elements == 1
+                && !(p.topdrive.mode != 0 && p.topdrive.tuning == 1)
+                && p.well.survey.trim().is_empty()
+        },
         why: "the lumped string (string.elements = 1) takes string.C_p, string.M_a and string.I_a, not the pipe's geometry",
     },
     Rule {
@@ -49,8 +54,18 @@ const RULES: &[Rule] = &[
     },
     Rule {
         names: &["well.delta", "well.mu_w", "well.stabilizer_radius", "well.M_ds"],
-        idle: |p| p.well.inclination == 0.0,
-        why: "the well is vertical (well.inclination = 0): the stabilizers carry no normal force",
+        idle: |p| crate::model::well::bit_inclination(p) == 0.0,
+        why: "the well is vertical at the bit (well.inclination = 0, or well.survey's there): the stabilizers carry no normal force",
+    },
+    Rule {
+        names: &["well.mu_static", "well.mu_kinetic", "well.bha_length"],
+        idle: |p| p.well.survey.trim().is_empty(),
+        why: "there is no well.survey: the pipe hangs in a vertical hole",
+    },
+    Rule {
+        names: &["well.mu_static", "well.mu_kinetic"],
+        idle: |p| p.string.elements == 1,
+        why: "the lumped string (string.elements = 1) has no pipe nodes to rub on the wall: friction along the pipe needs string.elements >= 2",
     },
     Rule {
         names: &["rock.abrasiveness"],
@@ -88,6 +103,14 @@ pub fn warnings(scenario: &Scenario) -> Vec<String> {
         if let Some(r) = idle {
             out.push(format!("{} is set but has no effect: {}", v.name, r.why));
         }
+    }
+    if p.string.elements == 1 && !p.well.survey.trim().is_empty() {
+        out.push(
+            "well.survey sets only the bit's inclination at string.elements = 1: the lumped \
+             pipe has no nodes to rub on the wall (friction along the pipe needs \
+             string.elements >= 2)"
+                .to_string(),
+        );
     }
     if p.topdrive.mode != 2 && scenario.topdrive_torque != crate::InputSignal::constant(0.0) {
         out.push(

@@ -119,6 +119,7 @@ impl Bha {
             ("bit.radius", self.bit_diameter / 2.0),
             ("bit.blades", self.blades as f64),
             ("well.stabilizer_radius", self.stabilizer_diameter / 2.0),
+            ("well.bha_length", self.length() - self.pipe.length),
         ]);
         out
     }

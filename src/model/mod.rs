@@ -13,7 +13,9 @@ pub mod rock;
 pub mod stationary;
 pub mod string;
 pub mod surface;
+pub mod survey;
 pub mod topdrive;
+pub mod wall;
 pub mod well;
 
 pub use bit_rock::{bit_rock_law, bounded_bit_rock_law, BitRockLaw};

@@ -138,6 +138,21 @@ pub struct WellParams {
     pub stabilizer_radius: f64,
     /// `well.M_ds`: mass of the inclined string section, kg. Default 20 000.
     pub m_ds: f64,
+    /// `well.survey`: the trajectory as JSON `[[md, inclination, azimuth], ...]` (m, rad,
+    /// rad; `docs/model.md` 17); empty for section 4's single inclination. Default empty.
+    #[serde(default)]
+    pub survey: String,
+    /// `well.mu_static`: pipe-wall friction coefficient while a node sticks. Default 0.3.
+    #[serde(default)]
+    pub mu_static: f64,
+    /// `well.mu_kinetic`: pipe-wall friction coefficient while a node slides (at most
+    /// `mu_static`). Default 0.25.
+    #[serde(default)]
+    pub mu_kinetic: f64,
+    /// `well.bha_length`: length of the assembly below the pipe (collars, regulator, bit),
+    /// m: where the bit lies along a survey. Default 150.
+    #[serde(default)]
+    pub bha_length: f64,
 }
 
 /// The time stepping (`docs/model.md` 7).

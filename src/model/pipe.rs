@@ -23,6 +23,7 @@
 
 use super::params::{invalid, Params};
 use super::string::StringModel;
+use super::survey::{NormalLoad, Survey};
 use crate::error::Error;
 use nalgebra::{DMatrix, DVector};
 
@@ -145,6 +146,62 @@ pub struct ChainModel {
     pub collar_axial_damping: f64,
     /// Upper collars' share of `D_ta`, N m s/rad.
     pub collar_torsional_damping: f64,
+    /// The bit body's axial weight, N (section 4's `W_b`).
+    pub lower_weight: f64,
+    /// The wall along the pipe, when a survey presses it anywhere.
+    pub wall: Option<WallModel>,
+    /// The weights are each body's along a survey that is not vertical everywhere (else
+    /// section 4's, bit for bit).
+    pub weights_along_hole: bool,
+}
+
+/// The wall's contact along the pipe (`docs/model.md` 17): each element's soft-string
+/// normal load, the contact radius and the friction coefficients. Element `i` (1..N, index
+/// `i - 1`) gives half its normal force to each of its end nodes among `1..N-1`; the top
+/// node's half (it hangs from the hook) goes to node 1 and the collars' half to node
+/// `N - 1` (the collars' own contact is the stabilizers').
+///
+/// An element is cut at the survey's stations into pieces, each pressed on its own: where
+/// the curvature jumps (at a station) the string may touch the high side above and the
+/// low side below, and a single vector sum over the element would let the two cancel.
+#[derive(Debug, Clone, PartialEq)]
+pub struct WallModel {
+    /// The pieces' normal loads, element by element.
+    pub pieces: Vec<NormalLoad>,
+    /// Element `i`'s pieces are `pieces[starts[i - 1]..starts[i]]` (`N + 1` entries).
+    pub starts: Vec<usize>,
+    /// Contact radius, the pipe's outer radius, m.
+    pub radius: f64,
+    /// Friction coefficient while a node sticks.
+    pub mu_static: f64,
+    /// Friction coefficient while a node slides.
+    pub mu_kinetic: f64,
+}
+
+impl WallModel {
+    /// Node `j`'s (1..N-1) share of its elements' normal forces `above` (element `j`)
+    /// and `below` (element `j + 1`) in a chain of `n` elements, N: half of each, node 1
+    /// also the top node's half of element 1, node `N - 1` the collars' half of element `N`.
+    #[inline]
+    pub fn node_share(j: usize, n: usize, above: f64, below: f64) -> f64 {
+        let mut normal = 0.5 * (above + below);
+        if j == 1 {
+            normal += 0.5 * above;
+        }
+        if j == n - 1 {
+            normal += 0.5 * below;
+        }
+        normal
+    }
+
+    /// The wall's normal force on element `i` (1..N) at effective tension `tension`, N.
+    #[inline]
+    pub fn element_force(&self, i: usize, tension: f64) -> f64 {
+        self.pieces[self.starts[i - 1]..self.starts[i]]
+            .iter()
+            .map(|piece| piece.force(tension))
+            .sum()
+    }
 }
 
 impl ChainModel {
@@ -192,19 +249,30 @@ impl ChainModel {
         let node_inertia = vec![element_inertia; n - 1];
         let collar_inertia = collar_inertia_rest + 0.5 * element_inertia;
         // The upper assembly's totals: sum of the node masses and the collars' is M_a.
-        let weight_upper = super::well::axial_weights(params).0;
+        let (weight_upper, weight_lower) = super::well::axial_weights(params);
         let per_mass = |total: f64, m: f64| total * (m / s.m_a);
+        let survey = Survey::parse(&params.well.survey)?;
         let inertia_total = collar_inertia + node_inertia.iter().sum::<f64>();
         let per_inertia = |total: f64, i: f64| total * (i / inertia_total);
+        let (node_weight, collar_weight, lower_weight, wall) = match &survey {
+            None => (
+                node_mass
+                    .iter()
+                    .map(|&m| per_mass(weight_upper, m))
+                    .collect(),
+                per_mass(weight_upper, collar_mass),
+                weight_lower,
+                None,
+            ),
+            Some(survey) => along_survey(params, survey, &node_mass, collar_mass, &pipe),
+        };
+        let weights_along_hole = survey.as_ref().is_some_and(|s| !s.is_vertical());
         let chain = ChainModel {
             elements: n,
             pipe,
             axial_stiffness: nf * pipe.axial_stiffness,
             torsional_stiffness: nf * pipe.torsional_stiffness,
-            node_weight: node_mass
-                .iter()
-                .map(|&m| per_mass(weight_upper, m))
-                .collect(),
+            node_weight,
             node_axial_damping: node_mass.iter().map(|&m| per_mass(s.d_a, m)).collect(),
             node_torsional_damping: node_inertia
                 .iter()
@@ -214,9 +282,12 @@ impl ChainModel {
             node_inertia,
             collar_mass,
             collar_inertia,
-            collar_weight: per_mass(weight_upper, collar_mass),
+            collar_weight,
             collar_axial_damping: per_mass(s.d_a, collar_mass),
             collar_torsional_damping: per_inertia(s.d_ta, collar_inertia),
+            lower_weight,
+            wall,
+            weights_along_hole,
         };
         Ok(Some(chain))
     }
@@ -304,7 +375,7 @@ impl ChainModel {
         // Both weights from the whole string: with the collars' mass alone, a steep well's
         // lost weight `B_f g M_ds (1 - cos Theta)` would come off the bit body too early.
         model.weight_upper = self.collar_weight;
-        model.weight_lower = super::well::axial_weights(params).1;
+        model.weight_lower = self.lower_weight;
         Ok(model)
     }
 
@@ -334,6 +405,67 @@ impl ChainModel {
         mass[n] = tip;
         (chain_stiffness(n + 1, self.axial_stiffness, false), mass)
     }
+}
+
+/// The weights along a survey (`docs/model.md` 17): each pipe node's buoyed weight times
+/// the cosine of the inclination at its measured depth (node `j` at `j L / N`; the
+/// collars' half element at `L`), the collars' and the bit body's as section 4's with the inclination at the bit (the loss
+/// `B_f g M_ds (1 - cos Theta)` off the collars first), and the wall's loads, `None` when
+/// nothing presses on it (a vertical hole).
+fn along_survey(
+    params: &Params,
+    survey: &Survey,
+    node_mass: &[f64],
+    collar_mass: f64,
+    pipe: &PipeProperties,
+) -> (Vec<f64>, f64, f64, Option<WallModel>) {
+    let s = &params.string;
+    let n = node_mass.len();
+    let element = pipe.length / n as f64;
+    let bg = params.buoyancy() * super::params::GRAVITY;
+    let per_mass = |m: f64| (bg * s.m_a) * (m / s.m_a);
+    let node_weight = node_mass
+        .iter()
+        .enumerate()
+        .map(|(j, &m)| per_mass(m) * survey.tangent(j as f64 * element).z)
+        .collect();
+    let theta = survey.inclination(super::well::bit_md(params));
+    let loss = bg * params.well.m_ds * (1.0 - theta.cos());
+    // The collars carry the pipe's last half element, which lies along the hole at `L`.
+    let half_element = node_mass[n - 1] / 2.0;
+    let pipe_end = survey.tangent(pipe.length).z;
+    let mut collars = per_mass(collar_mass) - per_mass(half_element) * (1.0 - pipe_end);
+    let mut lower = bg * s.m_b;
+    if loss <= collars {
+        collars -= loss;
+    } else {
+        lower -= loss - collars;
+        collars = 0.0;
+    }
+    let weight_per_length = bg * pipe.mass / pipe.length;
+    let (mut pieces, mut starts) = (Vec::new(), vec![0]);
+    for i in 0..n {
+        let (top, bottom) = (i as f64 * element, (i + 1) as f64 * element);
+        let cuts = survey
+            .stations()
+            .iter()
+            .map(|st| st.md)
+            .filter(|&md| md > top && md < bottom);
+        let mut from = top;
+        for to in cuts.chain(std::iter::once(bottom)) {
+            pieces.push(NormalLoad::of_interval(survey, from, to, weight_per_length));
+            from = to;
+        }
+        starts.push(pieces.len());
+    }
+    let wall = (!pieces.iter().all(NormalLoad::is_zero)).then(|| WallModel {
+        pieces,
+        starts,
+        radius: 0.5 * params.pipe.outer_diameter,
+        mu_static: params.well.mu_static,
+        mu_kinetic: params.well.mu_kinetic,
+    });
+    (node_weight, collars, lower, wall)
 }
 
 /// The tridiagonal stiffness of `dofs` nodes in a row joined by springs `k`, with one

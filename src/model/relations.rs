@@ -7,6 +7,7 @@ use super::formation::{Formation, Rock};
 use super::params::{invalid, Params};
 use super::pipe::ChainModel;
 use super::profile::Profile;
+use super::survey::Survey;
 use crate::error::Error;
 
 impl Params {
@@ -37,10 +38,54 @@ impl Params {
                 "must be below pipe.outer_diameter",
             ));
         }
+        self.check_survey()?;
         // The distributed string's own checks: the collars' remaining mass and inertia.
         // The explicit step's limit is the simulation's check (`pipe::check_explicit_step`):
         // the linearization takes no time steps.
         ChainModel::new(self)?;
+        Ok(())
+    }
+}
+
+impl Params {
+    /// The survey's checks across parameters (`docs/model.md` 17); its stations' own are
+    /// `Survey::parse`'s.
+    fn check_survey(&self) -> Result<(), Error> {
+        let w = &self.well;
+        let Some(survey) = Survey::parse(&w.survey)? else {
+            // Without a survey the coefficients take no effect (a warning says so).
+            return Ok(());
+        };
+        if w.mu_kinetic > w.mu_static {
+            return Err(invalid(
+                "well.mu_kinetic",
+                w.mu_kinetic,
+                &format!(
+                    "must not exceed well.mu_static = {}: a sliding node rubs at most as hard \
+                     as a sticking one holds",
+                    w.mu_static
+                ),
+            ));
+        }
+        if w.inclination != 0.0 {
+            return Err(invalid(
+                "well.inclination",
+                w.inclination,
+                "must be 0 with a well.survey: the survey sets the inclination at the bit",
+            ));
+        }
+        let bit = super::well::bit_md(self);
+        if survey.end() < bit {
+            return Err(Error::Scenario {
+                field: "well.survey".into(),
+                message: format!(
+                    "ends at md {} m, above the bit at {} m (pipe.length + well.bha_length): \
+                     the survey must reach the bit",
+                    survey.end(),
+                    bit
+                ),
+            });
+        }
         Ok(())
     }
 }

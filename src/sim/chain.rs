@@ -18,6 +18,8 @@
 //! For `string.elements = 1` there is no chain: every function here returns the lumped
 //! model's values computed by the lumped model's expressions (bit-identical runs).
 
+pub use super::chain_wall::WallForces;
+use super::chain_wall::{wall_friction, wall_torques};
 use crate::model::pipe::ChainModel;
 use crate::model::stationary::Stationary;
 use crate::model::string::{
@@ -39,6 +41,9 @@ pub struct ChainState {
     pub angle: Vec<f64>,
     /// Their angular velocities, rad/s.
     pub angular_velocity: Vec<f64>,
+    /// The wall's friction over the last step (zero without a wall).
+    #[serde(default)]
+    pub wall: WallForces,
 }
 
 impl ChainState {
@@ -82,7 +87,12 @@ impl Chain {
         };
         model.check_step(params.solver.step)?;
         let core = model.core_model(params)?;
-        let lumped = StringModel::new(params)?;
+        let mut lumped = StringModel::new(params)?;
+        if model.weights_along_hole {
+            // The stationary state's weights are the chain's, each body's along the hole.
+            lumped.weight_upper = model.node_weight.iter().sum::<f64>() + model.collar_weight;
+            lumped.weight_lower = model.lower_weight;
+        }
         Ok(Some((Chain { model, lumped }, core)))
     }
 }
@@ -274,6 +284,9 @@ pub(crate) fn step(
         c.node_torsional_damping[last],
         c.node_inertia[last],
     );
+    if let Some(wall) = &c.wall {
+        next.wall = wall_friction(c, wall, now, next, collar_axial(z_mid), h);
+    }
     Link {
         active: true,
         tension_bottom,
@@ -305,6 +318,7 @@ pub(crate) fn stationary(
         axial_velocity: vec![speed_v; n],
         angle: vec![0.0; n - 1],
         angular_velocity: vec![speed_w; n - 1],
+        wall: WallForces::default(),
     };
     let load = |j: usize| c.node_weight[j] - c.node_axial_damping[j] * speed_v;
     // Tension in the last element: the hookload less every node's load above the collars.
@@ -316,9 +330,15 @@ pub(crate) fn stationary(
         tension += load(j);
         x_below = x;
     }
-    // Torque in the last element: the lumped pipe torque less the nodes' damping.
-    let drag = |j: usize| c.node_torsional_damping[j] * speed_w;
-    let mut torque = st.pipe_torque - (0..n - 1).map(drag).sum::<f64>();
+    // Torque in the last element: the lumped pipe torque less the nodes' damping (the
+    // lumped `D_ta` is the nodes' and the collars'). Above, each node adds its damping and
+    // the wall's kinetic friction at the static tensions (its share of the slip's rotation;
+    // the ROP's axial share is left out, so that the collars keep the lumped state's
+    // tension).
+    let damping = |j: usize| c.node_torsional_damping[j] * speed_w;
+    let friction = wall_torques(c, &s.axial_position, collar_axial(z), speed_v, speed_w);
+    let drag = |j: usize| damping(j) + friction[j];
+    let mut torque = st.pipe_torque - (0..n - 1).map(damping).sum::<f64>();
     let mut th_below = m.upper_angle(z);
     for j in (0..n - 1).rev() {
         let th = th_below + torque / c.torsional_stiffness;
@@ -359,6 +379,7 @@ pub(crate) fn outputs(
             velocity_top: body.upper_axial,
             velocity_middle: body.upper_axial,
             velocity_bottom: body.upper_axial,
+            ..PipeOutputs::default()
         };
         return (p.string.c_p * twist, out);
     };
@@ -407,6 +428,10 @@ fn chained_outputs(
         velocity_top: s.axial_velocity[0],
         velocity_middle: middle(&axial),
         velocity_bottom: body.upper_axial,
+        wall_torque: s.wall.torque,
+        wall_drag: s.wall.drag,
+        wall_normal_force: s.wall.normal,
+        stuck_nodes: s.wall.stuck,
     };
     (c.torsional_stiffness * (phi_td - s.angle[0]), out)
 }

@@ -36,8 +36,8 @@ pub(crate) fn stored_energy(
 }
 
 /// The chain's share of the step's work in the energy ledger: the top drive's work through
-/// the first element, the weights' and the hookload's work on the nodes and the nodes'
-/// dampers. Its stored energy ([`stored_energy`]) is a function of the state, added to
+/// the first element, the weights' and the hookload's work on the nodes, the nodes'
+/// dampers and the wall's friction. Its stored energy ([`stored_energy`]) is a function of the state, added to
 /// `e.stored` where the outputs are formed.
 pub(crate) fn account_work(
     chain: Option<&Chain>,
@@ -66,4 +66,5 @@ pub(crate) fn account_work(
     }
     e.gravity += gravity;
     e.damping += damping;
+    e.wall += next.wall.dissipated;
 }

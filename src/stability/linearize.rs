@@ -98,6 +98,15 @@ pub fn linearize(
             "the linearization holds the top drive's speed: only mode 0 (speed) is linearized",
         ));
     }
+    if crate::model::well::deviated_survey(params) {
+        return Err(Error::Scenario {
+            field: "well.survey".into(),
+            message: "the linearization does not take a survey yet: its weights along the \
+                      hole and the wall's friction along the pipe are the time step's only \
+                      (docs/model.md 17); use well.inclination for section 4's well"
+                .into(),
+        });
+    }
     let model = StringModel::new(params)?;
     let rock = Formation::from_params(params)?.under_bit(0.0);
     let st = stationary(params, &model, &rock, hookload, speed);

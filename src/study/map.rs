@@ -328,7 +328,8 @@ pub fn run_map(
         return Err(first.err().expect("a failed run"));
     }
     let mut linear: Vec<Option<MapPoint>> = (0..cases.len()).map(|_| None).collect();
-    if spec.linear {
+    // The linearization does not take a survey's well (`docs/model.md` 17): no verdict.
+    if spec.linear && !crate::model::well::deviated_survey(&base.params) {
         let hookloads: Vec<f64> = (0..n_load).map(|i| spec.hookload(ws, i)).collect();
         // The stability map takes ascending hookloads: a WOB axis runs the other way.
         let ascending = hookloads.windows(2).all(|p| p[0] <= p[1]);

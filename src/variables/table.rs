@@ -260,6 +260,10 @@ pub static VARIABLES: &[Variable] = &[
     param("topdrive.ki", 150, real!(topdrive.ki), R(2e4), NONNEG, "N.m/rad", "", "Integral gain of the top drive's speed controller (tuning manual)"),
     param("topdrive.torque_max", 151, real!(topdrive.torque_max), R(50e3), POS, "N.m", "kN.m", "Torque limit of the top drive's motor (modes controller and torque)"),
     enumeration("topdrive.tuning", 152, int!(topdrive.tuning), 0, "TopdriveTuning", TOPDRIVE_TUNINGS, "Speed controller gains: 0 manual (topdrive.kp, topdrive.ki), 1 soft (impedance-matched to the pipe)"),
+    param("well.survey", 153, Access::StringParam(|p| p.well.survey.as_str(), |p, x| p.well.survey = x), S(""), ANY, "", "", "Well trajectory as JSON [[md, inclination, azimuth], ...] in m, rad, rad, joined by minimum curvature (empty: the single well.inclination); friction along the pipe needs string.elements >= 2"),
+    param("well.mu_static", 154, real!(well.mu_static), R(0.3), NONNEG, "", "", "Pipe-wall friction coefficient while a pipe node sticks (with well.survey)"),
+    param("well.mu_kinetic", 155, real!(well.mu_kinetic), R(0.25), NONNEG, "", "", "Pipe-wall friction coefficient while a pipe node slides, at most well.mu_static (with well.survey)"),
+    param("well.bha_length", 156, real!(well.bha_length), R(150.0), NONNEG, "m", "", "Length of the assembly below the pipe (collars, regulator, bit): the bit lies at pipe.length + well.bha_length along well.survey"),
     // Outputs.
     output("bit.depth", 200, Access::RealOut(|o| o.bit_depth), "m", "", "Bit axial position U_b"),
     output("bit.rop", 201, Access::RealOut(|o| o.bit_rop), "m/s", "m/h", "Bit axial velocity (rate of penetration)"),
@@ -300,4 +304,8 @@ pub static VARIABLES: &[Variable] = &[
     output("bit.tob_body", 236, Access::RealOut(|o| o.tob_body), "N.m", "kN.m", "Torque of the bit body T_body: its friction and its contact force's torque on the rock's slope"),
     output("bit.wearflat_current", 237, Access::RealOut(|o| o.wearflat), "m", "mm", "Wear-flat length l now (bit.wearflat grown by wear, bit.wear_coefficient)"),
     output("topdrive.motor_torque", 238, Access::RealOut(|o| o.motor_torque), "N.m", "kN.m", "Torque of the top drive's motor over the last step (at the start the pipe's stationary torque; mode speed: the torque the ideal source takes, surface.torque)"),
+    output("pipe.wall_torque", 239, Access::RealOut(|o| o.pipe.wall_torque), "N.m", "kN.m", "Friction torque of the wall on the pipe over the last step, summed over the nodes (against the rotation; 0 without well.survey)"),
+    output("pipe.wall_drag", 240, Access::RealOut(|o| o.pipe.wall_drag), "N", "kN", "Axial friction force of the wall on the pipe over the last step, summed over the nodes (positive up, against a downward motion)"),
+    output("pipe.wall_normal_force", 241, Access::RealOut(|o| o.pipe.wall_normal_force), "N", "kN", "Normal force of the wall on the pipe over the last step, summed over the nodes (soft-string, at the dynamic tension)"),
+    output("pipe.stuck_nodes", 242, Access::IntOut(|o| o.pipe.stuck_nodes), "", "", "Pipe nodes that stick to the wall at the end of the last step (of string.elements - 1)"),
 ];
