@@ -12,6 +12,7 @@
 #   distributed          docs/studies/distributed (N = 1 against 20 pipe elements)
 #   footage              docs/studies/footage (bit runs to a dull wear flat, BM against DR)
 #   topdrive             docs/studies/topdrive (stick-slip under the ideal, a stiff and a soft top drive)
+#   well                 docs/studies/well (the surveyed well of docs/well/well.json against its vertical twin)
 #   work-precision       docs/performance.md (its generated part) and docs/performance/
 #
 # The commands are those docs/analysis.md lists. Not regenerated here: the README's
@@ -33,6 +34,7 @@ ALL=(variables
   distributed
   footage
   topdrive
+  well
   work-precision)
 TUNED=docs/tuned-regulator.json
 HEAVY=docs/maps/heavy-torsional-damping.json
@@ -57,6 +59,7 @@ command_of() {
     distributed) echo "study distributed --out docs/studies/distributed" ;;
     footage) echo "study footage --out docs/studies/footage" ;;
     topdrive) echo "study topdrive --out docs/studies/topdrive" ;;
+    well) echo "study well --out docs/studies/well" ;;
     work-precision) echo "study work-precision --out docs" ;;
     *) return 1 ;;
   esac

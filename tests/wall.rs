@@ -204,41 +204,11 @@ fn rotating_off_bottom_the_surface_torque_is_the_soft_strings() {
     }
 }
 
-/// The hookload at which a string that does not turn starts to move as the hookload
-/// ramps at `rate` (N/s), picked up from the
-/// rock (ramping the hookload up until the bit lifts) and then slacked off (ramping it
-/// down until the lifted string goes down 2 mm from the highest it came): `(pick-up,
-/// slack-off)`, N, the slack-off `None` if it did not come down by `to`.
-fn pick_up_and_slack_off(
-    p: &Params,
-    from: f64,
-    top: f64,
-    to: f64,
-    rate: f64,
-) -> (f64, Option<f64>) {
-    let t_top = (top - from) / rate;
-    let (t_hold, t_end) = (t_top + 3.0, t_top + 3.0 + (top - to) / rate);
-    let hookload = InputSignal::Table(vec![(0.0, from), (t_top, top), (t_hold, top), (t_end, to)]);
-    let mut sim = Simulation::new(p.clone(), hookload.clone(), InputSignal::constant(0.0)).unwrap();
-    let (mut pick_up, mut slack_off, mut highest) = (None, None, f64::INFINITY);
-    let mut t = 0.0;
-    while t < t_end && slack_off.is_none() {
-        t += 0.01;
-        sim.advance_to(t).unwrap();
-        let rop = sim.outputs().bit_rop;
-        if pick_up.is_none() && rop < -1e-4 {
-            pick_up = Some(hookload.at(t));
-        }
-        if t > t_hold {
-            // The highest the bit came; slacked off, it goes down from there.
-            let depth = sim.outputs().bit_depth;
-            highest = highest.min(depth);
-            if depth > highest + 2e-3 {
-                slack_off = Some(hookload.at(t));
-            }
-        }
-    }
-    (pick_up.expect("the string never rose"), slack_off)
+/// The study's measurement of the pick-up and slack-off loads ([`drillsim::study::well`]).
+fn pick_up_and_slack_off(p: &Params, from: f64, rate: f64) -> (f64, Option<f64>) {
+    drillsim::study::well::pick_up_and_slack_off(p, from, rate)
+        .unwrap()
+        .expect("the string never rose")
 }
 
 #[test]
@@ -257,7 +227,7 @@ fn picked_up_and_slacked_off_the_hookload_is_the_soft_strings() {
     let (up, ..) = johancsik(p.pipe.length, w, bha_weight(&p), mu, r, mu);
     let (down, ..) = johancsik(p.pipe.length, w, bha_weight(&p), mu, r, -mu);
     let (weight, ..) = johancsik(p.pipe.length, w, bha_weight(&p), mu, r, 0.0);
-    let (pick_up, slack_off) = pick_up_and_slack_off(&p, 0.9 * weight, 1.03 * up, 0.9 * down, 2e3);
+    let (pick_up, slack_off) = pick_up_and_slack_off(&p, 0.9 * weight, 2e3);
     let slack_off = slack_off.expect("the string never went down");
     println!(
         "weight {weight:.0} N; pick-up {pick_up:.0} against {up:.0}; slack-off {slack_off:.0} against {down:.0}"
@@ -297,7 +267,7 @@ fn a_tensioned_bend_grips_the_string_by_the_capstan_law() {
     p.well.mu_kinetic = 0.3;
     let held = p.well.mu_w * p.buoyancy() * G * bha;
     let capstan = held * (p.well.mu_static * FRAC_PI_2).exp();
-    let (pick_up, _) = pick_up_and_slack_off(&p, 0.9 * held, 1.1 * capstan, 1.1 * capstan, 8e3);
+    let (pick_up, _) = pick_up_and_slack_off(&p, 0.9 * held, 8e3);
     println!("held {held:.0} N; pulled free at {pick_up:.0} against the capstan's {capstan:.0}");
     assert!(rel(pick_up, capstan) < 0.005);
 }

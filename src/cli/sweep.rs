@@ -49,6 +49,10 @@ pub enum StudyName {
     /// Stick-slip severity over rpm under the ideal, a stiff and a soft top drive, BM and
     /// DR, at 1 and 20 pipe elements (docs/model.md 15).
     Topdrive,
+    /// A surveyed well with friction along the pipe (default: docs/well/well.json):
+    /// torque and drag off bottom, drilling over weight x rpm against the vertical twin,
+    /// the start-up off bottom (docs/model.md 17).
+    Well,
 }
 
 /// Flags of `drillsim study`.
@@ -291,6 +295,7 @@ pub fn run_study(args: StudyArgs) -> Result<String, crate::Error> {
         StudyName::Distributed => ("out/study-distributed", "distributed"),
         StudyName::Footage => ("out/study-footage", "footage"),
         StudyName::Topdrive => ("out/study-topdrive", "topdrive"),
+        StudyName::Well => ("out/study-well", "well"),
     };
     let out = args.out.unwrap_or_else(|| PathBuf::from(dir));
     let report = match args.name {
@@ -301,6 +306,14 @@ pub fn run_study(args: StudyArgs) -> Result<String, crate::Error> {
         StudyName::Distributed => crate::study::distributed::run(&sc, &out, args.serial)?,
         StudyName::Footage => crate::study::footage::run(&sc, &out, args.serial)?,
         StudyName::Topdrive => crate::study::topdrive::run(&sc, &out, args.serial)?,
+        StudyName::Well => {
+            // Its own well unless a scenario is given.
+            let well = match &args.scenario {
+                Some(_) => sc,
+                None => crate::study::well::default_scenario()?,
+            };
+            crate::study::well::run(&well, &out, args.serial)?
+        }
     };
     let first = report
         .lines()

@@ -14,6 +14,7 @@ pub mod regimes;
 pub mod settle;
 pub mod sweep;
 pub mod topdrive;
+pub mod well;
 pub mod work_precision;
 
 pub(crate) use crate::error::io_err as io;
