@@ -93,6 +93,29 @@ def test_fmu_takes_a_bha_through_drillsim_bha(fmu_path, drillsim_bin, output_nam
         )
 
 
+def test_fmu_takes_a_survey_and_runs_the_wells_friction_like_the_cli(fmu_path, drillsim_bin, output_names, tmp_path):
+    """A String parameter `well.survey` (docs/model.md 17) in both FMUs: the friction along
+    the pipe, the stuck nodes and every other output as the command line's, to round-off;
+    a survey of one station is refused by name at the end of initialization."""
+    well = json.loads((ROOT / "docs" / "well" / "well.json").read_text())
+    survey = json.dumps(well["parameters"]["well.survey"])
+    parameters = {"string.elements": 12, "well.survey": survey, "well.mu_static": 0.3}
+    scenario = {"duration": 3.0, "output_interval": H, "parameters": parameters, "inputs": {"hookload": 500e3}}
+    cli = run_cli(drillsim_bin, scenario, tmp_path)
+    assert float(np.asarray(cli["pipe.wall_torque"], dtype=float)[-1]) > 1e3
+    start = dict(parameters, hookload=500e3)
+    for path in (fmu_path, fmu3_path(fmu_path)):
+        fmu = simulate_fmu(path, stop_time=3.0, output_interval=H, start_values=start, output=output_names)
+        for col in output_names:
+            b = np.asarray(cli[col], dtype=float)
+            np.testing.assert_allclose(
+                np.asarray(fmu[col], dtype=float), b, rtol=1e-12, atol=1e-12 * max(1.0, np.abs(b).max()),
+                err_msg=f"{path} {col}",
+            )
+        with pytest.raises(Exception, match="status 3"):
+            simulate_fmu(path, stop_time=1.0, start_values={"string.elements": 12, "well.survey": "[[0, 0, 0]]"})
+
+
 def test_dynamic_run_matches_command_line(fmu_path, drillsim_bin, output_names, tmp_path):
     scenario = {"duration": 5.0, "output_interval": H, "inputs": DYNAMIC}
     cli = run_cli(drillsim_bin, scenario, tmp_path)

@@ -513,3 +513,61 @@ fn a_bad_survey_is_refused_by_name() {
     let e = p.check_relations().unwrap_err().to_string();
     assert!(e.contains("well.inclination"), "{e}");
 }
+
+/// The start-up of a string at rest under a top-drive speed step to 60 rpm: the time its
+/// bottom first turns (the collars at 1 % of the speed), the surface torque's peak, and its
+/// mean over the last second of 10 s.
+fn start_up(p: &Params) -> (f64, f64, f64) {
+    let omega = rpm(60.0);
+    let speed = InputSignal::Table(vec![(0.0, 0.0), (0.1, omega)]);
+    let mut sim = Simulation::new(p.clone(), InputSignal::constant(0.0), speed).unwrap();
+    let (mut delay, mut peak, mut steady, mut n) = (f64::NAN, 0.0f64, 0.0, 0.0);
+    let mut t = 0.0;
+    while t < 10.0 {
+        t += 0.005;
+        sim.advance_to(t).unwrap();
+        let o = sim.outputs();
+        peak = peak.max(o.surface_torque);
+        if delay.is_nan() && o.pipe.speed_bottom > 0.01 * omega {
+            delay = t;
+        }
+        if t > 9.0 {
+            steady += o.surface_torque;
+            n += 1.0;
+        }
+    }
+    (delay, peak, steady / n)
+}
+
+#[test]
+fn a_started_string_turns_at_its_bottom_only_once_its_static_friction_gives() {
+    // The horizontal hole, static friction above kinetic: every node sticks at first, and
+    // the torque wave must break each free before the next turns.
+    let mut results = Vec::new();
+    for n in [25, 50, 100] {
+        let mut p = horizontal(n, 0.4, 0.3);
+        p.solver.step = 2e-4;
+        let pipe = PipeProperties::new(&p);
+        let (delay, peak, steady) = start_up(&p);
+        let transit = pipe.length / pipe.torsional_wave_speed();
+        let r = 0.5 * p.pipe.outer_diameter;
+        let kinetic = p.well.mu_kinetic * r * pipe_weight(&p) * p.pipe.length;
+        let static_ = p.well.mu_static / p.well.mu_kinetic * kinetic;
+        println!(
+            "{n} elements: bottom turns after {delay:.3} s (wave {transit:.3} s), peak {peak:.0} N m \
+             (kinetic {kinetic:.0}, static {static_:.0}), steady {steady:.0}"
+        );
+        assert!(delay > transit, "the bottom turned before the wave arrived");
+        // Sliding, the string carries the kinetic friction and its dampers.
+        let viscous = (p.string.d_ta + p.string.d_tb) * rpm(60.0);
+        assert!(
+            rel(steady, kinetic + viscous) < 0.02,
+            "{steady} against {kinetic}"
+        );
+        assert!(peak > static_);
+        results.push((delay, peak));
+    }
+    // The delay and the peak converge in N.
+    let d = |i: usize, k: usize| (results[i].0 - results[k].0).abs();
+    assert!(d(1, 2) < d(0, 1) || d(1, 2) < 1e-3, "{results:?}");
+}
