@@ -39,7 +39,9 @@ pub fn node_friction(
 ) -> NodeFriction {
     let stop_axial = mass * v_free;
     let stop_torque = inertia * w_free;
-    if stop_axial.hypot(stop_torque / radius) <= bound {
+    let stop_slip = stop_torque / radius;
+    // Squares: no root for the test (the impulses are far from overflow).
+    if stop_axial * stop_axial + stop_slip * stop_slip <= bound * bound {
         return NodeFriction {
             axial_velocity: 0.0,
             angular_velocity: 0.0,
@@ -62,21 +64,31 @@ pub fn node_friction(
     }
 }
 
-/// The root `sigma > 0` of `(s1 / (sigma + b1))^2 + (s2 / (sigma + b2))^2 = 1`, given that
-/// the left side exceeds 1 at `sigma = 0` (the node slides).
+/// The root `sigma > 0` of `g(sigma) = (s1 / (sigma + b1))^2 + (s2 / (sigma + b2))^2 = 1`,
+/// given that `g(0) > 1` (the node slides). `g` is convex and decreasing: a Newton step
+/// from either side lands at or left of the root (the tangent lies below `g`), and from
+/// the left the steps climb to it monotonically. The first guess is the isotropic root
+/// with the mobility averaged over the slip's direction, exact when `b1 = b2` and close
+/// for a pipe (`b1 / b2 = J / (m r^2)`, about 0.8): two or three steps to round-off.
 fn slip_speed(s1: f64, s2: f64, b1: f64, b2: f64) -> f64 {
-    let norm = s1.hypot(s2);
+    let norm2 = s1 * s1 + s2 * s2;
+    let norm = norm2.sqrt();
     if b1 == b2 {
         // An isotropic mobility shortens the slip along itself.
         return norm - b1;
     }
-    // `|s| >= |s_f| - B max W`: the root lies right of it, where the function is >= 1.
-    let mut sigma = (norm - b1.max(b2)).max(0.0);
+    let newton = |sigma: f64| {
+        let (d1, d2) = (1.0 / (sigma + b1), 1.0 / (sigma + b2));
+        let (q1, q2) = (s1 * s1 * d1 * d1, s2 * s2 * d2 * d2);
+        // `sigma - (g - 1) / g'`, `g' = -2 (q1 d1 + q2 d2)`.
+        sigma + (q1 + q2 - 1.0) / (2.0 * (q1 * d1 + q2 * d2))
+    };
+    // `|s| >= |s_f| - B max W`: the root is not left of it.
+    let floor = (norm - b1.max(b2)).max(0.0);
+    let guess = norm - (b1 * s1 * s1 + b2 * s2 * s2) / norm2;
+    let mut sigma = newton(guess.max(floor)).max(floor);
     for _ in 0..64 {
-        let (q1, q2) = (s1 / (sigma + b1), s2 / (sigma + b2));
-        let f = q1 * q1 + q2 * q2 - 1.0;
-        let slope = -2.0 * (q1 * q1 / (sigma + b1) + q2 * q2 / (sigma + b2));
-        let next = sigma - f / slope;
+        let next = newton(sigma);
         // Monotone from the left: a step that does not advance is round-off.
         if !(next > sigma) {
             break;
