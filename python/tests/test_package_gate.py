@@ -2,6 +2,7 @@
 line (each of these ran, aborted the interpreter or raised PanicException on ff27dc1)."""
 
 import os
+import re
 import signal
 import threading
 
@@ -89,3 +90,17 @@ def test_ctrl_c_interrupts_a_regime_map_inside_a_point():
                                 linear=False, allow_large=True)
     finally:
         timer.cancel()
+
+
+@pytest.mark.parametrize(
+    "survey, field",
+    [
+        ([[0, 0, 0]], "well.survey"),
+        ([[0, 0, 0], [0, 0.1, 0], [3000, 0.2, 0]], "well.survey[1][0]"),
+        ([[0, 0, 0], [3000, 4.0, 0]], "well.survey[1][1]"),
+        ([[0, 0, 0], [100, 0.1, 0]], "well.survey"),
+    ],
+)
+def test_a_bad_survey_is_refused_by_field(survey, field):
+    with pytest.raises(ValueError, match=re.escape(field)):
+        drillsim.simulate(duration=1, **{"string.elements": 10, "well.survey": survey})

@@ -336,7 +336,8 @@ pub(crate) fn stationary(
     // the ROP's axial share is left out, so that the collars keep the lumped state's
     // tension).
     let damping = |j: usize| c.node_torsional_damping[j] * speed_w;
-    let friction = wall_torques(c, &s.axial_position, collar_axial(z), speed_v, speed_w);
+    let (friction, wall) = wall_torques(c, &s.axial_position, collar_axial(z), speed_v, speed_w);
+    s.wall = wall;
     let drag = |j: usize| damping(j) + friction[j];
     let mut torque = st.pipe_torque - (0..n - 1).map(damping).sum::<f64>();
     let mut th_below = m.upper_angle(z);

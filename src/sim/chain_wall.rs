@@ -87,33 +87,40 @@ pub(super) fn wall_friction(
     sums
 }
 
-/// The wall's kinetic friction torque on each node `1..N-1` (index `j - 1`) of a chain moving
-/// rigidly at `(speed_v, speed_w)` with the axial positions `x` (nothing without a wall).
+/// The wall's kinetic friction torque on each node `1..N-1` (index `j - 1`) of a chain
+/// moving rigidly at `(speed_v, speed_w)` with the axial positions `x`, and those forces
+/// summed (the stationary start's `pipe.wall_*` outputs; nothing without a wall).
 pub(super) fn wall_torques(
     c: &ChainModel,
     x: &[f64],
     collar: f64,
     speed_v: f64,
     speed_w: f64,
-) -> Vec<f64> {
+) -> (Vec<f64>, WallForces) {
     let n = c.elements;
+    let mut sums = WallForces::default();
     let Some(wall) = &c.wall else {
-        return vec![0.0; n - 1];
+        return (vec![0.0; n - 1], sums);
     };
     let r = wall.radius;
     let slip = speed_v.hypot(r * speed_w);
-    if slip == 0.0 {
-        return vec![0.0; n - 1];
-    }
     let position = |j: usize| if j == n { collar } else { x[j] };
     let element = |i: usize| {
         let tension = c.axial_stiffness * (position(i) - position(i - 1));
         wall.element_force(i, tension)
     };
-    (1..n)
+    let torques = (1..n)
         .map(|j| {
             let normal = WallModel::node_share(j, n, element(j), element(j + 1));
-            wall.mu_kinetic * normal * r * (r * speed_w) / slip
+            sums.normal += normal;
+            if slip == 0.0 {
+                // At rest the friction is any force within its bound: none is needed.
+                return 0.0;
+            }
+            let torque = wall.mu_kinetic * normal * r * (r * speed_w) / slip;
+            sums.torque += torque;
+            torque
         })
-        .collect()
+        .collect();
+    (torques, sums)
 }
