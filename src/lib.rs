@@ -20,13 +20,14 @@
 //! - the Python package in `python/` (native bindings over the same run driver).
 //!
 //! Arrows point down the layers of `ARCHITECTURE.md` (faces use [`sim`], which uses
-//! [`model`] and [`solver`]; the model uses only [`error`] and [`json`]), but for the
-//! circles it names; `tests/architecture.rs` checks every module's uses against it.
+//! [`model`] and [`solver`]; the model uses only [`error`], [`json`] and [`numbers`]),
+//! without circles; `tests/architecture.rs` checks every module's uses against it.
 
 #![warn(missing_docs)]
 // Only the FMI adapters (`fmi`, `fmi3`) may use unsafe code; each allows it where needed.
 #![deny(unsafe_code)]
 
+pub mod bounds;
 pub mod cli;
 pub mod cosim;
 pub mod driver;

@@ -221,7 +221,7 @@ impl Scenario {
     /// Parses a scenario document.
     pub fn parse(text: &str) -> Result<Scenario, Error> {
         // A document of any face is capped at what a scenario file may hold.
-        crate::limits::check_document("(document)", text)?;
+        crate::bounds::check_document("(document)", text)?;
         let doc: Value = crate::json::parse(text).map_err(|e| {
             err(
                 "(document)",
@@ -323,10 +323,10 @@ impl Scenario {
     }
 
     /// Reads and parses a scenario file: a regular file of at most
-    /// [`crate::limits::MAX_SCENARIO_BYTES`] (so that `/dev/zero`, a FIFO or a mistaken
+    /// [`crate::bounds::MAX_SCENARIO_BYTES`] (so that `/dev/zero`, a FIFO or a mistaken
     /// multi-gigabyte file is refused, not read until memory runs out or waited on).
     pub fn from_file(path: &std::path::Path) -> Result<Scenario, Error> {
-        let text = crate::limits::read_text(path, crate::limits::MAX_SCENARIO_BYTES)?;
+        let text = crate::bounds::read_text(path, crate::bounds::MAX_SCENARIO_BYTES)?;
         Scenario::parse(&text)
     }
 
@@ -464,16 +464,16 @@ impl Scenario {
         }
         self.check_profiles()?;
         // Every value an input takes lies in its range (a table's rows bound it).
-        crate::limits::inputs::check_signal(InputId::Hookload, &self.hookload, "inputs.hookload")?;
+        crate::bounds::inputs::check_signal(InputId::Hookload, &self.hookload, "inputs.hookload")?;
         if let Some(w) = &self.applied_weight {
             self.check_applied_weight(w)?;
         }
-        crate::limits::inputs::check_signal(
+        crate::bounds::inputs::check_signal(
             InputId::TopdriveSpeed,
             &self.topdrive_speed,
             "inputs.topdrive.speed",
         )?;
-        crate::limits::inputs::check_signal(
+        crate::bounds::inputs::check_signal(
             InputId::TopdriveTorque,
             &self.topdrive_torque,
             "inputs.topdrive.torque",

@@ -10,7 +10,7 @@ const ROOT: &str = env!("CARGO_MANIFEST_DIR");
 
 /// The circles ARCHITECTURE.md names as known (each strongly connected set of modules,
 /// sorted).
-const KNOWN_CIRCLES: &[&[&str]] = &[&["driver", "limits", "scenario"]];
+const KNOWN_CIRCLES: &[&[&str]] = &[];
 
 fn architecture() -> String {
     fs::read_to_string(Path::new(ROOT).join("ARCHITECTURE.md")).expect("ARCHITECTURE.md")

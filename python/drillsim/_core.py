@@ -9,6 +9,7 @@ import numpy as np
 import pandas as pd
 
 from . import _native, _scenario
+from ._csv import read_csv_exact
 
 # Units of the summary's measures (the fields of the library's Summary and of the
 # command line's summary.json and sweep CSV): the library's own table, "1" for a ratio.
@@ -182,7 +183,6 @@ def stability(
     )
     import io
 
-    from ._sweep import read_csv_exact
 
     df = read_csv_exact(io.StringIO(text))
     df.attrs["units"] = json.loads(units)
@@ -243,7 +243,6 @@ def regime_map(
     )
     import io
 
-    from ._sweep import read_csv_exact
 
     df = read_csv_exact(io.StringIO(text))
     df.attrs["units"] = json.loads(units)

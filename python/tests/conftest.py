@@ -22,7 +22,7 @@ def drillsim_bin():
 
 def read_csv(path) -> pd.DataFrame:
     """A CSV of the command line, floats read back bit-exactly."""
-    from drillsim._sweep import read_csv_exact
+    from drillsim._csv import read_csv_exact
 
     return read_csv_exact(path)
 

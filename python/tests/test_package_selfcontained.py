@@ -31,3 +31,4 @@ def test_the_model_and_variable_docs_are_linked():
     for text in (readme, lib):
         assert "docs/model.md" in text and "docs/variables.md" in text
     assert (ROOT / "docs/model.md").is_file()
+

@@ -114,7 +114,7 @@ def test_a_killed_worker_loses_no_run(tmp_path):
 
 
 def test_a_units_row_under_the_header_is_skipped(tmp_path):
-    from drillsim._sweep import read_csv_exact
+    from drillsim._csv import read_csv_exact
 
     p = tmp_path / "with_units.csv"
     p.write_text("regulator.enabled,hookload,avg_rop\n,N,m/s\ntrue,4.2e5,0.1\nfalse,4.4e5,0.2\n")

@@ -18,9 +18,9 @@
 //! removed.
 
 use super::output::{write_f64, Staged};
-use super::simulate::Column;
 use crate::error::{io_err, Error};
 use crate::outputs::Outputs;
+use crate::variables::{self, InputId, Variable};
 use std::io::Write;
 use std::path::PathBuf;
 use std::sync::mpsc::{self, Receiver, Sender, SyncSender};
@@ -212,6 +212,32 @@ fn write_row(
         k.write(w, c.value(row))?;
     }
     w.write_all(b"\n")
+}
+
+/// One column of timeseries.csv after `time`.
+#[derive(Clone, Copy)]
+pub enum Column {
+    /// An input, as the model saw it at the row's time.
+    Input(InputId, &'static Variable),
+    /// An output.
+    Output(&'static Variable),
+}
+
+impl Column {
+    /// The FMI variable.
+    pub fn variable(&self) -> &'static Variable {
+        match self {
+            Column::Input(_, v) | Column::Output(v) => v,
+        }
+    }
+    /// The column's value in a row.
+    #[inline]
+    pub fn value(&self, row: &Row) -> f64 {
+        match *self {
+            Column::Input(id, _) => row.inputs[id as usize],
+            Column::Output(v) => variables::output_value(v, &row.outputs),
+        }
+    }
 }
 
 #[cfg(test)]

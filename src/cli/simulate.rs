@@ -4,6 +4,7 @@
 //! `timeseries.units.json` and `summary.json`, all three replaced only when the run
 //! succeeded.
 
+pub use super::csv_writer::Column;
 use super::csv_writer::{Row, RowWriter};
 use super::input_file::{self, InputInterpolation};
 use super::output::{self, Staged};
@@ -206,32 +207,6 @@ pub fn scenario_of(args: &SimulateArgs) -> Result<Scenario, Error> {
             .map_err(|e| flag_err(&format!("--input-file {}", path.display()), e))?;
     }
     Ok(sc)
-}
-
-/// One column of timeseries.csv after `time`.
-#[derive(Clone, Copy)]
-pub enum Column {
-    /// An input, as the model saw it at the row's time.
-    Input(InputId, &'static Variable),
-    /// An output.
-    Output(&'static Variable),
-}
-
-impl Column {
-    /// The FMI variable.
-    pub fn variable(&self) -> &'static Variable {
-        match self {
-            Column::Input(_, v) | Column::Output(v) => v,
-        }
-    }
-    /// The column's value in a row.
-    #[inline]
-    pub fn value(&self, row: &Row) -> f64 {
-        match *self {
-            Column::Input(id, _) => row.inputs[id as usize],
-            Column::Output(v) => variables::output_value(v, &row.outputs),
-        }
-    }
 }
 
 fn column(v: &'static Variable) -> Option<Column> {

@@ -70,8 +70,8 @@ pub fn check_map(base: &Params, spec: &MapSpec, allow: Allow) -> Result<(), Erro
         (InputId::TopdriveSpeed, &spec.speeds),
     ] {
         for &x in axis.iter() {
-            if let Some(why) = super::inputs::out_of_range(id, x) {
-                let name = super::inputs::variable(id).name;
+            if let Some(why) = crate::bounds::inputs::out_of_range(id, x) {
+                let name = crate::bounds::inputs::variable(id).name;
                 return Err(Error::InvalidInput {
                     name: name.into(),
                     value: x,

@@ -9,19 +9,21 @@
 //! - [`inputs`]: every value an input signal takes lies in its variable's range;
 //! - [`files`]: regular files only, read up to a cap; documents (JSON strings) capped.
 //!
+//! The last two are `crate::bounds`', re-exported: the scenario needs them below this
+//! gate, which reads scenarios.
+//!
 //! Past a limit of size the error gives the count, the limit and the way past it, which
 //! is the face's own: [`Allow`] carries whether the caller lifted the limits and how
 //! (`--allow-large` on the command line, `allow_large=True` in Python).
 
-pub mod files;
-pub mod inputs;
 pub mod map;
 pub mod run;
 
-pub use files::{
+pub use crate::bounds::files::{
     check_document, read_bytes, read_text, MAX_DOCUMENT_BYTES, MAX_INPUT_FILE_BYTES,
     MAX_LIBRARY_BYTES, MAX_SCENARIO_BYTES,
 };
+pub use crate::bounds::{files, inputs};
 pub use map::check_map;
 pub use run::{check_grid, check_run, check_sweep_work, steps};
 
