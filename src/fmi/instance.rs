@@ -194,3 +194,21 @@ impl Instance {
         self.log.log_events(&self.slave);
     }
 }
+
+impl super::adapter::Adapter for Instance {
+    fn is_live(&self) -> bool {
+        Instance::is_live(self)
+    }
+    fn check_state(&mut self, func: &str, allowed: u32) -> FmiResult {
+        Instance::check_state(self, func, allowed)
+    }
+    fn fail<T>(&mut self, args: std::fmt::Arguments) -> FmiResult<T> {
+        Instance::fail(self, args)
+    }
+    fn logger(&mut self) -> &mut Logger {
+        &mut self.log
+    }
+    fn slave(&mut self) -> &mut Slave {
+        &mut self.slave
+    }
+}

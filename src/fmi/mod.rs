@@ -1,8 +1,8 @@
 //! The FMI 2.0 Co-Simulation C API: a thin adapter over the version-neutral
 //! [`crate::cosim::Slave`]; with the FMI 3.0 adapter [`fmi3`] (which shares this module's
 //! pointer helpers, panic guard and [`logger`]), the only place that has `unsafe` and
-//! `extern "C"`. This file holds what every exported function shares (the
-//! instance lookup, the state-mask and panic guard, the pointer checks); the functions
+//! `extern "C"`. What every exported function of both versions shares (the instance
+//! lookup, the state-mask and panic guard, the pointer checks) is `adapter`'s; the functions
 //! themselves are in `api_lifecycle`, `api_values`, `api_state` and `api_step`, re-exported
 //! here.
 //!
@@ -21,6 +21,7 @@
 
 #![allow(non_snake_case, unsafe_code)]
 
+mod adapter;
 mod api_lifecycle;
 mod api_state;
 mod api_step;
@@ -35,6 +36,7 @@ pub mod state;
 pub mod types;
 pub mod xml;
 
+use adapter::{slice, slice_mut};
 use instance::{mask, Category, FmiResult, Instance};
 use logger::{Logger, Sink};
 use state::FmuState;
@@ -74,17 +76,12 @@ pub fn header() -> String {
     )
 }
 
-/// The instance behind `c`, if `c` is a live instance pointer.
+/// The FMI 2.0 instance behind `c` ([`adapter::instance`]).
 ///
 /// # Safety
 /// `c` must be NULL or a pointer returned by `fmi2Instantiate` and not yet freed.
 unsafe fn instance<'a>(c: fmi2Component) -> Option<&'a mut Instance> {
-    let p = c as *mut Instance;
-    if p.is_null() {
-        return None;
-    }
-    let inst = &mut *p;
-    inst.is_live().then_some(inst)
+    adapter::instance(c)
 }
 
 /// The String values of `vrs` into `strings` (cleared first, kept by the instance so the
@@ -115,9 +112,7 @@ pub(crate) fn panic_text(p: &(dyn std::any::Any + Send)) -> &str {
         .unwrap_or("unknown panic")
 }
 
-/// Runs `f` on the instance behind `c` if `func` is allowed in its state, tracing the
-/// call in `logAll`. Inlined into every exported function (as [`guard_traced`]): a shared
-/// out-of-line copy costs a rig's every call its prologue and an indirect call of `f`.
+/// [`adapter::guard`] on an FMI 2.0 instance.
 #[inline(always)]
 fn guard(
     c: fmi2Component,
@@ -125,11 +120,10 @@ fn guard(
     allowed: u32,
     f: impl FnOnce(&mut Instance) -> FmiResult,
 ) -> fmi2Status {
-    let trace = |log: &mut Logger| log.log(fmi2OK, Category::All, format_args!("{func}"));
-    guard_traced(c, func, allowed, trace, f)
+    adapter::guard(c, func, allowed, f)
 }
 
-/// [`guard`] with the call's own trace line (one per call).
+/// [`adapter::guard_traced`] on an FMI 2.0 instance.
 #[inline(always)]
 fn guard_traced(
     c: fmi2Component,
@@ -138,76 +132,7 @@ fn guard_traced(
     trace: impl FnOnce(&mut Logger),
     f: impl FnOnce(&mut Instance) -> FmiResult,
 ) -> fmi2Status {
-    // SAFETY: the importer passes a pointer from fmi2Instantiate (or NULL).
-    let Some(inst) = (unsafe { instance(c) }) else {
-        return fmi2Error;
-    };
-    let r = quiet::catch(|| {
-        inst.check_state(func, allowed)?;
-        trace(&mut inst.log);
-        f(&mut *inst)
-    });
-    match r {
-        Ok(Ok(())) => fmi2OK,
-        Ok(Err(status)) => status,
-        Err(p) => panicked(inst, func, p),
-    }
-}
-
-/// After a panic inside `func`: the instance to the error state, the panic logged.
-#[cold]
-#[inline(never)]
-fn panicked(inst: &mut Instance, func: &str, p: Box<dyn std::any::Any + Send>) -> fmi2Status {
-    let _ = catch_unwind(AssertUnwindSafe(|| {
-        inst.slave.mode = crate::cosim::Mode::Error;
-        let _ = inst.fail::<()>(format_args!(
-            "{func}: internal error ({}); the instance is now in the error state",
-            panic_text(p.as_ref())
-        ));
-    }));
-    fmi2Error
-}
-
-/// `p[..n]`, or an error if `p` is NULL and `n > 0`.
-///
-/// # Safety
-/// A non-NULL `p` must point to `n` readable values.
-unsafe fn slice<'a, T>(
-    inst: &mut Instance,
-    func: &str,
-    arg: &str,
-    p: *const T,
-    n: usize,
-) -> FmiResult<&'a [T]> {
-    match raw_slice(p, n) {
-        Some(s) => Ok(s),
-        None => null_argument(inst, func, arg, n),
-    }
-}
-
-/// `p[..n]` for writing, or an error if `p` is NULL and `n > 0`.
-///
-/// # Safety
-/// A non-NULL `p` must point to `n` writable values.
-unsafe fn slice_mut<'a, T>(
-    inst: &mut Instance,
-    func: &str,
-    arg: &str,
-    p: *mut T,
-    n: usize,
-) -> FmiResult<&'a mut [T]> {
-    match raw_slice_mut(p, n) {
-        Some(s) => Ok(s),
-        None => null_argument(inst, func, arg, n),
-    }
-}
-
-/// The refusal of a NULL array argument `arg` of `func` with `n` values (kept out of
-/// line: the checks of every call stay a compare and a branch).
-#[cold]
-#[inline(never)]
-fn null_argument<R>(inst: &mut Instance, func: &str, arg: &str, n: usize) -> FmiResult<R> {
-    inst.fail(format_args!("{func}: {arg} is NULL with {n} values"))
+    adapter::guard_traced(c, func, allowed, trace, f)
 }
 
 /// `p[..n]`; None if `p` is NULL and `n > 0` (NULL with `n == 0` is the empty slice).

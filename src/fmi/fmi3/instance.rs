@@ -182,3 +182,21 @@ impl Instance3 {
         self.log.log_events(&self.slave);
     }
 }
+
+impl crate::fmi::adapter::Adapter for Instance3 {
+    fn is_live(&self) -> bool {
+        Instance3::is_live(self)
+    }
+    fn check_state(&mut self, func: &str, allowed: u32) -> FmiResult {
+        Instance3::check_state(self, func, allowed)
+    }
+    fn fail<T>(&mut self, args: std::fmt::Arguments) -> FmiResult<T> {
+        Instance3::fail(self, args)
+    }
+    fn logger(&mut self) -> &mut Logger {
+        &mut self.log
+    }
+    fn slave(&mut self) -> &mut Slave {
+        &mut self.slave
+    }
+}

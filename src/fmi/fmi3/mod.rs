@@ -42,6 +42,7 @@ pub use unsupported::*;
 pub use unsupported_me::*;
 pub use unsupported_types::*;
 
+use super::adapter::{null_argument, slice, slice_mut};
 use super::logger::{Category, Logger};
 use super::quiet;
 use instance::{mask3, FmiResult, Instance3};
@@ -50,96 +51,23 @@ use types::*;
 /// Value reference of the independent variable `time`.
 pub const TIME_VR: u32 = 999;
 
-/// The instance behind `c`, if `c` is a live FMI 3.0 instance pointer.
+/// The FMI 3.0 instance behind `c` ([`super::adapter::instance`]).
 ///
 /// # Safety
 /// `c` must be NULL or a pointer returned by `fmi3InstantiateCoSimulation`, not freed.
 unsafe fn instance<'a>(c: fmi3Instance) -> Option<&'a mut Instance3> {
-    let p = c as *mut Instance3;
-    if p.is_null() {
-        return None;
-    }
-    let inst = &mut *p;
-    inst.is_live().then_some(inst)
+    super::adapter::instance(c)
 }
 
-/// Runs `f` on the instance behind `c` if `func` is allowed in its state.
+/// [`super::adapter::guard`] on an FMI 3.0 instance.
+#[inline(always)]
 fn guard(
     c: fmi3Instance,
     func: &'static str,
     allowed: u32,
     f: impl FnOnce(&mut Instance3) -> FmiResult,
 ) -> fmi3Status {
-    // SAFETY: the importer passes a pointer from fmi3InstantiateCoSimulation (or NULL).
-    let Some(inst) = (unsafe { instance(c) }) else {
-        return fmi3Error;
-    };
-    let r = quiet::catch(|| {
-        inst.check_state(func, allowed)?;
-        inst.log.log(fmi3OK, Category::All, format_args!("{func}"));
-        f(&mut *inst)
-    });
-    match r {
-        Ok(Ok(())) => fmi3OK,
-        Ok(Err(status)) => status,
-        Err(p) => panicked(inst, func, p),
-    }
-}
-
-/// After a panic inside `func`: the instance to the error state, the panic logged.
-#[cold]
-#[inline(never)]
-fn panicked(inst: &mut Instance3, func: &str, p: Box<dyn std::any::Any + Send>) -> fmi3Status {
-    let _ = quiet::catch(|| {
-        inst.slave.mode = crate::cosim::Mode::Error;
-        let _ = inst.fail::<()>(format_args!(
-            "{func}: internal error ({}); the instance is now in the error state",
-            super::panic_text(p.as_ref())
-        ));
-    });
-    fmi3Error
-}
-
-/// The refusal of a NULL array argument `arg` of `func` with `n` values (kept out of
-/// line: the checks of every call stay a compare and a branch).
-#[cold]
-#[inline(never)]
-fn null_argument<R>(inst: &mut Instance3, func: &str, arg: &str, n: usize) -> FmiResult<R> {
-    inst.fail(format_args!("{func}: {arg} is NULL with {n} values"))
-}
-
-/// `p[..n]`, or an error if `p` is NULL and `n > 0`.
-///
-/// # Safety
-/// A non-NULL `p` must point to `n` readable values.
-unsafe fn slice<'a, T>(
-    inst: &mut Instance3,
-    func: &str,
-    arg: &str,
-    p: *const T,
-    n: usize,
-) -> FmiResult<&'a [T]> {
-    match super::raw_slice(p, n) {
-        Some(s) => Ok(s),
-        None => null_argument(inst, func, arg, n),
-    }
-}
-
-/// `p[..n]` for writing, or an error if `p` is NULL and `n > 0`.
-///
-/// # Safety
-/// A non-NULL `p` must point to `n` writable values.
-unsafe fn slice_mut<'a, T>(
-    inst: &mut Instance3,
-    func: &str,
-    arg: &str,
-    p: *mut T,
-    n: usize,
-) -> FmiResult<&'a mut [T]> {
-    match super::raw_slice_mut(p, n) {
-        Some(s) => Ok(s),
-        None => null_argument(inst, func, arg, n),
-    }
+    super::adapter::guard(c, func, allowed, f)
 }
 
 /// Writes `x` through `p` if it is not NULL.

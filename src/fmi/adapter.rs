@@ -1,0 +1,145 @@
+//! The adapter core both FMI versions share: the instance behind a C pointer, the guard
+//! every exported function runs in (the state's mask, the `logAll` trace, the panic
+//! boundary), and the checks of array arguments. Generic over [`Adapter`], which the FMI
+//! 2.0 [`super::instance::Instance`] and the FMI 3.0 [`super::fmi3::instance::Instance3`]
+//! implement; their statuses are one C `int` with the same values (OK 0 ... Error 3), so
+//! one [`FmiResult`] serves both.
+
+use super::instance::FmiResult;
+use super::logger::{Category, Logger};
+use super::quiet;
+use crate::cosim::Slave;
+use std::ffi::c_void;
+
+/// `OK` and `Error` of both versions' statuses.
+const OK: i32 = 0;
+const ERROR: i32 = 3;
+
+/// What the shared core needs of an instance of either FMI version.
+pub(crate) trait Adapter {
+    /// Whether the memory behind a pointer looks like a live instance of this version.
+    fn is_live(&self) -> bool;
+    /// `Ok` if `func` may be called in the instance's state (its mask `allowed`), else the
+    /// refusal, logged.
+    fn check_state(&mut self, func: &str, allowed: u32) -> FmiResult;
+    /// Logs an error in `logStatusError` and returns `Err(Error)`.
+    fn fail<T>(&mut self, args: std::fmt::Arguments) -> FmiResult<T>;
+    /// The instance's logger.
+    fn logger(&mut self) -> &mut Logger;
+    /// The instance's co-simulation slave.
+    fn slave(&mut self) -> &mut Slave;
+}
+
+/// The instance behind `c`, if `c` is a live instance pointer of this version.
+///
+/// # Safety
+/// `c` must be NULL or a pointer the version's instantiate function returned, not freed.
+#[inline(always)]
+pub(crate) unsafe fn instance<'a, I: Adapter>(c: *mut c_void) -> Option<&'a mut I> {
+    let p = c as *mut I;
+    if p.is_null() {
+        return None;
+    }
+    let inst = &mut *p;
+    inst.is_live().then_some(inst)
+}
+
+/// Runs `f` on the instance behind `c` if `func` is allowed in its state, tracing the
+/// call in `logAll`. Inlined into every exported function (as [`guard_traced`]): a shared
+/// out-of-line copy costs a rig's every call its prologue and an indirect call of `f`.
+#[inline(always)]
+pub(crate) fn guard<I: Adapter>(
+    c: *mut c_void,
+    func: &'static str,
+    allowed: u32,
+    f: impl FnOnce(&mut I) -> FmiResult,
+) -> i32 {
+    let trace = |log: &mut Logger| log.log(OK, Category::All, format_args!("{func}"));
+    guard_traced(c, func, allowed, trace, f)
+}
+
+/// [`guard`] with the call's own trace line (one per call).
+#[inline(always)]
+pub(crate) fn guard_traced<I: Adapter>(
+    c: *mut c_void,
+    func: &'static str,
+    allowed: u32,
+    trace: impl FnOnce(&mut Logger),
+    f: impl FnOnce(&mut I) -> FmiResult,
+) -> i32 {
+    // SAFETY: the importer passes a pointer from the version's instantiate (or NULL).
+    let Some(inst) = (unsafe { instance::<I>(c) }) else {
+        return ERROR;
+    };
+    let r = quiet::catch(|| {
+        inst.check_state(func, allowed)?;
+        trace(inst.logger());
+        f(&mut *inst)
+    });
+    match r {
+        Ok(Ok(())) => OK,
+        Ok(Err(status)) => status,
+        Err(p) => panicked(inst, func, p),
+    }
+}
+
+/// After a panic inside `func`: the instance to the error state, the panic logged.
+#[cold]
+#[inline(never)]
+fn panicked<I: Adapter>(inst: &mut I, func: &str, p: Box<dyn std::any::Any + Send>) -> i32 {
+    let _ = quiet::catch(|| {
+        inst.slave().mode = crate::cosim::Mode::Error;
+        let _ = inst.fail::<()>(format_args!(
+            "{func}: internal error ({}); the instance is now in the error state",
+            super::panic_text(p.as_ref())
+        ));
+    });
+    ERROR
+}
+
+/// The refusal of a NULL array argument `arg` of `func` with `n` values (kept out of
+/// line: the checks of every call stay a compare and a branch).
+#[cold]
+#[inline(never)]
+pub(crate) fn null_argument<I: Adapter, R>(
+    inst: &mut I,
+    func: &str,
+    arg: &str,
+    n: usize,
+) -> FmiResult<R> {
+    inst.fail(format_args!("{func}: {arg} is NULL with {n} values"))
+}
+
+/// `p[..n]`, or an error if `p` is NULL and `n > 0`.
+///
+/// # Safety
+/// A non-NULL `p` must point to `n` readable values.
+pub(crate) unsafe fn slice<'a, I: Adapter, T>(
+    inst: &mut I,
+    func: &str,
+    arg: &str,
+    p: *const T,
+    n: usize,
+) -> FmiResult<&'a [T]> {
+    match super::raw_slice(p, n) {
+        Some(s) => Ok(s),
+        None => null_argument(inst, func, arg, n),
+    }
+}
+
+/// `p[..n]` for writing, or an error if `p` is NULL and `n > 0`.
+///
+/// # Safety
+/// A non-NULL `p` must point to `n` writable values.
+pub(crate) unsafe fn slice_mut<'a, I: Adapter, T>(
+    inst: &mut I,
+    func: &str,
+    arg: &str,
+    p: *mut T,
+    n: usize,
+) -> FmiResult<&'a mut [T]> {
+    match super::raw_slice_mut(p, n) {
+        Some(s) => Ok(s),
+        None => null_argument(inst, func, arg, n),
+    }
+}
