@@ -333,16 +333,8 @@ pub fn run_to_dir_with(
                     .map(|c| (c.variable().name.to_string(), unit_of(c.variable()).into())),
             )
             .collect();
-    let text = serde_json::to_string_pretty(&unit_map).expect("plain data") + "\n";
-    units
-        .writer()
-        .write_all(text.as_bytes())
-        .map_err(|e| units.err(e))?;
-    let text = serde_json::to_string_pretty(&summary_json(&report)).expect("plain data") + "\n";
-    summary
-        .writer()
-        .write_all(text.as_bytes())
-        .map_err(|e| summary.err(e))?;
+    write_json(&mut units, &unit_map)?;
+    write_json(&mut summary, &summary_json(&report))?;
     let mut staged = vec![csv, units, summary];
     let profiles = out.join(PROFILES);
     if report.profiles.is_empty() {
@@ -376,12 +368,16 @@ fn profile_files(path: &Path, report: &RunReport) -> Result<[Staged; 2], Error> 
         .iter()
         .map(|(c, u)| (c.to_string(), Value::from(*u)))
         .collect();
-    let text = serde_json::to_string_pretty(&unit_map).expect("plain data") + "\n";
-    units
-        .writer()
-        .write_all(text.as_bytes())
-        .map_err(|e| units.err(e))?;
+    write_json(&mut units, &unit_map)?;
     Ok([csv, units])
+}
+
+/// Writes `value` into a staged file as pretty JSON with a final newline.
+fn write_json(file: &mut Staged, value: &impl serde::Serialize) -> Result<(), Error> {
+    let text = serde_json::to_string_pretty(value).expect("plain data") + "\n";
+    file.writer()
+        .write_all(text.as_bytes())
+        .map_err(|e| file.err(e))
 }
 
 /// The numbers of the row at time `t`: the inputs as the model saw them, the outputs.
