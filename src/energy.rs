@@ -27,6 +27,10 @@ pub struct EnergyLedger {
     /// Dissipated by the wall's friction along the pipe (`docs/model.md` 17), J.
     #[serde(default)]
     pub wall: f64,
+    /// Energy the wall's friction gave back (the negative parts of its work, node by node
+    /// and step by step; inside `wall`), J: O(h), where a node's slip reverses in a step.
+    #[serde(default)]
+    pub wall_returned: f64,
     /// Energy the cutters' forces gave back to the bit (the negative parts of their work,
     /// step by step; inside `cutting`), J: zero, up to round-off, for the passive cutting law.
     #[serde(default)]

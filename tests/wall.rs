@@ -380,21 +380,31 @@ fn the_energy_balance_closes_with_the_wall_in_stick_slip() {
     let hookload = rotating(&p, 0.0).0 - 250e3;
     let mut sim = constant(p, hookload, rpm(60.0));
     let (mut worst, mut stuck_nodes, mut bit_stuck) = (0.0f64, 0, false);
-    let mut t = 0.0;
+    let (mut t, mut wall) = (0.0, 0.0);
     while t < 30.0 {
         t += 0.05;
         sim.advance_to(t).unwrap();
         let e = sim.energy();
+        // The wall only takes energy: its dissipation never falls.
+        assert!(
+            e.wall >= wall,
+            "the wall gave back {} J by {t} s",
+            wall - e.wall
+        );
+        wall = e.wall;
         worst = worst.max(e.residual().abs() / e.input());
         stuck_nodes = stuck_nodes.max(sim.outputs().pipe.stuck_nodes);
         bit_stuck |= sim.outputs().stuck;
     }
     let e = sim.energy();
     println!(
-        "worst residual {worst:.2e} of the input; the wall dissipated {:.3} of {:.3} MJ; at most {stuck_nodes} nodes stuck",
+        "worst residual {worst:.2e} of the input; the wall dissipated {:.3} of {:.3} MJ \
+         (gave back {:.2e} of the input); at most {stuck_nodes} nodes stuck",
         e.wall / 1e6,
-        e.input() / 1e6
+        e.input() / 1e6,
+        e.wall_returned / e.input()
     );
+    assert!(e.wall_returned <= 1e-6 * e.input());
     assert!(
         bit_stuck && stuck_nodes > 0,
         "the run must stick, at the bit ({bit_stuck}) and on the wall ({stuck_nodes})"

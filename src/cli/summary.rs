@@ -73,7 +73,7 @@ pub fn summary_json(r: &RunReport) -> serde_json::Value {
         "energy".into(),
         json!({
             "topdrive": e.topdrive, "gravity": e.gravity, "damping": e.damping, "cutting": e.cutting,
-            "wearflat": e.wearflat, "stops": e.stops, "stabilizers": e.stabilizers, "wall": e.wall,
+            "wearflat": e.wearflat, "stops": e.stops, "stabilizers": e.stabilizers, "wall": e.wall, "wall_returned": e.wall_returned,
             "cutting_returned": e.cutting_returned, "contact_returned": e.contact_returned,
             "stored_initial": e.stored_initial, "stored_final": e.stored,
         }),

@@ -67,4 +67,5 @@ pub(crate) fn account_work(
     e.gravity += gravity;
     e.damping += damping;
     e.wall += next.wall.dissipated;
+    e.wall_returned += next.wall.returned;
 }

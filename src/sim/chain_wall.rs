@@ -21,6 +21,10 @@ pub struct WallForces {
     pub stuck: i32,
     /// Energy the friction dissipated over the step, J.
     pub dissipated: f64,
+    /// The negative parts of the nodes' dissipation over the step, J: the midpoint
+    /// scheme's reading of a slip that reverses within a step (inside `dissipated`).
+    #[serde(default)]
+    pub returned: f64,
 }
 
 /// The wall's friction on nodes `1..N-1` over the step (`docs/model.md` 17), after the
@@ -78,9 +82,11 @@ pub(super) fn wall_friction(
         sums.normal += normal;
         sums.stuck += i32::from(f.stuck);
         // The impulse's work over the step's displacement `h (v + v') / 2`.
-        sums.dissipated += 0.5
+        let work = 0.5
             * (f.axial_impulse * (v0 + f.axial_velocity)
                 + f.torque_impulse * (w0 + f.angular_velocity));
+        sums.dissipated += work;
+        sums.returned += (-work).max(0.0);
     }
     sums.torque /= h;
     sums.drag /= h;
