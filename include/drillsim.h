@@ -515,7 +515,8 @@ fmi3Status fmi3SetString(fmi3Instance instance,
                          const fmi3String *values,
                          size_t nValues);
 
-// Saves the instance's state into a new FMU state, or into `*FMUState` if it is one.
+// Saves the instance's state (and whether it is in event mode) into a new FMU state, or
+// into `*FMUState` if it is one.
 //
 // # Safety
 // FMI calling rules.
@@ -555,7 +556,7 @@ fmi3Status fmi3SerializeFMUState(fmi3Instance instance,
                                  fmi3Byte *serializedState,
                                  size_t size);
 
-// Makes a new FMU state of this instance from serialized bytes.
+// Makes a new FMU state of this instance (or refills `*FMUState`) from serialized bytes.
 //
 // # Safety
 // FMI calling rules: `serializedState` holds `size` bytes.

@@ -132,7 +132,7 @@ pub unsafe extern "C" fn fmi2FreeInstance(c: fmi2Component) {
         let Some(inst) = instance(c) else { return };
         inst.log
             .log(fmi2OK, Category::All, format_args!("fmi2FreeInstance"));
-        inst.free_all_states();
+        inst.states.free_all();
         inst.kill();
         drop(Box::from_raw(inst as *mut Instance));
     }));

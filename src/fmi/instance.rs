@@ -212,3 +212,18 @@ impl super::adapter::Adapter for Instance {
         &mut self.slave
     }
 }
+
+impl super::state::StateAdapter for Instance {
+    fn token() -> &'static str {
+        super::xml::guid()
+    }
+    const STATE: &'static str = "FMUstate";
+    const MAX_ADAPTER_MODE: u8 = 0;
+    fn registry(&mut self) -> &mut super::registry::Registry {
+        &mut self.states
+    }
+    fn adapter_mode(&self) -> u8 {
+        0
+    }
+    fn restored(&mut self, _mode: u8) {}
+}

@@ -39,7 +39,6 @@ pub mod xml;
 use adapter::{slice, slice_mut};
 use instance::{mask, Category, FmiResult, Instance};
 use logger::{Logger, Sink};
-use state::FmuState;
 use std::ffi::{c_char, CStr};
 use std::panic::{catch_unwind, AssertUnwindSafe};
 use types::*;

@@ -200,3 +200,30 @@ impl crate::fmi::adapter::Adapter for Instance3 {
         &mut self.slave
     }
 }
+
+/// A state's adapter mode: taken in event mode.
+const IN_EVENT_MODE: u8 = 1;
+
+impl crate::fmi::state::StateAdapter for Instance3 {
+    fn token() -> &'static str {
+        super::xml::instantiation_token()
+    }
+    const STATE: &'static str = "FMUState";
+    const MAX_ADAPTER_MODE: u8 = IN_EVENT_MODE;
+    fn registry(&mut self) -> &mut crate::fmi::registry::Registry {
+        &mut self.states
+    }
+    fn adapter_mode(&self) -> u8 {
+        if self.in_event_mode {
+            IN_EVENT_MODE
+        } else {
+            0
+        }
+    }
+    /// Back in event mode only if the state was, it steps, and the importer uses it.
+    fn restored(&mut self, mode: u8) {
+        self.in_event_mode = mode == IN_EVENT_MODE
+            && self.slave.mode() == crate::cosim::Mode::Stepping
+            && self.event_mode_used;
+    }
+}
