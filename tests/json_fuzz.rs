@@ -11,23 +11,20 @@ use drillsim::Error;
 use serde_json::{json, Map, Value};
 use std::collections::BTreeSet;
 
-struct Rng(u64);
+/// The fuzzer's seeded generator (fastrand's wyrand) with the draws the cases need.
+struct Rng(fastrand::Rng);
 impl Rng {
-    fn bits(&mut self) -> u64 {
-        // xorshift64*
-        self.0 ^= self.0 >> 12;
-        self.0 ^= self.0 << 25;
-        self.0 ^= self.0 >> 27;
-        self.0.wrapping_mul(0x2545_F491_4F6C_DD1D)
+    fn seeded(seed: u64) -> Self {
+        Rng(fastrand::Rng::with_seed(seed))
     }
     fn below(&mut self, n: usize) -> usize {
-        (self.bits() % n as u64) as usize
+        self.0.usize(..n)
     }
     fn chance(&mut self, p: f64) -> bool {
         self.unit() < p
     }
     fn unit(&mut self) -> f64 {
-        (self.bits() >> 11) as f64 / (1u64 << 53) as f64
+        self.0.f64()
     }
     fn pick<'a, T>(&mut self, v: &'a [T]) -> &'a T {
         &v[self.below(v.len())]
@@ -354,7 +351,7 @@ fn check_rejection(what: &str, text: &str, doc: Option<&Value>, e: Error) -> Str
 
 #[test]
 fn random_scenarios_never_panic_and_every_rejection_names_a_field_of_the_document() {
-    let mut r = Rng(0x0DDB_A11C_AFE5_EED5);
+    let mut r = Rng::seeded(0x0DDB_A11C_AFE5_EED5);
     let (mut accepted, mut rejected) = (0, 0);
     let mut fields = BTreeSet::new();
     for _ in 0..4000 {
@@ -391,7 +388,7 @@ fn random_scenarios_never_panic_and_every_rejection_names_a_field_of_the_documen
 
 #[test]
 fn random_formations_never_panic_and_every_rejection_names_a_field_of_the_formation() {
-    let mut r = Rng(0x0F04_A710);
+    let mut r = Rng::seeded(0x0F04_A710);
     let (mut accepted, mut rejected) = (0, 0);
     for _ in 0..4000 {
         let v = if r.chance(0.05) {

@@ -296,14 +296,8 @@ fn law_bits(r: &RockUnderBit) -> [u64; 7] {
 /// jumps anywhere; for thick and thin layers, repeated or not, every profile.
 #[test]
 fn the_hinted_layer_lookup_equals_the_uncached_one_bit_for_bit() {
-    let mut rng = 0x9E37_79B9_7F4A_7C15u64;
-    let mut unit = move || {
-        // xorshift64*
-        rng ^= rng >> 12;
-        rng ^= rng << 25;
-        rng ^= rng >> 27;
-        (rng.wrapping_mul(0x2545_F491_4F6C_DD1D) >> 11) as f64 / (1u64 << 53) as f64
-    };
+    let mut rng = fastrand::Rng::with_seed(0x9E37_79B9_7F4A_7C15);
+    let mut unit = move || rng.f64();
     let mut p = params(true);
     let b = p.bit.height;
     let thick = vec![(0.4, SOFT), (0.25, HARD), (1.3, SOFT), (0.6, HARD)];
