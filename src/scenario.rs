@@ -423,6 +423,20 @@ impl Scenario {
             if i > 0 && t <= self.profiles[i - 1] {
                 return Err(err(field, "the times must increase"));
             }
+            // Each is taken at the first output row at or after it (the driver's rows).
+            let row = |t: f64| (t / self.output_interval - 1e-9).ceil();
+            if i > 0 && row(t) == row(self.profiles[i - 1]) {
+                return Err(err(
+                    field,
+                    format!(
+                        "{} s falls on the same output row as {} s before it (output_interval {} s): \
+                         a profile is taken at the first row at or after its time",
+                        G(t),
+                        G(self.profiles[i - 1]),
+                        G(self.output_interval)
+                    ),
+                ));
+            }
         }
         Ok(())
     }

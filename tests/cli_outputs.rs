@@ -575,6 +575,21 @@ fn profiles_are_written_and_plotted_along_the_hole_and_a_later_run_drops_them() 
     assert!(r.ok, "{}", r.stderr);
     assert!(!dir.join("r/profiles.csv").exists());
     assert!(!dir.join("r/profiles.units.json").exists());
+    // Two times on one output row would be one profile twice: refused by field.
+    std::fs::write(
+        dir.join("same.json"),
+        format!(
+            r#"{{"duration": 1, "output_interval": 0.1, "profiles": [0.11, 0.12],
+            "parameters": {{"string.elements": 10, "well.survey": {survey}}}}}"#
+        ),
+    )
+    .unwrap();
+    let r = drillsim(&dir, &["simulate", "--scenario", "same.json", "--out", "t"]);
+    assert!(
+        !r.ok && r.stderr.contains("profiles[1]") && r.stderr.contains("same output row"),
+        "{}",
+        r.stderr
+    );
     // At N = 1 there is no pipe to profile: refused by field.
     let r = drillsim(
         &dir,

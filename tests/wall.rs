@@ -448,7 +448,11 @@ fn a_vertical_survey_changes_nothing() {
         let mut surveyed = plain.clone();
         surveyed.well.survey =
             survey_json(&[(0.0, 0.0, 0.0), (800.0, 0.0, 1.0), (2000.0, 0.0, 0.0)]);
-        same_run(plain, surveyed);
+        // `[]` is no survey, as the empty string is.
+        let mut empty = plain.clone();
+        empty.well.survey = "[]".into();
+        same_run(plain.clone(), surveyed);
+        same_run(plain, empty);
     }
 }
 
@@ -503,6 +507,16 @@ fn a_bad_survey_is_refused_by_name() {
             0.25,
             "well.mu_kinetic",
             "must not exceed well.mu_static",
+        ),
+        // Opposite tangents (pi - 0.3 typed for the second inclination): no arc's plane.
+        (
+            "[[0, 0.3, 0.10021000000000001], [1649, 0.3, 0.10021000000000001], \
+              [1651, 2.8415926535897933, 3.2418026535897932], \
+              [5000, 2.8415926535897933, 3.2418026535897932]]",
+            0.3,
+            0.25,
+            "well.survey[2]",
+            "no plane",
         ),
     ];
     for &(survey, mu_static, mu_kinetic, field, words) in cases {

@@ -18,6 +18,7 @@ after the last one), exactly as in scenario files.
 from __future__ import annotations
 
 import json
+import math
 import os
 from typing import Any, Mapping
 
@@ -98,5 +99,27 @@ def document(scenario=None, **keywords) -> dict:
     return doc
 
 
+def _non_finite(value, path: str):
+    """The path of the first NaN or infinity in a document (``parameters.well.survey[1][1]``),
+    or None."""
+    if isinstance(value, float) and not math.isfinite(value):
+        return path
+    if isinstance(value, dict):
+        items = ((f"{path}.{k}" if path else str(k), v) for k, v in value.items())
+    elif isinstance(value, (list, tuple)):
+        items = ((f"{path}[{i}]", v) for i, v in enumerate(value))
+    else:
+        return None
+    for p, v in items:
+        found = _non_finite(v, p)
+        if found:
+            return found
+    return None
+
+
 def to_json(doc: dict) -> str:
+    """The document as JSON, which has no NaN or infinity: one is refused by its field."""
+    field = _non_finite(doc, "")
+    if field:
+        raise ValueError(f"scenario field `{field}`: must be a finite number (JSON has no NaN or infinity)")
     return json.dumps(doc, allow_nan=False)

@@ -104,3 +104,10 @@ def test_ctrl_c_interrupts_a_regime_map_inside_a_point():
 def test_a_bad_survey_is_refused_by_field(survey, field):
     with pytest.raises(ValueError, match=re.escape(field)):
         drillsim.simulate(duration=1, **{"string.elements": 10, "well.survey": survey})
+
+
+def test_a_nan_anywhere_in_a_document_is_refused_by_its_field():
+    with pytest.raises(ValueError, match=re.escape("parameters.well.survey[1][1]")):
+        drillsim.simulate(duration=1, **{"string.elements": 3, "well.survey": [[0, 0, 0], [5000, float("nan"), 0]]})
+    with pytest.raises(ValueError, match=re.escape("profiles[0]")):
+        drillsim.simulate(duration=1, profiles=[float("inf")], **{"string.elements": 3})

@@ -415,11 +415,9 @@ pub fn run(args: &SimulateArgs) -> Result<String, Error> {
         args.out.join(SUMMARY).display()
     );
     if !report.profiles.is_empty() {
-        text += &format!(
-            ", and {} ({} profiles)",
-            args.out.join(PROFILES).display(),
-            report.profiles.len()
-        );
+        let n = report.profiles.len();
+        let what = if n == 1 { "profile" } else { "profiles" };
+        text += &format!(", and {} ({n} {what})", args.out.join(PROFILES).display());
     }
     let Some(file) = &args.output_file else {
         return Ok(text);

@@ -33,7 +33,7 @@ const RULES: &[Rule] = &[
         idle: |p| {
             p.string.elements == 1
                 && !(p.topdrive.mode != 0 && p.topdrive.tuning == 1)
-                && p.well.survey.trim().is_empty()
+                && !crate::model::well::has_survey(p)
         },
         why: "the lumped string (string.elements = 1) takes string.C_p, string.M_a and string.I_a, not the pipe's geometry",
     },
@@ -59,7 +59,7 @@ const RULES: &[Rule] = &[
     },
     Rule {
         names: &["well.mu_static", "well.mu_kinetic", "well.bha_length"],
-        idle: |p| p.well.survey.trim().is_empty(),
+        idle: |p| !crate::model::well::has_survey(p),
         why: "there is no well.survey: the pipe hangs in a vertical hole",
     },
     Rule {
@@ -104,7 +104,7 @@ pub fn warnings(scenario: &Scenario) -> Vec<String> {
             out.push(format!("{} is set but has no effect: {}", v.name, r.why));
         }
     }
-    if p.string.elements == 1 && !p.well.survey.trim().is_empty() {
+    if p.string.elements == 1 && crate::model::well::has_survey(p) {
         out.push(
             "well.survey sets only the bit's inclination at string.elements = 1: the lumped \
              pipe has no nodes to rub on the wall (friction along the pipe needs \

@@ -81,8 +81,8 @@ impl Params {
                 message: format!(
                     "ends at md {} m, above the bit at {} m (pipe.length + well.bha_length): \
                      the survey must reach the bit",
-                    survey.end(),
-                    bit
+                    crate::numbers::G(survey.end()),
+                    crate::numbers::G(bit)
                 ),
             });
         }

@@ -42,7 +42,7 @@ fn angle_between(a: &Vector3<f64>, b: &Vector3<f64>) -> f64 {
 
 impl Survey {
     /// The survey of `well.survey`, JSON `[[md, inclination, azimuth], ...]`: `None` when
-    /// empty. Errors name the station and the field.
+    /// empty (an empty string or `[]`). Errors name the station and the field.
     pub fn parse(text: &str) -> Result<Option<Survey>, Error> {
         if text.trim().is_empty() {
             return Ok(None);
@@ -54,6 +54,10 @@ impl Survey {
                 format!("must be JSON [[md, inclination, azimuth], ...] (m, rad, rad): {e}"),
             )
         })?;
+        if rows.is_empty() {
+            // `[]` says what the empty string says: no survey.
+            return Ok(None);
+        }
         if rows.len() < 2 {
             return Err(bad(
                 "well.survey".into(),
@@ -107,10 +111,26 @@ impl Survey {
             .iter()
             .map(|s| tangent(s.inclination, s.azimuth))
             .collect();
-        let doglegs = tangents
+        let doglegs: Vec<f64> = tangents
             .windows(2)
             .map(|t| angle_between(&t[0], &t[1]))
             .collect();
+        // Opposite tangents leave the arc between them without a plane: every great circle
+        // joins them, and near it the round-off picks one.
+        if let Some(i) = doglegs
+            .iter()
+            .position(|&b| b > std::f64::consts::PI - 1e-6)
+        {
+            return Err(bad(
+                format!("well.survey[{}]", i + 1),
+                format!(
+                    "turns the hole round by {:.6} rad from the station above: between opposite \
+                     directions the minimum-curvature arc has no plane (add a station between \
+                     them)",
+                    doglegs[i]
+                ),
+            ));
+        }
         Ok(Some(Survey {
             stations,
             tangents,

@@ -15,6 +15,12 @@ pub fn bit_inclination(params: &Params) -> f64 {
     }
 }
 
+/// True when `well.survey` holds a survey (not empty; one that does not parse counts as
+/// none here, the parameters' checks refuse it).
+pub fn has_survey(params: &Params) -> bool {
+    matches!(Survey::parse(&params.well.survey), Ok(Some(_)))
+}
+
 /// True when a survey bends the hole away from the vertical somewhere: the string's
 /// weights then lie along the hole and the wall rubs along the pipe (`docs/model.md` 17).
 pub fn deviated_survey(params: &Params) -> bool {
