@@ -520,8 +520,8 @@ impl Scenario {
     /// along a survey's hole, each body's, section 17).
     pub fn string_weight(&self) -> f64 {
         if let Ok(Some(c)) = crate::model::pipe::ChainModel::new(&self.params) {
-            if c.weights_along_hole {
-                return c.node_weight.iter().sum::<f64>() + c.collar_weight + c.lower_weight;
+            if let Some((upper, lower)) = c.along_hole_weights() {
+                return upper + lower;
             }
         }
         let (upper, lower) = crate::model::well::axial_weights(&self.params);

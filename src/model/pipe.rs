@@ -194,6 +194,14 @@ impl WallModel {
         normal
     }
 
+    /// Node `j`'s (1..N-1) share of the normal forces of its elements at their tensions
+    /// `tension(i)` (element `i`, 1..N), N.
+    #[inline]
+    pub fn node_normal(&self, j: usize, n: usize, tension: impl Fn(usize) -> f64) -> f64 {
+        let above = self.element_force(j, tension(j));
+        Self::node_share(j, n, above, self.element_force(j + 1, tension(j + 1)))
+    }
+
     /// The wall's normal force on element `i` (1..N) at effective tension `tension`, N.
     #[inline]
     pub fn element_force(&self, i: usize, tension: f64) -> f64 {
@@ -290,6 +298,16 @@ impl ChainModel {
             weights_along_hole,
         };
         Ok(Some(chain))
+    }
+
+    /// The string's axial weights `(upper assembly, bit body)` along a survey's hole, N:
+    /// the nodes' and the collars', the bit body's; `None` when the weights are section
+    /// 4's (no survey, or a vertical one).
+    pub fn along_hole_weights(&self) -> Option<(f64, f64)> {
+        self.weights_along_hole.then(|| {
+            let upper = self.node_weight.iter().sum::<f64>() + self.collar_weight;
+            (upper, self.lower_weight)
+        })
     }
 
     /// Upper bounds of the chain's highest angular frequencies `(axial, torsional)`, rad/s:
@@ -409,9 +427,9 @@ impl ChainModel {
 
 /// The weights along a survey (`docs/model.md` 17): each pipe node's buoyed weight times
 /// the cosine of the inclination at its measured depth (node `j` at `j L / N`; the
-/// collars' half element at `L`), the collars' and the bit body's as section 4's with the inclination at the bit (the loss
-/// `B_f g M_ds (1 - cos Theta)` off the collars first), and the wall's loads, `None` when
-/// nothing presses on it (a vertical hole).
+/// collars' half element at `L`), the collars' and the bit body's as section 4's with the
+/// inclination at the bit (the loss `B_f g M_ds (1 - cos Theta)` off the collars first),
+/// and the wall's loads, `None` when nothing presses on it (a vertical hole).
 fn along_survey(
     params: &Params,
     survey: &Survey,
@@ -434,14 +452,8 @@ fn along_survey(
     // The collars carry the pipe's last half element, which lies along the hole at `L`.
     let half_element = node_mass[n - 1] / 2.0;
     let pipe_end = survey.tangent(pipe.length).z;
-    let mut collars = per_mass(collar_mass) - per_mass(half_element) * (1.0 - pipe_end);
-    let mut lower = bg * s.m_b;
-    if loss <= collars {
-        collars -= loss;
-    } else {
-        lower -= loss - collars;
-        collars = 0.0;
-    }
+    let collars = per_mass(collar_mass) - per_mass(half_element) * (1.0 - pipe_end);
+    let (collars, lower) = super::well::take_loss(collars, bg * s.m_b, loss);
     let weight_per_length = bg * pipe.mass / pipe.length;
     let (mut pieces, mut starts) = (Vec::new(), vec![0]);
     for i in 0..n {

@@ -183,33 +183,6 @@ impl Survey {
         let t = self.tangent(md);
         t.xy().norm().atan2(t.z)
     }
-
-    /// The vertical depth of `md` below the surface (the first station's tangent carried
-    /// up to md 0), m: the integral of `cos(inclination)`, exact on each arc (the
-    /// minimum-curvature ratio factor).
-    pub fn vertical_depth(&self, md: f64) -> f64 {
-        let s = &self.stations;
-        let mut depth = self.tangents[0].z * md.min(s[0].md);
-        for i in 1..s.len() {
-            if md <= s[i - 1].md {
-                break;
-            }
-            let top = s[i - 1].md;
-            let bottom = md.min(s[i].md);
-            let (a, b) = (self.tangent(top), self.tangent(bottom));
-            let beta = angle_between(&a, &b);
-            let ratio = if beta < 1e-9 {
-                1.0
-            } else {
-                2.0 / beta * (0.5 * beta).tan()
-            };
-            depth += 0.5 * (bottom - top) * (a.z + b.z) * ratio;
-        }
-        if md > self.end() {
-            depth += self.tangents.last().expect("two stations").z * (md - self.end());
-        }
-        depth
-    }
 }
 
 /// What the soft-string normal force needs of one interval `[top, bottom]` of the hole, for a

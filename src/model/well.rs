@@ -38,9 +38,15 @@ pub fn bit_md(params: &Params) -> f64 {
 /// taken off the upper body, and off the bit body only for what exceeds `W_a`.
 pub fn axial_weights(params: &Params) -> (f64, f64) {
     let bg = params.buoyancy() * GRAVITY;
-    let mut upper = bg * params.string.m_a;
-    let mut lower = bg * params.string.m_b;
+    let upper = bg * params.string.m_a;
+    let lower = bg * params.string.m_b;
     let loss = bg * params.well.m_ds * (1.0 - bit_inclination(params).cos());
+    take_loss(upper, lower, loss)
+}
+
+/// Section 4's loss of axial weight `loss` taken off the upper weight `upper`, and off the
+/// lower `lower` only for what exceeds it: `(upper, lower)` after, N.
+pub fn take_loss(mut upper: f64, mut lower: f64, loss: f64) -> (f64, f64) {
     if loss <= upper {
         upper -= loss;
     } else {

@@ -88,10 +88,9 @@ impl Chain {
         model.check_step(params.solver.step)?;
         let core = model.core_model(params)?;
         let mut lumped = StringModel::new(params)?;
-        if model.weights_along_hole {
+        if let Some((upper, lower)) = model.along_hole_weights() {
             // The stationary state's weights are the chain's, each body's along the hole.
-            lumped.weight_upper = model.node_weight.iter().sum::<f64>() + model.collar_weight;
-            lumped.weight_lower = model.lower_weight;
+            (lumped.weight_upper, lumped.weight_lower) = (upper, lower);
         }
         Ok(Some((Chain { model, lumped }, core)))
     }

@@ -99,14 +99,8 @@ impl Simulation {
         let element = c.pipe.length / n as f64;
         let normal = |j: usize| match &c.wall {
             Some(wall) if j >= 1 && j < n => {
-                let share = WallModel::node_share(
-                    j,
-                    n,
-                    wall.element_force(j, tension(j)),
-                    wall.element_force(j + 1, tension(j + 1)),
-                );
-                // The length the node's share stands for (the ends' take a half more).
-                share / WallModel::node_share(j, n, element, element)
+                // Over the length the node's share stands for (the ends' a half more).
+                wall.node_normal(j, n, tension) / WallModel::node_share(j, n, element, element)
             }
             _ => 0.0,
         };

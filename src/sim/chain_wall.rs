@@ -111,13 +111,10 @@ pub(super) fn wall_torques(
     let r = wall.radius;
     let slip = speed_v.hypot(r * speed_w);
     let position = |j: usize| if j == n { collar } else { x[j] };
-    let element = |i: usize| {
-        let tension = c.axial_stiffness * (position(i) - position(i - 1));
-        wall.element_force(i, tension)
-    };
+    let tension = |i: usize| c.axial_stiffness * (position(i) - position(i - 1));
     let torques = (1..n)
         .map(|j| {
-            let normal = WallModel::node_share(j, n, element(j), element(j + 1));
+            let normal = wall.node_normal(j, n, tension);
             sums.normal += normal;
             if slip == 0.0 {
                 // At rest the friction is any force within its bound: none is needed.
