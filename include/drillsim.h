@@ -995,8 +995,8 @@ fmi3Status fmi3SetBinary(fmi3Instance instance,
 
 /* From the variable table (src/variables): the model descriptions' GUID (FMI 2.0)
  * and instantiation token (FMI 3.0), and the value reference of every variable. */
-#define DRILLSIM_GUID "{4609256d-eee7-17e9-11e0-9a8686be89f4}"
-#define DRILLSIM_INSTANTIATION_TOKEN "{bbf76056-a2a3-de84-d50f-e2ed43d6acff}"
+#define DRILLSIM_GUID "{c2491e83-1a4e-ca38-887d-99933c4647fb}"
+#define DRILLSIM_INSTANTIATION_TOKEN "{5b2afebe-30f3-06ed-6b7f-b1637606f3e6}"
 #define DRILLSIM_VR_TIME 999u
 #define DRILLSIM_VR_HOOKLOAD 0u
 #define DRILLSIM_VR_TOPDRIVE_SPEED 1u
@@ -1058,6 +1058,7 @@ fmi3Status fmi3SetBinary(fmi3Instance instance,
 #define DRILLSIM_VR_WELL_MU_STATIC 154u
 #define DRILLSIM_VR_WELL_MU_KINETIC 155u
 #define DRILLSIM_VR_WELL_BHA_LENGTH 156u
+#define DRILLSIM_VR_SOLVER_PIPE_SCHEME 157u
 #define DRILLSIM_VR_BIT_DEPTH 200u
 #define DRILLSIM_VR_BIT_ROP 201u
 #define DRILLSIM_VR_BIT_SPEED 202u

@@ -2,7 +2,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="DrillString"
-  guid="{4609256d-eee7-17e9-11e0-9a8686be89f4}"
+  guid="{c2491e83-1a4e-ca38-887d-99933c4647fb}"
   description="Lumped axial-torsional drill-string dynamics: benchmark (BM) and downhole-regulator (DR) models"
   author="The drillsim authors"
   version="0.1.0"
@@ -105,6 +105,13 @@
       <Enumeration>
         <Item name="manual" value="0" description="The gains topdrive.kp and topdrive.ki as given"/>
         <Item name="soft" value="1" description="Impedance-matched: kp the pipe&apos;s torsional impedance, ki cancelling the inertia at the string&apos;s torsional frequency"/>
+      </Enumeration>
+    </SimpleType>
+    <SimpleType name="PipeScheme">
+      <Enumeration>
+        <Item name="auto" value="0" description="Explicit while solver.step is inside the explicit chain&apos;s stability limit, implicit beyond it"/>
+        <Item name="explicit" value="1" description="Stormer-Verlet: the springs at the midpoint, a step limit that falls as 1 / string.elements"/>
+        <Item name="implicit" value="2" description="The trapezoidal rule on the springs and dampers, one tridiagonal solve per step, any solver.step (not with friction along well.survey)"/>
       </Enumeration>
     </SimpleType>
   </TypeDefinitions>
@@ -356,181 +363,184 @@
       <Real unit="m" min="0.0" start="150.0"/>
     </ScalarVariable>
     <!-- 61 -->
+    <ScalarVariable name="solver.pipe_scheme" valueReference="157" description="Pipe chain&apos;s stepping: 0 auto (explicit inside its step limit, else implicit), 1 explicit (Stormer-Verlet), 2 implicit (trapezoidal, any step; no friction along well.survey)" causality="parameter" variability="fixed" initial="exact">
+      <Enumeration declaredType="PipeScheme" start="0"/>
+    </ScalarVariable>
+    <!-- 62 -->
     <ScalarVariable name="bit.depth" valueReference="200" description="Bit axial position U_b" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 62 -->
+    <!-- 63 -->
     <ScalarVariable name="bit.rop" valueReference="201" description="Bit axial velocity (rate of penetration)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s" displayUnit="m/h"/>
     </ScalarVariable>
-    <!-- 63 -->
+    <!-- 64 -->
     <ScalarVariable name="bit.speed" valueReference="202" description="Bit angular velocity" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="rpm"/>
     </ScalarVariable>
-    <!-- 64 -->
+    <!-- 65 -->
     <ScalarVariable name="bit.wob" valueReference="203" description="Weight on bit W = W_c + W_f + W_body" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
-    <!-- 65 -->
+    <!-- 66 -->
     <ScalarVariable name="bit.wob_cutting" valueReference="204" description="The cutters&apos; axial force W_c (cutting, and their bearing on the rock while they do not cut)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
-    <!-- 66 -->
+    <!-- 67 -->
     <ScalarVariable name="bit.wob_contact" valueReference="205" description="Wear-flat contact force W_f" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
-    <!-- 67 -->
+    <!-- 68 -->
     <ScalarVariable name="bit.tob" valueReference="206" description="Torque on bit T = T_c + T_f + T_body" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m" displayUnit="kN.m"/>
     </ScalarVariable>
-    <!-- 68 -->
+    <!-- 69 -->
     <ScalarVariable name="bit.tob_cutting" valueReference="207" description="Cutting torque T_c" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m" displayUnit="kN.m"/>
     </ScalarVariable>
-    <!-- 69 -->
+    <!-- 70 -->
     <ScalarVariable name="bit.tob_friction" valueReference="208" description="Wear-flat friction torque T_f" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m" displayUnit="kN.m"/>
     </ScalarVariable>
-    <!-- 70 -->
+    <!-- 71 -->
     <ScalarVariable name="bit.depth_of_cut" valueReference="209" description="Depth of cut per blade d" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <!-- 71 -->
+    <!-- 72 -->
     <ScalarVariable name="bit.stuck" valueReference="210" description="Bit torsionally stuck" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <!-- 72 -->
+    <!-- 73 -->
     <ScalarVariable name="bit.off_bottom" valueReference="211" description="Bit off bottom (no contact)" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <!-- 73 -->
+    <!-- 74 -->
     <ScalarVariable name="surface.torque" valueReference="212" description="Pipe torque at the top drive" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m" displayUnit="kN.m"/>
     </ScalarVariable>
-    <!-- 74 -->
+    <!-- 75 -->
     <ScalarVariable name="regulator.contraction" valueReference="213" description="Regulator contraction c" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <!-- 75 -->
+    <!-- 76 -->
     <ScalarVariable name="formation.layer" valueReference="214" description="Index of the layer at the bit tip (-1 above the formation&apos;s top)" causality="output" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
-    <!-- 76 -->
+    <!-- 77 -->
     <ScalarVariable name="avg.rop" valueReference="215" description="Average ROP since initialization" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s" displayUnit="m/h"/>
     </ScalarVariable>
-    <!-- 77 -->
+    <!-- 78 -->
     <ScalarVariable name="avg.efficiency" valueReference="216" description="Drilling efficiency since initialization" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <!-- 78 -->
+    <!-- 79 -->
     <ScalarVariable name="avg.mse" valueReference="217" description="Mechanical specific energy since initialization" causality="output" variability="continuous" initial="calculated">
       <Real unit="Pa" displayUnit="MPa"/>
     </ScalarVariable>
-    <!-- 79 -->
+    <!-- 80 -->
     <ScalarVariable name="energy.input" valueReference="218" description="Work of the top drive and of gravity less hookload" causality="output" variability="continuous" initial="calculated">
       <Real unit="J" displayUnit="MJ"/>
     </ScalarVariable>
-    <!-- 80 -->
+    <!-- 81 -->
     <ScalarVariable name="energy.dissipated" valueReference="219" description="Energy dissipated" causality="output" variability="continuous" initial="calculated">
       <Real unit="J" displayUnit="MJ"/>
     </ScalarVariable>
-    <!-- 81 -->
+    <!-- 82 -->
     <ScalarVariable name="energy.stored" valueReference="220" description="Kinetic and elastic energy" causality="output" variability="continuous" initial="calculated">
       <Real unit="J" displayUnit="MJ"/>
     </ScalarVariable>
-    <!-- 82 -->
+    <!-- 83 -->
     <ScalarVariable name="formation.boundary_radius" valueReference="221" description="Radius (over the bit radius) inside which the blade is in the tip&apos;s layer" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <!-- 83 -->
+    <!-- 84 -->
     <ScalarVariable name="stabilizer.upper_axial" valueReference="222" description="Axial friction force on the upper stabilizer" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
-    <!-- 84 -->
+    <!-- 85 -->
     <ScalarVariable name="stabilizer.upper_tangential" valueReference="223" description="Tangential friction force on the upper stabilizer" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
-    <!-- 85 -->
+    <!-- 86 -->
     <ScalarVariable name="stabilizer.lower_axial" valueReference="224" description="Axial friction force on the lower stabilizer" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
-    <!-- 86 -->
+    <!-- 87 -->
     <ScalarVariable name="stabilizer.lower_tangential" valueReference="225" description="Tangential friction force on the lower stabilizer" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
-    <!-- 87 -->
+    <!-- 88 -->
     <ScalarVariable name="bit.doc_limited" valueReference="226" description="Depth of cut at the limit bit.doc_limit (the bit body rides on the rock)" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <!-- 88 -->
+    <!-- 89 -->
     <ScalarVariable name="surface.tension" valueReference="227" description="Axial force in the top pipe element, below the top node that carries the hookload: the hookload less that node&apos;s weight, damping and inertia load (N = 1: the hookload)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
-    <!-- 89 -->
+    <!-- 90 -->
     <ScalarVariable name="pipe.twist" valueReference="228" description="Twist of the pipe Phi_td - Phi_a (top drive over the upper collars)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- 90 -->
+    <!-- 91 -->
     <ScalarVariable name="pipe.speed_top" valueReference="229" description="Angular velocity at the top of the pipe (the top drive)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="rpm"/>
     </ScalarVariable>
-    <!-- 91 -->
+    <!-- 92 -->
     <ScalarVariable name="pipe.speed_middle" valueReference="230" description="Angular velocity at mid-length of the pipe (N = 1: mean of top and bottom)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="rpm"/>
     </ScalarVariable>
-    <!-- 92 -->
+    <!-- 93 -->
     <ScalarVariable name="pipe.speed_bottom" valueReference="231" description="Angular velocity at the bottom of the pipe (the upper collars, Phi_a&apos;)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="rpm"/>
     </ScalarVariable>
-    <!-- 93 -->
+    <!-- 94 -->
     <ScalarVariable name="pipe.velocity_top" valueReference="232" description="Axial velocity at the top of the pipe (N = 1: the upper body&apos;s U&apos;)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 94 -->
+    <!-- 95 -->
     <ScalarVariable name="pipe.velocity_middle" valueReference="233" description="Axial velocity at mid-length of the pipe (N = 1: U&apos;)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 95 -->
+    <!-- 96 -->
     <ScalarVariable name="pipe.velocity_bottom" valueReference="234" description="Axial velocity at the bottom of the pipe (the upper collars, U&apos;)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 96 -->
+    <!-- 97 -->
     <ScalarVariable name="bit.wob_body" valueReference="235" description="Contact force of the bit body at the depth-of-cut limit W_body" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
-    <!-- 97 -->
+    <!-- 98 -->
     <ScalarVariable name="bit.tob_body" valueReference="236" description="Torque of the bit body T_body: its friction and its contact force&apos;s torque on the rock&apos;s slope" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m" displayUnit="kN.m"/>
     </ScalarVariable>
-    <!-- 98 -->
+    <!-- 99 -->
     <ScalarVariable name="bit.wearflat_current" valueReference="237" description="Wear-flat length l now (bit.wearflat grown by wear, bit.wear_coefficient)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <!-- 99 -->
+    <!-- 100 -->
     <ScalarVariable name="topdrive.motor_torque" valueReference="238" description="Torque of the top drive&apos;s motor over the last step (at the start the pipe&apos;s stationary torque; mode speed: the torque the ideal source takes, surface.torque)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m" displayUnit="kN.m"/>
     </ScalarVariable>
-    <!-- 100 -->
+    <!-- 101 -->
     <ScalarVariable name="pipe.wall_torque" valueReference="239" description="Friction torque of the wall on the pipe over the last step, summed over the nodes (against the rotation; 0 without well.survey)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m" displayUnit="kN.m"/>
     </ScalarVariable>
-    <!-- 101 -->
+    <!-- 102 -->
     <ScalarVariable name="pipe.wall_drag" valueReference="240" description="Axial friction force of the wall on the pipe over the last step, summed over the nodes (positive up, against a downward motion)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
-    <!-- 102 -->
+    <!-- 103 -->
     <ScalarVariable name="pipe.wall_normal_force" valueReference="241" description="Normal force of the wall on the pipe over the last step, summed over the nodes (soft-string, at the dynamic tension)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
-    <!-- 103 -->
+    <!-- 104 -->
     <ScalarVariable name="pipe.stuck_nodes" valueReference="242" description="Pipe nodes that stick to the wall at the end of the last step (of string.elements - 1)" causality="output" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="61" dependencies=""/>
       <Unknown index="62" dependencies=""/>
       <Unknown index="63" dependencies=""/>
       <Unknown index="64" dependencies=""/>
@@ -557,11 +567,11 @@
       <Unknown index="85" dependencies=""/>
       <Unknown index="86" dependencies=""/>
       <Unknown index="87" dependencies=""/>
-      <Unknown index="88" dependencies="1"/>
-      <Unknown index="89" dependencies=""/>
-      <Unknown index="90" dependencies="2"/>
+      <Unknown index="88" dependencies=""/>
+      <Unknown index="89" dependencies="1"/>
+      <Unknown index="90" dependencies=""/>
       <Unknown index="91" dependencies="2"/>
-      <Unknown index="92" dependencies=""/>
+      <Unknown index="92" dependencies="2"/>
       <Unknown index="93" dependencies=""/>
       <Unknown index="94" dependencies=""/>
       <Unknown index="95" dependencies=""/>
@@ -573,9 +583,9 @@
       <Unknown index="101" dependencies=""/>
       <Unknown index="102" dependencies=""/>
       <Unknown index="103" dependencies=""/>
+      <Unknown index="104" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="61"/>
       <Unknown index="62"/>
       <Unknown index="63"/>
       <Unknown index="64"/>
@@ -618,6 +628,7 @@
       <Unknown index="101"/>
       <Unknown index="102"/>
       <Unknown index="103"/>
+      <Unknown index="104"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -2,7 +2,7 @@
 <fmiModelDescription
   fmiVersion="3.0"
   modelName="DrillString"
-  instantiationToken="{bbf76056-a2a3-de84-d50f-e2ed43d6acff}"
+  instantiationToken="{5b2afebe-30f3-06ed-6b7f-b1637606f3e6}"
   description="Lumped axial-torsional drill-string dynamics: benchmark (BM) and downhole-regulator (DR) models"
   author="The drillsim authors"
   version="0.1.0"
@@ -104,6 +104,11 @@
       <Item name="manual" value="0" description="The gains topdrive.kp and topdrive.ki as given"/>
       <Item name="soft" value="1" description="Impedance-matched: kp the pipe&apos;s torsional impedance, ki cancelling the inertia at the string&apos;s torsional frequency"/>
     </EnumerationType>
+    <EnumerationType name="PipeScheme">
+      <Item name="auto" value="0" description="Explicit while solver.step is inside the explicit chain&apos;s stability limit, implicit beyond it"/>
+      <Item name="explicit" value="1" description="Stormer-Verlet: the springs at the midpoint, a step limit that falls as 1 / string.elements"/>
+      <Item name="implicit" value="2" description="The trapezoidal rule on the springs and dampers, one tridiagonal solve per step, any solver.step (not with friction along well.survey)"/>
+    </EnumerationType>
   </TypeDefinitions>
   <LogCategories>
     <Category name="logEvents" description="Stick, slip, lift-off, touch-down, depth-of-cut limit reached or left, and layer entry of the bit"/>
@@ -179,6 +184,7 @@
     <Float64 name="well.mu_static" valueReference="154" description="Pipe-wall friction coefficient while a pipe node sticks (with well.survey)" causality="parameter" variability="fixed" initial="exact" min="0.0" start="0.3"/>
     <Float64 name="well.mu_kinetic" valueReference="155" description="Pipe-wall friction coefficient while a pipe node slides, at most well.mu_static (with well.survey)" causality="parameter" variability="fixed" initial="exact" min="0.0" start="0.25"/>
     <Float64 name="well.bha_length" valueReference="156" description="Length of the assembly below the pipe (collars, regulator, bit): the bit lies at pipe.length + well.bha_length along well.survey" causality="parameter" variability="fixed" initial="exact" unit="m" min="0.0" start="150.0"/>
+    <Enumeration name="solver.pipe_scheme" valueReference="157" description="Pipe chain&apos;s stepping: 0 auto (explicit inside its step limit, else implicit), 1 explicit (Stormer-Verlet), 2 implicit (trapezoidal, any step; no friction along well.survey)" causality="parameter" variability="fixed" initial="exact" declaredType="PipeScheme" start="0"/>
     <Float64 name="bit.depth" valueReference="200" description="Bit axial position U_b" causality="output" variability="continuous" initial="calculated" unit="m"/>
     <Float64 name="bit.rop" valueReference="201" description="Bit axial velocity (rate of penetration)" causality="output" variability="continuous" initial="calculated" unit="m/s" displayUnit="m/h"/>
     <Float64 name="bit.speed" valueReference="202" description="Bit angular velocity" causality="output" variability="continuous" initial="calculated" unit="rad/s" displayUnit="rpm"/>

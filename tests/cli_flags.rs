@@ -230,9 +230,10 @@ fn an_input_file_is_read_as_its_interpolation_says() {
 
 #[test]
 fn the_order_of_set_flags_does_not_matter() {
-    // 500 elements need a step below 1e-3 s (the 2e-4 s default is below it): in either
-    // order the pair with a fine step runs, with a coarse step the elements are refused
-    // under their own flag, naming the field.
+    // 500 elements need a step below 1e-3 s for the explicit chain (the 2e-4 s default is
+    // below it): in either order the pair with a fine step runs, with a coarse step the
+    // explicit chain's elements are refused under their own flag, naming the field (the
+    // default scheme, auto, then steps the chain implicitly).
     let dir = scratch("set-order");
     let pair = ["string.elements=500", "solver.step=1e-4"];
     for order in [[pair[0], pair[1]], [pair[1], pair[0]]] {
@@ -258,6 +259,8 @@ fn the_order_of_set_flags_does_not_matter() {
             "simulate",
             "--duration",
             "0.01",
+            "--set",
+            "solver.pipe_scheme=explicit",
             "--set",
             "solver.step=1e-3",
             "--set",

@@ -5,7 +5,7 @@
 
 mod common;
 use common::*;
-use drillsim::model::pipe::{check_explicit_step, ChainModel, PipeProperties};
+use drillsim::model::pipe::{check_chain_step, ChainModel, PipeProperties};
 use drillsim::Params;
 use nalgebra::{DMatrix, DVector, SymmetricEigen};
 
@@ -231,7 +231,8 @@ fn a_step_beyond_the_explicit_limit_is_refused_naming_the_elements() {
     p.string.elements = 50;
     p.solver.step = 1e-3;
     p.validate().unwrap();
-    check_explicit_step(&p).expect("N = 50 runs at 1 ms");
+    p.solver.pipe_scheme = 1; // explicit
+    check_chain_step(&p).expect("N = 50 runs at 1 ms");
     let max = ChainModel::new(&p).unwrap().unwrap().max_step();
     // The bound is conservative but not far off: h w_max, with the Gershgorin bound, is
     // about 2 sqrt(k / m) for the axial chain.
@@ -239,13 +240,13 @@ fn a_step_beyond_the_explicit_limit_is_refused_naming_the_elements() {
     p.string.elements = 1000;
     // A valid parameter set (the linearization takes it), but not a simulation's.
     p.validate().unwrap();
-    let err = check_explicit_step(&p).unwrap_err().to_string();
+    let err = check_chain_step(&p).unwrap_err().to_string();
     assert!(
         err.contains("string.elements") && err.contains("solver.step"),
         "{err}"
     );
     p.solver.step = 1e-4;
-    check_explicit_step(&p).expect("N = 1000 runs at 0.1 ms");
+    check_chain_step(&p).expect("N = 1000 runs at 0.1 ms");
     p.string.elements = 1001;
     assert!(p
         .validate()

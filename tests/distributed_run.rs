@@ -3,102 +3,15 @@
 //! the stationary chain stays stationary, and the energy balance closes as in section 7.
 
 mod common;
+use common::vibration::{free_string, modal_periods};
 use common::*;
-use drillsim::model::pipe::ChainModel;
 use drillsim::{InputSignal, Params, Simulation};
-use nalgebra::{DMatrix, DVector, SymmetricEigen};
-
-/// Mode shapes (columns, M-normalized) and frequencies of `K phi = w^2 M phi`, ascending.
-fn modes(k: &DMatrix<f64>, m: &DVector<f64>) -> (DMatrix<f64>, Vec<f64>) {
-    let scale = m.map(|x| 1.0 / x.sqrt());
-    let a = DMatrix::from_fn(k.nrows(), k.ncols(), |i, j| scale[i] * k[(i, j)] * scale[j]);
-    let eig = SymmetricEigen::new(a);
-    let mut order: Vec<usize> = (0..m.len()).collect();
-    order.sort_by(|&a, &b| eig.eigenvalues[a].partial_cmp(&eig.eigenvalues[b]).unwrap());
-    let shapes = DMatrix::from_fn(m.len(), m.len(), |i, j| {
-        scale[i] * eig.eigenvectors[(i, order[j])]
-    });
-    let w = order
-        .iter()
-        .map(|&j| eig.eigenvalues[j].max(0.0).sqrt())
-        .collect();
-    (shapes, w)
-}
-
-/// Undamped BM whose bit lifts off the rock (hookload 1 kN above the weight), with `n`
-/// elements: the pipe and the collars-with-bit vibrate freely.
-fn free_string(n: i32, speed: InputSignal) -> (Simulation, ChainModel) {
-    let mut p = params(false);
-    p.string.elements = n;
-    p.string.d_a = 0.0;
-    p.string.d_ta = 0.0;
-    p.string.d_tb = 0.0;
-    p.solver.step = 1e-3;
-    let chain = ChainModel::new(&p).unwrap().unwrap();
-    let (upper, lower) = drillsim::model::well::axial_weights(&p);
-    let hookload = InputSignal::constant(upper + lower + 1e3);
-    (Simulation::new(p, hookload, speed).unwrap(), chain)
-}
-
-/// Period of a signal from its zero crossings (linear interpolation between samples), s.
-fn period(samples: &[(f64, f64)]) -> f64 {
-    let mut crossings = Vec::new();
-    for w in samples.windows(2) {
-        let ((t0, y0), (t1, y1)) = (w[0], w[1]);
-        if y0 < 0.0 && y1 >= 0.0 || y0 > 0.0 && y1 <= 0.0 {
-            crossings.push(t0 + (t1 - t0) * y0 / (y0 - y1));
-        }
-    }
-    assert!(
-        crossings.len() >= 6,
-        "too few zero crossings: {}",
-        crossings.len()
-    );
-    2.0 * (crossings[crossings.len() - 1] - crossings[0]) / (crossings.len() - 1) as f64
-}
 
 #[test]
 fn the_step_vibrates_at_the_chains_first_torsional_and_axial_frequencies() {
     // A short turn of the top drive, then it holds still (clamped): free torsion. The
     // lifted bit is a step load at the tip: free axial vibration about a rigid rise.
-    let turn = InputSignal::Table(vec![(0.0, 0.0), (0.05, 0.0), (0.1, 1.0), (0.15, 0.0)]);
-    let (mut sim, chain) = free_string(50, turn);
-    let p = sim.params().clone();
-    let n = chain.elements;
-    let (k, m) = chain.torsional_matrices(chain.collar_inertia + p.string.i_b);
-    let (shapes_t, w_t) = modes(&k, &m);
-    let (k, m) = chain.axial_matrices(chain.collar_mass + p.string.m_b);
-    let (shapes_a, w_a) = modes(&k, &m);
-    // Modal velocities of the first torsional and first elastic axial mode: the
-    // projection `phi^T M v` removes every other mode, the rigid rise included.
-    let (mut torsion, mut axial) = (Vec::new(), Vec::new());
-    let mut t = 0.2;
-    while t < 25.0 {
-        sim.advance_to(t).unwrap();
-        let s = sim.state();
-        let tip_w = s.velocity[1];
-        let tip_v = s.velocity[0];
-        let mut q_t = 0.0;
-        for j in 0..n - 1 {
-            q_t += shapes_t[(j, 0)] * chain.node_inertia[j] * s.chain.angular_velocity[j];
-        }
-        q_t += shapes_t[(n - 1, 0)] * (chain.collar_inertia + p.string.i_b) * tip_w;
-        let mut q_a = 0.0;
-        for j in 0..n {
-            q_a += shapes_a[(j, 1)] * chain.node_mass[j] * s.chain.axial_velocity[j];
-        }
-        q_a += shapes_a[(n, 1)] * (chain.collar_mass + p.string.m_b) * tip_v;
-        torsion.push((t, q_t));
-        axial.push((t, q_a));
-        t += 2e-3;
-    }
-    assert!(sim.outputs().off_bottom, "the bit must hang free");
-    let period_t = period(&torsion);
-    let period_a = period(&axial);
-    let (f_t, f_a) = (
-        2.0 * std::f64::consts::PI / w_t[0],
-        2.0 * std::f64::consts::PI / w_a[1],
-    );
+    let ((period_t, f_t), (period_a, f_a)) = modal_periods(50, 1e-3, 1, 2e-3);
     println!(
         "torsional period {period_t:.5} s (chain {f_t:.5}), axial {period_a:.5} s (chain {f_a:.5})"
     );
@@ -111,7 +24,7 @@ fn the_step_vibrates_at_the_chains_first_torsional_and_axial_frequencies() {
 fn arrival(n: i32) -> (f64, f64) {
     let start = 0.1;
     let jump = InputSignal::Table(vec![(0.0, 0.0), (start, 0.0), (start + 1e-4, 1.0)]);
-    let (mut sim, chain) = free_string(n, jump);
+    let (mut sim, chain) = free_string(n, jump, 1e-3, 1);
     let mut p = sim.params().clone();
     p.solver.step = 1e-4;
     let state = sim.state().clone();

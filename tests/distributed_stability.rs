@@ -113,10 +113,12 @@ fn fifty_elements_keep_the_lumped_stick_slip_mode() {
 #[test]
 fn the_linearization_takes_any_n_the_simulation_needs_a_fine_step() {
     // 500 elements need about 4.9e-4 s for the explicit step; the linearization takes no
-    // time steps and so no step limit, at a 1e-3 s step.
+    // time steps and so no step limit, at a 1e-3 s step. (The explicit scheme named: auto
+    // would step the chain implicitly.)
     let mut p = Params::default();
     p.string.elements = 500;
     p.solver.step = 1e-3;
+    p.solver.pipe_scheme = 1;
     let lin = linearize(&p, 420e3, rpm(80.0)).unwrap().unwrap();
     assert_eq!(lin.system.dof(), 2 + 500 + 499);
     let speed = drillsim::InputSignal::constant(rpm(80.0));

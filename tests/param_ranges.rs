@@ -89,6 +89,7 @@ fn invalid_values(name: &str) -> Option<Vec<Bad>> {
         "solver.surface_cells" => i(&[0, 15, -4096, (1 << 20) + 1, i32::MAX]),
         "solver.max_iterations" => i(&[0, -1, i32::MIN]),
         "string.elements" => i(&[0, -1, 1001, i32::MIN, i32::MAX]),
+        "solver.pipe_scheme" => i(&[3, -1, i32::MAX]),
         // Documents.
         "formation" => Some(vec![
             Text(r#"{"layers": []}"#),

@@ -11,7 +11,7 @@ use super::output::{self, Staged};
 use super::summary::summary_json;
 use crate::driver::{run_with, RunReport};
 use crate::error::{io_err, Error};
-use crate::model::pipe::check_explicit_step;
+use crate::model::pipe::check_chain_step;
 use crate::scenario::Scenario;
 use crate::sim::Simulation;
 use crate::variables::{self, Access, InputId, Variable};
@@ -177,8 +177,8 @@ pub fn scenario_of(args: &SimulateArgs) -> Result<Scenario, Error> {
         },
         other => other,
     })?;
-    // The explicit chain's step limit, a simulation's check, here so that it names the flag.
-    check_explicit_step(&sc.params).map_err(|e| match e {
+    // The chain's scheme and step limit, a simulation's check, here so that it names the flag.
+    check_chain_step(&sc.params).map_err(|e| match e {
         Error::InvalidParameter {
             name,
             value,

@@ -166,6 +166,11 @@ pub struct SolverParams {
     pub tolerance: f64,
     /// `solver.max_iterations`: cap on Gauss-Seidel sweeps per step. Default 200.
     pub max_iterations: i32,
+    /// `solver.pipe_scheme`: how the pipe chain's springs and dampers are stepped
+    /// (`docs/model.md` 12): 0 auto (explicit within its stability limit, implicit
+    /// beyond it), 1 explicit, 2 implicit. Default 0.
+    #[serde(default)]
+    pub pipe_scheme: i32,
 }
 
 /// The top drive: an ideal speed source, or a motor with its inertia under a PI speed

@@ -1,7 +1,7 @@
 //! The drill pipe as a chain of `N` lumped elements (`docs/model.md` 12): the pipe's mass,
 //! polar inertia and stiffnesses from its geometry, the element properties of the chain
 //! and of the upper collars at its lower end, the core model the chain hangs on, and the
-//! explicit step's stability limit.
+//! explicit step's stability limit and the scheme that steps it.
 //!
 //! `string.C_p` sets the pipe's torsional stiffness at every `N` (an element has `N C_p`);
 //! `pipe.*` set its mass, inertia and axial stiffness `E A / L` (an element has
@@ -38,38 +38,25 @@ pub const MAX_ELEMENTS: i32 = 1000;
 /// frequency `w` with a velocity damping rate `c`).
 pub const STABILITY_SAFETY: f64 = 0.8;
 
-/// Refuses a `solver.step` beyond the explicit chain's stability limit (nothing for
-/// `string.elements = 1`): a simulation's check, not a parameter relation.
-pub fn check_explicit_step(params: &Params) -> Result<(), Error> {
-    match ChainModel::new(params)? {
-        Some(chain) => chain.check_step(params.solver.step),
-        None => Ok(()),
-    }
+/// How the chain's springs and dampers are stepped (`solver.pipe_scheme`,
+/// `docs/model.md` 12).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum PipeScheme {
+    /// Stormer-Verlet: the forces at the midpoint, stable up to [`ChainModel::max_step`].
+    Explicit,
+    /// The trapezoidal rule on the chain's linear forces: one tridiagonal solve per step,
+    /// stable at any step.
+    Implicit,
 }
 
-/// The most `string.elements` (at most [`MAX_ELEMENTS`]) whose explicit chain `params`'
-/// `solver.step` keeps stable, the others as in `params`: the chain's highest frequency
-/// grows with the element count, so the stable counts are those up to this one (found by
-/// bisection). 1 (the lumped model) when even two elements are unstable.
-pub fn max_elements(params: &Params) -> i32 {
-    let stable = |n: i32| {
-        let mut p = params.clone();
-        p.string.elements = n;
-        check_explicit_step(&p).is_ok()
-    };
-    let (mut lo, mut hi) = (1, MAX_ELEMENTS);
-    if stable(hi) {
-        return hi;
+/// The scheme the chain of `params` is stepped with (nothing for `string.elements = 1`),
+/// refusing a `solver.step` the explicit chain cannot take where it must be explicit: a
+/// simulation's check, not a parameter relation (the linearization takes no time steps).
+pub fn check_chain_step(params: &Params) -> Result<Option<PipeScheme>, Error> {
+    match ChainModel::new(params)? {
+        Some(chain) => chain.scheme(params).map(Some),
+        None => Ok(None),
     }
-    while hi - lo > 1 {
-        let mid = lo + (hi - lo) / 2;
-        if stable(mid) {
-            lo = mid;
-        } else {
-            hi = mid;
-        }
-    }
-    lo
 }
 
 /// The pipe's totals from its geometry and the string's steel.
@@ -215,8 +202,9 @@ impl WallModel {
 impl ChainModel {
     /// The chain of `params` (`None` for `string.elements = 1`, the lumped model). Refuses
     /// a pipe heavier than `string.M_a` or stiffer in inertia than `string.I_a` allows.
-    /// The explicit step's limit is a separate check, [`ChainModel::check_step`], made
-    /// where a simulation is built: the linearization takes no time steps.
+    /// The scheme and the explicit step's limit are a separate check,
+    /// [`ChainModel::scheme`], made where a simulation is built: the linearization takes
+    /// no time steps.
     pub fn new(params: &Params) -> Result<Option<Self>, Error> {
         let s = &params.string;
         if s.elements <= 1 {
@@ -360,23 +348,55 @@ impl ChainModel {
         root(wa, ca).min(root(wt, ct))
     }
 
-    /// Refuses a `step` beyond [`ChainModel::max_step`]; the error names `string.elements`.
-    pub fn check_step(&self, step: f64) -> Result<(), Error> {
-        let max = self.max_step();
-        if step <= max {
-            return Ok(());
+    /// The scheme of `params`' `solver.pipe_scheme` at its `solver.step`: auto is explicit
+    /// up to [`ChainModel::max_step`] and implicit beyond it. The implicit chain takes no
+    /// friction along a surveyed well (each node's disc law is exact only where the nodes
+    /// decouple, in the explicit chain): there a step beyond the limit is refused, naming
+    /// `string.elements`, and an implicit scheme, naming `solver.pipe_scheme`.
+    pub fn scheme(&self, params: &Params) -> Result<PipeScheme, Error> {
+        let step = params.solver.step;
+        let mode = params.solver.pipe_scheme;
+        let within = step <= self.max_step();
+        match mode {
+            0 | 1 if within => Ok(PipeScheme::Explicit),
+            0 if self.wall.is_none() => Ok(PipeScheme::Implicit),
+            0 | 1 => Err(self.beyond_limit(step)),
+            2 if self.wall.is_none() => Ok(PipeScheme::Implicit),
+            2 => Err(invalid(
+                "solver.pipe_scheme",
+                2.0,
+                "implicit cannot take the wall's friction along well.survey (its node law is \
+                 exact only in the explicit chain, whose nodes decouple): use auto or explicit",
+            )),
+            m => Err(invalid(
+                "solver.pipe_scheme",
+                m as f64,
+                "must be 0 (auto), 1 (explicit) or 2 (implicit)",
+            )),
         }
+    }
+
+    /// The error of a `step` beyond [`ChainModel::max_step`] for the explicit chain; it
+    /// names `string.elements`.
+    fn beyond_limit(&self, step: f64) -> Error {
+        let max = self.max_step();
         let (wa, wt) = self.frequency_bounds();
-        Err(invalid(
+        let implicit = if self.wall.is_some() {
+            " (the implicit chain, solver.pipe_scheme = implicit, takes no friction along well.survey)"
+        } else {
+            " (or solver.pipe_scheme = auto or implicit)"
+        };
+        invalid(
             "string.elements",
             self.elements as f64,
             &format!(
                 "{} elements with solver.step = {step:e} s make the explicit chain unstable: \
                  its highest frequencies reach {wa:.0} rad/s (axial) and {wt:.0} rad/s \
-                 (torsional), which needs solver.step <= {max:.3e} s (or fewer string.elements)",
+                 (torsional), which needs solver.step <= {max:.3e} s, or fewer \
+                 string.elements{implicit}",
                 self.elements
             ),
-        ))
+        )
     }
 
     /// The core model (regulator, bit, stabilizers; `docs/model.md` 2) with the upper body

@@ -299,13 +299,16 @@ impl Simulation {
     }
 
     /// A simulation at `state`: the scratch and the bookkeeping derived from it (the next
-    /// chain's buffer, the event flags, the input tables' hints), no events or solver
+    /// chain's buffer and the implicit chain's elimination, the event flags, the input tables' hints), no events or solver
     /// statistics yet. One place for both constructors.
     fn assemble(params: Params, derived: Derived, state: SimState) -> Simulation {
+        let chain_factors =
+            super::chain_implicit::Factors::new(derived.chain.as_ref(), params.solver.step);
         Simulation {
             params,
             derived,
             chain_next: state.chain.clone(),
+            chain_factors,
             report: None,
             flags: Flags::of_outputs(&state.outputs),
             input_hints: super::input_hints(&state),

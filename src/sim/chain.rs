@@ -18,9 +18,10 @@
 //! For `string.elements = 1` there is no chain: every function here returns the lumped
 //! model's values computed by the lumped model's expressions (bit-identical runs).
 
+use super::chain_implicit::Factors;
 pub use super::chain_wall::WallForces;
 use super::chain_wall::{wall_friction, wall_torques};
-use crate::model::pipe::ChainModel;
+use crate::model::pipe::{ChainModel, PipeScheme};
 use crate::model::stationary::Stationary;
 use crate::model::string::{
     BodyVelocities, SmoothForces, StringModel, BIT_ANGLE, BIT_AXIAL, CONTRACTION,
@@ -76,6 +77,8 @@ impl ChainState {
 pub(crate) struct Chain {
     pub model: ChainModel,
     pub lumped: StringModel,
+    /// How its springs and dampers are stepped (`solver.pipe_scheme`).
+    pub scheme: PipeScheme,
 }
 
 impl Chain {
@@ -85,14 +88,21 @@ impl Chain {
         let Some(model) = ChainModel::new(params)? else {
             return Ok(None);
         };
-        model.check_step(params.solver.step)?;
+        let scheme = model.scheme(params)?;
         let core = model.core_model(params)?;
         let mut lumped = StringModel::new(params)?;
         if let Some((upper, lower)) = model.along_hole_weights() {
             // The stationary state's weights are the chain's, each body's along the hole.
             (lumped.weight_upper, lumped.weight_lower) = (upper, lower);
         }
-        Ok(Some((Chain { model, lumped }, core)))
+        Ok(Some((
+            Chain {
+                model,
+                lumped,
+                scheme,
+            },
+            core,
+        )))
     }
 }
 
@@ -140,6 +150,18 @@ pub(crate) static NO_CHAIN: Link = Link {
 };
 
 impl Link {
+    /// The link of a pipe chain: its last element's tension and torque on the collars
+    /// and its first element's torque on the top drive.
+    #[inline]
+    pub(super) fn chained(tension_bottom: f64, torque_bottom: f64, torque_top: f64) -> Self {
+        Link {
+            active: true,
+            tension_bottom,
+            torque_bottom,
+            torque_top,
+        }
+    }
+
     /// The hookload the core's own upper body carries: all of it for `N = 1`, none when
     /// the chain's top node carries it.
     #[inline]
@@ -178,14 +200,15 @@ pub(super) fn collar_axial(z: &Vector3<f64>) -> f64 {
     z[BIT_AXIAL] + z[CONTRACTION]
 }
 
-/// The chain's whole step of length `h` into `next` (`now` untouched): positions to the
-/// midpoint, forces there with the collars at `z_mid` and the top drive at `phi_td_mid`,
+/// The chain's whole step of length `h` into `next` (`now` untouched), explicit (the
+/// implicit scheme is `chain_implicit`'s): positions to the midpoint, forces there with the collars at `z_mid` and the top drive at `phi_td_mid`,
 /// velocities, positions to the end. Returns the midpoint forces on the collars. Always
 /// inlined into the step (its one caller).
 #[allow(clippy::too_many_arguments)]
 #[inline(always)]
 pub(crate) fn step(
     chain: Option<&Chain>,
+    factors: &mut Factors,
     now: &ChainState,
     next: &mut ChainState,
     m: &StringModel,
@@ -202,6 +225,11 @@ pub(crate) fn step(
     if !next.fits(n) {
         // Only the first step after a construction or restore: then the lengths stay.
         next.clone_from(now);
+    }
+    if chain.scheme == PipeScheme::Implicit {
+        return super::chain_implicit::step(
+            chain, factors, now, next, m, h, z_mid, phi_td_mid, hookload,
+        );
     }
     let half = 0.5 * h;
     // Axial: node j between element j (above, tension `above`) and element j + 1.

@@ -3,7 +3,7 @@
 
 use super::chain::{collar_axial, Chain, ChainState, Link};
 use crate::energy::EnergyLedger;
-use crate::model::pipe::ChainModel;
+use crate::model::pipe::{ChainModel, PipeScheme};
 use crate::model::string::StringModel;
 use nalgebra::Vector3;
 
@@ -55,14 +55,19 @@ pub(crate) fn account_work(
     e.topdrive += link.torque_top * topdrive_turn;
     let mut gravity = -hookload * (next.axial_position[0] - now.axial_position[0]);
     let mut damping = 0.0;
+    // The dampers act at the step's first velocity (explicit) or its mean (implicit).
+    let mean = chain.scheme == PipeScheme::Implicit;
+    let damped = |now: f64, next: f64| if mean { 0.5 * (now + next) } else { now };
     for j in 0..c.elements {
         let dx = next.axial_position[j] - now.axial_position[j];
         gravity += c.node_weight[j] * dx;
-        damping += c.node_axial_damping[j] * now.axial_velocity[j] * dx;
+        let v = damped(now.axial_velocity[j], next.axial_velocity[j]);
+        damping += c.node_axial_damping[j] * v * dx;
     }
     for j in 0..c.elements - 1 {
         let dth = next.angle[j] - now.angle[j];
-        damping += c.node_torsional_damping[j] * now.angular_velocity[j] * dth;
+        let w = damped(now.angular_velocity[j], next.angular_velocity[j]);
+        damping += c.node_torsional_damping[j] * w * dth;
     }
     e.gravity += gravity;
     e.damping += damping;

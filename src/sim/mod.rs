@@ -23,6 +23,7 @@ mod body_contact;
 mod build;
 mod chain;
 mod chain_energy;
+mod chain_implicit;
 mod chain_profile;
 pub use chain_profile::{profile_rows, PipeProfile, PROFILE_COLUMNS};
 mod chain_wall;
@@ -71,6 +72,8 @@ pub struct Simulation {
     /// Scratch for the pipe chain's next state (`string.elements >= 2`), swapped in when a
     /// step commits: a step allocates nothing.
     chain_next: ChainState,
+    /// The implicit pipe chain's elimination for the last step length (empty otherwise).
+    chain_factors: chain_implicit::Factors,
     /// The report of the last internal step while its outputs are not yet formed (they
     /// are when a public step or advance ends).
     report: Option<StepReport>,

@@ -261,7 +261,7 @@ impl Request {
         point.output_interval = point.duration;
         point.window = None;
         crate::limits::check_run(&point, allow)?;
-        crate::model::pipe::check_explicit_step(&base.params)?;
+        crate::model::pipe::check_chain_step(&base.params)?;
         if self.linear {
             let hookloads = match &self.load {
                 Load::Wob(w) => w.iter().rev().map(|x| ws - x).collect(),

@@ -102,8 +102,8 @@ pub fn expand(base: &Scenario, varies: &[Vary]) -> Result<Vec<Case>, Error> {
     }
     for c in &cases {
         c.scenario.validate()?;
-        // Each case is a simulation: the explicit chain's step limit too.
-        crate::model::pipe::check_explicit_step(&c.scenario.params)?;
+        // Each case is a simulation: the chain's scheme and step limit too.
+        crate::model::pipe::check_chain_step(&c.scenario.params)?;
     }
     Ok(cases)
 }

@@ -210,18 +210,13 @@ impl Variable {
     }
 
     /// The bounds the model descriptions declare, `(min, max)`: the range's
-    /// ([`Range::declarable`]), except where the defaults accept less than it: the most
-    /// `string.elements` the default `solver.step` allows (the explicit chain's limit), and
+    /// ([`Range::declarable`]), except where the defaults accept less than it:
     /// `pipe.outer_diameter` above the least `pipe.inner_diameter` (it must exceed it).
     /// Each is accepted at initialization with the other parameters at their defaults, a
     /// relation's partner at its own declared min (`tests/param_ranges.rs`).
     pub fn declared_bounds(&self) -> (Option<f64>, Option<f64>) {
         let (min, max) = self.range.declarable();
         match self.name {
-            "string.elements" => (
-                min,
-                Some(crate::model::pipe::max_elements(&Params::default()) as f64),
-            ),
             "pipe.outer_diameter" => (min.map(|x| f64::from_bits(x.to_bits() + 1)), max),
             _ => (min, max),
         }

@@ -148,6 +148,25 @@ pub static TOPDRIVE_MODES: &[EnumItem] = &[
     },
 ];
 
+/// Items of the `solver.pipe_scheme` enumeration.
+pub static PIPE_SCHEMES: &[EnumItem] = &[
+    EnumItem {
+        name: "auto",
+        value: 0,
+        description: "Explicit while solver.step is inside the explicit chain's stability limit, implicit beyond it",
+    },
+    EnumItem {
+        name: "explicit",
+        value: 1,
+        description: "Stormer-Verlet: the springs at the midpoint, a step limit that falls as 1 / string.elements",
+    },
+    EnumItem {
+        name: "implicit",
+        value: 2,
+        description: "The trapezoidal rule on the springs and dampers, one tridiagonal solve per step, any solver.step (not with friction along well.survey)",
+    },
+];
+
 /// Items of the `topdrive.tuning` enumeration.
 pub static TOPDRIVE_TUNINGS: &[EnumItem] = &[
     EnumItem {
@@ -264,6 +283,7 @@ pub static VARIABLES: &[Variable] = &[
     param("well.mu_static", 154, real!(well.mu_static), R(0.3), NONNEG, "", "", "Pipe-wall friction coefficient while a pipe node sticks (with well.survey)"),
     param("well.mu_kinetic", 155, real!(well.mu_kinetic), R(0.25), NONNEG, "", "", "Pipe-wall friction coefficient while a pipe node slides, at most well.mu_static (with well.survey)"),
     param("well.bha_length", 156, real!(well.bha_length), R(150.0), NONNEG, "m", "", "Length of the assembly below the pipe (collars, regulator, bit): the bit lies at pipe.length + well.bha_length along well.survey"),
+    enumeration("solver.pipe_scheme", 157, int!(solver.pipe_scheme), 0, "PipeScheme", PIPE_SCHEMES, "Pipe chain's stepping: 0 auto (explicit inside its step limit, else implicit), 1 explicit (Stormer-Verlet), 2 implicit (trapezoidal, any step; no friction along well.survey)"),
     // Outputs.
     output("bit.depth", 200, Access::RealOut(|o| o.bit_depth), "m", "", "Bit axial position U_b"),
     output("bit.rop", 201, Access::RealOut(|o| o.bit_rop), "m/s", "m/h", "Bit axial velocity (rate of penetration)"),

@@ -1,6 +1,8 @@
 //! Helpers shared by the integration tests.
 #![allow(dead_code)]
 
+pub mod vibration;
+
 use drillsim::{InputSignal, Params, Simulation};
 
 /// Revolutions per minute to rad/s.

@@ -58,6 +58,7 @@ impl Simulation {
             chain => {
                 link = chain::step(
                     chain,
+                    &mut self.chain_factors,
                     now,
                     next,
                     m,
