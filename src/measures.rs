@@ -273,6 +273,32 @@ impl Measures {
         }
     }
 
+    /// The measures of the steps added since `base` was these measures' value: each sum
+    /// less `base`'s, and the bit speed's extremes `extremes` over those steps (none: no
+    /// step). `base` all zero gives these measures, bit for bit.
+    pub fn since(&self, base: &Measures, extremes: Option<(f64, f64)>) -> Measures {
+        let (min_speed, max_speed) = extremes.unwrap_or((self.min_speed, self.max_speed));
+        Measures {
+            time: self.time - base.time,
+            drilled: self.drilled - base.drilled,
+            wob_cutting: self.wob_cutting - base.wob_cutting,
+            wob_contact: self.wob_contact - base.wob_contact,
+            tob_cutting: self.tob_cutting - base.tob_cutting,
+            tob_friction: self.tob_friction - base.tob_friction,
+            bit_work: self.bit_work - base.bit_work,
+            topdrive_speed: self.topdrive_speed - base.topdrive_speed,
+            applied_weight: self.applied_weight - base.applied_weight,
+            stuck_time: self.stuck_time - base.stuck_time,
+            off_bottom_time: self.off_bottom_time - base.off_bottom_time,
+            doc_limited_time: self.doc_limited_time - base.doc_limited_time,
+            impacts: self.impacts - base.impacts,
+            body_impulse: self.body_impulse - base.body_impulse,
+            jammed_time: self.jammed_time - base.jammed_time,
+            min_speed,
+            max_speed,
+        }
+    }
+
     /// Length of the window so far, s.
     pub fn duration(&self) -> f64 {
         self.time

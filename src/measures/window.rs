@@ -33,16 +33,22 @@ pub struct WindowMeasures {
     shared: Shared,
 }
 
-/// While every step since a window was opened on a fresh simulation fell inside it, and in
-/// one layer slot, the window's `total` and that slot's measures are the running measures
-/// themselves (the same records added in the same order from zero): they are then not
-/// added again each step but copied from the running measures when a step breaks that, and
-/// whenever the window is read ([`WindowMeasures::settle`]). Only a saving, never a result:
-/// not saved (a restored window adds every step) and not compared.
+/// While the window's steps stay inside it and in one layer slot, its `total` is the
+/// running measures less their value before its first step (the sums' difference, the bit
+/// speed's extremes kept here), and that slot's measures are the total: they are then not
+/// added each step but formed when a step breaks that (it leaves the window, or enters
+/// another slot), and whenever the window is read ([`WindowMeasures::settle`]). A window
+/// opened on a fresh simulation is so the running measures themselves, bit for bit; a
+/// later one differs from the steps' own sum by the sums' round-off. Not saved (a restored
+/// window adds every step) and not compared.
 #[derive(Debug, Clone, Copy, Default)]
 struct Shared {
     /// The total (and the slot) follow the running measures.
     active: bool,
+    /// The running measures before the window's first step (none before it).
+    base: Option<Measures>,
+    /// The least and the greatest bit speed of the window's steps.
+    extremes: Option<(f64, f64)>,
     /// The one slot the window's steps fell in so far (none before the first).
     slot: Option<usize>,
 }
@@ -72,11 +78,10 @@ impl WindowMeasures {
         }
     }
 
-    /// [`WindowMeasures::new`] on a simulation that has not stepped yet (its running
-    /// measures empty): the window's total and slot follow the running measures while every
-    /// step falls inside it in one slot (pass the running measures before each step to
-    /// [`WindowMeasures::add_beside`], and settle before reading).
-    pub fn from_the_start(start: f64, end: f64, layers: usize) -> Self {
+    /// [`WindowMeasures::new`] whose total and slot follow the running measures while its
+    /// steps stay inside it in one slot ([`Shared`]): pass the running measures before
+    /// each step to [`WindowMeasures::add_beside`], and settle before reading.
+    pub fn following(start: f64, end: f64, layers: usize) -> Self {
         let mut w = WindowMeasures::new(start, end, layers);
         w.shared.active = true;
         w
@@ -92,9 +97,12 @@ impl WindowMeasures {
     }
 
     fn copy_running(&mut self, running: &Measures) {
-        self.total = *running;
+        let Some(base) = &self.shared.base else {
+            return;
+        };
+        self.total = running.since(base, self.shared.extremes);
         if let Some(slot) = self.shared.slot {
-            self.per_layer[slot] = *running;
+            self.per_layer[slot] = self.total;
         }
     }
 
@@ -113,14 +121,27 @@ impl WindowMeasures {
     ) {
         if self.shared.active {
             let inside = t >= self.start && t <= self.end;
+            if !inside && self.shared.base.is_none() {
+                return; // before the window
+            }
             let slot = self.slot(layer);
             if inside && self.shared.slot.is_none_or(|s| s == slot) {
+                self.shared.base.get_or_insert(*before);
+                let speed = r.bit_speed;
+                // As `Measures::add` keeps them: a NaN speed leaves them, ties keep the old.
+                let (lo, hi) = self.shared.extremes.get_or_insert((speed, speed));
+                if speed < *lo {
+                    *lo = speed;
+                }
+                if speed > *hi {
+                    *hi = speed;
+                }
                 self.shared.slot = Some(slot);
                 self.track_periods(r, slot, period);
                 return;
             }
-            // The first step outside the window or in another slot: from here on the
-            // window adds its own steps.
+            // The first step past the window or in another slot: from here on the window
+            // adds its own steps.
             self.copy_running(before);
             self.shared.active = false;
         }

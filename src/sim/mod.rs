@@ -10,7 +10,7 @@
 use crate::energy::EnergyLedger;
 use crate::error::Error;
 use crate::inputs::{InputSignal, RowHint};
-use crate::measures::{Measures, Summary, WindowMeasures};
+use crate::measures::{Summary, WindowMeasures};
 use crate::model::formation::Formation;
 use crate::model::stationary::{stationary, Stationary};
 use crate::model::string::*;
@@ -318,13 +318,9 @@ impl Simulation {
     /// Averages the measures over `[start, end]` from now on (steps whose midpoint lies in it).
     pub fn set_window(&mut self, start: f64, end: f64) {
         let layers = self.derived.formation.layer_count();
-        // On a simulation that has not stepped, the window's total follows the running
-        // measures while its steps are theirs (settled whenever the outputs are formed).
-        self.state.window = Some(if self.state.running == Measures::default() {
-            WindowMeasures::from_the_start(start, end, layers)
-        } else {
-            WindowMeasures::new(start, end, layers)
-        });
+        // The window's total follows the running measures while its steps stay inside it
+        // in one layer (settled whenever the outputs are formed).
+        self.state.window = Some(WindowMeasures::following(start, end, layers));
     }
     /// The window's measures, per layer and over whole repetitions included.
     pub fn window(&self) -> Option<&WindowMeasures> {
