@@ -120,14 +120,7 @@ fn the_energy_balance_closes_with_the_implicit_chain() {
             p.string.d_a = d;
         }
         let mut sim = Simulation::new(p, InputSignal::constant(420e3), speed.clone()).unwrap();
-        let mut worst: f64 = 0.0;
-        let mut t = 0.0;
-        while t < seconds {
-            t += 1.0;
-            sim.advance_to(t).unwrap();
-            let e = sim.energy();
-            worst = worst.max(e.residual().abs() / e.input().abs());
-        }
+        let worst = worst_residual(&mut sim, seconds);
         let summary = sim.running_summary();
         println!(
             "regulator {regulator}: worst residual {worst:.2e} of the input, stick {:.3}, off bottom {:.3}",

@@ -116,14 +116,7 @@ fn the_stationary_chain_stays_stationary() {
 }
 
 fn check_balance(mut sim: Simulation, seconds: f64) -> drillsim::energy::EnergyLedger {
-    let mut worst: f64 = 0.0;
-    let mut t = 0.0;
-    while t < seconds {
-        t += 1.0;
-        sim.advance_to(t).unwrap();
-        let e = sim.energy();
-        worst = worst.max(e.residual().abs() / e.input().abs());
-    }
+    let worst = worst_residual(&mut sim, seconds);
     println!("worst energy residual {worst:.2e} of the input");
     assert!(
         worst < 1e-6,

@@ -16,14 +16,7 @@ fn check_balance_capped(
     seconds: f64,
     capped_share: f64,
 ) -> drillsim::energy::EnergyLedger {
-    let mut worst: f64 = 0.0;
-    let mut t = 0.0;
-    while t < seconds {
-        t += 1.0;
-        sim.advance_to(t).unwrap();
-        let e = sim.energy();
-        worst = worst.max(e.residual().abs() / e.input().abs());
-    }
+    let worst = worst_residual(&mut sim, seconds);
     assert!(
         worst < 1e-6,
         "energy residual reached {worst:e} of the input"

@@ -203,3 +203,15 @@ def test_the_summary_units_are_the_command_lines(default_run):
     for name, u in summary["units"].items():
         assert drillsim.SUMMARY_UNITS[name] == u, name
     assert drillsim.unit("efficiency") == "1"
+
+
+def test_a_long_string_runs_at_a_coarse_step_and_the_explicit_chain_is_refused():
+    # docs/model.md 12: 1000 elements need 0.24 ms for the explicit chain; auto steps it
+    # implicitly at 1 ms, and the explicit scheme named is refused under the elements.
+    common = dict(duration=2, output_interval=0.5, string__elements=1000, solver__step=1e-3)
+    s = drillsim.summary(**common)
+    assert s["duration"] > 1.99 and 0 < s["avg_rop"] < 1e-2
+    named = drillsim.summary(**common, solver__pipe_scheme=2)
+    assert named["avg_rop"] == s["avg_rop"]
+    with pytest.raises(ValueError, match="string.elements"):
+        drillsim.summary(**common, solver__pipe_scheme=1)

@@ -31,3 +31,17 @@ pub fn params(regulator: bool) -> Params {
 pub fn rel(a: f64, b: f64) -> f64 {
     (a - b).abs() / b.abs()
 }
+
+/// The worst energy residual, over the input, of `sim` at each whole second up to
+/// `seconds`.
+pub fn worst_residual(sim: &mut Simulation, seconds: f64) -> f64 {
+    let mut worst: f64 = 0.0;
+    let mut t = 0.0;
+    while t < seconds {
+        t += 1.0;
+        sim.advance_to(t).unwrap();
+        let e = sim.energy();
+        worst = worst.max(e.residual().abs() / e.input().abs());
+    }
+    worst
+}
