@@ -4,8 +4,9 @@
 //! It uses only the API every commit since the first wave has, so the same file builds in an
 //! older checkout for a comparison in the same session.
 //!
-//! `cycle_cost REGULATOR RPM STEP`: REGULATOR 1 (DR) or 0 (BM), the top-drive speed in rpm,
-//! `solver.step` in s. Prints the number of measured steps.
+//! `cycle_cost REGULATOR RPM STEP [INCLINATION]`: REGULATOR 1 (DR) or 0 (BM), the top-drive
+//! speed in rpm, `solver.step` in s, the well's inclination in degrees (default 0). Prints
+//! the number of measured steps.
 
 use drillsim::scenario::Scenario;
 use drillsim::InputSignal;
@@ -19,15 +20,19 @@ fn measured_window(s: &mut drillsim::Simulation, until: f64) -> f64 {
 
 fn main() {
     let args: Vec<String> = std::env::args().collect();
-    let usage = "usage: cycle_cost REGULATOR(0|1) RPM STEP";
-    let [_, regulator, rpm, step] = args.as_slice() else {
-        panic!("{usage}");
+    let usage = "usage: cycle_cost REGULATOR(0|1) RPM STEP [INCLINATION]";
+    let (regulator, rpm, step, inclination) = match args.as_slice() {
+        [_, r, w, h] => (r, w, h, "0"),
+        [_, r, w, h, i] => (r, w, h, i.as_str()),
+        _ => panic!("{usage}"),
     };
+    let inclination: f64 = inclination.parse().expect(usage);
     let rpm: f64 = rpm.parse().expect(usage);
     let step: f64 = step.parse().expect(usage);
     let mut sc = Scenario::default();
     sc.params.regulator.enabled = regulator == "1";
     sc.params.solver.step = step;
+    sc.params.well.inclination = inclination.to_radians();
     sc.topdrive_speed = InputSignal::constant(rpm * std::f64::consts::PI / 30.0);
     let mut s = sc.build().expect("the default scenario builds");
     s.advance_to(90.0).expect("the cycle grows");
