@@ -1,4 +1,5 @@
-//! `timeseries.csv` formatted and written on a second thread while the simulation runs.
+//! `timeseries.csv` formatted and written on a second thread while the simulation runs
+//! (or `timeseries.arrow`, the same rows as numbers, `super::arrow_writer`).
 //! The run hands each row's numbers over ([`Row`]: the time, the inputs the model saw and
 //! a copy of the outputs, a few hundred bytes, in batches of [`BATCH`]) and goes on
 //! stepping; the writer thread picks each column's value out of the row, formats it with
@@ -56,17 +57,32 @@ pub struct RowWriter {
     target: PathBuf,
 }
 
+/// What the writer thread writes the rows as.
+pub enum Sink {
+    /// CSV text (the header already written).
+    Csv,
+    /// An Arrow IPC file of this schema ([`super::arrow_writer::schema`]).
+    Arrow(arrow_schema::Schema),
+}
+
 impl RowWriter {
-    /// Starts the writer thread on `csv` (its header already written) for `columns`
-    /// after the time.
-    pub fn start(csv: Staged, columns: &[Column]) -> Result<RowWriter, Error> {
-        let target = csv.target().to_path_buf();
+    /// Starts the writer thread on `file` for `columns` after the time, as `sink`.
+    pub fn start(file: Staged, columns: &[Column], sink: Sink) -> Result<RowWriter, Error> {
+        let target = file.target().to_path_buf();
         let columns = columns.to_vec();
         let (full_tx, full_rx) = mpsc::sync_channel(IN_FLIGHT);
         let (empty_tx, empty_rx) = mpsc::channel();
+        let name = target
+            .file_name()
+            .map_or("timeseries".into(), |n| n.to_string_lossy().into_owned());
         let thread = std::thread::Builder::new()
-            .name("timeseries.csv".into())
-            .spawn(move || write_rows(csv, &columns, full_rx, empty_tx))
+            .name(name)
+            .spawn(move || match sink {
+                Sink::Csv => write_rows(file, &columns, full_rx, empty_tx),
+                Sink::Arrow(schema) => {
+                    super::arrow_writer::write_rows(file, &columns, schema, full_rx, empty_tx)
+                }
+            })
             .map_err(|e| io_err(&target, format!("cannot start the writer thread: {e}")))?;
         Ok(RowWriter {
             batch: Vec::with_capacity(BATCH),
@@ -256,7 +272,7 @@ mod tests {
         std::fs::create_dir_all(&dir).unwrap();
         let target = dir.join("t.csv");
         let csv = Staged::create(&target).unwrap();
-        let mut writer = RowWriter::start(csv, &cols).unwrap();
+        let mut writer = RowWriter::start(csv, &cols, Sink::Csv).unwrap();
         let specials = [
             0.0,
             -0.0,

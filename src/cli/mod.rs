@@ -3,6 +3,7 @@
 //! output files, input files, the summary); the limits they check are the library's
 //! ([`crate::limits`]).
 
+pub mod arrow_writer;
 pub mod bha;
 pub mod csv_writer;
 pub mod fmu;

@@ -5,7 +5,7 @@
 //! succeeded.
 
 pub use super::csv_writer::Column;
-use super::csv_writer::{Row, RowWriter};
+use super::csv_writer::{Row, RowWriter, Sink};
 use super::input_file::{self, InputInterpolation};
 use super::output::{self, Staged};
 use super::summary::summary_json;
@@ -85,6 +85,31 @@ pub struct SimulateArgs {
     /// length, wear flat): for long bit runs.
     #[arg(long)]
     pub progress: bool,
+    /// The time series' file: `csv` (timeseries.csv) or `arrow` (timeseries.arrow, an
+    /// Arrow IPC file of the same columns as numbers, for large runs: pyarrow, polars,
+    /// `pandas.read_feather`).
+    #[arg(long, value_enum, default_value_t = SeriesFormat::Csv)]
+    pub format: SeriesFormat,
+}
+
+/// The time series' file format (`--format`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, clap::ValueEnum)]
+pub enum SeriesFormat {
+    /// `timeseries.csv`: text, shortest round-trip digits.
+    #[default]
+    Csv,
+    /// `timeseries.arrow`: an Arrow IPC file (Feather version 2) of `Float64` columns.
+    Arrow,
+}
+
+impl SeriesFormat {
+    /// The file's name in the output folder.
+    pub fn file_name(self) -> &'static str {
+        match self {
+            SeriesFormat::Csv => TIMESERIES,
+            SeriesFormat::Arrow => TIMESERIES_ARROW,
+        }
+    }
 }
 
 /// The last flag that set the scenario field `field` (`parameters.` and the name for a
@@ -266,6 +291,8 @@ pub fn unit_of(v: &Variable) -> &'static str {
 
 /// The file names written into the output folder.
 pub const TIMESERIES: &str = "timeseries.csv";
+/// The time series as an Arrow IPC file (`--format arrow`).
+pub const TIMESERIES_ARROW: &str = "timeseries.arrow";
 /// The units sidecar of [`TIMESERIES`]: `{column: SI unit}`.
 pub const TIMESERIES_UNITS: &str = "timeseries.units.json";
 /// The summary.
@@ -277,7 +304,7 @@ pub const PROFILES: &str = "profiles.csv";
 /// Runs `scenario` and writes `timeseries.csv` (the chosen columns), its units sidecar and
 /// `summary.json` into `out`; the previous files are replaced only on success.
 pub fn run_to_dir(scenario: &Scenario, out: &Path, columns: &[Column]) -> Result<RunReport, Error> {
-    run_to_dir_with(scenario, out, columns, false)
+    run_to_dir_with(scenario, out, columns, false, SeriesFormat::Csv)
 }
 
 /// How often `--progress` prints, s of wall time.
@@ -289,22 +316,28 @@ pub fn run_to_dir_with(
     out: &Path,
     columns: &[Column],
     progress: bool,
+    format: SeriesFormat,
 ) -> Result<RunReport, Error> {
     std::fs::create_dir_all(out).map_err(|e| io_err(out, e))?;
     // All three are opened (and their targets checked) before the run starts.
-    let mut csv = Staged::create(&out.join(TIMESERIES))?;
+    let mut series = Staged::create(&out.join(format.file_name()))?;
     let mut units = Staged::create(&out.join(TIMESERIES_UNITS))?;
     let mut summary = Staged::create(&out.join(SUMMARY))?;
-    {
-        let w = csv.writer();
-        let header = std::iter::once("time")
-            .chain(columns.iter().map(|c| c.variable().name))
-            .collect::<Vec<_>>()
-            .join(",");
-        writeln!(w, "{header}").map_err(|e| io_err(out, e))?;
-    }
+    let sink = match format {
+        SeriesFormat::Csv => {
+            let header = std::iter::once("time")
+                .chain(columns.iter().map(|c| c.variable().name))
+                .collect::<Vec<_>>()
+                .join(",");
+            writeln!(series.writer(), "{header}").map_err(|e| io_err(out, e))?;
+            Sink::Csv
+        }
+        SeriesFormat::Arrow => Sink::Arrow(super::arrow_writer::schema(columns, |c| {
+            unit_of(c.variable())
+        })),
+    };
     // The rows are formatted and written on a second thread (csv_writer).
-    let mut rows = RowWriter::start(csv, columns)?;
+    let mut rows = RowWriter::start(series, columns, sink)?;
     let started = std::time::Instant::now();
     let mut next_print = PROGRESS_SECONDS;
     let mut start_depth = None;
@@ -324,7 +357,7 @@ pub fn run_to_dir_with(
         }
         rows.push(row_of(t, sim))
     })?;
-    let csv = rows.finish()?;
+    let series = rows.finish()?;
     let unit_map: serde_json::Map<String, Value> =
         std::iter::once(("time".to_string(), "s".into()))
             .chain(
@@ -335,7 +368,14 @@ pub fn run_to_dir_with(
             .collect();
     write_json(&mut units, &unit_map)?;
     write_json(&mut summary, &summary_json(&report))?;
-    let mut staged = vec![csv, units, summary];
+    let mut staged = vec![series, units, summary];
+    // A folder's files describe one run: the other format's time series goes.
+    for other in [TIMESERIES, TIMESERIES_ARROW] {
+        let old = out.join(other);
+        if other != format.file_name() && old.is_file() {
+            std::fs::remove_file(&old).map_err(|e| io_err(&old, e))?;
+        }
+    }
     let profiles = out.join(PROFILES);
     if report.profiles.is_empty() {
         // A folder's files describe one run: an earlier run's profiles go.
@@ -406,11 +446,17 @@ pub fn run(args: &SimulateArgs) -> Result<String, Error> {
     let args = &args;
     let sc = scenario_of(args)?;
     let cols = columns(&args.outputs)?;
-    let report = run_to_dir_with(&sc, &args.out, &cols, args.progress)?;
+    if args.output_file.is_some() && args.format != SeriesFormat::Csv {
+        return Err(Error::Flag {
+            flag: "--output-file".into(),
+            message: "copies timeseries.csv: it needs --format csv".into(),
+        });
+    }
+    let report = run_to_dir_with(&sc, &args.out, &cols, args.progress, args.format)?;
     let mut text = format!(
         "{}\nwrote {}, {} and {}",
         super::summary::display(&report),
-        args.out.join(TIMESERIES).display(),
+        args.out.join(args.format.file_name()).display(),
         args.out.join(TIMESERIES_UNITS).display(),
         args.out.join(SUMMARY).display()
     );
