@@ -367,5 +367,7 @@ impl Measures {
     }
 }
 
+mod table;
 mod window;
+pub use table::{column, measure, Measure, BIT_RUN_MEASURES, MEASURES};
 pub use window::WindowMeasures;

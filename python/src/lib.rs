@@ -117,10 +117,13 @@ fn read_scenario(path: &str) -> PyResult<String> {
     bridge::read_scenario(path).map_err(value_error)
 }
 
-/// The SI unit of every summary measure (`1`: dimensionless), the command line's table.
+/// The SI unit of every summary measure (`1`: dimensionless), from the measures' table.
 #[pyfunction]
 fn summary_units() -> Vec<(&'static str, &'static str)> {
-    drillsim::cli::summary::SUMMARY_UNITS.to_vec()
+    drillsim::measures::MEASURES
+        .iter()
+        .map(|m| (m.name, m.unit))
+        .collect()
 }
 
 /// The parameters a scenario document's `bha` section derives: `{"parameters": {...}}`.

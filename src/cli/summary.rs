@@ -5,55 +5,18 @@
 use crate::driver::RunReport;
 use serde_json::json;
 
-/// The SI unit of every measure key of `summary.json` and of the sweep CSV (`1`:
-/// dimensionless). The `energy` object's members and the per-layer measures use the same.
-pub const SUMMARY_UNITS: &[(&str, &str)] = &[
-    ("duration", "s"),
-    ("drilled_depth", "m"),
-    ("avg_rop", "m/s"),
-    ("efficiency", "1"),
-    ("cutting_force_ratio", "1"),
-    ("contact_force_ratio", "1"),
-    ("mse", "Pa"),
-    ("stick_fraction", "1"),
-    ("off_bottom_fraction", "1"),
-    ("doc_limited_fraction", "1"),
-    ("impact_rate", "1/s"),
-    ("mean_impact_impulse", "N.s"),
-    ("jammed_fraction", "1"),
-    ("severity", "1"),
-    ("applied_weight", "N"),
-    ("mean_wob", "N"),
-    ("mean_tob", "N.m"),
-    ("mean_topdrive_speed", "rad/s"),
-    ("min_bit_speed", "rad/s"),
-    ("max_bit_speed", "rad/s"),
-    ("window", "s"),
-    ("energy_input", "J"),
-    ("energy_dissipated", "J"),
-    ("energy_stored_change", "J"),
-    ("energy_residual", "J"),
-    ("energy", "J"),
-    ("string_weight", "N"),
-    ("wall_seconds", "s"),
-];
-
-/// The SI unit of every key of `summary.json`'s `bit_run` (there when the run is one).
-pub const BIT_RUN_UNITS: &[(&str, &str)] = &[
-    ("footage", "m"),
-    ("time", "s"),
-    ("wearflat_initial", "m"),
-    ("wearflat_final", "m"),
-    ("bit_energy_per_metre", "J/m"),
-    ("topdrive_energy_per_metre", "J/m"),
-];
-
-/// The unit of a summary key, if it has one.
+/// The unit of a summary key, if it has one (the measures' table, `crate::measures`).
 pub fn summary_unit(key: &str) -> Option<&'static str> {
-    SUMMARY_UNITS
+    crate::measures::measure(key).map(|m| m.unit)
+}
+
+/// `{key: SI unit}` of the measures `table`.
+fn units_of(table: &[crate::measures::Measure]) -> serde_json::Value {
+    let units: serde_json::Map<String, serde_json::Value> = table
         .iter()
-        .find(|(k, _)| *k == key)
-        .map(|(_, u)| *u)
+        .map(|m| (m.name.to_string(), json!(m.unit)))
+        .collect();
+    serde_json::Value::Object(units)
 }
 
 /// The `summary.json` document.
@@ -122,17 +85,9 @@ pub fn summary_json(r: &RunReport) -> serde_json::Value {
         json!(crate::study::regimes::classify::classify(&r.summary).label()),
     );
     m.insert("warnings".into(), json!(r.warnings));
-    let units: serde_json::Map<String, serde_json::Value> = SUMMARY_UNITS
-        .iter()
-        .map(|(k, u)| (k.to_string(), json!(u)))
-        .collect();
-    m.insert("units".into(), serde_json::Value::Object(units));
+    m.insert("units".into(), units_of(crate::measures::MEASURES));
     if let Some(bit_run) = m.get_mut("bit_run").and_then(|b| b.as_object_mut()) {
-        let units: serde_json::Map<String, serde_json::Value> = BIT_RUN_UNITS
-            .iter()
-            .map(|(k, u)| (k.to_string(), json!(u)))
-            .collect();
-        bit_run.insert("units".into(), serde_json::Value::Object(units));
+        bit_run.insert("units".into(), units_of(crate::measures::BIT_RUN_MEASURES));
     }
     v
 }

@@ -10,6 +10,7 @@ use super::{
     write_csv_with_units,
 };
 use crate::error::Error;
+use crate::measures::column;
 use crate::scenario::Scenario;
 use std::path::Path;
 
@@ -80,16 +81,16 @@ pub fn run(base: &Scenario, out: &Path, serial: bool) -> Result<String, Error> {
         ("hookload", "N"),
         ("applied_weight", "N"),
         ("avg_rop", "m/s"),
-        ("efficiency", ""),
-        ("cutting_force_ratio", ""),
+        column("efficiency"),
+        column("cutting_force_ratio"),
         ("mse", "Pa"),
-        ("stick_fraction", ""),
-        ("off_bottom_fraction", ""),
-        ("doc_limited_fraction", ""),
-        ("severity", ""),
+        column("stick_fraction"),
+        column("off_bottom_fraction"),
+        column("doc_limited_fraction"),
+        column("severity"),
         ("bounce", ""),
         ("window", "s"),
-        ("window_change", ""),
+        ("window_change", "1"),
         ("converged", ""),
     ];
     let rows: Vec<Vec<String>> = cases

@@ -13,6 +13,7 @@ use super::quadrant::{quadrant_chart, Group};
 use super::{io, is_bounce, markdown_table, run_cases_longest_first, write_csv_with_units};
 use crate::driver::{run_with, RunReport, StoppedBy};
 use crate::error::Error;
+use crate::measures::column;
 use crate::scenario::Scenario;
 use crate::InputSignal;
 use std::path::Path;
@@ -234,10 +235,10 @@ pub fn run(base: &Scenario, out: &Path, serial: bool) -> Result<String, Error> {
         ("wearflat_final", "m"),
         ("stopped_by", ""),
         ("bit_energy_per_metre", "J/m"),
-        ("stick_fraction", ""),
-        ("off_bottom_fraction", ""),
+        column("stick_fraction"),
+        column("off_bottom_fraction"),
         ("impact_rate", "1/s"),
-        ("severity", ""),
+        column("severity"),
         ("bounce", ""),
     ];
     let applied = |c: &Case| {

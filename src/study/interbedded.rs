@@ -11,6 +11,7 @@ use super::{
     count_above, io, is_bounce, markdown_table, run_cases_longest_first, write_csv_with_units,
 };
 use crate::error::Error;
+use crate::measures::column;
 use crate::measures::Summary;
 use crate::scenario::Scenario;
 use std::path::Path;
@@ -123,25 +124,25 @@ pub fn run(base: &Scenario, out: &Path, serial: bool) -> Result<String, Error> {
     let columns = [
         ("model", ""),
         ("hookload", "N"),
-        ("H_over_b", ""),
+        ("H_over_b", "1"),
         ("avg_rop", "m/s"),
         ("avg_rop_soft", "m/s"),
         ("avg_rop_hard", "m/s"),
         ("eq21_harmonic", "m/s"),
-        ("time_fraction_soft", ""),
-        ("time_fraction_hard", ""),
-        ("efficiency", ""),
-        ("cutting_force_ratio", ""),
-        ("contact_force_ratio", ""),
+        ("time_fraction_soft", "1"),
+        ("time_fraction_hard", "1"),
+        column("efficiency"),
+        column("cutting_force_ratio"),
+        column("contact_force_ratio"),
         ("mse", "Pa"),
-        ("stick_fraction", ""),
-        ("off_bottom_fraction", ""),
-        ("doc_limited_fraction", ""),
-        ("doc_limited_fraction_soft", ""),
-        ("doc_limited_fraction_hard", ""),
+        column("stick_fraction"),
+        column("off_bottom_fraction"),
+        column("doc_limited_fraction"),
+        ("doc_limited_fraction_soft", "1"),
+        ("doc_limited_fraction_hard", "1"),
         ("bounce", ""),
-        ("layer_pairs", ""),
-        ("window_change", ""),
+        ("layer_pairs", "1"),
+        ("window_change", "1"),
         ("converged", ""),
     ];
     let rows: Vec<Vec<String>> = cases

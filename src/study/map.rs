@@ -10,6 +10,7 @@ use super::regimes::{classify, Case, Start};
 use super::settle::{settle_whole_cycles_until, Settled};
 use super::{io, run_cases};
 use crate::error::Error;
+use crate::measures::column;
 use crate::scenario::Scenario;
 use crate::stability::map::{stability_map_until, MapPoint, MapSpec};
 use crate::stability::table::{cell, write_table};
@@ -389,13 +390,13 @@ pub const COLUMNS: &[(&str, &str)] = &[
         "regime",
         "steady, oscillating, stick-slip, bit bounce, doc-limited, off bottom, jammed",
     ),
-    ("severity", "1"),
-    ("stick_fraction", "1"),
-    ("off_bottom_fraction", "1"),
-    ("jammed_fraction", "1"),
+    column("severity"),
+    column("stick_fraction"),
+    column("off_bottom_fraction"),
+    column("jammed_fraction"),
     ("avg_rop", "m/s"),
     ("mse", "Pa"),
-    ("efficiency", "1"),
+    column("efficiency"),
     ("rop_ratio", "1 (DR/BM at the same point)"),
     ("mse_ratio", "1 (DR/BM at the same point)"),
     ("linear_verdict", "stable, unstable, not drilling"),

@@ -9,6 +9,7 @@ pub mod classify;
 pub mod figures;
 pub mod tools;
 
+use crate::measures::column;
 use figures::MapFindings;
 
 pub use classify::{classify, Regime, BOUNCE, FRACTION, OFF_BOTTOM, SEVERITY};
@@ -210,13 +211,13 @@ pub fn run(base: &Scenario, out: &Path, serial: bool, spec: &RegimeSpec) -> Resu
             "regime",
             "steady, oscillating, stick-slip, bit bounce, doc-limited",
         ),
-        ("stick_fraction", "-"),
-        ("off_bottom_fraction", "-"),
-        ("doc_limited_fraction", "-"),
-        ("severity", "-"),
+        column("stick_fraction"),
+        column("off_bottom_fraction"),
+        column("doc_limited_fraction"),
+        column("severity"),
         ("avg_rop", "m/s"),
-        ("efficiency", "-"),
-        ("cutting_force_ratio", "-"),
+        column("efficiency"),
+        column("cutting_force_ratio"),
         ("mse", "Pa"),
         ("linear_verdict", "stable, unstable, not drilling"),
         ("linear_mode", "torsional or axial"),

@@ -8,6 +8,7 @@ use super::plot::{line_chart, Series};
 use super::{io, is_bounce, markdown_table, run_cases_longest_first, write_csv_with_units};
 use crate::driver::{run_with, RunReport};
 use crate::error::Error;
+use crate::measures::column;
 use crate::scenario::Scenario;
 use crate::InputSignal;
 use std::path::Path;
@@ -118,14 +119,14 @@ pub fn run(base: &Scenario, out: &Path, serial: bool) -> Result<String, Error> {
     let wall = start.elapsed().as_secs_f64();
 
     let columns = [
-        ("elements", ""),
+        ("elements", "1"),
         ("model", ""),
         ("drive", ""),
         ("rpm", "rpm"),
-        ("severity", ""),
-        ("stick_fraction", ""),
+        column("severity"),
+        column("stick_fraction"),
         ("avg_rop", "m/s"),
-        ("off_bottom_fraction", ""),
+        column("off_bottom_fraction"),
         ("bounce", ""),
     ];
     let rows: Vec<Vec<String>> = cases

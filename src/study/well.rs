@@ -14,6 +14,7 @@ mod startup;
 use super::plot::{line_chart, Series};
 use super::{io, markdown_table, run_cases, write_csv_with_units};
 use crate::error::Error;
+use crate::measures::column;
 use crate::scenario::Scenario;
 use crate::sim::Simulation;
 use crate::InputSignal;
@@ -314,7 +315,7 @@ fn drilling_section(base: &Scenario, out: &Path, serial: bool) -> Result<String,
         ("mean_wob", "N"),
         ("avg_rop", "m/s"),
         ("bit_stick_fraction", "1"),
-        ("severity", "1"),
+        column("severity"),
         ("nodes_stuck_share", "1"),
         ("mean_stuck_nodes", "1"),
     ];

@@ -152,6 +152,34 @@ pub fn markdown() -> String {
         let cells: Vec<String> = r.iter().map(|c| esc(c)).collect();
         s.push_str(&format!("| {} |\n", cells.join(" | ")));
     }
+    s.push_str(&measures_markdown());
+    s
+}
+
+/// The measures' section of `docs/variables.md`, from the measures' table
+/// (`crate::measures`).
+fn measures_markdown() -> String {
+    let mut s = String::from(
+        "\n## Measures\n\nThe keys of `summary.json` (its `units` object gives each one's SI \
+         unit) and the measure columns of sweeps' and studies' tables, from the one table of \
+         measures (`src/measures/table.rs`); `1` is dimensionless. A bit run's keys are in \
+         `summary.json`'s `bit_run`.\n\n| name | unit | description |\n| --- | --- | --- |\n",
+    );
+    let tables = [crate::measures::MEASURES, crate::measures::BIT_RUN_MEASURES];
+    for (k, table) in tables.iter().enumerate() {
+        for m in table.iter() {
+            let unit = match m.display_unit {
+                "" => m.unit.to_string(),
+                shown => format!("{} (shown in {shown})", m.unit),
+            };
+            let name = if k == 0 {
+                m.name.to_string()
+            } else {
+                format!("bit_run.{}", m.name)
+            };
+            s.push_str(&format!("| {name} | {unit} | {} |\n", m.description));
+        }
+    }
     s
 }
 
