@@ -60,3 +60,20 @@ def test_a_folder_holds_one_runs_series_and_output_file_needs_csv(drillsim_bin, 
     assert not (tmp_path / "o" / "timeseries.arrow").exists()
     p = run("--format", "arrow", "--output-file", str(tmp_path / "x.csv"))
     assert p.returncode != 0 and "--output-file" in p.stderr and "--format csv" in p.stderr
+
+
+def test_a_failed_run_leaves_the_other_formats_series_in_place(drillsim_bin, tmp_path):
+    # The other format's file goes only once the new run's own files are in.
+    out = tmp_path / "o"
+    assert subprocess.run([drillsim_bin, "simulate", "--duration", "1", "--out", str(out)],
+                          capture_output=True).returncode == 0
+    before = (out / "timeseries.csv").read_bytes()
+    (out / "profiles.csv").mkdir()  # makes the next run's staging fail after its steps
+    scenario = tmp_path / "p.json"
+    scenario.write_text(json.dumps({"duration": 1, "profiles": [0.5],
+                                    "parameters": {"string.elements": 10}}))
+    p = subprocess.run([drillsim_bin, "simulate", "--scenario", str(scenario), "--out", str(out),
+                        "--format", "arrow"], capture_output=True, text=True)
+    assert p.returncode != 0 and "profiles.csv" in p.stderr
+    assert (out / "timeseries.csv").read_bytes() == before
+    assert not (out / "timeseries.arrow").exists()

@@ -41,6 +41,37 @@ pub struct StepRecord {
     pub jammed: bool,
 }
 
+/// The times of a window's steps, summed step by step as [`Measures::add`] sums them:
+/// the window's length and the times stuck, off bottom, at the limit and jammed.
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct Times {
+    time: f64,
+    stuck: f64,
+    off_bottom: f64,
+    doc_limited: f64,
+    jammed: f64,
+}
+
+impl Times {
+    /// Adds one step's times.
+    #[inline(always)]
+    pub fn add(&mut self, r: &StepRecord) {
+        self.time += r.dt;
+        if r.stuck {
+            self.stuck += r.dt;
+        }
+        if r.off_bottom {
+            self.off_bottom += r.dt;
+        }
+        if r.doc_limited {
+            self.doc_limited += r.dt;
+        }
+        if r.jammed {
+            self.jammed += r.dt;
+        }
+    }
+}
+
 /// Integrals over a window.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct Measures {
@@ -273,13 +304,15 @@ impl Measures {
         }
     }
 
-    /// The measures of the steps added since `base` was these measures' value: each sum
-    /// less `base`'s, and the bit speed's extremes `extremes` over those steps (none: no
-    /// step). `base` all zero gives these measures, bit for bit.
-    pub fn since(&self, base: &Measures, extremes: Option<(f64, f64)>) -> Measures {
+    /// The measures of the steps added since `base` was these measures' value: each integral
+    /// less `base`'s, the times `times` and the bit speed's extremes `extremes` of those
+    /// steps (summed step by step: a difference of two long sums of time would put a
+    /// fraction of it past 1 by round-off). `base` all zero gives these measures, bit for
+    /// bit.
+    pub fn since(&self, base: &Measures, times: &Times, extremes: Option<(f64, f64)>) -> Measures {
         let (min_speed, max_speed) = extremes.unwrap_or((self.min_speed, self.max_speed));
         Measures {
-            time: self.time - base.time,
+            time: times.time,
             drilled: self.drilled - base.drilled,
             wob_cutting: self.wob_cutting - base.wob_cutting,
             wob_contact: self.wob_contact - base.wob_contact,
@@ -288,12 +321,12 @@ impl Measures {
             bit_work: self.bit_work - base.bit_work,
             topdrive_speed: self.topdrive_speed - base.topdrive_speed,
             applied_weight: self.applied_weight - base.applied_weight,
-            stuck_time: self.stuck_time - base.stuck_time,
-            off_bottom_time: self.off_bottom_time - base.off_bottom_time,
-            doc_limited_time: self.doc_limited_time - base.doc_limited_time,
+            stuck_time: times.stuck,
+            off_bottom_time: times.off_bottom,
+            doc_limited_time: times.doc_limited,
             impacts: self.impacts - base.impacts,
             body_impulse: self.body_impulse - base.body_impulse,
-            jammed_time: self.jammed_time - base.jammed_time,
+            jammed_time: times.jammed,
             min_speed,
             max_speed,
         }

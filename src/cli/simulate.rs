@@ -369,25 +369,24 @@ pub fn run_to_dir_with(
     write_json(&mut units, &unit_map)?;
     write_json(&mut summary, &summary_json(&report))?;
     let mut staged = vec![series, units, summary];
-    // A folder's files describe one run: the other format's time series goes.
-    for other in [TIMESERIES, TIMESERIES_ARROW] {
-        let old = out.join(other);
-        if other != format.file_name() && old.is_file() {
-            std::fs::remove_file(&old).map_err(|e| io_err(&old, e))?;
-        }
-    }
     let profiles = out.join(PROFILES);
-    if report.profiles.is_empty() {
-        // A folder's files describe one run: an earlier run's profiles go.
-        for old in [profiles.clone(), profiles.with_extension("units.json")] {
-            if old.is_file() {
-                std::fs::remove_file(&old).map_err(|e| io_err(&old, e))?;
-            }
-        }
-    } else {
+    if !report.profiles.is_empty() {
         staged.extend(profile_files(&profiles, &report)?);
     }
     output::commit(staged)?;
+    // A folder's files describe one run: an earlier run's profiles and the other format's
+    // time series go, once the run's own files are in (a failed run leaves the previous
+    // ones intact).
+    let mut stale = vec![out.join(TIMESERIES), out.join(TIMESERIES_ARROW)];
+    stale.retain(|p| p.file_name().is_some_and(|n| n != format.file_name()));
+    if report.profiles.is_empty() {
+        stale.extend([profiles.clone(), profiles.with_extension("units.json")]);
+    }
+    for old in stale {
+        if old.is_file() {
+            std::fs::remove_file(&old).map_err(|e| io_err(&old, e))?;
+        }
+    }
     Ok(report)
 }
 

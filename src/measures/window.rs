@@ -2,7 +2,7 @@
 //! repetitions of a repeating layer sequence, added step by step beside the running
 //! measures.
 
-use super::{Measures, StepRecord, Summary};
+use super::{Measures, StepRecord, Summary, Times};
 use serde::{Deserialize, Serialize};
 
 /// The measures over a time window: in total, per layer of the formation's description
@@ -34,8 +34,9 @@ pub struct WindowMeasures {
 }
 
 /// While the window's steps stay inside it and in one layer slot, its `total` is the
-/// running measures less their value before its first step (the sums' difference, the bit
-/// speed's extremes kept here), and that slot's measures are the total: they are then not
+/// running measures less their value before its first step (the integrals' difference; its
+/// times, summed here step by step, and the bit speed's extremes kept beside), and that
+/// slot's measures are the total: they are then not
 /// added each step but formed when a step breaks that (it leaves the window, or enters
 /// another slot), and whenever the window is read ([`WindowMeasures::settle`]). A window
 /// opened on a fresh simulation is so the running measures themselves, bit for bit; a
@@ -47,6 +48,8 @@ struct Shared {
     active: bool,
     /// The running measures before the window's first step (none before it).
     base: Option<Measures>,
+    /// The times of the window's steps.
+    times: Times,
     /// The least and the greatest bit speed of the window's steps.
     extremes: Option<(f64, f64)>,
     /// The one slot the window's steps fell in so far (none before the first).
@@ -100,7 +103,7 @@ impl WindowMeasures {
         let Some(base) = &self.shared.base else {
             return;
         };
-        self.total = running.since(base, self.shared.extremes);
+        self.total = running.since(base, &self.shared.times, self.shared.extremes);
         if let Some(slot) = self.shared.slot {
             self.per_layer[slot] = self.total;
         }
@@ -127,6 +130,7 @@ impl WindowMeasures {
             let slot = self.slot(layer);
             if inside && self.shared.slot.is_none_or(|s| s == slot) {
                 self.shared.base.get_or_insert(*before);
+                self.shared.times.add(r);
                 let speed = r.bit_speed;
                 // As `Measures::add` keeps them: a NaN speed leaves them, ties keep the old.
                 let (lo, hi) = self.shared.extremes.get_or_insert((speed, speed));
