@@ -3,6 +3,8 @@
 //! SI unit, and the studies' tables spell each measure's unit as the table does, with one
 //! spelling (`1`) of a dimensionless number.
 
+mod cli_support;
+use cli_support::summary_of;
 use drillsim::measures::{measure, BIT_RUN_MEASURES, MEASURES};
 use drillsim::variables::UNITS;
 
@@ -20,30 +22,11 @@ const NOT_MEASURES: &[&str] = &[
 #[test]
 fn every_summary_key_is_a_measure_and_its_units_are_the_tables() {
     // A bit run (its stop rule makes one), so that `bit_run` is there too.
-    let dir = std::env::temp_dir().join(format!("drillsim-measures-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    let scenario = dir.join("run.json");
-    std::fs::write(
-        &scenario,
+    let summary = summary_of(
+        "measures-table",
         r#"{"duration": 1, "output_interval": 0.5, "stop": {"drilled": 100},
             "parameters": {"bit.wear_coefficient": 1e-15}}"#,
-    )
-    .unwrap();
-    let out = std::process::Command::new(env!("CARGO_BIN_EXE_drillsim"))
-        .args(["simulate", "--scenario"])
-        .arg(&scenario)
-        .arg("--out")
-        .arg(&dir)
-        .output()
-        .unwrap();
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
     );
-    let summary: serde_json::Value =
-        serde_json::from_slice(&std::fs::read(dir.join("summary.json")).unwrap()).unwrap();
-    std::fs::remove_dir_all(&dir).unwrap();
     let obj = summary.as_object().unwrap();
     for key in obj.keys().filter(|k| !NOT_MEASURES.contains(&k.as_str())) {
         assert!(

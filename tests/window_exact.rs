@@ -3,27 +3,8 @@
 //! window in which the bit is stuck (or off bottom) at every step is exactly 1, and the
 //! window's length is the sum of its steps, not a difference of two long sums.
 
-fn summary(dir: &str, scenario: &str) -> serde_json::Value {
-    let dir = std::env::temp_dir().join(format!("drillsim-window-{dir}-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    let file = dir.join("s.json");
-    std::fs::write(&file, scenario).unwrap();
-    let out = std::process::Command::new(env!("CARGO_BIN_EXE_drillsim"))
-        .args(["simulate", "--scenario"])
-        .arg(&file)
-        .arg("--out")
-        .arg(&dir)
-        .output()
-        .unwrap();
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    let s = serde_json::from_slice(&std::fs::read(dir.join("summary.json")).unwrap()).unwrap();
-    std::fs::remove_dir_all(&dir).unwrap();
-    s
-}
+mod cli_support;
+use cli_support::summary_of as summary;
 
 #[test]
 fn a_window_wholly_stuck_or_off_bottom_has_a_fraction_of_exactly_one() {

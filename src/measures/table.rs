@@ -210,18 +210,8 @@ pub const BIT_RUN_MEASURES: &[Measure] = &[
     ),
 ];
 
-/// The measure named `name`, if it is one.
-pub fn measure(name: &str) -> Option<&'static Measure> {
-    MEASURES
-        .iter()
-        .chain(BIT_RUN_MEASURES)
-        .find(|m| m.name == name)
-}
-
-/// A table column `(name, unit)` for the measure `name`, usable in a constant (the unit
-/// empty if it is none: `tests/measures_table.rs` checks that every study names only
-/// measures of the table).
-pub const fn column(name: &'static str) -> (&'static str, &'static str) {
+/// The measure named `name`, if it is one (usable in a constant).
+pub const fn measure(name: &str) -> Option<&'static Measure> {
     let mut i = 0;
     while i < MEASURES.len() + BIT_RUN_MEASURES.len() {
         let m = if i < MEASURES.len() {
@@ -230,11 +220,21 @@ pub const fn column(name: &'static str) -> (&'static str, &'static str) {
             &BIT_RUN_MEASURES[i - MEASURES.len()]
         };
         if same(m.name, name) {
-            return (name, m.unit);
+            return Some(m);
         }
         i += 1;
     }
-    (name, "")
+    None
+}
+
+/// A table column `(name, unit)` for the measure `name`, usable in a constant (the unit
+/// empty if it is none: `tests/measures_table.rs` checks that every study names only
+/// measures of the table).
+pub const fn column(name: &'static str) -> (&'static str, &'static str) {
+    match measure(name) {
+        Some(m) => (name, m.unit),
+        None => (name, ""),
+    }
 }
 
 /// `a == b`, in a constant.

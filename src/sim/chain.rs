@@ -314,12 +314,7 @@ pub(crate) fn step(
     if let Some(wall) = &c.wall {
         next.wall = wall_friction(c, wall, now, next, collar_axial(z_mid), h);
     }
-    Link {
-        active: true,
-        tension_bottom,
-        torque_bottom: above,
-        torque_top,
-    }
+    Link::chained(tension_bottom, above, torque_top)
 }
 
 /// The stationary chain for the lumped stationary state `st` (`docs/model.md` 6): rigid

@@ -51,6 +51,16 @@ pub fn drillsim(dir: &Path, args: &[&str]) -> Run {
     drillsim_within(60, dir, args)
 }
 
+/// Runs the scenario document `scenario` in a scratch folder `name` and returns its
+/// `summary.json`; fails the test if the run is refused.
+pub fn summary_of(name: &str, scenario: &str) -> serde_json::Value {
+    let dir = scratch(name);
+    std::fs::write(dir.join("s.json"), scenario).unwrap();
+    let r = drillsim(&dir, &["simulate", "--scenario", "s.json", "--out", "out"]);
+    assert!(r.ok, "{}", r.stderr);
+    serde_json::from_slice(&std::fs::read(dir.join("out/summary.json")).unwrap()).unwrap()
+}
+
 /// Expects a refusal whose message contains every one of `parts`.
 pub fn refused(dir: &Path, args: &[&str], parts: &[&str]) -> String {
     let r = drillsim_within(20, dir, args);
