@@ -172,8 +172,13 @@ pub(crate) fn cutting_work(
     lambda[ROW_CUT] / h * (law.cut_ratio * dz[BIT_AXIAL] + dz[BIT_ANGLE])
 }
 
-/// Which of the bit's rows a converged solve holds strictly inside their sets, from the
-/// impulses and the sets (the same bounds the solve used).
+/// Which of the bit's rows a converged solve holds: strictly inside their sets, or on a bound
+/// but at rest to the solve's tolerance (`rates`, the rows' relative velocities at the
+/// solution, below `rest`, [`crate::solver::ProxSolver::rest_speeds`]). The second reading
+/// matters where the bit is at rest with its friction at the static bound: solutions with
+/// the friction inside (the bit held, exactly still) and on the bound (turning at 1e-14
+/// rad/s) then both meet the tolerance, and which one the solve lands on must not decide
+/// whether the bit is stuck or how its torque splits (`docs/model.md` 7).
 #[derive(Debug, Clone, Copy)]
 pub(super) struct Held {
     pub(super) cut: bool,
@@ -182,16 +187,22 @@ pub(super) struct Held {
 }
 
 impl Held {
-    pub(super) fn of(sets: &[RowSet; N_CONTACTS], lambda: &[f64; N_CONTACTS]) -> Held {
-        let inside = |row: usize| {
-            sets[row]
-                .bounds(lambda)
-                .is_some_and(|(lo, hi)| lambda[row] > lo && lambda[row] < hi)
+    pub(super) fn of(
+        sets: &[RowSet; N_CONTACTS],
+        lambda: &[f64; N_CONTACTS],
+        rates: &[f64; N_CONTACTS],
+        rest: &[f64; N_CONTACTS],
+    ) -> Held {
+        let held = |row: usize| {
+            sets[row].bounds(lambda).is_some_and(|(lo, hi)| {
+                let l = lambda[row];
+                (l > lo && l < hi) || (l >= lo && l <= hi && rates[row].abs() <= rest[row])
+            })
         };
         Held {
-            cut: inside(ROW_CUT),
-            contact: inside(ROW_CONTACT),
-            friction: inside(ROW_FRICTION),
+            cut: held(ROW_CUT),
+            contact: held(ROW_CONTACT),
+            friction: held(ROW_FRICTION),
         }
     }
 

@@ -200,27 +200,38 @@ pub(super) fn solve(
         let mut lambda = warm_start(s, h);
         let solver = &geometry.solver;
         let tolerance = p.solver.tolerance;
-        let report = direct
+        let max_sweeps = p.solver.max_iterations as u32;
+        let mut report = direct
             .then(|| {
                 solver.solve_direct(&b, &sets, &mut lambda, tolerance, &geometry.rates(&mid.v))
             })
             .flatten()
-            .unwrap_or_else(|| {
-                solver.solve(
-                    &b,
-                    &sets,
-                    &mut lambda,
-                    tolerance,
-                    p.solver.max_iterations as u32,
-                )
-            });
+            .unwrap_or_else(|| solver.solve(&b, &sets, &mut lambda, tolerance, max_sweeps));
+        if !report.converged {
+            // A warm start can sit in a corner Gauss-Seidel crawls out of (measured: a bit
+            // coming to rest at 45 degrees, its stabilizers just off their rims, 200 sweeps
+            // unconverged where a cold start needs 16); once more from rest.
+            let mut cold = [0.0; N_CONTACTS];
+            let again = solver.solve(&b, &sets, &mut cold, tolerance, max_sweeps);
+            if again.converged {
+                lambda = cold;
+            }
+            report = SolveReport {
+                sweeps: report.sweeps + again.sweeps,
+                converged: again.converged,
+            };
+        }
         let mut v_end = v_free + geometry.mass_inv_w * SMatrix::<f64, N_CONTACTS, 1>::from(lambda);
         // Held rows hold their relative velocity at exactly zero (the law's equality
         // branch); only a converged solve has identified them.
         let slope = body.map_or(0.0, |b| b.slope);
         let mut stuck = false;
         if report.converged {
-            stuck = Held::of(&sets, &lambda).hold(&mut v_end, &mid.law, slope, closing);
+            let mut rates = geometry.rates(&v_end);
+            rates[ROW_CONTACT] += closing;
+            let rest = solver.rest_speeds(&lambda, tolerance);
+            let held = Held::of(&sets, &lambda, &rates, &rest);
+            stuck = held.hold(&mut v_end, &mid.law, slope, closing);
             if lambda[ROW_STOP_OPEN] > 0.0 || lambda[ROW_STOP_CLOSED] > 0.0 {
                 v_end[CONTRACTION] = 0.0;
             }
@@ -241,5 +252,80 @@ pub(super) fn solve(
             report,
             v_end,
         };
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::sim::step::free_motion::FreeMotion;
+    use crate::sim::step::midpoint::Midpoint;
+    use crate::sim::Simulation;
+    use crate::InputSignal;
+
+    /// A bit at rest with its friction at the static bound has solutions with the friction
+    /// inside its bound (held) and on it (turning at a round-off's speed), and which one a
+    /// solve lands on depends on where it starts. Whether the bit is stuck must not: here
+    /// every step of 10 s of the BM's stick-slip at 45 degrees (paper 001's Fig. 9 at
+    /// 370 kN, the case where two solver paths first parted) is solved from its warm start,
+    /// from rest, and from the warm start shifted along the bit rows' null vector: where
+    /// they find the same motion, they must agree on the stuck flag. (The impulses need
+    /// not: with the bit at rest, its rows and the stabilizers on the same body are
+    /// statically indeterminate, `docs/model.md` 16.) Without the reading of a row at rest
+    /// on its bound as held, 368 solves parted (the bit at 1e-15 rad/s); without the retry
+    /// from rest of an unconverged solve, 32 (the warm start capped at 200 sweeps).
+    #[test]
+    fn whether_the_bit_is_stuck_does_not_depend_on_the_solvers_start() {
+        let mut p = crate::model::Params::default();
+        p.regulator.enabled = false;
+        p.well.inclination = 45f64.to_radians();
+        let hookload = InputSignal::constant(370e3);
+        let speed = InputSignal::constant(80.0 * std::f64::consts::PI / 30.0);
+        let h = p.solver.step;
+        let mut sim = Simulation::new(p, hookload, speed).unwrap();
+        sim.advance_to(45.0).unwrap();
+        let (mut stuck_steps, mut distinct, mut parted) = (0, 0, Vec::new());
+        let steps = (10.0 / h) as usize;
+        for _ in 0..steps {
+            let (d, p) = (&sim.derived, &sim.params);
+            let mut hints = sim.input_hints;
+            let mid = Midpoint::with_hints(d, &sim.state, &mut hints, h);
+            let free = FreeMotion::lumped(&d.model, &mid, h);
+            let warm = solve(d, p, &sim.state, &mid, &free, h);
+            let ratio = mid.law.cut_ratio;
+            let mut starts = [sim.state.clone(), sim.state.clone()];
+            starts[0].impulses = [0.0; N_CONTACTS];
+            let shift = 0.25 * starts[1].impulses[ROW_CUT];
+            starts[1].impulses[ROW_CUT] -= shift;
+            starts[1].impulses[ROW_CONTACT] += ratio * shift;
+            starts[1].impulses[ROW_FRICTION] += shift;
+            stuck_steps += usize::from(warm.stuck);
+            for start in &starts {
+                let other = solve(d, p, start, &mid, &free, h);
+                let moved = (other.v_end - warm.v_end).amax();
+                if moved > 1e-9 {
+                    // Another solution: at the threshold of slip a stuck bit and one just
+                    // slipping can both satisfy every law exactly.
+                    distinct += 1;
+                } else if other.stuck != warm.stuck {
+                    parted.push((sim.time(), warm.report, other.report, warm.v_end));
+                }
+            }
+            sim.step_by(h).unwrap();
+        }
+        assert!(
+            stuck_steps > 1000,
+            "the run sticks: {stuck_steps} stuck steps"
+        );
+        assert!(
+            distinct * 1000 < steps,
+            "{distinct} distinct solutions in {steps} steps"
+        );
+        assert!(
+            parted.is_empty(),
+            "{} solves of the same motion parted on the stuck flag; the first: {:?}",
+            parted.len(),
+            parted.first()
+        );
     }
 }
