@@ -16,12 +16,19 @@ impl<const N: usize> ProxSolver<N> {
     /// linear equation `Lambda_i = c + s load(Lambda)` while the load is positive), solves
     /// that system exactly, and keeps the result if it satisfies every law to `tol` of the
     /// largest impulse. A sliding disc is held on its rim against its slip, by Newton.
+    ///
+    /// Early in the sweeps (`every_reading` false), where the iterate points to a sliding
+    /// disc, only that reading is tried, and given up once its residual stops halving: in
+    /// an inclined well's limit cycle it is the accepted one in every solve measured, and
+    /// the others, each a few dense solves on a wrong active set, were a third of a step.
+    /// Later checks try every reading, so none is missed.
     pub(super) fn polish(
         &self,
         b: &[f64; N],
         sets: &[RowSet; N],
         lambda: &mut [f64; N],
         tol: f64,
+        every_reading: bool,
     ) -> bool {
         // Which discs sit on their rim: each may slide or (at a stick-slip transition,
         // with next to no slip) be about to stick. Every reading is tried, all stuck first.
@@ -49,7 +56,11 @@ impl<const N: usize> ProxSolver<N> {
                 predicted |= 1 << k;
             }
         }
-        let readings = 1usize << on_rim.min(4);
+        // Where no disc is seen sliding (a bit at rest, whose statics with stuck
+        // stabilizers on the same body are indeterminate), the full search as before: which
+        // of the solutions the polish lands on is then what the outputs report.
+        let quick = !every_reading && predicted != 0;
+        let readings = if quick { 0 } else { 1usize << on_rim.min(4) };
         let order = std::iter::once(predicted).chain((0..readings).filter(|&r| r != predicted));
         for reading in order {
             let mut sliding = [false; N];
@@ -58,26 +69,29 @@ impl<const N: usize> ProxSolver<N> {
             }
             // A sliding disc's law `Lambda = -R gamma / |gamma|` is not linear: Newton on
             // it from the Gauss-Seidel iterate; without one, a single exact solve.
+            // A reading whose residual does not halve in a step is the wrong one (on the
+            // right one Newton converges quadratically): given up.
             let newton_steps = if reading == 0 { 1 } else { 8 };
             let mut guess = *lambda;
+            let mut last = f64::INFINITY;
             for _ in 0..newton_steps {
                 guess = match self.solve_active_set(b, sets, &guess, &sliding) {
                     Some(x) => x,
                     None => break,
                 };
-                if self.accepts(b, sets, &guess, tol) {
+                let size = guess.iter().fold(0.0f64, |m, l| m.max(l.abs()));
+                let residual = self.residual(b, sets, &guess);
+                if residual <= tol * size {
                     *lambda = guess;
                     return true;
                 }
+                if quick && residual > 0.5 * last {
+                    break;
+                }
+                last = residual;
             }
         }
         false
-    }
-
-    /// Whether `candidate` satisfies every law to `tol` of its largest impulse.
-    fn accepts(&self, b: &[f64; N], sets: &[RowSet; N], candidate: &[f64; N], tol: f64) -> bool {
-        let size = candidate.iter().fold(0.0f64, |m, l| m.max(l.abs()));
-        self.residual(b, sets, candidate) <= tol * size
     }
 
     /// The linear solve of [`Self::polish`] for the active set of `guess`, with the discs
@@ -181,5 +195,69 @@ impl<const N: usize> ProxSolver<N> {
             *xi += d;
         }
         x.iter().all(|v| v.is_finite()).then_some(x)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use nalgebra::SMatrix;
+
+    /// The early polish (only the reading the iterate points to, given up once its residual
+    /// stops halving) is a fast path of the full search: it runs the same Newton iterates
+    /// on the same first reading and only stops sooner. On random problems of two discs and
+    /// a bounded row, from Gauss-Seidel iterates of a few sweeps: wherever it accepts, the
+    /// full search accepts the identical impulses, and it does accept in most of the cases
+    /// where the full search's accepted reading has a sliding disc.
+    #[test]
+    fn the_early_polish_accepts_what_the_full_search_accepts() {
+        let mut rng = fastrand::Rng::with_seed(30);
+        let mut rnd = move || rng.f64();
+        let (mut quick_accepted, mut full_accepted) = (0, 0);
+        for _ in 0..3000 {
+            let a = SMatrix::<f64, 5, 5>::from_fn(|_, _| rnd() - 0.5);
+            let g = a * a.transpose() + SMatrix::<f64, 5, 5>::identity() * (0.05 + rnd());
+            let solver = ProxSolver::new(g);
+            let b = [0; 5].map(|_| 4.0 * (rnd() - 0.5));
+            let sets = [
+                RowSet::Disc { radius: rnd() },
+                RowSet::DiscSecond,
+                RowSet::Disc { radius: rnd() },
+                RowSet::DiscSecond,
+                RowSet::Interval { lo: 0.0, hi: rnd() },
+            ];
+            let mut lambda = [0.0; 5];
+            for _ in 0..2 + (rnd() * 6.0) as usize {
+                let mut i = 0;
+                while i < 5 {
+                    let (x, y) = solver.prox_row(&b, &sets, &lambda, i).expect("a live row");
+                    lambda[i] = x;
+                    if matches!(sets[i], RowSet::Disc { .. }) {
+                        lambda[i + 1] = y;
+                        i += 1;
+                    }
+                    i += 1;
+                }
+            }
+            let (mut quick, mut full) = (lambda, lambda);
+            let quick_ok = solver.polish(&b, &sets, &mut quick, 1e-11, false);
+            let full_ok = solver.polish(&b, &sets, &mut full, 1e-11, true);
+            if quick_ok {
+                assert!(full_ok, "the full search rejects what the early polish accepted");
+                assert_eq!(quick, full, "the two accepted different impulses");
+                quick_accepted += 1;
+            }
+            let sliding = |l: &[f64; 5], i: usize| {
+                let slip = solver.gamma(&b, l, i).hypot(solver.gamma(&b, l, i + 1));
+                slip > 1e-9 * b.iter().fold(0.0f64, |m, x| m.max(x.abs()))
+            };
+            if full_ok && (sliding(&full, 0) || sliding(&full, 2)) {
+                full_accepted += 1;
+            }
+        }
+        assert!(
+            quick_accepted * 2 > full_accepted && full_accepted > 300,
+            "early polish accepted {quick_accepted}, the full search with a sliding disc {full_accepted}"
+        );
     }
 }

@@ -11,6 +11,10 @@ use nalgebra::SMatrix;
 /// accepted: far below what the change-based Gauss-Seidel stop guarantees on coupled rows.
 pub(super) const POLISH_TOLERANCE: f64 = 1e-11;
 
+/// The sweep from which the polish tries every reading of the discs on their rim, not only
+/// the one the iterate points to (the checks before it are at sweeps 2, 4 and 8).
+const EVERY_READING_FROM: u32 = 16;
+
 /// Outcome of one solve.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub struct SolveReport {
@@ -189,10 +193,11 @@ impl<const N: usize> ProxSolver<N> {
             // last power of two with every law already met.
             let polish_tol = tol.max(POLISH_TOLERANCE);
             let check = (sweeps.is_power_of_two() && sweeps >= 2) || sweeps == max_sweeps;
+            let every_reading = sweeps >= EVERY_READING_FROM || sweeps == max_sweeps;
             let done = change <= tol * size
                 || size == 0.0
                 || (check
-                    && (self.polish(b, sets, lambda, polish_tol)
+                    && (self.polish(b, sets, lambda, polish_tol, every_reading)
                         || self.residual(b, sets, lambda) <= polish_tol * size));
             if done {
                 self.snap_to_bounds(sets, lambda, tol.max(POLISH_TOLERANCE));
