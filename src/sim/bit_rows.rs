@@ -173,12 +173,12 @@ pub(crate) fn cutting_work(
 }
 
 /// Which of the bit's rows a converged solve holds: strictly inside their sets, or on a bound
-/// but at rest to the solve's tolerance (`rates`, the rows' relative velocities at the
-/// solution, below `rest`, [`crate::solver::ProxSolver::rest_speeds`]). The second reading
-/// matters where the bit is at rest with its friction at the static bound: solutions with
-/// the friction inside (the bit held, exactly still) and on the bound (turning at 1e-14
-/// rad/s) then both meet the tolerance, and which one the solve lands on must not decide
-/// whether the bit is stuck or how its torque splits (`docs/model.md` 7).
+/// but at rest to the solve's tolerance (`at_rest(row)`, from the row's relative velocity
+/// at the solution, [`crate::solver::ProxSolver::rest_test`]). The second reading matters
+/// where the bit is at rest with its friction at the static bound: solutions with the
+/// friction inside (the bit held, exactly still) and on the bound (turning at 1e-15 rad/s)
+/// then both meet the tolerance, and which one the solve lands on must not decide whether
+/// the bit is stuck (`docs/model.md` 7).
 #[derive(Debug, Clone, Copy)]
 pub(super) struct Held {
     pub(super) cut: bool,
@@ -190,13 +190,12 @@ impl Held {
     pub(super) fn of(
         sets: &[RowSet; N_CONTACTS],
         lambda: &[f64; N_CONTACTS],
-        rates: &[f64; N_CONTACTS],
-        rest: &[f64; N_CONTACTS],
+        at_rest: impl Fn(usize) -> bool,
     ) -> Held {
         let held = |row: usize| {
             sets[row].bounds(lambda).is_some_and(|(lo, hi)| {
                 let l = lambda[row];
-                (l > lo && l < hi) || (l >= lo && l <= hi && rates[row].abs() <= rest[row])
+                (l > lo && l < hi) || (l >= lo && l <= hi && at_rest(row))
             })
         };
         Held {

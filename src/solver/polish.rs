@@ -243,7 +243,10 @@ mod tests {
             let quick_ok = solver.polish(&b, &sets, &mut quick, 1e-11, false);
             let full_ok = solver.polish(&b, &sets, &mut full, 1e-11, true);
             if quick_ok {
-                assert!(full_ok, "the full search rejects what the early polish accepted");
+                assert!(
+                    full_ok,
+                    "the full search rejects what the early polish accepted"
+                );
                 assert_eq!(quick, full, "the two accepted different impulses");
                 quick_accepted += 1;
             }

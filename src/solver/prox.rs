@@ -82,15 +82,16 @@ impl<const N: usize> ProxSolver<N> {
         }
     }
 
-    /// For each row, the relative velocity below which a solve accepted at `tol` cannot
-    /// tell the row from rest: `tol` (at least the polish's) of the largest impulse, over
-    /// the row's prox rate `1 / G_ii`. A row on a bound that moves slower than this is on
-    /// the law's equality branch as much as on its bound (either solution meets the
-    /// tolerance), and a caller that classifies rows should read it as at rest.
-    pub fn rest_speeds(&self, lambda: &[f64; N], tol: f64) -> [f64; N] {
+    /// The solution `lambda`'s rest test, accepted at `tol`: row `i` moving at the relative
+    /// velocity `rate` is at rest as far as the solve can tell when `rate` is below `tol`
+    /// (at least the polish's) of the largest impulse over the row's prox rate `1 / G_ii`.
+    /// A row on a bound that moves slower is on the law's equality branch as much as on its
+    /// bound (either solution meets the tolerance), and a caller that classifies rows
+    /// should read it as at rest.
+    pub fn rest_test(&self, lambda: &[f64; N], tol: f64) -> impl Fn(usize, f64) -> bool + '_ {
         let size = lambda.iter().fold(0.0f64, |m, l| m.max(l.abs()));
         let near = tol.max(POLISH_TOLERANCE) * size;
-        std::array::from_fn(|i| near * self.g[(i, i)])
+        move |i, rate| rate.abs() <= near * self.g[(i, i)]
     }
 
     /// `gamma_i = b_i + (G lambda)_i`.

@@ -227,11 +227,19 @@ pub(super) fn solve(
         let slope = body.map_or(0.0, |b| b.slope);
         let mut stuck = false;
         if report.converged {
-            let mut rates = geometry.rates(&v_end);
-            rates[ROW_CONTACT] += closing;
-            let rest = solver.rest_speeds(&lambda, tolerance);
-            let held = Held::of(&sets, &lambda, &rates, &rest);
-            stuck = held.hold(&mut v_end, &mid.law, slope, closing);
+            let rest = solver.rest_test(&lambda, tolerance);
+            let at_rest = |row: usize| {
+                let rate = geometry.w.column(row).dot(&v_end);
+                rest(
+                    row,
+                    if row == ROW_CONTACT {
+                        rate + closing
+                    } else {
+                        rate
+                    },
+                )
+            };
+            stuck = Held::of(&sets, &lambda, at_rest).hold(&mut v_end, &mid.law, slope, closing);
             if lambda[ROW_STOP_OPEN] > 0.0 || lambda[ROW_STOP_CLOSED] > 0.0 {
                 v_end[CONTRACTION] = 0.0;
             }
