@@ -4,7 +4,10 @@
 //!
 //! The expected digests are regression guards of the lumped step's arithmetic: a change of
 //! the step that alters its round-off on purpose must regenerate them (run this digest
-//! function on the code before and after, and say why they differ).
+//! function on the code before and after, and say why they differ). The stick-slip pair
+//! was regenerated when a bit at rest on its friction bound to the solve's tolerance came
+//! to read as held (its speed then exactly 0 and its impulses split as at rest, where the
+//! solve had left 1e-15 rad/s): the bounce pair did not move.
 
 use drillsim::{InputSignal, Params, Simulation};
 
@@ -88,8 +91,8 @@ fn digest(mut p: Params, regulator: bool, d_a: f64) -> u64 {
 /// chaotic runs with it. (Before, at 2f75ce1, they were
 /// 0x9a26bb1a9344d898, 0x7972186b49c71343, 0x0fb0a609897b4406 and 0x41f2a1e7eacdd385.)
 const LUMPED: [(&str, bool, f64, u64); 4] = [
-    ("bm_stick_slip", false, 1.2e6, 0xd6e16df0bd2debe6),
-    ("dr_stick_slip", true, 1.2e6, 0x97fd62125a99c5b5),
+    ("bm_stick_slip", false, 1.2e6, 0x7f9788b9597fe8e6),
+    ("dr_stick_slip", true, 1.2e6, 0xda53c9eed01526b5),
     ("bm_bounce", false, 1e5, 0x1ea1e5d7d2a18b6e),
     ("dr_bounce", true, 1e5, 0x7be2fbb3dedaf32c),
 ];
