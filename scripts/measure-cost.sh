@@ -4,17 +4,19 @@
 #
 #   step              examples/cycle_cost.rs: one internal step over the limit-cycle
 #                     bench's window (10 s after 90 s), BM 80 rpm, DR 80 rpm, DR 40 rpm,
-#                     at solver.step 1e-4 s and 1e-3 s;
+#                     vertical at solver.step 1e-4 s and 1e-3 s, and BM and DR at 80 rpm
+#                     in a 45 degree well at 1e-3 s (issue 30's goals); with BASE set,
+#                     the same file built at that commit too, and the ratios;
 #   rig cycle         benches/rig_cycle.rs's 1 ms cycle (set hookload and top-drive speed,
 #                     doStep 1 ms, get 10 Real outputs) from 30 s of the DR's limit cycle,
 #                     counted only inside the cycles (its cost mode, DRILLSIM_RIG_COST):
-#                     per cycle, the internal steps (the two instances of the step body,
-#                     Simulation::general_step and locked_step, inclusive) and
+#                     per cycle, the internal steps (Simulation::internal_step,
+#                     inclusive) and
 #                     the rest, bare (the steps alone), through the slave and through the
 #                     exported fmi2* functions, at solver.step 1e-3 s and 1e-4 s;
 #   default scenario  `drillsim simulate` (60 s of DR, a row every 0.01 s, CSV written),
 #                     per thread: the main thread (its total, the stepping inside
-#                     Simulation::advance_to, the rest) and the thread that formats and
+#                     Simulation::advance_to_target_polling, the rest) and the thread that formats and
 #                     writes timeseries.csv.
 #
 # Instruction counts are reproducible to a fraction of a percent on a shared machine,
@@ -26,6 +28,10 @@
 #                folder shared with another copy of the sources can keep that copy's
 #                build as up to date (cargo did so here, silently)
 #   KEEP         a folder to keep the callgrind files in (default: a temporary one)
+#   BASE         a commit to compare the step with (e.g. ff27dc1, issue 30's): the
+#                example is built there in a temporary worktree (its own target folder,
+#                target/measure-cost-base), and each row gains that commit's count and
+#                the ratio
 # Run from anywhere; needs valgrind.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -39,12 +45,24 @@ else
     OUT=$(mktemp -d)
     trap 'rm -rf "$OUT"' EXIT
 fi
+BASE_TREE=""
+cleanup_base() { [[ -n "$BASE_TREE" ]] && git worktree remove --force "$BASE_TREE" >/dev/null 2>&1 || true; }
 
 export CARGO_PROFILE_RELEASE_DEBUG=line-tables-only CARGO_PROFILE_BENCH_DEBUG=line-tables-only
 cargo build --release --quiet --target-dir "$TARGET" --bin drillsim --example cycle_cost
 BENCH=$(cargo bench --no-run --bench rig_cycle --target-dir "$TARGET" 2>&1 |
     grep -o '[^ (]*/deps/rig_cycle-[0-9a-f]*' | tail -1)
 [[ -x "$BENCH" ]] || { echo "measure-cost: no rig_cycle bench binary" >&2; exit 1; }
+BASE_BIN=""
+if [[ -n "${BASE:-}" ]]; then
+    # Today's example in the older tree: it uses only the API every commit has.
+    BASE_TREE=$(mktemp -d)/base
+    git worktree add --detach --quiet "$BASE_TREE" "$BASE"
+    trap 'cleanup_base; [[ -n "${KEEP:-}" ]] || rm -rf "$OUT"' EXIT
+    cp examples/cycle_cost.rs "$BASE_TREE/examples/cycle_cost.rs"
+    (cd "$BASE_TREE" && cargo build --release --quiet --target-dir "$OLDPWD/target/measure-cost-base" --example cycle_cost)
+    BASE_BIN=target/measure-cost-base/release/examples/cycle_cost
+fi
 
 # The total Ir of a callgrind file.
 total() { awk '/^summary:/ {print $2; exit}' "$1"; }
@@ -64,20 +82,31 @@ echo "commit $commit, $CYCLES cycles per run"
 echo
 echo "Step over the limit cycle (Ir per internal step):"
 echo
-echo "| solver.step | BM 80 rpm | DR 80 rpm | DR 40 rpm |"
-echo "| --- | --- | --- | --- |"
-for step in 1e-4 1e-3; do
-    row="| $step |"
-    for case in "0 80" "1 80" "1 40"; do
-        file="$OUT/cycle.${case// /.}.$step.out"
-        # shellcheck disable=SC2086 # the case is two words on purpose
-        steps=$(valgrind --tool=callgrind --collect-atstart=no \
-            --toggle-collect='*measured_window*' --callgrind-out-file="$file" \
-            "$TARGET/release/examples/cycle_cost" $case "$step" 2>"$file.log" |
-            awk '{print $2}')
-        row="$row $(($(total "$file") / steps)) |"
-    done
-    echo "$row"
+# The Ir per measured step of one run of the example $1 (a binary) with the case $2.
+per_step() {
+    local file="$OUT/cycle.$3.out" steps
+    # shellcheck disable=SC2086 # the case is several words on purpose
+    steps=$(valgrind --tool=callgrind --collect-atstart=no \
+        --toggle-collect='*measured_window*' --callgrind-out-file="$file" \
+        "$1" $2 2>"$file.log" | awk '{print $2}')
+    echo $(($(total "$file") / steps))
+}
+if [[ -n "$BASE_BIN" ]]; then
+    echo "| case (regulator rpm step inclination) | $BASE | now | ratio |"
+    echo "| --- | --- | --- | --- |"
+else
+    echo "| case (regulator rpm step inclination) | now |"
+    echo "| --- | --- |"
+fi
+for case in "0 80 1e-4 0" "1 80 1e-4 0" "1 40 1e-4 0" "0 80 1e-3 0" "1 80 1e-3 0" \
+    "1 40 1e-3 0" "0 80 1e-3 45" "1 80 1e-3 45"; do
+    now=$(per_step "$TARGET/release/examples/cycle_cost" "$case" "${case// /_}")
+    if [[ -n "$BASE_BIN" ]]; then
+        base=$(per_step "$BASE_BIN" "$case" "base.${case// /_}")
+        echo "| $case | $base | $now | $(awk -v a="$now" -v b="$base" 'BEGIN {printf "%.3f", a / b}') |"
+    else
+        echo "| $case | $now |"
+    fi
 done
 echo
 echo "Rig cycle (Ir per cycle):"
@@ -91,8 +120,10 @@ for step in 1e-3 1e-4; do
             --toggle-collect='*measured_cycles*' --callgrind-out-file="$file" \
             "$BENCH" >/dev/null 2>"$file.log"
         all=$(total "$file")
-        # The step's two instances (the general one and the BM's locked one).
-        steps=$(($(inclusive "$file" "::general_step") + $(inclusive "$file" "::locked_step")))
+        # The internal steps (one body since 99eb8e3; before it two instances, the
+        # general one and the BM's locked one).
+        steps=$(($(inclusive "$file" "::internal_step") + $(inclusive "$file" "::general_step") +
+            $(inclusive "$file" "::locked_step")))
         rest=$((all - steps))
         echo "| $step | $run | $((all / CYCLES)) | $((steps / CYCLES)) | $((rest / CYCLES)) ($(pct "$rest" "$steps") %) |"
     done
@@ -109,17 +140,17 @@ rows=$(($(wc -l <"$csv") - 1))
 values=$((rows * $(head -1 "$csv" | tr ',' '\n' | wc -l)))
 main="$file-01"
 main_all=$(total "$main")
-stepping=$(inclusive "$main" "Simulation::advance_to")
+stepping=$(inclusive "$main" "Simulation::advance_to_target_polling")
 writer=0
 for f in "$file"-0[2-9]; do
     [[ -e "$f" ]] && writer=$((writer + $(total "$f")))
 done
-# The default scenario: 60 s at the default solver.step (1e-3 s).
-steps=${STEPS:-60000}
+# The default scenario: 60 s at the default solver.step (2e-4 s).
+steps=${STEPS:-300000}
 echo "| part | Ir | per step ($steps) | per CSV value ($values in $rows rows) |"
 echo "| --- | --- | --- | --- |"
 echo "| whole process | $((main_all + writer)) | $(((main_all + writer) / steps)) | |"
 echo "| main thread | $main_all | $((main_all / steps)) | |"
-echo "| of it, stepping (advance_to) | $stepping | $((stepping / steps)) | |"
+echo "| of it, stepping (advance_to_target_polling) | $stepping | $((stepping / steps)) | |"
 echo "| of it, the rest (build, rows handed over, summary, files) | $((main_all - stepping)) | | $(((main_all - stepping) / values)) |"
 echo "| CSV thread (formatting and writing) | $writer | | $((writer / values)) |"
