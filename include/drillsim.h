@@ -993,7 +993,7 @@ fmi3Status fmi3SetBinary(fmi3Instance instance,
 }  // extern "C"
 #endif  // __cplusplus
 
-/* From the variable table (src/variables): the model descriptions' GUID (FMI 2.0)
+/* From the variable table (crates/core/src/variables): the model descriptions' GUID (FMI 2.0)
  * and instantiation token (FMI 3.0), and the value reference of every variable. */
 #define DRILLSIM_GUID "{c2491e83-1a4e-ca38-887d-99933c4647fb}"
 #define DRILLSIM_INSTANTIATION_TOKEN "{5b2afebe-30f3-06ed-6b7f-b1637606f3e6}"

@@ -26,7 +26,7 @@ if [ ! -x .venv/bin/python ]; then
 fi
 .venv/bin/python -m pip install --quiet --disable-pip-version-check "ziglang==$ZIG_VERSION"
 env -u RUSTFLAGS -u CARGO_BUILD_RUSTFLAGS CARGO_ZIGBUILD_PYTHON_PATH="$PWD/.venv/bin/python" \
-  cargo zigbuild --release --locked --quiet --lib --target "x86_64-unknown-linux-gnu.$GLIBC_TARGET"
+  cargo zigbuild --release --locked --quiet -p drillsim-fmu --lib --target "x86_64-unknown-linux-gnu.$GLIBC_TARGET"
 PORTABLE_SO=target/x86_64-unknown-linux-gnu/release/libdrillsim.so
 
 newest=$(objdump -T "$PORTABLE_SO" | grep -o 'GLIBC_[0-9][0-9.]*' | sed 's/^GLIBC_//' | sort -Vu | tail -n 1)

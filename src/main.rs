@@ -1,5 +1,5 @@
-//! The `drillsim` command line; see [`drillsim::cli`].
+//! The `drillsim` command line; see [`drillsim_cli::cli`].
 
 fn main() {
-    std::process::exit(drillsim::cli::main());
+    std::process::exit(drillsim_cli::cli::main());
 }

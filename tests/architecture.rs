@@ -1,6 +1,9 @@
-//! ARCHITECTURE.md is kept true: its layer table names every top-level module of `src/`, no
-//! module uses (`crate::name`) one its row does not list, the only circles among the listed
-//! uses are the ones it names, and every `src/...` path it mentions exists.
+//! ARCHITECTURE.md is kept true: its layer table names every top-level module of the
+//! workspace's three crates (`crates/core/src/`, `crates/fmu/src/`, `src/`) and the crate it
+//! is in, no module uses (`crate::name`) one its row does not list, no row lists a module of
+//! a crate above its own, the only circles among the listed uses are the ones it names, the
+//! crates depend on each other only downwards and the core and the FMU on none of the
+//! command line's or the plots' crates, and every path it mentions exists.
 
 use std::collections::{BTreeMap, BTreeSet};
 use std::fs;
@@ -16,17 +19,38 @@ fn architecture() -> String {
     fs::read_to_string(Path::new(ROOT).join("ARCHITECTURE.md")).expect("ARCHITECTURE.md")
 }
 
+/// The workspace's crates, lowest first, with their source folders: a crate may depend on
+/// those before it.
+const CRATES: [(&str, &str); 3] = [
+    ("drillsim-core", "crates/core"),
+    ("drillsim-fmu", "crates/fmu"),
+    ("drillsim-cli", "."),
+];
+
+/// The layer table's crates: module -> its crate.
+fn declared_crates() -> BTreeMap<String, String> {
+    let mut table = BTreeMap::new();
+    for line in architecture().lines() {
+        let cells: Vec<&str> = line.split('|').map(str::trim).collect();
+        if cells.len() == 6 && cells[1].starts_with('`') {
+            let name = cells[1].trim_matches('`').to_string();
+            table.insert(name, cells[2].trim_matches('`').to_string());
+        }
+    }
+    table
+}
+
 /// The layer table: module -> the modules it may use.
 fn declared() -> BTreeMap<String, BTreeSet<String>> {
     let mut table = BTreeMap::new();
     for line in architecture().lines() {
         let cells: Vec<&str> = line.split('|').map(str::trim).collect();
-        // `| `name` | what | may use |` -> ["", "`name`", what, uses, ""]
-        if cells.len() != 5 || !cells[1].starts_with('`') {
+        // `| `name` | crate | what | may use |` -> ["", "`name`", crate, what, uses, ""]
+        if cells.len() != 6 || !cells[1].starts_with('`') {
             continue;
         }
         let name = cells[1].trim_matches('`').to_string();
-        let uses = cells[3]
+        let uses = cells[4]
             .split(',')
             .map(str::trim)
             .filter(|s| !s.is_empty())
@@ -48,19 +72,35 @@ fn rust_files(dir: &Path, out: &mut Vec<PathBuf>) {
     }
 }
 
-/// The top-level modules of `src/` (files and folders but `lib.rs` and `main.rs`).
+/// The top-level modules of each crate's `src/` (files and folders but `lib.rs` and
+/// `main.rs`): module -> its crate.
+fn crate_modules() -> BTreeMap<String, String> {
+    let mut out = BTreeMap::new();
+    for (name, dir) in CRATES {
+        let src = Path::new(ROOT).join(dir).join("src");
+        for p in fs::read_dir(&src).expect("src").map(|e| e.expect("an entry").path()) {
+            let Some(module) = p.file_stem().and_then(|s| s.to_str()) else {
+                continue;
+            };
+            if (p.is_dir() || p.extension().is_some_and(|e| e == "rs"))
+                && module != "lib"
+                && module != "main"
+            {
+                // A module may be a file and a folder (`driver.rs`, `driver/`), in one crate.
+                let previous = out.insert(module.to_string(), name.to_string());
+                assert!(
+                    previous.is_none_or(|p| p == name),
+                    "two crates have a module {module}"
+                );
+            }
+        }
+    }
+    out
+}
+
+/// The top-level modules of the workspace.
 fn modules() -> BTreeSet<String> {
-    let src = Path::new(ROOT).join("src");
-    fs::read_dir(&src)
-        .expect("src")
-        .map(|e| e.expect("an entry").path())
-        .filter_map(|p| {
-            let name = p.file_stem()?.to_str()?.to_string();
-            (p.is_dir() || p.extension().is_some_and(|e| e == "rs"))
-                .then_some(name)
-                .filter(|n| n != "lib" && n != "main")
-        })
-        .collect()
+    crate_modules().into_keys().collect()
 }
 
 /// Source text without `//` comments (doc comments name modules they do not use).
@@ -100,25 +140,27 @@ fn uses_in(code: &str, modules: &BTreeSet<String>) -> BTreeSet<String> {
 /// What each top-level module uses, from its files.
 fn actual() -> BTreeMap<String, BTreeSet<String>> {
     let modules = modules();
-    let src = Path::new(ROOT).join("src");
-    let mut files = Vec::new();
-    rust_files(&src, &mut files);
     let mut graph: BTreeMap<String, BTreeSet<String>> = BTreeMap::new();
-    for file in files {
-        let rel = file.strip_prefix(&src).expect("under src");
-        let first = rel.components().next().expect("a component");
-        let top = Path::new(first.as_os_str())
-            .file_stem()
-            .and_then(|s| s.to_str())
-            .expect("a name")
-            .to_string();
-        if !modules.contains(&top) {
-            continue;
+    for (_, dir) in CRATES {
+        let src = Path::new(ROOT).join(dir).join("src");
+        let mut files = Vec::new();
+        rust_files(&src, &mut files);
+        for file in files {
+            let rel = file.strip_prefix(&src).expect("under src");
+            let first = rel.components().next().expect("a component");
+            let top = Path::new(first.as_os_str())
+                .file_stem()
+                .and_then(|s| s.to_str())
+                .expect("a name")
+                .to_string();
+            if !modules.contains(&top) {
+                continue;
+            }
+            let code = code_of(&fs::read_to_string(&file).expect("a source file"));
+            let mut uses = uses_in(&code, &modules);
+            uses.remove(&top);
+            graph.entry(top).or_default().extend(uses);
         }
-        let code = code_of(&fs::read_to_string(&file).expect("a source file"));
-        let mut uses = uses_in(&code, &modules);
-        uses.remove(&top);
-        graph.entry(top).or_default().extend(uses);
     }
     graph
 }
@@ -130,8 +172,26 @@ fn the_layer_table_names_every_module_and_every_use() {
     let named: BTreeSet<String> = declared.keys().cloned().collect();
     assert_eq!(
         named, modules,
-        "ARCHITECTURE.md's table against the modules of src/"
+        "ARCHITECTURE.md's table against the modules of the crates"
     );
+    assert_eq!(
+        declared_crates(),
+        crate_modules(),
+        "ARCHITECTURE.md's crate of each module against where it is"
+    );
+    // A row lists only modules of its own crate or of a crate below it.
+    let rank = |c: &str| CRATES.iter().position(|(n, _)| *n == c).expect("a crate");
+    let crates = crate_modules();
+    for (module, uses) in &declared {
+        for u in uses.iter().filter(|u| crates.contains_key(*u)) {
+            assert!(
+                rank(&crates[u]) <= rank(&crates[module]),
+                "{module} ({}) lists {u} of {}, a crate above it",
+                crates[module],
+                crates[u]
+            );
+        }
+    }
     for (module, uses) in actual() {
         let allowed = &declared[&module];
         let extra: Vec<_> = uses.difference(allowed).collect();
@@ -233,7 +293,10 @@ fn every_path_it_names_exists() {
     let mut checked = 0;
     for word in text.split(|c: char| c == '`' || c.is_whitespace() || c == '(' || c == ')') {
         let path = word.trim_end_matches([',', '.', ';', ':']);
-        if path.starts_with("src/") || path.starts_with("tests/") || path.starts_with("scripts/") {
+        if ["src/", "tests/", "scripts/", "crates/"]
+            .iter()
+            .any(|p| path.starts_with(p))
+        {
             assert!(
                 Path::new(ROOT).join(path).exists(),
                 "ARCHITECTURE.md names {path}, which does not exist"
@@ -242,4 +305,42 @@ fn every_path_it_names_exists() {
         }
     }
     assert!(checked > 10, "only {checked} paths found");
+}
+
+/// The `[dependencies]` of a manifest: their names as the code sees them.
+fn dependencies(manifest: &str) -> BTreeSet<String> {
+    let text = fs::read_to_string(Path::new(ROOT).join(manifest)).expect("a manifest");
+    let mut names = BTreeSet::new();
+    let mut inside = false;
+    for line in text.lines() {
+        let line = line.trim();
+        if line.starts_with('[') {
+            inside = line == "[dependencies]";
+        } else if inside && !line.is_empty() && !line.starts_with('#') {
+            names.insert(line.split('=').next().expect("a key").trim().to_string());
+        }
+    }
+    names
+}
+
+#[test]
+fn the_crates_depend_downwards_and_the_core_on_no_face() {
+    let core = dependencies("crates/core/Cargo.toml");
+    let fmu = dependencies("crates/fmu/Cargo.toml");
+    let cli = dependencies("Cargo.toml");
+    // Downwards only: the core on no crate of the workspace, the FMU on the core alone.
+    assert!(!core.iter().any(|d| d.starts_with("drillsim")), "{core:?}");
+    assert_eq!(fmu, ["drillsim-core".to_string()].into(), "the FMU's dependencies");
+    assert!(cli.contains("drillsim-core") && cli.contains("drillsim"), "{cli:?}");
+    // No command-line, terminal, parallel-run, plotting or file-format crate below the
+    // command line: the FMU's binary carries the model, nothing else.
+    for face in ["clap", "indicatif", "rayon", "plotters", "signal-hook", "zmij", "cpu-time"] {
+        assert!(!core.contains(face), "the core depends on {face}");
+    }
+    assert!(!core.iter().any(|d| d.starts_with("arrow")), "{core:?}");
+    // The only unsafe code is the FMU crate's: the other two forbid it.
+    for lib in ["crates/core/src/lib.rs", "src/lib.rs"] {
+        let text = fs::read_to_string(Path::new(ROOT).join(lib)).expect("a lib.rs");
+        assert!(text.contains("#![forbid(unsafe_code)]"), "{lib} does not forbid unsafe code");
+    }
 }

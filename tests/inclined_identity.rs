@@ -1,7 +1,7 @@
 //! The inclined well's step (stabilizer discs beside the bit's rows) is a regression-
 //! guarded arithmetic: BM and DR runs at 45 degrees, in stick-slip and at the nominal load,
 //! hash to recorded digests. The polish of the prox solve tries the active set the
-//! Gauss-Seidel iterate points to first (src/solver/polish.rs); the digests were recorded
+//! Gauss-Seidel iterate points to first (crates/core/src/solver/polish.rs); the digests were recorded
 //! with that order and are those of the plain order before it (806c24f gives the same
 //! four). A change that alters the round-off on purpose must regenerate them and say why
 //! they differ.

@@ -3,8 +3,8 @@
 //! readable (display units on the axes, the legend clear of the data).
 
 use drillsim::scenario::Scenario;
-use drillsim::study::map::{run_map, settle_for, Load, Map, Model, Request};
-use drillsim::study::regimes::{classify, Regime};
+use drillsim_cli::study::map::{run_map, settle_for, Load, Map, Model, Request};
+use drillsim_cli::study::regimes::{classify, Regime};
 use serde_json::json;
 
 const RPM: f64 = std::f64::consts::PI / 30.0;
@@ -91,9 +91,9 @@ fn each_regime_falls_where_the_hand_checks_put_it() {
     // Stick-slip in the BM: the heaviest weight at the lowest speed.
     assert_eq!(regime(&map, 0, 2, 0), Regime::StickSlip);
     // The DR/BM ratios of the table are those of the two runs.
-    let rows = drillsim::study::map::rows(&map);
+    let rows = drillsim_cli::study::map::rows(&map);
     let col = |name: &str| {
-        drillsim::study::map::COLUMNS
+        drillsim_cli::study::map::COLUMNS
             .iter()
             .position(|c| c.0 == name)
             .unwrap()
@@ -119,9 +119,9 @@ fn off_bottom_and_unsettled_points_are_flagged() {
         linear: false,
     };
     let map = run_map(&base, &req, false, &drillsim::interrupt::NEVER).unwrap();
-    let rows = drillsim::study::map::rows(&map);
+    let rows = drillsim_cli::study::map::rows(&map);
     let col = |name: &str| {
-        drillsim::study::map::COLUMNS
+        drillsim_cli::study::map::COLUMNS
             .iter()
             .position(|c| c.0 == name)
             .unwrap()
@@ -251,9 +251,9 @@ fn a_jammed_point_is_classified_and_flagged() {
         capped: 0,
     };
     settled.warnings = drillsim::driver::trust::warnings(&settled.summary, None, stats);
-    let rows = drillsim::study::map::rows(&map);
+    let rows = drillsim_cli::study::map::rows(&map);
     let col = |name: &str| {
-        drillsim::study::map::COLUMNS
+        drillsim_cli::study::map::COLUMNS
             .iter()
             .position(|c| c.0 == name)
             .unwrap()
@@ -266,8 +266,8 @@ fn a_jammed_point_is_classified_and_flagged() {
     );
     let dir = std::env::temp_dir().join(format!("drillsim-jammed-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
-    let figures = drillsim::study::map::figures::draw(&map, &dir).unwrap();
-    let report = drillsim::study::map::figures::report(&map, &base, &figures);
+    let figures = drillsim_cli::study::map::figures::draw(&map, &dir).unwrap();
+    let report = drillsim_cli::study::map::figures::report(&map, &base, &figures);
     assert!(
         report.contains("- jammed: 1 of 1 points") && report.contains("Flagged (1)"),
         "{report}"
@@ -280,13 +280,13 @@ fn whole_cycle_windows_carry_no_partial_cycle() {
     // The defaults' BM stick-slip at 80 rpm is periodic (3.04 s): over a 20 s window of
     // whole cycles its average ROP is the long run's; over 20 s of time it is off by up
     // to a partial cycle's share.
-    use drillsim::study::settle::{settle, settle_whole_cycles};
+    use drillsim_cli::study::settle::{settle, settle_whole_cycles};
     // Started as the map starts a point: its stationary state, the top drive 1 % fast.
-    let case = drillsim::study::regimes::Case {
+    let case = drillsim_cli::study::regimes::Case {
         regulator: false,
         hookload: 420e3,
         speed: 80.0 * RPM,
-        start: drillsim::study::regimes::Start::Stationary,
+        start: drillsim_cli::study::regimes::Start::Stationary,
         settings: Vec::new(),
     };
     let sc = case.scenario(&Scenario::default()).unwrap();
@@ -374,7 +374,7 @@ fn every_map_takes_the_same_grid_syntax() {
 fn the_wait_for_a_stick_ends_when_its_limit_falls_between_steps() {
     // A pendulum period whose multiples land a few ulps past a step (I_a = 123.884...):
     // the wait for a stick once spun forever on the step the time cannot pass.
-    use drillsim::study::settle::settle_whole_cycles;
+    use drillsim_cli::study::settle::settle_whole_cycles;
     let (tx, rx) = std::sync::mpsc::channel();
     std::thread::spawn(move || {
         let mut sc = Scenario::default();

@@ -1,4 +1,4 @@
-//! The one table of measures (`src/measures/table.rs`): every key `summary.json` reports
+//! The one table of measures (`crates/core/src/measures/table.rs`): every key `summary.json` reports
 //! has its row, `summary.json`'s units are the table's, display units convert from their
 //! SI unit, and the studies' tables spell each measure's unit as the table does, with one
 //! spelling (`1`) of a dimensionless number.

@@ -85,7 +85,7 @@ fn a_step_at_a_huge_time_does_not_hang() {
 
 /// Bug 4: parameters that pass `Params::validate` can make the mass matrix numerically
 /// indefinite: `StringModel::new` then panics (`expect` on the Cholesky factorization,
-/// src/model/string.rs). Through the FMI the panic is caught (fmi2Error, "internal
+/// crates/core/src/model/string.rs). Through the FMI the panic is caught (fmi2Error, "internal
 /// error", instance in the error state); through `Scenario::build` (the command line) it
 /// is a crash.
 /// (Since issue 26 the lead has a closed min, 1e-6 m, which the model descriptions

@@ -5,7 +5,7 @@ mod common;
 
 use common::rpm;
 use drillsim::scenario::Scenario;
-use drillsim::study::regimes::{classify, Case, Regime, Start};
+use drillsim_cli::study::regimes::{classify, Case, Regime, Start};
 
 fn regime(d_ta: f64, regulator: bool, speed_rpm: f64, start: Start) -> Regime {
     regime_at(d_ta, regulator, 420e3, speed_rpm, start)
@@ -22,7 +22,7 @@ fn regime_at(d_ta: f64, regulator: bool, hookload: f64, speed_rpm: f64, start: S
         settings: Vec::new(),
     };
     let sc = c.scenario(&base).unwrap();
-    let s = drillsim::study::settle::settle(&sc, 20.0, 40.0, 80.0, f64::INFINITY).unwrap();
+    let s = drillsim_cli::study::settle::settle(&sc, 20.0, 40.0, 80.0, f64::INFINITY).unwrap();
     println!("D_ta {d_ta} {} {speed_rpm} rpm {start:?}: {:?} stick {:.3} off {:.3} severity {:.3} ROP {:.1} m/h",
         if regulator { "DR" } else { "BM" }, classify(&s.summary), s.summary.stick_fraction,
         s.summary.off_bottom_fraction, s.summary.severity, s.summary.avg_rop * 3600.0);

@@ -7,7 +7,7 @@
 //!   paper 001's field trend (its Fig. 4: the current tool's fields in the first quadrant).
 
 use drillsim::scenario::Scenario;
-use drillsim::study::footage::{run_fields, Field, Rock, Tool, DULL_WEARFLAT};
+use drillsim_cli::study::footage::{run_fields, Field, Rock, Tool, DULL_WEARFLAT};
 
 const FAST_WEAR: f64 = 1e-13;
 

@@ -5,8 +5,8 @@
 //! fractions add up to one.
 
 use drillsim::scenario::Scenario;
-use drillsim::study::interbedded::{eq21_harmonic, Case};
-use drillsim::study::settle::settle;
+use drillsim_cli::study::interbedded::{eq21_harmonic, Case};
+use drillsim_cli::study::settle::settle;
 
 #[test]
 fn the_harmonic_mean_equals_the_pair_average_to_round_off() {

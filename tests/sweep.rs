@@ -1,7 +1,7 @@
 //! The sweep machinery: grid expansion, parallel runs equal to serial runs, and the CSV.
 
 use drillsim::scenario::Scenario;
-use drillsim::study::sweep::{expand, run, write_csv, Vary, COLUMNS};
+use drillsim_cli::study::sweep::{expand, run, write_csv, Vary, COLUMNS};
 use drillsim::{Error, InputSignal};
 use serde_json::json;
 

@@ -82,17 +82,17 @@ fn the_thresholds_hold_on_made_up_measures() {
 fn the_summary_and_a_sweep_row_carry_regime_and_warnings() {
     let sc = Scenario::parse(r#"{"duration": 10, "inputs": {"hookload": 600e3}}"#).unwrap();
     let r = drillsim::driver::run_with(&sc, |_, _| Ok(())).unwrap();
-    let v = drillsim::cli::summary::summary_json(&r);
+    let v = drillsim_cli::cli::summary::summary_json(&r);
     assert_eq!(v["regime"], "off bottom");
     assert!(v["warnings"][0].as_str().unwrap().contains("off bottom"));
-    let cases = drillsim::study::sweep::expand(
+    let cases = drillsim_cli::study::sweep::expand(
         &sc,
-        &[drillsim::study::sweep::Vary::parse("hookload=590e3,600e3").unwrap()],
+        &[drillsim_cli::study::sweep::Vary::parse("hookload=590e3,600e3").unwrap()],
     )
     .unwrap();
-    let results = drillsim::study::sweep::run(&cases, true);
+    let results = drillsim_cli::study::sweep::run(&cases, true);
     let mut out = Vec::new();
-    drillsim::study::sweep::write_csv(&mut out, &cases, &results).unwrap();
+    drillsim_cli::study::sweep::write_csv(&mut out, &cases, &results).unwrap();
     let text = String::from_utf8(out).unwrap();
     let header: Vec<&str> = text.lines().next().unwrap().split(',').collect();
     assert!(

@@ -204,9 +204,9 @@ fn rotating_off_bottom_the_surface_torque_is_the_soft_strings() {
     }
 }
 
-/// The study's measurement of the pick-up and slack-off loads ([`drillsim::study::well`]).
+/// The study's measurement of the pick-up and slack-off loads ([`drillsim_cli::study::well`]).
 fn pick_up_and_slack_off(p: &Params, from: f64, rate: f64) -> (f64, Option<f64>) {
-    drillsim::study::well::pick_up_and_slack_off(p, from, rate)
+    drillsim_cli::study::well::pick_up_and_slack_off(p, from, rate)
         .unwrap()
         .expect("the string never rose")
 }

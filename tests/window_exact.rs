@@ -1,4 +1,4 @@
-//! A measure window that opens mid-run (`src/measures/window.rs`): its integrals come from
+//! A measure window that opens mid-run (`crates/core/src/measures/window.rs`): its integrals come from
 //! the running measures' difference, its times from its own steps, so a fraction of a
 //! window in which the bit is stuck (or off bottom) at every step is exactly 1, and the
 //! window's length is the sum of its steps, not a difference of two long sums.

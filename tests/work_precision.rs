@@ -1,11 +1,11 @@
-//! The work-precision study's data path (`drillsim::study::work_precision`) against two
+//! The work-precision study's data path (`drillsim_cli::study::work_precision`) against two
 //! properties of the Moreau-Jean midpoint step in steady drilling: it is first order (the
 //! smooth forces are taken at the step's start velocity, so the scheme is not the
 //! second-order midpoint rule), and its discrete stationary state is the continuous one
 //! (a run that starts on it stays on it at any step).
 
 use drillsim::scenario::Scenario;
-use drillsim::study::work_precision::{richardson_order, run_point, Case, Regime, CASES};
+use drillsim_cli::study::work_precision::{richardson_order, run_point, Case, Regime, CASES};
 use drillsim::InputSignal;
 
 fn steady_cases() -> impl Iterator<Item = Case> {
@@ -43,10 +43,10 @@ fn stationary_state_does_not_depend_on_the_step() {
         let at = |h: f64| {
             let mut sc = Scenario::default();
             sc.params.regulator.enabled = regulator;
-            sc.params.string.d_ta = drillsim::study::work_precision::STEADY_DAMPING;
+            sc.params.string.d_ta = drillsim_cli::study::work_precision::STEADY_DAMPING;
             sc.params.solver.step = h;
             sc.topdrive_speed = InputSignal::constant(
-                drillsim::study::work_precision::STEADY_RPM * std::f64::consts::PI / 30.0,
+                drillsim_cli::study::work_precision::STEADY_RPM * std::f64::consts::PI / 30.0,
             );
             let mut sim = sc.build().unwrap();
             sim.advance_to(5.0).unwrap();

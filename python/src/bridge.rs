@@ -2,12 +2,12 @@
 //! summary document, the sweep grid and its CSV rows, and the variable table. When the
 //! driver or the table moves, retarget it here and nowhere else.
 
-use drillsim::cli::summary::summary_json;
+use drillsim_cli::cli::summary::summary_json;
 use drillsim::driver::run_until;
 use drillsim::interrupt::Stop;
 use drillsim::limits::{self, Allow};
 use drillsim::scenario::Scenario;
-use drillsim::study::sweep;
+use drillsim_cli::study::sweep;
 use drillsim::variables::{self, Causality, InputId, VarType};
 use drillsim::Error;
 use serde_json::Value;
@@ -21,7 +21,7 @@ pub fn read_scenario(path: &str) -> Result<String, Error> {
 /// What a scenario document's `bha` section derives: `drillsim bha --format json`'s text.
 pub fn bha(scenario_json: &str) -> Result<String, Error> {
     let sc = drillsim::scenario::Scenario::parse(scenario_json)?;
-    Ok(drillsim::cli::bha::derived_json(&sc).to_string())
+    Ok(drillsim_cli::cli::bha::derived_json(&sc).to_string())
 }
 
 /// The regime map of a scenario document (`drillsim map`): `loads` are weights on bit
@@ -41,7 +41,7 @@ pub fn regime_map(
     allow_large: bool,
     stop: &Stop,
 ) -> Result<(String, String), Error> {
-    use drillsim::study::map::{rows, run_map, settle_for, Load, Model, Request, COLUMNS};
+    use drillsim_cli::study::map::{rows, run_map, settle_for, Load, Model, Request, COLUMNS};
     let scenario = Scenario::parse(scenario_json)?;
     let models = models
         .iter()
@@ -71,13 +71,13 @@ pub fn regime_map(
     }
     let map = run_map(&scenario, &req, false, stop)?;
     if let Some(dir) = dir {
-        drillsim::study::map::write(&map, &scenario, dir)?;
+        drillsim_cli::study::map::write(&map, &scenario, dir)?;
     }
     let units: serde_json::Map<String, Value> = COLUMNS
         .iter()
         .map(|(c, u)| (c.to_string(), Value::from(*u)))
         .collect();
-    Ok((drillsim::study::csv(&header, &rows(&map)), Value::Object(units).to_string()))
+    Ok((drillsim_cli::study::csv(&header, &rows(&map)), Value::Object(units).to_string()))
 }
 
 /// The linear stability map of the BM and the DR over `hookloads` (N) x `speeds`
@@ -91,7 +91,7 @@ pub fn stability(
     allow_large: bool,
     stop: &Stop,
 ) -> Result<(String, String), Error> {
-    use drillsim::cli::stability::{both_models_until, rows, COLUMNS};
+    use drillsim_cli::cli::stability::{both_models_until, rows, COLUMNS};
     use drillsim::stability::{Discretization, MapPoint, MapSpec};
     let scenario = Scenario::parse(scenario_json)?;
     let spec = MapSpec {
@@ -110,7 +110,7 @@ pub fn stability(
         .map(|(c, u)| (c.to_string(), Value::from(*u)))
         .collect();
     Ok((
-        drillsim::study::csv(&header, &rows(&refs)),
+        drillsim_cli::study::csv(&header, &rows(&refs)),
         Value::Object(units).to_string(),
     ))
 }
@@ -217,7 +217,7 @@ pub fn simulate(
 fn admitted(base_json: &str, specs: &[String], allow_large: bool) -> Result<Vec<sweep::Case>, Error> {
     let base = Scenario::parse(base_json)?;
     let (_, cases) =
-        drillsim::cli::sweep::admit_sweep(&base, specs, Allow::python(allow_large))?;
+        drillsim_cli::cli::sweep::admit_sweep(&base, specs, Allow::python(allow_large))?;
     Ok(cases)
 }
 

@@ -27,7 +27,7 @@ def test_no_file_points_outside_the_repository():
 
 def test_the_model_and_variable_docs_are_linked():
     readme = (ROOT / "README.md").read_text()
-    lib = (ROOT / "src/lib.rs").read_text()
+    lib = (ROOT / "crates/core/src/lib.rs").read_text()
     for text in (readme, lib):
         assert "docs/model.md" in text and "docs/variables.md" in text
     assert (ROOT / "docs/model.md").is_file()

@@ -283,7 +283,7 @@ fn sweep_map(
     (y_name, y): (&str, &[f64]),
     (z_name, z): (&str, &[f64]),
 ) -> Result<(), Error> {
-    use crate::stability::heatmap::{heatmap, Grid, Heatmap, Scale};
+    use crate::stability_maps::heatmap::{heatmap, Grid, Heatmap, Scale};
     let axis = |v: &[f64]| {
         let mut a: Vec<f64> = v.iter().copied().filter(|x| x.is_finite()).collect();
         a.sort_by(f64::total_cmp);

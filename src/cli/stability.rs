@@ -5,10 +5,11 @@
 
 use crate::error::Error;
 use crate::scenario::Scenario;
-use crate::stability::heatmap::{heatmap, Grid, Heatmap, Mark, Scale};
-use crate::stability::map::{crossing_speed, stability_map_until, MapPoint, MapSpec};
-use crate::stability::table::{cell, write_table};
+use crate::stability::map::{crossing_speed, MapPoint, MapSpec};
 use crate::stability::{Discretization, Mode};
+use crate::stability_maps::heatmap::{heatmap, Grid, Heatmap, Mark, Scale};
+use crate::stability_maps::stability_map_until;
+use crate::stability_maps::table::{cell, write_table};
 use crate::study::io;
 use clap::Args;
 use std::path::{Path, PathBuf};

@@ -12,9 +12,10 @@ use super::{io, run_cases};
 use crate::error::Error;
 use crate::measures::column;
 use crate::scenario::Scenario;
-use crate::stability::map::{stability_map_until, MapPoint, MapSpec};
-use crate::stability::table::{cell, write_table};
+use crate::stability::map::{MapPoint, MapSpec};
 use crate::stability::Discretization;
+use crate::stability_maps::stability_map_until;
+use crate::stability_maps::table::{cell, write_table};
 use std::path::Path;
 
 /// Which string a map runs.

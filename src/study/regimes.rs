@@ -19,10 +19,11 @@ use super::settle::{settle, Settled};
 use super::{io, markdown_table, run_cases};
 use crate::error::Error;
 use crate::scenario::Scenario;
-use crate::stability::heatmap::Grid;
-use crate::stability::map::{stability_map, MapPoint, MapSpec};
-use crate::stability::table::{cell, write_table};
+use crate::stability::map::{MapPoint, MapSpec};
 use crate::stability::Discretization;
+use crate::stability_maps::heatmap::Grid;
+use crate::stability_maps::stability_map;
+use crate::stability_maps::table::{cell, write_table};
 use crate::InputSignal;
 use std::path::Path;
 

@@ -6,7 +6,7 @@
 use super::{ratio, Load, Map, Model};
 use crate::error::Error;
 use crate::scenario::Scenario;
-use crate::stability::heatmap::{heatmap, Grid, Heatmap, Mark, Scale};
+use crate::stability_maps::heatmap::{heatmap, Grid, Heatmap, Mark, Scale};
 use crate::study::regimes::{classify, Regime};
 use crate::study::settle::Settled;
 use std::path::Path;

@@ -7,8 +7,8 @@
 use super::{classify, Regime, Start, RPM};
 use crate::error::Error;
 use crate::measures::Summary;
-use crate::stability::heatmap::{heatmap, Grid, Heatmap, Mark, Scale};
 use crate::stability::map::MapPoint;
+use crate::stability_maps::heatmap::{heatmap, Grid, Heatmap, Mark, Scale};
 use crate::study::io;
 use plotters::style::RGBColor;
 use std::path::Path;

@@ -17,16 +17,14 @@
 //! - [`map`]: the verdict over a grid of hookload x top-drive speed.
 
 pub mod banded;
-pub mod heatmap;
 pub mod linearize;
 pub mod map;
 pub mod mode;
 pub mod spectrum;
 pub mod system;
-pub mod table;
 
 pub use linearize::{linearize, Configuration, Linearization};
-pub use map::{stability_map, MapPoint, MapSpec};
+pub use map::{MapPoint, MapSpec};
 pub use mode::Mode;
 pub use spectrum::{rightmost_roots, Discretization, Root};
 pub use system::{Body, LinearSystem};

@@ -177,7 +177,7 @@ impl Logger {
                 Category::Events,
                 format_args!(
                     "t = {} s: {} (layer {})",
-                    slave.start_time + e.time,
+                    slave.start_time() + e.time,
                     e.kind.name(),
                     e.layer
                 ),

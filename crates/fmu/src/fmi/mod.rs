@@ -63,7 +63,7 @@ pub fn header() -> String {
         .strip_suffix(end)
         .unwrap_or(GENERATED_HEADER);
     format!(
-        "{body}/* From the variable table (src/variables): the model descriptions' GUID (FMI 2.0)\n \
+        "{body}/* From the variable table (crates/core/src/variables): the model descriptions' GUID (FMI 2.0)\n \
          * and instantiation token (FMI 3.0), and the value reference of every variable. */\n\
          #define DRILLSIM_GUID \"{}\"\n\
          #define DRILLSIM_INSTANTIATION_TOKEN \"{}\"\n\
@@ -104,7 +104,8 @@ pub(crate) fn fill_strings(
     Ok(())
 }
 
-pub(crate) fn panic_text(p: &(dyn std::any::Any + Send)) -> &str {
+/// The message of a caught panic (its `&str` or `String` payload).
+pub fn panic_text(p: &(dyn std::any::Any + Send)) -> &str {
     p.downcast_ref::<&str>()
         .copied()
         .or_else(|| p.downcast_ref::<String>().map(|s| s.as_str()))

@@ -88,7 +88,7 @@ pub(crate) fn guard_traced<I: Adapter>(
 #[inline(never)]
 fn panicked<I: Adapter>(inst: &mut I, func: &str, p: Box<dyn std::any::Any + Send>) -> i32 {
     let _ = quiet::catch(|| {
-        inst.slave().mode = crate::cosim::Mode::Error;
+        inst.slave().enter_error_state();
         let _ = inst.fail::<()>(format_args!(
             "{func}: internal error ({}); the instance is now in the error state",
             super::panic_text(p.as_ref())

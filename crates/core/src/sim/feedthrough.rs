@@ -10,7 +10,7 @@
 //! So when an input is set these three are formed again from the new signal (an importer
 //! that sets an input and reads the outputs at the same communication point sees them
 //! follow it), and their partial derivatives with respect to the inputs are the constants
-//! of [`Feedthrough`] (`src/outputs.rs`, beside the outputs it describes, so that the
+//! of [`Feedthrough`] (`crates/core/src/outputs.rs`, beside the outputs it describes, so that the
 //! variable table can name them without using the simulation): the Jacobian the FMUs' directional derivatives return.
 
 use super::{chain, Simulation};

@@ -81,8 +81,8 @@ pub fn zip(entries: &[Entry]) -> std::io::Result<Vec<u8>> {
 
 /// The crate's licenses (`license` in both model descriptions: MIT OR Apache-2.0), shipped
 /// in `documentation/licenses/` (FMI 3.0 2.5; read by FMI 2.0 importers as documentation).
-const LICENSE_MIT: &str = include_str!("../../LICENSE-MIT");
-const LICENSE_APACHE: &str = include_str!("../../LICENSE-APACHE");
+const LICENSE_MIT: &str = include_str!("../../../../LICENSE-MIT");
+const LICENSE_APACHE: &str = include_str!("../../../../LICENSE-APACHE");
 
 /// The `.fmu` archive of a model description, its binary at `binary` inside the zip and
 /// the documentation page generated from the variable table.

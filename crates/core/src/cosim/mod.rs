@@ -92,6 +92,17 @@ impl Slave {
         self.mode
     }
 
+    /// Puts the slave in the error state: what an adapter does after a panic inside an
+    /// exported function, so that only the calls the standard allows there are served.
+    pub fn enter_error_state(&mut self) {
+        self.mode = Mode::Error;
+    }
+
+    /// The experiment's start time (`fmi2SetupExperiment` / `fmi3EnterInitializationMode`), s.
+    pub fn start_time(&self) -> f64 {
+        self.start_time
+    }
+
     /// The current parameters.
     pub fn params(&self) -> &Params {
         &self.params
