@@ -78,7 +78,10 @@ fn crate_modules() -> BTreeMap<String, String> {
     let mut out = BTreeMap::new();
     for (name, dir) in CRATES {
         let src = Path::new(ROOT).join(dir).join("src");
-        for p in fs::read_dir(&src).expect("src").map(|e| e.expect("an entry").path()) {
+        for p in fs::read_dir(&src)
+            .expect("src")
+            .map(|e| e.expect("an entry").path())
+        {
             let Some(module) = p.file_stem().and_then(|s| s.to_str()) else {
                 continue;
             };
@@ -330,17 +333,35 @@ fn the_crates_depend_downwards_and_the_core_on_no_face() {
     let cli = dependencies("Cargo.toml");
     // Downwards only: the core on no crate of the workspace, the FMU on the core alone.
     assert!(!core.iter().any(|d| d.starts_with("drillsim")), "{core:?}");
-    assert_eq!(fmu, ["drillsim-core".to_string()].into(), "the FMU's dependencies");
-    assert!(cli.contains("drillsim-core") && cli.contains("drillsim"), "{cli:?}");
+    assert_eq!(
+        fmu,
+        ["drillsim-core".to_string()].into(),
+        "the FMU's dependencies"
+    );
+    assert!(
+        cli.contains("drillsim-core") && cli.contains("drillsim"),
+        "{cli:?}"
+    );
     // No command-line, terminal, parallel-run, plotting or file-format crate below the
     // command line: the FMU's binary carries the model, nothing else.
-    for face in ["clap", "indicatif", "rayon", "plotters", "signal-hook", "zmij", "cpu-time"] {
+    for face in [
+        "clap",
+        "indicatif",
+        "rayon",
+        "plotters",
+        "signal-hook",
+        "zmij",
+        "cpu-time",
+    ] {
         assert!(!core.contains(face), "the core depends on {face}");
     }
     assert!(!core.iter().any(|d| d.starts_with("arrow")), "{core:?}");
     // The only unsafe code is the FMU crate's: the other two forbid it.
     for lib in ["crates/core/src/lib.rs", "src/lib.rs"] {
         let text = fs::read_to_string(Path::new(ROOT).join(lib)).expect("a lib.rs");
-        assert!(text.contains("#![forbid(unsafe_code)]"), "{lib} does not forbid unsafe code");
+        assert!(
+            text.contains("#![forbid(unsafe_code)]"),
+            "{lib} does not forbid unsafe code"
+        );
     }
 }

@@ -1,8 +1,8 @@
 //! The sweep machinery: grid expansion, parallel runs equal to serial runs, and the CSV.
 
 use drillsim::scenario::Scenario;
-use drillsim_cli::study::sweep::{expand, run, write_csv, Vary, COLUMNS};
 use drillsim::{Error, InputSignal};
+use drillsim_cli::study::sweep::{expand, run, write_csv, Vary, COLUMNS};
 use serde_json::json;
 
 #[test]

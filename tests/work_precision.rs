@@ -5,8 +5,8 @@
 //! (a run that starts on it stays on it at any step).
 
 use drillsim::scenario::Scenario;
-use drillsim_cli::study::work_precision::{richardson_order, run_point, Case, Regime, CASES};
 use drillsim::InputSignal;
+use drillsim_cli::study::work_precision::{richardson_order, run_point, Case, Regime, CASES};
 
 fn steady_cases() -> impl Iterator<Item = Case> {
     CASES.into_iter().filter(|c| c.regime == Regime::Steady)

@@ -8,26 +8,61 @@
 use super::instance::FmiResult;
 use super::logger::{Category, Logger};
 use super::quiet;
-use crate::cosim::Slave;
+use crate::cosim::{Slave, SlaveError};
 use std::ffi::c_void;
 
 /// `OK` and `Error` of both versions' statuses.
 const OK: i32 = 0;
 const ERROR: i32 = 3;
 
-/// What the shared core needs of an instance of either FMI version.
+/// What the shared core needs of an instance of either FMI version, and the checks both
+/// versions' functions make through it (written once here).
 pub(crate) trait Adapter {
     /// Whether the memory behind a pointer looks like a live instance of this version.
     fn is_live(&self) -> bool;
-    /// `Ok` if `func` may be called in the instance's state (its mask `allowed`), else the
-    /// refusal, logged.
-    fn check_state(&mut self, func: &str, allowed: u32) -> FmiResult;
+    /// The instance's state in its version's state machine: its mask bit and its name.
+    fn state(&self) -> (u32, &'static str);
     /// Logs an error in `logStatusError` and returns `Err(Error)`.
     fn fail<T>(&mut self, args: std::fmt::Arguments) -> FmiResult<T>;
     /// The instance's logger.
     fn logger(&mut self) -> &mut Logger;
     /// The instance's co-simulation slave.
     fn slave(&mut self) -> &mut Slave;
+
+    /// `Ok` if `func` may be called in the instance's state (its mask `allowed`), else the
+    /// refusal, logged.
+    #[inline]
+    fn check_state(&mut self, func: &str, allowed: u32) -> FmiResult {
+        if self.state().0 & allowed != 0 {
+            Ok(())
+        } else {
+            self.wrong_state(func)
+        }
+    }
+
+    /// The refusal of [`Adapter::check_state`].
+    #[cold]
+    #[inline(never)]
+    fn wrong_state(&mut self, func: &str) -> FmiResult {
+        let name = self.state().1;
+        self.fail(format_args!("{func}: not allowed in state {name}"))
+    }
+
+    /// The slave's result as the adapter's, a refusal logged as `func: why`.
+    #[inline]
+    fn check<T>(&mut self, func: &str, r: Result<T, SlaveError>) -> FmiResult<T> {
+        match r {
+            Ok(x) => Ok(x),
+            Err(e) => self.refuse(func, e),
+        }
+    }
+
+    /// Logs a refused slave call as `func: why` and returns `Err(Error)`.
+    #[cold]
+    #[inline(never)]
+    fn refuse<T>(&mut self, func: &str, e: SlaveError) -> FmiResult<T> {
+        self.fail(format_args!("{func}: {e}"))
+    }
 }
 
 /// The instance behind `c`, if `c` is a live instance pointer of this version.

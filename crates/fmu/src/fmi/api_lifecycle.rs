@@ -4,6 +4,7 @@
 #![allow(non_snake_case, unsafe_code)]
 
 use super::*;
+use crate::fmi::adapter::Adapter;
 
 /// `"default"`: the standard platform types.
 #[no_mangle]

@@ -7,6 +7,7 @@
 #![allow(non_snake_case, unsafe_code)]
 
 use super::*;
+use crate::fmi::adapter::Adapter;
 
 /// The directional derivative `dvUnknown = J dvKnown` of Real outputs with respect to
 /// inputs at the current communication point ([`crate::cosim::derivatives`]); in

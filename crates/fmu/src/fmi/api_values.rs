@@ -4,6 +4,7 @@
 
 use super::*;
 use crate::cosim::values::Scalar;
+use crate::fmi::adapter::Adapter;
 
 /// Shared body of `fmi2GetReal`, `fmi2GetInteger` and `fmi2GetBoolean`: the slave's
 /// generic get for the table type `S`, converted to the C type `T`.

@@ -9,7 +9,7 @@
 use super::logger::Logger;
 use super::registry::Registry;
 use super::types::*;
-use crate::cosim::{Mode, Slave, SlaveError};
+use crate::cosim::{Mode, Slave};
 use std::ffi::CString;
 
 pub use super::logger::Category;
@@ -148,40 +148,6 @@ impl Instance {
         Err(fmi2Discard)
     }
 
-    /// Logs a refused slave call as `func: why` and returns `Err(fmi2Error)`.
-    #[cold]
-    #[inline(never)]
-    pub fn refuse<T>(&mut self, func: &str, e: SlaveError) -> FmiResult<T> {
-        self.fail(format_args!("{func}: {e}"))
-    }
-
-    /// The slave's result as the adapter's.
-    #[inline]
-    pub fn check<T>(&mut self, func: &str, r: Result<T, SlaveError>) -> FmiResult<T> {
-        match r {
-            Ok(x) => Ok(x),
-            Err(e) => self.refuse(func, e),
-        }
-    }
-
-    /// Checks that `func` may be called in the current state.
-    #[inline]
-    pub fn check_state(&mut self, func: &str, allowed: u32) -> FmiResult {
-        if self.machine().bit() & allowed != 0 {
-            Ok(())
-        } else {
-            self.wrong_state(func)
-        }
-    }
-
-    /// The refusal of [`Instance::check_state`].
-    #[cold]
-    #[inline(never)]
-    fn wrong_state(&mut self, func: &str) -> FmiResult {
-        let m = self.machine();
-        self.fail(format_args!("{func}: not allowed in state {}", m.name()))
-    }
-
     /// Back to the just-instantiated state: default parameters, start inputs, no
     /// simulation. Logging settings and FMU states stay.
     pub fn reset(&mut self) {
@@ -199,8 +165,9 @@ impl super::adapter::Adapter for Instance {
     fn is_live(&self) -> bool {
         Instance::is_live(self)
     }
-    fn check_state(&mut self, func: &str, allowed: u32) -> FmiResult {
-        Instance::check_state(self, func, allowed)
+    fn state(&self) -> (u32, &'static str) {
+        let m = self.machine();
+        (m.bit(), m.name())
     }
     fn fail<T>(&mut self, args: std::fmt::Arguments) -> FmiResult<T> {
         Instance::fail(self, args)

@@ -4,6 +4,7 @@
 #![allow(non_snake_case, unsafe_code)]
 
 use super::*;
+use crate::fmi::adapter::Adapter;
 
 /// The directional derivative `sensitivity = J seed` of Float64 outputs with respect to
 /// inputs at the current communication point ([`crate::cosim::derivatives`]); in

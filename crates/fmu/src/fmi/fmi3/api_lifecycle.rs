@@ -6,6 +6,7 @@
 use super::super::logger::Sink;
 use super::super::text;
 use super::*;
+use crate::fmi::adapter::Adapter;
 
 /// `"3.0"`.
 #[no_mangle]

@@ -3,6 +3,7 @@
 #![allow(non_snake_case, unsafe_code)]
 
 use super::*;
+use crate::fmi::adapter::Adapter;
 
 /// Advances from `currentCommunicationPoint` (the FMU's time) by `communicationStepSize`.
 /// With `earlyReturnAllowed`, returns at the end of the first internal step with a stick,

@@ -6,6 +6,7 @@
 use super::super::text;
 use super::api_values::scalars;
 use super::*;
+use crate::fmi::adapter::Adapter;
 
 /// Reads String parameters; the strings stay valid until the next `fmi3GetString`.
 ///

@@ -7,6 +7,7 @@
 
 use super::*;
 use crate::cosim::values::Scalar;
+use crate::fmi::adapter::Adapter;
 use crate::variables::{self, VarType};
 
 /// Checks that `nValues` matches `nValueReferences` (every variable here is a scalar).

@@ -7,7 +7,7 @@
 use super::super::logger::{Category, Logger};
 use super::super::registry::Registry;
 use super::types::*;
-use crate::cosim::{Mode, Slave, SlaveError};
+use crate::cosim::{Mode, Slave};
 use std::ffi::CString;
 
 /// States of the FMI 3.0 Co-Simulation state machine.
@@ -143,40 +143,6 @@ impl Instance3 {
         Err(fmi3Error)
     }
 
-    /// The slave's result as the adapter's, a refusal logged as `func: why`.
-    #[inline]
-    pub fn check<T>(&mut self, func: &str, r: Result<T, SlaveError>) -> FmiResult<T> {
-        match r {
-            Ok(x) => Ok(x),
-            Err(e) => self.refuse(func, e),
-        }
-    }
-
-    /// Logs a refused slave call as `func: why` and returns `Err(fmi3Error)`.
-    #[cold]
-    #[inline(never)]
-    fn refuse<T>(&mut self, func: &str, e: SlaveError) -> FmiResult<T> {
-        self.fail(format_args!("{func}: {e}"))
-    }
-
-    /// Checks that `func` may be called in the current state.
-    #[inline]
-    pub fn check_state(&mut self, func: &str, allowed: u32) -> FmiResult {
-        if self.machine().bit() & allowed != 0 {
-            Ok(())
-        } else {
-            self.wrong_state(func)
-        }
-    }
-
-    /// The refusal of [`Instance3::check_state`].
-    #[cold]
-    #[inline(never)]
-    fn wrong_state(&mut self, func: &str) -> FmiResult {
-        let m = self.machine();
-        self.fail(format_args!("{func}: not allowed in state {}", m.name()))
-    }
-
     /// Logs the events of the last step in `logEvents` (if on).
     pub fn log_events(&mut self) {
         self.log.log_events(&self.slave);
@@ -187,8 +153,9 @@ impl crate::fmi::adapter::Adapter for Instance3 {
     fn is_live(&self) -> bool {
         Instance3::is_live(self)
     }
-    fn check_state(&mut self, func: &str, allowed: u32) -> FmiResult {
-        Instance3::check_state(self, func, allowed)
+    fn state(&self) -> (u32, &'static str) {
+        let m = self.machine();
+        (m.bit(), m.name())
     }
     fn fail<T>(&mut self, args: std::fmt::Arguments) -> FmiResult<T> {
         Instance3::fail(self, args)
