@@ -36,7 +36,7 @@ using rig::check;
 using rig::FmiError;
 using rig::logger;
 
-// Value references from modelDescription.xml (stable: crates/core/src/variables.rs).
+// Value references from modelDescription.xml (stable: crates/core/src/variables/table.rs).
 constexpr fmi2ValueReference VR_HOOKLOAD = 0, VR_TOPDRIVE = 1, VR_REGULATOR = 100,
                              VR_FORMATION = 126, VR_DEPTH = 200, VR_ROP = 201,
                              VR_SPEED = 202, VR_WOB = 203, VR_STUCK = 210, VR_LAYER = 214;

@@ -50,7 +50,7 @@ with zipfile.ZipFile(f"target/{sys.argv[1]}.fmu") as z:
     open(f"target/{sys.argv[1]}-binary.so", "wb").write(z.read(name))
 PY
   check_glibc "target/$fmu-binary.so" "the binary inside the README's $fmu.fmu"
-  # FMI 3.0 2.5: the binary looks for its own dependencies beside itself ($ORIGIN, build.rs).
+  # FMI 3.0 2.5: the binary looks for its own dependencies beside itself ($ORIGIN, crates/fmu/build.rs).
   if ! readelf -d "target/$fmu-binary.so" | grep -qE '(RPATH|RUNPATH).*\[\$ORIGIN\]'; then
     echo "error: the binary inside $fmu.fmu has no \$ORIGIN RPATH" >&2
     exit 1

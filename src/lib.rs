@@ -9,11 +9,12 @@
 #![forbid(unsafe_code)]
 
 // The core's modules and the FMI adapters, by the paths the command line's code names them.
-use drillsim::{
-    driver, error, fmi, inputs, interrupt, json, limits, measures, model, numbers, outputs,
-    scenario, sim, stability, suggest, variables,
+use drillsim::fmi;
+use drillsim_core::{
+    driver, error, inputs, interrupt, json, limits, measures, model, numbers, outputs, scenario,
+    sim, stability, suggest, variables,
 };
-pub use drillsim::{Error, InputSignal, Params, Simulation};
+pub use drillsim_core::{Error, InputSignal, Params, Simulation};
 
 pub mod cli;
 pub mod parallel;

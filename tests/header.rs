@@ -1,5 +1,5 @@
 //! The committed C header `include/drillsim.h` must be exactly what cbindgen generates
-//! from `crates/fmu/src/fmi` in this build (`build.rs` writes it to `OUT_DIR`), and must declare every
+//! from `crates/fmu/src/fmi` in this build (`crates/fmu/build.rs` writes it to `OUT_DIR`), and must declare every
 //! FMI 2.0 Co-Simulation function. Refresh: `cargo run --release -- fmu --write-generated`.
 
 use drillsim::fmi::GENERATED_HEADER;

@@ -1,6 +1,6 @@
 //! The version-neutral co-simulation slave: everything an FMU instance does, without
-//! knowing FMI. The FMI 2.0 and 3.0 adapters (`crate::fmi` and `crate::fmi::fmi3`) map their
-//! calls, state masks, statuses and logging onto it.
+//! knowing FMI. The FMI 2.0 and 3.0 adapters (`drillsim::fmi` and `drillsim::fmi::fmi3`, in
+//! `crates/fmu`) map their calls, state masks, statuses and logging onto it.
 //!
 //! - a mode machine ([`Mode`]);
 //! - the inputs keyed by id, with their interpolation ([`inputs`]);

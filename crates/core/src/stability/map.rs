@@ -1,4 +1,5 @@
-//! The linear verdict over a grid of hookload x top-drive speed: at each point the
+//! The linear verdict at a point of a grid of hookload x top-drive speed (the grid's
+//! [`MapSpec`]; the command line's `stability_maps` runs the grid on all cores): the
 //! spectral abscissa (the rightmost root's real part), the frequency of the rightmost
 //! pair, stable or not, and the mode that decides it.
 

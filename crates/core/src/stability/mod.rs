@@ -1,7 +1,8 @@
 //! Linear stability of the stationary drilling state (`docs/model.md` 13): the linearization
 //! about the state of [`crate::model::stationary`], the rightmost characteristic roots of
-//! the resulting delay equation, the name of the mode that goes unstable, and maps of the
-//! verdict over hookload and top-drive speed.
+//! the resulting delay equation, the name of the mode that goes unstable, and the verdict at
+//! a point of a hookload x top-drive speed grid (the grid itself runs in the command line's
+//! `stability_maps`).
 //!
 //! The pieces, one concept each:
 //! - [`system`]: a linear delay system `M x'' + C x' + K x + E (x(t) - x(t - tau)) = 0`,
@@ -14,7 +15,8 @@
 //!   polished by Newton's method on the characteristic matrix ([`system`], its solves in
 //!   the matrix's band form, [`banded`]);
 //! - [`mode`]: whether a root's mode is torsional or axial, from its kinetic energy;
-//! - [`map`]: the verdict over a grid of hookload x top-drive speed.
+//! - [`map`]: the verdict at one point of a hookload x top-drive speed grid, the grid's
+//!   spec, and the speed where the verdict changes.
 
 pub mod banded;
 pub mod linearize;
