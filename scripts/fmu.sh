@@ -7,8 +7,9 @@
 #
 #   bash scripts/fmu.sh [OUT_DIR]
 #
-# `cargo run --release -- fmu` packages the development build instead, which needs the
-# glibc of the machine that built it (it says which). No -C target-cpu: the x86-64
+# `cargo build --release && cargo run --release -- fmu` packages the development build
+# instead, which needs the glibc of the machine that built it (it says which; `cargo run`
+# alone does not build the library's shared object, crates/fmu). No -C target-cpu: the x86-64
 # baseline, whatever RUSTFLAGS says. scripts/test-all.sh runs the README's own line of this.
 set -euo pipefail
 OUT_DIR=$(realpath "${1:-.}")
