@@ -46,7 +46,11 @@ else
     trap 'rm -rf "$OUT"' EXIT
 fi
 BASE_TREE=""
-cleanup_base() { [[ -n "$BASE_TREE" ]] && git worktree remove --force "$BASE_TREE" >/dev/null 2>&1 || true; }
+cleanup_base() {
+    [[ -n "$BASE_TREE" ]] || return 0
+    git worktree remove --force "$BASE_TREE" >/dev/null 2>&1 || true
+    rm -rf "$(dirname "$BASE_TREE")"
+}
 
 export CARGO_PROFILE_RELEASE_DEBUG=line-tables-only CARGO_PROFILE_BENCH_DEBUG=line-tables-only
 cargo build --release --quiet --target-dir "$TARGET" --bin drillsim --example cycle_cost

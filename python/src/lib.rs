@@ -72,11 +72,7 @@ fn interruptible<T: Send>(
 
 /// [`InternalError`] for a caught panic, with its message.
 fn internal(panic: Box<dyn std::any::Any + Send>) -> PyErr {
-    let text = panic
-        .downcast_ref::<String>()
-        .map(String::as_str)
-        .or_else(|| panic.downcast_ref::<&str>().copied())
-        .unwrap_or("(no message)");
+    let text = drillsim::error::panic_text(panic.as_ref());
     InternalError::new_err(format!("internal error in drillsim: {text}"))
 }
 

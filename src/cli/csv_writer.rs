@@ -142,7 +142,7 @@ impl RowWriter {
                 &self.target,
                 format!(
                     "the writer thread failed: {}",
-                    crate::fmi::panic_text(p.as_ref())
+                    crate::error::panic_text(p.as_ref())
                 ),
             )),
         }

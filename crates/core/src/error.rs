@@ -4,6 +4,15 @@
 
 use crate::numbers::G;
 
+/// The message of a caught panic (its `&str` or `String` payload): what every face's
+/// panic boundary reports (the FMI adapters, the CLI's writer thread, Python).
+pub fn panic_text(p: &(dyn std::any::Any + Send)) -> &str {
+    p.downcast_ref::<&str>()
+        .copied()
+        .or_else(|| p.downcast_ref::<String>().map(|s| s.as_str()))
+        .unwrap_or("unknown panic")
+}
+
 /// Everything that can go wrong in building or stepping a simulation.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum Error {

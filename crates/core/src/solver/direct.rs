@@ -223,7 +223,7 @@ impl Live {
         tol: f64,
     ) -> bool {
         let k = self.count;
-        let size = x[..k].iter().fold(0.0f64, |m, v| m.max(v.abs()));
+        let size = super::largest(&x[..k]);
         let near = tol * size;
         (0..k).all(|p| {
             let (lo, hi) = self.bounds[p].at(x);
@@ -248,7 +248,7 @@ impl Live {
     /// that "strictly inside" reads the same after either solve.
     fn snap_to_bounds(&self, x: &mut [f64; DIRECT_MAX_ROWS], tol: f64) {
         let k = self.count;
-        let near = tol * x[..k].iter().fold(0.0f64, |m, v| m.max(v.abs()));
+        let near = tol * super::largest(&x[..k]);
         for p in 0..k {
             let (lo, hi) = self.bounds[p].at(x);
             if (x[p] - hi).abs() <= near {

@@ -11,3 +11,9 @@ pub mod sets;
 pub use direct::DIRECT_MAX_ROWS;
 pub use prox::{ProxSolver, SolveReport};
 pub use sets::{project_disc, project_interval, Load, RowSet};
+
+/// The largest magnitude in `x` (0 for none): the scale the solves' tolerances are
+/// relative to.
+fn largest(x: &[f64]) -> f64 {
+    x.iter().fold(0.0f64, |m, v| m.max(v.abs()))
+}

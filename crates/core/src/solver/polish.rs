@@ -48,7 +48,7 @@ impl<const N: usize> ProxSolver<N> {
         // dense solves a step before the right one.) The others follow in order, so any
         // reading is still found. Where two readings both meet the tolerance (a stick-slip
         // transition) the first in this order is kept: the same to the tolerance.
-        let scale = b.iter().fold(0.0f64, |m, x| m.max(x.abs()));
+        let scale = super::largest(b);
         let mut predicted = 0usize;
         for (k, &i) in rim[..on_rim.min(4)].iter().enumerate() {
             let slip = self.gamma(b, lambda, i).hypot(self.gamma(b, lambda, i + 1));
@@ -79,7 +79,7 @@ impl<const N: usize> ProxSolver<N> {
                     Some(x) => x,
                     None => break,
                 };
-                let size = guess.iter().fold(0.0f64, |m, l| m.max(l.abs()));
+                let size = super::largest(&guess);
                 let residual = self.residual(b, sets, &guess);
                 if residual <= tol * size {
                     *lambda = guess;
@@ -252,7 +252,7 @@ mod tests {
             }
             let sliding = |l: &[f64; 5], i: usize| {
                 let slip = solver.gamma(&b, l, i).hypot(solver.gamma(&b, l, i + 1));
-                slip > 1e-9 * b.iter().fold(0.0f64, |m, x| m.max(x.abs()))
+                slip > 1e-9 * crate::solver::largest(&b)
             };
             if full_ok && (sliding(&full, 0) || sliding(&full, 2)) {
                 full_accepted += 1;

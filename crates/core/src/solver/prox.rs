@@ -61,7 +61,7 @@ impl<const N: usize> ProxSolver<N> {
     /// "strictly inside" as "sticking" then never mistakes a slipping row, left a rounding
     /// error inside its moving bound, for a stuck one.
     pub(super) fn snap_to_bounds(&self, sets: &[RowSet; N], lambda: &mut [f64; N], tol: f64) {
-        let size = lambda.iter().fold(0.0f64, |m, l| m.max(l.abs()));
+        let size = super::largest(lambda);
         let near = tol * size;
         for i in 0..N {
             if let RowSet::Disc { radius } = sets[i] {
@@ -89,7 +89,7 @@ impl<const N: usize> ProxSolver<N> {
     /// bound (either solution meets the tolerance), and a caller that classifies rows
     /// should read it as at rest.
     pub fn rest_test(&self, lambda: &[f64; N], tol: f64) -> impl Fn(usize, f64) -> bool + '_ {
-        let size = lambda.iter().fold(0.0f64, |m, l| m.max(l.abs()));
+        let size = super::largest(lambda);
         let near = tol.max(POLISH_TOLERANCE) * size;
         move |i, rate| rate.abs() <= near * self.g[(i, i)]
     }

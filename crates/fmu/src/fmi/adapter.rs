@@ -126,7 +126,7 @@ fn panicked<I: Adapter>(inst: &mut I, func: &str, p: Box<dyn std::any::Any + Sen
         inst.slave().enter_error_state();
         let _ = inst.fail::<()>(format_args!(
             "{func}: internal error ({}); the instance is now in the error state",
-            super::panic_text(p.as_ref())
+            crate::error::panic_text(p.as_ref())
         ));
     });
     ERROR

@@ -104,14 +104,6 @@ pub(crate) fn fill_strings(
     Ok(())
 }
 
-/// The message of a caught panic (its `&str` or `String` payload).
-pub fn panic_text(p: &(dyn std::any::Any + Send)) -> &str {
-    p.downcast_ref::<&str>()
-        .copied()
-        .or_else(|| p.downcast_ref::<String>().map(|s| s.as_str()))
-        .unwrap_or("unknown panic")
-}
-
 /// [`adapter::guard`] on an FMI 2.0 instance.
 #[inline(always)]
 fn guard(
