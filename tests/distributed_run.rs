@@ -128,9 +128,10 @@ fn check_balance(mut sim: Simulation, seconds: f64) -> drillsim::energy::EnergyL
 #[test]
 fn the_energy_balance_closes_with_the_chain_through_stick_slip_and_bounce() {
     let speed = InputSignal::Table(vec![(0.0, rpm(80.0)), (1.0, rpm(80.0)), (2.0, rpm(50.0))]);
-    for regulator in [false, true] {
+    // An odd and an even chain: the ledger sums its nodes in pairs, with an odd one last.
+    for (regulator, elements) in [(false, 21), (true, 20)] {
         let mut p = params(regulator);
-        p.string.elements = 20;
+        p.string.elements = elements;
         let sim = Simulation::new(p, InputSignal::constant(420e3), speed.clone()).unwrap();
         let mut run = sim.clone();
         let e = check_balance(sim, 30.0);
