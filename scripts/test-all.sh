@@ -9,6 +9,12 @@ cd "$(dirname "$0")/.."
 echo "== Rust: build and tests"
 cargo build --release --locked
 cargo test --release --locked
+# The core's tests again with a fourth, free coordinate that nothing acts on: the step is
+# generic in its coordinates, so every digest holds (crates/core/src/model/coordinates.rs).
+# Its own folder: the feature must not reach the FMU or the binary the later tests load.
+echo "== Rust: the core with a stand-in coordinate"
+cargo test --release --locked -p drillsim-core --features stand-in-coordinate \
+  --target-dir target/stand-in-coordinate
 
 echo "== Python: virtual environment with pinned fmpy and pytest"
 if [ ! -x .venv/bin/python ]; then

@@ -2,22 +2,16 @@
 //! matrix, the smooth generalized forces and the constant directions of the set-valued
 //! forces (`docs/model.md` 1-2).
 //!
-//! Coordinates are `z = [U_b, Phi_b, c]`: the bit's axial position and angle and the
-//! regulator contraction. They span the same configuration space as paper 001's
-//! `q = [U, U_b, Phi_b]` through the constant map `U = U_b + c - s_max`; we use them
+//! Coordinates are `z = [U_b, Phi_b, c]` (`model/coordinates.rs`): the bit's axial position
+//! and angle and the regulator contraction. They span the same configuration space as paper
+//! 001's `q = [U, U_b, Phi_b]` through the constant map `U = U_b + c - s_max`; we use them
 //! because the benchmark model is then literally the DR model with its last coordinate
 //! locked (`c == 0`), one code path for both. Locking replaces the `c` row and column of
 //! the mass matrix by the identity and zeroes every force on `c`, so `c' == 0` exactly.
 
+pub use super::coordinates::{CoordMatrix, Coords, BIT_ANGLE, BIT_AXIAL, CONTRACTION, COORDINATES};
 use super::params::Params;
-use nalgebra::{Matrix3, SMatrix, Vector3};
-
-/// Index of `U_b` in `z`.
-pub const BIT_AXIAL: usize = 0;
-/// Index of `Phi_b` in `z`.
-pub const BIT_ANGLE: usize = 1;
-/// Index of the regulator contraction `c` in `z`.
-pub const CONTRACTION: usize = 2;
+use nalgebra::SMatrix;
 
 /// Number of set-valued force components (rows of `W^T`).
 pub const N_CONTACTS: usize = 9;
@@ -39,14 +33,14 @@ pub const ROW_STAB_LOWER: usize = 6;
 /// (`docs/model.md` 3); its column depends on the rock ([`StringModel::set_cut_ratio`]).
 pub const ROW_CUT: usize = 8;
 
-/// The generalized directions of all set-valued forces, one column each (3 x 9).
-pub type ContactDirections = SMatrix<f64, 3, N_CONTACTS>;
+/// The generalized directions of all set-valued forces, one column each.
+pub type ContactDirections = SMatrix<f64, COORDINATES, N_CONTACTS>;
 
 /// The smooth generalized forces at one instant, with the parts the energy ledger needs.
 #[derive(Debug, Clone, Copy)]
 pub struct SmoothForces {
     /// Generalized force on `z`.
-    pub generalized: Vector3<f64>,
+    pub generalized: Coords,
     /// Pipe torque `C_p (Phi_td - Phi_a)`, N m.
     pub pipe_torque: f64,
     /// The dampers' forces at the step's velocity, for [`StringModel::damping_work`].
@@ -90,9 +84,9 @@ pub struct StringModel {
     /// Spline coupling `kappa`, rad/m.
     pub kappa: f64,
     /// Mass matrix in `z` (with the lock applied).
-    pub mass: Matrix3<f64>,
+    pub mass: CoordMatrix,
     /// Its inverse.
-    pub mass_inv: Matrix3<f64>,
+    pub mass_inv: CoordMatrix,
     /// Directions of the set-valued forces.
     pub directions: ContactDirections,
     /// Buoyed weight acting on the upper body `W_a`, N.
@@ -119,17 +113,21 @@ impl StringModel {
         let k = params.kappa();
         // T = 1/2 M_a U'^2 + 1/2 M_b U_b'^2 + 1/2 I_a Phi_a'^2 + 1/2 I_b Phi_b'^2 with
         // U' = U_b' + c' and Phi_a' = Phi_b' + k c'.
-        let mut mass = Matrix3::new(
-            s.m_a + s.m_b,
-            0.0,
-            s.m_a,
-            0.0,
-            s.i_a + s.i_b,
-            s.i_a * k,
-            s.m_a,
-            s.i_a * k,
-            s.m_a + s.i_a * k * k,
-        );
+        let mut mass = CoordMatrix::zeros();
+        mass[(BIT_AXIAL, BIT_AXIAL)] = s.m_a + s.m_b;
+        mass[(BIT_ANGLE, BIT_ANGLE)] = s.i_a + s.i_b;
+        mass[(CONTRACTION, CONTRACTION)] = s.m_a + s.i_a * k * k;
+        for (i, j, coupling) in [
+            (BIT_AXIAL, CONTRACTION, s.m_a),
+            (BIT_ANGLE, CONTRACTION, s.i_a * k),
+        ] {
+            mass[(i, j)] = coupling;
+            mass[(j, i)] = coupling;
+        }
+        #[cfg(feature = "stand-in-coordinate")]
+        {
+            mass[(super::coordinates::STAND_IN, super::coordinates::STAND_IN)] = 1.0;
+        }
         let r_s = params.well.stabilizer_radius;
         let mut directions = ContactDirections::zeros();
         directions[(BIT_AXIAL, ROW_CONTACT)] = -1.0;
@@ -146,7 +144,7 @@ impl StringModel {
         directions[(BIT_AXIAL, ROW_STAB_LOWER)] = 1.0;
         directions[(BIT_ANGLE, ROW_STAB_LOWER + 1)] = r_s;
         if locked {
-            for j in 0..3 {
+            for j in 0..COORDINATES {
                 mass[(CONTRACTION, j)] = 0.0;
                 mass[(j, CONTRACTION)] = 0.0;
             }
@@ -193,13 +191,13 @@ impl StringModel {
 
     /// Upper-body angle `Phi_a = Phi_b + kappa c`.
     #[inline]
-    pub fn upper_angle(&self, z: &Vector3<f64>) -> f64 {
+    pub fn upper_angle(&self, z: &Coords) -> f64 {
         z[BIT_ANGLE] + self.kappa * z[CONTRACTION]
     }
 
     /// Body velocities from generalized velocities.
     #[inline]
-    pub fn body_velocities(&self, v: &Vector3<f64>) -> BodyVelocities {
+    pub fn body_velocities(&self, v: &Coords) -> BodyVelocities {
         BodyVelocities {
             upper_axial: v[BIT_AXIAL] + v[CONTRACTION],
             upper_angular: self.upper_angle(v),
@@ -215,8 +213,8 @@ impl StringModel {
     #[inline]
     pub fn smooth_forces(
         &self,
-        z: &Vector3<f64>,
-        v: &Vector3<f64>,
+        z: &Coords,
+        v: &Coords,
         phi_td: f64,
         hookload: f64,
     ) -> SmoothForces {
@@ -243,7 +241,10 @@ impl StringModel {
                 -(self.spring_preload + self.spring_k * z[CONTRACTION]) - damping.contraction;
             on_upper + self.kappa * on_upper_angle + on_contraction
         };
-        let generalized = Vector3::new(on_upper + on_bit, on_upper_angle + on_bit_angle, on_c);
+        let mut generalized = Coords::zeros();
+        generalized[BIT_AXIAL] = on_upper + on_bit;
+        generalized[BIT_ANGLE] = on_upper_angle + on_bit_angle;
+        generalized[CONTRACTION] = on_c;
         SmoothForces {
             generalized,
             pipe_torque,
@@ -254,7 +255,7 @@ impl StringModel {
     /// Work dissipated by all dampers with forces `f` (of [`StringModel::smooth_forces`])
     /// over the displacement `dz`: `F . dz` in the bodies' coordinates, J.
     #[inline]
-    pub fn damping_work(&self, f: &DampingForces, dz: &Vector3<f64>) -> f64 {
+    pub fn damping_work(&self, f: &DampingForces, dz: &Coords) -> f64 {
         let d = self.body_velocities(dz);
         f.upper_axial * d.upper_axial
             + f.upper_angular * d.upper_angular
@@ -264,13 +265,13 @@ impl StringModel {
 
     /// Kinetic energy `1/2 v^T M v`, J.
     #[inline]
-    pub fn kinetic_energy(&self, v: &Vector3<f64>) -> f64 {
-        0.5 * v.dot(&(self.mass * v))
+    pub fn kinetic_energy(&self, v: &Coords) -> f64 {
+        0.5 * super::coordinates::dot(v, &(self.mass * v))
     }
 
     /// Elastic energy of the pipe and the preloaded regulator spring, J.
     #[inline]
-    pub fn elastic_energy(&self, z: &Vector3<f64>, phi_td: f64) -> f64 {
+    pub fn elastic_energy(&self, z: &Coords, phi_td: f64) -> f64 {
         let twist = phi_td - self.upper_angle(z);
         let c = z[CONTRACTION];
         0.5 * self.c_p * twist * twist + self.spring_preload * c + 0.5 * self.spring_k * c * c
@@ -278,7 +279,7 @@ impl StringModel {
 
     /// Gravity-less-hookload work for a displacement `dz` under hookload `hookload`, J.
     #[inline]
-    pub fn gravity_work(&self, dz: &Vector3<f64>, hookload: f64) -> f64 {
+    pub fn gravity_work(&self, dz: &Coords, hookload: f64) -> f64 {
         let d = self.body_velocities(dz);
         (self.weight_upper - hookload) * d.upper_axial + self.weight_lower * d.bit_axial
     }

@@ -20,9 +20,9 @@
 //! (`W = W_c + W_f`, `T = T_c + beta W_f`); it differs where the cutters leave the rock.
 
 use crate::model::bit_rock::BitRockLaw;
+use crate::model::coordinates::Coords;
 use crate::model::string::*;
 use crate::solver::{Load, RowSet};
-use nalgebra::Vector3;
 
 /// The bit's rows' sets for a step of length `h` with the law `law`, at the depth-of-cut
 /// limit (`body`: the contact unbounded above) or not.
@@ -166,7 +166,7 @@ impl BitForces {
 pub(crate) fn cutting_work(
     lambda: &[f64; N_CONTACTS],
     law: &BitRockLaw,
-    dz: &Vector3<f64>,
+    dz: &Coords,
     h: f64,
 ) -> f64 {
     lambda[ROW_CUT] / h * (law.cut_ratio * dz[BIT_AXIAL] + dz[BIT_ANGLE])
@@ -210,13 +210,7 @@ impl Held {
     /// does not turn; contact held, it follows the rock (`U_b' = S' Phi_b' + closing`); cutting
     /// held with neither, it moves along its cutting face (`gamma = 0`). Returns whether the
     /// bit is torsionally stuck (`Phi_b'` held at zero).
-    pub(super) fn hold(
-        &self,
-        v: &mut Vector3<f64>,
-        law: &BitRockLaw,
-        slope: f64,
-        closing: f64,
-    ) -> bool {
+    pub(super) fn hold(&self, v: &mut Coords, law: &BitRockLaw, slope: f64, closing: f64) -> bool {
         if self.friction {
             v[BIT_ANGLE] = 0.0;
         }

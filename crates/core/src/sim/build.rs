@@ -11,6 +11,7 @@ use crate::error::Error;
 use crate::inputs::InputSignal;
 use crate::measures::Measures;
 use crate::model::bit_rock::{BitFactors, RockLaw};
+use crate::model::coordinates::Coords;
 use crate::model::formation::{Formation, RockUnderBit};
 use crate::model::stationary::stationary;
 use crate::model::string::*;
@@ -21,7 +22,6 @@ use crate::model::Params;
 use crate::outputs::EventLog;
 use crate::sim::bit_rows::BitForces;
 use crate::sim::rows::RowGeometry;
-use nalgebra::Vector3;
 
 /// Constants derived from the parameters once.
 #[derive(Debug, Clone)]
@@ -170,8 +170,9 @@ impl Simulation {
             });
         }
         let m = &derived.model;
-        let position = Vector3::new(0.0, 0.0, st.contraction);
-        let velocity = Vector3::new(st.rop, st.speed, 0.0);
+        let (mut position, mut velocity) = (Coords::zeros(), Coords::zeros());
+        position[CONTRACTION] = st.contraction;
+        (velocity[BIT_AXIAL], velocity[BIT_ANGLE]) = (st.rop, st.speed);
         let topdrive_angle = m.upper_angle(&position) + st.pipe_torque / params.string.c_p;
         let chain = derived.chain.as_ref();
         let (chain_state, topdrive_angle) =

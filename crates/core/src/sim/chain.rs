@@ -21,6 +21,7 @@
 use super::chain_implicit::Factors;
 pub use super::chain_wall::WallForces;
 use super::chain_wall::{wall_friction, wall_torques};
+use crate::model::coordinates::Coords;
 use crate::model::pipe::{ChainModel, PipeScheme};
 use crate::model::stationary::Stationary;
 use crate::model::string::{
@@ -28,7 +29,6 @@ use crate::model::string::{
 };
 use crate::model::Params;
 use crate::outputs::PipeOutputs;
-use nalgebra::Vector3;
 use serde::{Deserialize, Serialize};
 
 /// The chain's changing state (empty for `N = 1`).
@@ -196,7 +196,7 @@ impl Link {
 }
 
 #[inline]
-pub(super) fn collar_axial(z: &Vector3<f64>) -> f64 {
+pub(super) fn collar_axial(z: &Coords) -> f64 {
     z[BIT_AXIAL] + z[CONTRACTION]
 }
 
@@ -213,7 +213,7 @@ pub(crate) fn step(
     next: &mut ChainState,
     m: &StringModel,
     h: f64,
-    z_mid: &Vector3<f64>,
+    z_mid: &Coords,
     phi_td_mid: f64,
     hookload: f64,
 ) -> Link {
@@ -325,7 +325,7 @@ pub(crate) fn stationary(
     chain: Option<&Chain>,
     m: &StringModel,
     st: &Stationary,
-    z: &Vector3<f64>,
+    z: &Coords,
     hookload: f64,
     lumped_angle: f64,
 ) -> (ChainState, f64) {
@@ -384,8 +384,8 @@ pub(crate) fn outputs(
     s: &ChainState,
     m: &StringModel,
     p: &Params,
-    z: &Vector3<f64>,
-    v: &Vector3<f64>,
+    z: &Coords,
+    v: &Coords,
     phi_td: f64,
     topdrive_speed: f64,
     hookload: f64,

@@ -3,9 +3,9 @@
 
 use super::chain::{collar_axial, Chain, ChainState, Link};
 use crate::energy::EnergyLedger;
+use crate::model::coordinates::Coords;
 use crate::model::pipe::{ChainModel, PipeScheme};
 use crate::model::string::StringModel;
-use nalgebra::Vector3;
 
 /// Kinetic energy of the chain's nodes and elastic energy of its elements (the first to
 /// the top drive, the last to the collars at `z`), J.
@@ -13,7 +13,7 @@ pub(crate) fn stored_energy(
     c: &ChainModel,
     s: &ChainState,
     m: &StringModel,
-    z: &Vector3<f64>,
+    z: &Coords,
     phi_td: f64,
 ) -> f64 {
     let n = c.elements;

@@ -20,9 +20,9 @@
 //! `d v_bar^2 h` (`chain_energy`).
 
 use super::chain::{collar_axial, Chain, ChainState, Link};
+use crate::model::coordinates::Coords;
 use crate::model::pipe::{ChainModel, PipeScheme};
 use crate::model::string::StringModel;
-use nalgebra::Vector3;
 
 /// The tridiagonal systems' elimination for one step length, formed when the step length
 /// changes (a simulation's own step, or a step shortened to meet an off-grid time): per node
@@ -143,7 +143,7 @@ pub(super) fn step(
     next: &mut ChainState,
     m: &StringModel,
     h: f64,
-    z_mid: &Vector3<f64>,
+    z_mid: &Coords,
     phi_td_mid: f64,
     hookload: f64,
 ) -> Link {

@@ -4,8 +4,8 @@
 
 use super::chain::collar_axial;
 use super::Simulation;
+use crate::model::coordinates::Coords;
 use crate::model::pipe::WallModel;
-use nalgebra::Vector3;
 
 /// One profile: node `j` of `0..=N` (0 the top node at the surface, `N` the top of the
 /// collars at md `L`) in each vector.
@@ -74,8 +74,8 @@ impl Simulation {
         let chain = self.derived.chain.as_ref()?;
         let (c, s, m) = (&chain.model, &self.state.chain, &self.derived.model);
         let n = c.elements;
-        let z = Vector3::from(self.state.position);
-        let body = m.body_velocities(&Vector3::from(self.state.velocity));
+        let z = Coords::from(self.state.position);
+        let body = m.body_velocities(&Coords::from(self.state.velocity));
         let omega_td = match self.derived.drive {
             Some(_) => self.state.drive.speed,
             None => self.state.topdrive_speed.at(self.state.time),

@@ -14,8 +14,8 @@
 //! variable table can name them without using the simulation): the Jacobian the FMUs' directional derivatives return.
 
 use super::{chain, Simulation};
+use crate::model::coordinates::Coords;
 use crate::outputs::Feedthrough;
-use nalgebra::Vector3;
 
 impl Simulation {
     /// The partial derivatives of the outputs with respect to the inputs that are not
@@ -40,8 +40,8 @@ impl Simulation {
             &s.chain,
             &self.derived.model,
             &self.params,
-            &Vector3::from(s.position),
-            &Vector3::from(s.velocity),
+            &Coords::from(s.position),
+            &Coords::from(s.velocity),
             s.topdrive_angle,
             self.topdrive_speed_now(),
             s.hookload.at(t),

@@ -7,11 +7,11 @@ use super::Simulation;
 use crate::energy::EnergyLedger;
 use crate::error::Error;
 use crate::measures::Measures;
+use crate::model::coordinates::Coords;
 use crate::model::string::*;
 use crate::model::Params;
 use crate::outputs::Outputs;
 use crate::sim::bit_rows::BitForces;
-use nalgebra::Vector3;
 
 /// The bit's forces and flags over a step (or in the stationary state).
 #[derive(Debug, Clone, Copy)]
@@ -97,8 +97,8 @@ impl Simulation {
         }
         let m = &d.model;
         let chain = d.chain.as_ref();
-        let z = Vector3::from(s.position);
-        let v = Vector3::from(s.velocity);
+        let z = Coords::from(s.position);
+        let v = Coords::from(s.velocity);
         let phi_td = s.topdrive_angle;
         let stored = stored_energy(d, s);
         let energy = crate::energy::EnergyLedger { stored, ..s.energy };
@@ -160,8 +160,8 @@ impl Simulation {
 #[inline]
 fn stored_energy(d: &super::build::Derived, s: &super::SimState) -> f64 {
     let (m, chain) = (&d.model, d.chain.as_ref());
-    let z = Vector3::from(s.position);
-    let v = Vector3::from(s.velocity);
+    let z = Coords::from(s.position);
+    let v = Coords::from(s.velocity);
     let phi_td = s.topdrive_angle;
     let mut stored = m.kinetic_energy(&v) + m.elastic_energy(&z, phi_td);
     if let Some(c) = chain {
@@ -186,8 +186,8 @@ impl Simulation {
         let saved = &s.outputs;
         let m = &d.model;
         let chain = d.chain.as_ref();
-        let z = Vector3::from(s.position);
-        let v = Vector3::from(s.velocity);
+        let z = Coords::from(s.position);
+        let v = Coords::from(s.velocity);
         let phi_td = s.topdrive_angle;
         let stored = stored_energy(d, s);
         if stored.to_bits() != s.energy.stored.to_bits() {
@@ -262,8 +262,8 @@ pub(super) fn build_outputs(
     model: &StringModel,
     params: &Params,
     (chain, chain_state): (Option<&Chain>, &ChainState),
-    z: &Vector3<f64>,
-    v: &Vector3<f64>,
+    z: &Coords,
+    v: &Coords,
     (phi_td, omega_td): (f64, f64),
     motor_torque: Option<f64>,
     hookload: f64,

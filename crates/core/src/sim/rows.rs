@@ -4,17 +4,17 @@
 //! follows the rock under the bit; the contact row at the depth-of-cut limit, turned to the
 //! rock's normal) replaces those columns on a copy, which updates `G`'s row and column.
 
-use crate::model::string::{StringModel, N_CONTACTS};
+use crate::model::coordinates::{dot, Coords};
+use crate::model::string::{ContactDirections, StringModel, N_CONTACTS};
 use crate::solver::ProxSolver;
-use nalgebra::{SMatrix, Vector3};
 
 /// The rows' directions, `M^-1 W` and the solver of `G`.
 #[derive(Debug, Clone)]
 pub(crate) struct RowGeometry {
     /// Directions, one column per row.
-    pub(crate) w: SMatrix<f64, 3, N_CONTACTS>,
+    pub(crate) w: ContactDirections,
     /// `M^-1 W`.
-    pub(crate) mass_inv_w: SMatrix<f64, 3, N_CONTACTS>,
+    pub(crate) mass_inv_w: ContactDirections,
     /// The solver of `G = W^T M^-1 W`.
     pub(crate) solver: ProxSolver<N_CONTACTS>,
 }
@@ -33,13 +33,13 @@ impl RowGeometry {
 
     /// Replaces column `j` by `column` (the locked regulator's row of it kept zero by the
     /// caller), with `G`'s row and column `j`.
-    pub(crate) fn set_column(&mut self, m: &StringModel, j: usize, column: Vector3<f64>) {
+    pub(crate) fn set_column(&mut self, m: &StringModel, j: usize, column: Coords) {
         self.w.set_column(j, &column);
         let image = m.mass_inv * column;
         self.mass_inv_w.set_column(j, &image);
         let mut g = self.solver.g;
         for i in 0..N_CONTACTS {
-            let x = self.w.column(i).dot(&image);
+            let x = dot(&self.w.column(i), &image);
             g[(i, j)] = x;
             g[(j, i)] = x;
         }
@@ -48,7 +48,7 @@ impl RowGeometry {
 
     /// The rows' relative velocities `W^T v`.
     #[inline]
-    pub(crate) fn rates(&self, v: &Vector3<f64>) -> [f64; N_CONTACTS] {
+    pub(crate) fn rates(&self, v: &Coords) -> [f64; N_CONTACTS] {
         (self.w.transpose() * v).into()
     }
 }
@@ -65,7 +65,8 @@ mod tests {
         p.well.inclination = 0.5;
         let m = StringModel::new(&p).unwrap();
         let mut geometry = RowGeometry::new(&m);
-        let column = Vector3::new(-1.0, 0.37, 0.0);
+        let mut column = Coords::zeros();
+        (column[BIT_AXIAL], column[BIT_ANGLE]) = (-1.0, 0.37);
         geometry.set_column(&m, ROW_CONTACT, column);
         let mut w = m.directions;
         w.set_column(ROW_CONTACT, &column);

@@ -5,6 +5,7 @@ use super::chain::ChainState;
 use crate::energy::EnergyLedger;
 use crate::inputs::InputSignal;
 use crate::measures::{Measures, WindowMeasures};
+use crate::model::coordinates::COORDINATES;
 use crate::model::string::N_CONTACTS;
 use crate::model::surface::Surface;
 use crate::model::topdrive::DriveState;
@@ -25,9 +26,9 @@ pub struct SimState {
     #[serde(default)]
     pub clock_steps: u64,
     /// Generalized positions `[U_b, Phi_b, c]`.
-    pub position: [f64; 3],
+    pub position: [f64; COORDINATES],
     /// Generalized velocities.
-    pub velocity: [f64; 3],
+    pub velocity: [f64; COORDINATES],
     /// Top-drive angle `Phi_td`, rad.
     pub topdrive_angle: f64,
     /// The rock surface under one blade sector.

@@ -10,6 +10,7 @@ use super::free_motion::FreeMotion;
 use super::midpoint::Midpoint;
 use crate::error::Error;
 use crate::measures::StepRecord;
+use crate::model::coordinates::Coords;
 use crate::model::string::*;
 use crate::model::topdrive::{DriveState, MAX_TOPDRIVE_SPEED};
 use crate::outputs::all_finite_in;
@@ -19,7 +20,6 @@ use crate::sim::chain::ChainState;
 use crate::sim::chain_energy;
 use crate::sim::report::{Flags, StepReport};
 use crate::sim::SimState;
-use nalgebra::Vector3;
 
 /// Ends a step of length `h` (`chain_next`: the pipe chain's end state, already stepped;
 /// `was_limited`: the last step was at the depth-of-cut limit): forms everything the step
@@ -83,7 +83,11 @@ pub(super) fn end_step(
     e.contact_returned += (-(contact - bearing)).max(0.0) + (-friction).max(0.0);
     // The stops' and stabilizers' columns are the constant ones; each row's relative
     // displacement `W_i^T dz` only where its impulse acts.
-    let rel = |i: usize| (0..3).map(|k| m.directions[(k, i)] * dz[k]).sum::<f64>();
+    let rel = |i: usize| {
+        (0..COORDINATES)
+            .map(|k| m.directions[(k, i)] * dz[k])
+            .sum::<f64>()
+    };
     if lambda[ROW_STOP_OPEN] != 0.0 || lambda[ROW_STOP_CLOSED] != 0.0 {
         e.stops -= (lambda[ROW_STOP_OPEN] * rel(ROW_STOP_OPEN)
             + lambda[ROW_STOP_CLOSED] * rel(ROW_STOP_CLOSED))
@@ -227,7 +231,7 @@ pub(super) fn end_step(
 /// an out-of-line call: nothing of the step is then live across it. Itself always inlined
 /// (as `WindowMeasures::add_beside`).
 #[inline(always)]
-pub(super) fn cut_rock(s: &mut SimState, z: &Vector3<f64>) {
+pub(super) fn cut_rock(s: &mut SimState, z: &Coords) {
     let z_end = s.position;
     s.surface.sweep(
         z[BIT_ANGLE],

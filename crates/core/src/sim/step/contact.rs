@@ -8,6 +8,7 @@
 
 use super::free_motion::FreeMotion;
 use super::midpoint::Midpoint;
+use crate::model::coordinates::{dot, Coords};
 use crate::model::string::*;
 use crate::model::Params;
 use crate::sim::bit_rows::{bit_row_sets, split_at_rest, Held};
@@ -17,7 +18,7 @@ use crate::sim::build::Derived;
 use crate::sim::rows::RowGeometry;
 use crate::sim::SimState;
 use crate::solver::{RowSet, SolveReport};
-use nalgebra::{SMatrix, Vector3};
+use nalgebra::SMatrix;
 use std::borrow::Cow;
 
 /// The solved impulses of one step and the velocity they give.
@@ -32,7 +33,7 @@ pub(super) struct Solved {
     /// The solver's report.
     pub(super) report: SolveReport,
     /// Velocity at the end of the step.
-    pub(super) v_end: Vector3<f64>,
+    pub(super) v_end: Coords,
 }
 
 impl Solved {
@@ -102,8 +103,8 @@ fn geometry<'a>(d: &'a Derived, mid: &Midpoint) -> Cow<'a, RowGeometry> {
 }
 
 /// The cutting row's column for the cutting direction `ratio` (`W_c / T_c`).
-pub(in crate::sim) fn cut_column(ratio: f64) -> Vector3<f64> {
-    let mut c = Vector3::zeros();
+pub(in crate::sim) fn cut_column(ratio: f64) -> Coords {
+    let mut c = Coords::zeros();
     c[BIT_AXIAL] = -ratio;
     c[BIT_ANGLE] = -1.0;
     c
@@ -112,12 +113,7 @@ pub(in crate::sim) fn cut_column(ratio: f64) -> Vector3<f64> {
 /// The velocity the free motion reaches with the bit drilling on its bounds (cutting, the
 /// flats' contact and their friction): the predicted motion that decides whether the body
 /// may touch.
-fn predicted_velocity(
-    g: &RowGeometry,
-    mid: &Midpoint,
-    v_free: &Vector3<f64>,
-    h: f64,
-) -> Vector3<f64> {
+fn predicted_velocity(g: &RowGeometry, mid: &Midpoint, v_free: &Coords, h: f64) -> Coords {
     let law = &mid.law;
     let mut lambda = [0.0; N_CONTACTS];
     if !law.off_bottom {
@@ -135,7 +131,7 @@ fn past_limit(
     p: &Params,
     s: &SimState,
     mid: &Midpoint,
-    v_end: &Vector3<f64>,
+    v_end: &Coords,
     h: f64,
 ) -> bool {
     let allowed = p.bit.doc_limit * (1.0 + BODY_CONTACT_SLACK);
@@ -186,7 +182,7 @@ pub(super) fn solve(
         let geometry = match body {
             Some(b) => {
                 let mut g = rock_geometry.clone().into_owned();
-                let mut column = Vector3::zeros();
+                let mut column = Coords::zeros();
                 (column[BIT_AXIAL], column[BIT_ANGLE]) = (-1.0, b.slope);
                 g.set_column(m, ROW_CONTACT, column);
                 Cow::Owned(g)
@@ -229,7 +225,7 @@ pub(super) fn solve(
         if report.converged {
             let rest = solver.rest_test(&lambda, tolerance);
             let at_rest = |row: usize| {
-                let rate = geometry.w.column(row).dot(&v_end);
+                let rate = dot(&geometry.w.column(row), &v_end);
                 rest(
                     row,
                     if row == ROW_CONTACT {

@@ -4,9 +4,9 @@
 //! core's generalized force before the free velocity is formed.
 
 use super::midpoint::Midpoint;
+use crate::model::coordinates::Coords;
 use crate::model::string::{SmoothForces, StringModel};
 use crate::sim::chain::{Link, NO_CHAIN};
-use nalgebra::Vector3;
 
 /// The smooth forces and the free motion of one step.
 #[derive(Debug, Clone, Copy)]
@@ -14,7 +14,7 @@ pub(super) struct FreeMotion<'a> {
     /// Smooth generalized forces at the midpoint.
     pub(super) forces: SmoothForces,
     /// Free velocity `v + h M^-1 Q`.
-    pub(super) v_free: Vector3<f64>,
+    pub(super) v_free: Coords,
     /// The hookload on the core's upper body, N: all of it without a chain, none with one.
     pub(super) core_hookload: f64,
     /// The chain's midpoint forces on the collars and the top drive.

@@ -3,10 +3,10 @@
 
 use crate::inputs::RowHint;
 use crate::model::bit_rock::{BitRockLaw, RockLaw};
+use crate::model::coordinates::Coords;
 use crate::model::string::{BIT_ANGLE, BIT_AXIAL};
 use crate::sim::build::Derived;
 use crate::sim::SimState;
-use nalgebra::Vector3;
 
 /// The step's start and midpoint.
 #[derive(Debug, Clone, Copy)]
@@ -20,11 +20,11 @@ pub(super) struct Midpoint {
     /// Top-drive speed input at the midpoint, rad/s (a controller's set point).
     pub(super) topdrive_speed: f64,
     /// Positions at the start.
-    pub(super) z: Vector3<f64>,
+    pub(super) z: Coords,
     /// Velocities at the start.
-    pub(super) v: Vector3<f64>,
+    pub(super) v: Coords,
     /// Positions at the midpoint `z + h/2 v`.
-    pub(super) z_mid: Vector3<f64>,
+    pub(super) z_mid: Coords,
     /// Top-drive angle at the midpoint, rad.
     pub(super) phi_td_mid: f64,
     /// Top-drive angle at the end, rad.
@@ -65,7 +65,7 @@ impl Midpoint {
         let [speed_quarter, topdrive_speed] = s
             .topdrive_speed
             .at_two_with([t + 0.25 * h, t_mid], speed_row);
-        let (z, v) = (Vector3::from(s.position), Vector3::from(s.velocity));
+        let (z, v) = (Coords::from(s.position), Coords::from(s.velocity));
         let z_mid = z + v * (0.5 * h);
         // Exact for inputs linear over the step: the midpoint rule on each half. A top
         // drive with inertia moves with its own speed (its end angle comes with its new

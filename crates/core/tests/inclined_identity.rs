@@ -6,7 +6,7 @@
 //! four). A change that alters the round-off on purpose must regenerate them and say why
 //! they differ.
 
-use drillsim::{InputSignal, Params, Simulation};
+use drillsim_core::{InputSignal, Params, Simulation};
 
 fn fnv(h: &mut u64, x: f64) {
     for b in x.to_bits().to_le_bytes() {
@@ -26,7 +26,9 @@ fn digest(regulator: bool, hookload: f64) -> u64 {
     for k in 1..=500 {
         sim.advance_to(k as f64 * 0.01).unwrap();
         let st = sim.state();
-        for x in st.position.iter().chain(st.velocity.iter()) {
+        // The three physical coordinates (a stand-in fourth, tests/stand_in_coordinate.rs,
+        // is not hashed).
+        for x in st.position[..3].iter().chain(&st.velocity[..3]) {
             fnv(&mut h, *x);
         }
         let o = sim.outputs();

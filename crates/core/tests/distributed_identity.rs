@@ -9,7 +9,7 @@
 //! to read as held (its speed then exactly 0 and its impulses split as at rest, where the
 //! solve had left 1e-15 rad/s): the bounce pair did not move.
 
-use drillsim::{InputSignal, Params, Simulation};
+use drillsim_core::{InputSignal, Params, Simulation};
 
 fn rpm(x: f64) -> f64 {
     x * std::f64::consts::PI / 30.0
@@ -38,7 +38,9 @@ fn digest(mut p: Params, regulator: bool, d_a: f64) -> u64 {
     for k in 1..=1000 {
         sim.advance_to(k as f64 * 0.01).unwrap();
         let st = sim.state();
-        for x in st.position.iter().chain(st.velocity.iter()) {
+        // The three physical coordinates (a stand-in fourth, tests/stand_in_coordinate.rs,
+        // is not hashed).
+        for x in st.position[..3].iter().chain(&st.velocity[..3]) {
             fnv(&mut h, *x);
         }
         fnv(&mut h, st.topdrive_angle);

@@ -1,0 +1,135 @@
+//! The step is generic in its coordinates (issue 24; `crates/core/src/model/coordinates.rs`).
+//!
+//! Built with `--features stand-in-coordinate`, the model has a fourth coordinate of unit
+//! mass that no force and no row touches. Every phase of the step forms `M^-1 Q`, `W^T v`
+//! and `M^-1 W Lambda` over all coordinates, so the extra one adds only exact zeros: every
+//! result must be what it is without it, bit for bit. `scripts/test-all.sh` runs the core's
+//! tests so (this file, `inclined_identity` and `distributed_identity` among them); their
+//! digests cover the discs, the
+//! stops, the chain, stick-slip and bounce, and this one's the phases they do not reach: a
+//! surveyed well with the wall along the pipe, layered rock, the flats' wear and a top
+//! drive under its controller. A phase written for three coordinates fails to compile
+//! there, or moves a digest.
+//!
+//! With the feature, the stand-in is also set moving: as a free unit mass it must keep its
+//! speed and travel `v t`, the physical coordinates must not see it, and the stored energy
+//! must rise by its kinetic energy `v^2 / 2` and nothing else.
+
+use drillsim_core::scenario::Scenario;
+use drillsim_core::Simulation;
+
+fn fnv(h: &mut u64, x: f64) {
+    for b in x.to_bits().to_le_bytes() {
+        *h ^= b as u64;
+        *h = h.wrapping_mul(0x100000001b3);
+    }
+}
+
+/// The DR drilling a surveyed well (the wall along 12 pipe elements) from a soft layer into
+/// a hard one, its flats wearing, its top drive's motor under the PI controller.
+fn scenario() -> Simulation {
+    let doc = r#"{
+      "parameters": {
+        "string.elements": 12,
+        "well.survey": [[0, 0, 0], [300, 0, 0], [900, 0.8, 0.5], [3000, 0.8, 0.5]],
+        "well.mu_static": 0.3,
+        "well.mu_kinetic": 0.25,
+        "formation": {"layers": [
+          {"thickness": 0.004, "epsilon": 60e6, "sigma": 60e6, "mu": 0.6},
+          {"thickness": 10, "epsilon": 150e6, "sigma": 150e6, "mu": 0.6}
+        ]},
+        "bit.wear_coefficient": 1e-12,
+        "topdrive.mode": 1
+      },
+      "inputs": {"wob": 100e3, "topdrive.speed": 8.0}
+    }"#;
+    Scenario::parse(doc)
+        .expect("the scenario parses")
+        .build()
+        .expect("the scenario builds")
+}
+
+/// FNV-1a over the physical coordinates, the top drive, the bit's outputs and the ledger
+/// every 10 ms for `seconds`.
+fn digest(sim: &mut Simulation, seconds: f64) -> u64 {
+    let mut h: u64 = 0xcbf29ce484222325;
+    let steps = (seconds * 100.0).round() as usize;
+    for k in 1..=steps {
+        sim.advance_to(k as f64 * 0.01).unwrap();
+        let st = sim.state();
+        for x in st.position[..3].iter().chain(&st.velocity[..3]) {
+            fnv(&mut h, *x);
+        }
+        fnv(&mut h, st.topdrive_angle);
+        let o = sim.outputs();
+        for x in [
+            o.bit_depth,
+            o.bit_rop,
+            o.bit_speed,
+            o.wob,
+            o.tob,
+            o.depth_of_cut,
+            o.surface_torque,
+            o.contraction,
+            o.motor_torque,
+            o.wearflat,
+        ] {
+            fnv(&mut h, x);
+        }
+        let e = sim.energy();
+        for x in [
+            e.topdrive, e.gravity, e.damping, e.cutting, e.wearflat, e.wall,
+        ] {
+            fnv(&mut h, x);
+        }
+    }
+    h
+}
+
+/// The digest of 2 s of [`scenario`], recorded without the feature.
+const EXPECTED: u64 = 0x7cb78d7dcf105723;
+
+#[test]
+fn the_phases_the_other_digests_miss_keep_their_bits() {
+    let mut sim = scenario();
+    let got = digest(&mut sim, 2.0);
+    let o = sim.outputs();
+    assert!(o.wearflat > sim.params().bit.wearflat, "the flats wear");
+    assert!(sim.energy().wall > 0.0, "the wall takes work");
+    assert!(
+        o.bit_depth > 0.01,
+        "the bit drills into the second layer: {}",
+        o.bit_depth
+    );
+    assert_eq!(got, EXPECTED, "{got:#018x}");
+}
+
+#[cfg(feature = "stand-in-coordinate")]
+#[test]
+fn a_moving_stand_in_is_a_free_mass_the_string_does_not_see() {
+    use drillsim_core::model::coordinates::{COORDINATES, STAND_IN};
+    assert_eq!(COORDINATES, 4);
+    let speed = 0.5;
+    let mut still = scenario();
+    let mut moving = scenario();
+    let mut st = moving.state().clone();
+    st.velocity[STAND_IN] = speed;
+    moving.set_state(&st).unwrap();
+    let seconds = 2.0;
+    assert_eq!(digest(&mut moving, seconds), EXPECTED);
+    assert_eq!(digest(&mut still, seconds), EXPECTED);
+    let st = moving.state();
+    assert_eq!(st.velocity[STAND_IN], speed);
+    let travel = st.position[STAND_IN];
+    assert!(
+        (travel - speed * seconds).abs() <= 1e-12,
+        "travelled {travel}, not {}",
+        speed * seconds
+    );
+    let added = moving.outputs().energy_stored - still.outputs().energy_stored;
+    let kinetic = 0.5 * speed * speed;
+    assert!(
+        (added - kinetic).abs() <= 1e-9 * still.outputs().energy_stored.abs(),
+        "stored energy rose by {added} J, not {kinetic}"
+    );
+}
