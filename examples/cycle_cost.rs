@@ -4,9 +4,10 @@
 //! It uses only the API every commit since the first wave has, so the same file builds in an
 //! older checkout for a comparison in the same session.
 //!
-//! `cycle_cost REGULATOR RPM STEP [INCLINATION]`: REGULATOR 1 (DR) or 0 (BM), the top-drive
-//! speed in rpm, `solver.step` in s, the well's inclination in degrees (default 0). Prints
-//! the number of measured steps.
+//! `cycle_cost REGULATOR RPM STEP [INCLINATION [SOLVE]]`: REGULATOR 1 (DR) or 0 (BM), the
+//! top-drive speed in rpm, `solver.step` in s, the well's inclination in degrees (default
+//! 0), and SOLVE `prox` to take the general prox solve where the direct one applies (the
+//! measure of what the direct path pays). Prints the number of measured steps.
 
 use drillsim::scenario::Scenario;
 use drillsim::InputSignal;
@@ -20,10 +21,11 @@ fn measured_window(s: &mut drillsim::Simulation, until: f64) -> f64 {
 
 fn main() {
     let args: Vec<String> = std::env::args().collect();
-    let usage = "usage: cycle_cost REGULATOR(0|1) RPM STEP [INCLINATION]";
-    let (regulator, rpm, step, inclination) = match args.as_slice() {
-        [_, r, w, h] => (r, w, h, "0"),
-        [_, r, w, h, i] => (r, w, h, i.as_str()),
+    let usage = "usage: cycle_cost REGULATOR(0|1) RPM STEP [INCLINATION [prox]]";
+    let (regulator, rpm, step, inclination, prox) = match args.as_slice() {
+        [_, r, w, h] => (r, w, h, "0", false),
+        [_, r, w, h, i] => (r, w, h, i.as_str(), false),
+        [_, r, w, h, i, s] if s == "prox" => (r, w, h, i.as_str(), true),
         _ => panic!("{usage}"),
     };
     let inclination: f64 = inclination.parse().expect(usage);
@@ -35,6 +37,9 @@ fn main() {
     sc.params.well.inclination = inclination.to_radians();
     sc.topdrive_speed = InputSignal::constant(rpm * std::f64::consts::PI / 30.0);
     let mut s = sc.build().expect("the default scenario builds");
+    if prox {
+        s.set_direct_solve(false);
+    }
     s.advance_to(90.0).expect("the cycle grows");
     let rop = measured_window(&mut s, 100.0);
     println!(

@@ -1,6 +1,6 @@
-//! The physics: parameters, the generalized coordinates, the drill string's mechanics, the bit-rock laws, the rock
-//! surface, the formation and the well. Pure functions and plain data, no I/O, nothing of
-//! the solver or of the faces.
+//! The physics: parameters, the generalized coordinates, the drill string's mechanics, the
+//! bit-rock laws, the rock surface, the formation and the well. Pure functions and plain
+//! data, no I/O, nothing of the solver or of the faces.
 
 pub mod bha;
 pub mod bit_rock;
