@@ -6,6 +6,7 @@
 //! one [`FmiResult`] serves both.
 
 use super::instance::FmiResult;
+use super::instance_core::InstanceCore;
 use super::logger::{Category, Logger};
 use super::quiet;
 use crate::cosim::{Slave, SlaveError};
@@ -18,16 +19,34 @@ const ERROR: i32 = 3;
 /// What the shared core needs of an instance of either FMI version, and the checks both
 /// versions' functions make through it (written once here).
 pub(crate) trait Adapter {
-    /// Whether the memory behind a pointer looks like a live instance of this version.
-    fn is_live(&self) -> bool;
+    /// This version's mark of a live instance.
+    const MAGIC: u64;
+    /// The part of the instance both versions have.
+    fn core(&mut self) -> &mut InstanceCore;
+    /// The same, to read.
+    fn core_ref(&self) -> &InstanceCore;
     /// The instance's state in its version's state machine: its mask bit and its name.
     fn state(&self) -> (u32, &'static str);
     /// Logs an error in `logStatusError` and returns `Err(Error)`.
     fn fail<T>(&mut self, args: std::fmt::Arguments) -> FmiResult<T>;
+
+    /// Whether the memory behind a pointer looks like a live instance of this version.
+    #[inline(always)]
+    fn is_live(&self) -> bool {
+        self.core_ref().is_live(Self::MAGIC)
+    }
+
     /// The instance's logger.
-    fn logger(&mut self) -> &mut Logger;
+    #[inline(always)]
+    fn logger(&mut self) -> &mut Logger {
+        &mut self.core().log
+    }
+
     /// The instance's co-simulation slave.
-    fn slave(&mut self) -> &mut Slave;
+    #[inline(always)]
+    fn slave(&mut self) -> &mut Slave {
+        &mut self.core().slave
+    }
 
     /// `Ok` if `func` may be called in the instance's state (its mask `allowed`), else the
     /// refusal, logged.

@@ -41,7 +41,7 @@ pub unsafe extern "C" fn fmi2SetDebugLogging(
             nCategories,
         )?;
         if names.is_empty() {
-            inst.log.choose(on, &Category::ALL);
+            inst.core.log.choose(on, &Category::ALL);
             return Ok(());
         }
         let mut chosen = Vec::with_capacity(names.len());
@@ -56,7 +56,7 @@ pub unsafe extern "C" fn fmi2SetDebugLogging(
                 }
             }
         }
-        inst.log.choose(on, &chosen);
+        inst.core.log.choose(on, &chosen);
         Ok(())
     })
 }
@@ -116,7 +116,8 @@ pub unsafe extern "C" fn fmi2Instantiate(
         }
         let log = Logger::new(name, sink, loggingOn != fmi2False);
         let mut inst = Box::new(Instance::new(log));
-        inst.log
+        inst.core
+            .log
             .log(fmi2OK, Category::All, format_args!("fmi2Instantiate"));
         Box::into_raw(inst) as fmi2Component
     }));
@@ -131,10 +132,11 @@ pub unsafe extern "C" fn fmi2Instantiate(
 pub unsafe extern "C" fn fmi2FreeInstance(c: fmi2Component) {
     let _ = catch_unwind(AssertUnwindSafe(|| {
         let Some(inst) = instance(c) else { return };
-        inst.log
+        inst.core
+            .log
             .log(fmi2OK, Category::All, format_args!("fmi2FreeInstance"));
-        inst.states.free_all();
-        inst.kill();
+        inst.core.states.free_all();
+        inst.core.kill();
         drop(Box::from_raw(inst as *mut Instance));
     }));
 }
@@ -156,7 +158,7 @@ pub unsafe extern "C" fn fmi2SetupExperiment(
     let _ = (toleranceDefined, tolerance);
     guard(c, "fmi2SetupExperiment", mask::INSTANTIATED, |inst| {
         let stop = (stopTimeDefined != fmi2False).then_some(stopTime);
-        let r = inst.slave.setup_experiment(startTime, stop);
+        let r = inst.core.slave.setup_experiment(startTime, stop);
         inst.check("fmi2SetupExperiment", r)
     })
 }
@@ -172,7 +174,7 @@ pub unsafe extern "C" fn fmi2EnterInitializationMode(c: fmi2Component) -> fmi2St
         "fmi2EnterInitializationMode",
         mask::INSTANTIATED,
         |inst| {
-            let r = inst.slave.enter_initialization();
+            let r = inst.core.slave.enter_initialization();
             inst.check("fmi2EnterInitializationMode", r)
         },
     )
@@ -185,7 +187,7 @@ pub unsafe extern "C" fn fmi2EnterInitializationMode(c: fmi2Component) -> fmi2St
 #[no_mangle]
 pub unsafe extern "C" fn fmi2ExitInitializationMode(c: fmi2Component) -> fmi2Status {
     guard(c, "fmi2ExitInitializationMode", mask::INIT, |inst| {
-        let r = inst.slave.exit_initialization();
+        let r = inst.core.slave.exit_initialization();
         inst.check("fmi2ExitInitializationMode", r)
     })
 }
@@ -197,7 +199,7 @@ pub unsafe extern "C" fn fmi2ExitInitializationMode(c: fmi2Component) -> fmi2Sta
 #[no_mangle]
 pub unsafe extern "C" fn fmi2Terminate(c: fmi2Component) -> fmi2Status {
     guard(c, "fmi2Terminate", mask::STEP, |inst| {
-        let r = inst.slave.terminate();
+        let r = inst.core.slave.terminate();
         inst.check("fmi2Terminate", r)
     })
 }
@@ -209,7 +211,7 @@ pub unsafe extern "C" fn fmi2Terminate(c: fmi2Component) -> fmi2Status {
 #[no_mangle]
 pub unsafe extern "C" fn fmi2Reset(c: fmi2Component) -> fmi2Status {
     guard(c, "fmi2Reset", mask::ANY_BUT_FATAL, |inst| {
-        inst.reset();
+        inst.core.reset();
         Ok(())
     })
 }

@@ -34,6 +34,7 @@ pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
         let seed = slice(inst, F, "dvKnown", dvKnown, nKnown)?;
         let out = slice_mut(inst, F, "dvUnknown", dvUnknown, nUnknown)?;
         let r = inst
+            .core
             .slave
             .directional_derivative(unknowns, knowns, seed, out);
         inst.check(F, r)
@@ -57,7 +58,7 @@ pub unsafe extern "C" fn fmi2SetRealInputDerivatives(
         let vrs = slice(inst, "fmi2SetRealInputDerivatives", "vr", vr, nvr)?;
         let orders = slice(inst, "fmi2SetRealInputDerivatives", "order", order, nvr)?;
         let values = slice(inst, "fmi2SetRealInputDerivatives", "value", value, nvr)?;
-        let r = inst.slave.set_input_derivatives(vrs, orders, values);
+        let r = inst.core.slave.set_input_derivatives(vrs, orders, values);
         inst.check(F, r)
     })
 }
@@ -106,10 +107,11 @@ pub unsafe extern "C" fn fmi2DoStep(
     };
     guard_traced(c, "fmi2DoStep", mask::STEP, trace, |inst| {
         let r = inst
+            .core
             .slave
             .do_step(currentCommunicationPoint, communicationStepSize)
             .map(|_| ());
-        inst.log_events();
+        inst.core.log_events();
         inst.check("fmi2DoStep", r)
     })
 }
@@ -167,7 +169,7 @@ pub unsafe extern "C" fn fmi2GetRealStatus(
         if value.is_null() {
             return inst.fail(format_args!("{F}: value is NULL"));
         }
-        *value = inst.slave.time();
+        *value = inst.core.slave.time();
         Ok(())
     })
 }

@@ -19,7 +19,7 @@ unsafe fn get<S: Scalar, T>(
     guard(c, func, mask::GET, |inst| {
         let vrs = slice(inst, func, "vr", vr, nvr)?;
         let out = slice_mut(inst, func, "value", value, nvr)?;
-        let r = inst.slave.get::<S>(vrs, |i, x| out[i] = convert(x));
+        let r = inst.core.slave.get::<S>(vrs, |i, x| out[i] = convert(x));
         inst.check(func, r)
     })
 }
@@ -80,13 +80,8 @@ pub unsafe extern "C" fn fmi2GetString(
     guard(c, "fmi2GetString", mask::GET, |inst| {
         let vrs = slice(inst, "fmi2GetString", "vr", vr, nvr)?;
         let out = slice_mut(inst, "fmi2GetString", "value", value, nvr)?;
-        let mut strings = std::mem::take(&mut inst.strings);
-        let r = super::fill_strings(&inst.slave, vrs, &mut strings, out);
-        inst.strings = strings;
-        match r {
-            Ok(()) => Ok(()),
-            Err(e) => inst.refuse("fmi2GetString", e),
-        }
+        let r = inst.core.get_strings(vrs, out);
+        inst.check("fmi2GetString", r)
     })
 }
 
@@ -102,7 +97,7 @@ unsafe fn set<S: Scalar, T: Copy>(
     guard(c, func, mask::SET, |inst| {
         let vrs = slice(inst, func, "vr", vr, nvr)?;
         let values = slice(inst, func, "value", value, nvr)?;
-        let r = inst.slave.set::<S>(vrs, |i| convert(values[i]));
+        let r = inst.core.slave.set::<S>(vrs, |i| convert(values[i]));
         inst.check(func, r)
     })
 }
@@ -165,7 +160,7 @@ pub unsafe extern "C" fn fmi2SetString(
         let vrs = slice(inst, "fmi2SetString", "vr", vr, nvr)?;
         let values = slice(inst, "fmi2SetString", "value", value, nvr)?;
         let texts: Vec<Option<&str>> = values.iter().map(|s| text(*s)).collect();
-        let r = inst.slave.set_strings(vrs, &texts);
+        let r = inst.core.slave.set_strings(vrs, &texts);
         inst.check("fmi2SetString", r)
     })
 }

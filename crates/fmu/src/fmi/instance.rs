@@ -1,16 +1,15 @@
-//! One FMI 2.0 instance: the co-simulation [`Slave`], the importer's [`Logger`], the
-//! strings handed out by `fmi2GetString` and the registry of FMU states. The FMI 2.0
+//! One FMI 2.0 instance: the shared [`InstanceCore`] (the slave, the logger, the strings
+//! handed out, the FMU states) and nothing else. The FMI 2.0
 //! Co-Simulation state machine is the slave's mode seen through [`Machine`], with one
 //! allowed-states bitmask per function ([`mask`]), as in the standard's state chart.
 //!
 //! A rejected call logs in category `logStatusError` and returns `fmi2Error`, leaving the
 //! instance unchanged.
 
+use super::instance_core::InstanceCore;
 use super::logger::Logger;
-use super::registry::Registry;
 use super::types::*;
-use crate::cosim::{Mode, Slave};
-use std::ffi::CString;
+use crate::cosim::Mode;
 
 pub use super::logger::Category;
 
@@ -88,82 +87,53 @@ pub mod mask {
     pub const STATUS: u32 = STEP | TERMINATED;
 }
 
-/// Marks a live instance, to reject pointers that are not ours.
+/// Marks a live FMI 2.0 instance, to reject pointers that are not ours.
 const MAGIC: u64 = 0x4452_494c_4c53_494d;
 
 /// Result of an adapter operation (FMI 2.0 or 3.0, whose statuses are both a C `int`):
 /// `Err` carries the status already logged.
 pub type FmiResult<T = ()> = Result<T, fmi2Status>;
 
-/// One FMI 2.0 instance.
+/// One FMI 2.0 instance: the shared core under the FMI 2.0 state machine.
 pub struct Instance {
-    magic: u64,
-    /// Logger and categories.
-    pub log: Logger,
-    /// The co-simulation slave.
-    pub slave: Slave,
-    /// Strings handed out by the last `fmi2GetString`.
-    pub(crate) strings: Vec<CString>,
-    /// FMU states created for this instance and not yet freed.
-    pub(crate) states: Registry,
+    /// Logger, slave, strings and states.
+    pub core: InstanceCore,
 }
 
 impl Instance {
     /// A just-instantiated instance.
     pub fn new(log: Logger) -> Self {
         Instance {
-            magic: MAGIC,
-            log,
-            slave: Slave::new(),
-            strings: Vec::new(),
-            states: Registry::default(),
+            core: InstanceCore::new(MAGIC, log),
         }
-    }
-
-    /// Whether this looks like a live instance.
-    pub fn is_live(&self) -> bool {
-        self.magic == MAGIC
-    }
-
-    /// Marks the instance dead before it is dropped.
-    pub fn kill(&mut self) {
-        self.magic = 0;
     }
 
     /// The FMI 2.0 state.
     pub fn machine(&self) -> Machine {
-        Machine::of(self.slave.mode())
+        Machine::of(self.core.slave.mode())
     }
 
     /// Logs an error in `logStatusError` and returns `Err(fmi2Error)`.
     pub fn fail<T>(&mut self, args: std::fmt::Arguments) -> FmiResult<T> {
-        self.log.log(fmi2Error, Category::StatusError, args);
+        self.core.log.log(fmi2Error, Category::StatusError, args);
         Err(fmi2Error)
     }
 
     /// Logs a status query that cannot be answered (in `logStatusError`, with status
     /// `fmi2Discard`) and returns `Err(fmi2Discard)`, as the Reference-FMUs do.
     pub fn discard<T>(&mut self, args: std::fmt::Arguments) -> FmiResult<T> {
-        self.log.log(fmi2Discard, Category::StatusError, args);
+        self.core.log.log(fmi2Discard, Category::StatusError, args);
         Err(fmi2Discard)
-    }
-
-    /// Back to the just-instantiated state: default parameters, start inputs, no
-    /// simulation. Logging settings and FMU states stay.
-    pub fn reset(&mut self) {
-        self.slave.reset();
-        self.strings.clear();
-    }
-
-    /// Logs the events of the last step in `logEvents` (if on).
-    pub fn log_events(&mut self) {
-        self.log.log_events(&self.slave);
     }
 }
 
 impl super::adapter::Adapter for Instance {
-    fn is_live(&self) -> bool {
-        Instance::is_live(self)
+    const MAGIC: u64 = MAGIC;
+    fn core(&mut self) -> &mut InstanceCore {
+        &mut self.core
+    }
+    fn core_ref(&self) -> &InstanceCore {
+        &self.core
     }
     fn state(&self) -> (u32, &'static str) {
         let m = self.machine();
@@ -171,12 +141,6 @@ impl super::adapter::Adapter for Instance {
     }
     fn fail<T>(&mut self, args: std::fmt::Arguments) -> FmiResult<T> {
         Instance::fail(self, args)
-    }
-    fn logger(&mut self) -> &mut Logger {
-        &mut self.log
-    }
-    fn slave(&mut self) -> &mut Slave {
-        &mut self.slave
     }
 }
 
@@ -186,9 +150,6 @@ impl super::state::StateAdapter for Instance {
     }
     const STATE: &'static str = "FMUstate";
     const MAX_ADAPTER_MODE: u8 = 0;
-    fn registry(&mut self) -> &mut super::registry::Registry {
-        &mut self.states
-    }
     fn adapter_mode(&self) -> u8 {
         0
     }

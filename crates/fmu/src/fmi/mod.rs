@@ -28,6 +28,7 @@ mod api_step;
 mod api_values;
 pub mod fmi3;
 pub mod instance;
+pub mod instance_core;
 pub mod logger;
 pub mod package;
 pub(crate) mod quiet;
@@ -81,27 +82,6 @@ pub fn header() -> String {
 /// `c` must be NULL or a pointer returned by `fmi2Instantiate` and not yet freed.
 unsafe fn instance<'a>(c: fmi2Component) -> Option<&'a mut Instance> {
     adapter::instance(c)
-}
-
-/// The String values of `vrs` into `strings` (cleared first, kept by the instance so the
-/// pointers stay valid until its next get) and their C pointers into `out`: the one body of
-/// `fmi2GetString` and `fmi3GetString`. Set strings never hold NUL (they came from C
-/// strings).
-pub(crate) fn fill_strings(
-    slave: &crate::cosim::Slave,
-    vrs: &[u32],
-    strings: &mut Vec<std::ffi::CString>,
-    out: &mut [*const c_char],
-) -> Result<(), crate::cosim::SlaveError> {
-    strings.clear();
-    for vr in vrs {
-        let s = slave.get_string(*vr)?;
-        strings.push(std::ffi::CString::new(s).unwrap_or_default());
-    }
-    for (o, s) in out.iter_mut().zip(strings.iter()) {
-        *o = s.as_ptr();
-    }
-    Ok(())
 }
 
 /// [`adapter::guard`] on an FMI 2.0 instance.

@@ -26,7 +26,10 @@ pub(crate) trait StateAdapter: Adapter {
     /// The highest adapter mode a state of this version may carry.
     const MAX_ADAPTER_MODE: u8;
     /// The instance's registry of states.
-    fn registry(&mut self) -> &mut Registry;
+    #[inline]
+    fn registry(&mut self) -> &mut Registry {
+        &mut self.core().states
+    }
     /// The adapter's own mode to keep in a state taken now.
     fn adapter_mode(&self) -> u8;
     /// After a state was restored: the adapter's own mode from it.

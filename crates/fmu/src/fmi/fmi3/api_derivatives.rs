@@ -39,6 +39,7 @@ pub unsafe extern "C" fn fmi3GetDirectionalDerivative(
         let seed = slice(inst, F, "seed", seed, nSeed)?;
         let out = slice_mut(inst, F, "sensitivity", sensitivity, nSensitivity)?;
         let r = inst
+            .core
             .slave
             .directional_derivative(unknowns, knowns, seed, out);
         inst.check(F, r)

@@ -47,7 +47,7 @@ pub unsafe extern "C" fn fmi3SetDebugLogging(
         } else {
             &chosen
         };
-        inst.log.choose(on, listed);
+        inst.core.log.choose(on, listed);
         Ok(())
     })
 }
@@ -189,8 +189,8 @@ pub unsafe extern "C" fn fmi3FreeInstance(instance: fmi3Instance) {
         let Some(inst) = super::instance(instance) else {
             return;
         };
-        inst.states.free_all();
-        inst.kill();
+        inst.core.states.free_all();
+        inst.core.kill();
         drop(Box::from_raw(inst as *mut Instance3));
     });
 }
@@ -212,9 +212,9 @@ pub unsafe extern "C" fn fmi3EnterInitializationMode(
     const F: &str = "fmi3EnterInitializationMode";
     guard(instance, F, mask3::INSTANTIATED, |inst| {
         let stop = (stopTimeDefined != fmi3False).then_some(stopTime);
-        let r = inst.slave.setup_experiment(startTime, stop);
+        let r = inst.core.slave.setup_experiment(startTime, stop);
         inst.check(F, r)?;
-        let r = inst.slave.enter_initialization();
+        let r = inst.core.slave.enter_initialization();
         inst.check(F, r)
     })
 }
@@ -227,7 +227,7 @@ pub unsafe extern "C" fn fmi3EnterInitializationMode(
 pub unsafe extern "C" fn fmi3ExitInitializationMode(instance: fmi3Instance) -> fmi3Status {
     const F: &str = "fmi3ExitInitializationMode";
     guard(instance, F, mask3::INIT, |inst| {
-        let r = inst.slave.exit_initialization();
+        let r = inst.core.slave.exit_initialization();
         inst.check(F, r)?;
         inst.in_event_mode = inst.event_mode_used;
         Ok(())
@@ -297,7 +297,7 @@ pub unsafe extern "C" fn fmi3UpdateDiscreteStates(
 pub unsafe extern "C" fn fmi3Terminate(instance: fmi3Instance) -> fmi3Status {
     guard(instance, "fmi3Terminate", mask3::TERMINATE, |inst| {
         inst.in_event_mode = false;
-        let r = inst.slave.terminate();
+        let r = inst.core.slave.terminate();
         inst.check("fmi3Terminate", r)
     })
 }
@@ -309,9 +309,8 @@ pub unsafe extern "C" fn fmi3Terminate(instance: fmi3Instance) -> fmi3Status {
 #[no_mangle]
 pub unsafe extern "C" fn fmi3Reset(instance: fmi3Instance) -> fmi3Status {
     guard(instance, "fmi3Reset", mask3::ANY, |inst| {
-        inst.slave.reset();
+        inst.core.reset();
         inst.in_event_mode = false;
-        inst.strings.clear();
         Ok(())
     })
 }

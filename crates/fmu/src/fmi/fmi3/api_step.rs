@@ -32,20 +32,21 @@ pub unsafe extern "C" fn fmi3DoStep(
         put(eventHandlingNeeded, fmi3False);
         put(terminateSimulation, fmi3False);
         put(earlyReturn, fmi3False);
-        put(lastSuccessfulTime, inst.slave.time());
+        put(lastSuccessfulTime, inst.core.slave.time());
         let early = inst.early_return_allowed;
         let r = inst
+            .core
             .slave
             .step_until(currentCommunicationPoint, communicationStepSize, early)
             .map(|s| (s.time, s.early_return, s.located));
-        inst.log_events();
+        inst.core.log_events();
         let (time, returned_early, located) = inst.check(F, r)?;
         put(lastSuccessfulTime, time);
         if returned_early {
             put(earlyReturn, fmi3True);
             put(eventHandlingNeeded, inst.event_mode_used as u8);
             if let Some((kind, at)) = located {
-                inst.log.log(
+                inst.core.log.log(
                     fmi3OK,
                     Category::Events,
                     format_args!(

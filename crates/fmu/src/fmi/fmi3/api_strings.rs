@@ -31,13 +31,8 @@ pub unsafe extern "C" fn fmi3GetString(
             nValueReferences,
         )?;
         let out = slice_mut(inst, F, "values", values, nValueReferences)?;
-        let mut strings = std::mem::take(&mut inst.strings);
-        let r = super::super::fill_strings(&inst.slave, vrs, &mut strings, out);
-        inst.strings = strings;
-        match r {
-            Ok(()) => Ok(()),
-            Err(e) => inst.fail(format_args!("{F}: {e}")),
-        }
+        let r = inst.core.get_strings(vrs, out);
+        inst.check(F, r)
     })
 }
 
@@ -65,7 +60,7 @@ pub unsafe extern "C" fn fmi3SetString(
         )?;
         let values = slice(inst, F, "values", values, nValueReferences)?;
         let texts: Vec<Option<&str>> = values.iter().map(|s| text(*s)).collect();
-        let r = inst.slave.set_strings(vrs, &texts);
+        let r = inst.core.slave.set_strings(vrs, &texts);
         inst.check(F, r)
     })
 }

@@ -106,9 +106,10 @@ unsafe fn get<S: Scalar, T>(
             Some(time) if vrs.contains(&TIME_VR) => {
                 for (vr, o) in vrs.iter().zip(out.iter_mut()) {
                     if *vr == TIME_VR {
-                        *o = time(inst.slave.time());
+                        *o = time(inst.core.slave.time());
                     } else {
                         let r = inst
+                            .core
                             .slave
                             .get::<S>(std::slice::from_ref(vr), |_, x| *o = (ty.to_c)(x));
                         inst.check(func, r)?;
@@ -117,7 +118,7 @@ unsafe fn get<S: Scalar, T>(
                 Ok(())
             }
             _ => {
-                let r = inst.slave.get::<S>(vrs, |i, x| out[i] = (ty.to_c)(x));
+                let r = inst.core.slave.get::<S>(vrs, |i, x| out[i] = (ty.to_c)(x));
                 inst.check(func, r)
             }
         }
@@ -149,6 +150,7 @@ unsafe fn set<S: Scalar, T: Copy>(
             }
         }
         let r = inst
+            .core
             .slave
             .set::<S>(vrs, |i| (ty.from_c)(values[i]).expect("converted above"));
         inst.check(func, r)

@@ -1,14 +1,13 @@
-//! One FMI 3.0 Co-Simulation instance: the co-simulation [`Slave`], the [`Logger`],
-//! the strings handed out by `fmi3GetString`, the FMU states and the FMI 3.0 state
+//! One FMI 3.0 Co-Simulation instance: the shared [`InstanceCore`] (the slave, the logger,
+//! the strings handed out, the FMU states), the importer's event-mode flags and the FMI 3.0 state
 //! machine ([`Machine3`], with one allowed-states mask per function, [`mask3`]). Event
 //! mode is the slave's stepping mode seen by an importer that uses it
 //! (`eventModeUsed`): the slave itself knows no FMI states.
 
+use super::super::instance_core::InstanceCore;
 use super::super::logger::{Category, Logger};
-use super::super::registry::Registry;
 use super::types::*;
-use crate::cosim::{Mode, Slave};
-use std::ffi::CString;
+use crate::cosim::Mode;
 
 /// States of the FMI 3.0 Co-Simulation state machine.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -81,53 +80,32 @@ const MAGIC3: u64 = 0x4452_494c_4c33_494d;
 /// The FMI 2.0 adapter's result type serves: `fmi3Status` is `fmi2Status` (a C `int`).
 pub use super::super::instance::FmiResult;
 
-/// One FMI 3.0 instance.
+/// One FMI 3.0 instance: the shared core and the importer's event-mode flags.
 pub struct Instance3 {
-    magic: u64,
-    /// Logger and categories.
-    pub log: Logger,
-    /// The co-simulation slave.
-    pub slave: Slave,
+    /// Logger, slave, strings and states.
+    pub core: InstanceCore,
     /// The importer uses event mode (`eventModeUsed`).
     pub event_mode_used: bool,
     /// The importer allows early return (`earlyReturnAllowed`).
     pub early_return_allowed: bool,
     /// In event mode (with `eventModeUsed`, after initialization or an early return).
     pub in_event_mode: bool,
-    /// Strings handed out by the last `fmi3GetString`.
-    pub(crate) strings: Vec<CString>,
-    /// FMU states of this instance.
-    pub(crate) states: Registry,
 }
 
 impl Instance3 {
     /// A just-instantiated instance.
     pub fn new(log: Logger, event_mode_used: bool, early_return_allowed: bool) -> Self {
         Instance3 {
-            magic: MAGIC3,
-            log,
-            slave: Slave::new(),
+            core: InstanceCore::new(MAGIC3, log),
             event_mode_used,
             early_return_allowed,
             in_event_mode: false,
-            strings: Vec::new(),
-            states: Registry::default(),
         }
-    }
-
-    /// Whether this looks like a live instance.
-    pub fn is_live(&self) -> bool {
-        self.magic == MAGIC3
-    }
-
-    /// Marks the instance dead before it is dropped.
-    pub fn kill(&mut self) {
-        self.magic = 0;
     }
 
     /// The FMI 3.0 state.
     pub fn machine(&self) -> Machine3 {
-        match self.slave.mode() {
+        match self.core.slave.mode() {
             Mode::Instantiated => Machine3::Instantiated,
             Mode::Initialization => Machine3::InitializationMode,
             Mode::Stepping if self.in_event_mode => Machine3::EventMode,
@@ -139,19 +117,18 @@ impl Instance3 {
 
     /// Logs an error in `logStatusError` and returns `Err(fmi3Error)`.
     pub fn fail<T>(&mut self, args: std::fmt::Arguments) -> FmiResult<T> {
-        self.log.log(fmi3Error, Category::StatusError, args);
+        self.core.log.log(fmi3Error, Category::StatusError, args);
         Err(fmi3Error)
-    }
-
-    /// Logs the events of the last step in `logEvents` (if on).
-    pub fn log_events(&mut self) {
-        self.log.log_events(&self.slave);
     }
 }
 
 impl crate::fmi::adapter::Adapter for Instance3 {
-    fn is_live(&self) -> bool {
-        Instance3::is_live(self)
+    const MAGIC: u64 = MAGIC3;
+    fn core(&mut self) -> &mut InstanceCore {
+        &mut self.core
+    }
+    fn core_ref(&self) -> &InstanceCore {
+        &self.core
     }
     fn state(&self) -> (u32, &'static str) {
         let m = self.machine();
@@ -159,12 +136,6 @@ impl crate::fmi::adapter::Adapter for Instance3 {
     }
     fn fail<T>(&mut self, args: std::fmt::Arguments) -> FmiResult<T> {
         Instance3::fail(self, args)
-    }
-    fn logger(&mut self) -> &mut Logger {
-        &mut self.log
-    }
-    fn slave(&mut self) -> &mut Slave {
-        &mut self.slave
     }
 }
 
@@ -177,9 +148,6 @@ impl crate::fmi::state::StateAdapter for Instance3 {
     }
     const STATE: &'static str = "FMUState";
     const MAX_ADAPTER_MODE: u8 = IN_EVENT_MODE;
-    fn registry(&mut self) -> &mut crate::fmi::registry::Registry {
-        &mut self.states
-    }
     fn adapter_mode(&self) -> u8 {
         if self.in_event_mode {
             IN_EVENT_MODE
@@ -190,7 +158,7 @@ impl crate::fmi::state::StateAdapter for Instance3 {
     /// Back in event mode only if the state was, it steps, and the importer uses it.
     fn restored(&mut self, mode: u8) {
         self.in_event_mode = mode == IN_EVENT_MODE
-            && self.slave.mode() == crate::cosim::Mode::Stepping
+            && self.core.slave.mode() == crate::cosim::Mode::Stepping
             && self.event_mode_used;
     }
 }
