@@ -16,6 +16,7 @@ use crate::stability::map::{MapPoint, MapSpec};
 use crate::stability::Discretization;
 use crate::stability_maps::stability_map_until;
 use crate::stability_maps::table::{cell, write_table};
+use crate::tables::quoted;
 use std::path::Path;
 
 /// Which string a map runs.
@@ -421,10 +422,6 @@ fn rop(s: &Settled) -> Option<f64> {
 }
 fn mse(s: &Settled) -> Option<f64> {
     s.summary.mse
-}
-
-fn quoted(text: &str) -> String {
-    format!("\"{}\"", text.replace('"', "'"))
 }
 
 /// The table's rows.

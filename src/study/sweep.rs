@@ -6,6 +6,7 @@
 use crate::driver::RunReport;
 use crate::error::Error;
 use crate::scenario::Scenario;
+use crate::tables::quoted;
 use serde_json::Value;
 use std::io::Write;
 
@@ -148,15 +149,6 @@ pub const COLUMNS: &[&str] = &[
     "warnings",
     "error",
 ];
-
-/// A CSV field in quotes (its own quotes turned to apostrophes), empty when `s` is.
-fn quoted(s: &str) -> String {
-    if s.is_empty() {
-        String::new()
-    } else {
-        format!("\"{}\"", s.replace('"', "'"))
-    }
-}
 
 /// Writes one row per case.
 pub fn write_csv(
