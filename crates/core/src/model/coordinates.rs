@@ -85,10 +85,14 @@ mod tests {
             assert!(TABLE[index].name.starts_with(starts));
         }
         assert!(TABLE[CONTRACTION].name.starts_with("regulator contraction"));
-        let mut indices = vec![BIT_AXIAL, BIT_ANGLE, CONTRACTION];
-        #[cfg(feature = "stand-in-coordinate")]
-        indices.push(STAND_IN);
-        assert_eq!(indices, (0..COORDINATES).collect::<Vec<_>>());
+        let indices = [
+            BIT_AXIAL,
+            BIT_ANGLE,
+            CONTRACTION,
+            #[cfg(feature = "stand-in-coordinate")]
+            STAND_IN,
+        ];
+        assert_eq!(indices.to_vec(), (0..COORDINATES).collect::<Vec<_>>());
     }
 
     #[test]
