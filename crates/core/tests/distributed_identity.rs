@@ -9,17 +9,12 @@
 //! to read as held (its speed then exactly 0 and its impulses split as at rest, where the
 //! solve had left 1e-15 rad/s): the bounce pair did not move.
 
+mod digest;
+use digest::Digest;
 use drillsim_core::{InputSignal, Params, Simulation};
 
 fn rpm(x: f64) -> f64 {
     x * std::f64::consts::PI / 30.0
-}
-
-fn fnv(h: &mut u64, x: f64) {
-    for b in x.to_bits().to_le_bytes() {
-        *h ^= b as u64;
-        *h = h.wrapping_mul(0x100000001b3);
-    }
 }
 
 /// FNV-1a over the state, the outputs the lumped model had and the energy ledger, every
@@ -34,18 +29,13 @@ fn digest(mut p: Params, regulator: bool, d_a: f64) -> u64 {
         InputSignal::constant(rpm(80.0))
     };
     let mut sim = Simulation::new(p, InputSignal::constant(420e3), speed).unwrap();
-    let mut h: u64 = 0xcbf29ce484222325;
+    let mut h = Digest::new();
     for k in 1..=1000 {
         sim.advance_to(k as f64 * 0.01).unwrap();
-        let st = sim.state();
-        // The three physical coordinates (a stand-in fourth, tests/stand_in_coordinate.rs,
-        // is not hashed).
-        for x in st.position[..3].iter().chain(&st.velocity[..3]) {
-            fnv(&mut h, *x);
-        }
-        fnv(&mut h, st.topdrive_angle);
+        h.coordinates(sim.state());
+        h.add(sim.state().topdrive_angle);
         let o = sim.outputs();
-        for x in [
+        h.extend(&[
             o.bit_depth,
             o.bit_rop,
             o.bit_speed,
@@ -66,11 +56,9 @@ fn digest(mut p: Params, regulator: bool, d_a: f64) -> u64 {
             o.energy_input,
             o.energy_dissipated,
             o.energy_stored,
-        ] {
-            fnv(&mut h, x);
-        }
+        ]);
         let e = sim.energy();
-        for x in [
+        h.extend(&[
             e.topdrive,
             e.gravity,
             e.damping,
@@ -79,11 +67,9 @@ fn digest(mut p: Params, regulator: bool, d_a: f64) -> u64 {
             e.stops,
             e.stabilizers,
             e.stored,
-        ] {
-            fnv(&mut h, x);
-        }
+        ]);
     }
-    h
+    h.0
 }
 
 /// The lumped model's digests with the passive bit law (docs/model.md 3 and 11: one-sided

@@ -6,14 +6,9 @@
 //! four). A change that alters the round-off on purpose must regenerate them and say why
 //! they differ.
 
+mod digest;
+use digest::Digest;
 use drillsim_core::{InputSignal, Params, Simulation};
-
-fn fnv(h: &mut u64, x: f64) {
-    for b in x.to_bits().to_le_bytes() {
-        *h ^= b as u64;
-        *h = h.wrapping_mul(0x100000001b3);
-    }
-}
 
 /// FNV-1a over the state and the stabilizers' and bit's forces every 10 ms for 5 s.
 fn digest(regulator: bool, hookload: f64) -> u64 {
@@ -22,21 +17,14 @@ fn digest(regulator: bool, hookload: f64) -> u64 {
     p.well.inclination = std::f64::consts::FRAC_PI_4;
     let speed = InputSignal::constant(80.0 * std::f64::consts::PI / 30.0);
     let mut sim = Simulation::new(p, InputSignal::constant(hookload), speed).unwrap();
-    let mut h: u64 = 0xcbf29ce484222325;
+    let mut h = Digest::new();
     for k in 1..=500 {
         sim.advance_to(k as f64 * 0.01).unwrap();
-        let st = sim.state();
-        // The three physical coordinates (a stand-in fourth, tests/stand_in_coordinate.rs,
-        // is not hashed).
-        for x in st.position[..3].iter().chain(&st.velocity[..3]) {
-            fnv(&mut h, *x);
-        }
+        h.coordinates(sim.state());
         let o = sim.outputs();
-        for x in [o.wob, o.tob, o.bit_rop, o.bit_speed] {
-            fnv(&mut h, x);
-        }
+        h.extend(&[o.wob, o.tob, o.bit_rop, o.bit_speed]);
     }
-    h
+    h.0
 }
 
 #[test]

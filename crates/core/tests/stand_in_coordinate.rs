@@ -15,15 +15,10 @@
 //! speed and travel `v t`, the physical coordinates must not see it, and the stored energy
 //! must rise by its kinetic energy `v^2 / 2` and nothing else.
 
+mod digest;
+use digest::Digest;
 use drillsim_core::scenario::Scenario;
 use drillsim_core::Simulation;
-
-fn fnv(h: &mut u64, x: f64) {
-    for b in x.to_bits().to_le_bytes() {
-        *h ^= b as u64;
-        *h = h.wrapping_mul(0x100000001b3);
-    }
-}
 
 /// The DR drilling a surveyed well (the wall along 12 pipe elements) from a soft layer into
 /// a hard one, its flats wearing, its top drive's motor under the PI controller.
@@ -52,17 +47,14 @@ fn scenario() -> Simulation {
 /// FNV-1a over the physical coordinates, the top drive, the bit's outputs and the ledger
 /// every 10 ms for `seconds`.
 fn digest(sim: &mut Simulation, seconds: f64) -> u64 {
-    let mut h: u64 = 0xcbf29ce484222325;
+    let mut h = Digest::new();
     let steps = (seconds * 100.0).round() as usize;
     for k in 1..=steps {
         sim.advance_to(k as f64 * 0.01).unwrap();
-        let st = sim.state();
-        for x in st.position[..3].iter().chain(&st.velocity[..3]) {
-            fnv(&mut h, *x);
-        }
-        fnv(&mut h, st.topdrive_angle);
+        h.coordinates(sim.state());
+        h.add(sim.state().topdrive_angle);
         let o = sim.outputs();
-        for x in [
+        h.extend(&[
             o.bit_depth,
             o.bit_rop,
             o.bit_speed,
@@ -73,17 +65,13 @@ fn digest(sim: &mut Simulation, seconds: f64) -> u64 {
             o.contraction,
             o.motor_torque,
             o.wearflat,
-        ] {
-            fnv(&mut h, x);
-        }
+        ]);
         let e = sim.energy();
-        for x in [
+        h.extend(&[
             e.topdrive, e.gravity, e.damping, e.cutting, e.wearflat, e.wall,
-        ] {
-            fnv(&mut h, x);
-        }
+        ]);
     }
-    h
+    h.0
 }
 
 /// The digest of 2 s of [`scenario`], recorded without the feature.

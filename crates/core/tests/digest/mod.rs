@@ -1,0 +1,37 @@
+//! The digests the core's regression guards record: FNV-1a over the bits of the values a
+//! run passes through, in the order they are added. A change of one bit anywhere changes
+//! the digest; a change that alters the round-off on purpose must regenerate the recorded
+//! ones and say why.
+
+use drillsim_core::sim::SimState;
+
+/// An FNV-1a hash of `f64` bits.
+pub struct Digest(pub u64);
+
+impl Digest {
+    /// The empty digest (FNV-1a's offset basis).
+    pub fn new() -> Self {
+        Digest(0xcbf29ce484222325)
+    }
+
+    /// Adds `x`'s eight bytes, least significant first.
+    pub fn add(&mut self, x: f64) {
+        for b in x.to_bits().to_le_bytes() {
+            self.0 ^= b as u64;
+            self.0 = self.0.wrapping_mul(0x100000001b3);
+        }
+    }
+
+    /// Adds every value of `xs` in order.
+    pub fn extend<'a>(&mut self, xs: impl IntoIterator<Item = &'a f64>) {
+        for x in xs {
+            self.add(*x);
+        }
+    }
+
+    /// Adds the three physical coordinates' positions, then their velocities (a stand-in
+    /// fourth, `stand_in_coordinate.rs`, is not hashed).
+    pub fn coordinates(&mut self, st: &SimState) {
+        self.extend(st.position[..3].iter().chain(&st.velocity[..3]));
+    }
+}
