@@ -6,10 +6,13 @@
 //! result must be what it is without it, bit for bit. `scripts/test-all.sh` runs the core's
 //! tests so (this file, `inclined_identity` and `distributed_identity` among them); their
 //! digests cover the discs, the
-//! stops, the chain, stick-slip and bounce, and this one's the phases they do not reach: a
-//! surveyed well with the wall along the pipe, layered rock, the flats' wear and a top
-//! drive under its controller. A phase written for three coordinates fails to compile
-//! there, or moves a digest.
+//! stops, the explicit chain, stick-slip and bounce, and this one's the phases they do not
+//! reach: a surveyed well with the wall along the pipe, layered rock, the flats' wear, a
+//! top drive under its controller, and the implicit chain beside the discs. The stand-in
+//! is the first coordinate, so a phase that reads a physical one by a literal index, or
+//! sums over three, moves a digest; one written in three-vectors does not compile. (The
+//! linear stability analysis writes its own linearization, `stability/linearize.rs`, and
+//! is not covered.)
 //!
 //! With the feature, the stand-in is also set moving: as a free unit mass it must keep its
 //! speed and travel `v t`, the physical coordinates must not see it, and the stored energy
@@ -37,6 +40,25 @@ fn scenario() -> Simulation {
         "topdrive.mode": 1
       },
       "inputs": {"wob": 100e3, "topdrive.speed": 8.0}
+    }"#;
+    Scenario::parse(doc)
+        .expect("the scenario parses")
+        .build()
+        .expect("the scenario builds")
+}
+
+/// The DR with light axial damping on an implicit chain of 40 elements at the step
+/// 1e-3 s, in a 30 degree well (the stabilizers' discs in the solve).
+fn implicit_scenario() -> Simulation {
+    let doc = r#"{
+      "parameters": {
+        "string.elements": 40,
+        "solver.pipe_scheme": 2,
+        "solver.step": 1e-3,
+        "string.D_a": 1e5,
+        "well.inclination": 0.5236
+      },
+      "inputs": {"hookload": 420e3, "topdrive.speed": 8.4}
     }"#;
     Scenario::parse(doc)
         .expect("the scenario parses")
@@ -74,8 +96,10 @@ fn digest(sim: &mut Simulation, seconds: f64) -> u64 {
     h.0
 }
 
-/// The digest of 2 s of [`scenario`], recorded without the feature.
+/// The digests of 2 s of [`scenario`] and of [`implicit_scenario`], recorded without the
+/// feature.
 const EXPECTED: u64 = 0x7cb78d7dcf105723;
+const EXPECTED_IMPLICIT: u64 = 0x5ba538039c7687ea;
 
 #[test]
 fn the_phases_the_other_digests_miss_keep_their_bits() {
@@ -90,6 +114,14 @@ fn the_phases_the_other_digests_miss_keep_their_bits() {
         o.bit_depth
     );
     assert_eq!(got, EXPECTED, "{got:#018x}");
+}
+
+#[test]
+fn the_implicit_chain_and_the_discs_keep_their_bits() {
+    let mut sim = implicit_scenario();
+    let got = digest(&mut sim, 2.0);
+    assert!(sim.outputs().bit_depth > 1e-3, "the bit drills");
+    assert_eq!(got, EXPECTED_IMPLICIT, "{got:#018x}");
 }
 
 #[cfg(feature = "stand-in-coordinate")]

@@ -6,33 +6,45 @@
 //! on it (ARCHITECTURE.md, "A coordinate").
 //!
 //! The feature `stand-in-coordinate` adds a fourth, free coordinate of unit mass that no
-//! force and no row touches: every result must stay bit for bit what it is without it
-//! (`crates/core/tests/stand_in_coordinate.rs`), which a phase written for three coordinates would not
-//! keep.
+//! force and no row touches, first, ahead of the physical ones: every result must stay bit
+//! for bit what it is without it (`crates/core/tests/stand_in_coordinate.rs`), which a
+//! phase that reads a coordinate by a literal index, or sums over three, would not keep.
 
 use nalgebra::{SMatrix, SVector};
 
 /// One generalized coordinate.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub struct Coordinate {
-    /// Its name in messages (a saved state's bounds).
+    /// Its name, as a restored state's check names it (`cosim/snapshot.rs`).
     pub name: &'static str,
-    /// Its unit.
+    /// Its unit (its velocity's: this per second).
     pub unit: &'static str,
 }
 
+/// The first physical coordinate's index: 0, or 1 behind the test's stand-in.
+const FIRST: usize = if cfg!(feature = "stand-in-coordinate") {
+    1
+} else {
+    0
+};
 /// Index of the bit's axial position `U_b` in `z`.
-pub const BIT_AXIAL: usize = 0;
+pub const BIT_AXIAL: usize = FIRST;
 /// Index of the bit's angle `Phi_b` in `z`.
-pub const BIT_ANGLE: usize = 1;
+pub const BIT_ANGLE: usize = FIRST + 1;
 /// Index of the regulator contraction `c` in `z` (held at 0 in the benchmark model).
-pub const CONTRACTION: usize = 2;
-/// Index of the test's stand-in coordinate.
+pub const CONTRACTION: usize = FIRST + 2;
+/// Index of the test's stand-in coordinate: first, so that a phase that reads a physical
+/// coordinate by a literal index (0, 1, 2) reads the wrong one under the feature.
 #[cfg(feature = "stand-in-coordinate")]
-pub const STAND_IN: usize = 3;
+pub const STAND_IN: usize = 0;
 
 /// The coordinates in the order of their indices.
 pub const TABLE: &[Coordinate] = &[
+    #[cfg(feature = "stand-in-coordinate")]
+    Coordinate {
+        name: "stand-in",
+        unit: "m",
+    },
     Coordinate {
         name: "bit axial position U_b",
         unit: "m",
@@ -43,11 +55,6 @@ pub const TABLE: &[Coordinate] = &[
     },
     Coordinate {
         name: "regulator contraction c",
-        unit: "m",
-    },
-    #[cfg(feature = "stand-in-coordinate")]
-    Coordinate {
-        name: "stand-in",
         unit: "m",
     },
 ];
@@ -86,11 +93,11 @@ mod tests {
         }
         assert!(TABLE[CONTRACTION].name.starts_with("regulator contraction"));
         let indices = [
+            #[cfg(feature = "stand-in-coordinate")]
+            STAND_IN,
             BIT_AXIAL,
             BIT_ANGLE,
             CONTRACTION,
-            #[cfg(feature = "stand-in-coordinate")]
-            STAND_IN,
         ];
         assert_eq!(indices.to_vec(), (0..COORDINATES).collect::<Vec<_>>());
     }

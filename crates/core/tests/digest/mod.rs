@@ -3,7 +3,11 @@
 //! the digest; a change that alters the round-off on purpose must regenerate the recorded
 //! ones and say why.
 
+use drillsim_core::model::coordinates::{BIT_ANGLE, BIT_AXIAL, CONTRACTION};
 use drillsim_core::sim::SimState;
+
+/// The physical coordinates in the order the digests were recorded in.
+const PHYSICAL: [usize; 3] = [BIT_AXIAL, BIT_ANGLE, CONTRACTION];
 
 /// An FNV-1a hash of `f64` bits.
 pub struct Digest(pub u64);
@@ -29,9 +33,11 @@ impl Digest {
         }
     }
 
-    /// Adds the three physical coordinates' positions, then their velocities (a stand-in
-    /// fourth, `stand_in_coordinate.rs`, is not hashed).
+    /// Adds the three physical coordinates' positions, then their velocities, by their
+    /// indices (a stand-in, `stand_in_coordinate.rs`, is not hashed).
     pub fn coordinates(&mut self, st: &SimState) {
-        self.extend(st.position[..3].iter().chain(&st.velocity[..3]));
+        for z in [&st.position, &st.velocity] {
+            self.extend(PHYSICAL.iter().map(|&i| &z[i]));
+        }
     }
 }

@@ -170,9 +170,6 @@ pub(super) fn end_step(
         e.wearflat,
         e.stops,
         e.stabilizers,
-        z_end[0],
-        z_end[1],
-        z_end[2],
         mid.depth_of_cut,
         mid.rock.boundary_radius,
         bit.wob(),
@@ -196,7 +193,10 @@ pub(super) fn end_step(
             });
         }
     }
-    let finite = all_finite_in(&kept) && all_finite_in(&sums) && drive_finite;
+    let finite = all_finite_in(&kept)
+        && all_finite_in(z_end.as_slice())
+        && all_finite_in(&sums)
+        && drive_finite;
     if !finite || (has_chain && !chain_finite(chain_next)) {
         return Err(Error::NonFinite {
             time: mid.t,
