@@ -204,12 +204,18 @@ fn decoded_states_breaking_an_invariant_are_refused() {
             &crafted(|v| *field(field(field(v, "sim"), "surface"), "cell") = Value::Float(cell)),
         );
     }
-    refused(
-        "velocity 1e150",
-        &crafted(|v| {
-            let vel = field(field(v, "sim"), "velocity").as_array_mut().unwrap();
-            vel[1] = Value::Float(1e150);
-        }),
+    let fast = crafted(|v| {
+        let vel = field(field(v, "sim"), "velocity").as_array_mut().unwrap();
+        vel[1] = Value::Float(1e150);
+    });
+    refused("velocity 1e150", &fast);
+    // The refusal names the coordinate, its value and its bound.
+    let msg = load(&fast).unwrap_err().1;
+    assert!(
+        msg.contains(
+            "the velocity of the bit angle Phi_b, 1e150 rad/s, is out of bounds (10000 rad/s)"
+        ),
+        "{msg}"
     );
 }
 

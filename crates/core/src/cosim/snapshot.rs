@@ -14,7 +14,7 @@ use super::crc::crc32;
 use super::error::{SlaveError, SlaveResult};
 use super::inputs::Inputs;
 use super::{mode_name, Mode, Slave};
-use crate::model::string::CONTRACTION;
+use crate::model::coordinates::{CONTRACTION, TABLE};
 use crate::model::Params;
 use crate::numbers::G;
 use crate::sim::{SimState, Simulation};
@@ -139,20 +139,33 @@ fn check_invariants(
     if st.window.is_some() {
         return Err(corrupt("an FMU has no averaging window"));
     }
+    for (i, coordinate) in TABLE.iter().enumerate() {
+        let unit = coordinate.unit;
+        for (what, x, max, per) in [
+            ("position", st.position[i], MAX_POSITION, ""),
+            ("velocity", st.velocity[i], MAX_VELOCITY, "/s"),
+        ] {
+            if !(x.abs() <= max) {
+                return Err(corrupt(format!(
+                    "the {what} of the {}, {} {unit}{per}, is out of bounds ({} {unit}{per})",
+                    coordinate.name,
+                    G(x),
+                    G(max)
+                )));
+            }
+        }
+    }
     let bounded = |xs: &[f64], max: f64| xs.iter().all(|x| x.abs() <= max);
     let ch = &st.chain;
-    if !bounded(&st.velocity, MAX_VELOCITY)
-        || !bounded(&st.position, MAX_POSITION)
-        || !bounded(&[st.topdrive_angle], MAX_POSITION)
+    if !bounded(&[st.topdrive_angle], MAX_POSITION)
         || !bounded(&ch.axial_velocity, MAX_VELOCITY)
         || !bounded(&ch.angular_velocity, MAX_VELOCITY)
         || !bounded(&ch.axial_position, MAX_POSITION)
         || !bounded(&ch.angle, MAX_POSITION)
     {
         return Err(corrupt(format!(
-            "velocities {:?} or positions {:?} out of bounds ({}, {})",
-            st.velocity,
-            st.position,
+            "the top drive's angle or a pipe node's velocity or position is out of bounds \
+             ({} m/s or rad/s, {} m or rad)",
             G(MAX_VELOCITY),
             G(MAX_POSITION)
         )));
