@@ -746,3 +746,52 @@ fn types_without_variables_behave_like_the_others() {
         fmi3FreeInstance(c);
     }
 }
+
+/// An instance of one version passed to the other version's functions is refused (each
+/// version's instances carry their own mark, read before anything else of the instance),
+/// and both instances work on afterwards.
+#[test]
+fn an_instance_of_the_other_version_is_refused() {
+    let env = Env::default();
+    let log = Log3::default();
+    unsafe {
+        let two = running2(&env);
+        let three = running3(&log, false);
+        let (mut e, mut t, mut r, mut l) = (0, 0, 0, 0.0);
+        assert_eq!(
+            fmi3DoStep(
+                two as fmi3Instance,
+                0.0,
+                H,
+                1,
+                &mut e,
+                &mut t,
+                &mut r,
+                &mut l
+            ),
+            fmi3Error
+        );
+        let mut x = 0.0;
+        assert_eq!(
+            fmi3GetFloat64(two as fmi3Instance, &HOOKLOAD, 1, &mut x, 1),
+            fmi3Error
+        );
+        assert_eq!(
+            fmi2DoStep(three as fmi2Component, 0.0, H, fmi2True),
+            fmi2Error
+        );
+        assert_eq!(
+            fmi2GetReal(three as fmi2Component, &HOOKLOAD, 1, &mut x),
+            fmi2Error
+        );
+        assert_eq!(fmi2DoStep(two, 0.0, H, fmi2True), fmi2OK);
+        assert_eq!(
+            fmi3DoStep(three, 0.0, H, 1, &mut e, &mut t, &mut r, &mut l),
+            fmi3OK
+        );
+        assert_eq!(fmi3GetFloat64(three, &HOOKLOAD, 1, &mut x, 1), fmi3OK);
+        assert_eq!(x, 300e3);
+        fmi2FreeInstance(two);
+        fmi3FreeInstance(three);
+    }
+}

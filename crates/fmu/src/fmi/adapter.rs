@@ -23,18 +23,10 @@ pub(crate) trait Adapter {
     const MAGIC: u64;
     /// The part of the instance both versions have.
     fn core(&mut self) -> &mut InstanceCore;
-    /// The same, to read.
-    fn core_ref(&self) -> &InstanceCore;
     /// The instance's state in its version's state machine: its mask bit and its name.
     fn state(&self) -> (u32, &'static str);
     /// Logs an error in `logStatusError` and returns `Err(Error)`.
     fn fail<T>(&mut self, args: std::fmt::Arguments) -> FmiResult<T>;
-
-    /// Whether the memory behind a pointer looks like a live instance of this version.
-    #[inline(always)]
-    fn is_live(&self) -> bool {
-        self.core_ref().is_live(Self::MAGIC)
-    }
 
     /// The instance's logger.
     #[inline(always)]
@@ -84,18 +76,21 @@ pub(crate) trait Adapter {
     }
 }
 
-/// The instance behind `c`, if `c` is a live instance pointer of this version.
+/// The instance behind `c`, if `c` is a live instance pointer of this version. Both
+/// versions' instances begin with their [`InstanceCore`], which begins with its mark
+/// (`repr(C)`): the mark is read alone first, so a pointer to an instance of the other
+/// version (a smaller struct, for FMI 2) is refused before its memory is taken for one of
+/// this version.
 ///
 /// # Safety
-/// `c` must be NULL or a pointer the version's instantiate function returned, not freed.
+/// `c` must be NULL or a pointer an instantiate function of either version returned, not
+/// freed.
 #[inline(always)]
 pub(crate) unsafe fn instance<'a, I: Adapter>(c: *mut c_void) -> Option<&'a mut I> {
-    let p = c as *mut I;
-    if p.is_null() {
+    if c.is_null() || InstanceCore::mark_at(c) != I::MAGIC {
         return None;
     }
-    let inst = &mut *p;
-    inst.is_live().then_some(inst)
+    Some(&mut *(c as *mut I))
 }
 
 /// Runs `f` on the instance behind `c` if `func` is allowed in its state, tracing the

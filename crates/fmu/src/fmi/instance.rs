@@ -95,6 +95,7 @@ const MAGIC: u64 = 0x4452_494c_4c53_494d;
 pub type FmiResult<T = ()> = Result<T, fmi2Status>;
 
 /// One FMI 2.0 instance: the shared core under the FMI 2.0 state machine.
+#[repr(C)]
 pub struct Instance {
     /// Logger, slave, strings and states.
     pub core: InstanceCore,
@@ -131,9 +132,6 @@ impl super::adapter::Adapter for Instance {
     const MAGIC: u64 = MAGIC;
     fn core(&mut self) -> &mut InstanceCore {
         &mut self.core
-    }
-    fn core_ref(&self) -> &InstanceCore {
-        &self.core
     }
     fn state(&self) -> (u32, &'static str) {
         let m = self.machine();

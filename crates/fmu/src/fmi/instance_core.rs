@@ -10,7 +10,9 @@ use super::registry::Registry;
 use crate::cosim::{Slave, SlaveError};
 use std::ffi::{c_char, CString};
 
-/// The part of an instance both FMI versions have.
+/// The part of an instance both FMI versions have. `repr(C)`, its mark first, and first in
+/// both versions' instances: [`InstanceCore::mark_at`] reads it from a pointer of either.
+#[repr(C)]
 pub struct InstanceCore {
     /// The version's mark while the instance lives, 0 once it is freed: a pointer to
     /// anything else, or to an instance of the other version, is rejected.
@@ -37,9 +39,14 @@ impl InstanceCore {
         }
     }
 
-    /// Whether this is a live instance of the version whose mark is `magic`.
-    pub fn is_live(&self, magic: u64) -> bool {
-        self.magic == magic
+    /// The mark of the instance behind `c`, read alone (not the rest of the instance).
+    ///
+    /// # Safety
+    /// `c` must point to an instance of either version (a live or a killed one).
+    #[allow(unsafe_code)]
+    pub(crate) unsafe fn mark_at(c: *const std::ffi::c_void) -> u64 {
+        // SAFETY: every instance begins with its core, and the core with its mark.
+        unsafe { std::ptr::read(c as *const u64) }
     }
 
     /// Marks the instance dead before it is dropped.

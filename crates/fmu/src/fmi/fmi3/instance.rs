@@ -81,6 +81,7 @@ const MAGIC3: u64 = 0x4452_494c_4c33_494d;
 pub use super::super::instance::FmiResult;
 
 /// One FMI 3.0 instance: the shared core and the importer's event-mode flags.
+#[repr(C)]
 pub struct Instance3 {
     /// Logger, slave, strings and states.
     pub core: InstanceCore,
@@ -126,9 +127,6 @@ impl crate::fmi::adapter::Adapter for Instance3 {
     const MAGIC: u64 = MAGIC3;
     fn core(&mut self) -> &mut InstanceCore {
         &mut self.core
-    }
-    fn core_ref(&self) -> &InstanceCore {
-        &self.core
     }
     fn state(&self) -> (u32, &'static str) {
         let m = self.machine();
