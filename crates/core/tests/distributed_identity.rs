@@ -17,7 +17,7 @@ fn rpm(x: f64) -> f64 {
     x * std::f64::consts::PI / 30.0
 }
 
-/// FNV-1a over the state, the outputs the lumped model had and the energy ledger, every
+/// FNV-1a over the state, every Real output of the variable table and the energy ledger, every
 /// 10 ms for 10 s, at the step 1e-4 s.
 fn digest(mut p: Params, regulator: bool, d_a: f64) -> u64 {
     p.regulator.enabled = regulator;
@@ -34,29 +34,7 @@ fn digest(mut p: Params, regulator: bool, d_a: f64) -> u64 {
         sim.advance_to(k as f64 * 0.01).unwrap();
         h.coordinates(sim.state());
         h.add(sim.state().topdrive_angle);
-        let o = sim.outputs();
-        h.extend(&[
-            o.bit_depth,
-            o.bit_rop,
-            o.bit_speed,
-            o.wob,
-            o.wob_cutting,
-            o.wob_contact,
-            o.tob,
-            o.tob_cutting,
-            o.tob_friction,
-            o.depth_of_cut,
-            o.surface_torque,
-            o.contraction,
-            o.stabilizer_upper_axial,
-            o.stabilizer_lower_tangential,
-            o.avg_rop,
-            o.avg_efficiency,
-            o.avg_mse,
-            o.energy_input,
-            o.energy_dissipated,
-            o.energy_stored,
-        ]);
+        h.outputs(sim.outputs());
         let e = sim.energy();
         h.extend(&[
             e.topdrive,
@@ -78,11 +56,14 @@ fn digest(mut p: Params, regulator: bool, d_a: f64) -> u64 {
 /// 4): the step's arithmetic changed on purpose, and the trajectories of these unstable and
 /// chaotic runs with it. (Before, at 2f75ce1, they were
 /// 0x9a26bb1a9344d898, 0x7972186b49c71343, 0x0fb0a609897b4406 and 0x41f2a1e7eacdd385.)
+/// Re-recorded at 91bfd6d over every Real output of the variable table, where they had
+/// hashed a hand-kept list of 20 (0x7f9788b9597fe8e6, 0xda53c9eed01526b5,
+/// 0x1ea1e5d7d2a18b6e, 0x7be2fbb3dedaf32c, which held there): the same runs.
 const LUMPED: [(&str, bool, f64, u64); 4] = [
-    ("bm_stick_slip", false, 1.2e6, 0x7f9788b9597fe8e6),
-    ("dr_stick_slip", true, 1.2e6, 0xda53c9eed01526b5),
-    ("bm_bounce", false, 1e5, 0x1ea1e5d7d2a18b6e),
-    ("dr_bounce", true, 1e5, 0x7be2fbb3dedaf32c),
+    ("bm_stick_slip", false, 1.2e6, 0x3a38190227e64468),
+    ("dr_stick_slip", true, 1.2e6, 0xec5dfe5f82a209fd),
+    ("bm_bounce", false, 1e5, 0xd1287800aababe0f),
+    ("dr_bounce", true, 1e5, 0x0ec8731da02528da),
 ];
 
 #[test]

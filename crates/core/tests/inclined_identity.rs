@@ -10,7 +10,7 @@ mod digest;
 use digest::Digest;
 use drillsim_core::{InputSignal, Params, Simulation};
 
-/// FNV-1a over the state and the stabilizers' and bit's forces every 10 ms for 5 s.
+/// FNV-1a over the state and every Real output of the variable table every 10 ms for 5 s.
 fn digest(regulator: bool, hookload: f64) -> u64 {
     let mut p = Params::default();
     p.regulator.enabled = regulator;
@@ -21,8 +21,7 @@ fn digest(regulator: bool, hookload: f64) -> u64 {
     for k in 1..=500 {
         sim.advance_to(k as f64 * 0.01).unwrap();
         h.coordinates(sim.state());
-        let o = sim.outputs();
-        h.extend(&[o.wob, o.tob, o.bit_rop, o.bit_speed]);
+        h.outputs(sim.outputs());
     }
     h.0
 }
@@ -38,9 +37,12 @@ fn inclined_runs_keep_their_bits() {
     assert_eq!(got, EXPECTED);
 }
 
+/// Re-recorded at 91bfd6d over every Real output of the variable table, where they had
+/// hashed four (0xaeeb56b4a3973404, 0x631e54ef4c6a796c, 0xd3fd7cf29c318bc1,
+/// 0xfe3b7e854ba1246f, which held there): the same runs.
 const EXPECTED: [u64; 4] = [
-    0xaeeb56b4a3973404,
-    0x631e54ef4c6a796c,
-    0xd3fd7cf29c318bc1,
-    0xfe3b7e854ba1246f,
+    0x2d6aaa3494664287,
+    0xfe760d389f422471,
+    0x7c3dcb237cfd6015,
+    0x2185bd39fbaaeca7,
 ];

@@ -4,7 +4,9 @@
 //! ones and say why.
 
 use drillsim_core::model::coordinates::{BIT_ANGLE, BIT_AXIAL, CONTRACTION};
+use drillsim_core::outputs::Outputs;
 use drillsim_core::sim::SimState;
+use drillsim_core::variables::{outputs, Access};
 
 /// The physical coordinates in the order the digests were recorded in.
 const PHYSICAL: [usize; 3] = [BIT_AXIAL, BIT_ANGLE, CONTRACTION];
@@ -38,6 +40,17 @@ impl Digest {
     pub fn coordinates(&mut self, st: &SimState) {
         for z in [&st.position, &st.velocity] {
             self.extend(PHYSICAL.iter().map(|&i| &z[i]));
+        }
+    }
+
+    /// Adds every Real output of the variable table, in the table's order: a new output
+    /// joins the digest without a hand-kept list.
+    #[allow(dead_code)] // stand_in_coordinate.rs keeps its own list (no stored energy)
+    pub fn outputs(&mut self, o: &Outputs) {
+        for v in outputs() {
+            if let Access::RealOut(get) = v.access {
+                self.add(get(o));
+            }
         }
     }
 }
