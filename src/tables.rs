@@ -32,6 +32,45 @@ pub fn quoted(text: &str) -> String {
     format!("\"{}\"", text.replace('"', "\"\""))
 }
 
+/// The cells of one CSV row as [`quoted`] and [`csv`] write them: split at the commas
+/// outside quotes, a quoted cell's quotes removed and its doubled quotes undone, the
+/// other cells trimmed. A message with commas in a text column stays one cell.
+pub fn cells(line: &str) -> Vec<String> {
+    let mut out = Vec::new();
+    let mut cell = String::new();
+    let (mut in_quotes, mut was_quoted) = (false, false);
+    let mut chars = line.chars().peekable();
+    while let Some(c) = chars.next() {
+        match c {
+            '"' if in_quotes && chars.peek() == Some(&'"') => {
+                cell.push('"');
+                chars.next();
+            }
+            '"' => {
+                in_quotes = !in_quotes;
+                was_quoted = true;
+            }
+            ',' if !in_quotes => {
+                out.push(finish(&mut cell, was_quoted));
+                was_quoted = false;
+            }
+            c => cell.push(c),
+        }
+    }
+    out.push(finish(&mut cell, was_quoted));
+    out
+}
+
+/// A cell of [`cells`]: as it was between its quotes, else trimmed.
+fn finish(cell: &mut String, quoted: bool) -> String {
+    let text = std::mem::take(cell);
+    if quoted {
+        text
+    } else {
+        text.trim().to_string()
+    }
+}
+
 /// Writes the CSV at `path` and its units sidecar `<stem>.units.json` (`{column: unit}`,
 /// SI, an empty unit for a dimensionless or non-numeric column).
 pub fn write_csv_with_units(
@@ -59,5 +98,19 @@ mod tests {
         // RFC 4180, 2.5-2.7: a field in double quotes, a double quote inside it doubled.
         assert_eq!(quoted(r#"`x` is "y", not z"#), r#""`x` is ""y"", not z""#);
         assert_eq!(quoted(""), r#""""#);
+    }
+
+    #[test]
+    fn a_row_reads_back_into_the_cells_it_was_written_from() {
+        let texts = [r#"`x` is "y", not z"#, "", "a, b; c", r#""""#];
+        let mut row = vec!["1.5".to_string(), "BM".to_string()];
+        row.extend(texts.iter().map(|t| quoted(t)));
+        row.push(String::new());
+        let line = row.join(",");
+        let mut expected = vec!["1.5".to_string(), "BM".to_string()];
+        expected.extend(texts.iter().map(|t| t.to_string()));
+        expected.push(String::new());
+        assert_eq!(cells(&line), expected, "{line}");
+        assert_eq!(cells(" 2 , x "), ["2", "x"]);
     }
 }

@@ -70,19 +70,14 @@ impl Table {
     fn read(path: &Path) -> Result<Table, Error> {
         let text = read_text(path, MAX_CSV_BYTES)?;
         let mut lines = text.lines().filter(|l| !l.trim().is_empty());
-        let header: Vec<String> = lines
-            .next()
-            .ok_or_else(|| io_err(path, "is empty"))?
-            .split(',')
-            .map(|c| c.trim().to_string())
-            .collect();
+        let header = crate::tables::cells(lines.next().ok_or_else(|| io_err(path, "is empty"))?);
         let mut cells = vec![Vec::new(); header.len()];
         for line in lines {
-            // A sweep's quoted error message comes last and may hold commas: the cells
-            // before it are what counts.
-            let mut row = line.split(',');
+            // A sweep's and a map's quoted warnings and errors may hold commas: read as
+            // the tables write them, each stays one cell.
+            let mut row = crate::tables::cells(line).into_iter();
             for col in cells.iter_mut() {
-                col.push(row.next().unwrap_or("").trim().to_string());
+                col.push(row.next().unwrap_or_default());
             }
         }
         Ok(Table { header, cells })
