@@ -65,3 +65,71 @@ fn stationary_state_does_not_depend_on_the_step() {
         }
     }
 }
+
+/// The BM's grown stick-slip at 80 rpm is a periodic cycle, so averages over whole cycles
+/// do not depend on how many cycles the window holds: the whole-cycle window's first half
+/// and the whole agree in ROP, efficiency and stick fraction to within what a window's
+/// ends, each on a stick to within a step, can move (a step's share of the half window).
+/// A window of a fixed length over the same run cuts a part cycle that changes with the
+/// window's length: its halves differ in ROP by hundreds of times more, the part cycle's
+/// error that the study took for the step's.
+#[test]
+fn whole_cycle_windows_of_the_periodic_cycle_do_not_depend_on_their_length() {
+    let base = Scenario::default();
+    let case = CASES
+        .into_iter()
+        .find(|c| c.regime == Regime::StickSlip && !c.regulator)
+        .unwrap();
+    let step = 1e-3;
+    let p = run_point(&base, &case, step).unwrap();
+    let (start, end) = case.window();
+    assert!(p.whole_cycles, "the BM sticks within the wait");
+    assert!(
+        p.window.0 >= start && p.window.0 < start + 10.0,
+        "{:?}",
+        p.window
+    );
+    assert!(
+        p.window.1 >= end && p.window.1 < end + 10.0,
+        "{:?}",
+        p.window
+    );
+    assert!(p.sticks >= 30, "{} cycles in about 120 s", p.sticks + 1);
+    let whole = [p.first_half, p.summary].map(|s| [s.avg_rop, s.efficiency, s.stick_fraction]);
+    // The same run's averages over fixed lengths from the same opening.
+    let mut sim = case.scenario(&base, step).build().unwrap();
+    sim.advance_to(p.window.0).unwrap();
+    sim.set_window(p.window.0, f64::INFINITY);
+    sim.advance_to(p.window.0 + 0.5 * (end - start)).unwrap();
+    let half = sim.summary();
+    sim.advance_to(p.window.0 + (end - start)).unwrap();
+    let full = sim.summary();
+    let fixed = [half, full].map(|s| [s.avg_rop, s.efficiency, s.stick_fraction]);
+    // Each end falls on a stick to within a step, a change of at most about one step's
+    // share of the half window in every average.
+    let bound = step / (0.5 * (end - start));
+    for (k, name) in ["average ROP", "efficiency", "stick fraction"]
+        .iter()
+        .enumerate()
+    {
+        // Relative for ROP and efficiency, absolute for the stick fraction (as the study).
+        let change = |w: [[f64; 3]; 2]| {
+            let d = (w[0][k] - w[1][k]).abs();
+            if k == 2 {
+                d
+            } else {
+                d / w[1][k]
+            }
+        };
+        let (c_whole, c_fixed) = (change(whole), change(fixed));
+        assert!(
+            c_whole < bound,
+            "{name}: whole cycles change by {c_whole:.2e}"
+        );
+        // ROP is what a part cycle moves most (the bit drills only while it slips).
+        assert!(
+            k > 0 || c_fixed > 100.0 * c_whole,
+            "{name}: fixed windows change by {c_fixed:.2e}, whole cycles by {c_whole:.2e}"
+        );
+    }
+}

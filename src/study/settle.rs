@@ -159,11 +159,12 @@ pub const STICK_RESOLUTION: f64 = 0.01;
 /// which can last several pendulum periods.
 pub const STICK_WAIT: f64 = 4.0;
 
-/// Advances `sim` in steps of [`STICK_RESOLUTION`] until the bit sticks (`true`) or the
-/// time reaches `limit` (`false`).
-fn advance_to_stick(
+/// Advances `sim` in pieces of `piece` (s) until the bit sticks (`true`) or the time
+/// reaches `limit` (`false`): the stick then lies in the last piece.
+pub(crate) fn advance_to_stick(
     sim: &mut crate::sim::Simulation,
     limit: f64,
+    piece: f64,
     stop: &crate::interrupt::Stop,
 ) -> Result<bool, Error> {
     use crate::outputs::EventKind;
@@ -171,7 +172,7 @@ fn advance_to_stick(
     while sim.time() < limit {
         stop.check()?;
         let before = sim.time();
-        sim.advance_to((sim.time() + STICK_RESOLUTION).min(limit))?;
+        sim.advance_to((sim.time() + piece).min(limit))?;
         // A limit a few ulps past a step lands on that step: the time stops moving.
         if sim.time() <= before {
             break;
@@ -230,7 +231,12 @@ pub fn settle_whole_cycles_until(
     }
     let mut sim = scenario.build()?;
     sim.advance_to_polling(transient, || stop.check())?;
-    let sticks = advance_to_stick(&mut sim, transient + STICK_WAIT * period, stop)?;
+    let sticks = advance_to_stick(
+        &mut sim,
+        transient + STICK_WAIT * period,
+        STICK_RESOLUTION,
+        stop,
+    )?;
     if !sticks {
         return plain();
     }
@@ -246,7 +252,12 @@ pub fn settle_whole_cycles_until(
         }
         // A cycle still open at the window's length closes at its stick, within
         // [`STICK_WAIT`] pendulum periods; past that the window ends mid-cycle, and says so.
-        let open_cycle = !advance_to_stick(&mut sim, start + target + STICK_WAIT * period, stop)?;
+        let open_cycle = !advance_to_stick(
+            &mut sim,
+            start + target + STICK_WAIT * period,
+            STICK_RESOLUTION,
+            stop,
+        )?;
         let summary = sim.window().expect("window set").total.summary(a);
         let layers = sim.window().expect("window set").layer_summaries(a);
         if let Some(p) = &previous {

@@ -7,6 +7,7 @@
 pub mod report;
 
 use super::relative_change;
+use super::settle::advance_to_stick;
 use crate::error::Error;
 use crate::measures::Summary;
 use crate::scenario::Scenario;
@@ -94,14 +95,24 @@ impl Case {
 
     /// The averaging window `(start, end)`, s. Stick-slip and default: the cycle grows
     /// for about 60 s (BM) and 90 s (DR) from the stationary start, so 90 s are dropped and
-    /// 120 s (tens of cycles) averaged. Steady: the settled state is the same at every step (the
-    /// discrete stationary state is the continuous one), so the window starts at 0 and the
-    /// step's error is that of the transient after the speed change, over 40 s.
+    /// about 120 s (tens of cycles) averaged, in whole cycles ([`Case::whole_cycles`]).
+    /// Steady: the settled state is the same at every step (the discrete stationary state
+    /// is the continuous one), so the window starts at 0 and the step's error is that of
+    /// the transient after the speed change, over 40 s.
     pub fn window(&self) -> (f64, f64) {
         match self.regime {
             Regime::StickSlip | Regime::DefaultScenario => (90.0, 210.0),
             Regime::Steady => (0.0, 40.0),
         }
+    }
+
+    /// Whether the window is taken in whole stick-slip cycles: it opens at the bit's first
+    /// stick after [`Case::window`]'s start and closes at its first stick after the end
+    /// (the first half at its first stick after the middle), each to the step. A window of
+    /// a fixed length cuts a periodic cycle at a phase that moves with the step, and that
+    /// part cycle, not the step's error, then set the stick-slip cases' finest errors.
+    pub fn whole_cycles(&self) -> bool {
+        self.regime != Regime::Steady
     }
 
     /// The case's scenario on top of `base`, at internal step `step`.
@@ -121,11 +132,16 @@ impl Case {
             }
         }
         let (start, end) = self.window();
-        sc.duration = end;
+        sc.duration = end + if self.whole_cycles() { CYCLE_WAIT } else { 0.0 };
         sc.window = Some((start, end));
         sc
     }
 }
+
+/// How long past a time a whole-cycle window waits for the bit to stick, s: ten of the
+/// study's stick-slip periods (about 3 s). A run that does not stick by then is averaged
+/// from or to that time instead ([`Point::whole_cycles`] false).
+pub const CYCLE_WAIT: f64 = 30.0;
 
 /// One run of a case at one step.
 #[derive(Debug, Clone)]
@@ -141,6 +157,14 @@ pub struct Point {
     /// Measures over the window's first half: how far the window's own length limits the
     /// averages (the reference's change between the two is the floor of the study).
     pub first_half: Summary,
+    /// The window as run, `(start, end)`, s: [`Case::window`]'s, or its whole cycles.
+    pub window: (f64, f64),
+    /// The bit's sticks inside the window, its ends excluded: the whole cycles it holds
+    /// less one, where [`Point::whole_cycles`].
+    pub sticks: u32,
+    /// Whether each end of the window fell on a stick ([`Case::whole_cycles`] and the bit
+    /// stuck within [`CYCLE_WAIT`] of each time).
+    pub whole_cycles: bool,
 }
 
 /// The clock that [`thread_cpu_seconds`] reads, as the report says it.
@@ -154,22 +178,72 @@ pub fn thread_cpu_seconds() -> f64 {
 /// Runs `case` on `base` at `step`, on the calling thread.
 pub fn run_point(base: &Scenario, case: &Case, step: f64) -> Result<Point, Error> {
     let (start, end) = case.window();
+    let middle = 0.5 * (start + end);
     let sc = case.scenario(base, step);
     let cpu0 = thread_cpu_seconds();
     let mut sim = sc.build()?;
-    sim.set_window(start, f64::INFINITY);
-    sim.advance_to(0.5 * (start + end))?;
+    let mut whole = case.whole_cycles();
+    // Each end at the stick that follows its time, else at the time itself.
+    let to_end = |sim: &mut crate::sim::Simulation, t: f64, whole: &mut bool| {
+        let mut sticks = advance_counting_sticks(sim, t)?;
+        if *whole {
+            // One internal step a piece: the window's end is the step the bit stuck in.
+            if advance_to_stick(sim, t + CYCLE_WAIT, step, &crate::interrupt::NEVER)? {
+                sticks += 1;
+            } else {
+                *whole = false;
+            }
+        }
+        Ok::<u32, Error>(sticks)
+    };
+    to_end(&mut sim, start, &mut whole)?;
+    let opened = sim.time();
+    sim.set_window(opened, f64::INFINITY);
+    let first_sticks = to_end(&mut sim, middle, &mut whole)?;
     let first_half = sim.summary();
-    sim.advance_to(end)?;
+    let last_sticks = to_end(&mut sim, end, &mut whole)?;
     let summary = sim.summary();
     let cpu_seconds = thread_cpu_seconds() - cpu0;
     Ok(Point {
         step,
         cpu_seconds,
-        steps: (end / step).round() as u64,
+        steps: (sim.time() / step).round() as u64,
         summary,
         first_half,
+        window: (opened, sim.time()),
+        // The closing stick is the window's end, not inside it.
+        sticks: (first_sticks + last_sticks).saturating_sub(1),
+        whole_cycles: whole,
     })
+}
+
+/// Advances `sim` to `t` in pieces of [`STICK_COUNT_PIECE`], counting the bit's sticks
+/// (the event log holds a bounded number between drains).
+fn advance_counting_sticks(sim: &mut crate::sim::Simulation, t: f64) -> Result<u32, Error> {
+    let mut sticks = 0;
+    sim.clear_events();
+    while sim.time() < t {
+        let before = sim.time();
+        sim.advance_to((before + STICK_COUNT_PIECE).min(t))?;
+        sticks += count_sticks(sim);
+        sim.clear_events();
+        if sim.time() <= before {
+            break;
+        }
+    }
+    Ok(sticks)
+}
+
+/// Simulated time between two drains of the event log while sticks are counted, s: far
+/// fewer events than the log keeps ([`crate::outputs::EventLog::CAPACITY`]) happen in it.
+const STICK_COUNT_PIECE: f64 = 0.1;
+
+fn count_sticks(sim: &crate::sim::Simulation) -> u32 {
+    let events = sim.events().events();
+    events
+        .iter()
+        .filter(|e| e.kind == crate::outputs::EventKind::Stick)
+        .count() as u32
 }
 
 /// The measures of the study, in the order of every table: name, unit, and whether its

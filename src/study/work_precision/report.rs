@@ -3,8 +3,8 @@
 //! by `drillsim study work-precision --out docs` at the time of the run.
 
 use super::{
-    observed_order, run_all, values, CaseData, Regime, CASES, CLOCK, DR_STICK_SLIP_RPM, FLOOR_STEP,
-    MEASURES, REFERENCE_STEP, STEADY_DAMPING, STEADY_RPM, STEPS,
+    observed_order, run_all, values, CaseData, Regime, CASES, CLOCK, CYCLE_WAIT, DR_STICK_SLIP_RPM,
+    FLOOR_STEP, MEASURES, REFERENCE_STEP, STEADY_DAMPING, STEADY_RPM, STEPS,
 };
 use crate::error::Error;
 use crate::scenario::Scenario;
@@ -47,6 +47,13 @@ fn rows(data: &[CaseData]) -> Vec<Vec<String>> {
                 p.steps.to_string(),
                 format!("{:.3}", p.cpu_seconds),
                 format!("{:.0}", 1e9 * p.cpu_seconds / p.steps as f64),
+                format!("{:.4}", p.window.0),
+                format!("{:.4}", p.window.1),
+                if p.whole_cycles {
+                    (p.sticks + 1).to_string()
+                } else {
+                    "-".into()
+                },
             ];
             for k in 0..4 {
                 row.push(format!("{:.6}", v[k]));
@@ -59,10 +66,19 @@ fn rows(data: &[CaseData]) -> Vec<Vec<String>> {
 }
 
 fn header() -> Vec<String> {
-    let mut h: Vec<String> = ["case", "step_s", "steps", "cpu_s", "cpu_ns_per_step"]
-        .iter()
-        .map(|s| s.to_string())
-        .collect();
+    let mut h: Vec<String> = [
+        "case",
+        "step_s",
+        "steps",
+        "cpu_s",
+        "cpu_ns_per_step",
+        "window_start_s",
+        "window_end_s",
+        "cycles",
+    ]
+    .iter()
+    .map(|s| s.to_string())
+    .collect();
     for (name, unit, relative) in MEASURES {
         h.push(format!("{}_{}", slug(name), unit.replace('/', "_per_")));
         h.push(format!(
@@ -194,6 +210,28 @@ fn findings(data: &[CaseData]) -> String {
     t
 }
 
+/// The runs whose window is not in whole cycles although their case's is (the bit did
+/// not stick within [`CYCLE_WAIT`] of an end), named; empty when there are none.
+fn fallback(data: &[CaseData]) -> String {
+    let runs: Vec<String> = data
+        .iter()
+        .filter(|d| d.case.whole_cycles())
+        .flat_map(|d| {
+            std::iter::once(&d.reference)
+                .chain(&d.points)
+                .filter(|p| !p.whole_cycles)
+                .map(move |p| format!("{} at {:e} s", d.case.label(), p.step))
+        })
+        .collect();
+    if runs.is_empty() {
+        return String::new();
+    }
+    format!(
+        " The bit did not stick within {CYCLE_WAIT} s of an end in {}: those windows end at the time instead.",
+        runs.join(", ")
+    )
+}
+
 fn recommendation(data: &[CaseData]) -> String {
     let steps: Vec<Option<f64>> = data
         .iter()
@@ -299,8 +337,8 @@ pub fn run(base: &Scenario, out: &Path, serial: bool) -> Result<String, Error> {
          Written by `drillsim study work-precision --out docs`; every number below comes from that run.\n\n\
          ## Set-up\n\n\
          - Base scenario: {base}. Each case sets the model, the speed and the window itself.\n\
-         - **BM stick-slip (80 rpm)**: the defaults (420 kN, 80 rpm). **DR stick-slip ({dr} rpm)**: the DR at {dr} rpm. Both start on the stationary state, drop 90 s while the cycle grows, and average over the next 120 s (tens of cycles).\n\
-         - **DR default (80 rpm)**: the default scenario's DR (420 kN, 80 rpm) over the same window. It oscillates without sticking over the default 60 s, but by 90 s the cycle has grown into stick-slip: stick fraction {default_stick:.3} over the window in the reference.\n\
+         - **BM stick-slip (80 rpm)**: the defaults (420 kN, 80 rpm). **DR stick-slip ({dr} rpm)**: the DR at {dr} rpm. Both start on the stationary state, drop 90 s while the cycle grows, and average over about the next 120 s in whole stick-slip cycles: the window opens at the bit's first stick after 90 s and closes at its first stick after 210 s, each to the step (the table's `window_start_s` and `window_end_s`, and `cycles` the whole cycles between). A window of a fixed length cuts the cycle at a phase that moves with the step; that part cycle, not the step, then set the finest steps' errors (before whole cycles, the BM's scatter floor in ROP was 5.9e-3).{fallback}\n\
+         - **DR default (80 rpm)**: the default scenario's DR (420 kN, 80 rpm) over the same whole-cycle window. It oscillates without sticking over the default 60 s, but by 90 s the cycle has grown into stick-slip: stick fraction {default_stick:.3} over the window in the reference.\n\
          - **BM steady**, **DR steady**: `string.D_ta` = {damp}, the top drive ramped from 80 to {rpm} rpm over the first second; the string settles on the stationary state. That state is the same at every step (the discrete stationary state is the continuous one), so the window is [0, 40] s and holds the transient after the speed change: its integration error is what the step costs here.\n\
          - Steps {steps} s; the reference runs at {reference:e} s. Errors are relative (`|a - b| / max(|a|, |b|)`) for average ROP, efficiency and severity, absolute for the stick fraction.\n\
          - Clock: {CLOCK}. {runs} runs on {threads} threads, wall time {wall:.0} s. The machine is shared with other work (1-minute load average {load_before} before, {load_after} after, on {threads} cores), so absolute times scatter by tens of percent; the ratios between steps are the robust part.\n\n\
@@ -309,6 +347,7 @@ pub fn run(base: &Scenario, out: &Path, serial: bool) -> Result<String, Error> {
          ## Figures\n\nBM solid, DR dashed; stick-slip red, steady blue, the default DR green. Points with an error of exactly 0 are left out of the log axes.\n\n{images}\
          ## Table (`performance/work_precision.csv`)\n\nAverage ROP in m/h, the other measures dimensionless; CPU time in s, and per internal step in ns.\n\n{table}",
         base = crate::study::base_description(base),
+        fallback = fallback(&data),
         dr = DR_STICK_SLIP_RPM,
         default_stick = data
             .iter()
