@@ -7,6 +7,7 @@ value for value, however it is scheduled.
 
 from __future__ import annotations
 
+import csv
 import io
 from typing import Iterable, Mapping
 
@@ -130,7 +131,15 @@ def sweep(
             client.close()
             if cluster is not None:
                 cluster.close()
-    # Each text is the CSV of one point: its header line(s), then its one row, last.
-    head = texts[0].splitlines()[:-1] if texts else []
-    rows = [t.splitlines()[-1] for t in texts]
-    return _with_units(_read("\n".join([*head, *rows]) + "\n"))
+    return _with_units(_read(join_point_csvs(texts)))
+
+
+def join_point_csvs(texts) -> str:
+    """One CSV of the points' CSVs: the first's header record(s), then each one's row (its
+    last record). Read as CSV records, not lines: a quoted message may hold a newline."""
+    records = [list(csv.reader(io.StringIO(t))) for t in texts]
+    out = io.StringIO()
+    writer = csv.writer(out, lineterminator="\n")
+    writer.writerows(records[0][:-1] if records else [])
+    writer.writerows(r[-1] for r in records)
+    return out.getvalue()

@@ -124,3 +124,19 @@ def test_a_units_row_under_the_header_is_skipped(tmp_path):
     q = tmp_path / "plain.csv"
     q.write_text("regulator.enabled,hookload\ntrue,4.2e5\n")
     assert len(read_csv_exact(q)) == 1
+
+
+def test_a_message_with_a_newline_stays_in_its_row():
+    """The Dask path joins the points' CSVs record by record: a quoted warning that holds a
+    newline (or a comma, or a quote) stays one cell of its own row, as CSV reads it."""
+    from drillsim._sweep import join_point_csvs
+
+    head = "hookload,warnings,error\n"
+    texts = [
+        head + '4e5,"first line\nsecond, with ""quotes""",\n',
+        head + "4.4e5,,\n",
+    ]
+    df = pd.read_csv(__import__("io").StringIO(join_point_csvs(texts)))
+    assert list(df["hookload"]) == [4e5, 4.4e5]
+    assert df["warnings"][0] == 'first line\nsecond, with "quotes"'
+    assert pd.isna(df["warnings"][1]) and df["error"].isna().all()
