@@ -22,6 +22,12 @@ pub(super) fn solve_dense<const K: usize>(
 /// only exact zeros; a regularized system, as the polish's, is solvable by construction).
 /// On the stack: nothing allocated. (Indexed loops: a row update reads another row of the
 /// same array.)
+///
+/// With `min_pivot` 0 the largest entry is not needed, and the scan for it (a fifth of the
+/// polish's solve, measured) is skipped: an infinite entry then fails as an infinite pivot
+/// or a non-finite result, and the polish keeps no result its residual check rejects.
+/// Zero entries below a pivot (the identity rows of the bounds) cost no division, and a
+/// pivot already in place no swap; neither changes a bit of the result.
 #[allow(clippy::needless_range_loop)]
 pub(super) fn solve_dense_with<const K: usize>(
     a: &mut [[f64; K]; K],
@@ -29,16 +35,19 @@ pub(super) fn solve_dense_with<const K: usize>(
     n: usize,
     min_pivot: f64,
 ) -> bool {
-    let mut largest: f64 = 0.0;
-    for row in a.iter().take(n) {
-        for x in &row[..n] {
-            largest = largest.max(x.abs());
+    let mut tiny = 0.0;
+    if min_pivot > 0.0 {
+        let mut largest: f64 = 0.0;
+        for row in a.iter().take(n) {
+            for x in &row[..n] {
+                largest = largest.max(x.abs());
+            }
         }
+        if !largest.is_finite() {
+            return false;
+        }
+        tiny = min_pivot * largest;
     }
-    if !largest.is_finite() {
-        return false;
-    }
-    let tiny = min_pivot * largest;
     for col in 0..n {
         let mut pivot = col;
         for row in col + 1..n {
@@ -47,16 +56,27 @@ pub(super) fn solve_dense_with<const K: usize>(
             }
         }
         let size = a[pivot][col].abs();
-        if size.is_nan() || size <= tiny {
+        // Not below `tiny`, not NaN, not infinite.
+        let usable = size > tiny && size < f64::INFINITY;
+        if !usable {
             return false;
         }
-        a.swap(col, pivot);
-        rhs.swap(col, pivot);
+        if pivot != col {
+            a.swap(col, pivot);
+            rhs.swap(col, pivot);
+        }
         for row in col + 1..n {
-            let f = a[row][col] / a[col][col];
+            let below = a[row][col];
+            if below == 0.0 {
+                continue;
+            }
+            let f = below / a[col][col];
             if f != 0.0 {
-                for k in col..n {
-                    a[row][k] -= f * a[col][k];
+                // Column `col` of the rows below is read no more: not updated.
+                let (above, rest) = a.split_at_mut(row);
+                let pivot_row = &above[col][col + 1..n];
+                for (x, p) in rest[0][col + 1..n].iter_mut().zip(pivot_row) {
+                    *x -= f * p;
                 }
                 rhs[row] -= f * rhs[col];
             }
@@ -64,8 +84,8 @@ pub(super) fn solve_dense_with<const K: usize>(
     }
     for col in (0..n).rev() {
         let mut x = rhs[col];
-        for k in col + 1..n {
-            x -= a[col][k] * rhs[k];
+        for (entry, known) in a[col][col + 1..n].iter().zip(&rhs[col + 1..n]) {
+            x -= entry * known;
         }
         rhs[col] = x / a[col][col];
     }
