@@ -49,9 +49,11 @@ impl<const N: usize> ProxSolver<N> {
         // reading is still found. Where two readings both meet the tolerance (a stick-slip
         // transition) the first in this order is kept: the same to the tolerance.
         let scale = super::largest(b);
+        // The rows' velocities at the iterate, where every reading's Newton starts.
+        let start = self.gammas(b, lambda);
         let mut predicted = 0usize;
         for (k, &i) in rim[..on_rim.min(4)].iter().enumerate() {
-            let slip = self.gamma(b, lambda, i).hypot(self.gamma(b, lambda, i + 1));
+            let slip = start[i].hypot(start[i + 1]);
             if slip > 1e-9 * scale {
                 predicted |= 1 << k;
             }
@@ -72,15 +74,17 @@ impl<const N: usize> ProxSolver<N> {
             // A reading whose residual does not halve in a step is the wrong one (on the
             // right one Newton converges quadratically): given up.
             let newton_steps = if reading == 0 { 1 } else { 8 };
-            let mut guess = *lambda;
+            let (mut guess, mut gamma) = (*lambda, start);
             let mut last = f64::INFINITY;
             for _ in 0..newton_steps {
-                guess = match self.solve_active_set(b, sets, &guess, &sliding) {
+                guess = match self.solve_active_set(sets, &guess, &gamma, &sliding) {
                     Some(x) => x,
                     None => break,
                 };
+                // Formed once for the residual and the next step's system.
+                gamma = self.gammas(b, &guess);
                 let size = super::largest(&guess);
-                let residual = self.residual(b, sets, &guess);
+                let residual = self.residual_at(sets, &guess, &gamma);
                 if residual <= tol * size {
                     *lambda = guess;
                     return true;
@@ -94,9 +98,9 @@ impl<const N: usize> ProxSolver<N> {
         false
     }
 
-    /// The linear solve of [`Self::polish`] for the active set of `guess`, with the discs
-    /// marked in `sliding` (by their first row) on their rim and the others stuck: one
-    /// Newton step, exact for every row but the sliding discs'. Solved for the correction
+    /// The linear solve of [`Self::polish`] for the active set of `guess` (its rows'
+    /// velocities `gamma`), with the discs marked in `sliding` (by their first row) on
+    /// their rim and the others stuck: one Newton step, exact for every row but the sliding discs'. Solved for the correction
     /// from `guess`, with a tiny proximal term on the equality rows: sticking rows can
     /// outnumber the degrees of freedom (a stuck bit and two stuck stabilizers), and then
     /// the correction nearest the Gauss-Seidel iterate is the one wanted. (Indexed loops:
@@ -104,9 +108,9 @@ impl<const N: usize> ProxSolver<N> {
     #[allow(clippy::needless_range_loop)]
     fn solve_active_set(
         &self,
-        b: &[f64; N],
         sets: &[RowSet; N],
         guess: &[f64; N],
+        gamma: &[f64; N],
         sliding: &[bool; N],
     ) -> Option<[f64; N]> {
         let lambda = guess;
@@ -116,7 +120,7 @@ impl<const N: usize> ProxSolver<N> {
         let mut a = [[0.0; N]; N];
         let mut rhs = [0.0; N];
         let equality = |a: &mut [[f64; N]; N], rhs: &mut [f64; N], i: usize| {
-            rhs[i] = -self.gamma(b, lambda, i);
+            rhs[i] = -gamma[i];
             for j in 0..N {
                 a[i][j] = self.g[(i, j)];
             }
@@ -157,7 +161,7 @@ impl<const N: usize> ProxSolver<N> {
                     }
                 }
                 RowSet::Disc { radius } => {
-                    let (gx, gy) = (self.gamma(b, lambda, i), self.gamma(b, lambda, i + 1));
+                    let (gx, gy) = (gamma[i], gamma[i + 1]);
                     let speed = gx.hypot(gy);
                     if !sliding[i] {
                         equality(&mut a, &mut rhs, i);

@@ -104,6 +104,20 @@ impl<const N: usize> ProxSolver<N> {
         y
     }
 
+    /// Every row's [`Self::gamma`], each summed in the same order (the same bits), but by
+    /// columns of `G`: one pass for all rows, where a row at a time reads `G` across. For
+    /// the residual and the polish, which need every row's velocity at one `lambda`.
+    #[inline]
+    pub(super) fn gammas(&self, b: &[f64; N], lambda: &[f64; N]) -> [f64; N] {
+        let mut y = *b;
+        for (j, l) in lambda.iter().enumerate() {
+            for (yi, gij) in y.iter_mut().zip(self.g.column(j).iter()) {
+                *yi += gij * l;
+            }
+        }
+        y
+    }
+
     /// The prox image of row `i` (rows `i` and `i + 1` for a disc, else the second value
     /// is unused); `None` for rows without a law of their own.
     #[inline]
@@ -116,16 +130,33 @@ impl<const N: usize> ProxSolver<N> {
     ) -> Option<(f64, f64)> {
         match sets[i] {
             RowSet::Inactive | RowSet::DiscSecond => None,
+            RowSet::Disc { .. } => {
+                let (gx, gy) = (self.gamma(b, lambda, i), self.gamma(b, lambda, i + 1));
+                Some(self.prox_at(sets, lambda, i, gx, gy))
+            }
+            _ => Some(self.prox_at(sets, lambda, i, self.gamma(b, lambda, i), 0.0)),
+        }
+    }
+
+    /// The prox image of the live row `i` (a disc's first row or a scalar row) at its
+    /// relative velocity `gx` (and the next row's `gy`, for a disc).
+    #[inline]
+    fn prox_at(
+        &self,
+        sets: &[RowSet; N],
+        lambda: &[f64; N],
+        i: usize,
+        gx: f64,
+        gy: f64,
+    ) -> (f64, f64) {
+        match sets[i] {
             RowSet::Disc { radius } => {
                 let r = self.r_disc[i];
-                let x = lambda[i] - r * self.gamma(b, lambda, i);
-                let y = lambda[i + 1] - r * self.gamma(b, lambda, i + 1);
-                Some(project_disc(x, y, radius))
+                project_disc(lambda[i] - r * gx, lambda[i + 1] - r * gy, radius)
             }
             set => {
                 let (lo, hi) = set.bounds(lambda).expect("a scalar row");
-                let x = lambda[i] - self.r[i] * self.gamma(b, lambda, i);
-                Some((project_interval(x, lo, hi), 0.0))
+                (project_interval(lambda[i] - self.r[i] * gx, lo, hi), 0.0)
             }
         }
     }
@@ -133,15 +164,26 @@ impl<const N: usize> ProxSolver<N> {
     /// Largest prox residual `|lambda - prox_C(lambda - r gamma)|` over all rows: zero
     /// exactly when `lambda` satisfies every law.
     pub(super) fn residual(&self, b: &[f64; N], sets: &[RowSet; N], lambda: &[f64; N]) -> f64 {
+        self.residual_at(sets, lambda, &self.gammas(b, lambda))
+    }
+
+    /// [`Self::residual`] with the rows' velocities `gamma` at `lambda` given.
+    pub(super) fn residual_at(
+        &self,
+        sets: &[RowSet; N],
+        lambda: &[f64; N],
+        gamma: &[f64; N],
+    ) -> f64 {
         let mut worst: f64 = 0.0;
         for i in 0..N {
-            let res = match (sets[i], self.prox_row(b, sets, lambda, i)) {
-                (RowSet::Inactive, _) => lambda[i].abs(),
-                (RowSet::Disc { .. }, Some((x, y))) => {
+            let res = match sets[i] {
+                RowSet::Inactive => lambda[i].abs(),
+                RowSet::DiscSecond => 0.0,
+                RowSet::Disc { .. } => {
+                    let (x, y) = self.prox_at(sets, lambda, i, gamma[i], gamma[i + 1]);
                     (lambda[i] - x).abs().max((lambda[i + 1] - y).abs())
                 }
-                (_, Some((x, _))) => (lambda[i] - x).abs(),
-                (_, None) => 0.0,
+                _ => (lambda[i] - self.prox_at(sets, lambda, i, gamma[i], 0.0).0).abs(),
             };
             worst = worst.max(res);
         }
@@ -179,7 +221,6 @@ impl<const N: usize> ProxSolver<N> {
                         i += 1;
                     }
                 }
-                size = size.max(lambda[i].abs());
                 i += 1;
             }
             for l in lambda.iter() {
