@@ -8,7 +8,7 @@ use super::sets::RowSet;
 
 /// Proximal term of the polishing solve, relative to the largest diagonal of `G`: enough
 /// to make redundant sticking rows solvable, far below the residual it must meet.
-const PROXIMAL_WEIGHT: f64 = 1e-12;
+pub(super) const PROXIMAL_WEIGHT: f64 = 1e-12;
 
 impl<const N: usize> ProxSolver<N> {
     /// Takes the rows strictly inside their sets as equalities `gamma_i = 0` and the rows on
@@ -100,11 +100,11 @@ impl<const N: usize> ProxSolver<N> {
 
     /// The linear solve of [`Self::polish`] for the active set of `guess` (its rows'
     /// velocities `gamma`), with the discs marked in `sliding` (by their first row) on
-    /// their rim and the others stuck: one Newton step, exact for every row but the sliding discs'. Solved for the correction
-    /// from `guess`, with a tiny proximal term on the equality rows: sticking rows can
-    /// outnumber the degrees of freedom (a stuck bit and two stuck stabilizers), and then
-    /// the correction nearest the Gauss-Seidel iterate is the one wanted. (Indexed loops:
-    /// the rows are built from `G`'s entries by index.)
+    /// their rim and the others stuck: one Newton step, exact for every row but the sliding
+    /// discs'. Solved for the correction from `guess`, with a tiny proximal term on the
+    /// equality rows: sticking rows can outnumber the degrees of freedom (a stuck bit and
+    /// two stuck stabilizers), and then the correction nearest the Gauss-Seidel iterate is
+    /// the one wanted. (Indexed loops: the rows are built from `G`'s entries by index.)
     #[allow(clippy::needless_range_loop)]
     fn solve_active_set(
         &self,
@@ -114,8 +114,7 @@ impl<const N: usize> ProxSolver<N> {
         sliding: &[bool; N],
     ) -> Option<[f64; N]> {
         let lambda = guess;
-        let scale = (0..N).fold(0.0f64, |m, i| m.max(self.g[(i, i)]));
-        let proximal = PROXIMAL_WEIGHT * scale;
+        let proximal = self.proximal;
         // Row equations a dx = rhs for the correction dx, built on the stack.
         let mut a = [[0.0; N]; N];
         let mut rhs = [0.0; N];

@@ -4,6 +4,7 @@
 //! `Lambda_i = prox_C(Lambda_i - r_i gamma_i)`, i.e. `-gamma in N_C(Lambda)`. Once the sweeps
 //! have found which rows stick, the exact solve of that active set finishes it (`polish`).
 
+use super::larger;
 use super::sets::{project_disc, project_interval, RowSet};
 use nalgebra::SMatrix;
 
@@ -32,6 +33,8 @@ pub struct ProxSolver<const N: usize> {
     pub(super) r: [f64; N],
     /// `1 / lambda_max` of the 2x2 block starting at row `i`, for discs.
     pub(super) r_disc: [f64; N],
+    /// The polish's proximal term: `PROXIMAL_WEIGHT` of `G`'s largest diagonal.
+    pub(super) proximal: f64,
 }
 
 impl<const N: usize> ProxSolver<N> {
@@ -52,7 +55,13 @@ impl<const N: usize> ProxSolver<N> {
                 r_disc[i] = if lmax > 0.0 { 1.0 / lmax } else { 0.0 };
             }
         }
-        ProxSolver { g, r, r_disc }
+        let scale = (0..N).fold(0.0f64, |m, i| m.max(g[(i, i)]));
+        ProxSolver {
+            g,
+            r,
+            r_disc,
+            proximal: super::polish::PROXIMAL_WEIGHT * scale,
+        }
     }
 
     /// Puts every impulse that lies within `tol` (of the largest) of a bound exactly on it
@@ -185,7 +194,7 @@ impl<const N: usize> ProxSolver<N> {
                 }
                 _ => (lambda[i] - self.prox_at(sets, lambda, i, gamma[i], 0.0).0).abs(),
             };
-            worst = worst.max(res);
+            worst = larger(worst, res);
         }
         worst
     }
@@ -213,10 +222,10 @@ impl<const N: usize> ProxSolver<N> {
             let mut i = 0;
             while i < N {
                 if let Some((x, y)) = self.prox_row(b, sets, lambda, i) {
-                    change = change.max((x - lambda[i]).abs());
+                    change = larger(change, (x - lambda[i]).abs());
                     lambda[i] = x;
                     if matches!(sets[i], RowSet::Disc { .. }) {
-                        change = change.max((y - lambda[i + 1]).abs());
+                        change = larger(change, (y - lambda[i + 1]).abs());
                         lambda[i + 1] = y;
                         i += 1;
                     }
@@ -224,7 +233,7 @@ impl<const N: usize> ProxSolver<N> {
                 i += 1;
             }
             for l in lambda.iter() {
-                size = size.max(l.abs());
+                size = larger(size, l.abs());
             }
             // Strongly coupled rows (a stuck bit on a tool resting on its stop) make
             // Gauss-Seidel crawl; once it has found which rows stick, solve those exactly.
