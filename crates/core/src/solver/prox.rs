@@ -148,8 +148,9 @@ impl<const N: usize> ProxSolver<N> {
     }
 
     /// The prox image of the live row `i` (a disc's first row or a scalar row) at its
-    /// relative velocity `gx` (and the next row's `gy`, for a disc).
-    #[inline]
+    /// relative velocity `gx` (and the next row's `gy`, for a disc). Always inlined: called
+    /// per row of every residual, where the call was a fifth of the row's cost (measured).
+    #[inline(always)]
     fn prox_at(
         &self,
         sets: &[RowSet; N],
