@@ -97,8 +97,10 @@ fn digest(sim: &mut Simulation, seconds: f64) -> u64 {
 }
 
 /// The digests of 2 s of [`scenario`] and of [`implicit_scenario`], recorded without the
-/// feature.
-const EXPECTED: u64 = 0x7cb78d7dcf105723;
+/// feature. [`scenario`]'s re-recorded where the polish reads a disc within its rounding
+/// of the rim as on it (it hashed 0x7cb78d7dcf105723 before): the run's outputs moved by
+/// at most 1.3e-10 of their size over the 2 s, the solve's tolerance.
+const EXPECTED: u64 = 0x7fd939dc6c8e8434;
 const EXPECTED_IMPLICIT: u64 = 0x5ba538039c7687ea;
 
 #[test]

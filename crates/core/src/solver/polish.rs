@@ -10,6 +10,14 @@ use super::sets::RowSet;
 /// to make redundant sticking rows solvable, far below the residual it must meet.
 pub(super) const PROXIMAL_WEIGHT: f64 = 1e-12;
 
+/// How far inside its rim (relative) a disc impulse still reads as on it: the rounding of
+/// the projection onto the rim and of the length taken again (two `hypot`s of at most an
+/// ulp, a division and two products of half an ulp each). A sliding disc that the sweeps
+/// put on its rim read as strictly inside in a large share of the inclined well's solves:
+/// the polish took it as stuck and failed, and the sweeps went on, 0.4 of a DR step's
+/// instructions at 45 degrees (measured, docs/performance.md "Inclined wells").
+const RIM_ROUNDING: f64 = 4.0 * f64::EPSILON;
+
 impl<const N: usize> ProxSolver<N> {
     /// Takes the rows strictly inside their sets as equalities `gamma_i = 0` and the rows on
     /// a bound as that bound (a coupled row's bound moves with its load, so it is the
@@ -30,13 +38,14 @@ impl<const N: usize> ProxSolver<N> {
         tol: f64,
         every_reading: bool,
     ) -> bool {
-        // Which discs sit on their rim: each may slide or (at a stick-slip transition,
-        // with next to no slip) be about to stick. Every reading is tried, all stuck first.
+        // Which discs sit on their rim (to its rounding): each may slide or (at a
+        // stick-slip transition, with next to no slip) be about to stick. Every reading is
+        // tried, all stuck first.
         let mut rim = [0usize; N];
         let mut on_rim = 0;
         for i in 0..N {
             if let RowSet::Disc { radius } = sets[i] {
-                if lambda[i].hypot(lambda[i + 1]) >= radius {
+                if lambda[i].hypot(lambda[i + 1]) >= radius * (1.0 - RIM_ROUNDING) {
                     rim[on_rim] = i;
                     on_rim += 1;
                 }
@@ -264,6 +273,58 @@ mod tests {
         assert!(
             quick_accepted * 2 > full_accepted && full_accepted > 300,
             "early polish accepted {quick_accepted}, the full search with a sliding disc {full_accepted}"
+        );
+    }
+
+    /// A disc that a sweep puts on its rim, the projection's rounding leaving it a few ulps
+    /// inside: the polish still reads it as on its rim and solves it (347 of 347 such
+    /// iterates here; read as strictly inside, as before `RIM_ROUNDING`, none).
+    #[test]
+    fn a_disc_the_sweep_put_on_its_rim_reads_as_on_it() {
+        let mut rng = fastrand::Rng::with_seed(31);
+        let mut rnd = move || rng.f64();
+        let (mut inside, mut solved_inside) = (0, 0);
+        for _ in 0..2000 {
+            let a = SMatrix::<f64, 3, 3>::from_fn(|_, _| rnd() - 0.5);
+            let g = a * a.transpose() + SMatrix::<f64, 3, 3>::identity() * (0.05 + rnd());
+            let solver = ProxSolver::new(g);
+            let radius = 0.1 + rnd();
+            let sets = [
+                RowSet::Disc { radius },
+                RowSet::DiscSecond,
+                RowSet::Interval {
+                    lo: 0.0,
+                    hi: 0.1 + rnd(),
+                },
+            ];
+            // A slip well beyond what the disc can stop: it slides.
+            let b = [0; 3].map(|_| 20.0 * (rnd() - 0.5));
+            let mut lambda = [0.0; 3];
+            for _ in 0..2 {
+                let (x, y) = solver.prox_row(&b, &sets, &lambda, 0).expect("the disc");
+                (lambda[0], lambda[1]) = (x, y);
+                lambda[2] = solver.prox_row(&b, &sets, &lambda, 2).expect("a row").0;
+            }
+            // Only a rounding inside the rim: the sweep's projection put it there.
+            let norm = lambda[0].hypot(lambda[1]);
+            if norm >= radius || norm < radius * (1.0 - 1e-14) {
+                continue;
+            }
+            inside += 1;
+            let mut polished = lambda;
+            if solver.polish(&b, &sets, &mut polished, 1e-11, false) {
+                solved_inside += 1;
+                let rim = polished[0].hypot(polished[1]);
+                assert!(
+                    (rim - radius).abs() <= 1e-10 * radius,
+                    "{rim} on a rim of {radius}"
+                );
+            }
+        }
+        assert!(inside > 100, "{inside} sweeps left the disc inside its rim");
+        assert!(
+            solved_inside * 10 > inside * 9,
+            "polished {solved_inside} of {inside} discs left just inside their rim"
         );
     }
 }
