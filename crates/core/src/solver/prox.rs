@@ -4,6 +4,7 @@
 //! `Lambda_i = prox_C(Lambda_i - r_i gamma_i)`, i.e. `-gamma in N_C(Lambda)`. Once the sweeps
 //! have found which rows stick, the exact solve of that active set finishes it (`polish`).
 
+use super::larger;
 use super::sets::{project_disc, project_interval, RowSet};
 use nalgebra::SMatrix;
 
@@ -32,6 +33,8 @@ pub struct ProxSolver<const N: usize> {
     pub(super) r: [f64; N],
     /// `1 / lambda_max` of the 2x2 block starting at row `i`, for discs.
     pub(super) r_disc: [f64; N],
+    /// The polish's proximal term: `PROXIMAL_WEIGHT` of `G`'s largest diagonal.
+    pub(super) proximal: f64,
 }
 
 impl<const N: usize> ProxSolver<N> {
@@ -52,7 +55,13 @@ impl<const N: usize> ProxSolver<N> {
                 r_disc[i] = if lmax > 0.0 { 1.0 / lmax } else { 0.0 };
             }
         }
-        ProxSolver { g, r, r_disc }
+        let scale = (0..N).fold(0.0f64, |m, i| m.max(g[(i, i)]));
+        ProxSolver {
+            g,
+            r,
+            r_disc,
+            proximal: super::polish::PROXIMAL_WEIGHT * scale,
+        }
     }
 
     /// Puts every impulse that lies within `tol` (of the largest) of a bound exactly on it
@@ -104,6 +113,20 @@ impl<const N: usize> ProxSolver<N> {
         y
     }
 
+    /// Every row's [`Self::gamma`], each summed in the same order (the same bits), but by
+    /// columns of `G`: one pass for all rows, where a row at a time reads `G` across. For
+    /// the residual and the polish, which need every row's velocity at one `lambda`.
+    #[inline]
+    pub(super) fn gammas(&self, b: &[f64; N], lambda: &[f64; N]) -> [f64; N] {
+        let mut y = *b;
+        for (j, l) in lambda.iter().enumerate() {
+            for (yi, gij) in y.iter_mut().zip(self.g.column(j).iter()) {
+                *yi += gij * l;
+            }
+        }
+        y
+    }
+
     /// The prox image of row `i` (rows `i` and `i + 1` for a disc, else the second value
     /// is unused); `None` for rows without a law of their own.
     #[inline]
@@ -116,16 +139,34 @@ impl<const N: usize> ProxSolver<N> {
     ) -> Option<(f64, f64)> {
         match sets[i] {
             RowSet::Inactive | RowSet::DiscSecond => None,
+            RowSet::Disc { .. } => {
+                let (gx, gy) = (self.gamma(b, lambda, i), self.gamma(b, lambda, i + 1));
+                Some(self.prox_at(sets, lambda, i, gx, gy))
+            }
+            _ => Some(self.prox_at(sets, lambda, i, self.gamma(b, lambda, i), 0.0)),
+        }
+    }
+
+    /// The prox image of the live row `i` (a disc's first row or a scalar row) at its
+    /// relative velocity `gx` (and the next row's `gy`, for a disc). Always inlined: called
+    /// per row of every residual, where the call was a fifth of the row's cost (measured).
+    #[inline(always)]
+    fn prox_at(
+        &self,
+        sets: &[RowSet; N],
+        lambda: &[f64; N],
+        i: usize,
+        gx: f64,
+        gy: f64,
+    ) -> (f64, f64) {
+        match sets[i] {
             RowSet::Disc { radius } => {
                 let r = self.r_disc[i];
-                let x = lambda[i] - r * self.gamma(b, lambda, i);
-                let y = lambda[i + 1] - r * self.gamma(b, lambda, i + 1);
-                Some(project_disc(x, y, radius))
+                project_disc(lambda[i] - r * gx, lambda[i + 1] - r * gy, radius)
             }
             set => {
                 let (lo, hi) = set.bounds(lambda).expect("a scalar row");
-                let x = lambda[i] - self.r[i] * self.gamma(b, lambda, i);
-                Some((project_interval(x, lo, hi), 0.0))
+                (project_interval(lambda[i] - self.r[i] * gx, lo, hi), 0.0)
             }
         }
     }
@@ -133,17 +174,28 @@ impl<const N: usize> ProxSolver<N> {
     /// Largest prox residual `|lambda - prox_C(lambda - r gamma)|` over all rows: zero
     /// exactly when `lambda` satisfies every law.
     pub(super) fn residual(&self, b: &[f64; N], sets: &[RowSet; N], lambda: &[f64; N]) -> f64 {
+        self.residual_at(sets, lambda, &self.gammas(b, lambda))
+    }
+
+    /// [`Self::residual`] with the rows' velocities `gamma` at `lambda` given.
+    pub(super) fn residual_at(
+        &self,
+        sets: &[RowSet; N],
+        lambda: &[f64; N],
+        gamma: &[f64; N],
+    ) -> f64 {
         let mut worst: f64 = 0.0;
         for i in 0..N {
-            let res = match (sets[i], self.prox_row(b, sets, lambda, i)) {
-                (RowSet::Inactive, _) => lambda[i].abs(),
-                (RowSet::Disc { .. }, Some((x, y))) => {
+            let res = match sets[i] {
+                RowSet::Inactive => lambda[i].abs(),
+                RowSet::DiscSecond => 0.0,
+                RowSet::Disc { .. } => {
+                    let (x, y) = self.prox_at(sets, lambda, i, gamma[i], gamma[i + 1]);
                     (lambda[i] - x).abs().max((lambda[i + 1] - y).abs())
                 }
-                (_, Some((x, _))) => (lambda[i] - x).abs(),
-                (_, None) => 0.0,
+                _ => (lambda[i] - self.prox_at(sets, lambda, i, gamma[i], 0.0).0).abs(),
             };
-            worst = worst.max(res);
+            worst = larger(worst, res);
         }
         worst
     }
@@ -171,19 +223,18 @@ impl<const N: usize> ProxSolver<N> {
             let mut i = 0;
             while i < N {
                 if let Some((x, y)) = self.prox_row(b, sets, lambda, i) {
-                    change = change.max((x - lambda[i]).abs());
+                    change = larger(change, (x - lambda[i]).abs());
                     lambda[i] = x;
                     if matches!(sets[i], RowSet::Disc { .. }) {
-                        change = change.max((y - lambda[i + 1]).abs());
+                        change = larger(change, (y - lambda[i + 1]).abs());
                         lambda[i + 1] = y;
                         i += 1;
                     }
                 }
-                size = size.max(lambda[i].abs());
                 i += 1;
             }
             for l in lambda.iter() {
-                size = size.max(l.abs());
+                size = larger(size, l.abs());
             }
             // Strongly coupled rows (a stuck bit on a tool resting on its stop) make
             // Gauss-Seidel crawl; once it has found which rows stick, solve those exactly.
