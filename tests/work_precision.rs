@@ -94,7 +94,9 @@ fn whole_cycle_windows_of_the_periodic_cycle_do_not_depend_on_their_length() {
         "{:?}",
         p.window
     );
-    assert!(p.sticks >= 30, "{} cycles in about 120 s", p.sticks + 1);
+    // The cycle's period, about 3.06 s, in the window's about 120 s.
+    let period = (p.window.1 - p.window.0) / f64::from(p.cycles);
+    assert!((period - 3.06).abs() < 0.05, "{} cycles, {period} s each", p.cycles);
     let whole = [p.first_half, p.summary].map(|s| [s.avg_rop, s.efficiency, s.stick_fraction]);
     // The same run's averages over fixed lengths from the same opening.
     let mut sim = case.scenario(&base, step).build().unwrap();
@@ -132,4 +134,27 @@ fn whole_cycle_windows_of_the_periodic_cycle_do_not_depend_on_their_length() {
             "{name}: fixed windows change by {c_fixed:.2e}, whole cycles by {c_whole:.2e}"
         );
     }
+}
+
+/// The DR's bit re-sticks a few milliseconds apart as it comes to rest (at 40 rpm): those
+/// are one stick phase, not cycles. The study's whole-cycle windows count a cycle per
+/// stick after a slip of at least `MIN_SLIP`: about one per 3.2 s period (the grown
+/// cycle's, from the reference run's table), where every stick event would make it one
+/// per 1.9 s at 1e-3 s.
+#[test]
+fn a_stick_phase_that_chatters_is_one_cycle() {
+    let base = Scenario::default();
+    let case = CASES
+        .into_iter()
+        .find(|c| c.regime == Regime::StickSlip && c.regulator)
+        .unwrap();
+    let p = run_point(&base, &case, 1e-3).unwrap();
+    assert!(p.whole_cycles);
+    let period = (p.window.1 - p.window.0) / f64::from(p.cycles);
+    assert!(
+        (2.8..3.6).contains(&period),
+        "{} cycles in {:.1} s: {period:.2} s each",
+        p.cycles,
+        p.window.1 - p.window.0
+    );
 }

@@ -159,36 +159,91 @@ pub const STICK_RESOLUTION: f64 = 0.01;
 /// which can last several pendulum periods.
 pub const STICK_WAIT: f64 = 4.0;
 
-/// Advances `sim` in pieces of `piece` (s) until the bit sticks (`true`) or the time
-/// reaches `limit` (`false`): the stick then lies in the last piece.
-pub(crate) fn advance_to_stick(
-    sim: &mut crate::sim::Simulation,
-    limit: f64,
-    piece: f64,
-    stop: &crate::interrupt::Stop,
-) -> Result<bool, Error> {
-    use crate::outputs::EventKind;
-    sim.clear_events();
-    while sim.time() < limit {
-        stop.check()?;
-        let before = sim.time();
-        sim.advance_to((sim.time() + piece).min(limit))?;
-        // A limit a few ulps past a step lands on that step: the time stops moving.
-        if sim.time() <= before {
-            break;
+/// The starts of the bit's stick-slip cycles, read from a run's events: a stick that ends a
+/// slip of at least `min_slip` s. With `min_slip` 0 every stick is one; above the few
+/// milliseconds between a stick phase's re-sticks (the DR's bit chatters as it comes to
+/// rest, 8-25 ms apart at 40 rpm), those are not.
+pub(crate) struct Cycles {
+    min_slip: f64,
+    /// Since when the bit has turned, if it does.
+    slipping_since: Option<f64>,
+    /// Cycle starts seen so far.
+    pub(crate) starts: u32,
+}
+
+impl Cycles {
+    /// A watch from `sim`'s present state: a bit turning now counts as turning from now.
+    pub(crate) fn new(sim: &crate::sim::Simulation, min_slip: f64) -> Self {
+        Cycles {
+            min_slip,
+            slipping_since: (!sim.outputs().stuck).then(|| sim.time()),
+            starts: 0,
         }
-        if sim
-            .events()
-            .events()
-            .iter()
-            .any(|e| e.kind == EventKind::Stick)
-        {
-            sim.clear_events();
-            return Ok(true);
+    }
+
+    /// Reads and drains `sim`'s event log (the events since the last read, in order):
+    /// whether a cycle started among them.
+    fn read(&mut self, sim: &mut crate::sim::Simulation) -> bool {
+        use crate::outputs::EventKind;
+        let mut started = false;
+        for e in sim.events().events() {
+            match e.kind {
+                EventKind::Slip => self.slipping_since = Some(e.time),
+                EventKind::Stick => {
+                    if self
+                        .slipping_since
+                        .is_some_and(|t| e.time - t >= self.min_slip)
+                    {
+                        self.starts += 1;
+                        started = true;
+                    }
+                    self.slipping_since = None;
+                }
+                _ => {}
+            }
         }
         sim.clear_events();
+        started
     }
-    Ok(false)
+
+    /// Advances `sim` in pieces of `piece` (s) to `limit`, or until a cycle starts if
+    /// `to_start` (then `true`, the start in the last piece). Each piece holds far fewer
+    /// events than the log keeps ([`crate::outputs::EventLog::CAPACITY`]) at the pieces
+    /// used here (a step, [`STICK_RESOLUTION`], 0.1 s).
+    pub(crate) fn advance(
+        &mut self,
+        sim: &mut crate::sim::Simulation,
+        limit: f64,
+        piece: f64,
+        to_start: bool,
+        stop: &crate::interrupt::Stop,
+    ) -> Result<bool, Error> {
+        sim.clear_events();
+        while sim.time() < limit {
+            stop.check()?;
+            let before = sim.time();
+            sim.advance_to((sim.time() + piece).min(limit))?;
+            let started = self.read(sim);
+            if to_start && started {
+                return Ok(true);
+            }
+            // A limit a few ulps past a step lands on that step: the time stops moving.
+            if sim.time() <= before {
+                break;
+            }
+        }
+        Ok(false)
+    }
+}
+
+/// Advances `sim` in pieces of [`STICK_RESOLUTION`] until the bit sticks (`true`) or the
+/// time reaches `limit` (`false`).
+fn advance_to_stick(
+    sim: &mut crate::sim::Simulation,
+    limit: f64,
+    stop: &crate::interrupt::Stop,
+) -> Result<bool, Error> {
+    Cycles::new(sim, 0.0).advance(sim, limit, STICK_RESOLUTION, true, stop)
 }
 
 /// [`settle`] over whole stick-slip cycles: after the transient, the window opens at the
@@ -231,12 +286,7 @@ pub fn settle_whole_cycles_until(
     }
     let mut sim = scenario.build()?;
     sim.advance_to_polling(transient, || stop.check())?;
-    let sticks = advance_to_stick(
-        &mut sim,
-        transient + STICK_WAIT * period,
-        STICK_RESOLUTION,
-        stop,
-    )?;
+    let sticks = advance_to_stick(&mut sim, transient + STICK_WAIT * period, stop)?;
     if !sticks {
         return plain();
     }
@@ -252,12 +302,7 @@ pub fn settle_whole_cycles_until(
         }
         // A cycle still open at the window's length closes at its stick, within
         // [`STICK_WAIT`] pendulum periods; past that the window ends mid-cycle, and says so.
-        let open_cycle = !advance_to_stick(
-            &mut sim,
-            start + target + STICK_WAIT * period,
-            STICK_RESOLUTION,
-            stop,
-        )?;
+        let open_cycle = !advance_to_stick(&mut sim, start + target + STICK_WAIT * period, stop)?;
         let summary = sim.window().expect("window set").total.summary(a);
         let layers = sim.window().expect("window set").layer_summaries(a);
         if let Some(p) = &previous {

@@ -7,7 +7,7 @@
 pub mod report;
 
 use super::relative_change;
-use super::settle::advance_to_stick;
+use super::settle::Cycles;
 use crate::error::Error;
 use crate::measures::Summary;
 use crate::scenario::Scenario;
@@ -106,9 +106,10 @@ impl Case {
         }
     }
 
-    /// Whether the window is taken in whole stick-slip cycles: it opens at the bit's first
-    /// stick after [`Case::window`]'s start and closes at its first stick after the end
-    /// (the first half at its first stick after the middle), each to the step. A window of
+    /// Whether the window is taken in whole stick-slip cycles: it opens at the first start
+    /// of a cycle (a stick after a slip of at least [`MIN_SLIP`]) after [`Case::window`]'s
+    /// start and closes at the first after the end (the first half at the first after the
+    /// middle), each to the step. A window of
     /// a fixed length cuts a periodic cycle at a phase that moves with the step, and that
     /// part cycle, not the step's error, then set the stick-slip cases' finest errors.
     pub fn whole_cycles(&self) -> bool {
@@ -138,9 +139,9 @@ impl Case {
     }
 }
 
-/// How long past a time a whole-cycle window waits for the bit to stick, s: ten of the
-/// study's stick-slip periods (about 3 s). A run that does not stick by then is averaged
-/// from or to that time instead ([`Point::whole_cycles`] false).
+/// How long past a time a whole-cycle window waits for a cycle to start, s: ten of the
+/// study's stick-slip periods (about 3 s). Where none starts, that end is where the wait
+/// gave up, `CYCLE_WAIT` past the time ([`Point::whole_cycles`] false).
 pub const CYCLE_WAIT: f64 = 30.0;
 
 /// One run of a case at one step.
@@ -159,11 +160,11 @@ pub struct Point {
     pub first_half: Summary,
     /// The window as run, `(start, end)`, s: [`Case::window`]'s, or its whole cycles.
     pub window: (f64, f64),
-    /// The bit's sticks inside the window, its ends excluded: the whole cycles it holds
-    /// less one, where [`Point::whole_cycles`].
-    pub sticks: u32,
-    /// Whether each end of the window fell on a stick ([`Case::whole_cycles`] and the bit
-    /// stuck within [`CYCLE_WAIT`] of each time).
+    /// The stick-slip cycles the window holds ([`Cycles`], a stick after a slip of at
+    /// least [`MIN_SLIP`]), where [`Point::whole_cycles`].
+    pub cycles: u32,
+    /// Whether each end of the window fell on a cycle's start ([`Case::whole_cycles`] and
+    /// one came within [`CYCLE_WAIT`] of each time).
     pub whole_cycles: bool,
 }
 
@@ -182,26 +183,24 @@ pub fn run_point(base: &Scenario, case: &Case, step: f64) -> Result<Point, Error
     let sc = case.scenario(base, step);
     let cpu0 = thread_cpu_seconds();
     let mut sim = sc.build()?;
+    let never = &crate::interrupt::NEVER;
+    let mut cycles = Cycles::new(&sim, MIN_SLIP);
     let mut whole = case.whole_cycles();
-    // Each end at the stick that follows its time, else at the time itself.
-    let to_end = |sim: &mut crate::sim::Simulation, t: f64, whole: &mut bool| {
-        let mut sticks = advance_counting_sticks(sim, t)?;
-        if *whole {
-            // One internal step a piece: the window's end is the step the bit stuck in.
-            if advance_to_stick(sim, t + CYCLE_WAIT, step, &crate::interrupt::NEVER)? {
-                sticks += 1;
-            } else {
-                *whole = false;
-            }
+    // Each end at the cycle start that follows its time, found to the step (one step a
+    // piece); else at the time itself, or where the wait for one gave up.
+    let mut to_end = |sim: &mut crate::sim::Simulation, t: f64| {
+        cycles.advance(sim, t, COUNT_PIECE, false, never)?;
+        if whole && !cycles.advance(sim, t + CYCLE_WAIT, step, true, never)? {
+            whole = false;
         }
-        Ok::<u32, Error>(sticks)
+        Ok::<u32, Error>(cycles.starts)
     };
-    to_end(&mut sim, start, &mut whole)?;
+    let before = to_end(&mut sim, start)?;
     let opened = sim.time();
     sim.set_window(opened, f64::INFINITY);
-    let first_sticks = to_end(&mut sim, middle, &mut whole)?;
+    to_end(&mut sim, middle)?;
     let first_half = sim.summary();
-    let last_sticks = to_end(&mut sim, end, &mut whole)?;
+    let after = to_end(&mut sim, end)?;
     let summary = sim.summary();
     let cpu_seconds = thread_cpu_seconds() - cpu0;
     Ok(Point {
@@ -211,40 +210,18 @@ pub fn run_point(base: &Scenario, case: &Case, step: f64) -> Result<Point, Error
         summary,
         first_half,
         window: (opened, sim.time()),
-        // The closing stick is the window's end, not inside it.
-        sticks: (first_sticks + last_sticks).saturating_sub(1),
+        cycles: after - before,
         whole_cycles: whole,
     })
 }
 
-/// Advances `sim` to `t` in pieces of [`STICK_COUNT_PIECE`], counting the bit's sticks
-/// (the event log holds a bounded number between drains).
-fn advance_counting_sticks(sim: &mut crate::sim::Simulation, t: f64) -> Result<u32, Error> {
-    let mut sticks = 0;
-    sim.clear_events();
-    while sim.time() < t {
-        let before = sim.time();
-        sim.advance_to((before + STICK_COUNT_PIECE).min(t))?;
-        sticks += count_sticks(sim);
-        sim.clear_events();
-        if sim.time() <= before {
-            break;
-        }
-    }
-    Ok(sticks)
-}
+/// The shortest slip that ends in a new stick-slip cycle, s: far above the milliseconds
+/// between the re-sticks of one stick phase, far below the cases' slip phases (about
+/// 2.5 s of their 3 s cycles).
+pub const MIN_SLIP: f64 = 0.5;
 
-/// Simulated time between two drains of the event log while sticks are counted, s: far
-/// fewer events than the log keeps ([`crate::outputs::EventLog::CAPACITY`]) happen in it.
-const STICK_COUNT_PIECE: f64 = 0.1;
-
-fn count_sticks(sim: &crate::sim::Simulation) -> u32 {
-    let events = sim.events().events();
-    events
-        .iter()
-        .filter(|e| e.kind == crate::outputs::EventKind::Stick)
-        .count() as u32
-}
+/// Simulated time between two reads of the event log away from a window's ends, s.
+const COUNT_PIECE: f64 = 0.1;
 
 /// The measures of the study, in the order of every table: name, unit, and whether its
 /// error is relative (else absolute, for a fraction whose reference may be 0).

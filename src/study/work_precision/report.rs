@@ -4,7 +4,7 @@
 
 use super::{
     observed_order, run_all, values, CaseData, Regime, CASES, CLOCK, CYCLE_WAIT, DR_STICK_SLIP_RPM,
-    FLOOR_STEP, MEASURES, REFERENCE_STEP, STEADY_DAMPING, STEADY_RPM, STEPS,
+    FLOOR_STEP, MEASURES, MIN_SLIP, REFERENCE_STEP, STEADY_DAMPING, STEADY_RPM, STEPS,
 };
 use crate::error::Error;
 use crate::scenario::Scenario;
@@ -50,7 +50,7 @@ fn rows(data: &[CaseData]) -> Vec<Vec<String>> {
                 format!("{:.4}", p.window.0),
                 format!("{:.4}", p.window.1),
                 if p.whole_cycles {
-                    (p.sticks + 1).to_string()
+                    p.cycles.to_string()
                 } else {
                     "-".into()
                 },
@@ -227,7 +227,7 @@ fn fallback(data: &[CaseData]) -> String {
         return String::new();
     }
     format!(
-        " The bit did not stick within {CYCLE_WAIT} s of an end in {}: those windows end at the time instead.",
+        " No cycle started within {CYCLE_WAIT} s of an end in {}: that end is where the wait gave up, {CYCLE_WAIT} s past its time.",
         runs.join(", ")
     )
 }
@@ -337,7 +337,7 @@ pub fn run(base: &Scenario, out: &Path, serial: bool) -> Result<String, Error> {
          Written by `drillsim study work-precision --out docs`; every number below comes from that run.\n\n\
          ## Set-up\n\n\
          - Base scenario: {base}. Each case sets the model, the speed and the window itself.\n\
-         - **BM stick-slip (80 rpm)**: the defaults (420 kN, 80 rpm). **DR stick-slip ({dr} rpm)**: the DR at {dr} rpm. Both start on the stationary state, drop 90 s while the cycle grows, and average over about the next 120 s in whole stick-slip cycles: the window opens at the bit's first stick after 90 s and closes at its first stick after 210 s, each to the step (the table's `window_start_s` and `window_end_s`, and `cycles` the whole cycles between). A window of a fixed length cuts the cycle at a phase that moves with the step; that part cycle, not the step, then set the finest steps' errors (before whole cycles, the BM's scatter floor in ROP was 5.9e-3).{fallback}\n\
+         - **BM stick-slip (80 rpm)**: the defaults (420 kN, 80 rpm). **DR stick-slip ({dr} rpm)**: the DR at {dr} rpm. Both start on the stationary state, drop 90 s while the cycle grows, and average over about the next 120 s in whole stick-slip cycles: the window opens at the first start of a cycle after 90 s (a stick of the bit after a slip of at least {min_slip} s: the re-sticks a few milliseconds apart as a DR's bit comes to rest are not new cycles) and closes at the first after 210 s, each to the step (the table's `window_start_s` and `window_end_s`, and `cycles` the whole cycles between). A window of a fixed length cuts the cycle at a phase that moves with the step; that part cycle, not the step, then set the finest steps' errors (before whole cycles, the BM's scatter floor in ROP was 5.9e-3).{fallback}\n\
          - **DR default (80 rpm)**: the default scenario's DR (420 kN, 80 rpm) over the same whole-cycle window. It oscillates without sticking over the default 60 s, but by 90 s the cycle has grown into stick-slip: stick fraction {default_stick:.3} over the window in the reference.\n\
          - **BM steady**, **DR steady**: `string.D_ta` = {damp}, the top drive ramped from 80 to {rpm} rpm over the first second; the string settles on the stationary state. That state is the same at every step (the discrete stationary state is the continuous one), so the window is [0, 40] s and holds the transient after the speed change: its integration error is what the step costs here.\n\
          - Steps {steps} s; the reference runs at {reference:e} s. Errors are relative (`|a - b| / max(|a|, |b|)`) for average ROP, efficiency and severity, absolute for the stick fraction.\n\
@@ -348,6 +348,7 @@ pub fn run(base: &Scenario, out: &Path, serial: bool) -> Result<String, Error> {
          ## Table (`performance/work_precision.csv`)\n\nAverage ROP in m/h, the other measures dimensionless; CPU time in s, and per internal step in ns.\n\n{table}",
         base = crate::study::base_description(base),
         fallback = fallback(&data),
+        min_slip = MIN_SLIP,
         dr = DR_STICK_SLIP_RPM,
         default_stick = data
             .iter()
