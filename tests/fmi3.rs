@@ -41,6 +41,13 @@ unsafe fn running3(log: &Log3, early: bool) -> fmi3Instance {
 }
 
 /// The same on FMI 2.0.
+/// `fmi3DoStep` of one `H` from 0 with no event handling, its flags discarded: for the
+/// calls that must be refused.
+unsafe fn step_from_zero(instance: fmi3Instance) -> fmi3Status {
+    let (mut e, mut t, mut r, mut l) = (0, 0, 0, 0.0);
+    fmi3DoStep(instance, 0.0, H, 1, &mut e, &mut t, &mut r, &mut l)
+}
+
 unsafe fn running2(env: &Env) -> fmi2Component {
     let c = instantiate(c"two", Some(env));
     let events = [c"logEvents".as_ptr(), c"logStatusError".as_ptr()];
@@ -328,19 +335,7 @@ fn bad_calls_return_errors_with_messages() {
         let st = fmi3DeserializeFMUState(c, garbage.as_ptr(), garbage.len(), &mut s);
         expect_error(&log, st, &["not a drillsim FMU state"]);
         assert_eq!(fmi3SetFMUState(c, 12345usize as fmi3FMUState), fmi3Error);
-        assert_eq!(
-            fmi3DoStep(
-                std::ptr::null_mut(),
-                0.0,
-                H,
-                1,
-                &mut e,
-                &mut t,
-                &mut r,
-                &mut l
-            ),
-            fmi3Error
-        );
+        assert_eq!(step_from_zero(std::ptr::null_mut()), fmi3Error);
         // Still usable.
         assert_eq!(
             fmi3DoStep(c, H, H, 1, &mut e, &mut t, &mut r, &mut l),
@@ -758,19 +753,7 @@ fn an_instance_of_the_other_version_is_refused() {
         let two = running2(&env);
         let three = running3(&log, false);
         let (mut e, mut t, mut r, mut l) = (0, 0, 0, 0.0);
-        assert_eq!(
-            fmi3DoStep(
-                two as fmi3Instance,
-                0.0,
-                H,
-                1,
-                &mut e,
-                &mut t,
-                &mut r,
-                &mut l
-            ),
-            fmi3Error
-        );
+        assert_eq!(step_from_zero(two as fmi3Instance), fmi3Error);
         let mut x = 0.0;
         assert_eq!(
             fmi3GetFloat64(two as fmi3Instance, &HOOKLOAD, 1, &mut x, 1),

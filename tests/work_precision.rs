@@ -96,7 +96,11 @@ fn whole_cycle_windows_of_the_periodic_cycle_do_not_depend_on_their_length() {
     );
     // The cycle's period, about 3.06 s, in the window's about 120 s.
     let period = (p.window.1 - p.window.0) / f64::from(p.cycles);
-    assert!((period - 3.06).abs() < 0.05, "{} cycles, {period} s each", p.cycles);
+    assert!(
+        (period - 3.06).abs() < 0.05,
+        "{} cycles, {period} s each",
+        p.cycles
+    );
     let whole = [p.first_half, p.summary].map(|s| [s.avg_rop, s.efficiency, s.stick_fraction]);
     // The same run's averages over fixed lengths from the same opening.
     let mut sim = case.scenario(&base, step).build().unwrap();

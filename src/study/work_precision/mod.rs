@@ -109,9 +109,9 @@ impl Case {
     /// Whether the window is taken in whole stick-slip cycles: it opens at the first start
     /// of a cycle (a stick after a slip of at least [`MIN_SLIP`]) after [`Case::window`]'s
     /// start and closes at the first after the end (the first half at the first after the
-    /// middle), each to the step. A window of
-    /// a fixed length cuts a periodic cycle at a phase that moves with the step, and that
-    /// part cycle, not the step's error, then set the stick-slip cases' finest errors.
+    /// middle), each to the step. A window of a fixed length cuts a periodic cycle at a
+    /// phase that moves with the step, and that part cycle, not the step's error, then set
+    /// the stick-slip cases' finest errors.
     pub fn whole_cycles(&self) -> bool {
         self.regime != Regime::Steady
     }
